@@ -1,0 +1,82 @@
+# The course's base: a G-buffer pass for Lambert materials and a composition pass.
+# Other pipelines extend this file (pipelines/ssao.yaml is this plus three passes).
+version: 1
+name: deferred
+description: G-buffer (position+depth, normal, albedo, emissive, material id) and Lambert composition.
+
+params:
+  hdr_format:
+    type: enum
+    choices: [rgba16f, rgba32f]
+    default: rgba16f
+    description: format of the lit image; rgba16f values are clamped below 65504
+  gbuffer.position_format:
+    type: enum
+    choices: [rgba16f, rgba32f]
+    default: rgba32f
+    description: view-space position + linear depth
+  gbuffer.normal_format:
+    type: enum
+    choices: [rgba16f, rgba32f]
+    default: rgba16f
+    description: view-space normal + roughness
+  ao.ambient_only:
+    type: bool
+    default: false
+    description: apply AO to the ambient term only (the practice multiplies all lighting)
+
+resources:
+  frame: {type: buffer, generator: frame}
+  gbuf_position: {type: texture, format: "${gbuffer.position_format}"}
+  gbuf_normal: {type: texture, format: "${gbuffer.normal_format}"}
+  gbuf_albedo: {type: texture, format: rgba8}
+  gbuf_emissive: {type: texture, format: rgba16f}
+  gbuf_material: {type: texture, format: r8ui}
+  depth: {type: texture, format: depth32f}
+  hdr: {type: texture, format: "${hdr_format}"}
+
+passes:
+  gbuffer_lambert:
+    kind: raster
+    description: Lambert objects into the G-buffer.
+    when: "'lambert' in scene.materials"
+    vertex: gbuffer.vert
+    fragment: gbuffer_lambert.frag
+    draw: {materials: [lambert]}
+    buffers: {Frame: frame}
+    color:
+      - {target: gbuf_position, load: clear}
+      - {target: gbuf_normal, load: clear}
+      - {target: gbuf_albedo, load: clear}
+      - {target: gbuf_emissive, load: clear}
+      - {target: gbuf_material, load: clear}
+    depth: {target: depth, load: clear, clear: 1.0, compare: less, write: true}
+    cull: back
+
+  composition:
+    kind: fullscreen
+    description: Light the G-buffer; branch on the material id.
+    fragment: composition.frag
+    defines:
+      MATERIAL_PBR_ENABLED: 0
+      AO_AMBIENT_ONLY: "${ao.ambient_only}"
+      HDR_MAX: "${65000.0 if hdr_format == 'rgba16f' else 1.0e30}"
+    buffers: {Frame: frame}
+    samplers:
+      u_position: gbuf_position
+      u_normal: gbuf_normal
+      u_albedo: gbuf_albedo
+      u_emissive: gbuf_emissive
+      u_material: gbuf_material
+    color:
+      - {target: hdr, load: dont_care}
+
+outputs:
+  color: hdr
+  aovs:
+    P: {texture: gbuf_position, select: rgb, channels: [X, Y, Z], description: view-space position}
+    Z: {texture: gbuf_position, select: a, description: linear view depth (0 on background)}
+    N: {texture: gbuf_normal, select: rgb, channels: [X, Y, Z], description: view-space normal}
+    albedo: {texture: gbuf_albedo, select: rgb}
+    emissive: {texture: gbuf_emissive, select: rgb}
+    material: {texture: gbuf_material, select: r, description: material id (0 background, 1 lambert, 2 pbr)}

@@ -1,0 +1,32 @@
+"""rgraph: a data-driven render graph.
+
+YAML pipeline -> pydantic models -> compiled :class:`Plan` (order, culling,
+barriers, lifetimes, aliasing) -> GL executor -> EXR. Only the executor
+imports moderngl; everything before it runs anywhere.
+"""
+
+from __future__ import annotations
+
+from ._compiler import Plan, compile_plan
+from ._errors import (
+    Diagnostic,
+    ExecutionError,
+    ImageError,
+    Loc,
+    PipelineError,
+    RGraphError,
+    SceneError,
+    ShaderError,
+    UsageError,
+    YAMLError,
+)
+from ._loader import LoadedPipeline, load_pipeline
+from ._scene import Features, SceneData, load_scene
+
+__all__ = [
+    "Plan", "compile_plan", "load_pipeline", "LoadedPipeline", "load_scene", "SceneData", "Features",
+    "Diagnostic", "Loc", "RGraphError", "YAMLError", "PipelineError", "SceneError", "ShaderError",
+    "ExecutionError", "ImageError", "UsageError",
+]
+
+__version__ = "0.1.0"

@@ -1,0 +1,5 @@
+"""``python -m rgraph``."""
+
+from ._cli import main
+
+main()

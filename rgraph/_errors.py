@@ -1,0 +1,132 @@
+"""One exception tree and the diagnostic record every stage reports with.
+
+Every user-facing error carries at least one :class:`Diagnostic` with a
+``file:line:col`` location so the CLI can print actionlint-style lines
+(``FILE:LINE:COL: error: message [rule-id]``) and never a traceback.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from typing import Iterable, Literal
+
+__all__ = [
+    "Loc",
+    "Diagnostic",
+    "Severity",
+    "RGraphError",
+    "YAMLError",
+    "PipelineError",
+    "SceneError",
+    "ShaderError",
+    "ExecutionError",
+    "ImageError",
+    "UsageError",
+    "format_diagnostics",
+]
+
+Severity = Literal["error", "warning", "note"]
+
+
+@dataclass(frozen=True, order=True)
+class Loc:
+    """A 1-based position in a source file (``line=0`` means the whole file)."""
+
+    file: str
+    line: int = 0
+    col: int = 0
+
+    def __str__(self) -> str:
+        if self.line <= 0:
+            return self.file
+        return f"{self.file}:{self.line}:{self.col}"
+
+    def shifted(self, cols: int) -> "Loc":
+        """The same line, ``cols`` characters further right (for sub-expressions)."""
+        return Loc(self.file, self.line, self.col + cols)
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """One finding: where, how bad, what, and the rule that fired."""
+
+    loc: Loc
+    severity: Severity
+    message: str
+    rule: str
+    notes: tuple[str, ...] = field(default=())
+
+    def text(self) -> str:
+        return f"{self.loc}: {self.severity}: {self.message} [{self.rule}]"
+
+    def github(self) -> str:
+        kind = {"error": "error", "warning": "warning", "note": "notice"}[self.severity]
+        msg = self.message.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+        return (
+            f"::{kind} file={self.loc.file},line={max(self.loc.line, 1)},"
+            f"col={max(self.loc.col, 1)},title={self.rule}::{msg}"
+        )
+
+    def as_dict(self) -> dict[str, object]:
+        d = asdict(self)
+        d["loc"] = {"file": self.loc.file, "line": self.loc.line, "col": self.loc.col}
+        d["notes"] = list(self.notes)
+        return d
+
+
+def format_diagnostics(diags: Iterable[Diagnostic], fmt: str = "text") -> str:
+    """Render diagnostics as ``text`` (one line each), ``json`` or ``github`` annotations."""
+    diags = list(diags)
+    if fmt == "json":
+        return json.dumps([d.as_dict() for d in diags], indent=2)
+    if fmt == "github":
+        return "\n".join(d.github() for d in diags)
+    return "\n".join(d.text() for d in diags)
+
+
+class RGraphError(Exception):
+    """Base of every error rgraph raises on purpose; carries its diagnostics."""
+
+    exit_code: int = 2
+
+    def __init__(self, diagnostics: Diagnostic | Iterable[Diagnostic] | str, rule: str = "error") -> None:
+        if isinstance(diagnostics, str):
+            diagnostics = [Diagnostic(Loc("rgraph"), "error", diagnostics, rule)]
+        elif isinstance(diagnostics, Diagnostic):
+            diagnostics = [diagnostics]
+        self.diagnostics: list[Diagnostic] = list(diagnostics)
+        super().__init__(format_diagnostics(self.diagnostics))
+
+    @classmethod
+    def at(cls, loc: Loc, message: str, rule: str) -> "RGraphError":
+        """Build the error for a single located problem."""
+        return cls(Diagnostic(loc, "error", message, rule))
+
+
+class YAMLError(RGraphError):
+    """The file is not readable, well-formed, safe YAML."""
+
+
+class PipelineError(RGraphError):
+    """A pipeline file is invalid: schema, graph or hazard errors."""
+
+
+class SceneError(RGraphError):
+    """A scene file, mesh or texture is invalid."""
+
+
+class ShaderError(RGraphError):
+    """A shader is missing, escapes the shader roots, or fails to compile."""
+
+
+class ExecutionError(RGraphError):
+    """The GL executor could not run a plan (context, allocation, GL error)."""
+
+
+class ImageError(RGraphError):
+    """An image could not be read, written or compared."""
+
+
+class UsageError(RGraphError):
+    """A command-line argument is invalid (``--size``, ``--set``, ``--aov`` …)."""

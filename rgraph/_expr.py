@@ -1,0 +1,259 @@
+"""A tiny, safe expression language for ``when:`` conditions and ``${...}`` values.
+
+Expressions are parsed with :mod:`ast` and evaluated by walking a whitelist of
+node types: literals, dotted names (``ssao.samples``, ``scene.materials``),
+arithmetic, comparisons, ``in``, ``and/or/not``, ``x if c else y`` and a few
+pure functions. Nothing else (no attribute access on objects, no subscripts
+into Python values, no calls outside the whitelist) can run.
+"""
+
+from __future__ import annotations
+
+import ast
+import difflib
+import math
+import operator
+import re
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable, Mapping
+
+from ._errors import Loc, PipelineError
+
+__all__ = ["Deferred", "Expr", "parse_expr", "interpolation", "is_interpolated", "FUNCTIONS", "suggest"]
+
+_INTERP = re.compile(r"\$\{([^}]*)\}")
+
+FUNCTIONS: dict[str, Callable[..., Any]] = {
+    "min": min,
+    "max": max,
+    "abs": abs,
+    "int": int,
+    "float": float,
+    "bool": bool,
+    "round": round,
+    "floor": math.floor,
+    "ceil": math.ceil,
+    "sqrt": math.sqrt,
+    "clamp": lambda x, lo, hi: max(lo, min(hi, x)),
+    "len": len,
+}
+
+_BINOPS: dict[type, Callable[[Any, Any], Any]] = {
+    ast.Add: operator.add,
+    ast.Sub: operator.sub,
+    ast.Mult: operator.mul,
+    ast.Div: operator.truediv,
+    ast.FloorDiv: operator.floordiv,
+    ast.Mod: operator.mod,
+    ast.Pow: operator.pow,
+}
+_CMPOPS: dict[type, Callable[[Any, Any], bool]] = {
+    ast.Eq: operator.eq,
+    ast.NotEq: operator.ne,
+    ast.Lt: operator.lt,
+    ast.LtE: operator.le,
+    ast.Gt: operator.gt,
+    ast.GtE: operator.ge,
+    ast.In: lambda a, b: a in b,
+    ast.NotIn: lambda a, b: a not in b,
+}
+
+
+class Deferred(Exception):
+    """Raised by an environment for a name whose value is not known yet (the scene, in ``lint``)."""
+
+    def __init__(self, name: str) -> None:
+        super().__init__(name)
+        self.name = name
+
+
+def suggest(name: str, candidates: Iterable[str]) -> str:
+    """`` (did you mean 'x'?)`` when a close candidate exists, else ``''``."""
+    close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _dotted(node: ast.AST) -> str | None:
+    if isinstance(node, ast.Name):
+        return node.id
+    if isinstance(node, ast.Attribute):
+        base = _dotted(node.value)
+        return f"{base}.{node.attr}" if base else None
+    return None
+
+
+@dataclass(frozen=True)
+class Expr:
+    """A parsed expression with the location of its first character."""
+
+    source: str
+    loc: Loc
+    tree: ast.Expression
+
+    @property
+    def names(self) -> list[tuple[str, int]]:
+        """Dotted names used, with their column offset inside the source."""
+        out: list[tuple[str, int]] = []
+
+        def visit(n: ast.AST) -> None:
+            d = _dotted(n)
+            if d is not None and isinstance(n, (ast.Name, ast.Attribute)):
+                out.append((d, n.col_offset))
+                return
+            if isinstance(n, ast.Call):
+                for a in n.args:
+                    visit(a)
+                return
+            for child in ast.iter_child_nodes(n):
+                visit(child)
+
+        visit(self.tree.body)
+        return out
+
+    def check_names(self, known: Iterable[str], rule: str = "unknown-name") -> None:
+        """Raise on the first dotted name that is neither known nor a prefix of a known name."""
+        known = set(known)
+        for name, col in self.names:
+            if name in known:
+                continue
+            raise PipelineError.at(
+                self.loc.shifted(col), f"unknown name {name!r} in expression{suggest(name, known)}", rule
+            )
+
+    def evaluate(self, env: Mapping[str, Any]) -> Any:
+        """Evaluate against a flat mapping of dotted names to values."""
+        try:
+            return self._eval(self.tree.body, env)
+        except (PipelineError, Deferred):
+            raise
+        except Exception as exc:  # arithmetic on wrong types, division by zero, ...
+            raise PipelineError.at(self.loc, f"cannot evaluate {self.source!r}: {exc}", "bad-expression") from None
+
+    def _eval(self, n: ast.AST, env: Mapping[str, Any]) -> Any:
+        if isinstance(n, ast.Constant):
+            return n.value
+        d = _dotted(n)
+        if d is not None:
+            if d in env:
+                return env[d]
+            raise PipelineError.at(
+                self.loc.shifted(n.col_offset), f"unknown name {d!r} in expression{suggest(d, env)}", "unknown-name"
+            )
+        if isinstance(n, ast.BoolOp):
+            if isinstance(n.op, ast.And):
+                val: Any = True
+                for v in n.values:
+                    val = self._eval(v, env)
+                    if not val:
+                        return val
+                return val
+            val = False
+            for v in n.values:
+                val = self._eval(v, env)
+                if val:
+                    return val
+            return val
+        if isinstance(n, ast.UnaryOp):
+            v = self._eval(n.operand, env)
+            if isinstance(n.op, ast.Not):
+                return not v
+            if isinstance(n.op, ast.USub):
+                return -v
+            if isinstance(n.op, ast.UAdd):
+                return +v
+        if isinstance(n, ast.BinOp) and type(n.op) in _BINOPS:
+            return _BINOPS[type(n.op)](self._eval(n.left, env), self._eval(n.right, env))
+        if isinstance(n, ast.Compare):
+            left = self._eval(n.left, env)
+            for op, comp in zip(n.ops, n.comparators):
+                right = self._eval(comp, env)
+                if not _CMPOPS[type(op)](left, right):
+                    return False
+                left = right
+            return True
+        if isinstance(n, ast.IfExp):
+            return self._eval(n.body, env) if self._eval(n.test, env) else self._eval(n.orelse, env)
+        if isinstance(n, (ast.List, ast.Tuple)):
+            return [self._eval(e, env) for e in n.elts]
+        if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and not n.keywords:
+            return FUNCTIONS[n.func.id](*[self._eval(a, env) for a in n.args])
+        raise PipelineError.at(self.loc.shifted(getattr(n, "col_offset", 0)), "unsupported expression", "bad-expression")
+
+
+_ALLOWED = (
+    ast.Expression, ast.Constant, ast.Name, ast.Attribute, ast.Load, ast.BoolOp, ast.And, ast.Or,
+    ast.UnaryOp, ast.Not, ast.USub, ast.UAdd, ast.BinOp, ast.Compare, ast.IfExp, ast.List, ast.Tuple,
+    ast.Call, *_BINOPS, *_CMPOPS,
+)
+
+
+def parse_expr(source: str, loc: Loc) -> Expr:
+    """Parse ``source``; errors point at the offending column inside ``loc``'s line."""
+    text = source.strip()
+    lead = len(source) - len(source.lstrip())
+    if not text:
+        raise PipelineError.at(loc, "empty expression", "bad-expression")
+    if len(text) > 1000:
+        raise PipelineError.at(loc, "expression longer than 1000 characters", "bad-expression")
+    try:
+        tree = ast.parse(text, mode="eval")
+    except SyntaxError as exc:
+        col = (exc.offset or 1) - 1 + lead
+        raise PipelineError.at(loc.shifted(col), f"invalid expression {text!r}: {exc.msg}", "bad-expression") from None
+    for node in ast.walk(tree):
+        if not isinstance(node, _ALLOWED):
+            col = getattr(node, "col_offset", 0) + lead
+            raise PipelineError.at(
+                loc.shifted(col), f"{type(node).__name__} is not allowed in expressions", "bad-expression"
+            )
+        if isinstance(node, ast.Attribute) and _dotted(node) is None:
+            raise PipelineError.at(loc.shifted(node.col_offset + lead), "attributes only on names", "bad-expression")
+        if isinstance(node, ast.Call):
+            if not isinstance(node.func, ast.Name) or node.func.id not in FUNCTIONS or node.keywords:
+                raise PipelineError.at(
+                    loc.shifted(node.col_offset + lead),
+                    f"unknown function; allowed: {', '.join(sorted(FUNCTIONS))}",
+                    "bad-expression",
+                )
+    if lead:
+        loc = loc.shifted(lead)
+    return Expr(text, loc, tree)
+
+
+def is_interpolated(value: Any) -> bool:
+    return isinstance(value, str) and "${" in value
+
+
+def interpolation(value: str, loc: Loc) -> Callable[[Mapping[str, Any]], Any]:
+    """Compile a string with ``${expr}`` parts into a function of the environment.
+
+    A string that is exactly one ``${expr}`` yields the typed value of the
+    expression; otherwise the parts are formatted into a string. ``loc`` is the
+    location of the string's first character (inside its quotes if quoted).
+    """
+    parts: list[str | Expr] = []
+    pos = 0
+    for m in _INTERP.finditer(value):
+        if m.start() > pos:
+            parts.append(value[pos : m.start()])
+        parts.append(parse_expr(m.group(1), loc.shifted(m.start(1))))
+        pos = m.end()
+    if "${" in value[pos:]:
+        raise PipelineError.at(loc.shifted(value.index("${", pos)), "unterminated '${'", "bad-expression")
+    if pos < len(value):
+        parts.append(value[pos:])
+    exprs = [p for p in parts if isinstance(p, Expr)]
+    if len(parts) == 1 and exprs:
+        only = exprs[0]
+        return only.evaluate
+
+    def fmt(env: Mapping[str, Any]) -> str:
+        return "".join(p if isinstance(p, str) else str(p.evaluate(env)) for p in parts)
+
+    fmt.exprs = exprs  # type: ignore[attr-defined]
+    return fmt
+
+
+def expressions_in(value: str, loc: Loc) -> list[Expr]:
+    """The ``${...}`` expressions inside a string (for name checking)."""
+    return [parse_expr(m.group(1), loc.shifted(m.start(1))) for m in _INTERP.finditer(value)]

@@ -1,0 +1,397 @@
+"""The pipeline language: pydantic models of a pipeline file.
+
+A pipeline declares ``params``, ``resources`` (textures and buffers, some of
+them *generated* from data: SSAO kernels, noise, per-frame globals),
+``passes`` (raster, fullscreen or compute, each with the resources it reads
+and writes) and ``outputs`` (the final image and named AOVs). Unknown keys
+are rejected everywhere so that a typo is an error, not a silent default.
+
+Numbers that may depend on params are written ``"${expr}"``; they are kept as
+strings here and evaluated by the compiler, which knows the params.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Discriminator,
+    Field,
+    PlainValidator,
+    StringConstraints,
+    Tag,
+    WithJsonSchema,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
+
+from ._formats import FORMAT_NAMES
+
+__all__ = [
+    "Strict", "Param", "TextureResource", "NoiseTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
+    "Resource", "ColorTarget", "DepthTarget", "SamplerBinding", "ImageBinding", "BufferBinding",
+    "SceneDraw", "Dispatch", "RasterPass", "FullscreenPass", "ComputePass", "Pass", "AOV", "Outputs",
+    "Pipeline", "BARRIER_BITS", "IDENT", "PARAM_NAME",
+]
+
+IDENT = r"^[A-Za-z_][A-Za-z0-9_]*$"
+PARAM_NAME = r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$"
+
+Ident = Annotated[str, StringConstraints(pattern=IDENT)]
+ParamName = Annotated[str, StringConstraints(pattern=PARAM_NAME)]
+
+
+class Strict(BaseModel):
+    """Base model: unknown keys are errors."""
+
+    model_config = ConfigDict(extra="forbid", populate_by_name=True)
+
+
+def _number_or_expr(kind: type) -> Any:
+    name = "integer" if kind is int else "number"
+
+    def validate(value: Any) -> Any:
+        if isinstance(value, bool):
+            raise PydanticCustomError("wrong_type", f"expected {name}, got a boolean")
+        if isinstance(value, str):
+            if "${" in value:
+                return value
+            raise PydanticCustomError("wrong_type", f"expected {name} or '${{expr}}', got string {value!r}")
+        if kind is int:
+            if isinstance(value, int):
+                return value
+            if isinstance(value, float) and value.is_integer():
+                return int(value)
+        elif isinstance(value, (int, float)):
+            return float(value)
+        raise PydanticCustomError("wrong_type", f"expected {name}, got {type(value).__name__} {value!r}")
+
+    schema = {"anyOf": [{"type": name}, {"type": "string", "pattern": r"\$\{"}]}
+    return Annotated[Union[kind, str], PlainValidator(validate), WithJsonSchema(schema)]
+
+
+IntOrExpr = _number_or_expr(int)
+FloatOrExpr = _number_or_expr(float)
+
+Scalar = Union[bool, int, float, str]
+UniformValue = Union[bool, int, float, str, list[float]]
+
+
+class Param(Strict):
+    """A typed, overridable knob: ``--set name=value`` on the command line."""
+
+    type: Literal["int", "float", "bool", "str", "enum", "vec2", "vec3", "vec4"]
+    default: Any
+    min: float | None = None
+    max: float | None = None
+    choices: list[str] | None = None
+    description: str = ""
+
+    @model_validator(mode="after")
+    def _check(self) -> "Param":
+        from ._params import coerce_param  # late: _params imports this module
+
+        if self.type == "enum" and not self.choices:
+            raise PydanticCustomError("invalid_value", "an enum param needs 'choices'")
+        if self.min is not None and self.max is not None and self.min > self.max:
+            raise PydanticCustomError("invalid_value", f"min {self.min} is greater than max {self.max}")
+        coerce_param(self, self.default, "default")
+        return self
+
+
+# ---------------------------------------------------------------- resources
+
+Filter = Literal["linear", "nearest"]
+Wrap = Literal["clamp", "repeat", "mirror"]
+
+
+class TextureResource(Strict):
+    """A 2D texture; transient unless ``persistent``, so it may share memory with others."""
+
+    type: Literal["texture"]
+    format: Union[Literal[FORMAT_NAMES], Annotated[str, StringConstraints(pattern=r"\$\{")]] = Field(  # type: ignore[valid-type]
+        description="texel format, or '${param}'"
+    )
+    scale: FloatOrExpr | None = Field(default=None, description="size relative to the output")
+    size: tuple[IntOrExpr, IntOrExpr] | None = Field(default=None, description="absolute size [w, h]")
+    filter: Filter | None = Field(default=None, description="default: linear for float formats, nearest otherwise")
+    wrap: Wrap = "clamp"
+    persistent: bool = Field(default=False, description="never aliased with another texture")
+    description: str = ""
+
+    @model_validator(mode="after")
+    def _one_size(self) -> "TextureResource":
+        if self.scale is not None and self.size is not None:
+            raise PydanticCustomError("invalid_value", "give either 'scale' or 'size', not both")
+        return self
+
+
+class NoiseTexture(Strict):
+    """A small tiling texture of random vectors, generated from a seed (SSAO's rotation noise)."""
+
+    type: Literal["texture"]
+    generator: Literal["noise"]
+    size: IntOrExpr = 4
+    seed: int = 0
+    mode: Literal["rotation", "uniform", "signed"] = Field(
+        default="rotation", description="rotation: unit xy in the plane, z=0; uniform: [0,1); signed: [-1,1)"
+    )
+    format: Literal["rgba16f", "rgba32f"] = "rgba32f"
+    filter: Filter = "nearest"
+    wrap: Wrap = "repeat"
+    description: str = ""
+
+
+class BufferResource(Strict):
+    """A plain uniform or storage buffer of ``size`` bytes, written by passes."""
+
+    type: Literal["buffer"]
+    usage: Literal["uniform", "storage"] = "storage"
+    size: IntOrExpr
+    description: str = ""
+
+
+class KernelBuffer(Strict):
+    """Hemisphere sample kernel (z >= 0, denser near the origin), as vec4[count]."""
+
+    type: Literal["buffer"]
+    generator: Literal["ssao_kernel"]
+    count: IntOrExpr = 64
+    seed: int = 0
+    min_scale: float = Field(default=0.1, gt=0.0, le=1.0)
+    usage: Literal["uniform", "storage"] = "uniform"
+    description: str = ""
+
+
+class FrameBuffer(Strict):
+    """Per-frame globals from the scene and camera: matrices, viewport, lights, ambient."""
+
+    type: Literal["buffer"]
+    generator: Literal["frame"]
+    usage: Literal["uniform"] = "uniform"
+    description: str = ""
+
+
+def _resource_tag(value: Any) -> str:
+    if isinstance(value, dict):
+        gen = value.get("generator")
+        return f"{value.get('type')}:{gen}" if gen is not None else str(value.get("type"))
+    return type(value).__name__
+
+
+RESOURCE_TAGS = {
+    "texture": TextureResource,
+    "texture:noise": NoiseTexture,
+    "buffer": BufferResource,
+    "buffer:ssao_kernel": KernelBuffer,
+    "buffer:frame": FrameBuffer,
+}
+
+Resource = Annotated[
+    Union[
+        Annotated[TextureResource, Tag("texture")],
+        Annotated[NoiseTexture, Tag("texture:noise")],
+        Annotated[BufferResource, Tag("buffer")],
+        Annotated[KernelBuffer, Tag("buffer:ssao_kernel")],
+        Annotated[FrameBuffer, Tag("buffer:frame")],
+    ],
+    Discriminator(_resource_tag),
+]
+
+# ------------------------------------------------------------------- passes
+
+LoadOp = Literal["clear", "load", "dont_care"]
+StoreOp = Literal["store", "dont_care"]
+CompareOp = Literal["never", "less", "equal", "less_equal", "greater", "not_equal", "greater_equal", "always"]
+
+BARRIER_BITS: dict[str, int] = {
+    "vertex_attrib_array": 0x1,
+    "element_array": 0x2,
+    "uniform": 0x4,
+    "texture_fetch": 0x8,
+    "shader_image_access": 0x20,
+    "command": 0x40,
+    "pixel_buffer": 0x80,
+    "texture_update": 0x100,
+    "buffer_update": 0x200,
+    "framebuffer": 0x400,
+    "transform_feedback": 0x800,
+    "atomic_counter": 0x1000,
+    "shader_storage": 0x2000,
+}
+BarrierName = Literal[tuple(BARRIER_BITS)]  # type: ignore[valid-type]
+
+
+class ColorTarget(Strict):
+    """A colour attachment with its load/store ops (OGRE-next style)."""
+
+    target: str
+    load: LoadOp = "clear"
+    store: StoreOp = "store"
+    clear: list[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0, 0.0], min_length=1, max_length=4)
+
+
+class DepthTarget(Strict):
+    """The depth attachment: load/store, test, compare op and write mask."""
+
+    target: str
+    load: LoadOp = "clear"
+    store: StoreOp = "store"
+    clear: float = Field(default=1.0, ge=0.0, le=1.0)
+    test: bool = True
+    compare: CompareOp = "less"
+    write: bool = True
+
+
+class SamplerBinding(Strict):
+    """A texture sampled through a named sampler uniform."""
+
+    texture: str
+    filter: Filter | None = None
+    wrap: Wrap | None = None
+    optional: bool = Field(default=False, description="if the producer is culled, leave unbound and undefine HAS_<NAME>")
+
+
+class ImageBinding(Strict):
+    """A texture accessed with imageLoad/imageStore."""
+
+    image: str
+    access: Literal["read", "write", "read_write"]
+
+
+class BufferBinding(Strict):
+    """A uniform or storage block bound to a buffer resource."""
+
+    buffer: str
+    access: Literal["read", "write", "read_write"] = "read"
+    optional: bool = False
+
+
+def _shorthand(key: str) -> Any:
+    def expand(value: Any) -> Any:
+        if isinstance(value, dict):
+            return {k: ({key: v} if isinstance(v, str) else v) for k, v in value.items()}
+        return value
+
+    return BeforeValidator(expand)
+
+
+class SceneDraw(Strict):
+    """Which scene objects a raster pass draws: all, or those of some material models."""
+
+    materials: list[str] | None = Field(default=None, description="material models to draw (default: all)")
+
+
+def _scene_draw(value: Any) -> Any:
+    if value == "scene":
+        return {}
+    return value
+
+
+class Dispatch(Strict):
+    """Compute work size: one invocation per texel of ``over``, or explicit ``groups``."""
+
+    over: str | None = None
+    groups: tuple[IntOrExpr, IntOrExpr, IntOrExpr] | None = None
+    local_size: tuple[int, int] = (8, 8)
+
+    @model_validator(mode="after")
+    def _one(self) -> "Dispatch":
+        if (self.over is None) == (self.groups is None):
+            raise PydanticCustomError("invalid_value", "give exactly one of 'over' and 'groups'")
+        for n in self.local_size:
+            if not 1 <= n <= 1024:
+                raise PydanticCustomError("invalid_value", "local_size entries must be in 1..1024")
+        return self
+
+
+class _PassBase(Strict):
+    description: str = ""
+    when: str | None = Field(default=None, description="condition on scene features and params")
+    defines: dict[Ident, Scalar] = Field(default_factory=dict)
+    uniforms: dict[str, UniformValue] = Field(default_factory=dict)
+    samplers: Annotated[dict[Ident, SamplerBinding], _shorthand("texture")] = Field(default_factory=dict)
+    images: dict[Ident, ImageBinding] = Field(default_factory=dict)
+    buffers: Annotated[dict[Ident, BufferBinding], _shorthand("buffer")] = Field(default_factory=dict)
+    barriers: list[BarrierName] | None = Field(  # type: ignore[valid-type]
+        default=None, description="memory barriers issued before this pass (checked against derived ones)"
+    )
+
+
+class RasterPass(_PassBase):
+    """Draws scene geometry into attachments; a depth-only pass has no fragment shader."""
+
+    kind: Literal["raster"]
+    vertex: str
+    fragment: str | None = None
+    draw: Annotated[SceneDraw, BeforeValidator(_scene_draw)] = Field(default_factory=SceneDraw)
+    color: list[ColorTarget] = Field(default_factory=list)
+    depth: DepthTarget | None = None
+    cull: Literal["none", "back", "front"] = "back"
+    blend: Literal["none", "additive", "alpha"] = "none"
+
+
+class FullscreenPass(_PassBase):
+    """Draws one fullscreen triangle (screen-space effects, composition)."""
+
+    kind: Literal["fullscreen"]
+    fragment: str
+    vertex: str | None = None
+    color: list[ColorTarget] = Field(min_length=1)
+    depth: DepthTarget | None = None
+    blend: Literal["none", "additive", "alpha"] = "none"
+
+
+class ComputePass(_PassBase):
+    """Dispatches a compute shader; writes go through images or storage buffers."""
+
+    kind: Literal["compute"]
+    compute: str
+    dispatch: Dispatch
+
+
+Pass = Annotated[Union[RasterPass, FullscreenPass, ComputePass], Field(discriminator="kind")]
+
+# ------------------------------------------------------------------ outputs
+
+
+class AOV(Strict):
+    """A named image in the EXR: some components of a texture, as named channels."""
+
+    texture: str
+    select: Annotated[str, StringConstraints(pattern=r"^[rgba]{1,4}$")] = "rgb"
+    channels: list[str] | None = Field(default=None, description="channel suffixes; default R,G,B,A or none for one")
+    description: str = ""
+
+    @model_validator(mode="after")
+    def _match(self) -> "AOV":
+        if self.channels is not None and len(self.channels) != len(self.select):
+            raise PydanticCustomError(
+                "invalid_value", f"{len(self.channels)} channel names for {len(self.select)} selected components"
+            )
+        return self
+
+
+class Outputs(Strict):
+    """What the pipeline produces: the final image and named AOVs."""
+
+    color: str
+    aovs: dict[Ident, AOV] = Field(default_factory=dict)
+
+
+class Pipeline(Strict):
+    """A whole pipeline file (after ``extends``/``include`` are merged)."""
+
+    version: Literal[1] = 1
+    name: str | None = None
+    description: str = ""
+    extends: str | None = Field(default=None, description="base pipeline file this one overrides")
+    include: list[str] = Field(default_factory=list, description="fragments merged before this file")
+    strict_barriers: bool = Field(default=False, description="every pass must declare the barriers it needs")
+    params: dict[ParamName, Param] = Field(default_factory=dict)
+    resources: dict[Ident, Resource] = Field(default_factory=dict)
+    passes: dict[Ident, Pass] = Field(default_factory=dict)
+    outputs: Outputs

@@ -1,0 +1,132 @@
+"""Typed pipeline params and their ``--set name=value`` overrides."""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
+
+import yaml
+
+from ._errors import Diagnostic, Loc, PipelineError
+from ._expr import suggest
+
+if TYPE_CHECKING:
+    from ._model import Param
+
+__all__ = ["coerce_param", "parse_set", "resolve_params"]
+
+_VEC = {"vec2": 2, "vec3": 3, "vec4": 4}
+
+
+def coerce_param(param: "Param", value: Any, what: str = "value") -> Any:
+    """Check ``value`` against the param's type, range and choices; return it typed.
+
+    Raises ``ValueError`` with a message fit for a one-line error.
+    """
+    t = param.type
+    if t == "bool":
+        if isinstance(value, bool):
+            return value
+        raise ValueError(f"{what} must be a boolean, got {value!r}")
+    if t == "str":
+        if isinstance(value, str):
+            return value
+        raise ValueError(f"{what} must be a string, got {value!r}")
+    if t == "enum":
+        if isinstance(value, str) and param.choices and value in param.choices:
+            return value
+        raise ValueError(f"{what} must be one of {', '.join(param.choices or [])}; got {value!r}")
+    if t in _VEC:
+        n = _VEC[t]
+        if isinstance(value, str):
+            value = [v for v in value.replace("[", "").replace("]", "").split(",") if v.strip()]
+            try:
+                value = [float(v) for v in value]
+            except ValueError:
+                raise ValueError(f"{what} must be {n} numbers") from None
+        if not isinstance(value, (list, tuple)) or len(value) != n:
+            raise ValueError(f"{what} must be a list of {n} numbers, got {value!r}")
+        out = []
+        for v in value:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise ValueError(f"{what} must be {n} finite numbers, got {value!r}")
+            out.append(float(v))
+        return out
+    # numbers
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{what} must be {'an integer' if t == 'int' else 'a number'}, got {value!r}")
+    if t == "int":
+        if isinstance(value, float):
+            if not value.is_integer():
+                raise ValueError(f"{what} must be an integer, got {value!r}")
+            value = int(value)
+    else:
+        value = float(value)
+        if not math.isfinite(value):
+            raise ValueError(f"{what} must be finite, got {value!r}")
+    if param.min is not None and value < param.min:
+        raise ValueError(f"{what} {value} is below the minimum {_num(param.min)}")
+    if param.max is not None and value > param.max:
+        raise ValueError(f"{what} {value} is above the maximum {_num(param.max)}")
+    return value
+
+
+def _num(x: float) -> str:
+    return str(int(x)) if float(x).is_integer() else str(x)
+
+
+def parse_set(text: str) -> tuple[str, Any]:
+    """Split ``name=value`` and read the value as a YAML scalar (``32``, ``true``, ``0.5``)."""
+    if "=" not in text:
+        raise ValueError(f"--set {text!r}: expected name=value")
+    name, _, raw = text.partition("=")
+    name = name.strip()
+    if not name:
+        raise ValueError(f"--set {text!r}: empty name")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else ""
+    except yaml.YAMLError:
+        value = raw
+    if isinstance(value, (dict,)) or value is None:
+        value = raw
+    return name, value
+
+
+def resolve_params(
+    params: Mapping[str, "Param"],
+    overrides: Sequence[str],
+    locate_param: Any,
+    pipeline_loc: Loc,
+) -> dict[str, Any]:
+    """Defaults overlaid with ``--set`` overrides, every value checked.
+
+    ``locate_param(name)`` gives the location of a param's declaration so a bad
+    override is reported where the param is defined.
+    """
+    values = {name: p.default for name, p in params.items()}
+    for name, p in params.items():
+        values[name] = coerce_param(p, p.default, "default")
+    diags: list[Diagnostic] = []
+    for text in overrides:
+        try:
+            name, raw = parse_set(text)
+        except ValueError as exc:
+            diags.append(Diagnostic(Loc("--set", 1, 1), "error", str(exc), "bad-set"))
+            continue
+        if name not in params:
+            diags.append(
+                Diagnostic(
+                    pipeline_loc,
+                    "error",
+                    f"--set {name}: the pipeline has no param {name!r}{suggest(name, params)}",
+                    "bad-set",
+                )
+            )
+            continue
+        try:
+            values[name] = coerce_param(params[name], raw, f"--set {name}")
+        except ValueError as exc:
+            diags.append(Diagnostic(locate_param(name), "error", str(exc), "bad-set"))
+    if diags:
+        raise PipelineError(diags)
+    return values

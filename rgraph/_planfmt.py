@@ -1,0 +1,160 @@
+"""Explaining a plan: text for people, JSON for tools, DOT for Graphviz."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from ._compiler import Plan
+
+__all__ = ["plan_text", "plan_json", "plan_dot", "plan_dict", "human_bytes"]
+
+
+def human_bytes(n: int) -> str:
+    for unit, size in (("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
+        if n >= size:
+            return f"{n / size:.2f} {unit}"
+    return f"{n} B"
+
+
+def plan_dict(plan: Plan) -> dict[str, Any]:
+    naive, aliased = plan.attachment_memory
+    return {
+        "pipeline": plan.name,
+        "path": plan.path,
+        "size": list(plan.size),
+        "params": plan.params,
+        "features": None if plan.features is None else {
+            k: (sorted(v) if isinstance(v, frozenset) else v) for k, v in plan.features.__dict__.items()
+        },
+        "passes": [
+            {
+                "index": p.index,
+                "name": p.name,
+                "kind": p.kind,
+                "reads": sorted(p.reads()),
+                "writes": sorted(p.writes()),
+                "barriers": p.barriers,
+                "shaders": {k: str(v) for k, v in p.shaders.items()},
+                "notes": p.notes,
+                "groups": list(p.groups) if p.groups else None,
+            }
+            for p in plan.passes
+        ],
+        "culled": [{"name": c.name, "reason": c.reason} for c in plan.culled],
+        "resources": {
+            n: {
+                "kind": r.kind, "format": r.format, "size": list(r.size) if r.size else None, "usage": r.usage,
+                "bytes": r.nbytes, "generator": r.generator, "first": r.first, "last": r.last, "slot": r.slot,
+                "transient": r.transient, "output": r.output,
+            }
+            for n, r in plan.resources.items()
+        },
+        "unallocated": plan.unallocated,
+        "slots": [{"index": s.index, "format": s.format, "size": list(s.size), "bytes": s.nbytes, "resources": s.resources}
+                  for s in plan.slots],
+        "final_barriers": plan.final_barriers,
+        "memory": {
+            "naive_bytes": plan.memory_naive, "aliased_bytes": plan.memory_aliased,
+            "attachments_naive_bytes": naive, "attachments_aliased_bytes": aliased,
+        },
+        "outputs": {"color": plan.color_output, "aovs": [a.name for a in plan.aovs]},
+        "warnings": [d.text() for d in plan.warnings],
+    }
+
+
+def plan_json(plan: Plan) -> str:
+    return json.dumps(plan_dict(plan), indent=2)
+
+
+def _table(rows: list[list[str]], indent: str = "  ") -> list[str]:
+    if not rows:
+        return []
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    return [indent + "  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
+
+
+def plan_text(plan: Plan, scene: str | None = None) -> str:
+    out: list[str] = []
+    w, h = plan.size
+    out.append(f"plan: {plan.name} ({plan.path}) at {w}x{h}" + (f", scene {scene}" if scene else ", no scene"))
+    if plan.features is not None:
+        f = plan.features
+        out.append("scene features: " + ", ".join(f"{k}={f.describe(k)}" for k in f.__dict__))
+    if plan.params:
+        out.append("params: " + ", ".join(f"{k}={v}" for k, v in plan.params.items()))
+    out.append("")
+    out.append(f"passes, in order ({len(plan.passes)}):")
+    rows = [["#", "pass", "kind", "barriers before", "reads", "writes"]]
+    for p in plan.passes:
+        rows.append([str(p.index), p.name, p.kind, ", ".join(p.barriers) or "-",
+                     ", ".join(sorted(p.reads())) or "-", ", ".join(sorted(p.writes())) or "-"])
+    out.extend(_table(rows))
+    for p in plan.passes:
+        for n in p.notes:
+            out.append(f"  note: {p.name}: {n}")
+    if plan.final_barriers:
+        out.append(f"  before readback: {', '.join(plan.final_barriers)}")
+    out.append("")
+    out.append(f"culled ({len(plan.culled)}):" if plan.culled else "culled: none")
+    for c in plan.culled:
+        out.append(f"  {c.name}: {c.reason}")
+    out.append("")
+    out.append("resources (lifetime in pass indices; 'end' = read back):")
+    rows = [["name", "description", "bytes", "lifetime", "slot"]]
+    n = len(plan.passes)
+    for name, r in plan.resources.items():
+        if r.generator is not None:
+            life = f"generated ({r.generator})"
+        elif r.first < 0:
+            life = "output only"
+        else:
+            last = "end" if r.last >= n else str(r.last)
+            life = f"{r.first}..{last}"
+        rows.append([name, r.describe(), human_bytes(r.nbytes), life, "-" if r.slot is None else f"#{r.slot}"])
+    out.extend(_table(rows))
+    if plan.unallocated:
+        out.append("not allocated:")
+        for name, why in plan.unallocated.items():
+            out.append(f"  {name}: {why}")
+    shared = [s for s in plan.slots if len(s.resources) > 1]
+    if shared:
+        out.append("aliasing (one texture serves several resources):")
+        for s in shared:
+            out.append(f"  #{s.index} {s.format} {s.size[0]}x{s.size[1]}: {', '.join(s.resources)}")
+    naive, aliased = plan.attachment_memory
+    saved = (1 - aliased / naive) * 100 if naive else 0.0
+    out.append("")
+    out.append(f"attachment memory: naive {human_bytes(naive)}, aliased {human_bytes(aliased)} ({saved:.1f}% saved)")
+    out.append(f"all resources: naive {human_bytes(plan.memory_naive)}, aliased {human_bytes(plan.memory_aliased)}")
+    for d in plan.warnings:
+        out.append(d.text())
+    return "\n".join(out)
+
+
+def _q(s: str) -> str:
+    return '"' + s.replace('"', '\\"') + '"'
+
+
+def plan_dot(plan: Plan) -> str:
+    """A Graphviz digraph: boxes are passes, ellipses resources; culled passes are dashed."""
+    lines = ["digraph rgraph {", "  rankdir=LR;", '  node [fontname="Helvetica", fontsize=10];']
+    for p in plan.passes:
+        label = f"{p.index}: {p.name}\\n({p.kind})"
+        if p.barriers:
+            label += "\\nbarrier: " + ", ".join(p.barriers)
+        lines.append(f"  {_q('pass:' + p.name)} [shape=box, style=filled, fillcolor=\"#dde8ff\", label={_q(label)}];")
+    for c in plan.culled:
+        lines.append(f"  {_q('pass:' + c.name)} [shape=box, style=dashed, color=gray, fontcolor=gray, "
+                     f"label={_q(c.name + chr(92) + 'nculled: ' + c.reason[:60])}];")
+    for name, r in plan.resources.items():
+        shape = "ellipse" if r.kind == "texture" else "cylinder"
+        extra = ", peripheries=2" if r.output else ""
+        lines.append(f"  {_q('res:' + name)} [shape={shape}{extra}, label={_q(name + chr(92) + 'n' + r.describe())}];")
+    for p in plan.passes:
+        for r in sorted(p.reads()):
+            lines.append(f"  {_q('res:' + r)} -> {_q('pass:' + p.name)};")
+        for r in sorted(p.writes()):
+            lines.append(f"  {_q('pass:' + p.name)} -> {_q('res:' + r)} [color=\"#3060c0\"];")
+    lines.append("}")
+    return "\n".join(lines)

@@ -1,0 +1,248 @@
+"""GLSL source handling without GL: finding files, ``#include``, defines, ``#line`` maps.
+
+Includes resolve only inside the shader roots, so a pipeline cannot read
+arbitrary files through ``#include "../../etc/passwd"``. Each included file
+gets its own source-string number in ``#line`` directives, so a compiler
+message like ``0:12(5): error`` maps back to ``file:12:5``.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from ._errors import Diagnostic, Loc, ShaderError
+
+__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations"]
+
+_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+_VERSION = re.compile(r"^\s*#\s*version\b")
+MAX_SHADER_BYTES = 1024 * 1024
+
+
+@dataclass
+class ShaderSource:
+    """Preprocessed GLSL: the text, and the files its source-string numbers refer to."""
+
+    text: str
+    files: list[Path] = field(default_factory=list)
+    display: list[str] = field(default_factory=list)
+
+
+def _inside(path: Path, roots: Sequence[Path]) -> bool:
+    rp = path.resolve()
+    return any(rp == r or r in rp.parents for r in (r.resolve() for r in roots))
+
+
+def find_shader(ref: str, roots: Sequence[Path], loc: Loc) -> Path:
+    """The file ``ref`` names, searched in ``roots`` in order; it must lie inside a root."""
+    if Path(ref).is_absolute():
+        raise ShaderError.at(loc, f"shader paths must be relative to the shader roots, got {ref!r}", "shader-path")
+    for root in roots:
+        cand = root / ref
+        if cand.is_file():
+            if not _inside(cand, roots):
+                raise ShaderError.at(loc, f"shader {ref!r} resolves outside the shader roots", "shader-path")
+            return cand.resolve()
+    where = ", ".join(str(r) for r in roots[:3])
+    raise ShaderError.at(loc, f"shader file {ref!r} not found (searched {where})", "missing-shader")
+
+
+def _display(p: Path) -> str:
+    try:
+        return str(p.relative_to(Path.cwd()))
+    except ValueError:
+        return str(p)
+
+
+def preprocess(path: Path, roots: Sequence[Path], defines: Mapping[str, Any], loc: Loc) -> ShaderSource:
+    """Expand includes (each file once), put ``defines`` after ``#version``, add ``#line`` markers."""
+    out = ShaderSource("")
+    lines: list[str] = []
+    seen: set[Path] = set()
+    version: list[str] = []
+    cond = _Conditions(defines)
+
+    def read(p: Path, where: Loc) -> list[str]:
+        try:
+            if p.stat().st_size > MAX_SHADER_BYTES:
+                raise ShaderError.at(where, f"shader {p.name} is larger than 1 MiB", "shader-too-large")
+            return p.read_text(encoding="utf-8").splitlines()
+        except UnicodeDecodeError:
+            raise ShaderError.at(where, f"shader {p.name} is not UTF-8 text", "shader-encoding") from None
+        except OSError as exc:
+            raise ShaderError.at(where, f"cannot read shader {p.name}: {exc.strerror}", "missing-shader") from None
+
+    def emit(p: Path, where: Loc, depth: int) -> None:
+        if depth > 32:
+            raise ShaderError.at(where, "includes nested deeper than 32 levels", "include-depth")
+        rp = p.resolve()
+        if rp in seen:
+            return
+        seen.add(rp)
+        num = len(out.files)
+        out.files.append(rp)
+        out.display.append(_display(rp))
+        disp = out.display[-1]
+        lines.append(f"#line 1 {num}")
+        for i, line in enumerate(read(rp, where), start=1):
+            if _VERSION.match(line):
+                if depth == 0 and not version:
+                    version.append(line.strip())
+                    lines.append(f"#line {i + 1} {num}")
+                    continue
+                raise ShaderError.at(Loc(disp, i, 1), "#version only in the top-level shader", "shader-version")
+            if cond.feed(line) or not cond.active:
+                lines.append(line)
+                continue
+            m = _INCLUDE.match(line)
+            if m:
+                ref = m.group(1)
+                here = Loc(disp, i, line.index('"') + 2)
+                cands = [rp.parent / ref] + [r / ref for r in roots]
+                target = next((c for c in cands if c.is_file()), None)
+                if target is None:
+                    raise ShaderError.at(here, f"cannot find include {ref!r}", "missing-include")
+                if not _inside(target, roots):
+                    raise ShaderError.at(here, f"include {ref!r} resolves outside the shader roots", "include-escape")
+                emit(target, here, depth + 1)
+                lines.append(f"#line {i + 1} {num}")
+                continue
+            lines.append(line)
+
+    emit(path, loc, 0)
+    head = version[0] if version else "#version 430 core"
+    defs = [f"#define {k} {_define_value(v)}" for k, v in defines.items()]
+    out.text = "\n".join([head, *defs, *lines]) + "\n"
+    return out
+
+
+def _define_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "1" if v else "0"
+    if isinstance(v, float):
+        r = repr(v)
+        return r if ("." in r or "e" in r) else r + ".0"
+    return str(v)
+
+
+_LOG_PATTERNS = [
+    re.compile(r"^(?P<src>\d+):(?P<line>\d+)\((?P<col>\d+)\):\s*(?P<msg>.*)$"),  # Mesa
+    re.compile(r"^(?P<src>\d+)\((?P<line>\d+)\)\s*:\s*(?P<msg>.*)$"),  # NVIDIA
+    re.compile(r"^ERROR:\s*(?P<src>\d+):(?P<line>\d+):\s*(?P<msg>.*)$"),  # AMD / others
+]
+
+
+def map_compile_log(log: str, src: ShaderSource, fallback: Loc) -> list[Diagnostic]:
+    """Turn a driver's compile log into located diagnostics (errors only)."""
+    diags: list[Diagnostic] = []
+    for raw in log.splitlines():
+        raw = raw.strip()
+        for pat in _LOG_PATTERNS:
+            m = pat.match(raw)
+            if not m:
+                continue
+            n = int(m.group("src"))
+            file = src.display[n] if n < len(src.display) else fallback.file
+            col = int(m.groupdict().get("col") or 1)
+            msg = m.group("msg")
+            sev = "warning" if re.match(r"(?i)warning", msg) else "error"
+            msg = re.sub(r"(?i)^(error|warning)\s*(C\d+)?\s*:?\s*", "", msg)
+            diags.append(Diagnostic(Loc(file, int(m.group("line")), max(col, 1)), sev, msg, "shader-compile"))
+            break
+    errors = [d for d in diags if d.severity == "error"]
+    if not errors:
+        first = next((l for l in log.splitlines() if l.strip()), "shader failed to compile")
+        errors = [Diagnostic(fallback, "error", first.strip()[:300], "shader-compile")]
+    return errors
+
+
+# ------------------------------------------------------------ declarations
+
+_DECL = re.compile(
+    r"\buniform\s+(?:(?:highp|mediump|lowp|readonly|writeonly|restrict|coherent|volatile)\s+)*"
+    r"(?P<type>[iu]?(?:sampler|image)\w+)\s+(?P<name>\w+)"
+)
+_COND = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|else|endif|define|undef)\b(.*)$")
+
+
+def _eval_if(expr: str, defs: dict[str, str]) -> bool:
+    from ._expr import parse_expr
+
+    e = re.sub(r"defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)",
+               lambda m: "1" if (m.group(1) or m.group(2)) in defs else "0", expr)
+
+    def sub(m: re.Match[str]) -> str:
+        name = m.group(0)
+        if name in ("and", "or", "not"):
+            return name
+        v = defs.get(name)
+        if v is None:
+            return "0"
+        return v if re.fullmatch(r"-?\d+(\.\d+)?", v.strip()) else "1"
+
+    e = e.replace("&&", " and ").replace("||", " or ")
+    e = re.sub(r"!(?!=)", " not ", e)
+    e = re.sub(r"\b[A-Za-z_]\w*\b", sub, e)
+    try:
+        return bool(parse_expr(e, Loc("<glsl>", 1, 1)).evaluate({}))
+    except Exception:
+        return True  # unknown: assume active (never hide a declaration)
+
+
+class _Conditions:
+    """Tracks #if/#ifdef/#else/#endif and #define well enough to know which lines are live."""
+
+    def __init__(self, defines: Mapping[str, Any] | None = None) -> None:
+        self.defs: dict[str, str] = {k: _define_value(v) for k, v in (defines or {}).items()}
+        self.stack: list[tuple[bool, bool]] = []  # (parent active, branch taken)
+        self.active = True
+
+    def feed(self, line: str) -> bool:
+        """Consume a line; True when it was a preprocessor conditional/define line."""
+        m = _COND.match(line)
+        if not m:
+            return False
+        kw, rest = m.group(1), m.group(2).strip()
+        if kw in ("ifdef", "ifndef"):
+            cond = (rest.split()[0] in self.defs) if rest else False
+            cond = cond if kw == "ifdef" else not cond
+            self.stack.append((self.active, cond))
+            self.active = self.active and cond
+        elif kw == "if":
+            cond = _eval_if(rest, self.defs)
+            self.stack.append((self.active, cond))
+            self.active = self.active and cond
+        elif kw == "elif" and self.stack:
+            parent, taken = self.stack[-1]
+            cond = (not taken) and _eval_if(rest, self.defs)
+            self.stack[-1] = (parent, taken or cond)
+            self.active = parent and cond
+        elif kw == "else" and self.stack:
+            parent, taken = self.stack[-1]
+            self.active = parent and not taken
+            self.stack[-1] = (parent, True)
+        elif kw == "endif" and self.stack:
+            self.active = self.stack.pop()[0]
+        elif kw == "define" and self.active and rest:
+            parts = rest.split(None, 1)
+            if "(" not in parts[0]:
+                self.defs[parts[0]] = parts[1] if len(parts) > 1 else "1"
+        elif kw == "undef" and self.active and rest:
+            self.defs.pop(rest.split()[0], None)
+        return True
+
+
+def active_declarations(text: str) -> dict[str, str]:
+    """Sampler and image uniforms that survive the preprocessor: name -> GLSL type."""
+    cond = _Conditions()
+    out: dict[str, str] = {}
+    for line in text.splitlines():
+        if cond.feed(line) or not cond.active:
+            continue
+        code = line.split("//", 1)[0]
+        for d in _DECL.finditer(code):
+            out[d.group("name")] = d.group("type")
+    return out

@@ -1,0 +1,202 @@
+"""Safe YAML loading that remembers where every key and value came from.
+
+PyYAML's safe composer gives a node tree with marks; we build plain Python
+values from it ourselves so that we can (a) reject duplicate keys, (b) bound
+the work an alias bomb can cause, and (c) keep a location for every key and
+value. The located containers are ``dict``/``list`` subclasses, so pydantic
+validates them like ordinary data, and error ``loc`` tuples can be mapped
+back to ``file:line:col`` through :func:`locate`.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Sequence
+
+import yaml
+
+from ._errors import Loc, YAMLError
+
+__all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "locate", "MAX_FILE_BYTES", "MAX_NODES"]
+
+MAX_FILE_BYTES = 4 * 1024 * 1024
+"""Pipeline and scene files are small; anything larger is a mistake or an attack."""
+
+MAX_NODES = 200_000
+"""Upper bound on constructed nodes, aliases counted each time they are used."""
+
+_Loader: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class YMap(dict):
+    """A mapping that knows the location of itself, its keys and its values."""
+
+    __slots__ = ("loc", "key_locs", "value_locs")
+
+    def __init__(self, loc: Loc) -> None:
+        super().__init__()
+        self.loc = loc
+        self.key_locs: dict[Any, Loc] = {}
+        self.value_locs: dict[Any, Loc] = {}
+
+
+class YList(list):
+    """A sequence that knows the location of itself and of each item."""
+
+    __slots__ = ("loc", "item_locs")
+
+    def __init__(self, loc: Loc) -> None:
+        super().__init__()
+        self.loc = loc
+        self.item_locs: list[Loc] = []
+
+
+def _mark(file: str, node: yaml.Node) -> Loc:
+    m = node.start_mark
+    quoted = isinstance(node, yaml.ScalarNode) and node.style in ('"', "'")
+    return Loc(file, m.line + 1, m.column + 1 + int(quoted))
+
+
+class _Builder:
+    def __init__(self, file: str, loader: Any) -> None:
+        self.file = file
+        self.loader = loader
+        self.count = 0
+
+    def build(self, node: yaml.Node, depth: int = 0) -> Any:
+        self.count += 1
+        if self.count > MAX_NODES:
+            raise YAMLError.at(
+                _mark(self.file, node),
+                f"document expands to more than {MAX_NODES} nodes (alias bomb?)",
+                "yaml-too-large",
+            )
+        if depth > 64:
+            raise YAMLError.at(_mark(self.file, node), "nesting deeper than 64 levels", "yaml-too-deep")
+        if isinstance(node, yaml.ScalarNode):
+            return self.loader.construct_object(node, deep=True)
+        if isinstance(node, yaml.SequenceNode):
+            out = YList(_mark(self.file, node))
+            for item in node.value:
+                out.item_locs.append(_mark(self.file, item))
+                out.append(self.build(item, depth + 1))
+            return out
+        if isinstance(node, yaml.MappingNode):
+            self.loader.flatten_mapping(node)
+            out = YMap(_mark(self.file, node))
+            for knode, vnode in node.value:
+                if not isinstance(knode, yaml.ScalarNode):
+                    raise YAMLError.at(_mark(self.file, knode), "mapping keys must be scalars", "yaml-key")
+                key = self.loader.construct_object(knode, deep=True)
+                try:
+                    hash(key)
+                except TypeError:
+                    raise YAMLError.at(_mark(self.file, knode), "unhashable mapping key", "yaml-key") from None
+                if key in out:
+                    first = out.key_locs[key]
+                    raise YAMLError.at(
+                        _mark(self.file, knode),
+                        f"duplicate key {key!r} (first defined at line {first.line})",
+                        "duplicate-key",
+                    )
+                out.key_locs[key] = _mark(self.file, knode)
+                out.value_locs[key] = _mark(self.file, vnode)
+                out[key] = self.build(vnode, depth + 1)
+            return out
+        raise YAMLError.at(_mark(self.file, node), "unsupported YAML node", "yaml-syntax")
+
+
+def _char_at(text: str, line: int, col: int) -> str:
+    lines = text.split("\n")
+    if 0 <= line < len(lines) and 0 <= col < len(lines[line]):
+        return lines[line][col]
+    return ""
+
+
+def parse_yaml(text: str, file: str) -> Any:
+    """Parse YAML text into located containers; raise :class:`YAMLError` on any problem."""
+    loader = _Loader(text)
+    try:
+        try:
+            node = loader.get_single_node()
+        except yaml.MarkedYAMLError as exc:
+            mark = exc.problem_mark or exc.context_mark
+            problem = exc.problem or exc.context or "malformed YAML"
+            loc = Loc(file, mark.line + 1, mark.column + 1) if mark else Loc(file, 1, 1)
+            if mark is not None and _char_at(text, mark.line, mark.column) == "\t":
+                problem += ": a tab (YAML forbids tabs for indentation)"
+            raise YAMLError.at(loc, problem, "yaml-syntax") from None
+        except yaml.YAMLError as exc:
+            raise YAMLError.at(Loc(file, 1, 1), str(exc).splitlines()[0], "yaml-syntax") from None
+        except RecursionError:
+            raise YAMLError.at(Loc(file, 1, 1), "nesting too deep to parse", "yaml-too-deep") from None
+        if node is None:
+            return YMap(Loc(file, 1, 1))
+        try:
+            return _Builder(file, loader).build(node)
+        except yaml.constructor.ConstructorError as exc:
+            mark = exc.problem_mark
+            loc = Loc(file, mark.line + 1, mark.column + 1) if mark else Loc(file, 1, 1)
+            raise YAMLError.at(loc, exc.problem or "cannot construct value", "yaml-syntax") from None
+        except RecursionError:
+            raise YAMLError.at(Loc(file, 1, 1), "nesting too deep to parse", "yaml-too-deep") from None
+    finally:
+        loader.dispose()
+
+
+def load_yaml(path: str | os.PathLike[str], display: str | None = None) -> Any:
+    """Read and parse a YAML file with size, encoding and syntax checks."""
+    p = Path(path)
+    name = display or str(path)
+    try:
+        size = p.stat().st_size
+    except OSError as exc:
+        raise YAMLError.at(Loc(name), f"cannot read file: {exc.strerror}", "io") from None
+    if not p.is_file():
+        raise YAMLError.at(Loc(name), "not a regular file", "io")
+    if size > MAX_FILE_BYTES:
+        raise YAMLError.at(
+            Loc(name, 1, 1),
+            f"file is {size / 1e6:.1f} MB; rgraph YAML files are limited to {MAX_FILE_BYTES // (1024 * 1024)} MiB",
+            "yaml-too-large",
+        )
+    try:
+        raw = p.read_bytes()
+    except OSError as exc:
+        raise YAMLError.at(Loc(name), f"cannot read file: {exc.strerror}", "io") from None
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise YAMLError.at(Loc(name, line, 1), "file is not valid UTF-8", "yaml-encoding") from None
+    if "\x00" in text:
+        raise YAMLError.at(Loc(name, 1, 1), "file contains NUL bytes (binary?)", "yaml-encoding")
+    return parse_yaml(text, name)
+
+
+def locate(tree: Any, path: Sequence[Any], *, key: bool = False) -> Loc | None:
+    """The location of ``path`` inside a located tree: the deepest component that exists.
+
+    With ``key=True`` the location of the last key itself (for "unknown key"
+    errors) is returned instead of its value. Components that do not exist in
+    the data (pydantic union tags, for example) are skipped.
+    """
+    node = tree
+    best: Loc | None = getattr(tree, "loc", None)
+    for i, part in enumerate(path):
+        last = i == len(path) - 1
+        if isinstance(node, YMap):
+            if part in node:
+                best = node.key_locs[part] if (last and key) else node.value_locs[part]
+                node = node[part]
+                continue
+            continue  # a union tag or a missing key: stay at the parent
+        if isinstance(node, YList):
+            if isinstance(part, int) and 0 <= part < len(node):
+                best = node.item_locs[part]
+                node = node[part]
+                continue
+            continue
+        break
+    return best

@@ -1,0 +1,72 @@
+#version 430 core
+// Deferred composition: reads the G-buffer, branches on the material id, sums the lights.
+// Optional inputs (HAS_U_AO, HAS_U_REFLECTION, ...) exist only when their producer runs.
+#include "lib/frame.glsl"
+#include "lib/lighting.glsl"
+#if MATERIAL_PBR_ENABLED
+#include "lib/brdf.glsl"
+#endif
+
+uniform sampler2D u_position;
+uniform sampler2D u_normal;
+uniform sampler2D u_albedo;
+uniform sampler2D u_emissive;
+uniform usampler2D u_material;
+#ifdef HAS_U_AO
+uniform sampler2D u_ao;
+#include "lib/upsample.glsl"
+#endif
+#ifdef HAS_U_REFLECTION
+uniform sampler2D u_reflection;
+#endif
+
+in vec2 v_uv;
+out vec4 o_color;
+
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    uint material = texelFetch(u_material, px, 0).r;
+    if (material == 0u) {
+        o_color = vec4(u_background.rgb, 0.0);
+        return;
+    }
+    vec4 pos = texelFetch(u_position, px, 0);
+    vec4 nr = texelFetch(u_normal, px, 0);
+    vec4 am = texelFetch(u_albedo, px, 0);
+    vec4 em = texelFetch(u_emissive, px, 0);
+    vec3 P = pos.xyz;
+    vec3 N = nr.xyz * inversesqrt(max(dot(nr.xyz, nr.xyz), 1e-12));
+    vec3 albedo = am.rgb;
+
+    vec3 direct;
+    vec3 ambient;
+#if MATERIAL_PBR_ENABLED
+    if (material == uint(MATERIAL_PBR)) {
+        direct = pbr_direct(P, N, albedo, nr.w, am.a);
+        ambient = pbr_ambient(P, N, albedo, nr.w, am.a) * u_ambient.rgb;
+    } else
+#endif
+    {
+        direct = lambert_direct(P, N, albedo);
+        ambient = albedo * u_ambient.rgb;
+    }
+    ambient *= em.a;   // the material's own occlusion texture
+
+    float ao = 1.0;
+#ifdef HAS_U_AO
+    ao = ao_upsample(u_ao, u_position, px, pos.w);
+#endif
+    // As the practice asks: the occlusion multiplies the result of the lights.
+#if AO_AMBIENT_ONLY
+    vec3 color = direct + ambient * ao;
+#else
+    vec3 color = (direct + ambient) * ao;
+#endif
+#ifdef HAS_U_REFLECTION
+    color += texelFetch(u_reflection, px, 0).rgb;
+#endif
+    color += em.rgb;
+    color = clamp(color, vec3(0.0), vec3(HDR_MAX));
+    if (any(isnan(color))) color = vec3(0.0);
+    o_color = vec4(color, 1.0);
+}

@@ -1,0 +1,21 @@
+// G-buffer outputs shared by every material's G-buffer pass (see pipelines/deferred.yaml).
+layout(location = 0) out vec4 o_position;   // view-space position, w = linear depth (-z)
+layout(location = 1) out vec4 o_normal;     // view-space unit normal, w = roughness
+layout(location = 2) out vec4 o_albedo;     // albedo, a = metallic
+layout(location = 3) out vec4 o_emissive;   // emissive rgb, a = material occlusion
+layout(location = 4) out uint o_material;   // material id (0 = background)
+
+// A unit normal that faces the viewer: back faces (and degenerate normals) are fixed here,
+// before they reach the G-buffer, so lighting never sees n.v < 0 from a flipped normal.
+vec3 facing_normal(vec3 n, vec3 view_pos) {
+    float len2 = dot(n, n);
+    vec3 geo = normalize(cross(dFdx(view_pos), dFdy(view_pos)));
+    if (!(len2 > 1e-12)) {
+        n = geo;
+    } else {
+        n *= inversesqrt(len2);
+    }
+    if (!gl_FrontFacing) n = -n;
+    if (any(isnan(n))) n = vec3(0.0, 0.0, 1.0);
+    return n;
+}
