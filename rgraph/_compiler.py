@@ -524,7 +524,7 @@ def _pass_info(c: _Ctx, index: int, name: str, p: Any, resources: dict[str, Plan
                 first = sizes[0]
                 c.diags.error(a.loc, f"attachment {a.resource!r} is {s[0]}x{s[1]} but {first[0].resource!r} is "  # type: ignore[index]
                               f"{first[1][0]}x{first[1][1]}; attachments of one pass must match", "size-mismatch")  # type: ignore[index]
-        if not color and depth is None:
+        if not p.color and p.depth is None:
             c.diags.error(ploc, f"pass {name!r} has no colour or depth attachment", "no-attachments")
         written = {a.resource for a in color} | ({depth.resource} if depth and (depth.write or depth.load == "clear") else set())
         for b in samplers + [i for i in images if i.access == "image_read"]:

@@ -198,7 +198,7 @@ def parse_expr(source: str, loc: Loc) -> Expr:
     try:
         tree = ast.parse(text, mode="eval")
     except SyntaxError as exc:
-        col = (exc.offset or 1) - 1 + lead
+        col = (exc.offset - 1 if exc.offset else len(text)) + lead
         raise PipelineError.at(loc.shifted(col), f"invalid expression {text!r}: {exc.msg}", "bad-expression") from None
     for node in ast.walk(tree):
         if not isinstance(node, _ALLOWED):

@@ -247,6 +247,11 @@ def _pydantic_diag(err: Any, tree: Any, root: Type[BaseModel], file: str) -> Dia
         where = locate(tree, [*loc, disc]) or fallback
         return Diagnostic(where, "error", f"unknown {disc} {tag!r}; expected one of {expected}", "bad-enum")
     where = locate(tree, loc) or fallback
+    if typ == "bad_enum":
+        return Diagnostic(where, "error", err["msg"], "bad-enum")
+    if typ in ("float_parsing", "int_parsing", "bool_parsing", "float_type", "int_type", "bool_type", "string_type"):
+        want = {"float": "a number", "int": "an integer", "bool": "a boolean", "string": "a string"}[typ.split("_")[0]]
+        return Diagnostic(where, "error", f"expected {want}, got {inp!r}", "wrong-type")
     if typ in ("literal_error", "enum"):
         expected = ctx.get("expected", "")
         return Diagnostic(where, "error", f"expected one of {expected}, got {inp!r}", "bad-enum")

@@ -76,6 +76,17 @@ def _number_or_expr(kind: type) -> Any:
 IntOrExpr = _number_or_expr(int)
 FloatOrExpr = _number_or_expr(float)
 
+def _format(value: Any) -> str:
+    from ._expr import suggest
+
+    if isinstance(value, str) and (value in FORMAT_NAMES or "${" in value):
+        return value
+    hint = suggest(str(value), FORMAT_NAMES) if isinstance(value, str) else ""
+    raise PydanticCustomError("bad_enum", f"unknown format {value!r}{hint}; expected one of {', '.join(FORMAT_NAMES)} or '${{param}}'")
+
+
+FormatOrExpr = Annotated[str, PlainValidator(_format), WithJsonSchema({"anyOf": [{"enum": list(FORMAT_NAMES)}, {"type": "string", "pattern": r"\$\{"}]})]
+
 Scalar = Union[bool, int, float, str]
 UniformValue = Union[bool, int, float, str, list[float]]
 
@@ -112,9 +123,7 @@ class TextureResource(Strict):
     """A 2D texture; transient unless ``persistent``, so it may share memory with others."""
 
     type: Literal["texture"]
-    format: Union[Literal[FORMAT_NAMES], Annotated[str, StringConstraints(pattern=r"\$\{")]] = Field(  # type: ignore[valid-type]
-        description="texel format, or '${param}'"
-    )
+    format: FormatOrExpr = Field(description="texel format, or '${param}'")
     scale: FloatOrExpr | None = Field(default=None, description="size relative to the output")
     size: tuple[IntOrExpr, IntOrExpr] | None = Field(default=None, description="absolute size [w, h]")
     filter: Filter | None = Field(default=None, description="default: linear for float formats, nearest otherwise")

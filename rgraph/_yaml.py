@@ -29,6 +29,9 @@ MAX_NODES = 200_000
 _Loader: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
+_PLAIN_TAGS = {"tag:yaml.org,2002:seq", "tag:yaml.org,2002:map", "tag:yaml.org,2002:omap"}
+
+
 class YMap(dict):
     """A mapping that knows the location of itself, its keys and its values."""
 
@@ -76,6 +79,8 @@ class _Builder:
             raise YAMLError.at(_mark(self.file, node), "nesting deeper than 64 levels", "yaml-too-deep")
         if isinstance(node, yaml.ScalarNode):
             return self.loader.construct_object(node, deep=True)
+        if isinstance(node, (yaml.SequenceNode, yaml.MappingNode)) and node.tag not in _PLAIN_TAGS:
+            raise YAMLError.at(_mark(self.file, node), f"unsupported YAML tag {node.tag!r}", "yaml-syntax")
         if isinstance(node, yaml.SequenceNode):
             out = YList(_mark(self.file, node))
             for item in node.value:

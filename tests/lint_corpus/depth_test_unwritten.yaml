@@ -1,0 +1,12 @@
+# expect: 11:21 depth-test-unwritten
+version: 1
+resources:
+  out: {type: texture, format: rgba8}
+  depth: {type: texture, format: depth24}
+passes:
+  draw:
+    kind: raster
+    vertex: gbuffer.vert
+    color: [{target: out}]
+    depth: {target: depth, load: dont_care, compare: less_equal, write: false}
+outputs: {color: out}

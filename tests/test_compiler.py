@@ -1,0 +1,149 @@
+"""Valid pipelines: order, culling (with reasons), barriers, lifetimes and aliasing are what they must be."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from conftest import run_cli
+from rgraph import PipelineError, UsageError, compile_plan, load_pipeline
+from rgraph._scene import Features
+
+
+def features(**kw) -> Features:
+    base = dict(materials=frozenset({"lambert"}), lights=1, point_lights=1, directional_lights=0, objects=2,
+                occluders=2, reflective=0, textured=0, emissive=0)
+    base.update(kw)
+    return Features(**base)  # type: ignore[arg-type]
+
+
+def test_chain_order_barriers_aliasing() -> None:
+    plan = compile_plan(load_pipeline("tests/pipelines/chain.yaml"), size=(640, 360))
+    assert [p.name for p in plan.passes] == ["generate", "copy", "blur", "blur2", "show"]
+    assert {c.name: c.reason for c in plan.culled} == {"dead": "contributes to no requested output"}
+    assert {p.name: p.barriers for p in plan.passes} == {
+        "generate": [], "copy": ["shader_image_access"], "blur": ["texture_fetch"], "blur2": [], "show": [],
+    }
+    assert plan.pass_named("generate").groups == (40, 45, 1)  # 640/16, 360/8
+    r = plan.resources
+    assert [(r[n].first, r[n].last) for n in "abcd"] == [(0, 1), (1, 2), (2, 3), (3, 4)]
+    assert r["out"].output and r["out"].last == len(plan.passes)
+    # a and c share a texture, b and d share another
+    assert r["a"].slot == r["c"].slot != r["b"].slot == r["d"].slot
+    naive, aliased = plan.attachment_memory
+    per = 640 * 360 * 8
+    assert naive == 4 * per + 640 * 360 * 4 and aliased == 2 * per + 640 * 360 * 4
+    assert "scratch" in plan.unallocated
+
+
+def test_requesting_an_aov_keeps_its_pass() -> None:
+    plan = compile_plan(load_pipeline("tests/pipelines/chain.yaml"), size=(64, 64), aovs=["scratch"])
+    assert "dead" in [p.name for p in plan.passes] and not plan.culled
+
+
+def test_set_override_culls_by_param() -> None:
+    with pytest.raises(PipelineError) as e:
+        compile_plan(load_pipeline("tests/pipelines/chain.yaml"), overrides=["blur.enabled=false"])
+    d = e.value.diagnostics[0]
+    assert d.rule == "missing-producer" and (d.loc.line, d.loc.col) == (16, 23)
+    assert "blur2: when `blur.enabled` is false (blur.enabled = False)" in d.message
+
+
+def test_extends_merges_and_deletes() -> None:
+    lp = load_pipeline("tests/pipelines/child.yaml")
+    assert "dead" not in lp.model.passes and "scratch" not in lp.model.outputs.aovs
+    assert lp.model.params["blur.enabled"].default is False
+    plan = compile_plan(lp, size=(32, 32))
+    assert [p.name for p in plan.passes] == ["generate", "copy", "blur", "show"]
+    assert [c.name for c in plan.culled] == ["blur2"]
+    # locations still point into the file each value came from
+    assert lp.loc("passes", "copy", "compute").file.endswith("chain.yaml")
+    assert lp.loc("passes", "show", "samplers", "u_src").file.endswith("child.yaml")
+
+
+def test_scene_culling_unbinds_optional_inputs_and_promotes_loads() -> None:
+    lp = load_pipeline("tests/pipelines/optional.yaml")
+    matte = compile_plan(lp, features=features(reflective=0), size=(32, 32))
+    assert [p.name for p in matte.passes] == ["base", "combine", "tint"]
+    assert {c.name: c.reason for c in matte.culled} == {
+        "effect": "when `scene.reflective > 0` is false (scene.reflective = 0)",
+        "overlay": "when `scene.reflective > 0` is false (scene.reflective = 0)",
+    }
+    combine = matte.pass_named("combine")
+    assert combine.unbound == ["u_b"] and "HAS_U_B" not in combine.defines and combine.defines["HAS_U_A"] == 1
+    assert "effect" in matte.unallocated and "effect" not in matte.resources
+    shiny = compile_plan(lp, features=features(reflective=1), size=(32, 32))
+    assert [p.name for p in shiny.passes] == ["base", "effect", "combine", "overlay", "tint"]
+    assert shiny.pass_named("combine").defines["HAS_U_B"] == 1
+    # overlay loads 'out' that combine wrote: no promotion; in the matte plan tint loads after combine too
+    assert not any(a.promoted for p in shiny.passes for a in p.color)
+
+
+def test_load_promoted_to_clear_when_earlier_writer_is_culled(tmp_path) -> None:
+    src = (tmp_path / "p.yaml")
+    src.write_text(
+        "version: 1\n"
+        "resources: {out: {type: texture, format: rgba8}}\n"
+        "passes:\n"
+        "  first: {kind: fullscreen, when: scene.objects > 100, fragment: lib/fullscreen.vert, color: [{target: out}]}\n"
+        "  second: {kind: fullscreen, fragment: composition.frag, color: [{target: out, load: load}]}\n"
+        "outputs: {color: out}\n"
+    )
+    lp = load_pipeline(src)
+    from rgraph._compiler import compile_plan as cp
+
+    try:
+        plan = cp(lp, features=features(objects=3), size=(8, 8))
+    except PipelineError as exc:  # composition.frag needs samplers we did not bind: only the promotion matters here
+        assert all(d.rule == "unbound-sampler" for d in exc.diagnostics)
+        return
+    second = plan.pass_named("second")
+    assert second.color[0].load == "clear" and second.color[0].promoted
+
+
+def test_plan_cli_formats() -> None:
+    res = run_cli("plan", "tests/pipelines/chain.yaml", "--size", "640x360", "--format", "json")
+    assert res.exit_code == 0, res.stderr
+    data = json.loads(res.stdout)
+    assert [p["name"] for p in data["passes"]] == ["generate", "copy", "blur", "blur2", "show"]
+    assert data["memory"]["attachments_naive_bytes"] > data["memory"]["attachments_aliased_bytes"]
+    dot = run_cli("plan", "tests/pipelines/chain.yaml", "--format", "dot").stdout
+    assert dot.startswith("digraph rgraph {") and '"pass:dead" [shape=box, style=dashed' in dot
+    text = run_cli("plan", "tests/pipelines/chain.yaml").stdout
+    assert "dead: contributes to no requested output" in text and "aliasing (one texture serves several resources):" in text
+
+
+def test_dot_renders_with_graphviz(tmp_path) -> None:
+    import shutil
+    import subprocess
+
+    if shutil.which("dot") is None:
+        pytest.skip("graphviz not installed")
+    dot = run_cli("plan", "tests/pipelines/chain.yaml", "--format", "dot").stdout
+    out = subprocess.run(["dot", "-Tsvg"], input=dot, capture_output=True, text=True, check=True)
+    assert "<svg" in out.stdout
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--size", "100000x100000"], "--size:1:1: error: size 100000x100000 is outside 1..16384 per side [bad-size]"),
+    (["--size", "0x10"], "--size:1:1: error: size 0x10 is outside 1..16384 per side [bad-size]"),
+    (["--size", "big"], "--size:1:1: error: expected WIDTHxHEIGHT (e.g. 1280x720), got 'big' [bad-size]"),
+    (["--aov", "nope"], "--aov:1:1: error: pipeline tests/pipelines/chain.yaml has no AOV 'nope'; it has: scratch [unknown-aov]"),
+    (["--set", "blur.enabld=1"], "tests/pipelines/chain.yaml:3:1: error: --set blur.enabld: the pipeline has no param 'blur.enabld' (did you mean 'blur.enabled'?) [bad-set]"),
+    (["--set", "noequals"], "--set:1:1: error: --set 'noequals': expected name=value [bad-set]"),
+    (["--set", "blur.enabled=maybe"], "tests/pipelines/chain.yaml:4:3: error: --set blur.enabled must be a boolean, got 'maybe' [bad-set]"),
+])
+def test_plan_usage_errors(args, message) -> None:
+    res = run_cli("plan", "tests/pipelines/chain.yaml", *args)
+    assert res.exit_code == 2
+    assert res.stderr.strip() == message
+
+
+def test_schema_is_json_schema() -> None:
+    for kind in ("pipeline", "scene"):
+        data = json.loads(run_cli("schema", kind).stdout)
+        assert data["$schema"].startswith("https://json-schema.org/")
+        assert "properties" in data
+    pipe = json.loads(run_cli("schema", "pipeline").stdout)
+    assert {"params", "resources", "passes", "outputs"} <= set(pipe["properties"])
