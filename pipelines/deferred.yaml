@@ -38,11 +38,10 @@ resources:
 passes:
   gbuffer_lambert:
     kind: raster
-    description: Lambert objects into the G-buffer.
-    when: "'lambert' in scene.materials"
+    description: Every object into the G-buffer as Lambert (the base pipeline shades all materials so).
     vertex: gbuffer.vert
     fragment: gbuffer_lambert.frag
-    draw: {materials: [lambert]}
+    draw: scene
     buffers: {Frame: frame}
     color:
       - {target: gbuf_position, load: clear}

@@ -140,6 +140,141 @@ def schema(kind: str) -> None:
     click.echo(json.dumps(json_schema(kind), indent=2))
 
 
+class _Progress:
+    """A status line on stderr while a long step runs (only on a terminal)."""
+
+    def __init__(self, quiet: bool = False) -> None:
+        self.console = None
+        if not quiet and sys.stderr.isatty():
+            from rich.console import Console
+
+            self.console = Console(stderr=True)
+        self._status: Any = None
+
+    def step(self, text: str) -> None:
+        if self.console is None:
+            return
+        if self._status is None:
+            self._status = self.console.status(text)
+            self._status.start()
+        else:
+            self._status.update(text)
+
+    def done(self) -> None:
+        if self._status is not None:
+            self._status.stop()
+            self._status = None
+
+
+@cli.command()
+@click.argument("pipeline")
+@click.argument("scene")
+@click.option("-o", "--output", required=True, help="EXR file to write (float32, linear)")
+@size_option
+@set_option
+@click.option("--aov", "aovs", multiple=True, help="add an AOV as named channels (repeat), or 'all'")
+@click.option("--png", "png", default=None, help="also write a tonemapped sRGB preview (a contact sheet with --aov all)")
+@click.option("--exposure", default=0.0, show_default=True, help="preview exposure in stops")
+@click.option("-q", "--quiet", is_flag=True, help="print nothing on success")
+@guarded
+def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequence[str], aovs: Sequence[str],
+           png: str | None, exposure: float, quiet: bool) -> None:
+    """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
+    import time
+
+    from ._images import contact_sheet, tonemap, write_exr, write_png
+    from ._render import prepare
+
+    if not output.lower().endswith(".exr"):
+        raise UsageError.at(Loc("-o", 1, 1), f"output must be an .exr file, got {output!r}", "bad-output")
+    if png is not None and not png.lower().endswith(".png"):
+        raise UsageError.at(Loc("--png", 1, 1), f"preview must be a .png file, got {png!r}", "bad-output")
+    wh = parse_size(size)
+    t0 = time.perf_counter()
+    progress = _Progress(quiet)
+    try:
+        progress.step("loading pipeline and scene")
+        job = prepare(pipeline, scene, wh, overrides, _aov_arg(aovs))
+        progress.step("compiling shaders and allocating")
+        with job.executor() as ex:
+            progress.step(f"rendering {wh[0]}x{wh[1]}")
+            ex.run_frame()
+            timings = ex.timings()
+            ex.check()
+            out = ex.outputs()
+        progress.step("writing images")
+        meta = {"pipeline": job.plan.path, "scene": job.scene.path, "size": f"{wh[0]}x{wh[1]}",
+                "params": json.dumps(job.plan.params, sort_keys=True)}
+        names = write_exr(output, out.color, out.aovs, meta)
+        if png is not None:
+            img = contact_sheet(out.color, out.aovs, f"{job.plan.name} / {Path(job.scene.path).stem}") if "all" in aovs else tonemap(out.color[..., :3], exposure)
+            write_png(png, img)
+    finally:
+        progress.done()
+    if not quiet:
+        gpu = sum(t.gpu_ms for t in timings)
+        click.echo(f"wrote {output} ({wh[0]}x{wh[1]}, {len(names)} channels: {','.join(names)})"
+                   + (f" and {png}" if png else "")
+                   + f"; {len(job.plan.passes)} passes, {len(job.plan.culled)} culled; "
+                   f"GPU {gpu:.2f} ms; wall {time.perf_counter() - t0:.2f} s")
+
+
+@cli.command()
+@click.argument("a")
+@click.argument("b")
+@click.option("--channels", default=None, help="comma-separated channel names (default: all of A's)")
+@click.option("--max-mean", type=float, default=None, help="largest allowed mean absolute error")
+@click.option("--max-abs", type=float, default=None, help="largest allowed absolute error of any value")
+@click.option("--max-fail-ratio", type=float, default=None, help="largest allowed fraction of pixels over --fail-threshold")
+@click.option("--fail-threshold", type=float, default=1e-2, show_default=True, help="per-value error that counts a pixel as failed")
+@click.option("--diff", "diff", default=None, help="write |A-B| as .exr (same channels) or a .png heat map")
+@guarded
+def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_abs: float | None,
+            max_fail_ratio: float | None, fail_threshold: float, diff: str | None) -> None:
+    """Compare two EXRs with tolerances. Exit 0 within them, 1 outside, 2 on bad input."""
+    from ._images import compare_images
+
+    chans = [c.strip() for c in channels.split(",") if c.strip()] if channels else None
+    res = compare_images(a, b, chans, fail_threshold, diff)
+    click.echo(res.summary())
+    problems = []
+    if res.nonfinite:
+        problems.append(f"{res.nonfinite} non-finite values")
+    if max_mean is not None and res.mean > max_mean:
+        problems.append(f"mean error {res.mean:.6g} > {max_mean:g}")
+    if max_abs is not None and res.max > max_abs:
+        problems.append(f"max error {res.max:.6g} > {max_abs:g}")
+    if max_fail_ratio is not None and res.fail_ratio > max_fail_ratio:
+        problems.append(f"fail ratio {res.fail_ratio:.4%} > {max_fail_ratio:.4%}")
+    if problems:
+        click.echo(f"{b}: error: outside tolerance: {'; '.join(problems)} [compare]", err=True)
+        sys.exit(1)
+
+
+@cli.command()
+@click.argument("pipeline")
+@click.argument("scene")
+@size_option
+@set_option
+@click.option("--frames", default=50, show_default=True, help="timed frames")
+@click.option("--warmup", default=5, show_default=True, help="untimed frames first")
+@click.option("--json", "json_path", default=None, help="also write the results as JSON")
+@guarded
+def bench(pipeline: str, scene: str, size: str, overrides: Sequence[str], frames: int, warmup: int, json_path: str | None) -> None:
+    """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
+    from ._bench import bench_table, run_bench
+
+    if frames < 1 or warmup < 0:
+        raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1 and --warmup >= 0", "bad-count")
+    result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup)
+    click.echo(bench_table(result))
+    if json_path:
+        from ._images import atomic_path
+
+        with atomic_path(json_path) as tmp:
+            tmp.write_text(json.dumps(result, indent=2))
+
+
 def main(argv: Sequence[str] | None = None) -> None:
     """Console entry point."""
     try:

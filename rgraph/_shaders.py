@@ -94,8 +94,13 @@ def preprocess(path: Path, roots: Sequence[Path], defines: Mapping[str, Any], lo
                     lines.append(f"#line {i + 1} {num}")
                     continue
                 raise ShaderError.at(Loc(disp, i, 1), "#version only in the top-level shader", "shader-version")
-            if cond.feed(line) or not cond.active:
+            if cond.feed(line):
                 lines.append(line)
+                continue
+            if not cond.active:
+                # keep line numbers; hide includes from moderngl's own #include handling
+                m = _INCLUDE.match(line)
+                lines.append(f"// inactive include: {m.group(1)}" if m else line)
                 continue
             m = _INCLUDE.match(line)
             if m:

@@ -1,6 +1,9 @@
 #version 430 core
+// Lambert G-buffer: albedo (times the base-colour texture when the material has one).
 #include "lib/objects.glsl"
 #include "lib/gbuffer_out.glsl"
+
+uniform sampler2D u_tex_base_color;   // bound by the executor per material (sRGB, decoded by GL)
 
 in vec3 v_view_pos;
 in vec3 v_view_normal;
@@ -9,10 +12,13 @@ flat in uint v_object;
 
 void main() {
     ObjectData o = objects[v_object];
+    uint flags = uint(o.params.w);
+    vec3 albedo = o.albedo_id.rgb;
+    if ((flags & uint(TEX_BASE_COLOR)) != 0u) albedo *= texture(u_tex_base_color, v_uv).rgb;
     vec3 n = facing_normal(v_view_normal, v_view_pos);
     o_position = vec4(v_view_pos, -v_view_pos.z);
     o_normal = vec4(n, 1.0);
-    o_albedo = vec4(clamp(o.albedo_id.rgb, 0.0, 1.0), 0.0);
+    o_albedo = vec4(clamp(albedo, 0.0, 1.0), 0.0);
     o_emissive = vec4(0.0, 0.0, 0.0, 1.0);
     o_material = uint(MATERIAL_LAMBERT);
 }

@@ -1,0 +1,114 @@
+"""``rgraph bench``: per-pass GPU time from timer queries, fragments and overdraw, frame CPU time."""
+
+from __future__ import annotations
+
+import datetime
+import platform
+import time
+from typing import Any, Sequence
+
+import numpy as np
+
+from ._render import prepare
+
+__all__ = ["run_bench", "bench_table", "stats"]
+
+
+def stats(values: np.ndarray) -> dict[str, float]:
+    return {"median": float(np.median(values)), "min": float(values.min()), "max": float(values.max()),
+            "mean": float(values.mean())}
+
+
+def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str] = (), frames: int = 50,
+              warmup: int = 5, job: Any = None) -> dict[str, Any]:
+    """Run ``warmup`` + ``frames`` frames; every array is allocated before the first timed frame."""
+    from ._executor import gl_context
+
+    job = job or prepare(pipeline, scene, size, overrides)
+    ctx = gl_context()
+    with job.executor() as ex:
+        names = ex.pass_names
+        n = len(names)
+        gpu = np.zeros((frames, n))
+        samples = np.zeros((frames, n))
+        cpu = np.zeros(frames)
+        wall = np.zeros(frames)
+        for _ in range(warmup):
+            ex.run_frame()
+            ex.timings_into(gpu[0])
+        for f in range(frames):
+            t0 = time.perf_counter()
+            ex.run_frame()
+            t1 = time.perf_counter()
+            ex.timings_into(gpu[f], samples[f])  # waits for the GPU
+            t2 = time.perf_counter()
+            cpu[f] = (t1 - t0) * 1e3
+            wall[f] = (t2 - t0) * 1e3
+        ex.check()
+        covered = _covered_pixels(ex)
+    plan = job.plan
+    passes = []
+    for i, name in enumerate(names):
+        p = plan.passes[i]
+        entry: dict[str, Any] = {"name": name, "kind": p.kind, "gpu_ms": stats(gpu[:, i])}
+        if p.kind == "raster":
+            frag = float(np.median(samples[:, i]))
+            entry["fragments"] = frag
+            cov = covered.get(name)
+            entry["covered_pixels"] = cov
+            entry["overdraw"] = (frag / cov) if cov else None
+        passes.append(entry)
+    frame_gpu = gpu.sum(axis=1)
+    return {
+        "pipeline": plan.path, "scene": job.scene.path, "size": list(size), "frames": frames, "warmup": warmup,
+        "params": plan.params, "culled": [c.name for c in plan.culled],
+        "device": {"renderer": ctx.info.get("GL_RENDERER"), "vendor": ctx.info.get("GL_VENDOR"),
+                   "version": ctx.info.get("GL_VERSION"), "host": platform.node()},
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "objects": len(job.scene.objects), "triangles": job.scene.triangle_count,
+        "passes": passes,
+        "frame_gpu_ms": stats(frame_gpu),
+        "frame_cpu_ms": stats(cpu),
+        "frame_wall_ms": stats(wall),
+    }
+
+
+def _covered_pixels(ex: Any) -> dict[str, int]:
+    """Pixels where a raster pass's depth target holds geometry (depth below its clear value)."""
+    out: dict[str, int] = {}
+    cache: dict[str, int] = {}
+    for p in ex.plan.passes:
+        if p.kind != "raster" or p.depth is None:
+            continue
+        r = p.depth.resource
+        if r not in cache:
+            d = ex.read_texture(r)[..., 0]
+            cache[r] = int((d < 1.0).sum())
+        out[p.name] = cache[r]
+    return out
+
+
+def bench_table(result: dict[str, Any]) -> str:
+    from rich.console import Console
+    from rich.table import Table
+
+    w, h = result["size"]
+    t = Table(title=f"{result['pipeline']} on {result['scene']} at {w}x{h}, {result['frames']} frames "
+                    f"({result['device']['renderer']})")
+    for col in ("pass", "kind", "GPU ms median", "min", "max", "fragments", "overdraw"):
+        t.add_column(col, justify="left" if col in ("pass", "kind") else "right")
+    for p in result["passes"]:
+        g = p["gpu_ms"]
+        frag = f"{p['fragments']:.0f}" if "fragments" in p else ""
+        od = f"{p['overdraw']:.3f}" if p.get("overdraw") else ""
+        t.add_row(p["name"], p["kind"], f"{g['median']:.3f}", f"{g['min']:.3f}", f"{g['max']:.3f}", frag, od)
+    fg, fc, fw = result["frame_gpu_ms"], result["frame_cpu_ms"], result["frame_wall_ms"]
+    t.add_row("frame (GPU sum)", "", f"{fg['median']:.3f}", f"{fg['min']:.3f}", f"{fg['max']:.3f}", "", "", end_section=True)
+    t.add_row("frame CPU (submit)", "", f"{fc['median']:.3f}", f"{fc['min']:.3f}", f"{fc['max']:.3f}", "", "")
+    t.add_row("frame wall (to GPU idle)", "", f"{fw['median']:.3f}", f"{fw['min']:.3f}", f"{fw['max']:.3f}", "", "")
+    console = Console(width=140, record=True, file=open("/dev/null", "w"))
+    console.print(t)
+    text = console.export_text()
+    if result["culled"]:
+        text += f"culled: {', '.join(result['culled'])}\n"
+    return text.rstrip()

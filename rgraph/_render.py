@@ -1,0 +1,34 @@
+"""One render, end to end: load, compile, execute, read back. Shared by render, bench and tradeoff."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal, Sequence
+
+from ._compiler import Plan, compile_plan
+from ._loader import LoadedPipeline, load_pipeline
+from ._scene import SceneData, load_scene
+
+__all__ = ["RenderJob", "prepare"]
+
+
+@dataclass
+class RenderJob:
+    """A pipeline compiled for one scene and size: ready for an executor."""
+
+    pipeline: LoadedPipeline
+    scene: SceneData
+    plan: Plan
+
+    def executor(self):  # -> Executor; imported late so that planning never loads GL
+        from ._executor import Executor
+
+        return Executor(self.plan, self.scene, self.pipeline)
+
+
+def prepare(pipeline: str | LoadedPipeline, scene: str | SceneData, size: tuple[int, int],
+            overrides: Sequence[str] = (), aovs: Sequence[str] | Literal["all"] = ()) -> RenderJob:
+    lp = pipeline if isinstance(pipeline, LoadedPipeline) else load_pipeline(pipeline)
+    sd = scene if isinstance(scene, SceneData) else load_scene(scene)
+    plan = compile_plan(lp, overrides=overrides, features=sd.features(), size=size, aovs=aovs)
+    return RenderJob(lp, sd, plan)
