@@ -49,13 +49,14 @@ COMPARE = {"never": "0", "less": "<", "equal": "=", "less_equal": "<=", "greater
            "greater_equal": ">=", "always": "1"}
 
 _context: moderngl.Context | None = None
+_idle_fbo: Any = None  # bound when an executor closes, so moderngl never restores a deleted framebuffer
 _gl: Any = None
 _live: set[int] = set()  # ids of GL wrappers created and not yet released (leak accounting)
 
 
 def gl_context() -> moderngl.Context:
     """The process-wide headless OpenGL 4.3+ context (EGL; llvmpipe on CPU machines)."""
-    global _context, _gl
+    global _context, _gl, _idle_fbo
     if _context is None:
         try:
             _context = moderngl.create_standalone_context(backend="egl", require=430)
@@ -63,12 +64,15 @@ def gl_context() -> moderngl.Context:
             raise ExecutionError.at(Loc("gl"), f"cannot create an OpenGL 4.3 context through EGL: {exc}", "gl-context") from None
         _context.gc_mode = None
         _gl = _load_gl()
+        _idle_fbo = _context.simple_framebuffer((1, 1))
     return _context
 
 
 def release_context() -> None:
-    global _context
+    global _context, _idle_fbo
     if _context is not None:
+        _idle_fbo.release()
+        _idle_fbo = None
         _context.release()
         _context = None
 
@@ -204,6 +208,8 @@ class Executor:
 
     def close(self) -> None:
         if not self._closed:
+            if _idle_fbo is not None:
+                _idle_fbo.use()
             self._own.release()
             self._closed = True
 

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Regenerate every golden EXR (run from the project root, inside the venv):  bash tests/golden/regenerate.sh
+# Goldens are compared with tolerances (rgraph compare), never bit-exact; regenerate only for an intended change.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+rgraph render deferred default -o tests/golden/deferred_default.exr --size 320x180 -q
+echo "goldens written to tests/golden/"

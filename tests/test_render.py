@@ -1,0 +1,187 @@
+"""The GL executor and the base deferred pipeline, on llvmpipe: numbers against float64 references."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import reference as ref
+from conftest import ROOT, asset, run_cli
+from rgraph._executor import live_object_count
+from rgraph._images import read_exr
+from rgraph._render import prepare
+
+SIZE = (320, 180)
+
+
+def render(pipeline="deferred", scene="default", size=SIZE, overrides=(), aovs=()):
+    job = prepare(pipeline, scene, size, overrides, aovs)
+    with job.executor() as ex:
+        ex.run_frame()
+        ex.check()
+        out = ex.outputs()
+    return job, out
+
+
+def test_lambert_composition_matches_float64_reference() -> None:
+    job, out = render(overrides=["hdr_format=rgba32f"], aovs=["P", "N", "albedo", "material"])
+    mat = out.aovs["material"][1][..., 0]
+    ys, xs = np.nonzero(mat == 1)
+    assert len(ys) > 10000
+    pick = np.random.default_rng(7).choice(len(ys), 400, replace=False)
+    ys, xs = ys[pick], xs[pick]
+    P = out.aovs["P"][1][ys, xs].astype(np.float64)
+    N = out.aovs["N"][1][ys, xs].astype(np.float64)
+    A = out.aovs["albedo"][1][ys, xs].astype(np.float64)
+    want = ref.lambert(job.scene, P, N, A)
+    got = out.color[ys, xs, :3].astype(np.float64)
+    rel = np.abs(got - want) / np.maximum(np.abs(want), 1e-6)
+    assert rel.max() < 1e-4, (rel.max(), got[rel.argmax() // 3], want[rel.argmax() // 3])
+    assert np.all(out.color[ys, xs, 3] == 1.0)
+
+
+def test_gbuffer_normals_are_unit_and_depth_grows_away_from_camera() -> None:
+    job, out = render(aovs=["P", "Z", "N", "material"])
+    mat = out.aovs["material"][1][..., 0]
+    geo = mat > 0
+    n = np.linalg.norm(out.aovs["N"][1][geo], axis=1)
+    assert np.abs(n - 1).max() < 2e-3  # rgba16f normals
+    Z = out.aovs["Z"][1][..., 0]
+    P = out.aovs["P"][1]
+    assert np.allclose(Z[geo], -P[..., 2][geo], rtol=1e-6)
+    assert Z[geo].min() > job.scene.camera.near and Z[geo].max() < job.scene.camera.far
+    assert np.all(Z[~geo] == 0) and np.all(mat[~geo] == 0)
+    # the floor recedes towards the top of the image: depth grows row by row up the left edge
+    col = 4
+    rows = [y for y in range(SIZE[1]) if mat[y, col] == 1]
+    z = Z[rows, col]
+    assert len(rows) > 30 and np.all(np.diff(z) < 0)  # row 0 is the top: depth falls as y grows
+    # and row 0 is the top: the topmost geometry pixel is higher in view space than the lowest one
+    ys = np.nonzero(geo)[0]
+    assert P[ys.min(), np.nonzero(geo[ys.min()])[0][0], 1] > P[ys.max(), np.nonzero(geo[ys.max()])[0][0], 1]
+
+
+def test_golden_deferred_default(tmp_path) -> None:
+    out = tmp_path / "deferred_default.exr"
+    res = run_cli("render", "deferred", "default", "-o", str(out), "--size", "320x180", "-q")
+    assert res.exit_code == 0, res.stderr
+    cmp = run_cli("compare", "tests/golden/deferred_default.exr", str(out), "--channels", "R,G,B,A",
+                  "--max-mean", "2e-3", "--max-abs", "0.08", "--fail-threshold", "0.02", "--max-fail-ratio", "0.002")
+    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+
+
+def test_exr_has_named_channels_and_metadata(tmp_path) -> None:
+    out = tmp_path / "x.exr"
+    res = run_cli("render", "deferred", "default", "-o", str(out), "--size", "64x36", "--aov", "N", "--aov", "Z",
+                  "--aov", "material", "--png", str(tmp_path / "x.png"))
+    assert res.exit_code == 0, res.stderr
+    img = read_exr(out)
+    assert img.channels[:4] == ["R", "G", "B", "A"]  # OpenEXR stores the rest sorted by name
+    assert sorted(img.channels) == sorted(["R", "G", "B", "A", "N.X", "N.Y", "N.Z", "Z", "material"])
+    assert img.metadata["pipeline"] == "pipelines/deferred.yaml" and img.metadata["size"] == "64x36"
+    assert (tmp_path / "x.png").stat().st_size > 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.exr", "x.png"]  # no temp files left
+
+
+def test_contact_sheet_with_all_aovs(tmp_path) -> None:
+    from PIL import Image
+
+    res = run_cli("render", "deferred", "default", "-o", str(tmp_path / "a.exr"), "--size", "96x54",
+                  "--aov", "all", "--png", str(tmp_path / "a.png"))
+    assert res.exit_code == 0, res.stderr
+    img = Image.open(tmp_path / "a.png")
+    assert img.width == 3 * 96 and img.height > 3 * 54  # 7 tiles in 3 columns, with labels
+
+
+def test_fifty_renders_leak_no_gl_objects() -> None:
+    from rgraph._executor import _gl, gl_context
+
+    gl_context()
+    names: list[tuple[str, int]] = []
+    job = prepare("deferred", "default", (64, 36))
+    for _ in range(50):
+        with job.executor() as ex:
+            ex.run_frame()
+            ex.outputs()
+            names += [("tex", t.glo) for t in ex.textures.values()] + [("buf", b.glo) for b in ex.buffers.values()]
+            assert live_object_count() > 0
+        assert live_object_count() == 0
+    from rgraph import _executor
+
+    gl = _executor._gl
+    gl.glIsBuffer.argtypes = [__import__("ctypes").c_uint]
+    gl.glIsBuffer.restype = __import__("ctypes").c_ubyte
+    alive = [(k, n) for k, n in set(names) if (gl.glIsTexture(n) if k == "tex" else gl.glIsBuffer(n))]
+    assert alive == []
+
+
+@pytest.mark.parametrize("scene_text, needle", [
+    ("objects:\n  - {mesh: missing.glb}\n", "mesh file not found"),
+    ("objects:\n  - {mesh: broken.gltf}\n", "cannot load mesh broken.gltf"),
+    ("materials: {m: {model: lambert}}\nobjects:\n  - {shape: {type: box}, material: m, transform: {translate: [.nan, 0, 0]}}\n",
+     "non-finite number nan"),
+    ("camera: {fov: 400}\n", "less than 179"),
+    ("objects:\n  - {shape: {type: box}, material: nope}\n", "a shape needs" ),
+])
+def test_bad_scenes_fail_cleanly(tmp_path, scene_text, needle) -> None:
+    (tmp_path / "broken.gltf").write_text('{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 7}}]}]')
+    scene = tmp_path / "scene.yaml"
+    scene.write_text(scene_text.replace("material: nope}", "material: nope}").replace("- {shape: {type: box}, material: nope}", "- {shape: {type: box}}"))
+    out = tmp_path / "out.exr"
+    res = run_cli("render", "deferred", str(scene), "-o", str(out), "--size", "32x32")
+    assert res.exit_code == 2, res.stdout + res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0], lines
+    assert lines[0].startswith(str(scene)) and "Traceback" not in res.stderr
+    assert not out.exists() and not [p for p in tmp_path.iterdir() if p.suffix == ".exr"]
+
+
+@pytest.mark.parametrize("size", ["100000x100000", "0x0", "0x100"])
+def test_absurd_sizes_fail_before_allocating(tmp_path, size) -> None:
+    out = tmp_path / "out.exr"
+    res = run_cli("render", "deferred", "default", "-o", str(out), "--size", size)
+    assert res.exit_code == 2
+    assert res.stderr.strip().startswith("--size:1:1: error: size") and not out.exists()
+
+
+def test_unknown_material_is_located(tmp_path) -> None:
+    scene = tmp_path / "s.yaml"
+    scene.write_text("objects:\n  - {shape: {type: box}, material: nope}\n")
+    res = run_cli("render", "deferred", str(scene), "-o", str(tmp_path / "o.exr"), "--size", "8x8")
+    assert res.exit_code == 2
+    assert res.stderr.strip() == f"{scene}:2:36: error: unknown material 'nope' [unknown-material]"
+
+
+def test_damaged_helmet_shows_its_base_colour_texture(tmp_path) -> None:
+    path = asset("DamagedHelmet", "glTF", "DamagedHelmet.gltf")
+    scene = tmp_path / "helmet.yaml"
+    scene.write_text(
+        "camera: {position: [0, 0, 3.2], target: [0, 0, 0], fov: 40}\n"
+        "lights: [{type: directional, direction: [0, 0, -1], intensity: 3.0}]\n"
+        f"objects:\n  - {{mesh: {path}}}\n"
+    )
+    job, out = render(scene=str(scene), size=(256, 256), aovs=["albedo", "material"])
+    geo = out.aovs["material"][1][..., 0] > 0
+    assert geo.mean() > 0.3
+    albedo = out.aovs["albedo"][1][geo]
+    # a constant material would give one colour; the texture gives thousands, with real contrast
+    assert len(np.unique((albedo * 255).round().astype(int), axis=0)) > 2000
+    assert albedo.std(axis=0).mean() > 0.05
+    # and their average matches the texture's own (linearised) average colour, within texture coverage
+    tex = job.scene.materials[0].textures["base_color"][..., :3] / 255.0
+    lin = np.where(tex <= 0.04045, tex / 12.92, ((tex + 0.055) / 1.055) ** 2.4)
+    assert np.allclose(albedo.mean(0), lin.reshape(-1, 3).mean(0), atol=0.08)
+
+
+def test_bench_reports_every_pass(tmp_path) -> None:
+    import json
+
+    res = run_cli("bench", "deferred", "default", "--size", "64x36", "--frames", "3", "--warmup", "1",
+                  "--json", str(tmp_path / "b.json"))
+    assert res.exit_code == 0, res.stderr
+    data = json.loads((tmp_path / "b.json").read_text())
+    assert [p["name"] for p in data["passes"]] == ["gbuffer_lambert", "composition"]
+    g = data["passes"][0]
+    assert g["gpu_ms"]["min"] > 0 and g["fragments"] > 0 and g["overdraw"] >= 1.0
+    assert data["frame_gpu_ms"]["median"] > 0 and "llvmpipe" in data["device"]["renderer"].lower() or data["device"]["renderer"]
+    assert "gbuffer_lambert" in res.stdout and "frame CPU" in res.stdout
