@@ -59,7 +59,7 @@ passes:
     defines:
       MATERIAL_PBR_ENABLED: 0
       AO_AMBIENT_ONLY: "${ao.ambient_only}"
-      HDR_MAX: "${65000.0 if hdr_format == 'rgba16f' else 1.0e30}"
+      HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"
     buffers: {Frame: frame}
     samplers:
       u_position: gbuf_position
@@ -79,3 +79,6 @@ outputs:
     albedo: {texture: gbuf_albedo, select: rgb}
     emissive: {texture: gbuf_emissive, select: rgb}
     material: {texture: gbuf_material, select: r, description: material id (0 background, 1 lambert, 2 pbr)}
+    roughness: {texture: gbuf_normal, select: a, description: perceptual roughness (before the floor)}
+    metallic: {texture: gbuf_albedo, select: a}
+    occlusion: {texture: gbuf_emissive, select: a, description: the material's occlusion texture}

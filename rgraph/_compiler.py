@@ -304,26 +304,31 @@ def _bytes(fmt: str, size: tuple[int, int]) -> int:
 class _Ctx:
     """Shared state while compiling one pipeline."""
 
-    def __init__(self, lp: LoadedPipeline, env: Mapping[str, Any], diags: _Diags, known: set[str]) -> None:
+    def __init__(self, lp: LoadedPipeline, env: Mapping[str, Any], diags: _Diags, known: set[str],
+                 pass_env: Mapping[str, Any] | None = None) -> None:
         self.lp = lp
         self.env = env
+        self.pass_env = pass_env if pass_env is not None else env
         self.diags = diags
         self.known = known
 
     def loc(self, *path: Any, key: bool = False) -> Loc:
         return self.lp.loc(*path, key=key)
 
-    def value(self, raw: Any, *path: Any) -> Any:
-        """Evaluate ``${...}`` in a value (recursively in lists); errors are recorded."""
+    def value(self, raw: Any, *path: Any, scene: bool = False) -> Any:
+        """Evaluate ``${...}`` in a value (recursively in lists); errors are recorded.
+
+        With ``scene=True`` (pass defines and uniforms) the value may read scene features.
+        """
         if isinstance(raw, list):
-            return [self.value(v, *path, i) for i, v in enumerate(raw)]
+            return [self.value(v, *path, i, scene=scene) for i, v in enumerate(raw)]
         if not is_interpolated(raw):
             return raw
         loc = self.loc(*path)
         try:
             for e in expressions_in(raw, loc):
                 e.check_names(self.known)
-            return interpolation(raw, loc)(self.env)
+            return interpolation(raw, loc)(self.pass_env if scene else self.env)
         except Deferred as d:
             self.diags.error(loc, f"{d.name} cannot be used here: sizes, formats and defines must not depend on the scene", "scene-dependent")
         except RGraphError as exc:
@@ -452,8 +457,8 @@ def _pass_info(c: _Ctx, index: int, name: str, p: Any, resources: dict[str, Plan
         except ShaderError as exc:
             c.diags.absorb(exc)
 
-    defines = {k: c.value(v, *P, "defines", k) for k, v in p.defines.items()}
-    uniforms = {k: c.value(v, *P, "uniforms", k) for k, v in p.uniforms.items()}
+    defines = {k: c.value(v, *P, "defines", k, scene=True) for k, v in p.defines.items()}
+    uniforms = {k: c.value(v, *P, "uniforms", k, scene=True) for k, v in p.uniforms.items()}
 
     samplers: list[Binding] = []
     for sname, b in p.samplers.items():
@@ -704,7 +709,11 @@ def compile_plan(
     base_env["output.width"], base_env["output.height"] = w, h
     env: Mapping[str, Any] = {**base_env, **features.env()} if features is not None else _SceneUnknown(base_env)
     known = set(base_env) | set(FEATURE_NAMES)
-    c = _Ctx(lp, base_env, diags, known)
+    # pass defines and uniforms may depend on the scene; without one, assume every feature is present
+    from ._scene import MATERIAL_IDS
+
+    assumed = features or Features(frozenset(MATERIAL_IDS), 1, 1, 1, 1, 1, 1, 1, 1)
+    c = _Ctx(lp, base_env, diags, known, {**base_env, **assumed.env()})
 
     resources = _resources(c, size)
     infos: list[PlannedPass] = []

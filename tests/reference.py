@@ -54,3 +54,58 @@ def lambert(scene: SceneData, P, N, albedo, ao=None):
     if ao is not None:
         out = out * ao[:, None]
     return out
+
+
+MIN_ROUGHNESS = 0.045  # the perceptual-roughness floor documented in the README
+MIN_NOV = 1e-4
+
+
+def _normalize(v):
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return v / np.where(n > 0, n, 1)
+
+
+def fresnel(F0, VoH, variant="spherical_gaussian"):
+    if variant == "schlick_pow5":
+        return F0 + (1 - F0) * (1 - VoH)[:, None] ** 5
+    return F0 + (1 - F0) * np.power(2.0, (-5.55473 * VoH - 6.98316) * VoH)[:, None]
+
+
+def pbr(scene: SceneData, P, N, albedo, roughness, metallic, occlusion=None, emissive=None, fresnel_variant="spherical_gaussian"):
+    """Unreal's model exactly as the practice writes it, in float64 (plus the documented floors)."""
+    N = _normalize(N)
+    V = _normalize(-P)
+    r = np.clip(roughness, MIN_ROUGHNESS, 1.0)
+    alpha = r ** 2
+    k = (r + 1) ** 2 / 8
+    NoV = np.maximum((N * V).sum(1), MIN_NOV)
+    F0 = 0.04 * (1 - metallic)[:, None] + albedo * metallic[:, None]
+    diffuse = albedo * (1 - metallic)[:, None] / PI
+    total = np.zeros_like(P)
+    for light in lights_view(scene):
+        E, L = incident(light, P)
+        NoL = np.clip((N * L).sum(1), 0, 1)
+        H = _normalize(V + L)
+        NoH = np.clip((N * H).sum(1), 0, 1)
+        VoH = np.clip((V * H).sum(1), 0, 1)
+        D = alpha ** 2 / (PI * (NoH ** 2 * (alpha ** 2 - 1) + 1) ** 2)
+        G1 = lambda x: x / (x * (1 - k) + k)
+        G = G1(np.maximum(NoL, 1e-300)) * G1(NoV)
+        F = fresnel(F0, VoH, fresnel_variant)
+        spec = (D * G / (4 * np.maximum(NoL, 1e-300) * NoV))[:, None] * F
+        total += np.where((NoL > 0)[:, None], (diffuse + spec) * E * NoL[:, None], 0.0)
+    # ambient: diffuse colour + Karis' analytic environment BRDF
+    c0 = np.array([-1, -0.0275, -0.572, 0.022])
+    c1 = np.array([1, 0.0425, 1.04, -0.04])
+    rr = r[:, None] * c0 + c1
+    a004 = np.minimum(rr[:, 0] ** 2, np.power(2.0, -9.28 * NoV)) * rr[:, 0] + rr[:, 1]
+    A = -1.04 * a004 + rr[:, 2]
+    B = 1.04 * a004 + rr[:, 3]
+    env = np.maximum(F0 * A[:, None] + B[:, None], 0.0)  # Karis' fit goes negative when rough; clamped
+    amb = (albedo * (1 - metallic)[:, None] + env) * np.asarray(scene.ambient)[None, :]
+    if occlusion is not None:
+        amb = amb * occlusion[:, None]
+    out = total + amb
+    if emissive is not None:
+        out = out + emissive
+    return out

@@ -4,4 +4,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 rgraph render deferred default -o tests/golden/deferred_default.exr --size 320x180 -q
+rgraph render pbr pbr_spheres -o tests/golden/pbr_spheres.exr --size 320x240 -q
 echo "goldens written to tests/golden/"

@@ -1,0 +1,63 @@
+#version 430 core
+// PBR G-buffer: the Lambert pass's state, its own fragment shader. glTF metallic-roughness textures:
+// baseColor (sRGB, decoded by GL), metallicRoughness (G = roughness, B = metallic), tangent-space
+// normal (derivative-based cotangent frame, no tangents needed), occlusion (R), emissive (sRGB).
+#include "lib/objects.glsl"
+#include "lib/gbuffer_out.glsl"
+
+uniform sampler2D u_tex_base_color;
+uniform sampler2D u_tex_metallic_roughness;
+uniform sampler2D u_tex_normal;
+uniform sampler2D u_tex_occlusion;
+uniform sampler2D u_tex_emissive;
+
+in vec3 v_view_pos;
+in vec3 v_view_normal;
+in vec2 v_uv;
+flat in uint v_object;
+
+// Schüler's cotangent frame; glTF's v runs down the image, so "up" in the normal map is -dp/dv.
+vec3 perturb_normal(vec3 N, vec3 p, vec2 uv, vec3 tangent_normal) {
+    vec3 dp1 = dFdx(p), dp2 = dFdy(p);
+    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+    vec3 dp2perp = cross(dp2, N);
+    vec3 dp1perp = cross(N, dp1);
+    vec3 T = dp2perp * duv1.x + dp1perp * duv2.x;
+    vec3 B = dp2perp * duv1.y + dp1perp * duv2.y;
+    float m = max(dot(T, T), dot(B, B));
+    if (!(m > 1e-30)) return N;                        // no usable uv derivatives
+    float inv = inversesqrt(m);
+    vec3 n = mat3(T * inv, -B * inv, N) * tangent_normal;
+    float l2 = dot(n, n);
+    if (!(l2 > 1e-12)) return N;                       // a degenerate normal-map texel
+    n *= inversesqrt(l2);
+    return dot(n, N) > 0.0 ? n : N;                    // never bend the normal past the surface
+}
+
+void main() {
+    ObjectData o = objects[v_object];
+    uint flags = uint(o.params.w);
+    vec3 albedo = o.albedo_id.rgb;
+    float roughness = o.params.x;
+    float metallic = o.params.y;
+    vec3 emissive = o.emissive.rgb;
+    float occlusion = 1.0;
+    if ((flags & uint(TEX_BASE_COLOR)) != 0u) albedo *= texture(u_tex_base_color, v_uv).rgb;
+    if ((flags & uint(TEX_METALLIC_ROUGHNESS)) != 0u) {
+        vec4 mr = texture(u_tex_metallic_roughness, v_uv);
+        roughness *= mr.g;
+        metallic *= mr.b;
+    }
+    if ((flags & uint(TEX_OCCLUSION)) != 0u) occlusion = texture(u_tex_occlusion, v_uv).r;
+    if ((flags & uint(TEX_EMISSIVE)) != 0u) emissive *= texture(u_tex_emissive, v_uv).rgb;
+    vec3 n = facing_normal(v_view_normal, v_view_pos);
+    if ((flags & uint(TEX_NORMAL)) != 0u) {
+        vec3 t = texture(u_tex_normal, v_uv).xyz * 2.0 - 1.0;
+        n = perturb_normal(n, v_view_pos, v_uv, t);
+    }
+    o_position = vec4(v_view_pos, -v_view_pos.z);
+    o_normal = vec4(n, clamp(roughness, 0.0, 1.0));
+    o_albedo = vec4(clamp(albedo, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
+    o_emissive = vec4(max(emissive, vec3(0.0)), clamp(occlusion, 0.0, 1.0));
+    o_material = uint(MATERIAL_PBR);
+}
