@@ -130,7 +130,5 @@ def test_reference_agrees_on_hard_cases(tmp_path, name) -> None:
         assert np.isfinite(want).all()
         got = out.color[ys, xs, :3].astype(np.float64)
         err = np.abs(got - want)
-        tol = 1e-4 * np.abs(want) + 1e-6 * max(1.0, float(np.abs(want).max()) * 1e-3)
-        bad = err > tol
-        assert bad.mean() < 1e-3 and (err / np.maximum(np.abs(want), 1e-9))[~bad].max() < 1e-4, (
-            name, mid, float(bad.mean()), float(err.max()))
+        worst = np.unravel_index((err - 1e-4 * np.abs(want)).argmax(), err.shape)
+        assert np.all(err <= 1e-4 * np.abs(want) + 1e-7), (name, mid, got[worst[0]], want[worst[0]])
