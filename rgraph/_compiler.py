@@ -809,7 +809,11 @@ def compile_plan(
             reads_old = a.load == "load" or (a is p.depth and a.test and a.load == "dont_care")
             if not reads_old or resources[a.resource].persistent:
                 continue
-            earlier = [w for w in all_writers.get(a.resource, []) if w.decl_index < p.decl_index]
+            # a pass that also writes the attachment sees the writers declared before it (they run first);
+            # a read-only depth attachment sees every writer, like a sampled texture
+            writes_it = a.resource in p.writes()
+            earlier = [w for w in all_writers.get(a.resource, [])
+                       if w is not p and (w.decl_index < p.decl_index or not writes_it)]
             if any(w.name in live_names for w in earlier):
                 continue
             is_depth = a is p.depth
