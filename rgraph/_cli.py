@@ -275,6 +275,47 @@ def bench(pipeline: str, scene: str, size: str, overrides: Sequence[str], frames
             tmp.write_text(json.dumps(result, indent=2))
 
 
+@cli.command()
+@click.argument("effect", type=click.Choice(["ao"]))
+@click.argument("pipeline")
+@click.argument("scene")
+@size_option
+@set_option
+@click.option("--exr", "exr_path", default=None, help="write render, reference and error as an EXR")
+@click.option("--json", "json_path", default=None, help="write the error figures as JSON")
+@guarded
+def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequence[str], exr_path: str | None,
+           json_path: str | None) -> None:
+    """Compare an effect with its ray-traced reference (Embree) on the same G-buffer; print the error."""
+    import numpy as np
+
+    from ._images import atomic_path, write_channels
+    from ._oracle import AO_AOVS, ao_oracle
+    from ._render import prepare
+
+    wh = parse_size(size)
+    job = prepare(pipeline, scene, wh, overrides, AO_AOVS)
+    with job.executor() as ex:
+        ex.run_frame()
+        ex.check()
+        out = ex.outputs()
+    res = ao_oracle(job, out)
+    if "ao_raw" in res:
+        click.echo(res["ao_raw"].line("ao_raw vs ray-traced (same kernel and rotations)"))
+    click.echo(res["ao"].line("ao (blurred) vs ray-traced, blurred alike"))
+    click.echo(f"mean AO {res['mean_ao']:.4f}, mean reference {res['mean_reference']:.4f}")
+    if json_path:
+        data = {k: v.as_dict() for k, v in res.items() if hasattr(v, "as_dict")}
+        data.update(pipeline=job.plan.path, scene=job.scene.path, size=list(wh), params=job.plan.params)
+        with atomic_path(json_path) as tmp:
+            tmp.write_text(json.dumps(data, indent=2))
+    if exr_path:
+        ao = out.aovs["ao"][1][..., 0]
+        raw = out.aovs["ao_raw"][1][..., 0]
+        planes = np.stack([raw, ao, res["reference"], res["reference_blurred"], np.abs(raw - res["reference"])], axis=2)
+        write_channels(exr_path, planes, ["ao_raw", "ao", "ref", "ref_blurred", "err_raw"], {"scene": job.scene.path})
+
+
 def main(argv: Sequence[str] | None = None) -> None:
     """Console entry point."""
     try:

@@ -363,6 +363,16 @@ def _resolve_size(c: _Ctx, name: str, res: Any, out: tuple[int, int]) -> tuple[i
     return (w, h)
 
 
+def _seed(c: _Ctx, raw: Any, name: str) -> int | None:
+    seed = c.value(raw, "resources", name, "seed")
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        c.diags.error(c.loc("resources", name, "seed"), f"seed must be a non-negative integer, got {seed!r}", "invalid-value")
+        return None
+    return seed
+
+
 def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
     from ._generators import FRAME_BYTES
 
@@ -380,7 +390,10 @@ def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
                     c.diags.error(c.loc("resources", name, "size"), f"noise size must be an integer in 1..1024, got {n!r}", "bad-size")
                     continue
                 pr.format, pr.size, pr.filter, pr.wrap = r.format, (n, n), r.filter, r.wrap
-                pr.generator_args = {"size": n, "seed": r.seed, "mode": r.mode}
+                seed = _seed(c, r.seed, name)
+                if seed is None:
+                    continue
+                pr.generator_args = {"size": n, "seed": seed, "mode": r.mode}
             else:
                 fmt = c.value(r.format, "resources", name, "format")
                 if fmt is None:
@@ -406,7 +419,10 @@ def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
                 if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= 1024:
                     c.diags.error(c.loc("resources", name, "count"), f"kernel count must be an integer in 1..1024, got {n!r}", "bad-size")
                     continue
-                pr.generator_args = {"count": n, "seed": r.seed, "min_scale": r.min_scale}
+                seed = _seed(c, r.seed, name)
+                if seed is None:
+                    continue
+                pr.generator_args = {"count": n, "seed": seed, "min_scale": r.min_scale}
                 pr.nbytes = 16 * n
             elif gen == "frame":
                 pr.nbytes = FRAME_BYTES
@@ -782,13 +798,30 @@ def compile_plan(
     diags.raise_errors()
     culled_reason = {cp.name: cp.reason for cp in culled}
 
+    order = _order(live, diags)
+    diags.raise_errors()
+    assert order is not None
+
+    # output-driven culling, walking back from what was asked for
+    needed = {color_out, *(a.texture for a in aov_list)}
+    keep: set[str] = set()
+    for p in reversed(order):
+        if p.writes() & needed:
+            keep.add(p.name)
+            needed |= p.reads()
+    final: list[PlannedPass] = []
+    for p in order:
+        if p.name in keep:
+            final.append(p)
+        else:
+            culled.append(CulledPass(p.name, "contributes to no requested output", p.loc))
     # inputs whose producers are gone: unbind optional ones, promote loads to clears, or fail
     all_writers: dict[str, list[PlannedPass]] = {}
     for p in infos:
         for r in p.writes():
             all_writers.setdefault(r, []).append(p)
     live_names = {p.name for p in live}
-    for p in live:
+    for p in final:
         for b in list(p.samplers) + list(p.buffers) + [i for i in p.images if i.access == "image_read"]:
             if b.access not in READ_ACCESS or resources[b.resource].generator is not None or resources[b.resource].persistent:
                 continue
@@ -828,25 +861,7 @@ def compile_plan(
             else:
                 a.load, a.promoted = "clear", True
                 p.notes.append(f"load of {a.resource!r} promoted to clear: its earlier writers ({', '.join(w.name for w in earlier)}) are culled")
-    diags.raise_errors()
 
-    order = _order(live, diags)
-    diags.raise_errors()
-    assert order is not None
-
-    # output-driven culling, walking back from what was asked for
-    needed = {color_out, *(a.texture for a in aov_list)}
-    keep: set[str] = set()
-    for p in reversed(order):
-        if p.writes() & needed:
-            keep.add(p.name)
-            needed |= p.reads()
-    final: list[PlannedPass] = []
-    for p in order:
-        if p.name in keep:
-            final.append(p)
-        else:
-            culled.append(CulledPass(p.name, "contributes to no requested output", p.loc))
     if not any(color_out in p.writes() for p in final):
         diags.error(out_loc, f"no live pass writes the output {color_out!r}", "missing-producer")
     for a in aov_list:

@@ -144,7 +144,7 @@ class NoiseTexture(Strict):
     type: Literal["texture"]
     generator: Literal["noise"]
     size: IntOrExpr = 4
-    seed: int = 0
+    seed: IntOrExpr = 0
     mode: Literal["rotation", "uniform", "signed"] = Field(
         default="rotation", description="rotation: unit xy in the plane, z=0; uniform: [0,1); signed: [-1,1)"
     )
@@ -169,7 +169,7 @@ class KernelBuffer(Strict):
     type: Literal["buffer"]
     generator: Literal["ssao_kernel"]
     count: IntOrExpr = 64
-    seed: int = 0
+    seed: IntOrExpr = 0
     min_scale: float = Field(default=0.1, gt=0.0, le=1.0)
     usage: Literal["uniform", "storage"] = "uniform"
     description: str = ""

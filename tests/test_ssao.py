@@ -1,0 +1,158 @@
+"""SSAO: occlusion where there is some, none where there is none, blur, variants, and a ray-traced oracle."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from conftest import run_cli
+from rgraph._generators import view_matrix
+from rgraph._oracle import AO_AOVS, ao_oracle
+from rgraph._render import prepare
+
+PRECISE = ["gbuffer.normal_format=rgba32f"]
+
+
+def render(pipeline, scene, size, overrides=(), aovs=AO_AOVS):
+    job = prepare(pipeline, scene, size, list(overrides), aovs)
+    with job.executor() as ex:
+        ex.run_frame()
+        ex.check()
+        out = ex.outputs()
+    return job, out
+
+
+def world(job, out):
+    P = out.aovs["P"][1].astype(np.float64)
+    inv = np.linalg.inv(view_matrix(job.scene))
+    return P @ inv[:3, :3].T + inv[:3, 3]
+
+
+def test_open_plane_facing_the_camera_is_unoccluded(tmp_path) -> None:
+    scene = tmp_path / "plane.yaml"
+    scene.write_text(
+        "camera: {position: [0, 0, 4], target: [0, 0, 0]}\n"
+        "lights: [{type: directional, direction: [0, 0, -1]}]\n"
+        "materials: {m: {model: lambert}}\n"
+        "objects:\n  - {shape: {type: plane, size: [20, 20]}, material: m, transform: {rotate: [90, 0, 0]}}\n"
+        "  - {shape: {type: sphere, radius: 0.2}, material: m, transform: {translate: [1.3, 0.9, 0.3]}}\n"
+    )
+    job, out = render("ssao", str(scene), (240, 180))
+    assert [p.name for p in job.plan.passes][:4] == ["depth_prepass", "gbuffer_lambert", "ssao", "ssao_blur"]
+    W = world(job, out)
+    plane = (np.abs(W[..., 2]) < 1e-3) & (np.linalg.norm(W - [1.3, 0.9, 0.0], axis=2) > 0.9)
+    assert plane.sum() > 20000
+    assert out.aovs["ao"][1][..., 0][plane].min() >= 0.98
+    assert out.aovs["ao_raw"][1][..., 0][plane].mean() >= 0.99
+
+
+def test_corner_is_darker_than_open_floor_and_matches_ray_tracing() -> None:
+    job, out = render("ssao", "corner", (320, 240), PRECISE)
+    W = world(job, out)
+    ao = out.aovs["ao"][1][..., 0]
+    floor = np.abs(W[..., 1]) < 1e-3
+    corner = floor & (np.abs(W[..., 0] + 1.0) < 0.08) & (W[..., 2] > 0.0) & (W[..., 2] < 2.5)  # along the side wall
+    open_floor = floor & (W[..., 0] > 0.5) & (W[..., 2] > 0.5)
+    assert corner.sum() > 100 and open_floor.sum() > 5000
+    assert ao[corner].mean() < ao[open_floor].mean() - 0.2
+    assert ao[open_floor].mean() > 0.97
+    res = ao_oracle(job, out)
+    print(res["ao_raw"].line("ao_raw vs ray-traced"), res["ao"].line("ao vs ray-traced"))
+    assert res["ao_raw"].mae < 0.02 and res["ao"].mae < 0.02
+    # the oracle sees the same corner: it is no artefact of the screen-space estimate
+    assert res["reference"][corner].mean() < res["reference"][open_floor].mean() - 0.2
+
+
+def _period4_energy(img: np.ndarray) -> float:
+    """Energy of the 4-pixel-periodic component: the spectrum at multiples of 1/4 cycle per pixel.
+
+    Smooth content is removed first (a Gaussian of sigma 6 passes only e^-44 of a period-4 wave), so
+    edges and gradients do not leak into those frequencies; what is left at period 4 is the tiled
+    noise. The 4-periodic projection is the mean over each of the 16 pixel phases.
+    """
+    from scipy.ndimage import gaussian_filter
+
+    r = img - gaussian_filter(img, 6.0, mode="nearest")
+    h, w = (d - d % 4 for d in r.shape)
+    r = r[:h, :w]
+    phases = np.array([[r[y::4, x::4].mean() for x in range(4)] for y in range(4)])
+    return float(((phases - phases.mean()) ** 2).sum() * h * w / 16)
+
+
+def test_blur_removes_the_4x4_noise_pattern() -> None:
+    job, out = render("ssao", "corner", (320, 240), PRECISE)
+    raw = out.aovs["ao_raw"][1][..., 0].astype(np.float64)
+    ao = out.aovs["ao"][1][..., 0].astype(np.float64)
+    before, after = _period4_energy(raw), _period4_energy(ao)
+    assert before > 1e-3 and after * 10 <= before, (before, after)
+    # and without the blur's 4x4 box (size 1 = no blur) the pattern stays
+    _, same = render("ssao", "corner", (320, 240), PRECISE + ["ssao.blur_size=1"])
+    assert _period4_energy(same.aovs["ao"][1][..., 0].astype(np.float64)) > 0.5 * before
+
+
+@pytest.mark.parametrize("scene", ["default", "corner", "pbr_spheres"])
+@pytest.mark.parametrize("pipeline", ["ssao", "ssao_compute"])
+def test_no_nan_at_edges_discontinuities_or_background(scene, pipeline) -> None:
+    job, out = render(pipeline, scene, (200, 150), aovs=["ao", "ao_raw", "material"])
+    geo = out.aovs["material"][1][..., 0] > 0
+    for name in ("ao", "ao_raw"):
+        v = out.aovs[name][1][..., 0]
+        assert np.isfinite(v).all() and v.min() >= 0 and v.max() <= 1
+        assert np.all(v[~geo] == 1.0)
+        assert np.isfinite(v[[0, -1], :]).all() and np.isfinite(v[:, [0, -1]]).all()
+    assert np.isfinite(out.color).all()
+
+
+def test_disabled_ssao_is_exactly_the_deferred_image(tmp_path) -> None:
+    a, b = tmp_path / "a.exr", tmp_path / "b.exr"
+    assert run_cli("render", "deferred", "default", "-o", str(a), "--size", "160x90", "-q").exit_code == 0
+    assert run_cli("render", "ssao", "default", "-o", str(b), "--size", "160x90", "--set", "ssao.enabled=false", "-q").exit_code == 0
+    assert run_cli("compare", str(a), str(b), "--max-abs", "0").exit_code == 0
+    plan = prepare("ssao", "default", (160, 90), ["ssao.enabled=false"]).plan
+    reasons = {c.name: c.reason for c in plan.culled}
+    assert reasons["ssao"].startswith("when `ssao.enabled and scene.occluders > 0` is false (ssao.enabled = False")
+    assert {"ao", "ao_raw", "ssao_kernel", "ssao_noise"} <= set(plan.unallocated)
+    assert plan.pass_named("composition").unbound == ["u_ao"]
+
+
+def test_a_scene_without_occluders_runs_no_ssao(tmp_path) -> None:
+    scene = tmp_path / "one.yaml"
+    scene.write_text("materials: {m: {model: lambert}}\nobjects: [{shape: {type: sphere}, material: m}]\n"
+                     "lights: [{type: directional, direction: [0, -1, -1]}]\n")
+    res = run_cli("plan", "ssao", "--scene", str(scene))
+    assert res.exit_code == 0
+    assert "ssao: when `ssao.enabled and scene.occluders > 0` is false (ssao.enabled = True, scene.occluders = 0)" in res.stdout
+    assert "ao_raw: used only by culled passes (ssao, ssao_blur, aov_ao_raw)" in res.stdout
+
+
+def test_fragment_and_compute_give_the_same_image() -> None:
+    _, f = render("ssao", "corner", (200, 150), aovs=["ao", "ao_raw"])
+    job, c = render("ssao_compute", "corner", (200, 150), aovs=["ao", "ao_raw"])
+    assert [p.kind for p in job.plan.passes if p.name.startswith("ssao")] == ["compute", "compute"]
+    assert job.plan.pass_named("ssao_blur").barriers == ["texture_fetch"]
+    assert job.plan.pass_named("composition").barriers == ["texture_fetch"]
+    for k in ("ao", "ao_raw"):
+        assert np.abs(f.aovs[k][1] - c.aovs[k][1]).max() <= 1e-3
+    assert np.abs(f.color - c.color).max() <= 1e-3
+
+
+@pytest.mark.parametrize("pipeline", ["ssao", "ssao_compute"])
+def test_half_resolution_ao_with_depth_aware_upsample(pipeline) -> None:
+    _, full = render(pipeline, "corner", (320, 240), aovs=["ao", "material"])
+    job, half = render(pipeline, "corner", (320, 240), ["ssao.scale=0.5"], aovs=["ao", "material"])
+    assert job.plan.resources["ao_raw"].size == (160, 120)
+    a, b = full.aovs["ao"][1][..., 0], half.aovs["ao"][1][..., 0]
+    assert np.isfinite(b).all()
+    assert np.abs(a - b).mean() < 0.01
+
+
+@pytest.mark.parametrize("samples", [8, 128])
+def test_sample_counts_across_the_range(samples) -> None:
+    _, out = render("ssao_compute", "corner", (96, 72), [f"ssao.samples={samples}"], aovs=["ao"])
+    assert np.isfinite(out.aovs["ao"][1]).all()
+
+
+def test_oracle_command_prints_the_error() -> None:
+    res = run_cli("oracle", "ao", "ssao", "corner", "--size", "96x72")
+    assert res.exit_code == 0, res.stderr
+    assert res.stdout.startswith("ao_raw vs ray-traced (same kernel and rotations): MAE 0.0")
