@@ -252,25 +252,43 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
 
 
 @cli.command()
-@click.argument("pipeline")
-@click.argument("scene")
+@click.argument("pipeline", required=False)
+@click.argument("scene", required=False)
 @size_option
 @set_option
 @click.option("--frames", default=50, show_default=True, help="timed frames")
 @click.option("--warmup", default=5, show_default=True, help="untimed frames first")
 @click.option("--json", "json_path", default=None, help="also write the results as JSON")
+@click.option("--suite", "suite_path", default=None, help="run every benchmark of a suite file instead")
+@click.option("--markdown", "md_path", default=None, help="with --suite: also write a Markdown table")
 @guarded
-def bench(pipeline: str, scene: str, size: str, overrides: Sequence[str], frames: int, warmup: int, json_path: str | None) -> None:
+def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
+          json_path: str | None, suite_path: str | None, md_path: str | None) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
     from ._bench import bench_table, run_bench
+    from ._images import atomic_path
 
     if frames < 1 or warmup < 0:
         raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1 and --warmup >= 0", "bad-count")
+    if suite_path is not None:
+        from ._suite import load_suite, run_suite, suite_markdown
+
+        suite = load_suite(suite_path)
+        results = run_suite(suite, lambda i, n, name: click.echo(f"[{i + 1}/{n}] {name}", err=True))
+        for r in results:
+            click.echo(bench_table(r))
+        if json_path:
+            with atomic_path(json_path) as tmp:
+                tmp.write_text(json.dumps(results, indent=2))
+        if md_path:
+            with atomic_path(md_path) as tmp:
+                tmp.write_text(suite_markdown(results) + "\n")
+        return
+    if pipeline is None or scene is None:
+        raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
     result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup)
     click.echo(bench_table(result))
     if json_path:
-        from ._images import atomic_path
-
         with atomic_path(json_path) as tmp:
             tmp.write_text(json.dumps(result, indent=2))
 

@@ -156,3 +156,12 @@ def test_oracle_command_prints_the_error() -> None:
     res = run_cli("oracle", "ao", "ssao", "corner", "--size", "96x72")
     assert res.exit_code == 0, res.stderr
     assert res.stdout.startswith("ao_raw vs ray-traced (same kernel and rotations): MAE 0.0")
+
+
+def test_golden_ssao_corner(tmp_path) -> None:
+    out = tmp_path / "ssao_corner.exr"
+    res = run_cli("render", "ssao", "corner", "-o", str(out), "--size", "320x240", "--aov", "ao", "-q")
+    assert res.exit_code == 0, res.stderr
+    cmp = run_cli("compare", "tests/golden/ssao_corner.exr", str(out), "--channels", "R,G,B,A,ao",
+                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
+    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr

@@ -5,4 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 rgraph render deferred default -o tests/golden/deferred_default.exr --size 320x180 -q
 rgraph render pbr pbr_spheres -o tests/golden/pbr_spheres.exr --size 320x240 -q
+rgraph render ssao corner -o tests/golden/ssao_corner.exr --size 320x240 --aov ao -q
 echo "goldens written to tests/golden/"

@@ -1,0 +1,76 @@
+"""Benchmark suites: many ``rgraph bench`` runs from one YAML file, one JSON and one Markdown table.
+
+A user with a GPU reproduces every number in docs/performance.md with one command::
+
+    rgraph bench --suite benchmarks/gpu.yaml --json results.json --markdown results.md
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import Field
+
+from ._bench import run_bench
+from ._loader import display_path, validate_tree
+from ._model import Strict
+from ._yaml import load_yaml
+
+__all__ = ["Suite", "SuiteRun", "load_suite", "run_suite", "suite_markdown"]
+
+
+class SuiteRun(Strict):
+    name: str
+    pipeline: str
+    scene: str
+    size: str = "1920x1080"
+    set: list[str] = Field(default_factory=list)
+    frames: int | None = None
+    warmup: int | None = None
+
+
+class Suite(Strict):
+    description: str = ""
+    frames: int = Field(default=100, ge=1)
+    warmup: int = Field(default=10, ge=0)
+    runs: list[SuiteRun] = Field(min_length=1)
+
+
+def load_suite(path: str) -> Suite:
+    from pathlib import Path
+
+    return validate_tree(Suite, load_yaml(Path(path), display_path(Path(path))), path)
+
+
+def run_suite(suite: Suite, progress: Any = None) -> list[dict[str, Any]]:
+    from ._cli import parse_size
+
+    results = []
+    for i, run in enumerate(suite.runs):
+        if progress is not None:
+            progress(i, len(suite.runs), run.name)
+        r = run_bench(run.pipeline, run.scene, parse_size(run.size), run.set, run.frames or suite.frames,
+                      suite.warmup if run.warmup is None else run.warmup)
+        r["name"] = run.name
+        r["set"] = list(run.set)
+        results.append(r)
+    return results
+
+
+def suite_markdown(results: list[dict[str, Any]]) -> str:
+    """One row per pass of every run: the median and spread of its GPU time."""
+    lines = ["| run | size | pass | kind | GPU ms median | min | max | overdraw |",
+             "| --- | --- | --- | --- | ---: | ---: | ---: | ---: |"]
+    for r in results:
+        w, h = r["size"]
+        for p in r["passes"]:
+            g = p["gpu_ms"]
+            od = f"{p['overdraw']:.3f}" if p.get("overdraw") else ""
+            lines.append(f"| {r['name']} | {w}x{h} | {p['name']} | {p['kind']} | {g['median']:.3f} | {g['min']:.3f} | {g['max']:.3f} | {od} |")
+        f, c = r["frame_gpu_ms"], r["frame_cpu_ms"]
+        lines.append(f"| {r['name']} | {w}x{h} | **frame (GPU sum)** | | **{f['median']:.3f}** | {f['min']:.3f} | {f['max']:.3f} | |")
+        lines.append(f"| {r['name']} | {w}x{h} | frame CPU (submit) | | {c['median']:.3f} | {c['min']:.3f} | {c['max']:.3f} | |")
+    dev = results[0]["device"] if results else {}
+    lines.append("")
+    lines.append(f"Device: {dev.get('renderer')} ({dev.get('version')}); {results[0]['date'] if results else ''}.")
+    return "\n".join(lines)
