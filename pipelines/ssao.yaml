@@ -4,22 +4,15 @@
 # It is the pre-pass PBR deferred pipeline plus two passes.
 version: 1
 extends: pbr_prepass.yaml
+include: [fragments/ao_common.yaml]
 name: ssao
 description: pbr_prepass + SSAO (fragment passes) + box blur; composition multiplies the lighting by AO.
 
 params:
   ssao.enabled: {type: bool, default: true, description: run SSAO at all (false gives the base image exactly)}
-  ssao.samples: {type: int, default: 64, min: 8, max: 128, description: kernel size}
-  ssao.radius: {type: float, default: 0.5, min: 0.01, max: 10.0, description: hemisphere radius (view units)}
-  ssao.bias: {type: float, default: 0.025, min: 0.0, max: 1.0, description: depth bias against self-occlusion}
-  ssao.noise_size: {type: int, default: 4, min: 1, max: 16, description: rotation noise tile (texels)}
-  ssao.blur_size: {type: int, default: 4, min: 1, max: 16, description: box filter width (match the noise)}
   ssao.scale: {type: float, default: 1.0, min: 0.25, max: 1.0, description: "AO resolution: 0.5 = half, with a depth-aware upsample"}
-  ssao.seed: {type: int, default: 7, min: 0, max: 1000000}
 
 resources:
-  ssao_kernel: {type: buffer, generator: ssao_kernel, count: "${ssao.samples}", seed: "${ssao.seed}", usage: uniform}
-  ssao_noise: {type: texture, generator: noise, size: "${ssao.noise_size}", seed: "${ssao.seed + 1}"}
   ao_raw: {type: texture, format: r16f, scale: "${ssao.scale}"}
   ao: {type: texture, format: r16f, scale: "${ssao.scale}"}
   ao_full: {type: texture, format: r16f, description: AO upsampled to the output size (AOV only)}

@@ -2,6 +2,14 @@
 // Deferred composition: reads the G-buffer, branches on the material id, sums the lights.
 // Optional inputs (HAS_U_AO, HAS_U_REFLECTION, ...) exist only when their producer runs.
 #include "lib/frame.glsl"
+#ifdef HAS_U_VISIBILITY
+// DSSAO: each light is weighted by the visibility of its direction (2-band SH per pixel)
+#include "lib/sh.glsl"
+uniform sampler2D u_visibility;
+uniform sampler2D u_bounce;
+vec4 g_visibility = vec4(1.0, 0.0, 0.0, 0.0);
+#define LIGHT_VISIBILITY(L) sh_visibility(g_visibility, N, L)
+#endif
 #include "lib/lighting.glsl"
 #if MATERIAL_PBR_ENABLED
 #include "lib/brdf.glsl"
@@ -38,6 +46,9 @@ void main() {
     vec3 N = nr.xyz * inversesqrt(max(dot(nr.xyz, nr.xyz), 1e-12));
     vec3 albedo = am.rgb;
 
+#ifdef HAS_U_VISIBILITY
+    g_visibility = texelFetch(u_visibility, px, 0);
+#endif
     vec3 direct;
     vec3 ambient;
 #if MATERIAL_PBR_ENABLED
@@ -56,10 +67,15 @@ void main() {
 #ifdef HAS_U_AO
     ao = ao_upsample(u_ao, u_position, px, pos.w);
 #endif
-    // As the practice asks: the occlusion multiplies the result of the lights.
-#if AO_AMBIENT_ONLY
+#ifdef HAS_U_VISIBILITY
+    // directional occlusion already weighted each light; the mean visibility occludes the ambient,
+    // and occluders send one diffuse bounce
+    vec3 color = direct + ambient * g_visibility.x;
+    color += albedo * (1.0 - am.a) * (1.0 / PI) * max(texelFetch(u_bounce, px, 0).rgb, vec3(0.0)) * DSSAO_BOUNCE;
+#elif AO_AMBIENT_ONLY
     vec3 color = direct + ambient * ao;
 #else
+    // As the practice asks: the occlusion multiplies the result of the lights.
     vec3 color = (direct + ambient) * ao;
 #endif
 #ifdef HAS_U_REFLECTION

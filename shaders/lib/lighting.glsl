@@ -5,6 +5,12 @@
 #define RGRAPH_LIGHTING_GLSL
 
 const float PI = 3.14159265358979;
+
+// How visible the light arriving along L is at this pixel; DSSAO's composition overrides it with the
+// per-pixel directional visibility, everything else leaves every light fully visible.
+#ifndef LIGHT_VISIBILITY
+#define LIGHT_VISIBILITY(L) 1.0
+#endif
 const float MIN_LIGHT_DIST2 = 1e-4;   // 1 cm: a light on the surface stays finite
 
 float light_window(float dist, float radius) {
@@ -34,7 +40,7 @@ vec3 lambert_direct(vec3 P, vec3 N, vec3 albedo) {
     for (int i = 0; i < u_counts.x; ++i) {
         vec3 L;
         vec3 E = light_incident(i, P, L);
-        sum += E * clamp(dot(N, L), 0.0, 1.0);
+        sum += E * (clamp(dot(N, L), 0.0, 1.0) * LIGHT_VISIBILITY(L));
     }
     return albedo * (1.0 / PI) * sum;
 }
