@@ -587,24 +587,61 @@ def _pass_info(c: _Ctx, index: int, name: str, p: Any, resources: dict[str, Plan
 
 
 def _order(passes: list[PlannedPass], diags: _Diags) -> list[PlannedPass] | None:
-    """Stable topological order: writers before readers, writers in declaration order."""
+    """Stable topological order over resource versions.
+
+    Writers of one resource run in declaration order, each making a new version; a resource with
+    one writer is read after it wherever its readers are declared. When a resource has several
+    writers, a reader sees the newest version it can without a cycle: the last writer that does not
+    itself depend on the reader (so a pass may read the lit image that a later pass adds to), and the
+    next writer waits for the reader (write after read). Declaration order breaks the remaining ties.
+    """
     writers: dict[str, list[PlannedPass]] = {}
     for p in passes:
         for r in sorted(p.writes()):
             writers.setdefault(r, []).append(p)
     edges: dict[str, set[str]] = {p.name: set() for p in passes}
     reason: dict[tuple[str, str], str] = {}
+
+    def edge(a: PlannedPass, b: PlannedPass, why: str) -> None:
+        if a is not b and b.name not in edges[a.name]:
+            edges[a.name].add(b.name)
+            reason[(a.name, b.name)] = why
+
+    def reachable(start: str) -> set[str]:
+        seen: set[str] = set()
+        todo = [start]
+        while todo:
+            for m in edges[todo.pop()]:
+                if m not in seen:
+                    seen.add(m)
+                    todo.append(m)
+        return seen
+
     for r, ws in writers.items():
         for a, b in zip(ws, ws[1:]):
-            if b.name not in edges[a.name]:
-                edges[a.name].add(b.name)
-                reason[(a.name, b.name)] = f"{b.name} writes {r!r} after {a.name}"
+            edge(a, b, f"{b.name} writes {r!r} after {a.name}")
+    ambiguous: list[tuple[PlannedPass, str]] = []
     for p in passes:
         for r in sorted(p.reads() - p.writes()):
-            for w in writers.get(r, []):
-                if w is not p and p.name not in edges[w.name]:
-                    edges[w.name].add(p.name)
-                    reason[(w.name, p.name)] = f"{p.name} reads {r!r} written by {w.name}"
+            ws = [w for w in writers.get(r, []) if w is not p]
+            if len(ws) == 1:
+                edge(ws[0], p, f"{p.name} reads {r!r} written by {ws[0].name}")
+            elif ws:
+                ambiguous.append((p, r))
+    for p, r in ambiguous:
+        ws = writers[r]
+        after = reachable(p.name)
+        k = 0
+        while k < len(ws) and ws[k].name not in after:
+            k += 1
+        if k == 0:
+            diags.error(p.loc, f"pass {p.name!r} reads {r!r} but every writer of it depends on {p.name!r}", "read-before-write")
+            continue
+        edge(ws[k - 1], p, f"{p.name} reads {r!r} written by {ws[k - 1].name}")
+        if k < len(ws):
+            edge(p, ws[k], f"{ws[k].name} overwrites {r!r} after {p.name} reads it")
+    if diags.errors:
+        return None
     indeg = {p.name: 0 for p in passes}
     for a, bs in edges.items():
         for b in bs:
