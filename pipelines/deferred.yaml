@@ -32,6 +32,7 @@ resources:
   gbuf_albedo: {type: texture, format: rgba8}
   gbuf_emissive: {type: texture, format: rgba16f}
   gbuf_material: {type: texture, format: r8ui}
+  gbuf_reflect: {type: texture, format: r8, description: "SSR reflectivity; dropped (never allocated) when nothing reads it"}
   depth: {type: texture, format: depth32f}
   hdr: {type: texture, format: "${hdr_format}"}
 
@@ -49,6 +50,7 @@ passes:
       - {target: gbuf_albedo, load: clear}
       - {target: gbuf_emissive, load: clear}
       - {target: gbuf_material, load: clear}
+      - {target: gbuf_reflect, load: clear}
     depth: {target: depth, load: clear, clear: 1.0, compare: less, write: true}
     cull: back
 
@@ -82,3 +84,4 @@ outputs:
     roughness: {texture: gbuf_normal, select: a, description: perceptual roughness (before the floor)}
     metallic: {texture: gbuf_albedo, select: a}
     occlusion: {texture: gbuf_emissive, select: a, description: the material's occlusion texture}
+    reflectivity: {texture: gbuf_reflect, select: r, description: SSR reflectivity}

@@ -74,7 +74,7 @@ passes:
 
 outputs:
   aovs:
-    dssao_ao: {texture: visibility, select: r, description: mean visibility of the hemisphere (the DSSAO AO)}
-    dssao_sh: {texture: visibility, select: gba, channels: [Y, Z, X], description: band-1 SH of the visibility}
-    bounce: {texture: bounce, select: rgb, description: one-bounce irradiance (before the albedo)}
-    direct: {texture: direct_light, select: rgb, description: direct diffuse radiance (the senders)}
+    dssao_ao: {texture: visibility, select: r, default: 1, description: mean visibility of the hemisphere (the DSSAO AO)}
+    dssao_sh: {texture: visibility, select: gba, channels: [Y, Z, X], default: 0, description: band-1 SH of the visibility}
+    bounce: {texture: bounce, select: rgb, default: 0, description: one-bounce irradiance (before the albedo)}
+    direct: {texture: direct_light, select: rgb, default: 0, description: direct diffuse radiance (the senders)}

@@ -32,6 +32,7 @@ passes:
       - {target: gbuf_albedo, load: load}
       - {target: gbuf_emissive, load: load}
       - {target: gbuf_material, load: load}
+      - {target: gbuf_reflect, load: load}
     depth: {target: depth, load: load, compare: less, write: true}
     cull: back
 

@@ -294,12 +294,12 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
 
 
 @cli.command()
-@click.argument("effect", type=click.Choice(["ao"]))
+@click.argument("effect", type=click.Choice(["ao", "reflection"]))
 @click.argument("pipeline")
 @click.argument("scene")
 @size_option
 @set_option
-@click.option("--exr", "exr_path", default=None, help="write render, reference and error as an EXR")
+@click.option("--exr", "exr_path", default=None, help="write the effect, its reference and the error as an EXR")
 @click.option("--json", "json_path", default=None, help="write the error figures as JSON")
 @guarded
 def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequence[str], exr_path: str | None,
@@ -308,30 +308,39 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     import numpy as np
 
     from ._images import atomic_path, write_channels
-    from ._oracle import AO_AOVS, ao_oracle
+    from ._oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
     from ._render import prepare
 
     wh = parse_size(size)
-    job = prepare(pipeline, scene, wh, overrides, AO_AOVS)
+    job = prepare(pipeline, scene, wh, overrides, AO_AOVS if effect == "ao" else REFLECTION_AOVS)
     with job.executor() as ex:
         ex.run_frame()
         ex.check()
         out = ex.outputs()
-    res = ao_oracle(job, out)
-    if "ao_raw" in res:
-        click.echo(res["ao_raw"].line("ao_raw vs ray-traced (same kernel and rotations)"))
-    click.echo(res["ao"].line("ao (blurred) vs ray-traced, blurred alike"))
-    click.echo(f"mean AO {res['mean_ao']:.4f}, mean reference {res['mean_reference']:.4f}")
+    if effect == "ao":
+        res = ao_oracle(job, out)
+        if "ao_raw" in res:
+            click.echo(res["ao_raw"].line("ao_raw vs ray-traced (same kernel and rotations)"))
+        click.echo(res["ao"].line("ao (blurred) vs ray-traced, blurred alike"))
+        click.echo(f"mean AO {res['mean_ao']:.4f}, mean reference {res['mean_reference']:.4f}")
+        planes = {"ao_raw": out.aovs["ao_raw"][1][..., 0], "ao": out.aovs["ao"][1][..., 0],
+                  "ref": res["reference"], "ref_blurred": res["reference_blurred"]}
+    else:
+        res = reflection_oracle(job, out)
+        click.echo(res["reflection"].line("SSR reflection vs ray-traced mirror reflection"))
+        click.echo(res["reflection_on_hits"].line("  where the reference ray hits geometry"))
+        click.echo(f"mean SSR {res['mean_ssr']:.4f}, mean reference {res['mean_reference']:.4f}, "
+                   f"reference rays hitting geometry {res['hit_fraction']:.1%}")
+        ssr, ref = out.aovs["reflection"][1], res["reference"]
+        planes = {f"ssr.{c}": ssr[..., i] for i, c in enumerate("RGB")}
+        planes.update({f"ref.{c}": ref[..., i] for i, c in enumerate("RGB")})
     if json_path:
         data = {k: v.as_dict() for k, v in res.items() if hasattr(v, "as_dict")}
         data.update(pipeline=job.plan.path, scene=job.scene.path, size=list(wh), params=job.plan.params)
         with atomic_path(json_path) as tmp:
             tmp.write_text(json.dumps(data, indent=2))
     if exr_path:
-        ao = out.aovs["ao"][1][..., 0]
-        raw = out.aovs["ao_raw"][1][..., 0]
-        planes = np.stack([raw, ao, res["reference"], res["reference_blurred"], np.abs(raw - res["reference"])], axis=2)
-        write_channels(exr_path, planes, ["ao_raw", "ao", "ref", "ref_blurred", "err_raw"], {"scene": job.scene.path})
+        write_channels(exr_path, np.stack(list(planes.values()), axis=2), list(planes), {"scene": job.scene.path})
 
 
 def main(argv: Sequence[str] | None = None) -> None:

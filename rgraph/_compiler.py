@@ -198,6 +198,7 @@ class AOVOutput:
     texture: str
     select: str
     channels: list[str]
+    constant: float | None = None  # set when the producer is culled and the AOV declares a default
 
 
 @dataclass
@@ -903,9 +904,14 @@ def compile_plan(
         diags.error(out_loc, f"no live pass writes the output {color_out!r}", "missing-producer")
     for a in aov_list:
         if not any(a.texture in p.writes() for p in final) and resources[a.texture].generator is None:
+            default = model.outputs.aovs[a.name].default
+            if default is not None:
+                a.constant = float(default)
+                continue
             diags.error(lp.loc("outputs", "aovs", a.name, "texture"), f"no live pass writes {a.texture!r} for AOV {a.name!r}", "missing-producer")
     diags.raise_errors()
 
+    dropped = _drop_unread_trailing_attachments(final, {color_out, *(a.texture for a in aov_list)})
     for i, p in enumerate(final):
         p.index = i
         _add_has_defines(p)
@@ -921,14 +927,16 @@ def compile_plan(
                 diags.error(a.loc, f"{a.resource!r} is stored with dont_care but {who} reads it", "store-discarded")
     diags.raise_errors()
 
-    outputs = {color_out, *(a.texture for a in aov_list)}
+    outputs = {color_out, *(a.texture for a in aov_list if a.constant is None)}
     used = {r for p in final for r, _ in p.accesses()} | outputs
     live_res = {n: r for n, r in resources.items() if n in used}
     for n in outputs:
         live_res[n].output = True
     unallocated = {}
     for n in resources:
-        if n not in used:
+        if n in dropped and n not in used:
+            unallocated[n] = f"dropped from {', '.join(dropped[n])}: nothing reads it"
+        elif n not in used:
             users = [p.name for p in infos if n in {r for r, _ in p.accesses()}]
             unallocated[n] = f"used only by culled passes ({', '.join(users)})" if users else "not used by any pass"
     final_barriers = _barriers(final, outputs)
@@ -956,6 +964,27 @@ def _show(env: Mapping[str, Any], n: str) -> str:
     if isinstance(v, list):
         return "{" + ", ".join(map(str, v)) + "}"
     return repr(v) if isinstance(v, str) else str(v)
+
+
+def _drop_unread_trailing_attachments(final: list[PlannedPass], outputs: set[str]) -> dict[str, list[str]]:
+    """A pass's last colour attachments that no later pass reads and no output needs are dropped.
+
+    The shader's writes to those locations go nowhere, and the texture is never allocated: that is how
+    an optional G-buffer channel (SSR's reflectivity) costs nothing in a pipeline that never reads it.
+    Only trailing ones, so the remaining attachments keep their locations.
+    """
+    read_later: set[str] = set(outputs)
+    dropped: dict[str, list[str]] = {}
+    for p in reversed(final):
+        while p.color:
+            a = p.color[-1]
+            if a.resource in read_later or any(b.resource == a.resource for b in p.samplers + p.images):
+                break
+            p.color.pop()
+            p.notes.append(f"attachment {a.resource!r} dropped: nothing reads it")
+            dropped.setdefault(a.resource, []).insert(0, p.name)
+        read_later |= p.reads()
+    return dropped
 
 
 def global_defines() -> dict[str, Any]:

@@ -578,7 +578,11 @@ class Executor:
             pad[..., 3] = 1.0
             col = pad
         aovs = {}
+        h, w = col.shape[:2]
         for a in self.plan.aovs:
+            if a.constant is not None:  # the producer was culled: the AOV's declared default
+                aovs[a.name] = (a.channels, np.full((h, w, len(a.select)), a.constant, np.float32))
+                continue
             data = self.read_texture(a.texture)
             idx = ["rgba".index(c) for c in a.select]
             aovs[a.name] = (a.channels, data[..., idx])

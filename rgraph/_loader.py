@@ -124,7 +124,7 @@ def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None) -> tuple[YM
         own.key_locs[k] = tree.key_locs[k]
         own.value_locs[k] = tree.value_locs[k]
     if not bases:
-        return _strip_nulls(own), files
+        return own, files  # nulls stay: they delete keys when this file is merged onto a base
     return merge_trees(merged, own), files
 
 
@@ -346,6 +346,7 @@ def load_pipeline(path: str | Path) -> LoadedPipeline:
             raise YAMLError.at(Loc(str(path)), "no such pipeline file (nor a built-in pipeline of that name)", "io")
         p = found
     tree, files = _load_chain(p, (), None)
+    tree = _strip_nulls(tree)
     model = validate_tree(Pipeline, tree, display_path(p))
     return LoadedPipeline(model=model, tree=tree, path=p, files=files)
 

@@ -373,6 +373,7 @@ class AOV(Strict):
     texture: str
     select: Annotated[str, StringConstraints(pattern=r"^[rgba]{1,4}$")] = "rgb"
     channels: list[str] | None = Field(default=None, description="channel suffixes; default R,G,B,A or none for one")
+    default: float | None = Field(default=None, description="value of every channel when the producer is culled (else an error)")
     description: str = ""
 
     @model_validator(mode="after")

@@ -18,9 +18,10 @@ from ._generators import generate
 from ._raytrace import RayScene, box_blur, noise_at_pixels
 from ._render import RenderJob
 
-__all__ = ["ErrorStats", "ao_oracle", "AO_AOVS", "error_stats"]
+__all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats"]
 
 AO_AOVS = ["P", "N", "material", "ao_raw", "ao"]
+REFLECTION_AOVS = ["P", "N", "material", "albedo", "metallic", "roughness", "reflectivity", "reflection"]
 
 
 @dataclass
@@ -76,3 +77,52 @@ def ao_oracle(job: RenderJob, out: FrameOutputs) -> dict[str, Any]:
     res["mean_ao"] = float(ao[geo].mean())
     res["mean_reference"] = float(ref[geo].mean())
     return res
+
+
+def reflection_oracle(job: RenderJob, out: FrameOutputs) -> dict[str, Any]:
+    """Ray-traced mirror reflections of every reflective pixel, shaded in float64, against SSR's.
+
+    The reference is what SSR approximates: one bounce along R = reflect(V, N) from the G-buffer
+    position, the hit shaded with the scene's lights (its material's factors; textures are not
+    sampled), times the same Fresnel and reflectivity SSR uses, with no screen-edge or distance fades
+    (so the error includes what the fades and the screen's missing geometry cost).
+    """
+    from ._shading import lambert_radiance, pbr_radiance
+
+    a = {k: v[1].astype(np.float64) for k, v in out.aovs.items()}
+    refl = a["reflectivity"][..., 0]
+    mask = (refl > 0) & (a["material"][..., 0] > 0)
+    h, w = mask.shape
+    P, N = a["P"][mask], a["N"][mask]
+    N = N / np.linalg.norm(N, axis=1, keepdims=True)
+    V = P / np.linalg.norm(P, axis=1, keepdims=True)
+    R = V - 2 * (V * N).sum(1, keepdims=True) * N
+    rays = RayScene(job.scene)
+    eps = 1e-4 * np.maximum(1.0, np.linalg.norm(P, axis=1))
+    t, hit, obj, ng = rays.intersect(P + N * eps[:, None], R, np.full(len(P), 1e30))
+    radiance = np.tile(np.asarray(job.scene.background, np.float64), (len(P), 1))
+    H = P + R * np.where(hit, t, 0.0)[:, None]
+    sc = job.scene
+    for oi in np.unique(obj[hit]):
+        sel = hit & (obj == oi)
+        m = sc.materials[sc.objects[int(oi)].material]
+        alb = np.tile(np.asarray(m.albedo, np.float64), (int(sel.sum()), 1))
+        if m.model == "lambert":
+            rad = lambert_radiance(sc, H[sel], ng[sel], alb)
+        else:
+            n = int(sel.sum())
+            rad = pbr_radiance(sc, H[sel], ng[sel], alb, np.full(n, m.roughness), np.full(n, m.metallic), eye=P[sel])
+        radiance[sel] = rad + np.asarray(m.emissive)[None, :]
+    F0 = 0.04 * (1 - a["metallic"][mask]) + a["albedo"][mask] * a["metallic"][mask]
+    NoV = np.clip((N * -V).sum(1), 1e-4, 1.0)
+    F = F0 + (1 - F0) * np.power(2.0, (-5.55473 * NoV - 6.98316) * NoV)[:, None]
+    ref = np.zeros((h, w, 3))
+    ref[mask] = radiance * F * refl[mask][:, None]
+    ssr = a["reflection"]
+    hits = np.zeros((h, w), dtype=bool)
+    hits[mask] = hit
+    return {"reference": ref, "mask": mask, "reflection": error_stats(ssr[mask], ref[mask]),
+            "reflection_on_hits": error_stats(ssr[hits], ref[hits]) if hits.any() else error_stats(np.zeros(1), np.zeros(1)),
+            "hit_fraction": float(hit.mean()) if len(hit) else 0.0,
+            "mean_reference": float(ref[mask].mean()) if mask.any() else 0.0,
+            "mean_ssr": float(ssr[mask].mean()) if mask.any() else 0.0}

@@ -28,10 +28,14 @@ class RayScene:
         except ImportError:
             raise ExecutionError.at(Loc("embreex"), "ray-traced references need embreex (pip install embreex)", "missing-dependency") from None
         tris = []
-        for o in scene.objects:
+        owner = []
+        for oi, o in enumerate(scene.objects):
             m = scene.meshes[o.mesh]
             p = m.positions.astype(np.float64) @ o.model[:3, :3].T + o.model[:3, 3]
             tris.append(p[m.indices.reshape(-1)].reshape(-1, 3, 3))
+            owner.append(np.full(len(m.indices), oi, dtype=np.int64))
+        self.triangle_object = np.concatenate(owner)  # primID -> object index
+        self.scene = scene
         self._scene = rtcs.EmbreeScene()
         self._mesh = TriangleMesh(self._scene, np.concatenate(tris).astype(np.float32))
         self.view = view_matrix(scene)
@@ -53,13 +57,19 @@ class RayScene:
             out[i:i + step] = np.asarray(res) != -1
         return out
 
-    def intersect(self, origins_view: np.ndarray, dirs_view: np.ndarray, dists: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Hit distance (inf when none) and world hit points for view-space rays."""
+    def intersect(self, origins_view: np.ndarray, dirs_view: np.ndarray, dists: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """For view-space rays: hit distance (inf if none), hit mask, object index (-1) and view-space
+        unit geometric normal facing the ray."""
         o, d = self.to_world(origins_view, dirs_view)
         res: Any = self._scene.run(o.astype(np.float32), d.astype(np.float32), dists=dists.astype(np.float32), output=1)  # type: ignore[union-attr]
         hit = res["geomID"] != -1
         t = np.where(hit, res["tfar"].astype(np.float64), np.inf)
-        return t, hit
+        obj = np.where(hit, self.triangle_object[np.maximum(res["primID"], 0)], -1)
+        ng = res["Ng"].astype(np.float64) @ self.view[:3, :3].T
+        ng /= np.maximum(np.linalg.norm(ng, axis=1, keepdims=True), 1e-30)
+        ng = np.where(((ng * dirs_view).sum(1) > 0)[:, None], -ng, ng)
+        return t, hit, obj, ng
 
 
 def noise_at_pixels(noise: np.ndarray, xs: np.ndarray, ys_gl: np.ndarray) -> np.ndarray:

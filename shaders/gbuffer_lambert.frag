@@ -20,5 +20,6 @@ void main() {
     o_normal = vec4(n, 1.0);
     o_albedo = vec4(clamp(albedo, 0.0, 1.0), 0.0);
     o_emissive = vec4(0.0, 0.0, 0.0, 1.0);
+    o_reflectivity = 0.0;
     o_material = uint(MATERIAL_LAMBERT);
 }

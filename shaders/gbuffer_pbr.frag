@@ -59,5 +59,6 @@ void main() {
     o_normal = vec4(n, clamp(roughness, 0.0, 1.0));
     o_albedo = vec4(clamp(albedo, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
     o_emissive = vec4(max(emissive, vec3(0.0)), clamp(occlusion, 0.0, 1.0));
+    o_reflectivity = clamp(o.params.z, 0.0, 1.0);
     o_material = uint(MATERIAL_PBR);
 }

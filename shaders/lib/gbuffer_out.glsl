@@ -4,6 +4,7 @@ layout(location = 1) out vec4 o_normal;     // view-space unit normal, w = rough
 layout(location = 2) out vec4 o_albedo;     // albedo, a = metallic
 layout(location = 3) out vec4 o_emissive;   // emissive rgb, a = material occlusion
 layout(location = 4) out uint o_material;   // material id (0 = background)
+layout(location = 5) out float o_reflectivity;  // SSR weight (a trailing target: dropped when unread)
 
 // A unit normal that faces the viewer: back faces (and degenerate normals) are fixed here,
 // before they reach the G-buffer, so lighting never sees n.v < 0 from a flipped normal.

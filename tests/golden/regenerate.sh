@@ -7,4 +7,5 @@ rgraph render deferred default -o tests/golden/deferred_default.exr --size 320x1
 rgraph render pbr pbr_spheres -o tests/golden/pbr_spheres.exr --size 320x240 -q
 rgraph render ssao corner -o tests/golden/ssao_corner.exr --size 320x240 --aov ao -q
 rgraph render dssao cornell -o tests/golden/dssao_cornell.exr --size 256x256 --aov bounce -q
+rgraph render ssr mirror -o tests/golden/ssr_mirror.exr --size 320x180 --aov reflection -q
 echo "goldens written to tests/golden/"

@@ -1,0 +1,48 @@
+# Fragment: screen-space reflections (the practice's free part). The SSR pass reads the lit image and
+# the G-buffer and writes the reflections; ssr_apply adds them into the lit image with additive
+# blending. Both are culled, and nothing is allocated for them, when no material is reflective.
+params:
+  ssr.steps: {type: int, default: 48, min: 4, max: 512, description: linear march steps}
+  ssr.refine: {type: int, default: 6, min: 0, max: 16, description: binary-search refinement steps}
+  ssr.max_distance: {type: float, default: 6.0, min: 0.1, max: 1000.0, description: longest ray (view units)}
+  ssr.thickness: {type: float, default: 0.15, min: 0.001, max: 10.0, description: how far behind a surface still counts as a hit}
+  ssr.edge_fade: {type: float, default: 0.08, min: 0.001, max: 0.5, description: screen-edge fade width (uv)}
+  ssr.toward_camera_fade: {type: float, default: 0.6, min: 0.01, max: 1.0, description: "fade rays whose view-space z reaches this towards the camera"}
+  ssr.roughness_cutoff: {type: float, default: 0.4, min: 0.0, max: 1.0, description: no reflection above this roughness}
+resources:
+  reflection: {type: texture, format: rgba16f, description: "reflected radiance x Fresnel x fades, a = weight"}
+passes:
+  ssr:
+    kind: fullscreen
+    description: View-space ray march through the depth buffer with bisection refinement.
+    when: scene.reflective > 0
+    fragment: ssr.frag
+    defines:
+      SSR_STEPS: "${ssr.steps}"
+      SSR_REFINE: "${ssr.refine}"
+      SSR_MAX_DISTANCE: "${float(ssr.max_distance)}"
+      SSR_THICKNESS: "${float(ssr.thickness)}"
+      SSR_EDGE_FADE: "${float(ssr.edge_fade)}"
+      SSR_TOWARD_CAMERA_FADE: "${float(ssr.toward_camera_fade)}"
+      SSR_ROUGHNESS_CUTOFF: "${float(ssr.roughness_cutoff)}"
+      SSR_ROUGHNESS_FADE_START: "${float(ssr.roughness_cutoff) * 0.5}"
+    buffers: {Frame: frame}
+    samplers:
+      u_position: gbuf_position
+      u_normal: gbuf_normal
+      u_albedo: gbuf_albedo
+      u_reflect: gbuf_reflect
+      u_lit: hdr
+    color: [{target: reflection, load: dont_care}]
+  ssr_apply:
+    kind: fullscreen
+    description: Add the reflections into the lit image.
+    when: scene.reflective > 0
+    fragment: ssr_apply.frag
+    defines: {HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"}
+    samplers: {u_reflection: {texture: reflection, filter: nearest}}
+    blend: additive
+    color: [{target: hdr, load: load}]
+outputs:
+  aovs:
+    reflection: {texture: reflection, select: rgb, default: 0, description: what SSR added to the image}

@@ -1,0 +1,82 @@
+"""The shading models in float64 numpy, for oracles (ray-traced references shade their hit points).
+
+Independent of the GLSL by construction: written from the formulas in the README. The tests carry
+their own, separate implementation and check this one against it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._generators import view_matrix
+from ._scene import SceneData
+
+__all__ = ["lights_view", "lambert_radiance", "pbr_radiance", "MIN_ROUGHNESS"]
+
+MIN_ROUGHNESS = 0.045
+
+
+def lights_view(scene: SceneData) -> list[tuple[str, np.ndarray, np.ndarray, float]]:
+    V = view_matrix(scene)
+    out = []
+    for light in scene.lights:
+        c = np.asarray(light.color, np.float64) * light.intensity
+        if light.kind == "point":
+            out.append(("point", (V @ np.array([*light.position, 1.0]))[:3], c, light.radius))
+        else:
+            d = V[:3, :3] @ np.asarray(light.direction, np.float64)
+            out.append(("directional", d / np.linalg.norm(d), c, 0.0))
+    return out
+
+
+def _incident(light: tuple[str, np.ndarray, np.ndarray, float], P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    kind, v, c, radius = light
+    if kind == "directional":
+        return np.broadcast_to(c, P.shape).copy(), np.broadcast_to(-v, P.shape).copy()
+    d = v[None, :] - P
+    dist2 = np.maximum((d * d).sum(1), 1e-4)
+    dist = np.sqrt(dist2)
+    window = np.clip(1 - (dist / radius) ** 4, 0, 1) ** 2
+    return c[None, :] * (window / dist2)[:, None], d / dist[:, None]
+
+
+def lambert_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndarray) -> np.ndarray:
+    """Outgoing radiance of Lambert points (view space), ambient included."""
+    N = N / np.linalg.norm(N, axis=1, keepdims=True)
+    total = np.zeros_like(P)
+    for light in lights_view(scene):
+        E, L = _incident(light, P)
+        total += E * np.clip((N * L).sum(1), 0, 1)[:, None]
+    return albedo / np.pi * total + albedo * np.asarray(scene.ambient)[None, :]
+
+
+def pbr_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndarray, roughness: np.ndarray,
+                 metallic: np.ndarray, eye: np.ndarray | None = None) -> np.ndarray:
+    """Outgoing radiance of PBR points towards ``eye`` (view space; the camera by default), ambient included."""
+    N = N / np.linalg.norm(N, axis=1, keepdims=True)
+    V = (np.zeros(3) if eye is None else eye) - P
+    V = V / np.maximum(np.linalg.norm(V, axis=1, keepdims=True), 1e-300)
+    r = np.clip(roughness, MIN_ROUGHNESS, 1.0)
+    a2 = r ** 4
+    k = (r + 1) ** 2 / 8
+    NoV = np.maximum((N * V).sum(1), 1e-4)
+    F0 = 0.04 * (1 - metallic)[:, None] + albedo * metallic[:, None]
+    diffuse = albedo * (1 - metallic)[:, None] / np.pi
+    total = np.zeros_like(P)
+    for light in lights_view(scene):
+        E, L = _incident(light, P)
+        NoL = np.clip((N * L).sum(1), 0, 1)
+        H = V + L
+        H /= np.maximum(np.linalg.norm(H, axis=1, keepdims=True), 1e-300)
+        NoH = np.clip((N * H).sum(1), 0, 1)
+        VoH = np.clip((V * H).sum(1), 0, 1)
+        D = a2 / (np.pi * (NoH ** 2 * (a2 - 1) + 1) ** 2)
+        vis = 0.25 / ((NoL * (1 - k) + k) * (NoV * (1 - k) + k))
+        F = F0 + (1 - F0) * np.power(2.0, (-5.55473 * VoH - 6.98316) * VoH)[:, None]
+        total += ((diffuse + (D * vis)[:, None] * F) * E) * NoL[:, None]
+    c0 = np.array([-1, -0.0275, -0.572, 0.022])
+    c1 = np.array([1, 0.0425, 1.04, -0.04])
+    rr = r[:, None] * c0 + c1
+    a004 = np.minimum(rr[:, 0] ** 2, np.power(2.0, -9.28 * NoV)) * rr[:, 0] + rr[:, 1]
+    env = np.maximum(F0 * (-1.04 * a004 + rr[:, 2])[:, None] + (1.04 * a004 + rr[:, 3])[:, None], 0.0)
+    return total + (albedo * (1 - metallic)[:, None] + env) * np.asarray(scene.ambient)[None, :]

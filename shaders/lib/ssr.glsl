@@ -1,0 +1,104 @@
+// Screen-space reflections, view space throughout (shared by ssr.frag and ssr.comp).
+// For a reflective pixel: R = reflect(V, N); march P + t R in SSR_STEPS equal steps up to
+// SSR_MAX_DISTANCE, projecting each point and comparing its depth with the G-buffer's linear depth;
+// the first point behind the surface by less than SSR_THICKNESS is a hit, refined by SSR_REFINE
+// bisection steps. The reflected radiance (the lit image at the hit) is weighted by the PBR Fresnel
+// F(n.v) (spherical-Gaussian Schlick, F0 = mix(0.04, albedo, metallic)) and the reflectivity, and
+// faded: at the screen edges, for rays towards the camera, with distance, and with roughness.
+#ifndef RGRAPH_SSR_GLSL
+#define RGRAPH_SSR_GLSL
+#include "lib/frame.glsl"
+
+uniform sampler2D u_position;   // view-space P, w = linear depth (0 = background)
+uniform sampler2D u_normal;     // view-space N, w = roughness
+uniform sampler2D u_albedo;     // albedo, a = metallic
+uniform sampler2D u_reflect;    // reflectivity
+uniform sampler2D u_lit;        // the lit image to reflect
+
+vec2 ssr_project(vec3 Q, out bool ok) {
+    vec4 clip = u_proj * vec4(Q, 1.0);
+    ok = clip.w > 1e-6;
+    vec2 uv = clip.xy / max(clip.w, 1e-6) * 0.5 + 0.5;
+    ok = ok && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0)));
+    return uv;
+}
+
+// depth difference (ray behind the surface > 0) at ray point Q; 'valid' false off screen/background
+float ssr_depth_delta(vec3 Q, vec2 size, out bool valid, out ivec2 px) {
+    bool ok;
+    vec2 uv = ssr_project(Q, ok);
+    px = ivec2(uv * size);
+    valid = false;
+    if (!ok) return 0.0;
+    float scene = texelFetch(u_position, px, 0).w;
+    if (!(scene > 0.0)) return -1e30;          // background: the ray passes in front of nothing
+    valid = true;
+    return -Q.z - scene;
+}
+
+vec4 ssr_at(ivec2 px) {
+    float refl = texelFetch(u_reflect, px, 0).r;
+    vec4 pos = texelFetch(u_position, px, 0);
+    if (!(refl > 0.0) || !(pos.w > 0.0)) return vec4(0.0);
+    vec4 nr = texelFetch(u_normal, px, 0);
+    float roughness = nr.w;
+    float rough_fade = 1.0 - smoothstep(SSR_ROUGHNESS_FADE_START, SSR_ROUGHNESS_CUTOFF, roughness);
+    if (rough_fade <= 0.0) return vec4(0.0);
+    vec3 P = pos.xyz;
+    float n2 = dot(nr.xyz, nr.xyz);
+    if (!(n2 > 1e-12)) return vec4(0.0);
+    vec3 N = nr.xyz * inversesqrt(n2);
+    vec3 V = P * inversesqrt(max(dot(P, P), 1e-24));   // from the eye to the point
+    vec3 R = reflect(V, N);
+    // rays towards the camera (R.z > 0 in view space) leave the depth buffer's knowledge: fade them
+    float toward_fade = 1.0 - smoothstep(0.0, SSR_TOWARD_CAMERA_FADE, R.z);
+    if (toward_fade <= 0.0) return vec4(0.0);
+    vec2 size = vec2(textureSize(u_position, 0));
+    float step_len = SSR_MAX_DISTANCE / float(SSR_STEPS);
+    // start half a step out, off the surface, to avoid self-hits
+    float t_prev = max(step_len * 0.5, 1e-3 * pos.w);
+    float lo = -1.0, hi = -1.0;
+    for (int i = 1; i <= SSR_STEPS; ++i) {
+        float t = t_prev + step_len;
+        bool valid;
+        ivec2 hp;
+        bool on_screen;
+        ssr_project(P + R * t, on_screen);
+        if (!on_screen) break;                           // left the screen: no hit
+        float d = ssr_depth_delta(P + R * t, size, valid, hp);
+        if (valid && d > 0.0) {
+            // the ray crossed behind a surface between t_prev and t: bisect to the crossing
+            float a = t_prev, b = t;
+            for (int k = 0; k < SSR_REFINE; ++k) {
+                float mid = 0.5 * (a + b);
+                bool v2;
+                ivec2 hp2;
+                float dm = ssr_depth_delta(P + R * mid, size, v2, hp2);
+                if (v2 && dm > 0.0) b = mid; else a = mid;
+            }
+            bool v3;
+            ivec2 hp3;
+            float db = ssr_depth_delta(P + R * b, size, v3, hp3);
+            if (v3 && db < SSR_THICKNESS) { lo = a; hi = b; break; }
+            // otherwise it passed behind an object thicker than the test: keep marching
+        }
+        t_prev = t;
+    }
+    if (hi < 0.0) return vec4(0.0);
+    bool ok;
+    vec2 uv = ssr_project(P + R * hi, ok);
+    if (!ok) return vec4(0.0);
+    vec3 radiance = max(texelFetch(u_lit, ivec2(uv * size), 0).rgb, vec3(0.0));
+    vec2 edge = min(uv, 1.0 - uv);
+    float edge_fade = smoothstep(0.0, SSR_EDGE_FADE, min(edge.x, edge.y));
+    float dist_fade = 1.0 - smoothstep(0.5 * SSR_MAX_DISTANCE, SSR_MAX_DISTANCE, hi);
+    vec4 am = texelFetch(u_albedo, px, 0);
+    vec3 F0 = mix(vec3(0.04), am.rgb, am.a);
+    float NoV = clamp(dot(N, -V), 1e-4, 1.0);
+    vec3 F = F0 + (1.0 - F0) * exp2((-5.55473 * NoV - 6.98316) * NoV);
+    float w = refl * rough_fade * toward_fade * edge_fade * dist_fade;
+    vec3 result = radiance * F * w;
+    if (any(isnan(result)) || any(isinf(result))) return vec4(0.0);
+    return vec4(result, w);
+}
+#endif

@@ -1,0 +1,172 @@
+"""Screen-space reflections: mirror geometry checked analytically, fades, culling, a ray-traced oracle."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import reference as ref
+from conftest import run_cli
+from rgraph._generators import view_matrix
+from rgraph._oracle import REFLECTION_AOVS, reflection_oracle
+from rgraph._render import prepare
+
+PRECISE = ["gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
+BOX_MIN, BOX_MAX = np.array([-0.5, 0.0, -0.6]), np.array([0.3, 0.8, 0.2])
+
+
+def mirror_scene(tmp_path, camera="{position: [0.0, 1.2, 4.0], target: [0.0, 0.4, 0.0], fov: 45}") -> str:
+    c = (BOX_MIN + BOX_MAX) / 2
+    e = BOX_MAX - BOX_MIN
+    f = tmp_path / "mirror.yaml"
+    f.write_text(
+        f"camera: {camera}\n"
+        "ambient: [0.05, 0.05, 0.05]\n"
+        "lights: [{type: point, position: [1.5, 2.5, 3.0], intensity: 20, radius: 20}, {type: directional, direction: [0, -0.3, -1], intensity: 1}]\n"
+        "materials:\n"
+        "  mirror: {model: pbr, albedo: [0.95, 0.95, 0.95], roughness: 0.0, metallic: 1.0, reflectivity: 1.0}\n"
+        "  red: {model: lambert, albedo: [0.9, 0.1, 0.05]}\n"
+        "objects:\n"
+        "  - {shape: {type: plane, size: [40, 40]}, material: mirror}\n"
+        f"  - {{shape: {{type: box, size: [{e[0]}, {e[1]}, {e[2]}]}}, material: red, transform: {{translate: [{c[0]}, {c[1]}, {c[2]}]}}}}\n"
+    )
+    return str(f)
+
+
+def render(pipeline, scene, size, overrides=(), aovs=REFLECTION_AOVS):
+    job = prepare(pipeline, scene, size, list(overrides), aovs)
+    with job.executor() as ex:
+        ex.run_frame()
+        ex.check()
+        out = ex.outputs()
+    return job, out
+
+
+def analytic_mirror(job, out):
+    """Per floor pixel: the mirror ray from the camera, its hit on the box (slab test), t and normal."""
+    P = out.aovs["P"][1].astype(np.float64)
+    inv = np.linalg.inv(view_matrix(job.scene))
+    W = P @ inv[:3, :3].T + inv[:3, 3]
+    floor = (np.abs(W[..., 1]) < 1e-4) & (out.aovs["material"][1][..., 0] == 2)
+    cam = np.asarray(job.scene.camera.position)
+    d = W - cam
+    d /= np.maximum(np.linalg.norm(d, axis=-1, keepdims=True), 1e-12)
+    r = d * np.array([1.0, -1.0, 1.0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (BOX_MIN - W) / r
+        t2 = (BOX_MAX - W) / r
+        tmin = np.max(np.nan_to_num(np.minimum(t1, t2), nan=-np.inf), axis=-1)
+        tmax = np.min(np.nan_to_num(np.maximum(t1, t2), nan=np.inf), axis=-1)
+    hit = floor & (tmax >= np.maximum(tmin, 0)) & (tmin > 1e-6)
+    H = W + r * np.where(hit, tmin, 0)[..., None]
+    # the face hit: the axis whose slab entry time is tmin
+    axis = np.argmax(np.minimum(t1, t2), axis=-1)
+    n = np.zeros_like(W)
+    np.put_along_axis(n, axis[..., None], -np.sign(np.take_along_axis(r, axis[..., None], -1)), axis=-1)
+    return floor, hit, H, n, inv
+
+
+def test_mirror_floor_reflects_the_box_where_geometry_says(tmp_path) -> None:
+    from scipy.ndimage import binary_dilation, binary_erosion
+
+    job, out = render("ssr", mirror_scene(tmp_path), (320, 240), PRECISE)
+    floor, hit, H, n, inv = analytic_mirror(job, out)
+    refl = out.aovs["reflection"][1].astype(np.float64)
+    red = (refl[..., 0] > 0.01) & (refl[..., 0] > 3 * refl[..., 1])
+    assert hit.sum() > 1500
+    band = binary_dilation(hit, iterations=1) & ~binary_erosion(hit, iterations=1)
+    keep = floor & ~band
+    iou = (red & hit & keep).sum() / max(((red | hit) & keep).sum(), 1)
+    assert iou > 0.97, iou
+    # the colour: Fresnel x the box's own Lambert radiance at the hit point, computed independently
+    inner = hit & binary_erosion(hit, iterations=2)
+    V = view_matrix(job.scene)
+    Hv = H[inner] @ V[:3, :3].T + V[:3, 3]
+    Nv = n[inner] @ V[:3, :3].T
+    L = ref.lambert(job.scene, Hv, Nv, np.tile([0.9, 0.1, 0.05], (len(Hv), 1)))
+    Pv = out.aovs["P"][1][inner].astype(np.float64)
+    Nf = out.aovs["N"][1][inner].astype(np.float64)
+    NoV = np.clip((Nf * -Pv / np.linalg.norm(Pv, axis=1, keepdims=True)).sum(1), 1e-4, 1)
+    F = 0.95 + 0.05 * np.power(2.0, (-5.55473 * NoV - 6.98316) * NoV)
+    want = L * F[:, None]
+    got = refl[inner]
+    rel = np.abs(got[:, 0] - want[:, 0]) / want[:, 0]
+    assert np.median(rel) < 0.03 and np.quantile(rel, 0.9) < 0.1, (np.median(rel), np.quantile(rel, 0.9))
+
+
+def test_rays_leaving_the_screen_fade_out_without_streaks(tmp_path) -> None:
+    # look down at the floor in front of the box: the box is above the screen, its reflection on it
+    scene = mirror_scene(tmp_path, "{position: [0.0, 1.0, 2.2], target: [-0.1, 0.0, 0.6], fov: 40}")
+    job, out = render("ssr", scene, (240, 180), PRECISE)
+    refl = out.aovs["reflection"][1]
+    assert np.isfinite(refl).all() and np.isfinite(out.color).all()
+    floor, hit, H, n, inv = analytic_mirror(job, out)
+    from scipy.ndimage import binary_dilation
+
+    # no streaks: where the mirror ray hits nothing (a pixel away from the box's image), nothing is reflected
+    assert refl[floor & ~binary_dilation(hit, iterations=1)].max() == 0.0
+    # where it hits the box, the reflection fades towards the border of the screen the hit leaves by
+    V = view_matrix(job.scene)
+    from rgraph._generators import projection_matrix
+
+    Pj = projection_matrix(job.scene, (240, 180)) @ V
+    Hh = np.concatenate([H, np.ones((*H.shape[:2], 1))], axis=-1) @ Pj.T
+    uv = Hh[..., :2] / Hh[..., 3:4] * 0.5 + 0.5
+    off = hit & ((uv < 0) | (uv >= 1)).any(-1)
+    near_edge = hit & ~off & (np.minimum(uv, 1 - uv).min(-1) < 0.01)
+    assert off.sum() > 50, "the case must send reflections off screen"
+    assert refl[off].max() == 0.0
+    if near_edge.any():
+        assert refl[near_edge].max() < 0.2 * refl[hit & ~off].max()
+
+
+def test_oracle_error_is_small(tmp_path) -> None:
+    job, out = render("ssr", mirror_scene(tmp_path), (240, 180), PRECISE)
+    res = reflection_oracle(job, out)
+    print(res["reflection"].line("all"), res["reflection_on_hits"].line("hits"))
+    assert res["reflection"].mae < 0.005
+    assert res["reflection_on_hits"].mae < 0.05
+    res = run_cli("oracle", "reflection", "ssr", "mirror", "--size", "96x54")
+    assert res.exit_code == 0 and res.stdout.startswith("SSR reflection vs ray-traced mirror reflection: MAE 0.0")
+
+
+def test_ssr_is_culled_on_a_matte_scene(tmp_path) -> None:
+    import json
+
+    res = run_cli("plan", "ssr", "--scene", "default")
+    assert "ssr: when `scene.reflective > 0` is false (scene.reflective = 0)" in res.stdout
+    assert "ssr_apply: when `scene.reflective > 0` is false (scene.reflective = 0)" in res.stdout
+    assert "reflection: used only by culled passes (ssr, ssr_apply)" in res.stdout
+    assert "gbuf_reflect: dropped from gbuffer_lambert: nothing reads it" in res.stdout
+    bench = run_cli("bench", "ssr", "default", "--size", "64x36", "--frames", "1", "--warmup", "0", "--json", str(tmp_path / "b.json"))
+    assert bench.exit_code == 0
+    names = [p["name"] for p in json.loads((tmp_path / "b.json").read_text())["passes"]]
+    assert names == ["depth_prepass", "gbuffer_lambert", "composition"]
+
+
+def test_read_modify_write_order() -> None:
+    plan = prepare("ssr", "mirror", (64, 36)).plan
+    order = [p.name for p in plan.passes]
+    assert order.index("composition") < order.index("ssr") < order.index("ssr_apply")
+    apply = plan.pass_named("ssr_apply")
+    assert apply.color[0].load == "load" and apply.blend == "additive"
+
+
+@pytest.mark.parametrize("scene", ["mirror", "default"])
+def test_fragment_and_compute_agree_and_full_pipeline_runs(scene) -> None:
+    _, f = render("ssr", scene, (160, 90))
+    job, c = render("ssr_compute", scene, (160, 90))
+    assert np.abs(f.color - c.color).max() <= 1e-3
+    job, full = render("full", scene, (160, 90), aovs=["ao", "reflection", "material"])
+    assert np.isfinite(full.color).all()
+    if scene == "mirror":
+        assert {"ssao", "ssr", "ssr_apply"} <= {p.name for p in job.plan.passes}
+        assert [p.kind for p in job.plan.passes if p.name in ("ssao", "ssr")] == ["compute", "compute"]
+
+
+def test_golden_ssr_mirror(tmp_path) -> None:
+    out = tmp_path / "ssr_mirror.exr"
+    assert run_cli("render", "ssr", "mirror", "-o", str(out), "--size", "320x180", "--aov", "reflection", "-q").exit_code == 0
+    cmp = run_cli("compare", "tests/golden/ssr_mirror.exr", str(out), "--channels", "R,G,B,A,reflection.R,reflection.G,reflection.B",
+                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
+    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
