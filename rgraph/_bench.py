@@ -20,8 +20,11 @@ def stats(values: np.ndarray) -> dict[str, float]:
 
 
 def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str] = (), frames: int = 50,
-              warmup: int = 5, job: Any = None) -> dict[str, Any]:
-    """Run ``warmup`` + ``frames`` frames; every array is allocated before the first timed frame."""
+              warmup: int = 5, job: Any = None, capture: bool = False) -> dict[str, Any]:
+    """Run ``warmup`` + ``frames`` frames; every array is allocated before the first timed frame.
+
+    With ``capture`` the last frame's images come back too (under ``"outputs"``), from the same run.
+    """
     from ._executor import gl_context
 
     job = job or prepare(pipeline, scene, size, overrides)
@@ -46,6 +49,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
             wall[f] = (t2 - t0) * 1e3
         ex.check()
         covered = _covered_pixels(ex)
+        outputs = ex.outputs() if capture else None
     plan = job.plan
     passes = []
     for i, name in enumerate(names):
@@ -70,6 +74,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         "frame_gpu_ms": stats(frame_gpu),
         "frame_cpu_ms": stats(cpu),
         "frame_wall_ms": stats(wall),
+        **({"outputs": outputs} if capture else {}),
     }
 
 

@@ -343,6 +343,59 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
         write_channels(exr_path, np.stack(list(planes.values()), axis=2), list(planes), {"scene": job.scene.path})
 
 
+@cli.command()
+@click.argument("pipeline", required=False)
+@click.argument("scene", required=False)
+@click.option("--study", default=None, help="a study file, or a built-in study name (benchmarks/studies/)")
+@click.option("--sweep", "sweeps", multiple=True, metavar="NAME=V1,V2,...", help="a param (or 'pipeline') and its values")
+@click.option("--reference", "references", multiple=True, type=click.Choice(["config", "oracle-ao", "oracle-reflection", "brdf"]))
+@click.option("--reference-set", "reference_set", multiple=True, metavar="NAME=VALUE", help="the 'config' reference's overrides")
+@click.option("--passes", default=None, help="comma-separated passes whose time is the effect's cost (default: the frame)")
+@click.option("--size", default=None, help="output size WxH (default: the study's, or 1280x720)")
+@click.option("--frames", default=None, type=int, help="timed frames per configuration")
+@set_option
+@click.option("--out", "out_dir", default="out/tradeoff", show_default=True, help="folder for table, plot and image strip")
+@guarded
+def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps: Sequence[str], references: Sequence[str],
+             reference_set: Sequence[str], passes: str | None, size: str | None, frames: int | None,
+             overrides: Sequence[str], out_dir: str) -> None:
+    """Error against time for every configuration of a sweep, on your scene (table, plot, image strip)."""
+    import yaml as _yaml
+
+    from ._tradeoff import Study, load_study, run_tradeoff
+
+    if study is not None:
+        st = load_study(study)
+        if overrides:
+            st.set = [*st.set, *overrides]
+    else:
+        if not pipeline or not scene or not sweeps or not references:
+            raise UsageError.at(Loc("tradeoff", 1, 1), "give PIPELINE SCENE --sweep ... --reference ..., or --study", "usage")
+        parsed: dict[str, list[Any]] = {}
+        for text in sweeps:
+            name, _, values = text.partition("=")
+            if not name or not values:
+                raise UsageError.at(Loc("--sweep", 1, 1), f"expected NAME=V1,V2,..., got {text!r}", "bad-sweep")
+            parsed[name.strip()] = [_yaml.safe_load(v) for v in values.split(",")]
+        st = Study(pipeline=pipeline, scene=scene, size=size or "1280x720", sweeps=parsed, references=list(references),
+                   reference_set=list(reference_set), set=list(overrides),
+                   passes=[p for p in (passes or "").split(",") if p])
+    from rich.progress import Progress
+
+    with Progress(transient=True, disable=not sys.stderr.isatty()) as bar:
+        task = bar.add_task("tradeoff", total=len(list(__import__("itertools").product(*st.sweeps.values()))) + 1)
+
+        def step(label: str, i: int, n: int) -> None:
+            bar.update(task, completed=i, description=label[:40])
+
+        res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames)
+    kinds = list(res["pareto"])
+    for r in res["rows"]:
+        errs = "  ".join(f"{k}: MAE {r['errors'][k]['mae']:.5f}" for k in kinds)
+        click.echo(f"{r['label']:<48} {r['effect_gpu_ms']:8.3f} ms  {errs}")
+    click.echo(f"wrote {out_dir}/table.md, table.csv, results.json, plot.png, strip.png")
+
+
 def main(argv: Sequence[str] | None = None) -> None:
     """Console entry point."""
     try:

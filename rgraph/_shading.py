@@ -51,7 +51,7 @@ def lambert_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.
 
 
 def pbr_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndarray, roughness: np.ndarray,
-                 metallic: np.ndarray, eye: np.ndarray | None = None) -> np.ndarray:
+                 metallic: np.ndarray, eye: np.ndarray | None = None, fresnel: str = "spherical_gaussian") -> np.ndarray:
     """Outgoing radiance of PBR points towards ``eye`` (view space; the camera by default), ambient included."""
     N = N / np.linalg.norm(N, axis=1, keepdims=True)
     V = (np.zeros(3) if eye is None else eye) - P
@@ -72,7 +72,10 @@ def pbr_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndar
         VoH = np.clip((V * H).sum(1), 0, 1)
         D = a2 / (np.pi * (NoH ** 2 * (a2 - 1) + 1) ** 2)
         vis = 0.25 / ((NoL * (1 - k) + k) * (NoV * (1 - k) + k))
-        F = F0 + (1 - F0) * np.power(2.0, (-5.55473 * VoH - 6.98316) * VoH)[:, None]
+        if fresnel == "schlick_pow5":
+            F = F0 + (1 - F0) * ((1 - VoH) ** 5)[:, None]
+        else:
+            F = F0 + (1 - F0) * np.power(2.0, (-5.55473 * VoH - 6.98316) * VoH)[:, None]
         total += ((diffuse + (D * vis)[:, None] * F) * E) * NoL[:, None]
     c0 = np.array([-1, -0.0275, -0.572, 0.022])
     c1 = np.array([1, 0.0425, 1.04, -0.04])

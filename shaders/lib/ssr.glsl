@@ -66,7 +66,9 @@ vec4 ssr_at(ivec2 px) {
         ssr_project(P + R * t, on_screen);
         if (!on_screen) break;                           // left the screen: no hit
         float d = ssr_depth_delta(P + R * t, size, valid, hp);
-        if (valid && d > 0.0) {
+        // within two pixels of the origin the depth buffer cannot tell the ray from its own surface
+        bool near_origin = all(lessThanEqual(abs(hp - px), ivec2(2)));
+        if (valid && d > 0.0 && !near_origin) {
             // the ray crossed behind a surface between t_prev and t: bisect to the crossing
             float a = t_prev, b = t;
             for (int k = 0; k < SSR_REFINE; ++k) {

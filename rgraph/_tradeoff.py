@@ -1,0 +1,354 @@
+"""``rgraph tradeoff``: what accuracy costs in time, measured on the user's own scene.
+
+For every configuration of a sweep (the cartesian product of ``--sweep name=v1,v2,...``), the same run
+gives the GPU time (timer queries, median of N frames) and the images, whose error is measured
+against a reference:
+
+- ``config``: a high-quality configuration of the same pipeline (``--reference-set k=v``);
+- ``oracle-ao``: converged ray-traced AO (Embree, 512 kernel samples with random rotations per pixel,
+  on a precise G-buffer) against the ``ao`` AOV;
+- ``oracle-reflection``: ray-traced mirror reflections (see ``rgraph oracle reflection``) against the
+  ``reflection`` AOV;
+- ``brdf``: the float64 numpy BRDF (exact Schlick power-5 Fresnel, which the spherical-Gaussian form
+  approximates) on a precise G-buffer, against the final image.
+
+Errors: mean absolute, RMS, max, and NVIDIA FLIP (``flip-evaluator``) on tonemapped images. DIR gets
+``results.json``, ``table.csv``, ``table.md``, ``plot.png`` (error against time, Pareto front marked)
+and ``strip.png`` (every configuration beside the reference).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import itertools
+import json
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+from pydantic import Field
+
+from ._errors import Loc, UsageError
+from ._loader import display_path, validate_tree
+from ._model import Strict
+from ._yaml import load_yaml
+
+__all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front"]
+
+REFERENCES = ("config", "oracle-ao", "oracle-reflection", "brdf")
+PRECISE = ["gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
+AO_PIXELS = 20000
+
+
+class Study(Strict):
+    """A tradeoff study: a pipeline, a scene, the knobs to sweep, the reference(s) to measure against."""
+
+    description: str = ""
+    pipeline: str
+    scene: str
+    size: str = "1920x1080"
+    sweeps: dict[str, list[Any]] = Field(min_length=1, description="param (or 'pipeline') -> values")
+    set: list[str] = Field(default_factory=list, description="fixed overrides for every configuration")
+    references: list[str] = Field(min_length=1)
+    reference_set: list[str] = Field(default_factory=list, description="overrides of the 'config' reference")
+    passes: list[str] = Field(default_factory=list, description="passes whose GPU time is the effect's cost")
+    metric_aov: str | None = Field(default=None, description="the AOV the 'config' reference compares (default: the final image)")
+    frames: int = Field(default=30, ge=1)
+    warmup: int = Field(default=5, ge=0)
+
+
+def load_study(path: str) -> Study:
+    p = Path(path)
+    if not p.is_file():
+        from ._loader import ROOT
+
+        cand = ROOT / "benchmarks" / "studies" / f"{path}.yaml"
+        if cand.is_file():
+            p = cand
+    return validate_tree(Study, load_yaml(p, display_path(p)), display_path(p))
+
+
+def pareto_front(times: Sequence[float], errors: Sequence[float]) -> list[int]:
+    """Indices of configurations no other one beats in both time and error."""
+    idx = []
+    for i, (t, e) in enumerate(zip(times, errors)):
+        if not any((t2 <= t and e2 <= e) and (t2 < t or e2 < e) for t2, e2 in zip(times, errors)):
+            idx.append(i)
+    return sorted(idx, key=lambda i: times[i])
+
+
+def _fmt(v: Any) -> str:
+    return str(v).lower() if isinstance(v, bool) else str(v)
+
+
+def _configs(study: Study) -> list[dict[str, Any]]:
+    names = list(study.sweeps)
+    return [dict(zip(names, combo)) for combo in itertools.product(*(study.sweeps[n] for n in names))]
+
+
+def _render(pipeline: str, scene: Any, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str],
+            frames: int, warmup: int) -> dict[str, Any]:
+    from ._bench import run_bench
+    from ._render import prepare
+
+    job = prepare(pipeline, scene, size, overrides, list(aovs))
+    res = run_bench(pipeline, "", size, overrides, frames, warmup, job=job, capture=True)
+    res["job"] = job
+    return res
+
+
+def _ao_truth(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Converged ray-traced AO at a random subset of geometry pixels: (pixel indices, AO)."""
+    from ._generators import generate
+    from ._raytrace import RayScene, ssao_reference
+
+    geo = out.aovs["material"][1][..., 0] > 0
+    flat = np.flatnonzero(geo)
+    pick = np.sort(rng.choice(flat, min(AO_PIXELS, len(flat)), replace=False))
+    P = out.aovs["P"][1].reshape(-1, 3)[pick].astype(np.float64)
+    N = out.aovs["N"][1].reshape(-1, 3)[pick].astype(np.float64)
+    args = dict(job.plan.resources["ssao_kernel"].generator_args)
+    args.update(count=512, seed=12345)
+    kernel = generate("ssao_kernel", args)
+    rays = RayScene(job.scene)
+    radius = float(job.plan.params["ssao.radius"])
+    ao = np.empty(len(pick))
+    for i in range(0, len(pick), 2048):
+        rot = rng.normal(size=(min(2048, len(pick) - i), 3))
+        ao[i:i + 2048] = ssao_reference(rays, P[i:i + 2048], N[i:i + 2048], rot, kernel, radius)
+    return pick, ao
+
+
+def _brdf_truth(job: Any, out: Any) -> tuple[np.ndarray, np.ndarray]:
+    """The float64 BRDF (exact Schlick power 5) on the precise G-buffer: (mask, rgb)."""
+    from ._shading import lambert_radiance, pbr_radiance
+
+    a = {k: v[1].astype(np.float64) for k, v in out.aovs.items()}
+    mat = a["material"][..., 0].astype(int)
+    ref = np.zeros(a["P"].shape)
+    ref[mat == 0] = job.scene.background  # what the composition writes there
+    for mid in (1, 2):
+        m = mat == mid
+        if not m.any():
+            continue
+        if mid == 1:
+            rad = lambert_radiance(job.scene, a["P"][m], a["N"][m], a["albedo"][m])
+        else:
+            rad = pbr_radiance(job.scene, a["P"][m], a["N"][m], a["albedo"][m], a["roughness"][m][:, 0],
+                               a["metallic"][m][:, 0], fresnel="schlick_pow5")
+            rad = rad + a["emissive"][m]
+        ref[m] = rad
+    return mat > 0, ref
+
+
+def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
+    try:
+        import flip_evaluator as flip
+    except ImportError:
+        return None
+    from ._images import tonemap
+
+    a = tonemap(ref_rgb).astype(np.float32) / 255.0
+    b = tonemap(test_rgb).astype(np.float32) / 255.0
+    return float(flip.evaluate(a, b, "LDR", applyMagma=False)[1])
+
+
+def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int], None] | None = None,
+                 size: tuple[int, int] | None = None, frames: int | None = None) -> dict[str, Any]:
+    from ._cli import parse_size
+    from ._oracle import error_stats, reflection_oracle
+    from ._scene import load_scene
+
+    for r in study.references:
+        if r not in REFERENCES:
+            raise UsageError.at(Loc("--reference", 1, 1), f"unknown reference {r!r}; known: {', '.join(REFERENCES)}", "bad-reference")
+    wh = size or parse_size(study.size)
+    frames = frames or study.frames
+    scene = load_scene(study.scene)
+    rng = np.random.default_rng(2024)
+    configs = _configs(study)
+    total = len(configs) + 1
+    need = {"P", "N", "material", *([study.metric_aov] if study.metric_aov else [])}
+    if "oracle-ao" in study.references:
+        need |= {"ao"}
+    if "oracle-reflection" in study.references:
+        need |= {"albedo", "metallic", "roughness", "reflectivity", "reflection"}
+    if "brdf" in study.references:
+        need |= {"albedo", "metallic", "roughness", "emissive"}
+
+    def aovs_for(pipeline: str) -> list[str]:
+        from ._loader import load_pipeline
+
+        have = set(load_pipeline(pipeline).model.outputs.aovs)
+        return sorted(need & have)
+
+    # the references, from one precise render of the base configuration
+    if progress:
+        progress("reference", 0, total)
+    base_pipe = study.pipeline
+    # the oracles want a precise G-buffer; the 'config' reference is the user's high-quality setting as given
+    precise = [] if study.references == ["config"] else PRECISE
+    ref_run = _render(base_pipe, scene, wh, [*study.set, *precise, *study.reference_set], aovs_for(base_pipe), 1, 0)
+    ref_out, ref_job = ref_run["outputs"], ref_run["job"]
+    refs: dict[str, Any] = {}
+    if "oracle-ao" in study.references:
+        refs["oracle-ao"] = _ao_truth(ref_job, ref_out, rng)
+    if "oracle-reflection" in study.references:
+        refs["oracle-reflection"] = reflection_oracle(ref_job, ref_out)
+    if "brdf" in study.references:
+        refs["brdf"] = _brdf_truth(ref_job, ref_out)
+    if "config" in study.references:
+        refs["config"] = (ref_out.aovs[study.metric_aov][1] if study.metric_aov else ref_out.color[..., :3]).astype(np.float64)
+
+    rows: list[dict[str, Any]] = []
+    images: list[tuple[str, np.ndarray]] = []
+    for i, cfg in enumerate(configs):
+        label = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.items())
+        if progress:
+            progress(label, i + 1, total)
+        pipe = str(cfg.get("pipeline", base_pipe))
+        overrides = [*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline")]
+        run = _render(pipe, scene, wh, overrides, aovs_for(pipe), frames, study.warmup)
+        out = run["outputs"]
+        times = {p["name"]: p["gpu_ms"]["median"] for p in run["passes"]}
+        row: dict[str, Any] = {"config": cfg, "label": label, "pipeline": pipe,
+                               "frame_gpu_ms": run["frame_gpu_ms"]["median"],
+                               "effect_gpu_ms": sum(times.get(n, 0.0) for n in study.passes) if study.passes else run["frame_gpu_ms"]["median"],
+                               "passes_ms": times, "errors": {}}
+        for kind, ref in refs.items():
+            if kind == "oracle-ao":
+                pick, truth = ref
+                got = out.aovs["ao"][1][..., 0].reshape(-1)[pick]
+                e = error_stats(got, truth).as_dict()
+                img = out.aovs["ao"][1][..., 0]
+                e["flip"] = None
+            elif kind == "oracle-reflection":
+                mask = ref["mask"]
+                got = out.aovs["reflection"][1]
+                e = error_stats(got[mask], ref["reference"][mask]).as_dict()
+                e["flip"] = _flip(ref["reference"], got.astype(np.float64))
+            elif kind == "brdf":
+                mask, truth = ref
+                got = out.color[..., :3].astype(np.float64)
+                e = error_stats(got[mask], truth[mask]).as_dict()
+                e["flip"] = _flip(truth, got)
+            else:
+                got = (out.aovs[study.metric_aov][1] if study.metric_aov else out.color[..., :3]).astype(np.float64)
+                e = error_stats(got, ref).as_dict()
+                e["flip"] = _flip(ref, got) if got.shape[-1] == 3 else None
+            row["errors"][kind] = e
+        rows.append(row)
+        images.append((label, _preview(study, out)))
+    result = {"study": study.model_dump(), "size": list(wh), "frames": frames, "rows": rows,
+              "device": ref_run["device"], "date": ref_run["date"]}
+    for kind in refs:
+        front = pareto_front([r["effect_gpu_ms"] for r in rows], [r["errors"][kind]["mae"] for r in rows])
+        result.setdefault("pareto", {})[kind] = [rows[i]["label"] for i in front]
+    _write(result, out_dir, images, _preview(study, ref_out, reference=True), refs)
+    return result
+
+
+def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
+    from ._images import tonemap
+
+    if "oracle-ao" in study.references and "ao" in out.aovs:
+        ao = np.clip(out.aovs["ao"][1][..., 0], 0, 1)
+        return (np.repeat(ao[..., None], 3, axis=2) * 255 + 0.5).astype(np.uint8)
+    if "oracle-reflection" in study.references and "reflection" in out.aovs and not reference:
+        return tonemap(out.aovs["reflection"][1].astype(np.float64) * 4.0)
+    return tonemap(out.color[..., :3])
+
+
+def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndarray]], ref_img: np.ndarray,
+           refs: dict[str, Any]) -> None:
+    from ._images import atomic_path, write_png
+
+    d = Path(out_dir)
+    d.mkdir(parents=True, exist_ok=True)
+    rows = result["rows"]
+    kinds = list(refs)
+    # JSON (without the big arrays)
+    with atomic_path(d / "results.json") as tmp:
+        tmp.write_text(json.dumps(result, indent=2, default=str))
+    # CSV
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    keys = list(rows[0]["config"]) if rows else []
+    w.writerow([*keys, "effect_gpu_ms", "frame_gpu_ms", *(f"{k}_{m}" for k in kinds for m in ("mae", "rms", "max", "flip"))])
+    for r in rows:
+        w.writerow([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.4f}", f"{r['frame_gpu_ms']:.4f}",
+                    *(("" if r["errors"][k][m] is None else f"{r['errors'][k][m]:.6g}") for k in kinds for m in ("mae", "rms", "max", "flip"))])
+    with atomic_path(d / "table.csv") as tmp:
+        tmp.write_text(buf.getvalue())
+    # Markdown
+    study = result["study"]
+    dev = result["device"]
+    lines = [f"# {Path(out_dir).name}: {study['description']}", "",
+             f"`{study['pipeline']}` on `{study['scene']}` at {result['size'][0]}x{result['size'][1]}, "
+             f"median of {result['frames']} frames, {dev.get('renderer')} ({result['date']}).", "",
+             "| " + " | ".join([*keys, "effect GPU ms", "frame GPU ms", *(f"{k} MAE" for k in kinds), *(f"{k} FLIP" for k in kinds), "Pareto"]) + " |",
+             "| " + " | ".join(["---"] * (len(keys) + 2 + 2 * len(kinds) + 1)) + " |"]
+    for r in rows:
+        on = [k for k in kinds if r["label"] in result["pareto"][k]]
+        flips = [("" if r["errors"][k]["flip"] is None else f"{r['errors'][k]['flip']:.4f}") for k in kinds]
+        lines.append("| " + " | ".join([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.3f}", f"{r['frame_gpu_ms']:.3f}",
+                                         *(f"{r['errors'][k]['mae']:.5f}" for k in kinds), *flips, "★" if on else ""]) + " |")
+    lines += ["", "![error against time](plot.png)", "", "![configurations beside the reference](strip.png)", ""]
+    with atomic_path(d / "table.md") as tmp:
+        tmp.write_text("\n".join(lines))
+    _plot(result, kinds, d / "plot.png")
+    write_png(d / "strip.png", _strip(images, ref_img))
+
+
+def _plot(result: dict[str, Any], kinds: list[str], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ._images import atomic_path
+
+    rows = result["rows"]
+    fig, axes = plt.subplots(1, len(kinds), figsize=(6.4 * len(kinds), 4.8), squeeze=False)
+    for ax, kind in zip(axes[0], kinds):
+        t = [r["effect_gpu_ms"] for r in rows]
+        e = [r["errors"][kind]["mae"] for r in rows]
+        ax.scatter(t, e, color="#3060c0", zorder=3)
+        for r, ti, ei in zip(rows, t, e):
+            short = "/".join(_fmt(v) for v in r["config"].values())
+            ax.annotate(short, (ti, ei), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        front = pareto_front(t, e)
+        ax.plot([t[i] for i in front], [e[i] for i in front], color="#d04020", lw=1.5, zorder=2, label="Pareto front")
+        ax.set_xlabel("GPU time of the effect (ms, median)")
+        ax.set_ylabel(f"mean absolute error vs {kind}")
+        ax.set_title(f"{result['study']['scene']}: {kind}  (labels: {' / '.join(rows[0]['config']) if rows else ''})", fontsize=9)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"{result['study']['description']} ({result['device'].get('renderer')})", fontsize=9)
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+
+
+def _strip(images: list[tuple[str, np.ndarray]], ref_img: np.ndarray) -> np.ndarray:
+    from PIL import Image, ImageDraw, ImageFont
+
+    tiles = [("reference", ref_img), *images]
+    h, w = ref_img.shape[:2]
+    scale = min(1.0, 240 / max(w, 1))
+    tw, th = max(1, int(w * scale)), max(1, int(h * scale))
+    cols = min(len(tiles), 6)
+    rows = (len(tiles) + cols - 1) // cols
+    sheet = Image.new("RGB", (cols * tw, rows * (th + 18)), (24, 24, 24))
+    draw = ImageDraw.Draw(sheet)
+    try:
+        font = ImageFont.load_default(size=10)
+    except TypeError:
+        font = ImageFont.load_default()
+    for i, (label, img) in enumerate(tiles):
+        r, c = divmod(i, cols)
+        sheet.paste(Image.fromarray(img).resize((tw, th), Image.BILINEAR), (c * tw, r * (th + 18)))
+        draw.text((c * tw + 3, r * (th + 18) + th + 3), label[:48], fill=(230, 230, 230), font=font)
+    return np.asarray(sheet)

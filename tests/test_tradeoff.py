@@ -1,0 +1,66 @@
+"""rgraph tradeoff: the studies run small on llvmpipe; tables have their shape; error falls as quality rises."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+
+from conftest import run_cli
+from rgraph._tradeoff import load_study, pareto_front, run_tradeoff
+
+
+def _rows(res, **cfg):
+    return next(r for r in res["rows"] if all(r["config"][k] == v for k, v in cfg.items()))
+
+
+def test_pareto_front() -> None:
+    assert pareto_front([1, 2, 3, 4], [4, 1, 2, 0.5]) == [0, 1, 3]
+
+
+def test_ssao_samples_and_blur_study(tmp_path) -> None:
+    res = run_tradeoff(load_study("ssao_samples_blur"), str(tmp_path), size=(96, 72), frames=1)
+    assert len(res["rows"]) == 15
+    for f in ("table.md", "table.csv", "results.json", "plot.png", "strip.png"):
+        assert (tmp_path / f).stat().st_size > 0
+    with open(tmp_path / "table.csv") as fh:
+        table = list(csv.reader(fh))
+    assert table[0][:4] == ["ssao.samples", "ssao.blur_size", "effect_gpu_ms", "frame_gpu_ms"] and len(table) == 16
+    cfg = lambda s, b: _rows(res, **{"ssao.samples": s, "ssao.blur_size": b})["errors"]["config"]["mae"]
+    # against SSAO's own converged setting, more samples and more blur cut the error
+    assert cfg(128, 4) < 1e-3 < cfg(64, 4) < cfg(8, 4) < cfg(8, 1)
+    # and against the ray-traced truth, the best setting beats the cheapest
+    ora = lambda s, b: _rows(res, **{"ssao.samples": s, "ssao.blur_size": b})["errors"]["oracle-ao"]["mae"]
+    assert ora(128, 1) < ora(8, 1)
+    assert all(r["effect_gpu_ms"] > 0 for r in res["rows"])
+    assert json.loads((tmp_path / "results.json").read_text())["pareto"]["config"]
+
+
+def test_ssr_steps_study(tmp_path) -> None:
+    res = run_tradeoff(load_study("ssr_steps"), str(tmp_path), size=(96, 54), frames=1)
+    assert len(res["rows"]) == 15
+    e = lambda s, r: _rows(res, **{"ssr.steps": s, "ssr.refine": r})["errors"]["oracle-reflection"]["mae"]
+    assert e(128, 6) < e(8, 0)
+    assert e(64, 6) <= e(64, 0) * 1.05
+
+
+def test_fresnel_study(tmp_path) -> None:
+    res = run_tradeoff(load_study("fresnel"), str(tmp_path), size=(96, 72), frames=1)
+    sg = _rows(res, **{"pbr.fresnel": "spherical_gaussian"})["errors"]["brdf"]
+    pw = _rows(res, **{"pbr.fresnel": "schlick_pow5"})["errors"]["brdf"]
+    assert pw["mae"] < sg["mae"] / 10 and 1e-6 < sg["mae"] < 1e-2  # the exact power is the reference; the fit is close, not equal
+    assert sg["flip"] is not None and sg["flip"] < 0.05
+
+
+def test_cli_with_explicit_sweep(tmp_path) -> None:
+    res = run_cli("tradeoff", "ssao_compute", "corner", "--sweep", "ssao.samples=8,32", "--reference", "config",
+                  "--reference-set", "ssao.samples=128", "--size", "64x48", "--frames", "1", "--out", str(tmp_path))
+    assert res.exit_code == 0, res.stderr
+    assert "ssao.samples=8" in res.stdout and "config: MAE" in res.stdout
+    assert (tmp_path / "plot.png").exists()
+
+
+def test_cli_usage_errors() -> None:
+    res = run_cli("tradeoff", "ssao", "corner")
+    assert res.exit_code == 2 and "give PIPELINE SCENE --sweep" in res.stderr
