@@ -44,13 +44,16 @@ passes:
     fragment: gbuffer_lambert.frag
     draw: scene
     buffers: {Frame: frame}
+    # Only position (w = 0 marks background for the screen passes) and the material id (0) need
+    # clearing; everything else is read only where there is geometry. Clears are not free on a GPU
+    # with few ROPs. (A texture read back as an AOV is cleared anyway: see the README.)
     color:
       - {target: gbuf_position, load: clear}
-      - {target: gbuf_normal, load: clear}
-      - {target: gbuf_albedo, load: clear}
-      - {target: gbuf_emissive, load: clear}
+      - {target: gbuf_normal, load: dont_care}
+      - {target: gbuf_albedo, load: dont_care}
+      - {target: gbuf_emissive, load: dont_care}
       - {target: gbuf_material, load: clear}
-      - {target: gbuf_reflect, load: clear}
+      - {target: gbuf_reflect, load: dont_care}
     depth: {target: depth, load: clear, clear: 1.0, compare: less, write: true}
     cull: back
 

@@ -261,12 +261,22 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
 @click.option("--json", "json_path", default=None, help="also write the results as JSON")
 @click.option("--suite", "suite_path", default=None, help="run every benchmark of a suite file instead")
 @click.option("--markdown", "md_path", default=None, help="with --suite: also write a Markdown table")
+@click.option("--scaling", "scaling_dir", default=None, help="measure scaling (resolution, SSAO samples, objects) into DIR")
+@click.option("--small", is_flag=True, help="with --scaling: fewer, smaller steps (CI)")
 @guarded
 def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
-          json_path: str | None, suite_path: str | None, md_path: str | None) -> None:
+          json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None, small: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
     from ._bench import bench_table, run_bench
     from ._images import atomic_path
+
+    if scaling_dir is not None:
+        from ._scaling import run_scaling, write_scaling
+
+        res = run_scaling(pipeline or "full", scene or "default", frames, warmup, lambda t: click.echo(t, err=True), small)
+        write_scaling(res, scaling_dir)
+        click.echo(f"wrote {scaling_dir}/scaling.md, scaling.json, scaling.png")
+        return
 
     if frames < 1 or warmup < 0:
         raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1 and --warmup >= 0", "bad-count")

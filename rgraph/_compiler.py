@@ -897,8 +897,12 @@ def compile_plan(
                 else:
                     diags.error(a.loc, f"pass {p.name!r} loads {a.resource!r} but no earlier pass writes it", "read-before-write")
             else:
-                a.load, a.promoted = "clear", True
-                p.notes.append(f"load of {a.resource!r} promoted to clear: its earlier writers ({', '.join(w.name for w in earlier)}) are culled")
+                # do what the culled first writer did: clear, or leave undefined (dont_care)
+                first = next((b for b in earlier[0].color + ([earlier[0].depth] if earlier[0].depth else [])
+                              if b.resource == a.resource), None)
+                a.load = first.load if first is not None and first.load in ("clear", "dont_care") else "clear"
+                a.promoted = True
+                p.notes.append(f"load of {a.resource!r} becomes {a.load}: its earlier writers ({', '.join(w.name for w in earlier)}) are culled")
 
     if not any(color_out in p.writes() for p in final):
         diags.error(out_loc, f"no live pass writes the output {color_out!r}", "missing-producer")
@@ -912,6 +916,15 @@ def compile_plan(
     diags.raise_errors()
 
     dropped = _drop_unread_trailing_attachments(final, {color_out, *(a.texture for a in aov_list)})
+    # what is read back must be defined everywhere: a raster pass leaves pixels it does not cover as they were
+    readback = {color_out, *(a.texture for a in aov_list if a.constant is None)}
+    for p in final:
+        if p.kind != "raster":
+            continue
+        for a in p.color:
+            if a.load == "dont_care" and a.resource in readback:
+                a.load = "clear"
+                p.notes.append(f"{a.resource!r} is read back: its dont_care load becomes a clear")
     for i, p in enumerate(final):
         p.index = i
         _add_has_defines(p)

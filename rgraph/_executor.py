@@ -185,6 +185,7 @@ class Executor:
         self.textures: dict[str, Any] = {}
         self.buffers: dict[str, Any] = {}
         self._steps: list[_Step] = []
+        self.draw_calls: dict[str, int] = {}  # GL draw/dispatch calls each pass makes per frame
         self._closed = False
         try:
             self.ctx.clear_errors() if hasattr(self.ctx, "clear_errors") else None
@@ -407,6 +408,7 @@ class Executor:
                 bind_descriptors()
                 prog.run(gx, gy, gz)
 
+            self.draw_calls[p.name] = 1
             return _Step(p.name, p.kind, run, barrier_bits, query, False)
 
         color_tex = [self.textures[a.resource] for a in p.color]
@@ -454,9 +456,11 @@ class Executor:
                 begin()
                 vao.render(moderngl.TRIANGLES, vertices=3)
 
+            self.draw_calls[p.name] = 1
             return _Step(p.name, p.kind, run, barrier_bits, query, False)
 
         draws = self._scene_draws(p, prog, members)
+        self.draw_calls[p.name] = len(draws)
 
         def run() -> None:
             begin()

@@ -10,6 +10,6 @@ lights:
   - {type: directional, direction: [0.3, -0.5, -1.0], color: [1.0, 1.0, 1.0], intensity: 1.0}
 objects:
   - name: spheres
-    shape: {type: sphere, radius: 0.6, subdivisions: 4}
+    shape: {type: sphere, radius: 0.6, subdivisions: 3}
     grid: {counts: [7, 7], spacing: [1.45, 1.45], axes: xy}
     material: {model: pbr, albedo: [0.95, 0.64, 0.54], roughness: "${u}", metallic: "${1 - v}"}

@@ -59,8 +59,14 @@ def test_pbr_pass_is_culled_without_pbr_materials() -> None:
     assert job.plan.pass_named("composition").defines["MATERIAL_PBR_ENABLED"] is False
     spheres = prepare("pbr", "pbr_spheres", (64, 36))
     assert [p.name for p in spheres.plan.passes] == ["gbuffer_pbr", "composition"]
-    # the Lambert pass is culled, so the PBR pass's loads become clears
-    assert all(a.load == "clear" and a.promoted for a in spheres.plan.pass_named("gbuffer_pbr").color)
+    # the Lambert pass is culled, so the PBR pass's loads do what it would have done: clear or dont_care
+    loads = {a.resource: a.load for a in spheres.plan.pass_named("gbuffer_pbr").color}
+    assert all(a.promoted for a in spheres.plan.pass_named("gbuffer_pbr").color)
+    assert loads == {"gbuf_position": "clear", "gbuf_normal": "dont_care", "gbuf_albedo": "dont_care",
+                     "gbuf_emissive": "dont_care", "gbuf_material": "clear"}
+    # ... except what is read back as an AOV, which must be defined on the background too
+    with_aov = prepare("pbr", "pbr_spheres", (64, 36), aovs=["albedo"]).plan.pass_named("gbuffer_pbr")
+    assert {a.resource: a.load for a in with_aov.color}["gbuf_albedo"] == "clear"
 
 
 def test_mixed_scene_runs_both_gbuffer_passes(tmp_path) -> None:

@@ -170,3 +170,16 @@ def test_golden_ssr_mirror(tmp_path) -> None:
     cmp = run_cli("compare", "tests/golden/ssr_mirror.exr", str(out), "--channels", "R,G,B,A,reflection.R,reflection.G,reflection.B",
                   "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
     assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+
+
+def test_full_pipeline_compute_composition_matches_the_fragment_pipelines(tmp_path) -> None:
+    pairs = [("full", "mirror", ["ssao.enabled=false"], "ssr"), ("full", "default", [], "ssao_compute")]
+    for full, scene, sets, other in pairs:
+        a, b = tmp_path / "a.exr", tmp_path / "b.exr"
+        extra = [x for s in sets for x in ("--set", s)]
+        assert run_cli("render", full, scene, "-o", str(a), "--size", "160x90", "-q", *extra).exit_code == 0
+        assert run_cli("render", other, scene, "-o", str(b), "--size", "160x90", "-q").exit_code == 0
+        assert run_cli("compare", str(b), str(a), "--max-abs", "1e-4").exit_code == 0
+    plan = prepare("full", "mirror", (64, 36)).plan
+    assert plan.pass_named("composition").kind == "compute" and plan.pass_named("ssr_apply").kind == "compute"
+    assert plan.pass_named("ssr_apply").barriers == ["shader_image_access", "texture_fetch"]

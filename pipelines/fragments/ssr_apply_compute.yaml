@@ -1,0 +1,11 @@
+# Fragment: SSR's apply pass as compute, adding the reflections in place with image load/store.
+passes:
+  ssr_apply:
+    kind: compute
+    fragment: null
+    color: null
+    blend: null
+    compute: ssr_apply.comp
+    defines: {HDR_IMAGE_FORMAT: "${hdr_format}"}
+    images: {u_lit: {image: hdr, access: read_write}}
+    dispatch: {over: hdr, local_size: [8, 8]}

@@ -1,0 +1,84 @@
+#ifndef RGRAPH_COMPOSITION_GLSL
+#define RGRAPH_COMPOSITION_GLSL
+// Deferred composition, shared by composition.frag and composition.comp: reads the G-buffer,
+// branches on the material id, sums the lights. Optional inputs (HAS_U_AO, HAS_U_VISIBILITY, ...)
+// exist only when their producer runs.
+#include "lib/frame.glsl"
+#ifdef HAS_U_VISIBILITY
+// DSSAO: each light is weighted by the visibility of its direction (2-band SH per pixel)
+#include "lib/sh.glsl"
+uniform sampler2D u_visibility;
+uniform sampler2D u_bounce;
+vec4 g_visibility = vec4(1.0, 0.0, 0.0, 0.0);
+#define LIGHT_VISIBILITY(L) sh_visibility(g_visibility, N, L)
+#endif
+#include "lib/lighting.glsl"
+#if MATERIAL_PBR_ENABLED
+#include "lib/brdf.glsl"
+#endif
+
+uniform sampler2D u_position;
+uniform sampler2D u_normal;
+uniform sampler2D u_albedo;
+uniform sampler2D u_emissive;
+uniform usampler2D u_material;
+#ifdef HAS_U_AO
+uniform sampler2D u_ao;
+#include "lib/upsample.glsl"
+#endif
+#ifdef HAS_U_REFLECTION
+uniform sampler2D u_reflection;
+#endif
+
+vec4 compose(ivec2 px) {
+    uint material = texelFetch(u_material, px, 0).r;
+    if (material == 0u) return vec4(u_background.rgb, 0.0);
+    vec4 pos = texelFetch(u_position, px, 0);
+    vec4 nr = texelFetch(u_normal, px, 0);
+    vec4 am = texelFetch(u_albedo, px, 0);
+    vec4 em = texelFetch(u_emissive, px, 0);
+    vec3 P = pos.xyz;
+    vec3 N = nr.xyz * inversesqrt(max(dot(nr.xyz, nr.xyz), 1e-12));
+    vec3 albedo = am.rgb;
+
+#ifdef HAS_U_VISIBILITY
+    g_visibility = texelFetch(u_visibility, px, 0);
+#endif
+    vec3 direct;
+    vec3 ambient;
+#if MATERIAL_PBR_ENABLED
+    if (material == uint(MATERIAL_PBR)) {
+        direct = pbr_direct(P, N, albedo, nr.w, am.a);
+        ambient = pbr_ambient(P, N, albedo, nr.w, am.a) * u_ambient.rgb;
+    } else
+#endif
+    {
+        direct = lambert_direct(P, N, albedo);
+        ambient = albedo * u_ambient.rgb;
+    }
+    ambient *= em.a;   // the material's own occlusion texture
+
+    float ao = 1.0;
+#ifdef HAS_U_AO
+    ao = ao_upsample(u_ao, u_position, px, pos.w);
+#endif
+#ifdef HAS_U_VISIBILITY
+    // directional occlusion already weighted each light; the mean visibility occludes the ambient,
+    // and occluders send one diffuse bounce
+    vec3 color = direct + ambient * g_visibility.x;
+    color += albedo * (1.0 - am.a) * (1.0 / PI) * max(texelFetch(u_bounce, px, 0).rgb, vec3(0.0)) * DSSAO_BOUNCE;
+#elif AO_AMBIENT_ONLY
+    vec3 color = direct + ambient * ao;
+#else
+    // As the practice asks: the occlusion multiplies the result of the lights.
+    vec3 color = (direct + ambient) * ao;
+#endif
+#ifdef HAS_U_REFLECTION
+    color += texelFetch(u_reflection, px, 0).rgb;
+#endif
+    color += em.rgb;
+    color = clamp(color, vec3(0.0), vec3(HDR_MAX));
+    if (any(isnan(color))) color = vec3(0.0);
+    return vec4(color, 1.0);
+}
+#endif

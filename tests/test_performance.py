@@ -1,0 +1,53 @@
+"""Performance in relative terms (CI never asserts absolute timings): no per-frame allocation, draw calls
+that do not grow with the object count, cheaper options being cheaper on the same device."""
+
+from __future__ import annotations
+
+import gc
+import tracemalloc
+
+from rgraph._bench import run_bench
+from rgraph._executor import live_object_count
+from rgraph._render import prepare
+
+
+def test_frames_allocate_nothing() -> None:
+    job = prepare("full", "mirror", (64, 36))
+    with job.executor() as ex:
+        for _ in range(5):
+            ex.run_frame()
+        ex.finish()
+        objects = live_object_count()
+        gc.collect()
+        tracemalloc.start()
+        before = tracemalloc.take_snapshot()
+        for _ in range(200):
+            ex.run_frame()
+        ex.finish()
+        gc.collect()
+        after = tracemalloc.take_snapshot()
+        tracemalloc.stop()
+        grown = sum(s.size_diff for s in after.compare_to(before, "filename") if s.size_diff > 0)
+        assert grown < 16 * 1024, grown  # 200 frames: nothing retained
+        assert live_object_count() == objects  # and no GL object created
+
+
+def test_draw_calls_do_not_grow_with_objects() -> None:
+    for scene, n in (("many_objects_100", 100), ("many_objects", 1000)):
+        job = prepare("full", scene, (32, 18))
+        assert len(job.scene.objects) == n
+        with job.executor() as ex:
+            # one indirect multi-draw per material texture set, whatever the object count
+            assert ex.draw_calls["gbuffer_lambert"] == 1 and ex.draw_calls["gbuffer_pbr"] == 1
+            assert ex.draw_calls["depth_prepass"] == 1  # untextured materials share one texture set
+
+
+def test_cheaper_options_are_cheaper_on_the_same_device() -> None:
+    full = run_bench("ssao_compute", "corner", (320, 240), frames=3, warmup=1)
+    half = run_bench("ssao_compute", "corner", (320, 240), ["ssao.scale=0.5"], frames=3, warmup=1)
+    # llvmpipe runs compute synchronously, so compare the whole frame's wall time
+    assert half["frame_wall_ms"]["median"] < full["frame_wall_ms"]["median"]
+    pre = run_bench("deferred_prepass", "overdraw", (160, 90), frames=1, warmup=0)
+    plain = run_bench("deferred", "overdraw", (160, 90), frames=1, warmup=0)
+    g = lambda r: next(p for p in r["passes"] if p["name"] == "gbuffer_lambert")["fragments"]
+    assert g(pre) * 5 < g(plain)
