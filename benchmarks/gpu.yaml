@@ -41,3 +41,8 @@ runs:
   - {name: full_many_objects_1000, pipeline: full, scene: many_objects, size: 1920x1080}
   # G-buffer precision and its cost
   - {name: deferred_default_pos16, pipeline: deferred, scene: default, size: 1920x1080, set: [gbuffer.position_format=rgba16f]}
+  - {name: full_default_4k, pipeline: full, scene: default, size: 3840x2160}
+  - {name: full_default_4k_half_ao, pipeline: full, scene: default, size: 3840x2160, set: [ssao.scale=0.5]}
+  - {name: full_mirror_4k_half_ao, pipeline: full, scene: mirror, size: 3840x2160, set: [ssao.scale=0.5]}
+  - {name: full_default_half_ao, pipeline: full, scene: default, size: 1920x1080, set: [ssao.scale=0.5]}
+  - {name: full_default_pos16, pipeline: full, scene: default, size: 1920x1080, set: [gbuffer.position_format=rgba16f]}
