@@ -12,9 +12,9 @@ params:
     description: format of the lit image; rgba16f values are clamped below 65504
   gbuffer.position_format:
     type: enum
-    choices: [rgba16f, rgba32f]
-    default: rgba32f
-    description: view-space position + linear depth
+    choices: [r32f, rgba16f, rgba32f]
+    default: r32f
+    description: "r32f: linear depth only, position rebuilt from it (4 B/px); rgba: view-space position + depth"
   gbuffer.normal_format:
     type: enum
     choices: [rgba16f, rgba32f]
@@ -35,6 +35,7 @@ resources:
   gbuf_reflect: {type: texture, format: r8, description: "SSR reflectivity; dropped (never allocated) when nothing reads it"}
   depth: {type: texture, format: depth32f}
   hdr: {type: texture, format: "${hdr_format}"}
+  position_aov: {type: texture, format: rgba32f, description: "view-space P + depth at any position format (AOV only)"}
 
 passes:
   gbuffer_lambert:
@@ -75,11 +76,19 @@ passes:
     color:
       - {target: hdr, load: dont_care}
 
+  aov_position:
+    kind: fullscreen
+    description: "AOV only, culled unless --aov P or Z: view-space position and depth, unpacked."
+    fragment: aov_position.frag
+    buffers: {Frame: frame}
+    samplers: {u_position: gbuf_position}
+    color: [{target: position_aov, load: dont_care}]
+
 outputs:
   color: hdr
   aovs:
-    P: {texture: gbuf_position, select: rgb, channels: [X, Y, Z], description: view-space position}
-    Z: {texture: gbuf_position, select: a, description: linear view depth (0 on background)}
+    P: {texture: position_aov, select: rgb, channels: [X, Y, Z], description: view-space position}
+    Z: {texture: position_aov, select: a, description: linear view depth (0 on background)}
     N: {texture: gbuf_normal, select: rgb, channels: [X, Y, Z], description: view-space normal}
     albedo: {texture: gbuf_albedo, select: rgb}
     emissive: {texture: gbuf_emissive, select: rgb}

@@ -927,7 +927,7 @@ def compile_plan(
                 p.notes.append(f"{a.resource!r} is read back: its dont_care load becomes a clear")
     for i, p in enumerate(final):
         p.index = i
-        _add_has_defines(p)
+        _add_has_defines(p, resources)
 
     # store: dont_care followed by a read is a lost result
     for i, p in enumerate(final):
@@ -1011,10 +1011,20 @@ def global_defines() -> dict[str, Any]:
     return out
 
 
-def _add_has_defines(p: PlannedPass) -> None:
-    """``HAS_<BINDING>`` for every bound input, so shaders can adapt to optional inputs."""
+def _add_has_defines(p: PlannedPass, resources: dict[str, PlannedResource]) -> None:
+    """Defines that let shaders adapt to their bindings: ``HAS_<BINDING>`` for every bound input,
+    ``<SAMPLER>_COMPONENTS`` from each sampled texture's format and ``OUT<i>_COMPONENTS`` for each
+    colour attachment (so one G-buffer shader can write, and its readers read, a packed target)."""
     for b in p.samplers + p.buffers:
         p.defines.setdefault(f"HAS_{b.name.upper()}", 1)
+    for b in p.samplers:
+        fmt = resources[b.resource].format
+        if fmt is not None:
+            p.defines.setdefault(f"{b.name.upper()}_COMPONENTS", FORMATS[fmt].components)
+    for i, a in enumerate(p.color):
+        fmt = resources[a.resource].format
+        if fmt is not None:
+            p.defines.setdefault(f"OUT{i}_COMPONENTS", FORMATS[fmt].components)
     for k, v in global_defines().items():
         p.defines.setdefault(k, v)
 

@@ -4,12 +4,13 @@
 #include "lib/frame.glsl"
 #include "lib/lighting.glsl"
 uniform sampler2D u_position;
+#include "lib/gbuffer_position.glsl"
 uniform sampler2D u_normal;
 uniform sampler2D u_albedo;
 layout(location = 0) out vec4 o_direct;
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
-    vec4 pos = texelFetch(u_position, px, 0);
+    vec4 pos = load_position(u_position, px);
     o_direct = vec4(0.0);
     if (!(pos.w > 0.0)) return;
     vec3 n = texelFetch(u_normal, px, 0).xyz;

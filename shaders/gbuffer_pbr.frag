@@ -55,7 +55,7 @@ void main() {
         vec3 t = texture(u_tex_normal, v_uv).xyz * 2.0 - 1.0;
         n = perturb_normal(n, v_view_pos, v_uv, t);
     }
-    o_position = vec4(v_view_pos, -v_view_pos.z);
+    o_position = gbuffer_position_value(v_view_pos);
     o_normal = vec4(n, clamp(roughness, 0.0, 1.0));
     o_albedo = vec4(clamp(albedo, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
     o_emissive = vec4(max(emissive, vec3(0.0)), clamp(occlusion, 0.0, 1.0));

@@ -102,7 +102,7 @@ def test_damaged_helmet_shows_its_textures(tmp_path) -> None:
         f"objects:\n  - {{mesh: {path}}}\n"
     )
     job, out = render(str(scene), (256, 256), aovs=AOVS)
-    assert [p.name for p in job.plan.passes] == ["gbuffer_pbr", "composition"]
+    assert [p.name for p in job.plan.passes][:2] == ["gbuffer_pbr", "composition"]
     geo = out.aovs["material"][1][..., 0] == 2
     assert geo.mean() > 0.3
     m = job.scene.materials[0]

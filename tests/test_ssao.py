@@ -38,7 +38,8 @@ def test_open_plane_facing_the_camera_is_unoccluded(tmp_path) -> None:
         "  - {shape: {type: sphere, radius: 0.2}, material: m, transform: {translate: [1.3, 0.9, 0.3]}}\n"
     )
     job, out = render("ssao", str(scene), (240, 180))
-    assert [p.name for p in job.plan.passes][:4] == ["depth_prepass", "gbuffer_lambert", "ssao", "ssao_blur"]
+    names = [p.name for p in job.plan.passes]
+    assert [n for n in names if n != "aov_position"][:4] == ["depth_prepass", "gbuffer_lambert", "ssao", "ssao_blur"]
     W = world(job, out)
     plane = (np.abs(W[..., 2]) < 1e-3) & (np.linalg.norm(W - [1.3, 0.9, 0.0], axis=2) > 0.9)
     assert plane.sum() > 20000

@@ -18,6 +18,7 @@ vec4 g_visibility = vec4(1.0, 0.0, 0.0, 0.0);
 #endif
 
 uniform sampler2D u_position;
+#include "lib/gbuffer_position.glsl"
 uniform sampler2D u_normal;
 uniform sampler2D u_albedo;
 uniform sampler2D u_emissive;
@@ -33,7 +34,7 @@ uniform sampler2D u_reflection;
 vec4 compose(ivec2 px) {
     uint material = texelFetch(u_material, px, 0).r;
     if (material == 0u) return vec4(u_background.rgb, 0.0);
-    vec4 pos = texelFetch(u_position, px, 0);
+    vec4 pos = load_position(u_position, px);
     vec4 nr = texelFetch(u_normal, px, 0);
     vec4 am = texelFetch(u_albedo, px, 0);
     vec4 em = texelFetch(u_emissive, px, 0);

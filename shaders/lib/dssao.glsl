@@ -32,7 +32,7 @@ void dssao_at(ivec2 px, out vec4 vis, out vec3 bounce) {
         mean += 1.0 - occ;
         band1 += (1.0 - occ) * w.yzx;
         if (occ > 0.0) {
-            vec3 Q = texelFetch(u_position, hit, 0).xyz;
+            vec3 Q = load_position(u_position, hit).xyz;
             vec3 NQ = safe_unit(texelFetch(u_normal, hit, 0).xyz, -w);
             vec3 Lq = max(texelFetch(u_direct, hit, 0).rgb, vec3(0.0));
             vec3 d = P - Q;

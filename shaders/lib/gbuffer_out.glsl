@@ -1,10 +1,20 @@
 // G-buffer outputs shared by every material's G-buffer pass (see pipelines/deferred.yaml).
-layout(location = 0) out vec4 o_position;   // view-space position, w = linear depth (-z)
+layout(location = 0) out vec4 o_position;   // linear depth (-z) alone, or view-space position + depth
 layout(location = 1) out vec4 o_normal;     // view-space unit normal, w = roughness
 layout(location = 2) out vec4 o_albedo;     // albedo, a = metallic
 layout(location = 3) out vec4 o_emissive;   // emissive rgb, a = material occlusion
 layout(location = 4) out uint o_material;   // material id (0 = background)
 layout(location = 5) out float o_reflectivity;  // SSR weight (a trailing target: dropped when unread)
+
+// The position target: the linear depth alone in a one-channel target (OUT0_COMPONENTS == 1),
+// (P.xyz, depth) in a four-channel one.
+vec4 gbuffer_position_value(vec3 view_pos) {
+#if OUT0_COMPONENTS == 1
+    return vec4(-view_pos.z);
+#else
+    return vec4(view_pos, -view_pos.z);
+#endif
+}
 
 // A unit normal that faces the viewer: back faces (and degenerate normals) are fixed here,
 // before they reach the G-buffer, so lighting never sees n.v < 0 from a flipped normal.

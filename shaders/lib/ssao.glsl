@@ -7,6 +7,7 @@
 #ifndef RGRAPH_SSAO_GLSL
 #define RGRAPH_SSAO_GLSL
 #include "lib/frame.glsl"
+#include "lib/gbuffer_position.glsl"
 
 uniform sampler2D u_position;   // view-space P, w = linear depth (0 = background)
 uniform sampler2D u_normal;     // view-space N
@@ -26,7 +27,7 @@ vec3 safe_unit(vec3 v, vec3 fallback) {
 
 // The receiver: false on background. TBN takes the kernel (z up) to view space around N.
 bool ssao_frame(ivec2 px, out vec3 P, out vec3 N, out mat3 TBN) {
-    vec4 pos = texelFetch(u_position, px, 0);
+    vec4 pos = load_position(u_position, px);
     P = pos.xyz;
     N = vec3(0.0, 0.0, 1.0);
     TBN = mat3(1.0);
@@ -52,10 +53,11 @@ float ssao_sample(int i, vec3 P, mat3 TBN, out vec3 S, out ivec2 hit) {
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return 0.0;  // off screen
     vec2 size = vec2(textureSize(u_position, 0));
     hit = ivec2(uv * size);
-    vec4 scene = texelFetch(u_position, hit, 0);
-    if (!(scene.w > 0.0)) return 0.0;                      // background never occludes
-    float range = smoothstep(0.0, 1.0, SSAO_RADIUS / max(abs(P.z - scene.z), 1e-6));
-    return (scene.z >= S.z + SSAO_BIAS ? 1.0 : 0.0) * range;
+    float depth = load_depth(u_position, hit);
+    if (!(depth > 0.0)) return 0.0;                        // background never occludes
+    float scene_z = -depth;
+    float range = smoothstep(0.0, 1.0, SSAO_RADIUS / max(abs(P.z - scene_z), 1e-6));
+    return (scene_z >= S.z + SSAO_BIAS ? 1.0 : 0.0) * range;
 }
 
 float ssao_at(ivec2 px) {

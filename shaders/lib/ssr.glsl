@@ -8,6 +8,7 @@
 #ifndef RGRAPH_SSR_GLSL
 #define RGRAPH_SSR_GLSL
 #include "lib/frame.glsl"
+#include "lib/gbuffer_position.glsl"
 
 uniform sampler2D u_position;   // view-space P, w = linear depth (0 = background)
 uniform sampler2D u_normal;     // view-space N, w = roughness
@@ -30,7 +31,7 @@ float ssr_depth_delta(vec3 Q, vec2 size, out bool valid, out ivec2 px) {
     px = ivec2(uv * size);
     valid = false;
     if (!ok) return 0.0;
-    float scene = texelFetch(u_position, px, 0).w;
+    float scene = load_depth(u_position, px);
     if (!(scene > 0.0)) return -1e30;          // background: the ray passes in front of nothing
     valid = true;
     return -Q.z - scene;
@@ -38,7 +39,7 @@ float ssr_depth_delta(vec3 Q, vec2 size, out bool valid, out ivec2 px) {
 
 vec4 ssr_at(ivec2 px) {
     float refl = texelFetch(u_reflect, px, 0).r;
-    vec4 pos = texelFetch(u_position, px, 0);
+    vec4 pos = load_position(u_position, px);
     if (!(refl > 0.0) || !(pos.w > 0.0)) return vec4(0.0);
     vec4 nr = texelFetch(u_normal, px, 0);
     float roughness = nr.w;

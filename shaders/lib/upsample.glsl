@@ -3,6 +3,7 @@
 // silhouettes. At full resolution it is a plain texel fetch.
 #ifndef RGRAPH_UPSAMPLE_GLSL
 #define RGRAPH_UPSAMPLE_GLSL
+#include "lib/gbuffer_position.glsl"
 
 float ao_upsample(sampler2D ao, sampler2D position, ivec2 px, float depth) {
     ivec2 lo = textureSize(ao, 0);
@@ -17,7 +18,7 @@ float ao_upsample(sampler2D ao, sampler2D position, ivec2 px, float depth) {
         for (int i = 0; i < 2; ++i) {
             ivec2 q = clamp(base + ivec2(i, j), ivec2(0), lo - 1);
             ivec2 src = clamp(ivec2((vec2(q) + 0.5) / scale), ivec2(0), hi - 1);
-            float zq = texelFetch(position, src, 0).w;
+            float zq = load_depth(position, src);
             float wb = (i == 0 ? 1.0 - t.x : t.x) * (j == 0 ? 1.0 - t.y : t.y);
             float rel = abs(zq - depth) / max(depth, 1e-4);
             float wd = zq > 0.0 ? 1.0 / (1e-3 + 50.0 * rel) : 0.0;
