@@ -45,8 +45,12 @@ def test_draw_calls_do_not_grow_with_objects() -> None:
 def test_cheaper_options_are_cheaper_on_the_same_device() -> None:
     full = run_bench("ssao_compute", "corner", (320, 240), frames=3, warmup=1)
     half = run_bench("ssao_compute", "corner", (320, 240), ["ssao.scale=0.5"], frames=3, warmup=1)
-    # llvmpipe runs compute synchronously, so compare the whole frame's wall time
-    assert half["frame_wall_ms"]["median"] < full["frame_wall_ms"]["median"]
+    def cost(r):
+        gpu = sum(p["gpu_ms"]["median"] for p in r["passes"] if p["name"] in ("ssao", "ssao_blur"))
+        # llvmpipe runs compute synchronously at dispatch: its timer reads 0, the wall clock has the cost
+        return gpu if gpu > 0.05 else r["frame_wall_ms"]["median"]
+
+    assert cost(half) < cost(full)
     pre = run_bench("deferred_prepass", "overdraw", (160, 90), frames=1, warmup=0)
     plain = run_bench("deferred", "overdraw", (160, 90), frames=1, warmup=0)
     g = lambda r: next(p for p in r["passes"] if p["name"] == "gbuffer_lambert")["fragments"]

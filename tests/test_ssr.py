@@ -179,7 +179,10 @@ def test_full_pipeline_compute_composition_matches_the_fragment_pipelines(tmp_pa
         extra = [x for s in sets for x in ("--set", s)]
         assert run_cli("render", full, scene, "-o", str(a), "--size", "160x90", "-q", *extra).exit_code == 0
         assert run_cli("render", other, scene, "-o", str(b), "--size", "160x90", "-q").exit_code == 0
-        assert run_cli("compare", str(b), str(a), "--max-abs", "1e-4").exit_code == 0
+        # the same arithmetic in a compute instead of a fragment stage: equal on llvmpipe, within
+        # rounding on drivers that contract differently
+        assert run_cli("compare", str(b), str(a), "--max-mean", "1e-5", "--fail-threshold", "1e-3",
+                       "--max-fail-ratio", "0.001").exit_code == 0
     plan = prepare("full", "mirror", (64, 36)).plan
     assert plan.pass_named("composition").kind == "compute" and plan.pass_named("ssr_apply").kind == "compute"
     assert plan.pass_named("ssr_apply").barriers == ["shader_image_access", "texture_fetch"]
