@@ -364,14 +364,19 @@ def _resolve_size(c: _Ctx, name: str, res: Any, out: tuple[int, int]) -> tuple[i
     return (w, h)
 
 
+def _int_value(c: _Ctx, raw: Any, name: str, key: str, lo: int, hi: int, message: str, rule: str) -> int | None:
+    """A resource's integer field, evaluated and range-checked; None (and a diagnostic) when it is not."""
+    n = c.value(raw, "resources", name, key)
+    if n is None:
+        return None
+    if not isinstance(n, int) or isinstance(n, bool) or not lo <= n <= hi:
+        c.diags.error(c.loc("resources", name, key), f"{message}, got {n!r}", rule)
+        return None
+    return n
+
+
 def _seed(c: _Ctx, raw: Any, name: str) -> int | None:
-    seed = c.value(raw, "resources", name, "seed")
-    if seed is None:
-        return None
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        c.diags.error(c.loc("resources", name, "seed"), f"seed must be a non-negative integer, got {seed!r}", "invalid-value")
-        return None
-    return seed
+    return _int_value(c, raw, name, "seed", 0, 2**63 - 1, "seed must be a non-negative integer", "invalid-value")
 
 
 def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
@@ -384,11 +389,8 @@ def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
         pr = PlannedResource(name, r.type, loc, generator=gen)
         if r.type == "texture":
             if gen == "noise":
-                n = c.value(r.size, "resources", name, "size")
+                n = _int_value(c, r.size, name, "size", 1, 1024, "noise size must be an integer in 1..1024", "bad-size")
                 if n is None:
-                    continue
-                if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= 1024:
-                    c.diags.error(c.loc("resources", name, "size"), f"noise size must be an integer in 1..1024, got {n!r}", "bad-size")
                     continue
                 pr.format, pr.size, pr.filter, pr.wrap = r.format, (n, n), r.filter, r.wrap
                 seed = _seed(c, r.seed, name)
@@ -414,11 +416,8 @@ def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
         else:
             pr.usage = r.usage
             if gen == "ssao_kernel":
-                n = c.value(r.count, "resources", name, "count")
+                n = _int_value(c, r.count, name, "count", 1, 1024, "kernel count must be an integer in 1..1024", "bad-size")
                 if n is None:
-                    continue
-                if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= 1024:
-                    c.diags.error(c.loc("resources", name, "count"), f"kernel count must be an integer in 1..1024, got {n!r}", "bad-size")
                     continue
                 seed = _seed(c, r.seed, name)
                 if seed is None:
@@ -428,11 +427,8 @@ def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
             elif gen == "frame":
                 pr.nbytes = FRAME_BYTES
             else:
-                n = c.value(r.size, "resources", name, "size")
+                n = _int_value(c, r.size, name, "size", 4, 1 << 30, "buffer size must be 4 B .. 1 GiB", "bad-size")
                 if n is None:
-                    continue
-                if not isinstance(n, int) or isinstance(n, bool) or not 4 <= n <= 1 << 30:
-                    c.diags.error(c.loc("resources", name, "size"), f"buffer size must be 4 B .. 1 GiB, got {n!r}", "bad-size")
                     continue
                 pr.nbytes = n
         res[name] = pr

@@ -32,3 +32,36 @@ def asset(*parts: str) -> Path:
     if not p.exists():
         pytest.skip(f"shared asset not available: {p}")
     return p
+
+
+def render_job(pipeline: str, scene: str, size: tuple[int, int], overrides=(), aovs=()):
+    """Compile, run one frame and read back: (job, outputs)."""
+    from rgraph._render import prepare
+
+    job = prepare(pipeline, scene, size, list(overrides), aovs)
+    with job.executor() as ex:
+        ex.run_frame()
+        ex.check()
+        out = ex.outputs()
+    return job, out
+
+
+def world_positions(job, out):
+    """The P AOV (view space) moved to world space, float64."""
+    import numpy as np
+
+    from rgraph._generators import view_matrix
+
+    P = out.aovs["P"][1].astype(np.float64)
+    inv = np.linalg.inv(view_matrix(job.scene))
+    return P @ inv[:3, :3].T + inv[:3, 3]
+
+
+def assert_matches_golden(name: str, tmp_path, render_args, channels: str) -> None:
+    """Render with the CLI and compare with tests/golden/NAME.exr under the shared golden tolerances."""
+    out = tmp_path / f"{name}.exr"
+    res = run_cli("render", *render_args, "-o", str(out), "-q")
+    assert res.exit_code == 0, res.stderr
+    cmp = run_cli("compare", f"tests/golden/{name}.exr", str(out), "--channels", channels,
+                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
+    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr

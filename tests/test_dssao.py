@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import run_cli
+from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
 from rgraph._generators import view_matrix
 from rgraph._render import prepare
 
@@ -13,18 +13,11 @@ AOVS = ["P", "material", "dssao_ao", "dssao_sh", "bounce", "direct"]
 
 
 def render(pipeline, scene, size, overrides=(), aovs=AOVS):
-    job = prepare(pipeline, scene, size, list(overrides), aovs)
-    with job.executor() as ex:
-        ex.run_frame()
-        ex.check()
-        out = ex.outputs()
-    return job, out
+    return render_job(pipeline, scene, size, overrides, aovs)
 
 
-def world(job, out):
-    P = out.aovs["P"][1].astype(np.float64)
-    inv = np.linalg.inv(view_matrix(job.scene))
-    return P @ inv[:3, :3].T + inv[:3, 3]
+
+
 
 
 def chroma_red(rgb: np.ndarray) -> np.ndarray:
@@ -134,8 +127,5 @@ def test_shared_cornell_box_glTF_bleeds_red(tmp_path) -> None:
 
 
 def test_golden_dssao_cornell(tmp_path) -> None:
-    out = tmp_path / "dssao_cornell.exr"
-    assert run_cli("render", "dssao", "cornell", "-o", str(out), "--size", "256x256", "--aov", "bounce", "-q").exit_code == 0
-    cmp = run_cli("compare", "tests/golden/dssao_cornell.exr", str(out), "--channels", "R,G,B,A,bounce.R,bounce.G,bounce.B",
-                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
-    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+    assert_matches_golden("dssao_cornell", tmp_path, ["dssao", "cornell", "--size", "256x256", "--aov", "bounce"],
+                          "R,G,B,A,bounce.R,bounce.G,bounce.B")

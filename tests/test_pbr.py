@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import reference as ref
-from conftest import asset, run_cli
+from conftest import asset, assert_matches_golden, render_job, run_cli
 from rgraph._render import prepare
 
 PRECISE = ["hdr_format=rgba32f", "gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f"]
@@ -14,12 +14,9 @@ AOVS = ["P", "N", "albedo", "roughness", "metallic", "occlusion", "emissive", "m
 
 
 def render(scene, size, overrides=(), aovs=AOVS, pipeline="pbr"):
-    job = prepare(pipeline, scene, size, list(overrides), aovs)
-    with job.executor() as ex:
-        ex.run_frame()
-        ex.check()
-        out = ex.outputs()
-    return job, out
+    return render_job(pipeline, scene, size, overrides, aovs)
+
+
 
 
 def gbuffer_at(out, ys, xs):
@@ -85,12 +82,7 @@ def test_mixed_scene_runs_both_gbuffer_passes(tmp_path) -> None:
 
 
 def test_golden_pbr_spheres(tmp_path) -> None:
-    out = tmp_path / "pbr_spheres.exr"
-    res = run_cli("render", "pbr", "pbr_spheres", "-o", str(out), "--size", "320x240", "-q")
-    assert res.exit_code == 0, res.stderr
-    cmp = run_cli("compare", "tests/golden/pbr_spheres.exr", str(out), "--channels", "R,G,B,A",
-                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
-    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+    assert_matches_golden("pbr_spheres", tmp_path, ["pbr", "pbr_spheres", "--size", "320x240"], "R,G,B,A")
 
 
 def test_damaged_helmet_shows_its_textures(tmp_path) -> None:

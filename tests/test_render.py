@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import reference as ref
-from conftest import ROOT, asset, run_cli
+from conftest import ROOT, asset, assert_matches_golden, render_job, run_cli
 from rgraph._executor import live_object_count
 from rgraph._images import read_exr
 from rgraph._render import prepare
@@ -15,12 +15,9 @@ SIZE = (320, 180)
 
 
 def render(pipeline="deferred", scene="default", size=SIZE, overrides=(), aovs=()):
-    job = prepare(pipeline, scene, size, overrides, aovs)
-    with job.executor() as ex:
-        ex.run_frame()
-        ex.check()
-        out = ex.outputs()
-    return job, out
+    return render_job(pipeline, scene, size, overrides, aovs)
+
+
 
 
 def test_lambert_composition_matches_float64_reference() -> None:
@@ -62,12 +59,7 @@ def test_gbuffer_normals_are_unit_and_depth_grows_away_from_camera() -> None:
 
 
 def test_golden_deferred_default(tmp_path) -> None:
-    out = tmp_path / "deferred_default.exr"
-    res = run_cli("render", "deferred", "default", "-o", str(out), "--size", "320x180", "-q")
-    assert res.exit_code == 0, res.stderr
-    cmp = run_cli("compare", "tests/golden/deferred_default.exr", str(out), "--channels", "R,G,B,A",
-                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
-    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+    assert_matches_golden("deferred_default", tmp_path, ["deferred", "default", "--size", "320x180"], "R,G,B,A")
 
 
 def test_exr_has_named_channels_and_metadata(tmp_path) -> None:

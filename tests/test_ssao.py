@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import run_cli
+from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
 from rgraph._generators import view_matrix
 from rgraph._oracle import AO_AOVS, ao_oracle
 from rgraph._render import prepare
@@ -14,18 +14,11 @@ PRECISE = ["gbuffer.normal_format=rgba32f"]
 
 
 def render(pipeline, scene, size, overrides=(), aovs=AO_AOVS):
-    job = prepare(pipeline, scene, size, list(overrides), aovs)
-    with job.executor() as ex:
-        ex.run_frame()
-        ex.check()
-        out = ex.outputs()
-    return job, out
+    return render_job(pipeline, scene, size, overrides, aovs)
 
 
-def world(job, out):
-    P = out.aovs["P"][1].astype(np.float64)
-    inv = np.linalg.inv(view_matrix(job.scene))
-    return P @ inv[:3, :3].T + inv[:3, 3]
+
+
 
 
 def test_open_plane_facing_the_camera_is_unoccluded(tmp_path) -> None:
@@ -160,9 +153,4 @@ def test_oracle_command_prints_the_error() -> None:
 
 
 def test_golden_ssao_corner(tmp_path) -> None:
-    out = tmp_path / "ssao_corner.exr"
-    res = run_cli("render", "ssao", "corner", "-o", str(out), "--size", "320x240", "--aov", "ao", "-q")
-    assert res.exit_code == 0, res.stderr
-    cmp = run_cli("compare", "tests/golden/ssao_corner.exr", str(out), "--channels", "R,G,B,A,ao",
-                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
-    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+    assert_matches_golden("ssao_corner", tmp_path, ["ssao", "corner", "--size", "320x240", "--aov", "ao"], "R,G,B,A,ao")

@@ -6,13 +6,17 @@ import numpy as np
 import pytest
 
 import reference as ref
-from conftest import run_cli
+from conftest import assert_matches_golden, render_job, run_cli
 from rgraph._generators import view_matrix
 from rgraph._oracle import REFLECTION_AOVS, reflection_oracle
 from rgraph._render import prepare
 
 PRECISE = ["gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
 BOX_MIN, BOX_MAX = np.array([-0.5, 0.0, -0.6]), np.array([0.3, 0.8, 0.2])
+
+
+def render(pipeline, scene, size, overrides=(), aovs=REFLECTION_AOVS):
+    return render_job(pipeline, scene, size, overrides, aovs)
 
 
 def mirror_scene(tmp_path, camera="{position: [0.0, 1.2, 4.0], target: [0.0, 0.4, 0.0], fov: 45}") -> str:
@@ -33,13 +37,6 @@ def mirror_scene(tmp_path, camera="{position: [0.0, 1.2, 4.0], target: [0.0, 0.4
     return str(f)
 
 
-def render(pipeline, scene, size, overrides=(), aovs=REFLECTION_AOVS):
-    job = prepare(pipeline, scene, size, list(overrides), aovs)
-    with job.executor() as ex:
-        ex.run_frame()
-        ex.check()
-        out = ex.outputs()
-    return job, out
 
 
 def analytic_mirror(job, out):
@@ -165,11 +162,8 @@ def test_fragment_and_compute_agree_and_full_pipeline_runs(scene) -> None:
 
 
 def test_golden_ssr_mirror(tmp_path) -> None:
-    out = tmp_path / "ssr_mirror.exr"
-    assert run_cli("render", "ssr", "mirror", "-o", str(out), "--size", "320x180", "--aov", "reflection", "-q").exit_code == 0
-    cmp = run_cli("compare", "tests/golden/ssr_mirror.exr", str(out), "--channels", "R,G,B,A,reflection.R,reflection.G,reflection.B",
-                  "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
-    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+    assert_matches_golden("ssr_mirror", tmp_path, ["ssr", "mirror", "--size", "320x180", "--aov", "reflection"],
+                          "R,G,B,A,reflection.R,reflection.G,reflection.B")
 
 
 def test_full_pipeline_compute_composition_matches_the_fragment_pipelines(tmp_path) -> None:
