@@ -45,16 +45,18 @@ passes:
     fragment: gbuffer_lambert.frag
     draw: scene
     buffers: {Frame: frame}
-    # Only position (w = 0 marks background for the screen passes) and the material id (0) need
+    # Only position (depth 0 marks background for the screen passes) and the material id (0) need
     # clearing; everything else is read only where there is geometry. Clears are not free on a GPU
-    # with few ROPs. (A texture read back as an AOV is cleared anyway: see the README.)
+    # with few ROPs. (A texture read back as an AOV is cleared anyway: see the README.) The last
+    # targets are dropped, and never allocated, when nothing reads them: reflectivity without SSR,
+    # emissive + occlusion in scenes with neither emission nor textures.
     color:
       - {target: gbuf_position, load: clear}
       - {target: gbuf_normal, load: dont_care}
       - {target: gbuf_albedo, load: dont_care}
-      - {target: gbuf_emissive, load: dont_care}
       - {target: gbuf_material, load: clear}
       - {target: gbuf_reflect, load: dont_care}
+      - {target: gbuf_emissive, load: dont_care}
     depth: {target: depth, load: clear, clear: 1.0, compare: less, write: true}
     cull: back
 
@@ -71,7 +73,7 @@ passes:
       u_position: gbuf_position
       u_normal: gbuf_normal
       u_albedo: gbuf_albedo
-      u_emissive: gbuf_emissive
+      u_emissive: {texture: gbuf_emissive, when: "scene.emissive > 0 or scene.textured > 0"}
       u_material: gbuf_material
     color:
       - {target: hdr, load: dont_care}

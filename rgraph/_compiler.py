@@ -102,6 +102,7 @@ class Binding:
     optional: bool = False
     filter: str | None = None
     wrap: str | None = None
+    when: str | None = None
 
 
 @dataclass
@@ -482,7 +483,7 @@ def _pass_info(c: _Ctx, index: int, name: str, p: Any, resources: dict[str, Plan
             filt = b.filter or r.filter
             if info.is_integer and filt == "linear":
                 c.diags.error(loc, f"integer texture {b.texture!r} ({r.format}) cannot be sampled with a linear filter", "integer-filter")
-            samplers.append(Binding(sname, b.texture, "sample", loc, b.optional, filt, b.wrap or r.wrap))
+            samplers.append(Binding(sname, b.texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when))
     images: list[Binding] = []
     for iname, b in p.images.items():
         loc = c.loc(*P, "images", iname)
@@ -829,6 +830,24 @@ def compile_plan(
         else:
             vals = ", ".join(f"{n} = {_show(env, n)}" for n, _ in dict.fromkeys(e.names) if n in env)
             culled.append(CulledPass(p.name, f"when `{p.when}` is false ({vals})" if vals else f"when `{p.when}` is false", p.loc))
+    # conditional descriptors: a sampler whose when: is false is left unbound before the graph is built
+    for p in live:
+        for b in list(p.samplers):
+            if b.when is None:
+                continue
+            try:
+                e = parse_expr(b.when, lp.loc("passes", p.name, "samplers", b.name, "when"))
+                e.check_names(known)
+                keep_it = e.evaluate(env)
+            except Deferred:
+                continue
+            except RGraphError as exc:
+                diags.absorb(exc)
+                continue
+            if not keep_it:
+                p.samplers.remove(b)
+                p.unbound.append(b.name)
+                p.notes.append(f"{b.name}: when `{b.when}` is false, left unbound (HAS_{b.name.upper()} undefined)")
     diags.raise_errors()
     culled_reason = {cp.name: cp.reason for cp in culled}
 

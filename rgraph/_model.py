@@ -262,6 +262,7 @@ class SamplerBinding(Strict):
     filter: Filter | None = None
     wrap: Wrap | None = None
     optional: bool = Field(default=False, description="if the producer is culled, leave unbound and undefine HAS_<NAME>")
+    when: str | None = Field(default=None, description="bind only when this holds (else unbound, HAS_<NAME> undefined)")
 
 
 class ImageBinding(Strict):

@@ -147,3 +147,14 @@ def test_schema_is_json_schema() -> None:
         assert "properties" in data
     pipe = json.loads(run_cli("schema", "pipeline").stdout)
     assert {"params", "resources", "passes", "outputs"} <= set(pipe["properties"])
+
+
+def test_conditional_sampler_unbinds_and_drops_the_target() -> None:
+    from rgraph._render import prepare
+
+    matte = prepare("deferred", "default", (64, 36)).plan
+    comp = matte.pass_named("composition")
+    assert "u_emissive" in comp.unbound and "HAS_U_EMISSIVE" not in comp.defines
+    assert "gbuf_emissive" in matte.unallocated and "gbuf_emissive" not in {a.resource for a in matte.pass_named("gbuffer_lambert").color}
+    glowing = prepare("deferred", "default", (64, 36), aovs=["emissive"]).plan  # read back: kept
+    assert "gbuf_emissive" in {a.resource for a in glowing.pass_named("gbuffer_lambert").color}

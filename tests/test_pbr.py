@@ -60,7 +60,7 @@ def test_pbr_pass_is_culled_without_pbr_materials() -> None:
     loads = {a.resource: a.load for a in spheres.plan.pass_named("gbuffer_pbr").color}
     assert all(a.promoted for a in spheres.plan.pass_named("gbuffer_pbr").color)
     assert loads == {"gbuf_position": "clear", "gbuf_normal": "dont_care", "gbuf_albedo": "dont_care",
-                     "gbuf_emissive": "dont_care", "gbuf_material": "clear"}
+                     "gbuf_material": "clear"}  # reflectivity and emissive: nothing reads them, dropped
     # ... except what is read back as an AOV, which must be defined on the background too
     with_aov = prepare("pbr", "pbr_spheres", (64, 36), aovs=["albedo"]).plan.pass_named("gbuffer_pbr")
     assert {a.resource: a.load for a in with_aov.color}["gbuf_albedo"] == "clear"

@@ -106,7 +106,7 @@ def test_disabled_ssao_is_exactly_the_deferred_image(tmp_path) -> None:
     reasons = {c.name: c.reason for c in plan.culled}
     assert reasons["ssao"].startswith("when `ssao.enabled and scene.occluders > 0` is false (ssao.enabled = False")
     assert {"ao", "ao_raw", "ssao_kernel", "ssao_noise"} <= set(plan.unallocated)
-    assert plan.pass_named("composition").unbound == ["u_ao"]
+    assert "u_ao" in plan.pass_named("composition").unbound
 
 
 def test_a_scene_without_occluders_runs_no_ssao(tmp_path) -> None:

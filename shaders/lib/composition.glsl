@@ -21,7 +21,9 @@ uniform sampler2D u_position;
 #include "lib/gbuffer_position.glsl"
 uniform sampler2D u_normal;
 uniform sampler2D u_albedo;
-uniform sampler2D u_emissive;
+#ifdef HAS_U_EMISSIVE
+uniform sampler2D u_emissive;   // bound only when the scene has emission or textures
+#endif
 uniform usampler2D u_material;
 #ifdef HAS_U_AO
 uniform sampler2D u_ao;
@@ -37,7 +39,11 @@ vec4 compose(ivec2 px) {
     vec4 pos = load_position(u_position, px);
     vec4 nr = texelFetch(u_normal, px, 0);
     vec4 am = texelFetch(u_albedo, px, 0);
+#ifdef HAS_U_EMISSIVE
     vec4 em = texelFetch(u_emissive, px, 0);
+#else
+    vec4 em = vec4(0.0, 0.0, 0.0, 1.0);
+#endif
     vec3 P = pos.xyz;
     vec3 N = nr.xyz * inversesqrt(max(dot(nr.xyz, nr.xyz), 1e-12));
     vec3 albedo = am.rgb;

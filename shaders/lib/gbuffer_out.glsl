@@ -2,9 +2,10 @@
 layout(location = 0) out vec4 o_position;   // linear depth (-z) alone, or view-space position + depth
 layout(location = 1) out vec4 o_normal;     // view-space unit normal, w = roughness
 layout(location = 2) out vec4 o_albedo;     // albedo, a = metallic
-layout(location = 3) out vec4 o_emissive;   // emissive rgb, a = material occlusion
-layout(location = 4) out uint o_material;   // material id (0 = background)
-layout(location = 5) out float o_reflectivity;  // SSR weight (a trailing target: dropped when unread)
+layout(location = 3) out uint o_material;   // material id (0 = background)
+layout(location = 4) out float o_reflectivity;  // SSR weight (dropped, with what follows, when unread)
+layout(location = 5) out vec4 o_emissive;   // emissive rgb, a = material occlusion (the last target:
+                                            // dropped when the scene has neither emission nor textures)
 
 // The position target: the linear depth alone in a one-channel target (OUT0_COMPONENTS == 1),
 // (P.xyz, depth) in a four-channel one.
