@@ -170,10 +170,6 @@ class PlannedPass:
     def writes(self) -> set[str]:
         return {r for r, a in self.accesses() if a in WRITE_ACCESS}
 
-    @property
-    def size(self) -> tuple[int, int] | None:
-        return None  # filled by Plan.pass_size
-
 
 @dataclass
 class CulledPass:

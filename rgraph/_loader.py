@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import copy
 import typing
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -186,7 +185,6 @@ def _fields_at(root: Type[BaseModel], loc: Sequence[Any]) -> list[str]:
         for t in _unwrap(tp):
             if isinstance(t, type) and issubclass(t, BaseModel):
                 return list(t.model_fields)
-            m = _model_for_tag(_unwrap(tp), loc[-1] if loc else None)
     return []
 
 
@@ -350,6 +348,3 @@ def load_pipeline(path: str | Path) -> LoadedPipeline:
     model = validate_tree(Pipeline, tree, display_path(p))
     return LoadedPipeline(model=model, tree=tree, path=p, files=files)
 
-
-def deep_copy_tree(tree: Any) -> Any:
-    return copy.deepcopy(tree)
