@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import os
 import re
 import sys
@@ -393,7 +394,7 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
     from rich.progress import Progress
 
     with Progress(transient=True, disable=not sys.stderr.isatty()) as bar:
-        task = bar.add_task("tradeoff", total=len(list(__import__("itertools").product(*st.sweeps.values()))) + 1)
+        task = bar.add_task("tradeoff", total=math.prod(len(v) for v in st.sweeps.values()) + 1)
 
         def step(label: str, i: int, n: int) -> None:
             bar.update(task, completed=i, description=label[:40])

@@ -147,6 +147,7 @@ class PlannedPass:
     barriers: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     unbound: list[str] = field(default_factory=list)
+    sources: dict[str, Any] = field(default_factory=dict)  # stage -> preprocessed ShaderSource (built once here)
     index: int = -1
 
     def accesses(self) -> Iterator[tuple[str, str]]:
@@ -1049,6 +1050,7 @@ def _check_shader_bindings(lp: LoadedPipeline, p: PlannedPass, resources: dict[s
         except ShaderError as exc:
             diags.absorb(exc)
             return
+        p.sources[stage] = src
         decls.update(active_declarations(src.text))
     for b in p.samplers:
         t = decls.get(b.name)

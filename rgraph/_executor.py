@@ -188,7 +188,7 @@ class Executor:
         self.draw_calls: dict[str, int] = {}  # GL draw/dispatch calls each pass makes per frame
         self._closed = False
         try:
-            self.ctx.clear_errors() if hasattr(self.ctx, "clear_errors") else None
+            self.ctx.clear_errors()  # a stale error from earlier GL use must not fail this setup
             self._allocate()
             self._upload_scene()
             for p in plan.passes:
@@ -314,10 +314,11 @@ class Executor:
     # -------------------------------------------------------------- passes
 
     def _program(self, p: PlannedPass) -> tuple[Any, bool]:
-        sources: dict[str, ShaderSource] = {}
+        sources: dict[str, ShaderSource] = dict(p.sources)  # preprocessed by the compiler
         for stage, path in p.shaders.items():
-            loc = p.shader_locs[stage]
-            sources[stage] = preprocess(path, self.lp.shader_roots(loc.file), p.defines, loc)
+            if stage not in sources:
+                loc = p.shader_locs[stage]
+                sources[stage] = preprocess(path, self.lp.shader_roots(loc.file), p.defines, loc)
         try:
             if p.kind == "compute":
                 return self._own(self.ctx.compute_shader(sources["compute"].text)), True
@@ -507,8 +508,8 @@ class Executor:
         # skip_errors: a depth-only vertex shader uses only in_position and in_object
         vao = self._own(self.ctx.vertex_array(prog, content, index_buffer=self.ibo, index_element_size=4, skip_errors=True))
         cmds_all: list[list[int]] = []
-        out = []
-        for key, objs in groups.items():
+        ranges: list[tuple[int, int, list[tuple[Any, int]]]] = []
+        for objs in groups.values():
             first = len(cmds_all)
             for oi in objs:
                 o = sc.objects[oi]
@@ -520,9 +521,9 @@ class Executor:
                 if uname in members:
                     prog[uname].value = MATERIAL_TEXTURE_UNIT + k
                     tex_binds.append((self._material_texture(mat_index, slot), MATERIAL_TEXTURE_UNIT + k))
-            out.append((vao, None, len(objs), first, tex_binds))
+            ranges.append((len(objs), first, tex_binds))
         cmds = self._own(self.ctx.buffer(np.asarray(cmds_all, dtype=np.uint32).tobytes()))
-        return [(vao, cmds, n, first, tb) for vao, _, n, first, tb in out]
+        return [(vao, cmds, n, first, tb) for n, first, tb in ranges]
 
     # -------------------------------------------------------------- frames
 

@@ -150,7 +150,7 @@ def write_png(path: str | os.PathLike[str], rgb8: np.ndarray) -> None:
 def _display(name: str, chans: list[str], data: np.ndarray) -> np.ndarray:
     """An AOV as 8-bit RGB for a person: normals remapped, depth normalised, ids coloured."""
     d = np.nan_to_num(data.astype(np.float64))
-    if name in ("N",) or (len(chans) == 3 and chans == ["X", "Y", "Z"] and name.startswith("N")):
+    if name == "N" or (chans == ["X", "Y", "Z"] and name.startswith("N")):
         rgb = d * 0.5 + 0.5
     elif name == "material":
         palette = np.array([[0, 0, 0], [0.8, 0.6, 0.2], [0.2, 0.6, 0.9], [0.7, 0.2, 0.7], [0.3, 0.8, 0.3]])

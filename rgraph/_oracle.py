@@ -15,7 +15,7 @@ import numpy as np
 from ._errors import Loc, UsageError
 from ._executor import FrameOutputs
 from ._generators import generate
-from ._raytrace import RayScene, box_blur, noise_at_pixels
+from ._raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
 from ._render import RenderJob
 
 __all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats"]
@@ -62,8 +62,6 @@ def ao_oracle(job: RenderJob, out: FrameOutputs) -> dict[str, Any]:
     ys, xs = np.nonzero(geo)
     rot = noise_at_pixels(noise, xs, h - 1 - ys)
     rays = RayScene(job.scene)
-    from ._raytrace import ssao_reference
-
     ref = np.ones((h, w))
     ref[geo] = ssao_reference(rays, P[geo], N[geo], rot, kernel, float(plan.params["ssao.radius"]))
     blurred = box_blur(ref[::-1], int(plan.params["ssao.blur_size"]))[::-1]  # blur in GL pixel order

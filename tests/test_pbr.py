@@ -85,15 +85,9 @@ def test_golden_pbr_spheres(tmp_path) -> None:
     assert_matches_golden("pbr_spheres", tmp_path, ["pbr", "pbr_spheres", "--size", "320x240"], "R,G,B,A")
 
 
-def test_damaged_helmet_shows_its_textures(tmp_path) -> None:
-    path = asset("DamagedHelmet", "glTF", "DamagedHelmet.gltf")
-    scene = tmp_path / "helmet.yaml"
-    scene.write_text(
-        "camera: {position: [0.3, 0.2, 3.0], target: [0, 0, 0], fov: 40}\n"
-        "lights: [{type: directional, direction: [-0.3, -0.4, -1], intensity: 3.0}, {type: point, position: [2, 2, 3], intensity: 20}]\n"
-        f"objects:\n  - {{mesh: {path}}}\n"
-    )
-    job, out = render(str(scene), (256, 256), aovs=AOVS)
+def test_damaged_helmet_shows_its_textures() -> None:
+    asset("DamagedHelmet", "glTF", "DamagedHelmet.gltf")  # skip without ../shared/assets
+    job, out = render("tests/scenes/helmet.yaml", (256, 256), aovs=AOVS)
     assert [p.name for p in job.plan.passes][:2] == ["gbuffer_pbr", "composition"]
     geo = out.aovs["material"][1][..., 0] == 2
     assert geo.mean() > 0.3
