@@ -11,7 +11,7 @@ runs:
   - {name: upto_material_4k, pipeline: benchmarks/experiments/gbuffer_upto_material.yaml, scene: mirror, size: 3840x2160}
   - {name: upto_reflect_4k, pipeline: benchmarks/experiments/gbuffer_upto_reflect.yaml, scene: mirror, size: 3840x2160}
   - {name: upto_reflect_normal_rg16f_4k, pipeline: benchmarks/experiments/gbuffer_upto_reflect_normal_rg16f.yaml, scene: mirror, size: 3840x2160}
-  - {name: upto_position_r16f_4k, pipeline: benchmarks/experiments/gbuffer_upto_position.yaml, scene: mirror, size: 3840x2160, set: [gbuffer.position_format=rgba16f]}
+  - {name: upto_position_rgba16f_4k, pipeline: benchmarks/experiments/gbuffer_upto_position.yaml, scene: mirror, size: 3840x2160, set: [gbuffer.position_format=rgba16f]}
   - {name: full_mirror_4k, pipeline: full, scene: mirror, size: 3840x2160}
   - {name: full_default_4k, pipeline: full, scene: default, size: 3840x2160}
   - {name: full_mirror, pipeline: full, scene: mirror, size: 1920x1080}
