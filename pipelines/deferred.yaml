@@ -2,7 +2,7 @@
 # Other pipelines extend this file (pipelines/ssao.yaml is this plus three passes).
 version: 1
 name: deferred
-description: G-buffer (position+depth, normal, albedo, emissive, material id) and Lambert composition.
+description: G-buffer (normal, albedo, material id, emissive; position from the depth buffer) and Lambert composition.
 
 params:
   hdr_format:
@@ -12,9 +12,9 @@ params:
     description: format of the lit image; rgba16f values are clamped below 65504
   gbuffer.position_format:
     type: enum
-    choices: [r32f, rgba16f, rgba32f]
-    default: r32f
-    description: "r32f: linear depth only, position rebuilt from it (4 B/px); rgba: view-space position + depth"
+    choices: [depth, r32f, rgba16f, rgba32f]
+    default: depth
+    description: "depth: no target, position rebuilt from the depth buffer; r32f: linear depth target (4 B/px); rgba: view-space position + depth"
   gbuffer.normal_format:
     type: enum
     choices: [rgba16f, rgba32f]
@@ -27,7 +27,8 @@ params:
 
 resources:
   frame: {type: buffer, generator: frame}
-  gbuf_position: {type: texture, format: "${gbuffer.position_format}"}
+  gbuf_position: {type: texture, format: "${'r32f' if gbuffer.position_format == 'depth' else gbuffer.position_format}",
+                  description: "only with gbuffer.position_format != depth (else unread: never allocated)"}
   gbuf_normal: {type: texture, format: "${gbuffer.normal_format}"}
   gbuf_albedo: {type: texture, format: rgba8}
   gbuf_emissive: {type: texture, format: rgba16f}
@@ -45,18 +46,20 @@ passes:
     fragment: gbuffer_lambert.frag
     draw: scene
     buffers: {Frame: frame}
-    # Only position (depth 0 marks background for the screen passes) and the material id (0) need
-    # clearing; everything else is read only where there is geometry. Clears are not free on a GPU
+    # No colour target is cleared by default: the depth buffer marks the background (1.0), and every
+    # reader looks at the others only where there is geometry. Clears cost as much as writes on a GPU
     # with few ROPs. (A texture read back as an AOV is cleared anyway: see the README.) The last
-    # targets are dropped, and never allocated, when nothing reads them: reflectivity without SSR,
-    # emissive + occlusion in scenes with neither emission nor textures.
+    # targets are dropped, and never allocated, when nothing reads them: the position target unless
+    # gbuffer.position_format asks for one (its clear marks the background for its readers), emissive
+    # + occlusion in scenes with neither emission nor textures, reflectivity without SSR.
+    # Locations follow shaders/lib/gbuffer_out.glsl.
     color:
-      - {target: gbuf_position, load: clear}
       - {target: gbuf_normal, load: dont_care}
       - {target: gbuf_albedo, load: dont_care}
-      - {target: gbuf_material, load: clear}
+      - {target: gbuf_material, load: dont_care}
       - {target: gbuf_reflect, load: dont_care}
       - {target: gbuf_emissive, load: dont_care}
+      - {target: gbuf_position, load: clear}
     depth: {target: depth, load: clear, clear: 1.0, compare: less, write: true}
     cull: back
 
@@ -70,7 +73,7 @@ passes:
       HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"
     buffers: {Frame: frame}
     samplers:
-      u_position: gbuf_position
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
       u_normal: gbuf_normal
       u_albedo: gbuf_albedo
       u_emissive: {texture: gbuf_emissive, when: "scene.emissive > 0 or scene.textured > 0"}
@@ -83,7 +86,7 @@ passes:
     description: "AOV only, culled unless --aov P or Z: view-space position and depth, unpacked."
     fragment: aov_position.frag
     buffers: {Frame: frame}
-    samplers: {u_position: gbuf_position}
+    samplers: {u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"}
     color: [{target: position_aov, load: dont_care}]
 
 outputs:

@@ -29,7 +29,7 @@ passes:
     fragment: direct_light.frag
     defines: {HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"}
     buffers: {Frame: frame}
-    samplers: {u_position: gbuf_position, u_normal: gbuf_normal, u_albedo: gbuf_albedo}
+    samplers: {u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}", u_normal: gbuf_normal, u_albedo: gbuf_albedo}
     color: [{target: direct_light, load: dont_care}]
 
   dssao:
@@ -45,7 +45,7 @@ passes:
       DSSAO_MIN_DIST: "${float(dssao.min_dist)}"
     buffers: {Frame: frame, Kernel: ssao_kernel}
     samplers:
-      u_position: gbuf_position
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
       u_normal: gbuf_normal
       u_noise: {texture: ssao_noise, filter: nearest, wrap: repeat}
       u_direct: {texture: direct_light, filter: nearest}

@@ -27,12 +27,12 @@ passes:
     draw: {materials: [pbr]}
     buffers: {Frame: frame}
     color:
-      - {target: gbuf_position, load: load}
       - {target: gbuf_normal, load: load}
       - {target: gbuf_albedo, load: load}
       - {target: gbuf_material, load: load}
       - {target: gbuf_reflect, load: load}
       - {target: gbuf_emissive, load: load}
+      - {target: gbuf_position, load: load}
     depth: {target: depth, load: load, compare: less, write: true}
     cull: back
 

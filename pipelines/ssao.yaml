@@ -31,7 +31,7 @@ passes:
       AO_SCALE: "${float(ssao.scale)}"
     buffers: {Frame: frame, Kernel: ssao_kernel}
     samplers:
-      u_position: gbuf_position
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
       u_normal: gbuf_normal
       u_noise: {texture: ssao_noise, filter: nearest, wrap: repeat}
     color: [{target: ao_raw, load: dont_care}]
@@ -53,14 +53,14 @@ passes:
     kind: fullscreen
     description: "AOV only, culled unless --aov ao: the blurred AO at the output size."
     fragment: aov_upsample.frag
-    samplers: {u_src: {texture: ao, optional: true}, u_position: gbuf_position}
+    samplers: {u_src: {texture: ao, optional: true}, u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"}
     color: [{target: ao_full, load: dont_care}]
 
   aov_ao_raw:
     kind: fullscreen
     description: "AOV only, culled unless --aov ao_raw: the raw AO at the output size."
     fragment: aov_upsample.frag
-    samplers: {u_src: {texture: ao_raw, optional: true}, u_position: gbuf_position}
+    samplers: {u_src: {texture: ao_raw, optional: true}, u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"}
     color: [{target: ao_raw_full, load: dont_care}]
 
 outputs:

@@ -474,13 +474,15 @@ def _pass_info(c: _Ctx, index: int, name: str, p: Any, resources: dict[str, Plan
     samplers: list[Binding] = []
     for sname, b in p.samplers.items():
         loc = c.loc(*P, "samplers", sname)
-        if _check_ref(c, resources, b.texture, loc, "texture"):
-            r = resources[b.texture]
+        # the texture may be chosen by a parameter: u_position: "${'depth' if ... else 'gbuf_position'}"
+        texture = c.value(b.texture, *P, "samplers", sname)
+        if texture is not None and _check_ref(c, resources, texture, loc, "texture"):
+            r = resources[texture]
             info = FORMATS[r.format]  # type: ignore[index]
             filt = b.filter or r.filter
             if info.is_integer and filt == "linear":
-                c.diags.error(loc, f"integer texture {b.texture!r} ({r.format}) cannot be sampled with a linear filter", "integer-filter")
-            samplers.append(Binding(sname, b.texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when))
+                c.diags.error(loc, f"integer texture {texture!r} ({r.format}) cannot be sampled with a linear filter", "integer-filter")
+            samplers.append(Binding(sname, texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when))
     images: list[Binding] = []
     for iname, b in p.images.items():
         loc = c.loc(*P, "images", iname)
@@ -1025,14 +1027,17 @@ def global_defines() -> dict[str, Any]:
 
 def _add_has_defines(p: PlannedPass, resources: dict[str, PlannedResource]) -> None:
     """Defines that let shaders adapt to their bindings: ``HAS_<BINDING>`` for every bound input,
-    ``<SAMPLER>_COMPONENTS`` from each sampled texture's format and ``OUT<i>_COMPONENTS`` for each
-    colour attachment (so one G-buffer shader can write, and its readers read, a packed target)."""
+    ``<SAMPLER>_COMPONENTS`` from each sampled texture's format (and ``<SAMPLER>_IS_DEPTH`` for a depth
+    texture), ``OUT<i>_COMPONENTS`` for each colour attachment (so one G-buffer shader can write, and
+    its readers read, a packed target or the depth buffer itself)."""
     for b in p.samplers + p.buffers:
         p.defines.setdefault(f"HAS_{b.name.upper()}", 1)
     for b in p.samplers:
         fmt = resources[b.resource].format
         if fmt is not None:
             p.defines.setdefault(f"{b.name.upper()}_COMPONENTS", FORMATS[fmt].components)
+            if FORMATS[fmt].is_depth:
+                p.defines.setdefault(f"{b.name.upper()}_IS_DEPTH", 1)
     for i, a in enumerate(p.color):
         fmt = resources[a.resource].format
         if fmt is not None:
@@ -1093,7 +1098,8 @@ def _lint_checks(lp: LoadedPipeline, model: Any, final: list[PlannedPass], infos
                 diags.warn(d.loc, f"depth {d.resource!r} is cleared but never tested or written", "depth-clear-unused")
         if d.load == "clear" and d.test and not d.write:
             diags.warn(d.loc, f"pass {p.name!r} tests against a freshly cleared depth it does not write", "depth-test-cleared")
-    used = {r for p in infos for r, _ in p.accesses()} | {model.outputs.color} | {a.texture for a in model.outputs.aovs.values()}
+    used = ({r for p in infos for r, _ in p.accesses()} | {model.outputs.color} | {a.texture for a in model.outputs.aovs.values()}
+            | {t.target for p in model.passes.values() for t in getattr(p, "color", ())})  # attached, even if dropped
     for n in resources:
         if n not in used:
             diags.warn(lp.loc("resources", n, key=True), f"resource {n!r} is declared but never used", "unused-resource")

@@ -354,6 +354,8 @@ class Executor:
             filt = moderngl.LINEAR if (b.filter == "linear" and not info.is_integer) else moderngl.NEAREST
             rep = b.wrap == "repeat"
             smp = self._own(ctx.sampler(filter=(filt, filt), repeat_x=rep, repeat_y=rep, texture=tex))
+            if info.is_depth:
+                smp.compare_func = ""  # the depth values themselves (a sampler2D), not a shadow comparison
             if b.wrap == "mirror":
                 smp.repeat_x = smp.repeat_y = True  # moderngl exposes no mirrored repeat; repeat is the closest
             if b.name in members:

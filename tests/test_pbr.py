@@ -9,7 +9,7 @@ import reference as ref
 from conftest import asset, assert_matches_golden, render_job, run_cli
 from rgraph._render import prepare
 
-PRECISE = ["hdr_format=rgba32f", "gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f"]
+PRECISE = ["hdr_format=rgba32f", "gbuffer.normal_format=rgba32f"]  # position: the depth buffer (default)
 AOVS = ["P", "N", "albedo", "roughness", "metallic", "occlusion", "emissive", "material"]
 
 
@@ -59,8 +59,9 @@ def test_pbr_pass_is_culled_without_pbr_materials() -> None:
     # the Lambert pass is culled, so the PBR pass's loads do what it would have done: clear or dont_care
     loads = {a.resource: a.load for a in spheres.plan.pass_named("gbuffer_pbr").color}
     assert all(a.promoted for a in spheres.plan.pass_named("gbuffer_pbr").color)
-    assert loads == {"gbuf_position": "clear", "gbuf_normal": "dont_care", "gbuf_albedo": "dont_care",
-                     "gbuf_material": "clear"}  # reflectivity and emissive: nothing reads them, dropped
+    # no colour target is cleared (the depth marks the background); reflectivity, emissive and the
+    # position target: nothing reads them, dropped
+    assert loads == {"gbuf_normal": "dont_care", "gbuf_albedo": "dont_care", "gbuf_material": "dont_care"}
     # ... except what is read back as an AOV, which must be defined on the background too
     with_aov = prepare("pbr", "pbr_spheres", (64, 36), aovs=["albedo"]).plan.pass_named("gbuffer_pbr")
     assert {a.resource: a.load for a in with_aov.color}["gbuf_albedo"] == "clear"

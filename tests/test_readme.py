@@ -31,11 +31,13 @@ def test_readme_example_lints_plans_and_renders(tmp_path) -> None:
         assert [p["name"] for p in data["passes"]] == ["gbuffer", "glow", "composition"]
         assert data["passes"][2]["barriers"] == ["texture_fetch"]
         out = tmp_path / "tiny.exr"
-        res = run_cli("render", rel, "default", "-o", str(out), "--size", "64x36", "--aov", "Z")
+        res = run_cli("render", rel, "default", "-o", str(out), "--size", "64x36", "--aov", "depth")
         assert res.exit_code == 0, res.stderr
         from rgraph._images import read_exr
 
         img = read_exr(out)
-        assert np.isfinite(img.pixels).all() and img.group("Z").max() > 0
+        depth = img.group("depth")
+        assert np.isfinite(img.pixels).all()
+        assert depth.max() == 1.0 and 0.5 < depth.min() < 1.0  # background at the far plane, geometry nearer
     finally:
         f.unlink()

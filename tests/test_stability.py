@@ -12,7 +12,7 @@ import reference as ref
 from rgraph._render import prepare
 
 ALL = ["P", "Z", "N", "albedo", "roughness", "metallic", "occlusion", "emissive", "material"]
-PRECISE = ["hdr_format=rgba32f", "gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f"]
+PRECISE = ["hdr_format=rgba32f", "gbuffer.normal_format=rgba32f"]  # position: the depth buffer (default)
 
 SWEEP = ('    material: {model: pbr, albedo: "${[w, w, w]}", roughness: "${u}", metallic: "${v}"}\n'
          "    grid: {counts: [2, 2, 2], spacing: [1.3, 1.3, 1.3], axes: xyz}\n")

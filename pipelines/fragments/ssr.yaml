@@ -28,7 +28,7 @@ passes:
       SSR_ROUGHNESS_FADE_START: "${float(ssr.roughness_cutoff) * 0.5}"
     buffers: {Frame: frame}
     samplers:
-      u_position: gbuf_position
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
       u_normal: gbuf_normal
       u_albedo: gbuf_albedo
       u_reflect: gbuf_reflect

@@ -34,9 +34,10 @@ uniform sampler2D u_reflection;
 #endif
 
 vec4 compose(ivec2 px) {
-    uint material = texelFetch(u_material, px, 0).r;
-    if (material == 0u) return vec4(u_background.rgb, 0.0);
+    // the background is where the depth says so: the material target is not cleared
     vec4 pos = load_position(u_position, px);
+    if (!(pos.w > 0.0)) return vec4(u_background.rgb, 0.0);
+    uint material = texelFetch(u_material, px, 0).r;
     vec4 nr = texelFetch(u_normal, px, 0);
     vec4 am = texelFetch(u_albedo, px, 0);
 #ifdef HAS_U_EMISSIVE

@@ -1,16 +1,18 @@
-// G-buffer outputs shared by every material's G-buffer pass (see pipelines/deferred.yaml).
-layout(location = 0) out vec4 o_position;   // linear depth (-z) alone, or view-space position + depth
-layout(location = 1) out vec4 o_normal;     // view-space unit normal, w = roughness
-layout(location = 2) out vec4 o_albedo;     // albedo, a = metallic
-layout(location = 3) out uint o_material;   // material id (0 = background)
-layout(location = 4) out float o_reflectivity;  // SSR weight (dropped, with what follows, when unread)
-layout(location = 5) out vec4 o_emissive;   // emissive rgb, a = material occlusion (the last target:
-                                            // dropped when the scene has neither emission nor textures)
+// G-buffer outputs shared by every material's G-buffer pass (see pipelines/deferred.yaml). The
+// last targets are dropped when nothing reads them, so the optional ones come last.
+layout(location = 0) out vec4 o_normal;     // view-space unit normal, w = roughness
+layout(location = 1) out vec4 o_albedo;     // albedo, a = metallic
+layout(location = 2) out uint o_material;   // material id (1 lambert, 2 pbr; the background is in the depth)
+layout(location = 3) out float o_reflectivity;  // SSR weight (dropped, with what follows, when unread)
+layout(location = 4) out vec4 o_emissive;   // emissive rgb, a = material occlusion (dropped, with what
+                                            // follows, when the scene has neither emission nor textures)
+layout(location = 5) out vec4 o_position;   // only with gbuffer.position_format != depth: linear depth
+                                            // alone, or view-space position + depth
 
-// The position target: the linear depth alone in a one-channel target (OUT0_COMPONENTS == 1),
+// The position target: the linear depth alone in a one-channel target (OUT5_COMPONENTS == 1),
 // (P.xyz, depth) in a four-channel one.
 vec4 gbuffer_position_value(vec3 view_pos) {
-#if OUT0_COMPONENTS == 1
+#if OUT5_COMPONENTS == 1
     return vec4(-view_pos.z);
 #else
     return vec4(view_pos, -view_pos.z);

@@ -1,13 +1,33 @@
-// Reading the G-buffer's position target whatever its format. With a one-channel target (r32f, the
-// default) only the linear view depth is stored and the view-space position is rebuilt from it and the
-// pixel's ray through u_inv_proj (4 bytes a pixel instead of 16: the G-buffer pass is bound by the bytes
-// it exports); with rgba16f/rgba32f the position is stored as (P.xyz, depth). Depth 0 means background.
-// U_POSITION_COMPONENTS is defined by rgraph from the bound texture's format.
+// Reading the G-buffer's position, whatever holds it. By default (gbuffer.position_format=depth) the
+// pipeline binds the depth buffer itself: no position target is written or cleared (clears and
+// exported bytes are what a G-buffer pass costs on a GPU with few ROPs), and the view-space position
+// is rebuilt from the depth and the pixel through u_inv_proj. With a one-channel colour target (r32f)
+// the linear view depth is stored; with rgba16f/rgba32f, (P.xyz, depth). Linear depth 0 means
+// background: the depth buffer's clear value 1.0 (the far plane) maps to it, so no target needs a
+// clear to mark the background. U_POSITION_COMPONENTS / U_POSITION_IS_DEPTH come from the bound format.
 #ifndef RGRAPH_GBUFFER_POSITION_GLSL
 #define RGRAPH_GBUFFER_POSITION_GLSL
 
+#ifdef U_POSITION_IS_DEPTH
+// View-space position of a depth-buffer value d at pixel px (d < 1).
+vec3 position_from_depth(float d, ivec2 px, ivec2 size) {
+    vec2 ndc = (vec2(px) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec4 p = u_inv_proj * vec4(ndc, d * 2.0 - 1.0, 1.0);
+    return p.xyz / p.w;
+}
+#endif
+
 float load_depth(sampler2D positions, ivec2 px) {
-#if U_POSITION_COMPONENTS == 1
+#if defined(U_POSITION_IS_DEPTH)
+    float d = texelFetch(positions, px, 0).r;
+    if (!(d < 1.0)) return 0.0;
+    // -z from the depth alone: the third and fourth rows of the inverse projection
+    vec2 ndc = (vec2(px) + 0.5) / vec2(textureSize(positions, 0)) * 2.0 - 1.0;
+    vec4 v = vec4(ndc, d * 2.0 - 1.0, 1.0);
+    float w = dot(vec4(u_inv_proj[0][3], u_inv_proj[1][3], u_inv_proj[2][3], u_inv_proj[3][3]), v);
+    float z = dot(vec4(u_inv_proj[0][2], u_inv_proj[1][2], u_inv_proj[2][2], u_inv_proj[3][2]), v);
+    return max(-z / w, 0.0);
+#elif U_POSITION_COMPONENTS == 1
     return texelFetch(positions, px, 0).r;
 #else
     return texelFetch(positions, px, 0).w;
@@ -16,7 +36,12 @@ float load_depth(sampler2D positions, ivec2 px) {
 
 // (P.xyz, linear depth); P = 0 on background
 vec4 load_position(sampler2D positions, ivec2 px) {
-#if U_POSITION_COMPONENTS == 1
+#if defined(U_POSITION_IS_DEPTH)
+    float d = texelFetch(positions, px, 0).r;
+    if (!(d < 1.0)) return vec4(0.0);
+    vec3 P = position_from_depth(d, px, textureSize(positions, 0));
+    return vec4(P, max(-P.z, 0.0));
+#elif U_POSITION_COMPONENTS == 1
     float d = texelFetch(positions, px, 0).r;
     vec2 ndc = (vec2(px) + 0.5) / vec2(textureSize(positions, 0)) * 2.0 - 1.0;
     vec4 far_point = u_inv_proj * vec4(ndc, 1.0, 1.0);
