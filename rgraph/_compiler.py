@@ -218,6 +218,8 @@ class Plan:
     warnings: list[Diagnostic]
     features: Features | None
     notes: list[str] = field(default_factory=list)
+    # every declared attachment at its size, as an executor without culling or dropping would allocate
+    declared_attachment_bytes: int = 0
 
     @property
     def memory_naive(self) -> int:
@@ -983,6 +985,7 @@ def compile_plan(
         name=model.name or lp.path.stem, path=lp.display, size=size, params=params, passes=final, culled=culled,
         resources=live_res, unallocated=unallocated, slots=slots, color_output=color_out, aovs=aov_list,
         final_barriers=final_barriers, warnings=warnings, features=features,
+        declared_attachment_bytes=sum(r.nbytes for r in resources.values() if r.kind == "texture" and r.generator is None),
     )
 
 

@@ -57,6 +57,7 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
         "memory": {
             "naive_bytes": plan.memory_naive, "aliased_bytes": plan.memory_aliased,
             "attachments_naive_bytes": naive, "attachments_aliased_bytes": aliased,
+            "attachments_declared_bytes": plan.declared_attachment_bytes,
         },
         "outputs": {"color": plan.color_output, "aovs": [a.name for a in plan.aovs]},
         "warnings": [d.text() for d in plan.warnings],
@@ -126,6 +127,10 @@ def plan_text(plan: Plan, scene: str | None = None) -> str:
     saved = (1 - aliased / naive) * 100 if naive else 0.0
     out.append("")
     out.append(f"attachment memory: naive {human_bytes(naive)}, aliased {human_bytes(aliased)} ({saved:.1f}% saved)")
+    declared = plan.declared_attachment_bytes
+    if declared > naive:
+        out.append(f"  every declared attachment: {human_bytes(declared)}; culling and dropping unread targets "
+                   f"left {human_bytes(naive)} ({(1 - naive / declared) * 100:.1f}% less)")
     out.append(f"all resources: naive {human_bytes(plan.memory_naive)}, aliased {human_bytes(plan.memory_aliased)}")
     for d in plan.warnings:
         out.append(d.text())

@@ -35,6 +35,9 @@ def test_chain_order_barriers_aliasing() -> None:
     per = 640 * 360 * 8
     assert naive == 4 * per + 640 * 360 * 4 and aliased == 2 * per + 640 * 360 * 4
     assert "scratch" in plan.unallocated
+    # what an executor without culling would have allocated: every declared attachment
+    declared = sum(plan_r.nbytes for plan_r in r.values() if plan_r.kind == "texture" and plan_r.generator is None)
+    assert declared == naive and plan.declared_attachment_bytes == naive + 640 * 360 * 4  # + scratch (rgba8)
 
 
 def test_requesting_an_aov_keeps_its_pass() -> None:
