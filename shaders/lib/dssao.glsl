@@ -14,11 +14,11 @@
 uniform sampler2D u_direct;   // outgoing direct diffuse radiance of every pixel (the senders)
 
 void dssao_at(ivec2 px, out vec4 vis, out vec3 bounce) {
-    vec3 P, N;
-    mat3 TBN;
+    SsaoFrame f;
     vis = vec4(1.0, 0.0, 0.0, 0.0);
     bounce = vec3(0.0);
-    if (!ssao_frame(px, P, N, TBN)) return;
+    if (!ssao_frame(px, f)) return;
+    vec3 P = f.P, N = f.N;
     const float PI_ = 3.14159265358979;
     float area = PI_ * SSAO_RADIUS * SSAO_RADIUS / float(SSAO_SAMPLES);
     float min_d2 = (DSSAO_MIN_DIST * SSAO_RADIUS) * (DSSAO_MIN_DIST * SSAO_RADIUS);
@@ -27,7 +27,7 @@ void dssao_at(ivec2 px, out vec4 vis, out vec3 bounce) {
     for (int i = 0; i < SSAO_SAMPLES; ++i) {
         vec3 S;
         ivec2 hit;
-        float occ = ssao_sample(i, P, TBN, S, hit);
+        float occ = ssao_sample(i, f, S, hit);
         vec3 w = safe_unit(S - P, N);
         mean += 1.0 - occ;
         band1 += (1.0 - occ) * w.yzx;

@@ -21,11 +21,11 @@ float load_depth(sampler2D positions, ivec2 px) {
 #if defined(U_POSITION_IS_DEPTH)
     float d = texelFetch(positions, px, 0).r;
     if (!(d < 1.0)) return 0.0;
-    // -z from the depth alone: the third and fourth rows of the inverse projection
-    vec2 ndc = (vec2(px) + 0.5) / vec2(textureSize(positions, 0)) * 2.0 - 1.0;
-    vec4 v = vec4(ndc, d * 2.0 - 1.0, 1.0);
-    float w = dot(vec4(u_inv_proj[0][3], u_inv_proj[1][3], u_inv_proj[2][3], u_inv_proj[3][3]), v);
-    float z = dot(vec4(u_inv_proj[0][2], u_inv_proj[1][2], u_inv_proj[2][2], u_inv_proj[3][2]), v);
+    // -z from the depth alone: rows 2 and 3 of the inverse projection, whose x and y terms are 0 for
+    // perspective (symmetric or not) and orthographic projections
+    float zn = d * 2.0 - 1.0;
+    float z = u_inv_proj[2][2] * zn + u_inv_proj[3][2];
+    float w = u_inv_proj[2][3] * zn + u_inv_proj[3][3];
     return max(-z / w, 0.0);
 #elif U_POSITION_COMPONENTS == 1
     return texelFetch(positions, px, 0).r;

@@ -25,50 +25,67 @@ vec3 safe_unit(vec3 v, vec3 fallback) {
     return l2 > 1e-12 ? v * inversesqrt(l2) : fallback;
 }
 
-// The receiver: false on background. TBN takes the kernel (z up) to view space around N.
-bool ssao_frame(ivec2 px, out vec3 P, out vec3 N, out mat3 TBN) {
+// The receiver's frame. A kernel point's clip position is linear in the kernel vector, so it is
+// u_proj * P plus clip_tbn * k: four FMAs a component per sample instead of a 3x3 and a 4x4 product.
+struct SsaoFrame {
+    vec3 P;
+    vec3 N;
+    mat3 TBN;         // takes the kernel (z up) to view space around N
+    vec4 clip_p;      // u_proj * P
+    mat3x4 clip_tbn;  // u_proj * (TBN * SSAO_RADIUS)
+    vec2 size;        // of the position texture
+};
+
+// false on background
+bool ssao_frame(ivec2 px, out SsaoFrame f) {
     vec4 pos = load_position(u_position, px);
-    P = pos.xyz;
-    N = vec3(0.0, 0.0, 1.0);
-    TBN = mat3(1.0);
+    f.P = pos.xyz;
+    f.N = vec3(0.0, 0.0, 1.0);
+    f.TBN = mat3(1.0);
+    f.clip_p = vec4(0.0, 0.0, 0.0, 1.0);
+    f.clip_tbn = mat3x4(0.0);
+    f.size = vec2(textureSize(u_position, 0));
     if (!(pos.w > 0.0)) return false;
-    N = safe_unit(texelFetch(u_normal, px, 0).xyz, vec3(0.0, 0.0, 1.0));
+    vec3 N = safe_unit(texelFetch(u_normal, px, 0).xyz, vec3(0.0, 0.0, 1.0));
     ivec2 nsize = textureSize(u_noise, 0);
     vec3 rvec = texelFetch(u_noise, px % nsize, 0).xyz;
     vec3 T = rvec - N * dot(rvec, N);                     // Gram-Schmidt
     if (dot(T, T) < 1e-8) T = abs(N.x) < 0.9 ? cross(N, vec3(1.0, 0.0, 0.0)) : cross(N, vec3(0.0, 1.0, 0.0));
     T = normalize(T);
-    TBN = mat3(T, cross(N, T), N);
+    f.N = N;
+    f.TBN = mat3(T, cross(N, T), N);
+    f.clip_p = u_proj * vec4(f.P, 1.0);
+    f.clip_tbn = mat3x4(u_proj * vec4(f.TBN[0] * SSAO_RADIUS, 0.0), u_proj * vec4(f.TBN[1] * SSAO_RADIUS, 0.0),
+                        u_proj * vec4(f.TBN[2] * SSAO_RADIUS, 0.0));
     return true;
 }
 
 // Sample i: its point S, and how much it is occluded (0..1, range-checked). 'hit' is the G-buffer
 // pixel it projects to (valid when the return value is > 0).
-float ssao_sample(int i, vec3 P, mat3 TBN, out vec3 S, out ivec2 hit) {
-    S = P + TBN * (u_kernel[i].xyz * SSAO_RADIUS);
+float ssao_sample(int i, SsaoFrame f, out vec3 S, out ivec2 hit) {
+    vec3 k = u_kernel[i].xyz;
+    S = f.P + f.TBN * (k * SSAO_RADIUS);
     hit = ivec2(0);
-    vec4 clip = u_proj * vec4(S, 1.0);
+    vec4 clip = f.clip_p + f.clip_tbn * k;
     if (clip.w <= 1e-6) return 0.0;                        // behind the camera: unoccluded
     vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return 0.0;  // off screen
-    vec2 size = vec2(textureSize(u_position, 0));
-    hit = ivec2(uv * size);
+    hit = ivec2(uv * f.size);
     float depth = load_depth(u_position, hit);
     if (!(depth > 0.0)) return 0.0;                        // background never occludes
     float scene_z = -depth;
-    float range = smoothstep(0.0, 1.0, SSAO_RADIUS / max(abs(P.z - scene_z), 1e-6));
+    float range = smoothstep(0.0, 1.0, SSAO_RADIUS / max(abs(f.P.z - scene_z), 1e-6));
     return (scene_z >= S.z + SSAO_BIAS ? 1.0 : 0.0) * range;
 }
 
 float ssao_at(ivec2 px) {
-    vec3 P, N;
-    mat3 TBN;
-    if (!ssao_frame(px, P, N, TBN)) return 1.0;           // background: nothing to occlude
+    SsaoFrame f;
+    if (!ssao_frame(px, f)) return 1.0;                    // background: nothing to occlude
     float occlusion = 0.0;
     for (int i = 0; i < SSAO_SAMPLES; ++i) {
         vec3 S;
         ivec2 hit;
-        occlusion += ssao_sample(i, P, TBN, S, hit);
+        occlusion += ssao_sample(i, f, S, hit);
     }
     return clamp(1.0 - occlusion / float(SSAO_SAMPLES), 0.0, 1.0);
 }
