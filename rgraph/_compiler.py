@@ -239,6 +239,18 @@ class Plan:
         aliased = sum(s.nbytes for s in self.slots) + sum(r.nbytes for r in tex if r.slot is None)
         return naive, aliased
 
+    @property
+    def attachment_peak(self) -> tuple[int, int]:
+        """(bytes, pass index) of the most attachment memory live at once: no aliasing scheme, however
+        format-agnostic, can allocate less than this without reordering or restructuring the frame."""
+        tex = [r for r in self.resources.values() if r.kind == "texture" and r.generator is None and r.first >= 0]
+        best = (0, 0)
+        for i in range(len(self.passes) + 1):
+            live = sum(r.nbytes for r in tex if r.first <= i <= r.last)
+            if live > best[0]:
+                best = (live, i)
+        return best
+
     def pass_named(self, name: str) -> PlannedPass:
         for p in self.passes:
             if p.name == name:

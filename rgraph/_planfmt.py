@@ -58,6 +58,7 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
             "naive_bytes": plan.memory_naive, "aliased_bytes": plan.memory_aliased,
             "attachments_naive_bytes": naive, "attachments_aliased_bytes": aliased,
             "attachments_declared_bytes": plan.declared_attachment_bytes,
+            "attachments_peak_live_bytes": plan.attachment_peak[0],
         },
         "outputs": {"color": plan.color_output, "aovs": [a.name for a in plan.aovs]},
         "warnings": [d.text() for d in plan.warnings],
@@ -127,6 +128,11 @@ def plan_text(plan: Plan, scene: str | None = None) -> str:
     saved = (1 - aliased / naive) * 100 if naive else 0.0
     out.append("")
     out.append(f"attachment memory: naive {human_bytes(naive)}, aliased {human_bytes(aliased)} ({saved:.1f}% saved)")
+    peak, at = plan.attachment_peak
+    if naive:
+        where = plan.passes[at].name if at < len(plan.passes) else "readback"
+        out.append(f"  peak live: {human_bytes(peak)} (during {where}), the floor for any aliasing: "
+                   f"at most {(1 - peak / naive) * 100:.1f}% can be saved without restructuring the frame")
     declared = plan.declared_attachment_bytes
     if declared > naive:
         out.append(f"  every declared attachment: {human_bytes(declared)}; culling and dropping unread targets "

@@ -37,6 +37,7 @@ def test_chain_order_barriers_aliasing() -> None:
     assert "scratch" in plan.unallocated
     # what an executor without culling would have allocated: every declared attachment
     declared = sum(plan_r.nbytes for plan_r in r.values() if plan_r.kind == "texture" and plan_r.generator is None)
+    assert plan.attachment_peak == (2 * per, 1)  # a and b, both live during "copy": the floor for aliasing
     assert declared == naive and plan.declared_attachment_bytes == naive + 640 * 360 * 4  # + scratch (rgba8)
 
 
