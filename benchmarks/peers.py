@@ -316,6 +316,24 @@ def _run_isolated(key: str, argv: list[str]) -> tuple[dict[str, Any] | None, str
     return None, err
 
 
+def _versions() -> dict[str, str]:
+    from importlib.metadata import PackageNotFoundError, version
+
+    out = {}
+    for dist in ("rgraph", "moderngl", "pyvista", "vtk", "pyrender", "PyOpenGL"):
+        try:
+            out[dist] = version(dist)
+        except PackageNotFoundError:
+            pass
+    return out
+
+
+def _source_of(programs: Path) -> str:
+    """Where the example's shaders came from: the checkout's commit when there is one."""
+    proc = subprocess.run(["git", "-C", str(programs), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    return f"commit {proc.stdout.strip()}" if proc.returncode == 0 else f"files in {programs}"
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mglw-programs", type=Path, help="moderngl-window's examples/resources/programs/ssao")
@@ -349,7 +367,10 @@ def main() -> int:
             notes.append(f"{label}: skipped ({err})")
         rows.append((label, kind, r))
 
-    result = {"date": time.strftime("%Y-%m-%d"), "machine": platform.platform(), "processor": platform.processor(),
+    versions = _versions()
+    if a.mglw_programs:
+        versions["moderngl-window example shaders"] = _source_of(a.mglw_programs)
+    result = {"date": time.strftime("%Y-%m-%d"), "versions": versions, "machine": platform.platform(), "processor": platform.processor(),
               "cpus": os.cpu_count(), "size": list(_size(a.size)), "frames": a.frames, "warmup": a.warmup,
               "ssao_scene": a.ssao_scene, "pbr_scene": a.pbr_scene,
               "results": [{"label": l, "kind": k, **(r or {"skipped": True})} for l, k, r in rows], "notes": notes}
@@ -366,7 +387,8 @@ def main() -> int:
         md.append(f"| {label} | {a.ssao_scene if kind == 'ssao' else a.pbr_scene} | {ms:.1f} | {ao} | {vs} |")
     renderers = sorted({r["renderer"] for _, _, r in rows if r and r.get("renderer")})
     md += ["", f"Renderer: {', '.join(renderers)}; {a.size}, median of {a.frames} frames after {a.warmup}; "
-           f"{result['date']}.", *[f"- {n}" for n in notes]]
+           f"{result['date']}. Versions: {', '.join(f'{k} {v}' for k, v in versions.items())}.",
+           *[f"- {n}" for n in notes]]
     text = "\n".join(md)
     print(text)
     for path, data in ((a.json, json.dumps(result, indent=2)), (a.markdown, text + "\n")):
