@@ -20,9 +20,12 @@ def stats(values: np.ndarray) -> dict[str, float]:
 
 
 def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str] = (), frames: int = 50,
-              warmup: int = 5, job: Any = None, capture: bool = False) -> dict[str, Any]:
+              warmup: int = 5, job: Any = None, capture: bool = False, warmup_seconds: float = 0.0) -> dict[str, Any]:
     """Run ``warmup`` + ``frames`` frames; every array is allocated before the first timed frame.
 
+    Warm-up lasts ``warmup`` frames and at least ``warmup_seconds``: a GPU that sat idle (while a
+    reference was ray traced on the CPU, say) clocks down, and a few millisecond-frames are not enough
+    to bring it back — the first tradeoff runs measured doubled frame times in some rows for that.
     With ``capture`` the last frame's images come back too (under ``"outputs"``), from the same run.
     """
     from ._executor import gl_context
@@ -36,9 +39,11 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         samples = np.zeros((frames, n))
         cpu = np.zeros(frames)
         wall = np.zeros(frames)
-        for _ in range(warmup):
+        started, done = time.perf_counter(), 0
+        while done < warmup or time.perf_counter() - started < warmup_seconds:
             ex.run_frame()
             ex.timings_into(gpu[0])
+            done += 1
         for f in range(frames):
             t0 = time.perf_counter()
             ex.run_frame()

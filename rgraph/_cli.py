@@ -259,6 +259,8 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
 @set_option
 @click.option("--frames", default=50, show_default=True, help="timed frames")
 @click.option("--warmup", default=5, show_default=True, help="untimed frames first")
+@click.option("--warmup-seconds", default=0.5, show_default=True, type=float,
+              help="and warm up for at least this long (an idle GPU clocks down)")
 @click.option("--json", "json_path", default=None, help="also write the results as JSON")
 @click.option("--suite", "suite_path", default=None, help="run every benchmark of a suite file instead")
 @click.option("--markdown", "md_path", default=None, help="with --suite: also write a Markdown table")
@@ -266,7 +268,7 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
 @click.option("--small", is_flag=True, help="with --scaling: fewer, smaller steps (CI)")
 @guarded
 def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
-          json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None, small: bool) -> None:
+          warmup_seconds: float, json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None, small: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
     from ._bench import bench_table, run_bench
     from ._images import atomic_path
@@ -274,13 +276,14 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
     if scaling_dir is not None:
         from ._scaling import run_scaling, write_scaling
 
-        res = run_scaling(pipeline or "full", scene or "default", frames, warmup, lambda t: click.echo(t, err=True), small)
+        res = run_scaling(pipeline or "full", scene or "default", frames, warmup, lambda t: click.echo(t, err=True), small,
+                          warmup_seconds)
         write_scaling(res, scaling_dir)
         click.echo(f"wrote {scaling_dir}/scaling.md, scaling.json, scaling.png")
         return
 
-    if frames < 1 or warmup < 0:
-        raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1 and --warmup >= 0", "bad-count")
+    if frames < 1 or warmup < 0 or not 0 <= warmup_seconds <= 60:
+        raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1, --warmup >= 0 and 0 <= --warmup-seconds <= 60", "bad-count")
     if suite_path is not None:
         from ._suite import load_suite, run_suite, suite_markdown
 
@@ -297,7 +300,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
         return
     if pipeline is None or scene is None:
         raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
-    result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup)
+    result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds)
     click.echo(bench_table(result))
     if json_path:
         with atomic_path(json_path) as tmp:

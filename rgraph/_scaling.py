@@ -36,7 +36,8 @@ def _objects_scene(n: int, folder: Path) -> str:
 
 
 def run_scaling(pipeline: str = "full", scene: str = "default", frames: int = 30, warmup: int = 5,
-                progress: Callable[[str], None] | None = None, small: bool = False) -> dict[str, Any]:
+                progress: Callable[[str], None] | None = None, small: bool = False,
+                warmup_seconds: float = 0.0) -> dict[str, Any]:
     sizes = SIZES[:2] if small else SIZES
     samples = SAMPLES[::2] if small else SAMPLES
     objects = OBJECTS[:3] if small else OBJECTS
@@ -50,19 +51,19 @@ def run_scaling(pipeline: str = "full", scene: str = "default", frames: int = 30
     for w, h in sizes:
         if progress:
             progress(f"resolution {w}x{h}")
-        r = run_bench(pipeline, scene, (w, h), [], frames, warmup)
+        r = run_bench(pipeline, scene, (w, h), [], frames, warmup, warmup_seconds=warmup_seconds)
         out["resolution"].append(row(r, width=w, height=h, pixels=w * h))
         out["device"], out["date"] = r["device"], r["date"]
     for s in samples:
         if progress:
             progress(f"ssao.samples={s}")
-        r = run_bench(pipeline, scene, base, [f"ssao.samples={s}"], frames, warmup)
+        r = run_bench(pipeline, scene, base, [f"ssao.samples={s}"], frames, warmup, warmup_seconds=warmup_seconds)
         out["samples"].append(row(r, samples=s))
     with tempfile.TemporaryDirectory() as tmp:
         for n in objects:
             if progress:
                 progress(f"{n} objects")
-            r = run_bench(pipeline, _objects_scene(n, Path(tmp)), base, [], frames, warmup)
+            r = run_bench(pipeline, _objects_scene(n, Path(tmp)), base, [], frames, warmup, warmup_seconds=warmup_seconds)
             out["objects"].append(row(r, objects=r["objects"]))
     return out
 

@@ -33,6 +33,7 @@ class Suite(Strict):
     description: str = ""
     frames: int = Field(default=100, ge=1)
     warmup: int = Field(default=10, ge=0)
+    warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per run")
     runs: list[SuiteRun] = Field(min_length=1)
 
 
@@ -50,7 +51,7 @@ def run_suite(suite: Suite, progress: Any = None) -> list[dict[str, Any]]:
         if progress is not None:
             progress(i, len(suite.runs), run.name)
         r = run_bench(run.pipeline, run.scene, parse_size(run.size), run.set, run.frames or suite.frames,
-                      suite.warmup if run.warmup is None else run.warmup)
+                      suite.warmup if run.warmup is None else run.warmup, warmup_seconds=suite.warmup_seconds)
         r["name"] = run.name
         r["set"] = list(run.set)
         results.append(r)

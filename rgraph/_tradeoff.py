@@ -56,6 +56,7 @@ class Study(Strict):
     metric_aov: str | None = Field(default=None, description="the AOV the 'config' reference compares (default: the final image)")
     frames: int = Field(default=30, ge=1)
     warmup: int = Field(default=5, ge=0)
+    warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per row")
 
 
 def load_study(path: str) -> Study:
@@ -88,12 +89,12 @@ def _configs(study: Study) -> list[dict[str, Any]]:
 
 
 def _render(pipeline: str, scene: Any, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str],
-            frames: int, warmup: int) -> dict[str, Any]:
+            frames: int, warmup: int, warmup_seconds: float) -> dict[str, Any]:
     from ._bench import run_bench
     from ._render import prepare
 
     job = prepare(pipeline, scene, size, overrides, list(aovs))
-    res = run_bench(pipeline, "", size, overrides, frames, warmup, job=job, capture=True)
+    res = run_bench(pipeline, "", size, overrides, frames, warmup, job=job, capture=True, warmup_seconds=warmup_seconds)
     res["job"] = job
     return res
 
@@ -189,7 +190,7 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
     base_pipe = study.pipeline
     # the oracles want a precise G-buffer; the 'config' reference is the user's high-quality setting as given
     precise = [] if study.references == ["config"] else PRECISE
-    ref_run = _render(base_pipe, scene, wh, [*study.set, *precise, *study.reference_set], aovs_for(base_pipe), 1, 0)
+    ref_run = _render(base_pipe, scene, wh, [*study.set, *precise, *study.reference_set], aovs_for(base_pipe), 1, 0, 0.0)
     ref_out, ref_job = ref_run["outputs"], ref_run["job"]
     refs: dict[str, Any] = {}
     if "oracle-ao" in study.references:
@@ -209,7 +210,7 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
             progress(label, i + 1, total)
         pipe = str(cfg.get("pipeline", base_pipe))
         overrides = [*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline")]
-        run = _render(pipe, scene, wh, overrides, aovs_for(pipe), frames, study.warmup)
+        run = _render(pipe, scene, wh, overrides, aovs_for(pipe), frames, study.warmup, study.warmup_seconds)
         out = run["outputs"]
         times = {p["name"]: p["gpu_ms"]["median"] for p in run["passes"]}
         row: dict[str, Any] = {"config": cfg, "label": label, "pipeline": pipe,
