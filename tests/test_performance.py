@@ -55,3 +55,18 @@ def test_cheaper_options_are_cheaper_on_the_same_device() -> None:
     plain = run_bench("deferred", "overdraw", (160, 90), frames=1, warmup=0)
     g = lambda r: next(p for p in r["passes"] if p["name"] == "gbuffer_lambert")["fragments"]
     assert g(pre) * 5 < g(plain)
+
+
+def test_gbuffer_clears_no_colour_target_and_writes_only_what_is_read() -> None:
+    # what made the G-buffer 2-3x cheaper on the GPU (clears cost as much as writes there): the depth
+    # buffer is the position and marks the background, so no colour target is cleared, and unread
+    # targets are not attached at all
+    def gbuffer(scene: str, *overrides: str) -> dict[str, str]:
+        plan = prepare("full", scene, (64, 36), list(overrides)).plan
+        return {a.resource: a.load for a in plan.pass_named("gbuffer_lambert").color}
+
+    assert gbuffer("default") == {"gbuf_normal": "dont_care", "gbuf_albedo": "dont_care", "gbuf_material": "dont_care"}
+    assert gbuffer("mirror") == {"gbuf_normal": "dont_care", "gbuf_albedo": "dont_care", "gbuf_material": "dont_care",
+                                 "gbuf_reflect": "dont_care"}
+    # a position target, when asked for, is cleared (depth 0 marks its background)
+    assert gbuffer("default", "gbuffer.position_format=r32f")["gbuf_position"] == "clear"
