@@ -465,13 +465,22 @@ class Executor:
         draws = self._scene_draws(p, prog, members)
         self.draw_calls[p.name] = len(draws)
 
+        # Which textures the draw's material set has, as a uniform: the shader's texture branches are then
+        # uniform across a draw (llvmpipe would otherwise run every texture sample under a lane mask).
+        flags_uniform = prog["u_texture_flags"] if "u_texture_flags" in members else None
+        if flags_uniform is not None and len(draws) == 1:
+            flags_uniform.value = draws[0][5]
+            flags_uniform = None  # set once: nothing to do per frame
+
         def run() -> None:
             begin()
             self.objects.bind_to_storage_buffer(0)
-            for vao, cmds, count, first, tex_binds in draws:
+            for vao, cmds, count, first, tex_binds, flags in draws:
                 for tex, unit in tex_binds:
                     self._tex_sampler.use(unit)
                     tex.use(unit)
+                if flags_uniform is not None:
+                    flags_uniform.value = flags
                 vao.render_indirect(cmds, moderngl.TRIANGLES, count=count, first=first)
 
         return _Step(p.name, p.kind, run, barrier_bits, query, True)
@@ -493,7 +502,7 @@ class Executor:
             out.append(_Clear("depth", 0, (ctypes.c_float * 1)(p.depth.clear[0])))
         return out
 
-    def _scene_draws(self, p: PlannedPass, prog: Any, members: set[str]) -> list[tuple[Any, Any, int, int, list[tuple[Any, int]]]]:
+    def _scene_draws(self, p: PlannedPass, prog: Any, members: set[str]) -> list[tuple[Any, Any, int, int, list[tuple[Any, int]], int]]:
         sc = self.scene
         if self.vbo is None:
             return []
@@ -510,7 +519,7 @@ class Executor:
         # skip_errors: a depth-only vertex shader uses only in_position and in_object
         vao = self._own(self.ctx.vertex_array(prog, content, index_buffer=self.ibo, index_element_size=4, skip_errors=True))
         cmds_all: list[list[int]] = []
-        ranges: list[tuple[int, int, list[tuple[Any, int]]]] = []
+        ranges: list[tuple[int, int, list[tuple[Any, int]], int]] = []
         for objs in groups.values():
             first = len(cmds_all)
             for oi in objs:
@@ -523,9 +532,11 @@ class Executor:
                 if uname in members:
                     prog[uname].value = MATERIAL_TEXTURE_UNIT + k
                     tex_binds.append((self._material_texture(mat_index, slot), MATERIAL_TEXTURE_UNIT + k))
-            ranges.append((len(objs), first, tex_binds))
+            textures = sc.materials[mat_index].textures
+            flags = sum(bit for name, bit in TEXTURE_FLAGS.items() if name in textures)
+            ranges.append((len(objs), first, tex_binds, flags))
         cmds = self._own(self.ctx.buffer(np.asarray(cmds_all, dtype=np.uint32).tobytes()))
-        return [(vao, cmds, n, first, tb) for n, first, tb in ranges]
+        return [(vao, cmds, n, first, tb, flags) for n, first, tb, flags in ranges]
 
     # -------------------------------------------------------------- frames
 

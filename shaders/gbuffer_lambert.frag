@@ -4,6 +4,9 @@
 #include "lib/gbuffer_out.glsl"
 
 uniform sampler2D u_tex_base_color;   // bound by the executor per material (sRGB, decoded by GL)
+// TEX_* bits of the draw's texture set, set by the executor per draw: uniform, so the texture branches
+// are too (a per-object flag from the SSBO would make llvmpipe sample every texture under a mask)
+uniform uint u_texture_flags;
 
 in vec3 v_view_pos;
 in vec3 v_view_normal;
@@ -12,7 +15,7 @@ flat in uint v_object;
 
 void main() {
     ObjectData o = objects[v_object];
-    uint flags = uint(o.params.w);
+    uint flags = u_texture_flags;
     vec3 albedo = o.albedo_id.rgb;
     if ((flags & uint(TEX_BASE_COLOR)) != 0u) albedo *= texture(u_tex_base_color, v_uv).rgb;
     vec3 n = facing_normal(v_view_normal, v_view_pos);

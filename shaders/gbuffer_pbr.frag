@@ -10,6 +10,7 @@ uniform sampler2D u_tex_metallic_roughness;
 uniform sampler2D u_tex_normal;
 uniform sampler2D u_tex_occlusion;
 uniform sampler2D u_tex_emissive;
+uniform uint u_texture_flags;   // TEX_* bits of the draw's texture set, per draw (see gbuffer_lambert.frag)
 
 in vec3 v_view_pos;
 in vec3 v_view_normal;
@@ -36,7 +37,7 @@ vec3 perturb_normal(vec3 N, vec3 p, vec2 uv, vec3 tangent_normal) {
 
 void main() {
     ObjectData o = objects[v_object];
-    uint flags = uint(o.params.w);
+    uint flags = u_texture_flags;
     vec3 albedo = o.albedo_id.rgb;
     float roughness = o.params.x;
     float metallic = o.params.y;
