@@ -74,10 +74,12 @@ passes:
     buffers: {Frame: frame}
     samplers:
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
-      u_normal: gbuf_normal
-      u_albedo: gbuf_albedo
-      u_emissive: {texture: gbuf_emissive, when: "scene.emissive > 0 or scene.textured > 0"}
-      u_material: gbuf_material
+      # local: read only at the invocation's own pixel, so the lit image may take the memory of a
+      # G-buffer target this pass reads last (in-place aliasing; see the README)
+      u_normal: {texture: gbuf_normal, local: true}
+      u_albedo: {texture: gbuf_albedo, local: true}
+      u_emissive: {texture: gbuf_emissive, local: true, when: "scene.emissive > 0 or scene.textured > 0"}
+      u_material: {texture: gbuf_material, local: true}
     color:
       - {target: hdr, load: dont_care}
 

@@ -69,8 +69,8 @@ passes:
   composition:
     defines: {DSSAO_BOUNCE: "${float(dssao.bounce)}"}
     samplers:
-      u_visibility: {texture: visibility, optional: true, filter: nearest}
-      u_bounce: {texture: bounce, optional: true, filter: nearest}
+      u_visibility: {texture: visibility, optional: true, filter: nearest, local: true}
+      u_bounce: {texture: bounce, optional: true, filter: nearest, local: true}
 
 outputs:
   aovs:

@@ -8,7 +8,9 @@ output, are culled with a reason; resources only they touch are never
 allocated. Barriers follow OpenGL's rules (only incoherent writes — image
 stores and SSBO writes — need ``glMemoryBarrier``); lifetimes run from first
 to last use, and transient textures of identical description with disjoint
-lifetimes share one allocation.
+lifetimes share one allocation — or touching ones, when a pass's output takes
+the memory of a texture that pass reads last, only at each invocation's own
+pixel (``local:`` samplers: in-place reuse).
 
 No GL here: this module is pure and fully testable on any machine.
 """
@@ -82,7 +84,8 @@ class PlannedResource:
 
     @property
     def transient(self) -> bool:
-        return self.kind == "texture" and self.generator is None and not self.persistent and not self.output
+        """May share memory: an output too (it lives to the read-back, so only earlier textures precede it)."""
+        return self.kind == "texture" and self.generator is None and not self.persistent
 
     def describe(self) -> str:
         if self.kind == "texture":
@@ -103,6 +106,7 @@ class Binding:
     filter: str | None = None
     wrap: str | None = None
     when: str | None = None
+    local: bool = False  # a sampler read only at the invocation's own pixel
 
 
 @dataclass
@@ -241,8 +245,9 @@ class Plan:
 
     @property
     def attachment_peak(self) -> tuple[int, int]:
-        """(bytes, pass index) of the most attachment memory live at once: no aliasing scheme, however
-        format-agnostic, can allocate less than this without reordering or restructuring the frame."""
+        """(bytes, pass index) of the most attachment memory live at once, a pass's inputs and outputs
+        counted together: sharing between disjoint lifetimes, however format-agnostic, cannot allocate
+        less; only in-place reuse (see ``_in_place``) can."""
         tex = [r for r in self.resources.values() if r.kind == "texture" and r.generator is None and r.first >= 0]
         best = (0, 0)
         for i in range(len(self.passes) + 1):
@@ -496,7 +501,7 @@ def _pass_info(c: _Ctx, index: int, name: str, p: Any, resources: dict[str, Plan
             filt = b.filter or r.filter
             if info.is_integer and filt == "linear":
                 c.diags.error(loc, f"integer texture {texture!r} ({r.format}) cannot be sampled with a linear filter", "integer-filter")
-            samplers.append(Binding(sname, texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when))
+            samplers.append(Binding(sname, texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when, b.local))
     images: list[Binding] = []
     for iname, b in p.images.items():
         loc = c.loc(*P, "images", iname)
@@ -725,23 +730,46 @@ def _aliasing(order: list[PlannedPass], resources: dict[str, PlannedResource]) -
             pr.first = i if pr.first < 0 else min(pr.first, i)
             pr.last = max(pr.last, i)
     for pr in resources.values():
-        if not pr.transient:
-            pr.first = 0 if pr.generator is not None or pr.persistent else pr.first
-            pr.last = n if pr.output else max(pr.last, n - 1 if pr.generator is not None or pr.persistent else pr.last)
+        if pr.generator is not None or pr.persistent:
+            pr.first, pr.last = 0, max(pr.last, n - 1)
+        if pr.output:
+            pr.last = n  # read back after the last pass
     slots: list[Slot] = []
     slot_last: list[int] = []
     for pr in sorted((r for r in resources.values() if r.transient and r.first >= 0), key=lambda r: (r.first, r.name)):
-        for s in slots:
-            if s.format == pr.format and s.size == pr.size and slot_last[s.index] < pr.first:
-                s.resources.append(pr.name)
-                slot_last[s.index] = pr.last
-                pr.slot = s.index
-                break
+        fits = [s for s in slots if s.format == pr.format and s.size == pr.size]
+        free = [s for s in fits if slot_last[s.index] < pr.first]
+        # else a texture whose last reader is the pass that first writes this one, when that is safe
+        free = free or [s for s in fits if slot_last[s.index] == pr.first and pr.first < n
+                        and _in_place(order[pr.first], s.resources[-1], pr.name)]
+        if free:
+            s = free[0]
+            s.resources.append(pr.name)
+            slot_last[s.index] = pr.last
+            pr.slot = s.index
         else:
             pr.slot = len(slots)
             slots.append(Slot(len(slots), pr.format, pr.size, pr.nbytes, [pr.name]))  # type: ignore[arg-type]
             slot_last.append(pr.last)
     return slots
+
+
+def _in_place(p: PlannedPass, dying: str, born: str) -> bool:
+    """May ``born``, first written by ``p``, take the memory of ``dying``, last used by ``p``?
+
+    Only when ``p`` reads ``dying`` through ``local:`` samplers alone (each invocation at its own pixel,
+    before it writes its own pixel of ``born``) and writes ``born`` without loading, clearing or reading
+    it: then no texel is read after it was overwritten — the one case OpenGL defines for a texture both
+    sampled and rendered to in a pass (a fetch by the fragment that writes the same texel).
+    """
+    dying_uses = [b for b in p.samplers + p.images if b.resource == dying]
+    if not dying_uses or not all(b.access == "sample" and b.local for b in dying_uses):
+        return False
+    if any(a.resource == dying for a in p.color) or (p.depth is not None and p.depth.resource in (dying, born)):
+        return False
+    if any(b.resource == born for b in p.samplers) or any(b.resource == born and b.access != "image_write" for b in p.images):
+        return False
+    return all(a.load == "dont_care" for a in p.color if a.resource == born)
 
 
 # ------------------------------------------------------------------- compile

@@ -263,6 +263,8 @@ class SamplerBinding(Strict):
     wrap: Wrap | None = None
     optional: bool = Field(default=False, description="if the producer is culled, leave unbound and undefine HAS_<NAME>")
     when: str | None = Field(default=None, description="bind only when this holds (else unbound, HAS_<NAME> undefined)")
+    local: bool = Field(default=False, description="read only at the invocation's own pixel (texelFetch at its "
+                        "coordinate): an output of this pass may then take the texture's memory if this pass reads it last")
 
 
 class ImageBinding(Strict):

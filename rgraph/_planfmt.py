@@ -131,8 +131,9 @@ def plan_text(plan: Plan, scene: str | None = None) -> str:
     peak, at = plan.attachment_peak
     if naive:
         where = plan.passes[at].name if at < len(plan.passes) else "readback"
-        out.append(f"  peak live: {human_bytes(peak)} (during {where}), the floor for any aliasing: "
-                   f"at most {(1 - peak / naive) * 100:.1f}% can be saved without restructuring the frame")
+        out.append(f"  peak live: {human_bytes(peak)} (during {where}, its inputs and outputs together): sharing "
+                   f"between disjoint lifetimes cannot save more than {(1 - peak / naive) * 100:.1f}%; only in-place "
+                   f"reuse (an output taking a texture its pass reads last, locally) goes below it")
     declared = plan.declared_attachment_bytes
     if declared > naive:
         out.append(f"  every declared attachment: {human_bytes(declared)}; culling and dropping unread targets "

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from conftest import run_cli
+from conftest import ROOT, run_cli
 from rgraph import PipelineError, UsageError, compile_plan, load_pipeline
 from rgraph._scene import Features
 
@@ -162,3 +162,25 @@ def test_conditional_sampler_unbinds_and_drops_the_target() -> None:
     assert "gbuf_emissive" in matte.unallocated and "gbuf_emissive" not in {a.resource for a in matte.pass_named("gbuffer_lambert").color}
     glowing = prepare("deferred", "default", (64, 36), aovs=["emissive"]).plan  # read back: kept
     assert "gbuf_emissive" in {a.resource for a in glowing.pass_named("gbuffer_lambert").color}
+
+
+def test_in_place_aliasing_only_for_local_reads_of_a_last_reader() -> None:
+    plan = compile_plan(load_pipeline("tests/pipelines/in_place.yaml"), size=(64, 32), aovs=["kept"])
+    r = plan.resources
+    assert r["src"].last == r["out"].first == 1
+    assert r["out"].slot == r["src"].slot  # shade reads src at its own pixel, last, and writes out unloaded
+    assert r["other"].last == r["kept"].first == 2
+    assert r["kept"].slot != r["other"].slot  # keep clears its target first: other would be gone before the read
+    naive, aliased = plan.attachment_memory
+    assert naive - aliased == 64 * 32 * 8  # out's rgba16f texture, no more
+
+
+def test_in_place_aliasing_needs_a_local_read(tmp_path) -> None:
+    text = (ROOT / "tests" / "pipelines" / "in_place.yaml").read_text()
+    f = ROOT / "tests" / "pipelines" / ".not_local.yaml"
+    f.write_text(text.replace("u_src: {texture: src, local: true}", "u_src: {texture: src}"))
+    try:
+        plan = compile_plan(load_pipeline(str(f.relative_to(ROOT))), size=(64, 32))
+    finally:
+        f.unlink()
+    assert plan.resources["out"].slot != plan.resources["src"].slot

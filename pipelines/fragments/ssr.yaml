@@ -29,9 +29,9 @@ passes:
     buffers: {Frame: frame}
     samplers:
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
-      u_normal: gbuf_normal
-      u_albedo: gbuf_albedo
-      u_reflect: gbuf_reflect
+      u_normal: {texture: gbuf_normal, local: true}   # own pixel only: the reflection may take its memory
+      u_albedo: {texture: gbuf_albedo, local: true}
+      u_reflect: {texture: gbuf_reflect, local: true}
       u_lit: hdr
     color: [{target: reflection, load: dont_care}]
   ssr_apply:
@@ -40,7 +40,7 @@ passes:
     when: scene.reflective > 0
     fragment: ssr_apply.frag
     defines: {HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"}
-    samplers: {u_reflection: {texture: reflection, filter: nearest}}
+    samplers: {u_reflection: {texture: reflection, filter: nearest, local: true}}
     blend: additive
     color: [{target: hdr, load: load}]
 outputs:
