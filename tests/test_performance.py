@@ -46,9 +46,11 @@ def test_cheaper_options_are_cheaper_on_the_same_device() -> None:
     full = run_bench("ssao_compute", "corner", (320, 240), frames=3, warmup=1)
     half = run_bench("ssao_compute", "corner", (320, 240), ["ssao.scale=0.5"], frames=3, warmup=1)
     def cost(r):
-        gpu = sum(p["gpu_ms"]["median"] for p in r["passes"] if p["name"] in ("ssao", "ssao_blur"))
-        # llvmpipe runs compute synchronously at dispatch: its timer reads 0, the wall clock has the cost
-        return gpu if gpu > 0.05 else r["frame_wall_ms"]["median"]
+        # llvmpipe runs compute synchronously at dispatch: its timer reads ~0, the wall clock has the cost;
+        # a real GPU's timer is the measure (its wall clock at this size is mostly noise)
+        if "llvmpipe" in (r["device"]["renderer"] or ""):
+            return r["frame_wall_ms"]["median"]
+        return sum(p["gpu_ms"]["median"] for p in r["passes"] if p["name"] in ("ssao", "ssao_blur"))
 
     assert cost(half) < cost(full)
     pre = run_bench("deferred_prepass", "overdraw", (160, 90), frames=1, warmup=0)
