@@ -46,7 +46,7 @@ runs:
   - {name: full_mirror_4k_half_ao, pipeline: full, scene: mirror, size: 3840x2160, set: [ssao.scale=0.5]}
   - {name: full_default_half_ao, pipeline: full, scene: default, size: 1920x1080, set: [ssao.scale=0.5]}
   - {name: full_default_pos16, pipeline: full, scene: default, size: 1920x1080, set: [gbuffer.position_format=rgba16f]}
-  # the position in a linear-depth target (cleared; it comes last, so the unread emissive target before it is kept)
+  # the position in a linear-depth target (cleared), the layout of before the depth buffer was read directly
   - {name: full_default_pos_r32f, pipeline: full, scene: default, size: 1920x1080, set: [gbuffer.position_format=r32f]}
   - {name: full_mirror_pos_r32f, pipeline: full, scene: mirror, size: 1920x1080, set: [gbuffer.position_format=r32f]}
   - {name: full_mirror_4k_pos_r32f, pipeline: full, scene: mirror, size: 3840x2160, set: [gbuffer.position_format=r32f]}

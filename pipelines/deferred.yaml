@@ -48,8 +48,8 @@ passes:
     buffers: {Frame: frame}
     # No colour target is cleared by default: the depth buffer marks the background (1.0), and every
     # reader looks at the others only where there is geometry. Clears cost as much as writes on a GPU
-    # with few ROPs. (A texture read back as an AOV is cleared anyway: see the README.) The last
-    # targets are dropped, and never allocated, when nothing reads them: the position target unless
+    # with few ROPs. (A texture read back as an AOV is cleared anyway: see the README.) Targets are
+    # dropped, and never allocated, when nothing reads them: the position target unless
     # gbuffer.position_format asks for one (its clear marks the background for its readers), emissive
     # + occlusion in scenes with neither emission nor textures, reflectivity without SSR.
     # Locations follow shaders/lib/gbuffer_out.glsl.

@@ -122,6 +122,7 @@ class Attachment:
     compare: str = "less"
     write: bool = True
     promoted: bool = False
+    location: int = 0  # the fragment output it receives (kept when earlier attachments are dropped)
 
 
 @dataclass
@@ -541,7 +542,7 @@ def _pass_info(c: _Ctx, index: int, name: str, p: Any, resources: dict[str, Plan
                     c.diags.error(loc, f"depth texture {t.target!r} ({r.format}) used as a colour attachment", "depth-as-color")
                 elif r.generator is not None:
                     c.diags.error(loc, f"generated texture {t.target!r} cannot be rendered to", "kind-mismatch")
-                color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc))
+                color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc, location=i))
         if p.depth is not None:
             d = p.depth
             loc = c.loc(*P, "depth", "target")
@@ -971,7 +972,7 @@ def compile_plan(
             diags.error(lp.loc("outputs", "aovs", a.name, "texture"), f"no live pass writes {a.texture!r} for AOV {a.name!r}", "missing-producer")
     diags.raise_errors()
 
-    dropped = _drop_unread_trailing_attachments(final, {color_out, *(a.texture for a in aov_list)})
+    dropped = _drop_unread_attachments(final, {color_out, *(a.texture for a in aov_list)})
     # what is read back must be defined everywhere: a raster pass leaves pixels it does not cover as they were
     readback = {color_out, *(a.texture for a in aov_list if a.constant is None)}
     for p in final:
@@ -1036,23 +1037,25 @@ def _show(env: Mapping[str, Any], n: str) -> str:
     return repr(v) if isinstance(v, str) else str(v)
 
 
-def _drop_unread_trailing_attachments(final: list[PlannedPass], outputs: set[str]) -> dict[str, list[str]]:
-    """A pass's last colour attachments that no later pass reads and no output needs are dropped.
+def _drop_unread_attachments(final: list[PlannedPass], outputs: set[str]) -> dict[str, list[str]]:
+    """A pass's colour attachments that no later pass reads and no output needs are dropped.
 
-    The shader's writes to those locations go nowhere, and the texture is never allocated: that is how
-    an optional G-buffer channel (SSR's reflectivity) costs nothing in a pipeline that never reads it.
-    Only trailing ones, so the remaining attachments keep their locations.
+    The shader's writes to those locations go nowhere (the executor points their draw buffers at
+    GL_NONE, and the others keep their locations), and the texture is never allocated: that is how an
+    optional G-buffer channel (SSR's reflectivity, the emissive target) costs nothing in a pipeline or
+    scene that never reads it.
     """
     read_later: set[str] = set(outputs)
     dropped: dict[str, list[str]] = {}
     for p in reversed(final):
-        while p.color:
-            a = p.color[-1]
+        keep = []
+        for a in p.color:
             if a.resource in read_later or any(b.resource == a.resource for b in p.samplers + p.images):
-                break
-            p.color.pop()
+                keep.append(a)
+                continue
             p.notes.append(f"attachment {a.resource!r} dropped: nothing reads it")
             dropped.setdefault(a.resource, []).insert(0, p.name)
+        p.color = keep
         read_later |= p.reads()
     return dropped
 
@@ -1081,10 +1084,10 @@ def _add_has_defines(p: PlannedPass, resources: dict[str, PlannedResource]) -> N
             p.defines.setdefault(f"{b.name.upper()}_COMPONENTS", FORMATS[fmt].components)
             if FORMATS[fmt].is_depth:
                 p.defines.setdefault(f"{b.name.upper()}_IS_DEPTH", 1)
-    for i, a in enumerate(p.color):
+    for a in p.color:
         fmt = resources[a.resource].format
         if fmt is not None:
-            p.defines.setdefault(f"OUT{i}_COMPONENTS", FORMATS[fmt].components)
+            p.defines.setdefault(f"OUT{a.location}_COMPONENTS", FORMATS[fmt].components)
     for k, v in global_defines().items():
         p.defines.setdefault(k, v)
 

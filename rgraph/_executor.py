@@ -40,6 +40,8 @@ __all__ = ["Executor", "gl_context", "release_context", "PassTiming", "FrameOutp
 GL_TEXTURE_2D = 0x0DE1
 GL_COLOR = 0x1800
 GL_DEPTH = 0x1801
+GL_NONE = 0
+GL_COLOR_ATTACHMENT0 = 0x8CE0
 GL_DEPTH_COMPONENT = 0x1902
 GL_FLOAT = 0x1406
 GL_SRGB8_ALPHA8 = 0x8C43
@@ -95,6 +97,7 @@ def _load_gl() -> Any:
             lib.glBindTexture.argtypes = [ctypes.c_uint, ctypes.c_uint]
             lib.glTexImage2D.argtypes = [ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
                                          ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p]
+            lib.glDrawBuffers.argtypes = [ctypes.c_int, ctypes.POINTER(ctypes.c_uint)]
             lib.glIsTexture.argtypes = [ctypes.c_uint]
             lib.glIsTexture.restype = ctypes.c_ubyte
             return lib
@@ -417,6 +420,14 @@ class Executor:
         color_tex = [self.textures[a.resource] for a in p.color]
         depth_tex = self.textures[p.depth.resource] if p.depth else None
         fbo = self._own(ctx.framebuffer(color_tex, depth_tex))
+        # dropped attachments leave holes: output location -> attachment point, GL_NONE where dropped
+        locations = [a.location for a in p.color]
+        draw_buffers = None
+        if locations != list(range(len(locations))):
+            bufs = [GL_NONE] * (max(locations) + 1)
+            for k, loc in enumerate(locations):
+                bufs[loc] = GL_COLOR_ATTACHMENT0 + k
+            draw_buffers = (len(bufs), (ctypes.c_uint * len(bufs))(*bufs))
         clears = self._clears(p)
         flags = 0
         depth = p.depth
@@ -437,6 +448,8 @@ class Executor:
 
         def begin() -> None:
             fbo.use()
+            if draw_buffers is not None:
+                gl.glDrawBuffers(*draw_buffers)
             fbo.depth_mask = True
             for c in clears:
                 if c.kind == "depth":
@@ -487,7 +500,8 @@ class Executor:
 
     def _clears(self, p: PlannedPass) -> list[_Clear]:
         out: list[_Clear] = []
-        for i, a in enumerate(p.color):
+        for a in p.color:
+            i = a.location  # glClearBuffer's index is the draw buffer, i.e. the fragment output location
             if a.load != "clear":
                 continue
             info = FORMATS[self.plan.resources[a.resource].format]  # type: ignore[index]

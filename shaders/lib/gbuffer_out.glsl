@@ -1,11 +1,11 @@
-// G-buffer outputs shared by every material's G-buffer pass (see pipelines/deferred.yaml). The
-// last targets are dropped when nothing reads them, so the optional ones come last.
+// G-buffer outputs shared by every material's G-buffer pass (see pipelines/deferred.yaml). A target
+// nothing reads is dropped: its location's draw buffer is GL_NONE and these writes go nowhere.
 layout(location = 0) out vec4 o_normal;     // view-space unit normal, w = roughness
 layout(location = 1) out vec4 o_albedo;     // albedo, a = metallic
 layout(location = 2) out uint o_material;   // material id (1 lambert, 2 pbr; the background is in the depth)
-layout(location = 3) out float o_reflectivity;  // SSR weight (dropped, with what follows, when unread)
-layout(location = 4) out vec4 o_emissive;   // emissive rgb, a = material occlusion (dropped, with what
-                                            // follows, when the scene has neither emission nor textures)
+layout(location = 3) out float o_reflectivity;  // SSR weight (dropped without SSR)
+layout(location = 4) out vec4 o_emissive;   // emissive rgb, a = material occlusion (dropped when the
+                                            // scene has neither emission nor textures)
 layout(location = 5) out vec4 o_position;   // only with gbuffer.position_format != depth: linear depth
                                             // alone, or view-space position + depth
 
