@@ -70,5 +70,10 @@ def test_gbuffer_clears_no_colour_target_and_writes_only_what_is_read() -> None:
     assert gbuffer("default") == {"gbuf_normal": "dont_care", "gbuf_albedo": "dont_care", "gbuf_material": "dont_care"}
     assert gbuffer("mirror") == {"gbuf_normal": "dont_care", "gbuf_albedo": "dont_care", "gbuf_material": "dont_care",
                                  "gbuf_reflect": "dont_care"}
-    # a position target, when asked for, is cleared (depth 0 marks its background)
-    assert gbuffer("default", "gbuffer.position_format=r32f")["gbuf_position"] == "clear"
+    # a position target, when asked for, is cleared (depth 0 marks its background); the unread targets
+    # between (reflectivity, emissive) are still dropped: their locations' draw buffers are GL_NONE
+    assert gbuffer("default", "gbuffer.position_format=r32f") == {
+        "gbuf_normal": "dont_care", "gbuf_albedo": "dont_care", "gbuf_material": "dont_care", "gbuf_position": "clear"}
+    plan = prepare("full", "default", (64, 36), ["gbuffer.position_format=r32f"]).plan
+    g = plan.pass_named("gbuffer_lambert")
+    assert [a.location for a in g.color] == [0, 1, 2, 5] and g.defines["OUT5_COMPONENTS"] == 1
