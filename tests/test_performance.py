@@ -44,7 +44,11 @@ def test_draw_calls_do_not_grow_with_objects() -> None:
 
 def test_cheaper_options_are_cheaper_on_the_same_device() -> None:
     full = run_bench("ssao_compute", "corner", (320, 240), frames=3, warmup=1)
-    half = run_bench("ssao_compute", "corner", (320, 240), ["ssao.scale=0.5"], frames=3, warmup=1)
+    size = (320, 240)
+    if "llvmpipe" not in (full["device"]["renderer"] or ""):  # a GPU: at 320x240 both are a few microseconds
+        size = (1920, 1080)
+        full = run_bench("ssao_compute", "corner", size, frames=20, warmup=5)
+    half = run_bench("ssao_compute", "corner", size, ["ssao.scale=0.5"], frames=20 if size[0] > 320 else 3, warmup=1)
     def cost(r):
         # llvmpipe runs compute synchronously at dispatch: its timer reads ~0, the wall clock has the cost;
         # a real GPU's timer is the measure (its wall clock at this size is mostly noise)
