@@ -81,3 +81,10 @@ def test_gbuffer_clears_no_colour_target_and_writes_only_what_is_read() -> None:
     plan = prepare("full", "default", (64, 36), ["gbuffer.position_format=r32f"]).plan
     g = plan.pass_named("gbuffer_lambert")
     assert [a.location for a in g.color] == [0, 1, 2, 5] and g.defines["OUT5_COMPONENTS"] == 1
+
+
+def test_warm_up_lasts_its_frames_and_at_least_its_seconds() -> None:
+    # an idle GPU clocks down; a fixed frame count of millisecond frames would not bring it back
+    assert run_bench("deferred", "default", (32, 18), frames=1, warmup=3)["warmup_frames"] == 3
+    timed = run_bench("deferred", "default", (32, 18), frames=1, warmup=0, warmup_seconds=0.3)
+    assert timed["warmup_frames"] >= 1
