@@ -40,7 +40,8 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         cpu = np.zeros(frames)
         wall = np.zeros(frames)
         started, done = time.perf_counter(), 0
-        while done < warmup or time.perf_counter() - started < warmup_seconds:
+        # at least one: a context's first frame compiles, and its first timer query may read nothing
+        while done < max(warmup, 1) or time.perf_counter() - started < warmup_seconds:
             ex.run_frame()
             ex.timings_into(gpu[0])
             done += 1

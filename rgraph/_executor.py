@@ -84,6 +84,15 @@ def live_object_count() -> int:
     return len(_live)
 
 
+_NO_TIME = 0xFFFFFFFF  # what llvmpipe's first time-elapsed query of a context reads
+
+
+def _elapsed_ms(query: Any) -> float:
+    """A timer query's result in ms, NaN for the all-ones value a context's first query can return."""
+    ns = query.elapsed
+    return float("nan") if ns == _NO_TIME else ns * 1e-6
+
+
 def _load_gl() -> Any:
     """Raw entry points moderngl lacks: per-attachment clears and depth32f storage."""
     for name in ("libOpenGL.so.0", "libGL.so.1", ctypes.util.find_library("GL") or ""):
@@ -566,13 +575,13 @@ class Executor:
             ctx.memory_barrier(self._final_bits)
 
     def timings(self) -> list[PassTiming]:
-        """GPU time of each pass in the last frame (waits for the GPU)."""
-        return [PassTiming(s.name, s.kind, s.query.elapsed / 1e6, s.query.samples if s.samples else 0) for s in self._steps]
+        """GPU time of each pass in the last frame (waits for the GPU); NaN where the timer has none."""
+        return [PassTiming(s.name, s.kind, _elapsed_ms(s.query), s.query.samples if s.samples else 0) for s in self._steps]
 
     def timings_into(self, row: np.ndarray, samples: np.ndarray | None = None) -> None:
         """Write the last frame's pass times (ms) into a preallocated row: no allocation per frame."""
         for i, s in enumerate(self._steps):
-            row[i] = s.query.elapsed * 1e-6
+            row[i] = _elapsed_ms(s.query)
             if samples is not None and s.samples:
                 samples[i] = s.query.samples
 

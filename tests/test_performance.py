@@ -6,6 +6,8 @@ from __future__ import annotations
 import gc
 import tracemalloc
 
+import numpy as np
+
 from rgraph._bench import run_bench
 from rgraph._executor import live_object_count
 from rgraph._render import prepare
@@ -88,3 +90,15 @@ def test_warm_up_lasts_its_frames_and_at_least_its_seconds() -> None:
     assert run_bench("deferred", "default", (32, 18), frames=1, warmup=3)["warmup_frames"] == 3
     timed = run_bench("deferred", "default", (32, 18), frames=1, warmup=0, warmup_seconds=0.3)
     assert timed["warmup_frames"] >= 1
+
+
+def test_a_timer_query_without_a_result_reads_nan_not_four_seconds() -> None:
+    from types import SimpleNamespace
+
+    from rgraph._executor import _elapsed_ms
+
+    # llvmpipe's first time-elapsed query of a context reads all ones (4294.967 ms if taken at face value)
+    assert np.isnan(_elapsed_ms(SimpleNamespace(elapsed=0xFFFFFFFF)))
+    assert _elapsed_ms(SimpleNamespace(elapsed=1_500_000)) == 1.5
+    r = run_bench("deferred", "default", (32, 18), frames=1, warmup=0)  # warm-up is at least one frame
+    assert all(0 <= p["gpu_ms"]["median"] < 1000 for p in r["passes"])
