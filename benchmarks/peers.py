@@ -40,7 +40,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from rgraph._bench import run_bench  # noqa: E402
-from rgraph._scene import SceneData, load_scene, look_at, perspective  # noqa: E402
+from rgraph._cli import parse_size  # noqa: E402
+from rgraph._generators import projection_matrix, view_matrix  # noqa: E402
+from rgraph._scene import SceneData, load_scene, look_at  # noqa: E402
 
 
 def _scene_path(name: str) -> str:
@@ -61,13 +63,6 @@ def merged_mesh(scene: SceneData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         base += len(m.positions)
     return (np.concatenate(pos).astype("f4"), np.concatenate(nrm).astype("f4"),
             np.concatenate(idx).astype("u4"))
-
-
-def camera(scene: SceneData, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
-    c = scene.camera
-    view = look_at(c.position, c.target, c.up)
-    proj = perspective(c.fov, size[0] / size[1], c.near, c.far)
-    return view, proj
 
 
 def timed(frame: Callable[[], None], finish: Callable[[], None], frames: int, warmup: int) -> dict[str, float]:
@@ -112,7 +107,7 @@ def bench_mglw_ssao(programs: Path, scene: SceneData, size: tuple[int, int], fra
 
     ctx = moderngl.create_standalone_context(backend="egl", require=330)
     pos, nrm, idx = merged_mesh(scene)
-    view, proj = camera(scene, size)
+    view, proj = view_matrix(scene), projection_matrix(scene, size)
     mvp, inv_view, inv_proj = proj @ view, np.linalg.inv(view), np.linalg.inv(proj)
     eye = tuple(float(v) for v in scene.camera.position)
 
@@ -253,7 +248,7 @@ def bench_pyrender_pbr(scene: SceneData, size: tuple[int, int], frames: int, war
         pm = pyrender.MetallicRoughnessMaterial(baseColorFactor=[*mat.albedo, 1.0], metallicFactor=mat.metallic,
                                                 roughnessFactor=mat.roughness)
         prs.add(pyrender.Mesh.from_trimesh(tm, material=pm, smooth=True), pose=o.model)
-    view, _ = camera(scene, size)
+    view = view_matrix(scene)
     c = scene.camera
     prs.add(pyrender.PerspectiveCamera(yfov=np.radians(c.fov), aspectRatio=size[0] / size[1], znear=c.near, zfar=c.far),
             pose=np.linalg.inv(view))
@@ -287,7 +282,7 @@ def bench_rgraph(pipeline: str, scene: str, size: tuple[int, int], overrides: li
 
 def contenders(a: argparse.Namespace) -> dict[str, tuple[str, str, Callable[[], dict[str, Any]]]]:
     """key -> (label, what it is compared on, how to run it)."""
-    size = _size(a.size)
+    size = parse_size(a.size)
     ssao, pbr = _scene_path(a.ssao_scene), _scene_path(a.pbr_scene)
     f, w = a.frames, a.warmup
     return {
@@ -300,11 +295,6 @@ def contenders(a: argparse.Namespace) -> dict[str, tuple[str, str, Callable[[], 
         "pyrender": ("pyrender PBR forward", "pbr", lambda: bench_pyrender_pbr(load_scene(pbr), size, f, w)),
         "rgraph_pbr": ("rgraph pbr", "pbr", lambda: bench_rgraph("pbr", pbr, size, [], f, w)),
     }
-
-
-def _size(text: str) -> tuple[int, int]:
-    w, h = (int(v) for v in text.lower().split("x"))
-    return w, h
 
 
 def _run_isolated(key: str, argv: list[str]) -> tuple[dict[str, Any] | None, str]:
@@ -350,7 +340,7 @@ def main() -> int:
     if a.run:
         print(json.dumps(table[a.run][2]()))
         return 0
-    argv = [x for x in sys.argv[1:]]
+    argv = list(sys.argv[1:])
     for opt in ("--json", "--markdown"):
         if opt in argv:
             i = argv.index(opt)
@@ -371,7 +361,7 @@ def main() -> int:
     if a.mglw_programs:
         versions["moderngl-window example shaders"] = _source_of(a.mglw_programs)
     result = {"date": time.strftime("%Y-%m-%d"), "versions": versions, "machine": platform.platform(), "processor": platform.processor(),
-              "cpus": os.cpu_count(), "size": list(_size(a.size)), "frames": a.frames, "warmup": a.warmup,
+              "cpus": os.cpu_count(), "size": list(parse_size(a.size)), "frames": a.frames, "warmup": a.warmup,
               "ssao_scene": a.ssao_scene, "pbr_scene": a.pbr_scene,
               "results": [{"label": l, "kind": k, **(r or {"skipped": True})} for l, k, r in rows], "notes": notes}
     md = ["| contender | scene | frame ms (median, submit to idle) | SSAO + blur GPU ms | |",

@@ -45,7 +45,6 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
             ex.run_frame()
             ex.timings_into(gpu[0])
             done += 1
-        warmed = done
         for f in range(frames):
             t0 = time.perf_counter()
             ex.run_frame()
@@ -81,7 +80,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         "frame_gpu_ms": stats(frame_gpu),
         "frame_cpu_ms": stats(cpu),
         "frame_wall_ms": stats(wall),
-        "warmup_frames": warmed,
+        "warmup_frames": done,
         **({"outputs": outputs} if capture else {}),
     }
 

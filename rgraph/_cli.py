@@ -214,7 +214,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
         progress.done()
     if not quiet:
         gpu = sum(t.gpu_ms for t in timings)
-        gpu_text = f"GPU {gpu:.2f} ms (one cold frame: use `rgraph bench` to measure)" if gpu == gpu else "GPU time n/a"
+        gpu_text = "GPU time n/a" if math.isnan(gpu) else f"GPU {gpu:.2f} ms (one cold frame: use `rgraph bench` to measure)"
         click.echo(f"wrote {output} ({wh[0]}x{wh[1]}, {len(names)} channels: {','.join(names)})"
                    + (f" and {png}" if png else "")
                    + f"; {len(job.plan.passes)} passes, {len(job.plan.culled)} culled; "

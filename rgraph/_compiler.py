@@ -83,9 +83,14 @@ class PlannedResource:
     output: bool = False
 
     @property
+    def is_attachment(self) -> bool:
+        """A texture passes render or store into (not generated data): what attachment memory counts."""
+        return self.kind == "texture" and self.generator is None
+
+    @property
     def transient(self) -> bool:
         """May share memory: an output too (it lives to the read-back, so only earlier textures precede it)."""
-        return self.kind == "texture" and self.generator is None and not self.persistent
+        return self.is_attachment and not self.persistent
 
     def describe(self) -> str:
         if self.kind == "texture":
@@ -239,7 +244,7 @@ class Plan:
     @property
     def attachment_memory(self) -> tuple[int, int]:
         """Texture memory only, naive vs aliased (what aliasing can save)."""
-        tex = [r for r in self.resources.values() if r.kind == "texture" and r.generator is None]
+        tex = [r for r in self.resources.values() if r.is_attachment]
         naive = sum(r.nbytes for r in tex)
         aliased = sum(s.nbytes for s in self.slots) + sum(r.nbytes for r in tex if r.slot is None)
         return naive, aliased
@@ -249,7 +254,7 @@ class Plan:
         """(bytes, pass index) of the most attachment memory live at once, a pass's inputs and outputs
         counted together: sharing between disjoint lifetimes, however format-agnostic, cannot allocate
         less; only in-place reuse (see ``_in_place``) can."""
-        tex = [r for r in self.resources.values() if r.kind == "texture" and r.generator is None and r.first >= 0]
+        tex = [r for r in self.resources.values() if r.is_attachment and r.first >= 0]
         best = (0, 0)
         for i in range(len(self.passes) + 1):
             live = sum(r.nbytes for r in tex if r.first <= i <= r.last)
@@ -741,7 +746,7 @@ def _aliasing(order: list[PlannedPass], resources: dict[str, PlannedResource]) -
         fits = [s for s in slots if s.format == pr.format and s.size == pr.size]
         free = [s for s in fits if slot_last[s.index] < pr.first]
         # else a texture whose last reader is the pass that first writes this one, when that is safe
-        free = free or [s for s in fits if slot_last[s.index] == pr.first and pr.first < n
+        free = free or [s for s in fits if slot_last[s.index] == pr.first
                         and _in_place(order[pr.first], s.resources[-1], pr.name)]
         if free:
             s = free[0]
@@ -1026,7 +1031,7 @@ def compile_plan(
         name=model.name or lp.path.stem, path=lp.display, size=size, params=params, passes=final, culled=culled,
         resources=live_res, unallocated=unallocated, slots=slots, color_output=color_out, aovs=aov_list,
         final_barriers=final_barriers, warnings=warnings, features=features,
-        declared_attachment_bytes=sum(r.nbytes for r in resources.values() if r.kind == "texture" and r.generator is None),
+        declared_attachment_bytes=sum(r.nbytes for r in resources.values() if r.is_attachment),
     )
 
 

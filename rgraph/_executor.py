@@ -29,7 +29,7 @@ import numpy as np
 from ._compiler import Attachment, Plan, PlannedPass, PlannedResource
 from ._errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ._formats import FORMATS
-from ._generators import OBJECT_BYTES, TEXTURE_FLAGS, frame_block, generate, objects_block
+from ._generators import OBJECT_BYTES, frame_block, generate, objects_block, texture_flags
 from ._loader import LoadedPipeline
 from ._model import BARRIER_BITS
 from ._scene import TEXTURE_SLOTS, SceneData
@@ -510,9 +510,9 @@ class Executor:
     def _clears(self, p: PlannedPass) -> list[_Clear]:
         out: list[_Clear] = []
         for a in p.color:
-            i = a.location  # glClearBuffer's index is the draw buffer, i.e. the fragment output location
             if a.load != "clear":
                 continue
+            i = a.location  # glClearBuffer's index is the draw buffer, i.e. the fragment output location
             info = FORMATS[self.plan.resources[a.resource].format]  # type: ignore[index]
             vals = list(a.clear) + [0.0] * (4 - len(a.clear))
             if info.kind == "uint":
@@ -555,9 +555,7 @@ class Executor:
                 if uname in members:
                     prog[uname].value = MATERIAL_TEXTURE_UNIT + k
                     tex_binds.append((self._material_texture(mat_index, slot), MATERIAL_TEXTURE_UNIT + k))
-            textures = sc.materials[mat_index].textures
-            flags = sum(bit for name, bit in TEXTURE_FLAGS.items() if name in textures)
-            ranges.append((len(objs), first, tex_binds, flags))
+            ranges.append((len(objs), first, tex_binds, texture_flags(sc.materials[mat_index].textures)))
         cmds = self._own(self.ctx.buffer(np.asarray(cmds_all, dtype=np.uint32).tobytes()))
         return [(vao, cmds, n, first, tb, flags) for n, first, tb, flags in ranges]
 

@@ -17,7 +17,7 @@ from ._scene import SceneData, look_at, perspective
 
 __all__ = [
     "ssao_kernel", "noise_texture", "frame_block", "objects_block", "FRAME_BYTES", "OBJECT_BYTES", "MAX_LIGHTS",
-    "view_matrix", "projection_matrix", "TEXTURE_FLAGS",
+    "view_matrix", "projection_matrix", "TEXTURE_FLAGS", "texture_flags",
 ]
 
 MAX_LIGHTS = 32
@@ -26,6 +26,11 @@ _HEADER_VEC4S = 5 * 4 + 5  # five mat4, then viewport, clip, ambient, background
 FRAME_BYTES = (_HEADER_VEC4S + MAX_LIGHTS * _LIGHT_VEC4S) * 16
 OBJECT_BYTES = 16 * 4 + 12 * 4 + 3 * 16  # mat4 model, mat3 (3 x vec4) normal, 3 vec4
 TEXTURE_FLAGS = {"base_color": 1, "metallic_roughness": 2, "normal": 4, "occlusion": 8, "emissive": 16}
+
+
+def texture_flags(textures: dict[str, Any]) -> int:
+    """The TEX_* bits of a material's texture set, as the G-buffer shaders test them."""
+    return sum(bit for name, bit in TEXTURE_FLAGS.items() if name in textures)
 
 
 def ssao_kernel(count: int, seed: int, min_scale: float = 0.1) -> np.ndarray:
@@ -126,7 +131,7 @@ def objects_block(scene: SceneData, order: list[int] | None = None) -> np.ndarra
         n4 = np.zeros((3, 4))
         n4[:, :3] = nm.T  # columns
         buf[j + 16 : j + 28] = n4.reshape(-1)
-        flags = sum(bit for name, bit in TEXTURE_FLAGS.items() if name in m.textures)
+        flags = texture_flags(m.textures)
         buf[j + 28 : j + 32] = (*m.albedo, float(m.material_id))
         buf[j + 32 : j + 36] = (m.roughness, m.metallic, m.reflectivity, float(flags))
         buf[j + 36 : j + 40] = (*m.emissive, 0.0)

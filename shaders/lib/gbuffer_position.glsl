@@ -8,14 +8,10 @@
 #ifndef RGRAPH_GBUFFER_POSITION_GLSL
 #define RGRAPH_GBUFFER_POSITION_GLSL
 
-#ifdef U_POSITION_IS_DEPTH
-// View-space position of a depth-buffer value d at pixel px (d < 1).
-vec3 position_from_depth(float d, ivec2 px, ivec2 size) {
-    vec2 ndc = (vec2(px) + 0.5) / vec2(size) * 2.0 - 1.0;
-    vec4 p = u_inv_proj * vec4(ndc, d * 2.0 - 1.0, 1.0);
-    return p.xyz / p.w;
+// The pixel's centre in normalised device coordinates.
+vec2 pixel_ndc(ivec2 px, ivec2 size) {
+    return (vec2(px) + 0.5) / vec2(size) * 2.0 - 1.0;
 }
-#endif
 
 float load_depth(sampler2D positions, ivec2 px) {
 #if defined(U_POSITION_IS_DEPTH)
@@ -39,12 +35,12 @@ vec4 load_position(sampler2D positions, ivec2 px) {
 #if defined(U_POSITION_IS_DEPTH)
     float d = texelFetch(positions, px, 0).r;
     if (!(d < 1.0)) return vec4(0.0);
-    vec3 P = position_from_depth(d, px, textureSize(positions, 0));
+    vec4 p = u_inv_proj * vec4(pixel_ndc(px, textureSize(positions, 0)), d * 2.0 - 1.0, 1.0);
+    vec3 P = p.xyz / p.w;
     return vec4(P, max(-P.z, 0.0));
 #elif U_POSITION_COMPONENTS == 1
     float d = texelFetch(positions, px, 0).r;
-    vec2 ndc = (vec2(px) + 0.5) / vec2(textureSize(positions, 0)) * 2.0 - 1.0;
-    vec4 far_point = u_inv_proj * vec4(ndc, 1.0, 1.0);
+    vec4 far_point = u_inv_proj * vec4(pixel_ndc(px, textureSize(positions, 0)), 1.0, 1.0);
     vec3 dir = far_point.xyz / far_point.w;
     return d > 0.0 ? vec4(dir * (d / -dir.z), d) : vec4(0.0);
 #else
