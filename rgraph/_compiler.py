@@ -262,6 +262,30 @@ class Plan:
                 best = (live, i)
         return best
 
+    @property
+    def attachment_floor(self) -> tuple[int, int]:
+        """(bytes, pass index): the least attachment memory any allocator could give this graph — even
+        one aliasing raw bytes across formats, as Vulkan or D3D12 heaps can and OpenGL cannot — namely
+        the most live at once after every in-place reuse ``_in_place`` allows. In place needs a host of
+        the same size and bytes per texel whatever its format (each invocation overwrites only bytes it
+        has read); sharing between disjoint lifetimes needs nothing. Aliasing can save at most
+        ``1 - floor / naive``; past that only a different graph saves more."""
+        tex = [r for r in self.resources.values() if r.is_attachment and r.first >= 0]
+        best = (0, 0)
+        for i in range(len(self.passes) + 1):
+            live = sum(r.nbytes for r in tex if r.first <= i <= r.last)
+            if i < len(self.passes):
+                dying = sorted((r for r in tex if r.last == i), key=lambda r: -r.nbytes)
+                for born in sorted((r for r in tex if r.first == i), key=lambda r: -r.nbytes):
+                    host = next((d for d in dying if d.size == born.size and d.nbytes == born.nbytes
+                                 and _in_place(self.passes[i], d.name, born.name)), None)
+                    if host is not None:
+                        dying.remove(host)
+                        live -= born.nbytes
+            if live > best[0]:
+                best = (live, i)
+        return best
+
     def pass_named(self, name: str) -> PlannedPass:
         for p in self.passes:
             if p.name == name:

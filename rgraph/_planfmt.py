@@ -59,6 +59,7 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
             "attachments_naive_bytes": naive, "attachments_aliased_bytes": aliased,
             "attachments_declared_bytes": plan.declared_attachment_bytes,
             "attachments_peak_live_bytes": plan.attachment_peak[0],
+            "attachments_floor_bytes": plan.attachment_floor[0],
         },
         "outputs": {"color": plan.color_output, "aovs": [a.name for a in plan.aovs]},
         "warnings": [d.text() for d in plan.warnings],
@@ -128,12 +129,17 @@ def plan_text(plan: Plan, scene: str | None = None) -> str:
     saved = (1 - aliased / naive) * 100 if naive else 0.0
     out.append("")
     out.append(f"attachment memory: naive {human_bytes(naive)}, aliased {human_bytes(aliased)} ({saved:.1f}% saved)")
-    peak, at = plan.attachment_peak
     if naive:
-        where = plan.passes[at].name if at < len(plan.passes) else "readback"
-        out.append(f"  peak live: {human_bytes(peak)} (during {where}, its inputs and outputs together): sharing "
-                   f"between disjoint lifetimes cannot save more than {(1 - peak / naive) * 100:.1f}%; only in-place "
-                   f"reuse (an output taking a texture its pass reads last, locally) goes below it")
+        def during(i: int) -> str:
+            return plan.passes[i].name if i < len(plan.passes) else "readback"
+
+        peak, at = plan.attachment_peak
+        floor, floor_at = plan.attachment_floor
+        out.append(f"  peak live: {human_bytes(peak)} (during {during(at)}, its inputs and outputs together): sharing "
+                   f"between disjoint lifetimes cannot save more than {(1 - peak / naive) * 100:.1f}%")
+        out.append(f"  floor: {human_bytes(floor)} (during {during(floor_at)}, after in-place reuse): no allocator, "
+                   f"even one aliasing bytes across formats, saves more than {(1 - floor / naive) * 100:.1f}% "
+                   f"on this graph")
     declared = plan.declared_attachment_bytes
     if declared > naive:
         out.append(f"  every declared attachment: {human_bytes(declared)}; culling and dropping unread targets "

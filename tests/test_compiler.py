@@ -173,6 +173,14 @@ def test_in_place_aliasing_only_for_local_reads_of_a_last_reader() -> None:
     assert r["kept"].slot != r["other"].slot  # keep clears its target first: other would be gone before the read
     naive, aliased = plan.attachment_memory
     assert naive - aliased == 64 * 32 * 8  # out's rgba16f texture, no more
+    half, eighth = 64 * 32 * 8, 64 * 32 * 4
+    # during shade: src, out and other are live; in place, out costs nothing more than src
+    assert plan.attachment_peak == (2 * half + eighth, 1)
+    # the floor is keep's: out, other and kept (other cannot host kept: keep clears it first)
+    assert plan.attachment_floor == (half + 2 * eighth, 2) and aliased == half + 2 * eighth
+    text = run_cli("plan", "tests/pipelines/in_place.yaml", "--size", "64x32", "--aov", "kept").stdout
+    assert "floor: 32.00 KiB (during keep, after in-place reuse): no allocator, even one aliasing bytes across " \
+           "formats, saves more than 33.3% on this graph" in text
 
 
 def test_in_place_aliasing_needs_a_local_read(tmp_path) -> None:
@@ -184,3 +192,15 @@ def test_in_place_aliasing_needs_a_local_read(tmp_path) -> None:
     finally:
         f.unlink()
     assert plan.resources["out"].slot != plan.resources["src"].slot
+
+
+@pytest.mark.parametrize("pipeline", sorted(p.stem for p in (ROOT / "pipelines").glob("*.yaml")))
+@pytest.mark.parametrize("scene", ["default", "mirror", "cornell"])
+def test_aliasing_never_beats_the_floor(pipeline: str, scene: str) -> None:
+    """A slot plan below the allocator-independent floor would share memory two live resources need."""
+    from rgraph._scene import load_scene
+
+    plan = compile_plan(load_pipeline(pipeline), features=load_scene(scene).features(), size=(320, 180))
+    naive, aliased = plan.attachment_memory
+    floor, peak = plan.attachment_floor[0], plan.attachment_peak[0]
+    assert floor <= aliased <= naive and floor <= peak <= naive
