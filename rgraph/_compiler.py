@@ -254,13 +254,7 @@ class Plan:
         """(bytes, pass index) of the most attachment memory live at once, a pass's inputs and outputs
         counted together: sharing between disjoint lifetimes, however format-agnostic, cannot allocate
         less; only in-place reuse (see ``_in_place``) can."""
-        tex = [r for r in self.resources.values() if r.is_attachment and r.first >= 0]
-        best = (0, 0)
-        for i in range(len(self.passes) + 1):
-            live = sum(r.nbytes for r in tex if r.first <= i <= r.last)
-            if live > best[0]:
-                best = (live, i)
-        return best
+        return self._most_live(in_place=False)
 
     @property
     def attachment_floor(self) -> tuple[int, int]:
@@ -270,18 +264,19 @@ class Plan:
         the same size and bytes per texel whatever its format (each invocation overwrites only bytes it
         has read); sharing between disjoint lifetimes needs nothing. Aliasing can save at most
         ``1 - floor / naive``; past that only a different graph saves more."""
+        return self._most_live(in_place=True)
+
+    def _most_live(self, *, in_place: bool) -> tuple[int, int]:
         tex = [r for r in self.resources.values() if r.is_attachment and r.first >= 0]
         best = (0, 0)
         for i in range(len(self.passes) + 1):
             live = sum(r.nbytes for r in tex if r.first <= i <= r.last)
-            if i < len(self.passes):
-                dying = sorted((r for r in tex if r.last == i), key=lambda r: -r.nbytes)
-                for born in sorted((r for r in tex if r.first == i), key=lambda r: -r.nbytes):
-                    host = next((d for d in dying if d.size == born.size and d.nbytes == born.nbytes
-                                 and _in_place(self.passes[i], d.name, born.name)), None)
-                    if host is not None:
-                        dying.remove(host)
-                        live -= born.nbytes
+            if in_place and i < len(self.passes):
+                p = self.passes[i]
+                hosts = {b.name: [d.name for d in tex if d.last == i and d.size == b.size and d.nbytes == b.nbytes
+                                  and _in_place(p, d.name, b.name)] for b in tex if b.first == i}
+                matched = _max_matching(hosts)
+                live -= sum(self.resources[b].nbytes for b in matched)
             if live > best[0]:
                 best = (live, i)
         return best
@@ -782,6 +777,25 @@ def _aliasing(order: list[PlannedPass], resources: dict[str, PlannedResource]) -
             slots.append(Slot(len(slots), pr.format, pr.size, pr.nbytes, [pr.name]))  # type: ignore[arg-type]
             slot_last.append(pr.last)
     return slots
+
+
+def _max_matching(candidates: dict[str, list[str]]) -> dict[str, str]:
+    """A largest pairing of keys with distinct candidates (augmenting paths): the most outputs of one
+    pass that can each take a different dying input's memory."""
+    owner: dict[str, str] = {}
+
+    def place(key: str, seen: set[str]) -> bool:
+        for c in candidates[key]:
+            if c not in seen:
+                seen.add(c)
+                if c not in owner or place(owner[c], seen):
+                    owner[c] = key
+                    return True
+        return False
+
+    for key in candidates:
+        place(key, set())
+    return {key: c for c, key in owner.items()}
 
 
 def _in_place(p: PlannedPass, dying: str, born: str) -> bool:

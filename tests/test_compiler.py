@@ -204,3 +204,12 @@ def test_aliasing_never_beats_the_floor(pipeline: str, scene: str) -> None:
     naive, aliased = plan.attachment_memory
     floor, peak = plan.attachment_floor[0], plan.attachment_peak[0]
     assert floor <= aliased <= naive and floor <= peak <= naive
+
+
+def test_the_floor_pairs_outputs_with_hosts_as_well_as_can_be() -> None:
+    from rgraph._compiler import _max_matching
+
+    # first-come pairing would give x to a and leave b without a host
+    assert _max_matching({"a": ["x", "y"], "b": ["x"]}) == {"a": "y", "b": "x"}
+    assert _max_matching({"a": ["x"], "b": ["x"]}) in ({"a": "x"}, {"b": "x"})
+    assert _max_matching({"a": []}) == {}
