@@ -8,7 +8,8 @@ import pytest
 
 from conftest import ROOT, run_cli
 from rgraph import PipelineError, UsageError, compile_plan, load_pipeline
-from rgraph._scene import Features
+from rgraph._compiler import _max_matching
+from rgraph._scene import Features, load_scene
 
 
 def features(**kw) -> Features:
@@ -174,7 +175,7 @@ def test_in_place_aliasing_only_for_local_reads_of_a_last_reader() -> None:
     naive, aliased = plan.attachment_memory
     assert naive - aliased == 64 * 32 * 8  # out's rgba16f texture, no more
     half, eighth = 64 * 32 * 8, 64 * 32 * 4
-    # during shade: src, out and other are live; in place, out costs nothing more than src
+    # during shade: src, out and other, counted together (the peak ignores in-place reuse)
     assert plan.attachment_peak == (2 * half + eighth, 1)
     # the floor is keep's: out, other and kept (other cannot host kept: keep clears it first)
     assert plan.attachment_floor == (half + 2 * eighth, 2) and aliased == half + 2 * eighth
@@ -198,8 +199,6 @@ def test_in_place_aliasing_needs_a_local_read(tmp_path) -> None:
 @pytest.mark.parametrize("scene", ["default", "mirror", "cornell"])
 def test_aliasing_never_beats_the_floor(pipeline: str, scene: str) -> None:
     """A slot plan below the allocator-independent floor would share memory two live resources need."""
-    from rgraph._scene import load_scene
-
     plan = compile_plan(load_pipeline(pipeline), features=load_scene(scene).features(), size=(320, 180))
     naive, aliased = plan.attachment_memory
     floor, peak = plan.attachment_floor[0], plan.attachment_peak[0]
@@ -207,8 +206,6 @@ def test_aliasing_never_beats_the_floor(pipeline: str, scene: str) -> None:
 
 
 def test_the_floor_pairs_outputs_with_hosts_as_well_as_can_be() -> None:
-    from rgraph._compiler import _max_matching
-
     # first-come pairing would give x to a and leave b without a host
     assert _max_matching({"a": ["x", "y"], "b": ["x"]}) == {"a": "y", "b": "x"}
     assert _max_matching({"a": ["x"], "b": ["x"]}) in ({"a": "x"}, {"b": "x"})
