@@ -39,10 +39,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from rgraph._bench import run_bench  # noqa: E402
-from rgraph._cli import parse_size  # noqa: E402
-from rgraph._generators import projection_matrix, view_matrix  # noqa: E402
-from rgraph._scene import SceneData, load_scene, look_at  # noqa: E402
+from rgraph.studies.bench import run_bench  # noqa: E402
+from rgraph.cli import parse_size  # noqa: E402
+from rgraph.scene.gpu_blocks import projection_matrix, view_matrix  # noqa: E402
+from rgraph.scene.load import SceneData, load_scene, look_at  # noqa: E402
 
 
 def _scene_path(name: str) -> str:

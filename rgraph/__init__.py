@@ -7,8 +7,8 @@ imports moderngl; everything before it runs anywhere.
 
 from __future__ import annotations
 
-from ._compiler import Plan, compile_plan
-from ._errors import (
+from .compiler.compile import Plan, compile_plan
+from .core.errors import (
     Diagnostic,
     ExecutionError,
     ImageError,
@@ -20,8 +20,8 @@ from ._errors import (
     UsageError,
     YAMLError,
 )
-from ._loader import LoadedPipeline, load_pipeline
-from ._scene import Features, SceneData, load_scene
+from .lang.loader import LoadedPipeline, load_pipeline
+from .scene.load import Features, SceneData, load_scene
 
 __all__ = [
     "Plan", "compile_plan", "load_pipeline", "LoadedPipeline", "load_scene", "SceneData", "Features",

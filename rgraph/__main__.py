@@ -1,5 +1,5 @@
 """``python -m rgraph``."""
 
-from ._cli import main
+from .cli import main
 
 main()

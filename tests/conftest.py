@@ -15,7 +15,7 @@ ASSETS = ROOT.parent / "shared" / "assets"
 
 def run_cli(*args: str):
     """Run ``rgraph ARGS`` in-process; the result has .exit_code, .stdout and .stderr."""
-    from rgraph._cli import cli
+    from rgraph.cli import cli
 
     return CliRunner().invoke(cli, list(args), catch_exceptions=False)
 
@@ -36,7 +36,7 @@ def asset(*parts: str) -> Path:
 
 def render_job(pipeline: str, scene: str, size: tuple[int, int], overrides=(), aovs=()):
     """Compile, run one frame and read back: (job, outputs)."""
-    from rgraph._render import prepare
+    from rgraph.render import prepare
 
     job = prepare(pipeline, scene, size, list(overrides), aovs)
     with job.executor() as ex:
@@ -50,7 +50,7 @@ def world_positions(job, out):
     """The P AOV (view space) moved to world space, float64."""
     import numpy as np
 
-    from rgraph._generators import view_matrix
+    from rgraph.scene.gpu_blocks import view_matrix
 
     P = out.aovs["P"][1].astype(np.float64)
     inv = np.linalg.inv(view_matrix(job.scene))

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from rgraph._generators import view_matrix
-from rgraph._scene import SceneData
+from rgraph.scene.gpu_blocks import view_matrix
+from rgraph.scene.load import SceneData
 
 PI = np.pi
 

@@ -8,8 +8,8 @@ import pytest
 
 from conftest import ROOT, run_cli
 from rgraph import PipelineError, UsageError, compile_plan, load_pipeline
-from rgraph._compiler import _max_matching
-from rgraph._scene import Features, load_scene
+from rgraph.compiler.compile import _max_matching
+from rgraph.scene.load import Features, load_scene
 
 
 def features(**kw) -> Features:
@@ -96,7 +96,7 @@ def test_load_promoted_to_clear_when_earlier_writer_is_culled(tmp_path) -> None:
         "outputs: {color: out}\n"
     )
     lp = load_pipeline(src)
-    from rgraph._compiler import compile_plan as cp
+    from rgraph.compiler.compile import compile_plan as cp
 
     try:
         plan = cp(lp, features=features(objects=3), size=(8, 8))
@@ -155,7 +155,7 @@ def test_schema_is_json_schema() -> None:
 
 
 def test_conditional_sampler_unbinds_and_drops_the_target() -> None:
-    from rgraph._render import prepare
+    from rgraph.render import prepare
 
     matte = prepare("deferred", "default", (64, 36)).plan
     comp = matte.pass_named("composition")

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
-from rgraph._generators import view_matrix
-from rgraph._render import prepare
+from rgraph.scene.gpu_blocks import view_matrix
+from rgraph.render import prepare
 
 AOVS = ["P", "material", "dssao_ao", "dssao_sh", "bounce", "direct"]
 

@@ -7,7 +7,7 @@ import pytest
 
 import reference as ref
 from conftest import asset, assert_matches_golden, render_job, run_cli
-from rgraph._render import prepare
+from rgraph.render import prepare
 
 PRECISE = ["hdr_format=rgba32f", "gbuffer.normal_format=rgba32f"]  # position: the depth buffer (default)
 AOVS = ["P", "N", "albedo", "roughness", "metallic", "occlusion", "emissive", "material"]

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from conftest import run_cli
-from rgraph._bench import run_bench
-from rgraph._render import prepare
+from rgraph.studies.bench import run_bench
+from rgraph.render import prepare
 
 
 def _gbuffer(result, name="gbuffer_lambert"):

@@ -33,7 +33,7 @@ def test_readme_example_lints_plans_and_renders(tmp_path) -> None:
         out = tmp_path / "tiny.exr"
         res = run_cli("render", rel, "default", "-o", str(out), "--size", "64x36", "--aov", "depth")
         assert res.exit_code == 0, res.stderr
-        from rgraph._images import read_exr
+        from rgraph.images.exr import read_exr
 
         img = read_exr(out)
         depth = img.group("depth")

@@ -7,9 +7,9 @@ import pytest
 
 import reference as ref
 from conftest import ROOT, asset, assert_matches_golden, render_job, run_cli
-from rgraph._executor import live_object_count
-from rgraph._images import read_exr
-from rgraph._render import prepare
+from rgraph.gl.executor import live_object_count
+from rgraph.images.exr import read_exr
+from rgraph.render import prepare
 
 SIZE = (320, 180)
 
@@ -86,7 +86,7 @@ def test_contact_sheet_with_all_aovs(tmp_path) -> None:
 
 
 def test_fifty_renders_leak_no_gl_objects() -> None:
-    from rgraph._executor import _gl, gl_context
+    from rgraph.gl.executor import _gl, gl_context
 
     gl_context()
     names: list[tuple[str, int]] = []
@@ -98,7 +98,7 @@ def test_fifty_renders_leak_no_gl_objects() -> None:
             names += [("tex", t.glo) for t in ex.textures.values()] + [("buf", b.glo) for b in ex.buffers.values()]
             assert live_object_count() > 0
         assert live_object_count() == 0
-    from rgraph import _executor
+    from rgraph.gl import executor as _executor
 
     gl = _executor._gl
     gl.glIsBuffer.argtypes = [__import__("ctypes").c_uint]

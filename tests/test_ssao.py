@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
-from rgraph._generators import view_matrix
-from rgraph._oracle import AO_AOVS, ao_oracle
-from rgraph._render import prepare
+from rgraph.scene.gpu_blocks import view_matrix
+from rgraph.studies.oracle import AO_AOVS, ao_oracle
+from rgraph.render import prepare
 
 PRECISE = ["gbuffer.normal_format=rgba32f"]
 

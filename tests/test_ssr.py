@@ -7,9 +7,9 @@ import pytest
 
 import reference as ref
 from conftest import assert_matches_golden, render_job, run_cli
-from rgraph._generators import view_matrix
-from rgraph._oracle import REFLECTION_AOVS, reflection_oracle
-from rgraph._render import prepare
+from rgraph.scene.gpu_blocks import view_matrix
+from rgraph.studies.oracle import REFLECTION_AOVS, reflection_oracle
+from rgraph.render import prepare
 
 PRECISE = ["gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
 BOX_MIN, BOX_MAX = np.array([-0.5, 0.0, -0.6]), np.array([0.3, 0.8, 0.2])
@@ -104,7 +104,7 @@ def test_rays_leaving_the_screen_fade_out_without_streaks(tmp_path) -> None:
     assert refl[floor & ~binary_dilation(hit, iterations=1)].max() == 0.0
     # where it hits the box, the reflection fades towards the border of the screen the hit leaves by
     V = view_matrix(job.scene)
-    from rgraph._generators import projection_matrix
+    from rgraph.scene.gpu_blocks import projection_matrix
 
     Pj = projection_matrix(job.scene, (240, 180)) @ V
     Hh = np.concatenate([H, np.ones((*H.shape[:2], 1))], axis=-1) @ Pj.T

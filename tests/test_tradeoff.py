@@ -8,7 +8,7 @@ import json
 import pytest
 
 from conftest import run_cli
-from rgraph._tradeoff import load_study, pareto_front, run_tradeoff
+from rgraph.studies.tradeoff import load_study, pareto_front, run_tradeoff
 
 
 def _rows(res, **cfg):

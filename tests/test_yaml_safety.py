@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from conftest import run_cli
-from rgraph._errors import YAMLError
-from rgraph._yaml import load_yaml, locate, parse_yaml
+from rgraph.core.errors import YAMLError
+from rgraph.lang.yaml_tree import load_yaml, locate, parse_yaml
 
 
 def _lint(path: Path):

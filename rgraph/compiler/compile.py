@@ -24,14 +24,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Literal, Sequence
 
-from ._errors import Diagnostic, Loc, PipelineError, RGraphError, ShaderError, UsageError
-from ._expr import Deferred, Expr, expressions_in, interpolation, is_interpolated, parse_expr, suggest
-from ._formats import FORMATS
-from ._loader import LoadedPipeline
-from ._model import BARRIER_BITS, ComputePass, FullscreenPass, RasterPass
-from ._params import resolve_params
-from ._scene import FEATURE_NAMES, Features
-from ._shaders import active_declarations, find_shader, preprocess
+from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError, ShaderError, UsageError
+from ..lang.expr import Deferred, Expr, expressions_in, interpolation, is_interpolated, parse_expr, suggest
+from ..core.formats import FORMATS
+from ..lang.loader import LoadedPipeline
+from ..lang.model import BARRIER_BITS, ComputePass, FullscreenPass, RasterPass
+from ..lang.params import resolve_params
+from ..scene.load import FEATURE_NAMES, Features
+from ..lang.shaders import active_declarations, find_shader, preprocess
 
 __all__ = [
     "compile_plan", "Plan", "PlannedPass", "PlannedResource", "Binding", "Attachment", "CulledPass", "Slot",
@@ -422,7 +422,7 @@ def _seed(c: _Ctx, raw: Any, name: str) -> int | None:
 
 
 def _resources(c: _Ctx, out: tuple[int, int]) -> dict[str, PlannedResource]:
-    from ._generators import FRAME_BYTES
+    from ..scene.gpu_blocks import FRAME_BYTES
 
     res: dict[str, PlannedResource] = {}
     for name, r in c.lp.model.resources.items():
@@ -846,7 +846,7 @@ def compile_plan(
     env: Mapping[str, Any] = {**base_env, **features.env()} if features is not None else _SceneUnknown(base_env)
     known = set(base_env) | set(FEATURE_NAMES)
     # pass defines and uniforms may depend on the scene; without one, assume every feature is present
-    from ._scene import MATERIAL_IDS
+    from ..scene.load import MATERIAL_IDS
 
     assumed = features or Features(frozenset(MATERIAL_IDS), 1, 1, 1, 1, 1, 1, 1, 1)
     c = _Ctx(lp, base_env, diags, known, {**base_env, **assumed.env()})
@@ -1105,8 +1105,8 @@ def _drop_unread_attachments(final: list[PlannedPass], outputs: set[str]) -> dic
 
 def global_defines() -> dict[str, Any]:
     """Defines every shader gets, so GLSL and Python share one source of truth."""
-    from ._generators import MAX_LIGHTS, TEXTURE_FLAGS
-    from ._scene import MATERIAL_IDS
+    from ..scene.gpu_blocks import MAX_LIGHTS, TEXTURE_FLAGS
+    from ..scene.load import MATERIAL_IDS
 
     out: dict[str, Any] = {"RGRAPH": 1, "MAX_LIGHTS": MAX_LIGHTS}
     out.update({f"MATERIAL_{k.upper()}": v for k, v in MATERIAL_IDS.items()})

@@ -29,10 +29,10 @@ from typing import Any, Callable, Sequence
 import numpy as np
 from pydantic import Field
 
-from ._errors import Loc, UsageError
-from ._loader import display_path, validate_tree
-from ._model import Strict
-from ._yaml import load_yaml
+from ..core.errors import Loc, UsageError
+from ..lang.loader import display_path, validate_tree
+from ..lang.model import Strict
+from ..lang.yaml_tree import load_yaml
 
 __all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front"]
 
@@ -62,7 +62,7 @@ class Study(Strict):
 def load_study(path: str) -> Study:
     p = Path(path)
     if not p.is_file():
-        from ._loader import ROOT
+        from ..lang.loader import ROOT
 
         cand = ROOT / "benchmarks" / "studies" / f"{path}.yaml"
         if cand.is_file():
@@ -90,8 +90,8 @@ def _configs(study: Study) -> list[dict[str, Any]]:
 
 def _render(pipeline: str, scene: Any, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str],
             frames: int, warmup: int, warmup_seconds: float) -> dict[str, Any]:
-    from ._bench import run_bench
-    from ._render import prepare
+    from .bench import run_bench
+    from ..render import prepare
 
     job = prepare(pipeline, scene, size, overrides, list(aovs))
     res = run_bench(pipeline, "", size, overrides, frames, warmup, job=job, capture=True, warmup_seconds=warmup_seconds)
@@ -101,8 +101,8 @@ def _render(pipeline: str, scene: Any, size: tuple[int, int], overrides: Sequenc
 
 def _ao_truth(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Converged ray-traced AO at a random subset of geometry pixels: (pixel indices, AO)."""
-    from ._generators import generate
-    from ._raytrace import RayScene, ssao_reference
+    from ..scene.gpu_blocks import generate
+    from .raytrace import RayScene, ssao_reference
 
     geo = out.aovs["material"][1][..., 0] > 0
     flat = np.flatnonzero(geo)
@@ -123,7 +123,7 @@ def _ao_truth(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray,
 
 def _brdf_truth(job: Any, out: Any) -> tuple[np.ndarray, np.ndarray]:
     """The float64 BRDF (exact Schlick power 5) on the precise G-buffer: (mask, rgb)."""
-    from ._shading import lambert_radiance, pbr_radiance
+    from .shading import lambert_radiance, pbr_radiance
 
     a = {k: v[1].astype(np.float64) for k, v in out.aovs.items()}
     mat = a["material"][..., 0].astype(int)
@@ -148,7 +148,7 @@ def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
         import flip_evaluator as flip
     except ImportError:
         return None
-    from ._images import tonemap
+    from ..images.exr import tonemap
 
     a = tonemap(ref_rgb).astype(np.float32) / 255.0
     b = tonemap(test_rgb).astype(np.float32) / 255.0
@@ -157,9 +157,9 @@ def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
 
 def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int], None] | None = None,
                  size: tuple[int, int] | None = None, frames: int | None = None) -> dict[str, Any]:
-    from ._cli import parse_size
-    from ._oracle import error_stats, reflection_oracle
-    from ._scene import load_scene
+    from ..cli import parse_size
+    from .oracle import error_stats, reflection_oracle
+    from ..scene.load import load_scene
 
     for r in study.references:
         if r not in REFERENCES:
@@ -179,7 +179,7 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
         need |= {"albedo", "metallic", "roughness", "emissive"}
 
     def aovs_for(pipeline: str) -> list[str]:
-        from ._loader import load_pipeline
+        from ..lang.loader import load_pipeline
 
         have = set(load_pipeline(pipeline).model.outputs.aovs)
         return sorted(need & have)
@@ -251,7 +251,7 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
 
 
 def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
-    from ._images import tonemap
+    from ..images.exr import tonemap
 
     if "oracle-ao" in study.references and "ao" in out.aovs:
         ao = np.clip(out.aovs["ao"][1][..., 0], 0, 1)
@@ -263,7 +263,7 @@ def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
 
 def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndarray]], ref_img: np.ndarray,
            refs: dict[str, Any]) -> None:
-    from ._images import atomic_path, write_png
+    from ..images.exr import atomic_path, write_png
 
     d = Path(out_dir)
     d.mkdir(parents=True, exist_ok=True)
@@ -308,7 +308,7 @@ def _plot(result: dict[str, Any], kinds: list[str], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ._images import atomic_path
+    from ..images.exr import atomic_path
 
     rows = result["rows"]
     fig, axes = plt.subplots(1, len(kinds), figsize=(6.4 * len(kinds), 4.8), squeeze=False)

@@ -16,7 +16,7 @@ from typing import Any, Sequence
 
 import yaml
 
-from ._errors import Loc, YAMLError
+from ..core.errors import Loc, YAMLError
 
 __all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "locate", "MAX_FILE_BYTES", "MAX_NODES"]
 

@@ -8,8 +8,8 @@ __all__ = ["json_schema"]
 
 
 def json_schema(kind: str = "pipeline") -> dict[str, Any]:
-    from ._model import Pipeline
-    from ._scene import SceneFile
+    from .model import Pipeline
+    from ..scene.load import SceneFile
 
     model = Pipeline if kind == "pipeline" else SceneFile
     schema = model.model_json_schema()

@@ -11,9 +11,9 @@ from typing import Any
 
 import numpy as np
 
-from ._errors import ExecutionError, Loc
-from ._generators import view_matrix
-from ._scene import SceneData
+from ..core.errors import ExecutionError, Loc
+from ..scene.gpu_blocks import view_matrix
+from ..scene.load import SceneData
 
 __all__ = ["RayScene", "ssao_reference", "box_blur", "noise_at_pixels"]
 

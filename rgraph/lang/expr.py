@@ -17,7 +17,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Callable, Iterable, Mapping
 
-from ._errors import Loc, PipelineError
+from ..core.errors import Loc, PipelineError
 
 __all__ = ["Deferred", "Expr", "parse_expr", "interpolation", "is_interpolated", "FUNCTIONS", "suggest"]
 

@@ -26,14 +26,14 @@ from typing import Any, Callable, Iterable
 import moderngl
 import numpy as np
 
-from ._compiler import Attachment, Plan, PlannedPass, PlannedResource
-from ._errors import Diagnostic, ExecutionError, Loc, ShaderError
-from ._formats import FORMATS
-from ._generators import OBJECT_BYTES, frame_block, generate, objects_block, texture_flags
-from ._loader import LoadedPipeline
-from ._model import BARRIER_BITS
-from ._scene import TEXTURE_SLOTS, SceneData
-from ._shaders import ShaderSource, map_compile_log, preprocess
+from ..compiler.compile import Attachment, Plan, PlannedPass, PlannedResource
+from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
+from ..core.formats import FORMATS
+from ..scene.gpu_blocks import OBJECT_BYTES, frame_block, generate, objects_block, texture_flags
+from ..lang.loader import LoadedPipeline
+from ..lang.model import BARRIER_BITS
+from ..scene.load import TEXTURE_SLOTS, SceneData
+from ..lang.shaders import ShaderSource, map_compile_log, preprocess
 
 __all__ = ["Executor", "gl_context", "release_context", "PassTiming", "FrameOutputs", "live_object_count"]
 

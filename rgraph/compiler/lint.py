@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ._errors import Diagnostic, RGraphError, YAMLError
+from ..core.errors import Diagnostic, RGraphError, YAMLError
 
 __all__ = ["lint_file"]
 
 
 def lint_file(path: str, overrides: Sequence[str] = ()) -> tuple[list[Diagnostic], bool]:
     """Findings for one pipeline file, and whether the file could not be read at all."""
-    from ._compiler import compile_plan
-    from ._loader import load_pipeline
+    from .compile import compile_plan
+    from ..lang.loader import load_pipeline
 
     try:
         lp = load_pipeline(path)

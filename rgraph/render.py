@@ -5,9 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal, Sequence
 
-from ._compiler import Plan, compile_plan
-from ._loader import LoadedPipeline, load_pipeline
-from ._scene import SceneData, load_scene
+from .compiler.compile import Plan, compile_plan
+from .lang.loader import LoadedPipeline, load_pipeline
+from .scene.load import SceneData, load_scene
 
 __all__ = ["RenderJob", "prepare"]
 
@@ -21,7 +21,7 @@ class RenderJob:
     plan: Plan
 
     def executor(self):  # -> Executor; imported late so that planning never loads GL
-        from ._executor import Executor
+        from .gl.executor import Executor
 
         return Executor(self.plan, self.scene, self.pipeline)
 

@@ -13,7 +13,7 @@ from typing import Any, Callable, Sequence
 
 import click
 
-from ._errors import Diagnostic, Loc, RGraphError, UsageError, YAMLError, format_diagnostics
+from .core.errors import Diagnostic, Loc, RGraphError, UsageError, YAMLError, format_diagnostics
 
 __all__ = ["main", "cli", "parse_size"]
 
@@ -22,7 +22,7 @@ _SIZE = re.compile(r"^\s*(\d{1,9})\s*[xX]\s*(\d{1,9})\s*$")
 
 def parse_size(text: str) -> tuple[int, int]:
     """``1920x1080`` -> (1920, 1080); anything else is a usage error."""
-    from ._compiler import MAX_TEXTURE_SIZE
+    from .compiler.compile import MAX_TEXTURE_SIZE
 
     m = _SIZE.match(text)
     if not m:
@@ -82,7 +82,7 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str]) -> None:
 
     Exit 0 when clean, 1 on findings, 2 on unreadable or malformed files.
     """
-    from ._lint import lint_file
+    from .compiler.lint import lint_file
 
     diags: list[Diagnostic] = []
     code = 0
@@ -111,16 +111,16 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str]) -> None:
 @guarded
 def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], aovs: Sequence[str], fmt: str) -> None:
     """Show the compiled plan: order, culled passes and why, barriers, lifetimes, memory."""
-    from ._compiler import compile_plan
-    from ._loader import load_pipeline
-    from ._planfmt import plan_dot, plan_json, plan_text
+    from .compiler.compile import compile_plan
+    from .lang.loader import load_pipeline
+    from .compiler.explain import plan_dot, plan_json, plan_text
 
     wh = parse_size(size)
     lp = load_pipeline(pipeline)
     features = None
     scene_name = None
     if scene is not None:
-        from ._scene import load_scene
+        from .scene.load import load_scene
 
         sd = load_scene(scene)
         features, scene_name = sd.features(), sd.path
@@ -136,7 +136,7 @@ def _aov_arg(aovs: Sequence[str]) -> Sequence[str] | str:
 @click.argument("kind", type=click.Choice(["pipeline", "scene"]), default="pipeline")
 def schema(kind: str) -> None:
     """Print the JSON Schema of pipeline or scene files (for yaml-language-server)."""
-    from ._schema import json_schema
+    from .lang.schema import json_schema
 
     click.echo(json.dumps(json_schema(kind), indent=2))
 
@@ -183,8 +183,8 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
     import time
 
-    from ._images import contact_sheet, tonemap, write_exr, write_png
-    from ._render import prepare
+    from .images.exr import contact_sheet, tonemap, write_exr, write_png
+    from .render import prepare
 
     if not output.lower().endswith(".exr"):
         raise UsageError.at(Loc("-o", 1, 1), f"output must be an .exr file, got {output!r}", "bad-output")
@@ -234,7 +234,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
 def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_abs: float | None,
             max_fail_ratio: float | None, fail_threshold: float, diff: str | None) -> None:
     """Compare two EXRs with tolerances. Exit 0 within them, 1 outside, 2 on bad input."""
-    from ._images import compare_images
+    from .images.exr import compare_images
 
     chans = [c.strip() for c in channels.split(",") if c.strip()] if channels else None
     res = compare_images(a, b, chans, fail_threshold, diff)
@@ -271,11 +271,11 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
 def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
           warmup_seconds: float, json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None, small: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
-    from ._bench import bench_table, run_bench
-    from ._images import atomic_path
+    from .studies.bench import bench_table, run_bench
+    from .images.exr import atomic_path
 
     if scaling_dir is not None:
-        from ._scaling import run_scaling, write_scaling
+        from .studies.scaling import run_scaling, write_scaling
 
         res = run_scaling(pipeline or "full", scene or "default", frames, warmup, lambda t: click.echo(t, err=True), small,
                           warmup_seconds)
@@ -286,7 +286,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
     if frames < 1 or warmup < 0 or not 0 <= warmup_seconds <= 60:
         raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1, --warmup >= 0 and 0 <= --warmup-seconds <= 60", "bad-count")
     if suite_path is not None:
-        from ._suite import load_suite, run_suite, suite_markdown
+        from .studies.suite import load_suite, run_suite, suite_markdown
 
         suite = load_suite(suite_path)
         results = run_suite(suite, lambda i, n, name: click.echo(f"[{i + 1}/{n}] {name}", err=True))
@@ -322,9 +322,9 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     """Compare an effect with its ray-traced reference (Embree) on the same G-buffer; print the error."""
     import numpy as np
 
-    from ._images import atomic_path, write_channels
-    from ._oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
-    from ._render import prepare
+    from .images.exr import atomic_path, write_channels
+    from .studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
+    from .render import prepare
 
     wh = parse_size(size)
     job = prepare(pipeline, scene, wh, overrides, AO_AOVS if effect == "ao" else REFLECTION_AOVS)
@@ -377,7 +377,7 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
     """Error against time for every configuration of a sweep, on your scene (table, plot, image strip)."""
     import yaml as _yaml
 
-    from ._tradeoff import Study, load_study, run_tradeoff
+    from .studies.tradeoff import Study, load_study, run_tradeoff
 
     if study is not None:
         st = load_study(study)

@@ -12,11 +12,11 @@ from typing import Any
 
 import numpy as np
 
-from ._errors import Loc, UsageError
-from ._executor import FrameOutputs
-from ._generators import generate
-from ._raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
-from ._render import RenderJob
+from ..core.errors import Loc, UsageError
+from ..gl.executor import FrameOutputs
+from ..scene.gpu_blocks import generate
+from .raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
+from ..render import RenderJob
 
 __all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats"]
 
@@ -85,7 +85,7 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs) -> dict[str, Any]:
     sampled), times the same Fresnel and reflectivity SSR uses, with no screen-edge or distance fades
     (so the error includes what the fades and the screen's missing geometry cost).
     """
-    from ._shading import lambert_radiance, pbr_radiance
+    from .shading import lambert_radiance, pbr_radiance
 
     a = {k: v[1].astype(np.float64) for k, v in out.aovs.items()}
     refl = a["reflectivity"][..., 0]

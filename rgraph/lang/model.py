@@ -28,7 +28,7 @@ from pydantic import (
 )
 from pydantic_core import PydanticCustomError
 
-from ._formats import FORMAT_NAMES
+from ..core.formats import FORMAT_NAMES
 
 __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
@@ -77,7 +77,7 @@ IntOrExpr = _number_or_expr(int)
 FloatOrExpr = _number_or_expr(float)
 
 def _format(value: Any) -> str:
-    from ._expr import suggest
+    from .expr import suggest
 
     if isinstance(value, str) and (value in FORMAT_NAMES or "${" in value):
         return value
@@ -103,7 +103,7 @@ class Param(Strict):
 
     @model_validator(mode="after")
     def _check(self) -> "Param":
-        from ._params import coerce_param  # late: _params imports this module
+        from .params import coerce_param  # late: _params imports this module
 
         if self.type == "enum" and not self.choices:
             raise PydanticCustomError("invalid_value", "an enum param needs 'choices'")

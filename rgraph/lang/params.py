@@ -7,11 +7,11 @@ from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import yaml
 
-from ._errors import Diagnostic, Loc, PipelineError
-from ._expr import suggest
+from ..core.errors import Diagnostic, Loc, PipelineError
+from .expr import suggest
 
 if TYPE_CHECKING:
-    from ._model import Param
+    from .model import Param
 
 __all__ = ["coerce_param", "parse_set", "resolve_params"]
 

@@ -11,10 +11,10 @@ from typing import Any
 
 from pydantic import Field
 
-from ._bench import run_bench
-from ._loader import display_path, validate_tree
-from ._model import Strict
-from ._yaml import load_yaml
+from .bench import run_bench
+from ..lang.loader import display_path, validate_tree
+from ..lang.model import Strict
+from ..lang.yaml_tree import load_yaml
 
 __all__ = ["Suite", "SuiteRun", "load_suite", "run_suite", "suite_markdown"]
 
@@ -44,7 +44,7 @@ def load_suite(path: str) -> Suite:
 
 
 def run_suite(suite: Suite, progress: Any = None) -> list[dict[str, Any]]:
-    from ._cli import parse_size
+    from ..cli import parse_size
 
     results = []
     for i, run in enumerate(suite.runs):

@@ -11,16 +11,16 @@ from typing import Any, Sequence, Type, TypeVar
 import pydantic
 from pydantic import BaseModel
 
-from ._errors import Diagnostic, Loc, PipelineError, RGraphError, YAMLError
-from ._expr import suggest
-from ._yaml import YList, YMap, load_yaml, locate
+from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError, YAMLError
+from .expr import suggest
+from .yaml_tree import YList, YMap, load_yaml, locate
 
 __all__ = [
     "LoadedPipeline", "load_pipeline", "validate_tree", "merge_trees", "ROOT", "BUILTIN_PIPELINES",
     "BUILTIN_SHADERS", "BUILTIN_SCENES", "find_builtin",
 ]
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 BUILTIN_PIPELINES = ROOT / "pipelines"
 BUILTIN_SHADERS = ROOT / "shaders"
 BUILTIN_SCENES = ROOT / "scenes"
@@ -145,7 +145,7 @@ def _unwrap(tp: Any) -> list[Any]:
 
 
 def _model_for_tag(candidates: list[Any], tag: Any) -> Any | None:
-    from ._model import RESOURCE_TAGS
+    from .model import RESOURCE_TAGS
 
     if tag in RESOURCE_TAGS:
         return RESOURCE_TAGS[tag]
@@ -222,7 +222,7 @@ def _pydantic_diag(err: Any, tree: Any, root: Type[BaseModel], file: str) -> Dia
         node = _node_at(tree, loc)
         if disc.startswith("_resource_tag") or disc == "_resource_tag()" or disc == "":
             # our callable discriminator on resources: decide which key is wrong
-            from ._model import RESOURCE_TAGS
+            from .model import RESOURCE_TAGS
 
             types = sorted({t.split(":")[0] for t in RESOURCE_TAGS})
             rtype = node.get("type") if isinstance(node, dict) else None
@@ -336,7 +336,7 @@ class LoadedPipeline:
 
 def load_pipeline(path: str | Path) -> LoadedPipeline:
     """Read a pipeline (resolving ``extends``/``include`` and built-in names) and validate it."""
-    from ._model import Pipeline
+    from .model import Pipeline
 
     p = Path(path)
     if not p.is_file():

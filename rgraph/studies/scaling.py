@@ -7,7 +7,7 @@ import tempfile
 from pathlib import Path
 from typing import Any, Callable
 
-from ._bench import run_bench
+from .bench import run_bench
 
 __all__ = ["run_scaling", "SIZES", "SAMPLES", "OBJECTS"]
 
@@ -74,7 +74,7 @@ def write_scaling(result: dict[str, Any], out_dir: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ._images import atomic_path
+    from ..images.exr import atomic_path
 
     d = Path(out_dir)
     d.mkdir(parents=True, exist_ok=True)

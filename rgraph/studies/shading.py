@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._generators import view_matrix
-from ._scene import SceneData
+from ..scene.gpu_blocks import view_matrix
+from ..scene.load import SceneData
 
 __all__ = ["lights_view", "lambert_radiance", "pbr_radiance", "MIN_ROUGHNESS"]
 

@@ -20,11 +20,11 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
-from ._errors import Loc, SceneError
-from ._expr import interpolation, is_interpolated
-from ._loader import display_path, find_builtin, validate_tree, BUILTIN_SCENES
-from ._model import Strict
-from ._yaml import YMap, load_yaml, locate
+from ..core.errors import Loc, SceneError
+from ..lang.expr import interpolation, is_interpolated
+from ..lang.loader import display_path, find_builtin, validate_tree, BUILTIN_SCENES
+from ..lang.model import Strict
+from ..lang.yaml_tree import YMap, load_yaml, locate
 
 __all__ = [
     "SceneFile", "SceneData", "Features", "MeshData", "MaterialData", "ObjectData", "LightData", "Camera",
@@ -544,7 +544,7 @@ def _material_from_trimesh(mat: Any, name: str) -> MaterialData:
 
 def _eval(value: Any, env: dict[str, Any], where: Loc) -> Any:
     if is_interpolated(value):
-        from ._errors import PipelineError
+        from ..core.errors import PipelineError
 
         try:
             return interpolation(value, where)(env)
@@ -655,7 +655,7 @@ def load_scene(path: str | Path) -> SceneData:
             md: MaterialData | None = None
             if isinstance(obj.material, str):
                 if obj.material not in sf.materials:
-                    from ._expr import suggest
+                    from ..lang.expr import suggest
 
                     raise SceneError.at(where("objects", oi, "material"),
                                         f"unknown material {obj.material!r}{suggest(obj.material, sf.materials)}", "unknown-material")

@@ -17,7 +17,7 @@ from typing import Any, Iterator, Sequence
 
 import numpy as np
 
-from ._errors import ImageError, Loc
+from ..core.errors import ImageError, Loc
 
 __all__ = [
     "write_exr", "write_channels", "read_exr", "write_png", "tonemap", "contact_sheet", "compare_images", "CompareResult",

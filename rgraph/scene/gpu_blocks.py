@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ._scene import SceneData, look_at, perspective
+from .load import SceneData, look_at, perspective
 
 __all__ = [
     "ssao_kernel", "noise_texture", "frame_block", "objects_block", "FRAME_BYTES", "OBJECT_BYTES", "MAX_LIGHTS",
