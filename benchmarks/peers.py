@@ -40,9 +40,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from rgraph.studies.bench import run_bench  # noqa: E402
-from rgraph.cli import parse_size  # noqa: E402
-from rgraph.scene.gpu_blocks import projection_matrix, view_matrix  # noqa: E402
-from rgraph.scene.load import SceneData, load_scene, look_at  # noqa: E402
+from rgraph.core.sizes import parse_size  # noqa: E402
+from rgraph.scene.data import projection_matrix, view_matrix  # noqa: E402
+from rgraph.scene.data import SceneData, look_at  # noqa: E402
+from rgraph.scene.load import load_scene  # noqa: E402
 
 
 def _scene_path(name: str) -> str:

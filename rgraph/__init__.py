@@ -7,7 +7,8 @@ imports moderngl; everything before it runs anywhere.
 
 from __future__ import annotations
 
-from .compiler.compile import Plan, compile_plan
+from .compiler.compile import compile_plan
+from .compiler.plan import Plan
 from .core.errors import (
     Diagnostic,
     ExecutionError,
@@ -21,7 +22,8 @@ from .core.errors import (
     YAMLError,
 )
 from .lang.loader import LoadedPipeline, load_pipeline
-from .scene.load import Features, SceneData, load_scene
+from .scene.data import Features, SceneData
+from .scene.load import load_scene
 
 __all__ = [
     "Plan", "compile_plan", "load_pipeline", "LoadedPipeline", "load_scene", "SceneData", "Features",

@@ -14,24 +14,9 @@ from typing import Any, Callable, Sequence
 import click
 
 from .core.errors import Diagnostic, Loc, RGraphError, UsageError, YAMLError, format_diagnostics
+from .core.sizes import parse_size
 
-__all__ = ["main", "cli", "parse_size"]
-
-_SIZE = re.compile(r"^\s*(\d{1,9})\s*[xX]\s*(\d{1,9})\s*$")
-
-
-def parse_size(text: str) -> tuple[int, int]:
-    """``1920x1080`` -> (1920, 1080); anything else is a usage error."""
-    from .compiler.compile import MAX_TEXTURE_SIZE
-
-    m = _SIZE.match(text)
-    if not m:
-        raise UsageError.at(Loc("--size", 1, 1), f"expected WIDTHxHEIGHT (e.g. 1280x720), got {text!r}", "bad-size")
-    w, h = int(m.group(1)), int(m.group(2))
-    if not (1 <= w <= MAX_TEXTURE_SIZE and 1 <= h <= MAX_TEXTURE_SIZE):
-        raise UsageError.at(Loc("--size", 1, 1), f"size {w}x{h} is outside 1..{MAX_TEXTURE_SIZE} per side", "bad-size")
-    return w, h
-
+__all__ = ["main", "cli"]
 
 def _fail(exc: RGraphError, fmt: str = "text") -> None:
     click.echo(format_diagnostics(exc.diagnostics, fmt), err=True)
@@ -82,7 +67,7 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str]) -> None:
 
     Exit 0 when clean, 1 on findings, 2 on unreadable or malformed files.
     """
-    from .compiler.lint import lint_file
+    from .compiler.compile import lint_file
 
     diags: list[Diagnostic] = []
     code = 0

@@ -5,9 +5,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal, Sequence
 
-from .compiler.compile import Plan, compile_plan
+from .compiler.compile import compile_plan
+from .compiler.plan import Plan
 from .lang.loader import LoadedPipeline, load_pipeline
-from .scene.load import SceneData, load_scene
+from .scene.data import SceneData
+from .scene.load import load_scene
 
 __all__ = ["RenderJob", "prepare"]
 

@@ -50,7 +50,7 @@ def world_positions(job, out):
     """The P AOV (view space) moved to world space, float64."""
     import numpy as np
 
-    from rgraph.scene.gpu_blocks import view_matrix
+    from rgraph.scene.data import view_matrix
 
     P = out.aovs["P"][1].astype(np.float64)
     inv = np.linalg.inv(view_matrix(job.scene))

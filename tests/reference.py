@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from rgraph.scene.gpu_blocks import view_matrix
-from rgraph.scene.load import SceneData
+from rgraph.scene.data import view_matrix
+from rgraph.scene.data import SceneData
 
 PI = np.pi
 

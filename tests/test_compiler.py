@@ -8,8 +8,9 @@ import pytest
 
 from conftest import ROOT, run_cli
 from rgraph import PipelineError, UsageError, compile_plan, load_pipeline
-from rgraph.compiler.compile import _max_matching
-from rgraph.scene.load import Features, load_scene
+from rgraph.compiler.memory import max_matching as _max_matching
+from rgraph.scene.data import Features
+from rgraph.scene.load import load_scene
 
 
 def features(**kw) -> Features:

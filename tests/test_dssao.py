@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
-from rgraph.scene.gpu_blocks import view_matrix
+from rgraph.scene.data import view_matrix
 from rgraph.render import prepare
 
 AOVS = ["P", "material", "dssao_ao", "dssao_sh", "bounce", "direct"]

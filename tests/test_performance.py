@@ -9,7 +9,7 @@ import tracemalloc
 import numpy as np
 
 from rgraph.studies.bench import run_bench
-from rgraph.gl.executor import live_object_count
+from rgraph.gl.context import live_object_count
 from rgraph.render import prepare
 
 
@@ -95,7 +95,7 @@ def test_warm_up_lasts_its_frames_and_at_least_its_seconds() -> None:
 def test_a_timer_query_without_a_result_reads_nan_not_four_seconds() -> None:
     from types import SimpleNamespace
 
-    from rgraph.gl.executor import _elapsed_ms
+    from rgraph.gl.timers import elapsed_ms as _elapsed_ms
 
     # llvmpipe's first time-elapsed query of a context reads all ones (4294.967 ms if taken at face value)
     assert np.isnan(_elapsed_ms(SimpleNamespace(elapsed=0xFFFFFFFF)))

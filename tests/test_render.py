@@ -7,7 +7,7 @@ import pytest
 
 import reference as ref
 from conftest import ROOT, asset, assert_matches_golden, render_job, run_cli
-from rgraph.gl.executor import live_object_count
+from rgraph.gl.context import live_object_count
 from rgraph.images.exr import read_exr
 from rgraph.render import prepare
 
@@ -86,7 +86,7 @@ def test_contact_sheet_with_all_aovs(tmp_path) -> None:
 
 
 def test_fifty_renders_leak_no_gl_objects() -> None:
-    from rgraph.gl.executor import _gl, gl_context
+    from rgraph.gl.context import gl_context, raw_gl
 
     gl_context()
     names: list[tuple[str, int]] = []
@@ -98,9 +98,8 @@ def test_fifty_renders_leak_no_gl_objects() -> None:
             names += [("tex", t.glo) for t in ex.textures.values()] + [("buf", b.glo) for b in ex.buffers.values()]
             assert live_object_count() > 0
         assert live_object_count() == 0
-    from rgraph.gl import executor as _executor
+    gl = raw_gl()
 
-    gl = _executor._gl
     gl.glIsBuffer.argtypes = [__import__("ctypes").c_uint]
     gl.glIsBuffer.restype = __import__("ctypes").c_ubyte
     alive = [(k, n) for k, n in set(names) if (gl.glIsTexture(n) if k == "tex" else gl.glIsBuffer(n))]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
-from rgraph.scene.gpu_blocks import view_matrix
+from rgraph.scene.data import view_matrix
 from rgraph.studies.oracle import AO_AOVS, ao_oracle
 from rgraph.render import prepare
 

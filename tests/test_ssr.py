@@ -7,7 +7,7 @@ import pytest
 
 import reference as ref
 from conftest import assert_matches_golden, render_job, run_cli
-from rgraph.scene.gpu_blocks import view_matrix
+from rgraph.scene.data import view_matrix
 from rgraph.studies.oracle import REFLECTION_AOVS, reflection_oracle
 from rgraph.render import prepare
 
@@ -104,7 +104,7 @@ def test_rays_leaving_the_screen_fade_out_without_streaks(tmp_path) -> None:
     assert refl[floor & ~binary_dilation(hit, iterations=1)].max() == 0.0
     # where it hits the box, the reflection fades towards the border of the screen the hit leaves by
     V = view_matrix(job.scene)
-    from rgraph.scene.gpu_blocks import projection_matrix
+    from rgraph.scene.data import projection_matrix
 
     Pj = projection_matrix(job.scene, (240, 180)) @ V
     Hh = np.concatenate([H, np.ones((*H.shape[:2], 1))], axis=-1) @ Pj.T

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from .compile import Plan
+from .plan import Plan
 
 __all__ = ["plan_text", "plan_json", "plan_dot", "plan_dict", "human_bytes"]
 

@@ -1,1 +1,4 @@
-"""rgraph.gl."""
+"""The GL layer: context, resources, programs, pass kinds, executor, timers, readback.
+
+The only package that imports moderngl. May import every layer below it (core, lang, scene, compiler).
+"""

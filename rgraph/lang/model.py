@@ -34,7 +34,7 @@ __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
     "Resource", "ColorTarget", "DepthTarget", "SamplerBinding", "ImageBinding", "BufferBinding",
     "SceneDraw", "Dispatch", "RasterPass", "FullscreenPass", "ComputePass", "Pass", "AOV", "Outputs",
-    "Pipeline", "BARRIER_BITS", "IDENT", "PARAM_NAME",
+    "Pipeline", "BarrierName", "IDENT", "PARAM_NAME",
 ]
 
 IDENT = r"^[A-Za-z_][A-Za-z0-9_]*$"
@@ -216,22 +216,12 @@ LoadOp = Literal["clear", "load", "dont_care"]
 StoreOp = Literal["store", "dont_care"]
 CompareOp = Literal["never", "less", "equal", "less_equal", "greater", "not_equal", "greater_equal", "always"]
 
-BARRIER_BITS: dict[str, int] = {
-    "vertex_attrib_array": 0x1,
-    "element_array": 0x2,
-    "uniform": 0x4,
-    "texture_fetch": 0x8,
-    "shader_image_access": 0x20,
-    "command": 0x40,
-    "pixel_buffer": 0x80,
-    "texture_update": 0x100,
-    "buffer_update": 0x200,
-    "framebuffer": 0x400,
-    "transform_feedback": 0x800,
-    "atomic_counter": 0x1000,
-    "shader_storage": 0x2000,
-}
-BarrierName = Literal[tuple(BARRIER_BITS)]  # type: ignore[valid-type]
+BarrierName = Literal[
+    "vertex_attrib_array", "element_array", "uniform", "texture_fetch", "shader_image_access", "command",
+    "pixel_buffer", "texture_update", "buffer_update", "framebuffer", "transform_feedback", "atomic_counter",
+    "shader_storage",
+]
+"""glMemoryBarrier bits by name (their GL values live in :mod:`rgraph.gl.state`)."""
 
 
 class ColorTarget(Strict):
@@ -328,7 +318,7 @@ class _PassBase(Strict):
     samplers: Annotated[dict[Ident, SamplerBinding], _shorthand("texture")] = Field(default_factory=dict)
     images: dict[Ident, ImageBinding] = Field(default_factory=dict)
     buffers: Annotated[dict[Ident, BufferBinding], _shorthand("buffer")] = Field(default_factory=dict)
-    barriers: list[BarrierName] | None = Field(  # type: ignore[valid-type]
+    barriers: list[BarrierName] | None = Field(
         default=None, description="memory barriers issued before this pass (checked against derived ones)"
     )
 

@@ -9,7 +9,7 @@ __all__ = ["json_schema"]
 
 def json_schema(kind: str = "pipeline") -> dict[str, Any]:
     from .model import Pipeline
-    from ..scene.load import SceneFile
+    from ..scene.model import SceneFile
 
     model = Pipeline if kind == "pipeline" else SceneFile
     schema = model.model_json_schema()

@@ -28,7 +28,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
     to bring it back — the first tradeoff runs measured doubled frame times in some rows for that.
     With ``capture`` the last frame's images come back too (under ``"outputs"``), from the same run.
     """
-    from ..gl.executor import gl_context
+    from ..gl.context import gl_context
 
     job = job or prepare(pipeline, scene, size, overrides)
     ctx = gl_context()

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..core.errors import Loc, UsageError
 from ..gl.executor import FrameOutputs
-from ..scene.gpu_blocks import generate
+from ..compiler.generators import generate
 from .raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
 from ..render import RenderJob
 

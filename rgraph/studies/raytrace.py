@@ -12,8 +12,8 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import ExecutionError, Loc
-from ..scene.gpu_blocks import view_matrix
-from ..scene.load import SceneData
+from ..scene.data import view_matrix
+from ..scene.data import SceneData
 
 __all__ = ["RayScene", "ssao_reference", "box_blur", "noise_at_pixels"]
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..scene.gpu_blocks import view_matrix
-from ..scene.load import SceneData
+from ..scene.data import view_matrix
+from ..scene.data import SceneData
 
 __all__ = ["lights_view", "lambert_radiance", "pbr_radiance", "MIN_ROUGHNESS"]
 

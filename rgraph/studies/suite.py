@@ -44,7 +44,7 @@ def load_suite(path: str) -> Suite:
 
 
 def run_suite(suite: Suite, progress: Any = None) -> list[dict[str, Any]]:
-    from ..cli import parse_size
+    from ..core.sizes import parse_size
 
     results = []
     for i, run in enumerate(suite.runs):

@@ -101,7 +101,7 @@ def _render(pipeline: str, scene: Any, size: tuple[int, int], overrides: Sequenc
 
 def _ao_truth(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Converged ray-traced AO at a random subset of geometry pixels: (pixel indices, AO)."""
-    from ..scene.gpu_blocks import generate
+    from ..compiler.generators import generate
     from .raytrace import RayScene, ssao_reference
 
     geo = out.aovs["material"][1][..., 0] > 0
@@ -157,7 +157,7 @@ def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
 
 def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int], None] | None = None,
                  size: tuple[int, int] | None = None, frames: int | None = None) -> dict[str, Any]:
-    from ..cli import parse_size
+    from ..core.sizes import parse_size
     from .oracle import error_stats, reflection_oracle
     from ..scene.load import load_scene
 

@@ -1,0 +1,123 @@
+"""Phase 3, cull: simulate only what the scene and the requested outputs call for.
+
+Four ways something stops existing, each with the reason ``plan`` prints:
+- :func:`cull_by_scene` — a pass whose ``when:`` is false for the scene;
+- :func:`unbind_conditional` — a sampler whose ``when:`` is false is left unbound (``HAS_<NAME>``
+  undefined) before the graph is built, so it creates no dependency;
+- :func:`cull_by_outputs` — walking back from the final image and the requested AOVs, a pass that
+  feeds none of them;
+- :func:`drop_unread_attachments` — a colour attachment nothing reads is detached and never allocated.
+What culling breaks (inputs whose producer is gone) is mended by :mod:`rgraph.compiler.repair`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import replace
+from typing import Any
+
+from ..core.errors import RGraphError
+from ..lang.expr import Deferred, Expr, parse_expr
+from .context import Diagnostics, Evaluator
+from .plan import CulledPass, PlannedPass
+
+__all__ = ["cull_by_scene", "unbind_conditional", "cull_by_outputs", "drop_unread_attachments"]
+
+
+def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mapping[str, Any],
+                  diags: Diagnostics) -> tuple[list[PlannedPass], list[CulledPass]]:
+    """(live, culled): passes whose ``when:`` holds (or cannot be read without a scene), and the rest."""
+    live: list[PlannedPass] = []
+    culled: list[CulledPass] = []
+    for p in passes:
+        e = whens.get(p.name)
+        if e is None:
+            live.append(p)
+            continue
+        try:
+            val = e.evaluate(env)
+        except Deferred:
+            live.append(p.noted(f"when `{p.when}` depends on the scene (no scene given): kept"))
+            continue
+        except RGraphError as exc:
+            diags.absorb(exc)
+            continue
+        if val:
+            live.append(p)
+        else:
+            vals = ", ".join(f"{n} = {_show(env, n)}" for n, _ in dict.fromkeys(e.names) if n in env)
+            culled.append(CulledPass(p.name, f"when `{p.when}` is false ({vals})" if vals else f"when `{p.when}` is false",
+                                     p.loc))
+    return live, culled
+
+
+def unbind_conditional(live: list[PlannedPass], ev: Evaluator) -> list[PlannedPass]:
+    """Each pass without the samplers whose own ``when:`` is false."""
+    return [_unbind_conditional(p, ev) for p in live]
+
+
+def _unbind_conditional(p: PlannedPass, ev: Evaluator) -> PlannedPass:
+    kept, unbound, notes = [], list(p.unbound), list(p.notes)
+    for b in p.samplers:
+        if b.when is not None:
+            try:
+                e = parse_expr(b.when, ev.loc("passes", p.name, "samplers", b.name, "when"))
+                e.check_names(ev.env.known)
+                bind = e.evaluate(ev.env.scene)
+            except Deferred:
+                bind = True
+            except RGraphError as exc:
+                ev.diags.absorb(exc)
+                bind = True
+            if not bind:
+                unbound.append(b.name)
+                notes.append(f"{b.name}: when `{b.when}` is false, left unbound (HAS_{b.name.upper()} undefined)")
+                continue
+        kept.append(b)
+    if len(kept) == len(p.samplers):
+        return p
+    return replace(p, samplers=kept, unbound=unbound, notes=notes)
+
+
+def cull_by_outputs(order: list[PlannedPass], outputs: set[str]) -> tuple[list[PlannedPass], list[CulledPass]]:
+    """(kept, culled): walking back from ``outputs``, the passes that write something still needed."""
+    needed = set(outputs)
+    keep: set[str] = set()
+    for p in reversed(order):
+        if p.writes() & needed:
+            keep.add(p.name)
+            needed |= p.reads()
+    kept = [p for p in order if p.name in keep]
+    culled = [CulledPass(p.name, "contributes to no requested output", p.loc) for p in order if p.name not in keep]
+    return kept, culled
+
+
+def drop_unread_attachments(final: list[PlannedPass], outputs: set[str]) -> tuple[list[PlannedPass], dict[str, list[str]]]:
+    """A pass's colour attachments that no later pass reads and no output needs are dropped.
+
+    The shader's writes to those locations go nowhere (the executor points their draw buffers at
+    GL_NONE, and the others keep their locations), and the texture is never allocated: that is how an
+    optional G-buffer channel (SSR's reflectivity, the emissive target) costs nothing in a pipeline or
+    scene that never reads it. Returns the passes and, per dropped texture, the passes it was dropped from.
+    """
+    read_later: set[str] = set(outputs)
+    dropped: dict[str, list[str]] = {}
+    out: list[PlannedPass] = []
+    for p in reversed(final):
+        inputs = {b.resource for b in p.samplers + p.images}
+        keep = [a for a in p.color if a.resource in read_later or a.resource in inputs]
+        gone = [a for a in p.color if not (a.resource in read_later or a.resource in inputs)]
+        for a in gone:
+            dropped.setdefault(a.resource, []).insert(0, p.name)
+        if gone:
+            p = replace(p, color=keep, notes=[*p.notes, *(f"attachment {a.resource!r} dropped: nothing reads it" for a in gone)])
+        out.append(p)
+        read_later |= p.reads()
+    return out[::-1], dropped
+
+
+def _show(env: Mapping[str, Any], n: str) -> str:
+    v = env[n]
+    if isinstance(v, list):
+        return "{" + ", ".join(map(str, v)) + "}"
+    return repr(v) if isinstance(v, str) else str(v)

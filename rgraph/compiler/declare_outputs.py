@@ -1,0 +1,45 @@
+"""Phase 1c, declare outputs: the final image and the AOVs asked for, checked against their textures.
+
+What is requested here is what output culling walks back from: a pass that feeds none of it is culled.
+"""
+
+from __future__ import annotations
+
+from typing import Literal, Sequence
+
+from ..core.errors import Loc, UsageError
+from ..core.formats import FORMATS
+from ..lang.expr import suggest
+from .context import Evaluator
+from .declare_passes import check_ref
+from .plan import AOVOutput, PlannedResource
+
+__all__ = ["declare_outputs"]
+
+
+def declare_outputs(ev: Evaluator, resources: dict[str, PlannedResource], aovs: Sequence[str] | Literal["all"],
+                    lint: bool) -> list[AOVOutput]:
+    """The requested AOVs (every one for ``lint`` and ``"all"``); an unknown name is a usage error."""
+    model = ev.lp.model
+    check_ref(ev, resources, model.outputs.color, ev.loc("outputs", "color"), "texture")
+    if lint or aovs == "all":
+        requested = list(model.outputs.aovs)
+    else:
+        requested = list(dict.fromkeys(aovs))
+        for a in requested:
+            if a not in model.outputs.aovs:
+                raise UsageError.at(Loc("--aov", 1, 1), f"pipeline {ev.lp.display} has no AOV {a!r}"
+                                    f"{suggest(a, model.outputs.aovs)}; it has: {', '.join(model.outputs.aovs) or 'none'}",
+                                    "unknown-aov")
+    out: list[AOVOutput] = []
+    for a in requested:
+        spec = model.outputs.aovs[a]
+        if not check_ref(ev, resources, spec.texture, ev.loc("outputs", "aovs", a, "texture"), "texture"):
+            continue
+        comps = FORMATS[resources[spec.texture].texture_format].components
+        if any("rgba".index(ch) >= comps for ch in spec.select):
+            ev.diags.error(ev.loc("outputs", "aovs", a, "select"),
+                           f"AOV {a!r} selects {spec.select!r} but {spec.texture!r} has {comps} component(s)", "aov-components")
+        chans = spec.channels or (["R", "G", "B", "A"][: len(spec.select)] if len(spec.select) > 1 else [""])
+        out.append(AOVOutput(a, spec.texture, spec.select, chans))
+    return out

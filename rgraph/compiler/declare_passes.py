@@ -1,0 +1,242 @@
+"""Phase 1b, declare passes (pass reflection): what each pass reads and writes, and how.
+
+Each pass's shaders are found, its defines and uniforms evaluated, and every descriptor and
+attachment checked against the declared resources (kind, format, size) and turned into
+:class:`Binding` and :class:`Attachment` records. The result, one :class:`PlannedPass` per valid
+pass in declaration order, is what scheduling, culling and the hazard checks read: they never look
+at the YAML again.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+from ..core.contract import FULLSCREEN_VERTEX
+from ..core.errors import Loc, RGraphError, ShaderError
+from ..core.formats import FORMATS
+from ..lang.expr import Expr, parse_expr, suggest
+from ..lang.model import ComputePass, RasterPass
+from ..lang.shaders import find_shader
+from .context import Evaluator
+from .plan import Attachment, Binding, PlannedPass, PlannedResource
+
+__all__ = ["declare_passes", "parse_whens", "check_ref"]
+
+_STAGES = {"raster": ("vertex", "fragment"), "fullscreen": ("vertex", "fragment"), "compute": ("compute",)}
+
+
+def parse_whens(ev: Evaluator) -> dict[str, Expr]:
+    """Every pass's ``when:`` parsed and its names checked (evaluated later, by culling)."""
+    whens: dict[str, Expr] = {}
+    for name, p in ev.lp.model.passes.items():
+        if p.when is None:
+            continue
+        try:
+            e = parse_expr(p.when, ev.loc("passes", name, "when"))
+            e.check_names(ev.env.known)
+            whens[name] = e
+        except RGraphError as exc:
+            ev.diags.absorb(exc)
+    return whens
+
+
+def declare_passes(ev: Evaluator, resources: dict[str, PlannedResource]) -> list[PlannedPass]:
+    """The valid passes in declaration order; each invalid one is reported and left out."""
+    out = []
+    for i, (name, p) in enumerate(ev.lp.model.passes.items()):
+        info = _pass_info(ev, i, name, p, resources)
+        if info is not None:
+            out.append(info)
+    return out
+
+
+def check_ref(ev: Evaluator, resources: dict[str, PlannedResource], name: str, loc: Loc, want: str) -> bool:
+    """Is ``name`` a valid declared resource of kind ``want``? Reports why not."""
+    if name not in resources:
+        if name in ev.lp.model.resources:
+            return False  # declared but invalid: already reported
+        ev.diags.error(loc, f"unknown resource {name!r}{suggest(name, ev.lp.model.resources)}", "unknown-resource")
+        return False
+    r = resources[name]
+    if r.kind != want:
+        ev.diags.error(loc, f"{name!r} is a {r.kind}, used here as a {want}", "kind-mismatch")
+        return False
+    return True
+
+
+def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str, PlannedResource]) -> PlannedPass | None:
+    P = ("passes", name)
+    before = len(ev.diags.errors)
+    shaders, shader_locs = _shaders(ev, P, p)
+    defines = {k: ev.value(v, *P, "defines", k, scene=True) for k, v in p.defines.items()}
+    uniforms = {k: ev.value(v, *P, "uniforms", k, scene=True) for k, v in p.uniforms.items()}
+    samplers = _samplers(ev, P, p, resources)
+    images = _images(ev, P, p, resources)
+    buffers = _buffers(ev, P, p, resources)
+    color: list[Attachment] = []
+    depth: Attachment | None = None
+    if p.kind in ("raster", "fullscreen"):
+        color, depth = _attachments(ev, P, p, resources)
+        _check_attachments(ev, P, p, color, depth, samplers + images, resources)
+    groups, local = None, (8, 8)
+    if p.kind == "compute":
+        groups, local = _dispatch(ev, P, p, resources)
+        if not images and not [b for b in buffers if b.access == "storage_write"]:
+            ev.diags.error(ev.loc(*P, key=True), f"compute pass {name!r} writes nothing (no image or storage buffer "
+                                                 "with write access)", "no-attachments")
+        defines.setdefault("LOCAL_SIZE_X", local[0])
+        defines.setdefault("LOCAL_SIZE_Y", local[1])
+    if len(ev.diags.errors) > before:
+        return None
+    return PlannedPass(
+        name=name, kind=p.kind, decl_index=index, loc=ev.loc(*P, key=True), shaders=shaders, shader_locs=shader_locs,
+        defines=defines, uniforms=uniforms, samplers=samplers, images=images, buffers=buffers, color=color, depth=depth,
+        draw_materials=(p.draw.materials if isinstance(p, RasterPass) else None),
+        cull=(p.cull if isinstance(p, RasterPass) else "none"),
+        blend=(p.blend if not isinstance(p, ComputePass) else "none"),
+        groups=groups, local_size=local, when=p.when,
+        declared_barriers=list(p.barriers) if p.barriers is not None else None,
+    )
+
+
+def _shaders(ev: Evaluator, P: tuple[str, str], p: Any) -> tuple[dict[str, Path], dict[str, Loc]]:
+    shaders: dict[str, Path] = {}
+    locs: dict[str, Loc] = {}
+    for stage in _STAGES[p.kind]:
+        ref = getattr(p, stage)
+        if ref is None and p.kind == "fullscreen" and stage == "vertex":
+            ref, sloc = FULLSCREEN_VERTEX, ev.loc(*P, "fragment")
+        elif ref is None:
+            continue
+        else:
+            sloc = ev.loc(*P, stage)
+        try:
+            shaders[stage] = find_shader(ref, ev.lp.shader_roots(sloc.file), sloc)
+            locs[stage] = sloc
+        except ShaderError as exc:
+            ev.diags.absorb(exc)
+    return shaders, locs
+
+
+def _samplers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, PlannedResource]) -> list[Binding]:
+    out: list[Binding] = []
+    for sname, b in p.samplers.items():
+        loc = ev.loc(*P, "samplers", sname)
+        # the texture may be chosen by a parameter: u_position: "${'depth' if ... else 'gbuf_position'}"
+        texture = ev.value(b.texture, *P, "samplers", sname)
+        if texture is None or not check_ref(ev, resources, texture, loc, "texture"):
+            continue
+        r = resources[texture]
+        filt = b.filter or r.filter
+        if FORMATS[r.texture_format].is_integer and filt == "linear":
+            ev.diags.error(loc, f"integer texture {texture!r} ({r.format}) cannot be sampled with a linear filter",
+                           "integer-filter")
+        out.append(Binding(sname, texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when, b.local))
+    return out
+
+
+def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, PlannedResource]) -> list[Binding]:
+    out: list[Binding] = []
+    for iname, b in p.images.items():
+        loc = ev.loc(*P, "images", iname)
+        if not check_ref(ev, resources, b.image, loc, "texture"):
+            continue
+        r = resources[b.image]
+        if FORMATS[r.texture_format].image_qualifier is None:
+            ev.diags.error(loc, f"{b.image!r} ({r.format}) cannot be used as an image (load/store)", "image-format")
+        if b.access in ("read", "read_write"):
+            out.append(Binding(iname, b.image, "image_read", loc))
+        if b.access in ("write", "read_write"):
+            out.append(Binding(iname, b.image, "image_write", loc))
+    return out
+
+
+def _buffers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, PlannedResource]) -> list[Binding]:
+    out: list[Binding] = []
+    for bname, b in p.buffers.items():
+        loc = ev.loc(*P, "buffers", bname)
+        if not check_ref(ev, resources, b.buffer, loc, "buffer"):
+            continue
+        r = resources[b.buffer]
+        if r.usage == "uniform":
+            if b.access != "read":
+                ev.diags.error(loc, f"uniform buffer {b.buffer!r} cannot be written; declare it with usage: storage",
+                               "buffer-usage")
+            out.append(Binding(bname, b.buffer, "uniform", loc, b.optional))
+            continue
+        if b.access in ("read", "read_write"):
+            out.append(Binding(bname, b.buffer, "storage_read", loc, b.optional))
+        if b.access in ("write", "read_write"):
+            out.append(Binding(bname, b.buffer, "storage_write", loc, b.optional))
+        if r.generator is not None and b.access != "read":
+            ev.diags.error(loc, f"generated buffer {b.buffer!r} is read-only", "buffer-usage")
+    return out
+
+
+def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
+                 resources: dict[str, PlannedResource]) -> tuple[list[Attachment], Attachment | None]:
+    color: list[Attachment] = []
+    for i, t in enumerate(p.color):
+        loc = ev.loc(*P, "color", i, "target")
+        if not check_ref(ev, resources, t.target, loc, "texture"):
+            continue
+        r = resources[t.target]
+        if FORMATS[r.texture_format].is_depth:
+            ev.diags.error(loc, f"depth texture {t.target!r} ({r.format}) used as a colour attachment", "depth-as-color")
+        elif r.generator is not None:
+            ev.diags.error(loc, f"generated texture {t.target!r} cannot be rendered to", "kind-mismatch")
+        color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc, location=i))
+    depth: Attachment | None = None
+    if p.depth is not None:
+        d = p.depth
+        loc = ev.loc(*P, "depth", "target")
+        if check_ref(ev, resources, d.target, loc, "texture"):
+            r = resources[d.target]
+            if not FORMATS[r.texture_format].is_depth:
+                ev.diags.error(loc, f"colour texture {d.target!r} ({r.format}) used as the depth attachment", "color-as-depth")
+            depth = Attachment(d.target, d.load, d.store, (d.clear,), loc, d.test, d.compare, d.write)
+    return color, depth
+
+
+def _check_attachments(ev: Evaluator, P: tuple[str, str], p: Any, color: list[Attachment], depth: Attachment | None,
+                       inputs: list[Binding], resources: dict[str, PlannedResource]) -> None:
+    """One resource attached once, every attachment the same size, none also sampled (a feedback loop)."""
+    name = P[1]
+    attached = [*color, *([depth] if depth else [])]
+    seen: set[str] = set()
+    for a in attached:
+        if a.resource in seen:
+            ev.diags.error(a.loc, f"{a.resource!r} is attached twice to pass {name!r}", "duplicate-attachment")
+        seen.add(a.resource)
+    sizes = [(a, resources[a.resource].texture_size) for a in attached if a.resource in resources]
+    for a, s in sizes[1:]:
+        first, fs = sizes[0]
+        if s != fs:
+            ev.diags.error(a.loc, f"attachment {a.resource!r} is {s[0]}x{s[1]} but {first.resource!r} is "
+                                  f"{fs[0]}x{fs[1]}; attachments of one pass must match", "size-mismatch")
+    if not p.color and p.depth is None:
+        ev.diags.error(ev.loc(*P, key=True), f"pass {name!r} has no colour or depth attachment", "no-attachments")
+    written = {a.resource for a in color} | ({depth.resource} if depth and (depth.write or depth.load == "clear") else set())
+    for b in inputs:
+        if b.access in ("sample", "image_read") and b.resource in written:
+            ev.diags.error(b.loc, f"pass {name!r} samples {b.resource!r} while rendering to it (feedback loop)",
+                           "feedback-loop")
+
+
+def _dispatch(ev: Evaluator, P: tuple[str, str], p: Any,
+              resources: dict[str, PlannedResource]) -> tuple[tuple[int, int, int] | None, tuple[int, int]]:
+    local = (int(p.dispatch.local_size[0]), int(p.dispatch.local_size[1]))
+    if p.dispatch.over is not None:
+        loc = ev.loc(*P, "dispatch", "over")
+        if not check_ref(ev, resources, p.dispatch.over, loc, "texture"):
+            return None, local
+        w, h = resources[p.dispatch.over].texture_size
+        return (math.ceil(w / local[0]), math.ceil(h / local[1]), 1), local
+    g = [ev.value(v, *P, "dispatch", "groups", i) for i, v in enumerate(p.dispatch.groups)]
+    if all(isinstance(v, int) and 1 <= v <= 65535 for v in g):
+        return (g[0], g[1], g[2]), local
+    if None not in g:
+        ev.diags.error(ev.loc(*P, "dispatch", "groups"), f"dispatch groups must be integers in 1..65535, got {g}", "bad-size")
+    return None, local

@@ -1,0 +1,121 @@
+"""Phase 1a, declare resources: every declared texture and buffer with its format, size and bytes.
+
+Sizes and formats are evaluated here (they may be ``${...}`` of params and the output size, never of
+the scene); a resource that fails is reported and left out, so later phases see only valid ones.
+Which of them are allocated is decided later, by culling and the memory phase.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from ..core.contract import FRAME_BYTES
+from ..core.formats import FORMATS
+from ..core.sizes import MAX_TEXTURE_SIZE
+from ..lang.expr import suggest
+from .context import Evaluator
+from .plan import PlannedResource
+
+__all__ = ["declare_resources", "texture_bytes"]
+
+
+def texture_bytes(fmt: str, size: tuple[int, int]) -> int:
+    return FORMATS[fmt].bytes_per_texel * size[0] * size[1]
+
+
+def declare_resources(ev: Evaluator, out: tuple[int, int]) -> dict[str, PlannedResource]:
+    res: dict[str, PlannedResource] = {}
+    for name, r in ev.lp.model.resources.items():
+        loc = ev.loc("resources", name, key=True)
+        gen = getattr(r, "generator", None)
+        if r.type == "texture":
+            pr = _noise(ev, name, r) if gen == "noise" else _texture(ev, name, r, out)
+        else:
+            pr = _buffer(ev, name, r, gen)
+        if pr is not None:
+            res[name] = PlannedResource(name=name, kind=r.type, loc=loc, generator=gen, **pr)
+    return res
+
+
+def _noise(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
+    n = _int_value(ev, r.size, name, "size", 1, 1024, "noise size must be an integer in 1..1024", "bad-size")
+    if n is None:
+        return None
+    seed = _seed(ev, r.seed, name)
+    if seed is None:
+        return None
+    return dict(format=r.format, size=(n, n), filter=r.filter, wrap=r.wrap, nbytes=texture_bytes(r.format, (n, n)),
+                generator_args={"size": n, "seed": seed, "mode": r.mode})
+
+
+def _texture(ev: Evaluator, name: str, r: Any, out: tuple[int, int]) -> dict[str, Any] | None:
+    fmt = ev.value(r.format, "resources", name, "format")
+    if fmt is None:
+        return None
+    if fmt not in FORMATS:
+        ev.diags.error(ev.loc("resources", name, "format"), f"unknown format {fmt!r}{suggest(str(fmt), FORMATS)}", "bad-enum")
+        return None
+    size = _resolve_size(ev, name, r, out)
+    if size is None:
+        return None
+    info = FORMATS[fmt]
+    return dict(format=fmt, size=size, wrap=r.wrap, persistent=r.persistent, nbytes=texture_bytes(fmt, size),
+                filter=r.filter or ("linear" if info.kind in ("float", "unorm") else "nearest"))
+
+
+def _buffer(ev: Evaluator, name: str, r: Any, gen: str | None) -> dict[str, Any] | None:
+    if gen == "ssao_kernel":
+        n = _int_value(ev, r.count, name, "count", 1, 1024, "kernel count must be an integer in 1..1024", "bad-size")
+        if n is None:
+            return None
+        seed = _seed(ev, r.seed, name)
+        if seed is None:
+            return None
+        return dict(usage=r.usage, nbytes=16 * n, generator_args={"count": n, "seed": seed, "min_scale": r.min_scale})
+    if gen == "frame":
+        return dict(usage=r.usage, nbytes=FRAME_BYTES)
+    n = _int_value(ev, r.size, name, "size", 4, 1 << 30, "buffer size must be 4 B .. 1 GiB", "bad-size")
+    return None if n is None else dict(usage=r.usage, nbytes=n)
+
+
+def _resolve_size(ev: Evaluator, name: str, res: Any, out: tuple[int, int]) -> tuple[int, int] | None:
+    if res.size is not None:
+        w = ev.value(res.size[0], "resources", name, "size", 0)
+        h = ev.value(res.size[1], "resources", name, "size", 1)
+        where = ev.loc("resources", name, "size")
+    else:
+        scale = ev.value(res.scale if res.scale is not None else 1.0, "resources", name, "scale")
+        where = ev.loc("resources", name, "scale") if res.scale is not None else ev.loc("resources", name, key=True)
+        if scale is None:
+            return None
+        if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not math.isfinite(scale) or scale <= 0:
+            ev.diags.error(where, f"scale must be a positive number, got {scale!r}", "bad-size")
+            return None
+        w, h = max(1, round(out[0] * scale)), max(1, round(out[1] * scale))
+    if w is None or h is None:
+        return None
+    for v in (w, h):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or (isinstance(v, float) and not v.is_integer()):
+            ev.diags.error(where, f"texture size must be whole numbers, got [{w}, {h}]", "bad-size")
+            return None
+    w, h = int(w), int(h)
+    if not (1 <= w <= MAX_TEXTURE_SIZE and 1 <= h <= MAX_TEXTURE_SIZE):
+        ev.diags.error(where, f"texture size {w}x{h} is outside 1..{MAX_TEXTURE_SIZE}", "bad-size")
+        return None
+    return (w, h)
+
+
+def _int_value(ev: Evaluator, raw: Any, name: str, key: str, lo: int, hi: int, message: str, rule: str) -> int | None:
+    """A resource's integer field, evaluated and range-checked; None (and a diagnostic) when it is not."""
+    n = ev.value(raw, "resources", name, key)
+    if n is None:
+        return None
+    if not isinstance(n, int) or isinstance(n, bool) or not lo <= n <= hi:
+        ev.diags.error(ev.loc("resources", name, key), f"{message}, got {n!r}", rule)
+        return None
+    return n
+
+
+def _seed(ev: Evaluator, raw: Any, name: str) -> int | None:
+    return _int_value(ev, raw, name, "seed", 0, 2**63 - 1, "seed must be a non-negative integer", "invalid-value")

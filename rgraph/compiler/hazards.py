@@ -1,0 +1,57 @@
+"""Phase 4, hazards: the memory barriers the order needs, and results the order would lose.
+
+OpenGL keeps rendering, sampling and framebuffer reads coherent by itself; only incoherent writes
+(image stores and storage-buffer writes) need ``glMemoryBarrier`` before a later access, with the
+bit for that kind of access (:data:`~rgraph.compiler.plan.BARRIER_FOR`). A bit issued once covers
+every resource written before it. An attachment stored with ``dont_care`` that a later pass or an
+output reads is an error: its contents would be lost.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from .context import Diagnostics
+from .plan import BARRIER_FOR, INCOHERENT, PlannedPass
+
+__all__ = ["assign_barriers", "check_stores", "incoherent_writer"]
+
+
+def assign_barriers(order: list[PlannedPass], outputs: set[str]) -> tuple[list[PlannedPass], list[str]]:
+    """Each pass with the barrier bits it needs, and the bits needed before the outputs are read back."""
+    dirty: dict[str, set[str]] = {}  # resource -> bits issued since its last incoherent write
+    out = []
+    for p in order:
+        need: set[str] = set()
+        for r, acc in p.accesses():
+            if r in dirty and BARRIER_FOR[acc] not in dirty[r]:
+                need.add(BARRIER_FOR[acc])
+        for r in dirty:
+            dirty[r] |= need
+        out.append(replace(p, barriers=sorted(need)))
+        for r, acc in p.accesses():
+            if acc in INCOHERENT:
+                dirty[r] = set()
+    final = {BARRIER_FOR["readback"] for r in outputs if r in dirty and "texture_update" not in dirty[r]}
+    return out, sorted(final)
+
+
+def check_stores(final: list[PlannedPass], outputs: set[str], diags: Diagnostics) -> None:
+    """``store: dont_care`` followed by a read is a lost result."""
+    for i, p in enumerate(final):
+        for a in p.attachments:
+            if a.store != "dont_care":
+                continue
+            later = [q for q in final[i + 1:] if a.resource in q.reads()]
+            if later or a.resource in outputs:
+                who = later[0].name if later else "the output"
+                diags.error(a.loc, f"{a.resource!r} is stored with dont_care but {who} reads it", "store-discarded")
+
+
+def incoherent_writer(final: list[PlannedPass], p: PlannedPass, bit: str) -> str:
+    """Which earlier pass's incoherent write makes ``p`` need barrier ``bit`` (for messages)."""
+    for q in reversed(final[: p.index]):
+        for r, acc in q.accesses():
+            if acc in INCOHERENT and any(r == r2 and BARRIER_FOR[a2] == bit for r2, a2 in p.accesses()):
+                return f"{q.name} writes {r!r} incoherently"
+    return "an incoherent write"

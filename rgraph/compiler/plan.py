@@ -1,0 +1,257 @@
+"""What the compiler hands on: the data between its phases and the finished :class:`Plan`.
+
+Every type here is a frozen dataclass: a phase never changes what an earlier phase made, it
+builds new objects (``dataclasses.replace``) with fresh lists, and the lists inside are not
+changed after construction. So any intermediate result can be kept, printed or tested.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Iterator, Literal
+
+from ..core.errors import Diagnostic, Loc
+from ..scene.data import Features
+
+__all__ = [
+    "Plan", "PlannedPass", "PlannedResource", "Binding", "Attachment", "CulledPass", "Slot", "AOVOutput",
+    "READ_ACCESS", "WRITE_ACCESS", "INCOHERENT", "BARRIER_FOR",
+]
+
+# access kinds and the barrier bit a reader of that kind needs after an incoherent write
+READ_ACCESS = frozenset({"sample", "image_read", "uniform", "storage_read", "color_load", "depth_load"})
+WRITE_ACCESS = frozenset({"image_write", "storage_write", "color_write", "depth_write"})
+INCOHERENT = frozenset({"image_write", "storage_write"})
+BARRIER_FOR = {
+    "sample": "texture_fetch",
+    "image_read": "shader_image_access",
+    "image_write": "shader_image_access",
+    "uniform": "uniform",
+    "storage_read": "shader_storage",
+    "storage_write": "shader_storage",
+    "color_load": "framebuffer",
+    "color_write": "framebuffer",
+    "depth_load": "framebuffer",
+    "depth_write": "framebuffer",
+    "readback": "texture_update",
+}
+
+
+@dataclass(frozen=True)
+class PlannedResource:
+    """A resource as the executor will allocate it; lifetime and slot are filled by the memory phase."""
+
+    name: str
+    kind: Literal["texture", "buffer"]
+    loc: Loc
+    format: str | None = None
+    size: tuple[int, int] | None = None
+    filter: str | None = None
+    wrap: str | None = None
+    usage: str | None = None
+    nbytes: int = 0
+    generator: str | None = None
+    generator_args: dict[str, Any] = field(default_factory=dict)
+    persistent: bool = False
+    first: int = -1
+    last: int = -1
+    slot: int | None = None
+    output: bool = False
+
+    @property
+    def is_attachment(self) -> bool:
+        """A texture passes render or store into (not generated data): what attachment memory counts."""
+        return self.kind == "texture" and self.generator is None
+
+    @property
+    def transient(self) -> bool:
+        """May share memory: an output too (it lives to the read-back, so only earlier textures precede it)."""
+        return self.is_attachment and not self.persistent
+
+    @property
+    def texture_format(self) -> str:
+        """The format of a texture (every texture has one once declared)."""
+        assert self.format is not None, f"{self.name} is not a texture"
+        return self.format
+
+    @property
+    def texture_size(self) -> tuple[int, int]:
+        assert self.size is not None, f"{self.name} is not a texture"
+        return self.size
+
+    def describe(self) -> str:
+        if self.kind == "texture":
+            return f"{self.format} {self.texture_size[0]}x{self.texture_size[1]}"
+        return f"{self.usage} buffer {self.nbytes} B"
+
+
+@dataclass(frozen=True)
+class Binding:
+    """A descriptor: a sampler, image or block bound to a resource."""
+
+    name: str
+    resource: str
+    access: str
+    loc: Loc
+    optional: bool = False
+    filter: str | None = None
+    wrap: str | None = None
+    when: str | None = None
+    local: bool = False  # a sampler read only at the invocation's own pixel
+
+
+@dataclass(frozen=True)
+class Attachment:
+    """A render target of a pass with its load/store ops (depth fields unused for colour)."""
+
+    resource: str
+    load: str
+    store: str
+    clear: tuple[float, ...]
+    loc: Loc
+    test: bool = False
+    compare: str = "less"
+    write: bool = True
+    promoted: bool = False
+    location: int = 0  # the fragment output it receives (kept when earlier attachments are dropped)
+
+
+@dataclass(frozen=True)
+class PlannedPass:
+    """A pass as declared (after the declare phase) and, in a plan, as it will run."""
+
+    name: str
+    kind: str
+    decl_index: int
+    loc: Loc
+    shaders: dict[str, Path]
+    shader_locs: dict[str, Loc]
+    defines: dict[str, Any]
+    uniforms: dict[str, Any]
+    samplers: list[Binding]
+    images: list[Binding]
+    buffers: list[Binding]
+    color: list[Attachment]
+    depth: Attachment | None
+    draw_materials: list[str] | None = None
+    cull: str = "none"
+    blend: str = "none"
+    groups: tuple[int, int, int] | None = None
+    local_size: tuple[int, int] = (8, 8)
+    when: str | None = None
+    declared_barriers: list[str] | None = None
+    barriers: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    unbound: list[str] = field(default_factory=list)
+    sources: dict[str, Any] = field(default_factory=dict)  # stage -> preprocessed ShaderSource (built once here)
+    index: int = -1
+
+    @property
+    def attachments(self) -> list[Attachment]:
+        """Colour attachments, then the depth attachment if any."""
+        return [*self.color, *([self.depth] if self.depth is not None else [])]
+
+    def accesses(self) -> Iterator[tuple[str, str]]:
+        """(resource, access kind) for every use, attachments included."""
+        for b in self.samplers + self.images + self.buffers:
+            yield b.resource, b.access
+        for a in self.color:
+            if a.load == "load":
+                yield a.resource, "color_load"
+            yield a.resource, "color_write"
+        if self.depth is not None:
+            d = self.depth
+            if d.load == "load" or (d.test and d.load != "clear"):
+                yield d.resource, "depth_load"
+            if d.write or d.load == "clear":
+                yield d.resource, "depth_write"
+
+    def reads(self) -> set[str]:
+        return {r for r, a in self.accesses() if a in READ_ACCESS}
+
+    def writes(self) -> set[str]:
+        return {r for r, a in self.accesses() if a in WRITE_ACCESS}
+
+    def noted(self, *notes: str) -> "PlannedPass":
+        """This pass with more notes (what ``plan`` prints about it)."""
+        return replace(self, notes=[*self.notes, *notes])
+
+
+@dataclass(frozen=True)
+class CulledPass:
+    name: str
+    reason: str
+    loc: Loc
+
+
+@dataclass(frozen=True)
+class Slot:
+    """One physical texture shared by aliased resources."""
+
+    index: int
+    format: str
+    size: tuple[int, int]
+    nbytes: int
+    resources: list[str]
+
+
+@dataclass(frozen=True)
+class AOVOutput:
+    name: str
+    texture: str
+    select: str
+    channels: list[str]
+    constant: float | None = None  # set when the producer is culled and the AOV declares a default
+
+
+@dataclass(frozen=True)
+class Plan:
+    """Everything the executor needs, and everything ``rgraph plan`` explains."""
+
+    name: str
+    path: str
+    size: tuple[int, int]
+    params: dict[str, Any]
+    passes: list[PlannedPass]
+    culled: list[CulledPass]
+    resources: dict[str, PlannedResource]
+    unallocated: dict[str, str]
+    slots: list[Slot]
+    color_output: str
+    aovs: list[AOVOutput]
+    final_barriers: list[str]
+    warnings: list[Diagnostic]
+    features: Features | None
+    notes: list[str] = field(default_factory=list)
+    # every declared attachment at its size, as an executor without culling or dropping would allocate
+    declared_attachment_bytes: int = 0
+    # (bytes, pass index) of the most attachment memory live at once, a pass's inputs and outputs counted
+    # together: sharing between disjoint lifetimes, however format-agnostic, cannot allocate less
+    attachment_peak: tuple[int, int] = (0, 0)
+    # (bytes, pass index): the least attachment memory any allocator could give this graph, even one
+    # aliasing raw bytes across formats (Vulkan/D3D12 heaps; OpenGL cannot): the most live at once after
+    # every in-place reuse. Aliasing can save at most ``1 - floor / naive``.
+    attachment_floor: tuple[int, int] = (0, 0)
+
+    @property
+    def memory_naive(self) -> int:
+        return sum(r.nbytes for r in self.resources.values())
+
+    @property
+    def memory_aliased(self) -> int:
+        return sum(s.nbytes for s in self.slots) + sum(r.nbytes for r in self.resources.values() if r.slot is None)
+
+    @property
+    def attachment_memory(self) -> tuple[int, int]:
+        """Texture memory only, naive vs aliased (what aliasing can save)."""
+        tex = [r for r in self.resources.values() if r.is_attachment]
+        naive = sum(r.nbytes for r in tex)
+        aliased = sum(s.nbytes for s in self.slots) + sum(r.nbytes for r in tex if r.slot is None)
+        return naive, aliased
+
+    def pass_named(self, name: str) -> PlannedPass:
+        for p in self.passes:
+            if p.name == name:
+                return p
+        raise KeyError(name)

@@ -1,0 +1,78 @@
+"""Phase 6, compile passes: each live pass's defines and preprocessed shader sources, checked against
+its bindings.
+
+Shaders adapt to what the plan bound: ``HAS_<BINDING>`` for every bound input, ``<SAMPLER>_COMPONENTS``
+from each sampled texture's format (and ``<SAMPLER>_IS_DEPTH`` for a depth texture),
+``OUT<i>_COMPONENTS`` for each colour attachment, and the shader contract's global defines. The
+sources are preprocessed once here (``#include``, ``#line``) and handed to the executor; their
+declared samplers and images are compared with the pass's bindings (types, unbound and unused names).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any
+
+from ..core.contract import MATERIAL_SAMPLER_PREFIX, global_defines
+from ..core.errors import ShaderError
+from ..core.formats import FORMATS
+from ..lang.loader import LoadedPipeline
+from ..lang.shaders import active_declarations, preprocess
+from .context import Diagnostics
+from .plan import PlannedPass, PlannedResource
+
+__all__ = ["with_defines", "with_sources"]
+
+
+def with_defines(p: PlannedPass, index: int, resources: dict[str, PlannedResource]) -> PlannedPass:
+    """The pass at its place in the order, with the defines that let its shaders adapt to their bindings."""
+    d: dict[str, Any] = dict(p.defines)
+    for b in p.samplers + p.buffers:
+        d.setdefault(f"HAS_{b.name.upper()}", 1)
+    for b in p.samplers:
+        fmt = FORMATS[resources[b.resource].texture_format]
+        d.setdefault(f"{b.name.upper()}_COMPONENTS", fmt.components)
+        if fmt.is_depth:
+            d.setdefault(f"{b.name.upper()}_IS_DEPTH", 1)
+    for a in p.color:
+        d.setdefault(f"OUT{a.location}_COMPONENTS", FORMATS[resources[a.resource].texture_format].components)
+    for k, v in global_defines().items():
+        d.setdefault(k, v)
+    return replace(p, index=index, defines=d)
+
+
+def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, PlannedResource], diags: Diagnostics) -> PlannedPass:
+    """The pass with its preprocessed sources; declared samplers and images checked against its bindings."""
+    sources: dict[str, Any] = {}
+    decls: dict[str, str] = {}
+    for stage, path in p.shaders.items():
+        try:
+            src = preprocess(path, lp.shader_roots(p.shader_locs[stage].file), p.defines, p.shader_locs[stage])
+        except ShaderError as exc:
+            diags.absorb(exc)
+            return replace(p, sources=sources)
+        sources[stage] = src
+        decls.update(active_declarations(src.text))
+    _check_bindings(p, decls, resources, diags)
+    return replace(p, sources=sources)
+
+
+def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, PlannedResource], diags: Diagnostics) -> None:
+    for b in p.samplers:
+        t = decls.get(b.name)
+        if t is None:
+            diags.warn(b.loc, f"sampler {b.name!r} is not declared in the shaders of pass {p.name!r}", "unused-binding")
+            continue
+        info = FORMATS[resources[b.resource].texture_format]
+        prefix = t[0] if t[0] in "iu" else ""
+        if prefix != info.glsl_sampler_prefix:
+            want = f"{info.glsl_sampler_prefix}sampler2D"
+            diags.error(b.loc, f"{b.resource!r} is {info.name} ({info.kind}) but {b.name!r} is declared {t}; use {want}",
+                        "sampler-type")
+    bound = {b.name for b in p.samplers + p.images} | set(p.unbound)
+    for name, t in decls.items():
+        if name in bound or (p.kind == "raster" and name.startswith(MATERIAL_SAMPLER_PREFIX)):
+            continue  # u_tex_* are the material textures the executor binds for scene draws
+        kind = "image" if "image" in t else "sampler"
+        diags.error(p.loc, f"{kind} {name!r} ({t}) in the shaders of pass {p.name!r} is not bound to any resource",
+                    "unbound-sampler")

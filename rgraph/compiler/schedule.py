@@ -1,0 +1,121 @@
+"""Phase 2, schedule: a stable topological order over resource versions, or the cycle that prevents one.
+
+Writers of one resource run in declaration order, each making a new version; a resource with one
+writer is read after it wherever its readers are declared. When a resource has several writers, a
+reader sees the newest version it can without a cycle: the last writer that does not itself depend
+on the reader (so a pass may read the lit image that a later pass adds to), and the next writer
+waits for the reader (write after read). Declaration order breaks the remaining ties.
+"""
+
+from __future__ import annotations
+
+import heapq
+
+from .context import Diagnostics
+from .plan import PlannedPass
+
+__all__ = ["schedule"]
+
+
+class _Graph:
+    """Dependency edges between passes, each with the sentence that explains it (for cycle messages)."""
+
+    def __init__(self, passes: list[PlannedPass]) -> None:
+        self.edges: dict[str, set[str]] = {p.name: set() for p in passes}
+        self.reason: dict[tuple[str, str], str] = {}
+
+    def add(self, a: PlannedPass, b: PlannedPass, why: str) -> None:
+        if a.name != b.name and b.name not in self.edges[a.name]:
+            self.edges[a.name].add(b.name)
+            self.reason[(a.name, b.name)] = why
+
+    def reachable(self, start: str) -> set[str]:
+        seen: set[str] = set()
+        todo = [start]
+        while todo:
+            for m in self.edges[todo.pop()]:
+                if m not in seen:
+                    seen.add(m)
+                    todo.append(m)
+        return seen
+
+
+def schedule(passes: list[PlannedPass], diags: Diagnostics) -> list[PlannedPass] | None:
+    """The passes in execution order; None (and a diagnostic) for a cycle or an unreadable input."""
+    graph = _dependencies(passes, diags)
+    if graph is None:
+        return None
+    by_name = {p.name: p for p in passes}
+    indeg = {p.name: 0 for p in passes}
+    for bs in graph.edges.values():
+        for b in bs:
+            indeg[b] += 1
+    heap = [(p.decl_index, p.name) for p in passes if indeg[p.name] == 0]
+    heapq.heapify(heap)
+    out: list[PlannedPass] = []
+    while heap:
+        _, n = heapq.heappop(heap)
+        out.append(by_name[n])
+        for b in graph.edges[n]:
+            indeg[b] -= 1
+            if indeg[b] == 0:
+                heapq.heappush(heap, (by_name[b].decl_index, b))
+    if len(out) == len(passes):
+        return out
+    cycle = _find_cycle({n for n, d in indeg.items() if d > 0}, graph.edges, by_name)
+    why = "; ".join(graph.reason[(a, b)] for a, b in zip(cycle, cycle[1:]))
+    diags.error(by_name[cycle[0]].loc, f"cycle: {' -> '.join(cycle)} ({why})", "cycle")
+    return None
+
+
+def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | None:
+    writers: dict[str, list[PlannedPass]] = {}
+    for p in passes:
+        for r in sorted(p.writes()):
+            writers.setdefault(r, []).append(p)
+    graph = _Graph(passes)
+    for r, ws in writers.items():
+        for a, b in zip(ws, ws[1:]):
+            graph.add(a, b, f"{b.name} writes {r!r} after {a.name}")
+    ambiguous: list[tuple[PlannedPass, str]] = []
+    for p in passes:
+        for r in sorted(p.reads() - p.writes()):
+            ws = [w for w in writers.get(r, []) if w.name != p.name]
+            if len(ws) == 1:
+                graph.add(ws[0], p, f"{p.name} reads {r!r} written by {ws[0].name}")
+            elif ws:
+                ambiguous.append((p, r))
+    for p, r in ambiguous:
+        ws = writers[r]
+        after = graph.reachable(p.name)
+        k = 0
+        while k < len(ws) and ws[k].name not in after:
+            k += 1
+        if k == 0:
+            diags.error(p.loc, f"pass {p.name!r} reads {r!r} but every writer of it depends on {p.name!r}", "read-before-write")
+            continue
+        graph.add(ws[k - 1], p, f"{p.name} reads {r!r} written by {ws[k - 1].name}")
+        if k < len(ws):
+            graph.add(p, ws[k], f"{ws[k].name} overwrites {r!r} after {p.name} reads it")
+    return None if diags.errors else graph
+
+
+def _find_cycle(left: set[str], edges: dict[str, set[str]], by_name: dict[str, PlannedPass]) -> list[str]:
+    start = min(left, key=lambda n: by_name[n].decl_index)
+    path: list[str] = []
+    on: set[str] = set()
+
+    def dfs(n: str) -> list[str] | None:
+        path.append(n)
+        on.add(n)
+        for m in sorted((m for m in edges[n] if m in left), key=lambda m: by_name[m].decl_index):
+            if m in on:
+                return path[path.index(m):] + [m]
+            found = dfs(m)
+            if found:
+                return found
+        path.pop()
+        on.discard(n)
+        return None
+
+    return dfs(start) or [start, start]

@@ -1,0 +1,25 @@
+"""Image sizes: the limits every layer checks against and the ``WIDTHxHEIGHT`` syntax of the command line."""
+
+from __future__ import annotations
+
+import re
+
+from .errors import Loc, UsageError
+
+__all__ = ["MAX_TEXTURE_SIZE", "DEFAULT_SIZE", "parse_size"]
+
+MAX_TEXTURE_SIZE = 16384
+DEFAULT_SIZE = (1280, 720)
+
+_SIZE = re.compile(r"^\s*(\d{1,9})\s*[xX]\s*(\d{1,9})\s*$")
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``1920x1080`` -> (1920, 1080); anything else is a usage error."""
+    m = _SIZE.match(text)
+    if not m:
+        raise UsageError.at(Loc("--size", 1, 1), f"expected WIDTHxHEIGHT (e.g. 1280x720), got {text!r}", "bad-size")
+    w, h = int(m.group(1)), int(m.group(2))
+    if not (1 <= w <= MAX_TEXTURE_SIZE and 1 <= h <= MAX_TEXTURE_SIZE):
+        raise UsageError.at(Loc("--size", 1, 1), f"size {w}x{h} is outside 1..{MAX_TEXTURE_SIZE} per side", "bad-size")
+    return w, h

@@ -1,0 +1,86 @@
+"""A pass's descriptors: samplers, images and uniform/storage blocks, resolved once, bound every frame.
+
+Units and binding points follow the shader contract (:mod:`rgraph.core.contract`): pass samplers and
+images count from unit 0, uniform blocks from binding 0, storage blocks from 1 (0 is the per-object
+table of scene draws).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+import moderngl
+
+from ..compiler.plan import PlannedPass, PlannedResource
+from ..core.contract import FIRST_PASS_SSBO_BINDING, FIRST_UBO_BINDING
+from ..core.formats import FORMATS
+
+__all__ = ["Descriptors"]
+
+
+class Descriptors:
+    """What one pass binds, prepared at setup; :meth:`bind` issues it without allocating."""
+
+    def __init__(self, ctx: moderngl.Context, own: Callable[[Any], Any], prog: Any, p: PlannedPass,
+                 textures: dict[str, Any], buffers: dict[str, Any], resources: dict[str, PlannedResource]) -> None:
+        members = set(prog)
+        self.samplers = self._samplers(ctx, own, prog, members, p, textures, resources)
+        self.images = self._images(prog, members, p, textures, resources)
+        self.ubos: list[tuple[Any, int]] = []
+        self.ssbos: list[tuple[Any, int]] = []
+        ubo_point, ssbo_point = FIRST_UBO_BINDING, FIRST_PASS_SSBO_BINDING
+        for b in {b.name: b for b in p.buffers}.values():
+            if b.name not in members:
+                continue
+            buf = buffers[b.resource]
+            if resources[b.resource].usage == "uniform":
+                prog[b.name].binding = ubo_point
+                self.ubos.append((buf, ubo_point))
+                ubo_point += 1
+            else:
+                prog[b.name].binding = ssbo_point
+                self.ssbos.append((buf, ssbo_point))
+                ssbo_point += 1
+
+    @staticmethod
+    def _samplers(ctx: moderngl.Context, own: Callable[[Any], Any], prog: Any, members: set[str], p: PlannedPass,
+                  textures: dict[str, Any], resources: dict[str, PlannedResource]) -> list[tuple[Any, int]]:
+        out = []
+        for unit, b in enumerate(p.samplers):
+            info = FORMATS[resources[b.resource].texture_format]
+            filt = moderngl.LINEAR if (b.filter == "linear" and not info.is_integer) else moderngl.NEAREST
+            rep = b.wrap == "repeat"
+            smp = own(ctx.sampler(filter=(filt, filt), repeat_x=rep, repeat_y=rep, texture=textures[b.resource]))
+            if info.is_depth:
+                smp.compare_func = ""  # the depth values themselves (a sampler2D), not a shadow comparison
+            if b.wrap == "mirror":
+                smp.repeat_x = smp.repeat_y = True  # moderngl exposes no mirrored repeat; repeat is the closest
+            if b.name in members:
+                prog[b.name].value = unit
+            out.append((smp, unit))
+        return out
+
+    @staticmethod
+    def _images(prog: Any, members: set[str], p: PlannedPass, textures: dict[str, Any],
+                resources: dict[str, PlannedResource]) -> list[tuple[Any, int, bool, bool, int]]:
+        access: dict[str, tuple[bool, bool]] = {}
+        for b in p.images:
+            r, w = access.get(b.name, (False, False))
+            access[b.name] = (r or b.access == "image_read", w or b.access == "image_write")
+        out = []
+        for unit, (name, (rd, wr)) in enumerate(access.items()):
+            res = next(b.resource for b in p.images if b.name == name)
+            if name in members:
+                prog[name].value = unit
+            out.append((textures[res], unit, rd, wr, FORMATS[resources[res].texture_format].gl_internal))
+        return out
+
+    def bind(self) -> None:
+        for smp, unit in self.samplers:
+            smp.use(unit)
+        for tex, unit, rd, wr, fmt in self.images:
+            tex.bind_to_image(unit, read=rd, write=wr, format=fmt)
+        for buf, point in self.ubos:
+            buf.bind_to_uniform_block(point)
+        for buf, point in self.ssbos:
+            buf.bind_to_storage_buffer(point)

@@ -1,0 +1,157 @@
+"""The pass kinds: compute, fullscreen and raster, each prepared once and run every frame.
+
+Each kind builds everything its :meth:`run` needs at setup — the program, its descriptors
+(:mod:`rgraph.gl.bindings`), its render target and fixed-function state (:mod:`rgraph.gl.state`)
+and, for raster passes, its scene draws — so a frame allocates nothing. A raster pass draws all its
+objects with ``glMultiDrawElementsIndirect``, one call per material texture set, so the CPU cost of
+a frame does not grow with the object count.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+import moderngl
+import numpy as np
+
+from ..compiler.plan import PlannedPass, PlannedResource
+from ..core.contract import (INSTANCE_ATTRIBUTE, MATERIAL_SAMPLER_PREFIX, MATERIAL_TEXTURE_UNIT, OBJECTS_SSBO_BINDING,
+                             TEXTURE_FLAGS_UNIFORM, TEXTURE_SLOTS, VERTEX_ATTRIBUTES, VERTEX_LAYOUT)
+from ..scene.gpu_blocks import texture_flags
+from .bindings import Descriptors
+from .resources import SceneGeometry
+from .state import RenderTarget
+
+__all__ = ["PassKind", "ComputeKind", "FullscreenKind", "RasterKind", "GPUResources", "KINDS"]
+
+
+class GPUResources:
+    """What pass kinds bind: the context, the object tracker, textures, buffers, the scene geometry."""
+
+    def __init__(self, ctx: moderngl.Context, own: Callable[[Any], Any], gl: Any, textures: dict[str, Any],
+                 buffers: dict[str, Any], resources: dict[str, PlannedResource], geometry: SceneGeometry) -> None:
+        self.ctx, self.own, self.gl = ctx, own, gl
+        self.textures, self.buffers, self.resources, self.geometry = textures, buffers, resources, geometry
+
+
+class PassKind:
+    """One prepared pass: :meth:`run` issues it (descriptors bound, state set, work submitted)."""
+
+    draw_calls = 1  # GL draw/dispatch calls per frame
+    counts_samples = False  # whether its timer query also counts samples (fragments)
+
+    def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
+        self.name, self.kind, self.prog = p.name, p.kind, prog
+        self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources)
+
+    def run(self) -> None:
+        raise NotImplementedError
+
+
+class ComputeKind(PassKind):
+    def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
+        super().__init__(p, prog, gpu)
+        assert p.groups is not None
+        self.groups = p.groups
+
+    def run(self) -> None:
+        self.descriptors.bind()
+        self.prog.run(*self.groups)
+
+
+def _render_target(p: PlannedPass, gpu: GPUResources) -> RenderTarget:
+    color = [gpu.textures[a.resource] for a in p.color]
+    depth = gpu.textures[p.depth.resource] if p.depth else None
+    fbo = gpu.own(gpu.ctx.framebuffer(color, depth))
+    return RenderTarget(gpu.ctx, gpu.gl, fbo, p, gpu.resources)
+
+
+class FullscreenKind(PassKind):
+    """One triangle over the target (``lib/fullscreen.vert`` makes it from ``gl_VertexID``)."""
+
+    def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
+        super().__init__(p, prog, gpu)
+        self.target = _render_target(p, gpu)
+        self.vao = gpu.own(gpu.ctx.vertex_array(prog, []))
+
+    def run(self) -> None:
+        self.target.begin()
+        self.descriptors.bind()
+        self.vao.render(moderngl.TRIANGLES, vertices=3)
+
+
+class _Draw:
+    """One indirect multi-draw: the objects of one material texture set."""
+
+    def __init__(self, count: int, first: int, textures: list[tuple[Any, int]], flags: int) -> None:
+        self.count, self.first, self.textures, self.flags = count, first, textures, flags
+
+
+class RasterKind(PassKind):
+    """Scene geometry into the pass's attachments; a depth-only pass has no fragment shader."""
+
+    counts_samples = True
+
+    def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
+        super().__init__(p, prog, gpu)
+        self.target = _render_target(p, gpu)
+        self.geometry = gpu.geometry
+        self.draws, self.vao, self.commands = self._scene_draws(p, prog, gpu)
+        self.draw_calls = len(self.draws)
+        # Which textures the draw's material set has, as a uniform: the shader's texture branches are then
+        # uniform across a draw (llvmpipe would otherwise run every texture sample under a lane mask).
+        self.flags_uniform = prog[TEXTURE_FLAGS_UNIFORM] if TEXTURE_FLAGS_UNIFORM in set(prog) else None
+        if self.flags_uniform is not None and len(self.draws) == 1:
+            self.flags_uniform.value = self.draws[0].flags
+            self.flags_uniform = None  # set once: nothing to do per frame
+
+    @staticmethod
+    def _scene_draws(p: PlannedPass, prog: Any, gpu: GPUResources) -> tuple[list[_Draw], Any, Any]:
+        geo, sc = gpu.geometry, gpu.geometry.scene
+        if geo.vbo is None:
+            return [], None, None
+        wanted = set(p.draw_materials) if p.draw_materials is not None else None
+        groups: dict[tuple[int, ...], list[int]] = {}
+        for oi, o in enumerate(sc.objects):
+            mat = sc.materials[o.material]
+            if wanted is None or mat.model in wanted:
+                groups.setdefault(mat.texture_key(), []).append(oi)
+        if not groups:
+            return [], None, None
+        content = [(geo.vbo, VERTEX_LAYOUT, *VERTEX_ATTRIBUTES), (geo.instance, "1u/i", INSTANCE_ATTRIBUTE)]
+        # skip_errors: a depth-only vertex shader uses only in_position and in_object
+        vao = gpu.own(gpu.ctx.vertex_array(prog, content, index_buffer=geo.ibo, index_element_size=4, skip_errors=True))
+        members = set(prog)
+        commands: list[list[int]] = []
+        draws: list[_Draw] = []
+        for objs in groups.values():
+            first = len(commands)
+            for oi in objs:
+                m = sc.objects[oi].mesh
+                commands.append([geo.mesh_count[m], 1, geo.mesh_first[m], geo.mesh_base[m], oi])
+            mat_index = sc.objects[objs[0]].material
+            textures = []
+            for k, slot in enumerate(TEXTURE_SLOTS):
+                uname = f"{MATERIAL_SAMPLER_PREFIX}{slot}"
+                if uname in members:
+                    prog[uname].value = MATERIAL_TEXTURE_UNIT + k
+                    textures.append((geo.material_texture(mat_index, slot), MATERIAL_TEXTURE_UNIT + k))
+            draws.append(_Draw(len(objs), first, textures, texture_flags(sc.materials[mat_index].textures)))
+        cmds = gpu.own(gpu.ctx.buffer(np.asarray(commands, dtype=np.uint32).tobytes()))
+        return draws, vao, cmds
+
+    def run(self) -> None:
+        self.target.begin()
+        self.descriptors.bind()
+        self.geometry.objects.bind_to_storage_buffer(OBJECTS_SSBO_BINDING)
+        sampler = self.geometry.material_sampler
+        for d in self.draws:
+            for tex, unit in d.textures:
+                sampler.use(unit)
+                tex.use(unit)
+            if self.flags_uniform is not None:
+                self.flags_uniform.value = d.flags
+            self.vao.render_indirect(self.commands, moderngl.TRIANGLES, count=d.count, first=d.first)
+
+
+KINDS: dict[str, type[PassKind]] = {"compute": ComputeKind, "fullscreen": FullscreenKind, "raster": RasterKind}

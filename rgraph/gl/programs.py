@@ -1,0 +1,62 @@
+"""GL programs from the compiler's preprocessed sources; driver errors mapped back to ``file:line``."""
+
+from __future__ import annotations
+
+import re
+from typing import Any, Callable
+
+import moderngl
+
+from ..compiler.plan import PlannedPass
+from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
+from ..lang.loader import LoadedPipeline
+from ..lang.shaders import ShaderSource, map_compile_log, preprocess
+
+__all__ = ["build_program", "set_uniform"]
+
+
+def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], lp: LoadedPipeline, p: PlannedPass) -> Any:
+    """The pass's linked program (a compute shader for a compute pass)."""
+    sources: dict[str, ShaderSource] = dict(p.sources)  # preprocessed by the compiler
+    for stage, path in p.shaders.items():
+        if stage not in sources:
+            loc = p.shader_locs[stage]
+            sources[stage] = preprocess(path, lp.shader_roots(loc.file), p.defines, loc)
+    try:
+        if p.kind == "compute":
+            return own(ctx.compute_shader(sources["compute"].text))
+        return own(ctx.program(
+            vertex_shader=sources["vertex"].text,
+            fragment_shader=sources["fragment"].text if "fragment" in sources else None,
+        ))
+    except moderngl.Error as exc:
+        raise _shader_error(exc, sources, p.shader_locs) from None
+
+
+def set_uniform(prog: Any, name: str, value: Any, lp: LoadedPipeline, p: PlannedPass) -> None:
+    try:
+        member = prog[name]
+    except KeyError:
+        return  # optimised away by the driver: nothing to set
+    try:
+        if isinstance(value, bool):
+            value = int(value)
+        member.value = tuple(value) if isinstance(value, list) else value
+    except Exception as exc:
+        raise ExecutionError.at(lp.loc("passes", p.name, "uniforms", name),
+                                f"cannot set uniform {name!r} to {value!r}: {exc}", "bad-uniform") from None
+
+
+def _shader_error(exc: Exception, sources: dict[str, ShaderSource], locs: dict[str, Loc]) -> ShaderError:
+    text = str(exc)
+    diags: list[Diagnostic] = []
+    sections = re.split(r"\n?(vertex_shader|fragment_shader|geometry_shader|compute_shader)\n=+\n", text)
+    if len(sections) > 1:
+        for stage_key, log in zip(sections[1::2], sections[2::2]):
+            stage = stage_key.split("_")[0]
+            if stage in sources:
+                diags.extend(map_compile_log(log, sources[stage], locs[stage]))
+    if not diags:
+        stage = next(iter(sources))
+        diags = map_compile_log(text, sources[stage], locs[stage])
+    return ShaderError(diags)

@@ -1,0 +1,116 @@
+"""GPU memory: the plan's textures (one per aliasing slot) and buffers, and the scene's geometry.
+
+The scene is uploaded once: one interleaved vertex buffer, one index buffer, a per-instance object
+index and the per-object table (an SSBO); material images become shared mipmapped textures.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+import moderngl
+import numpy as np
+
+from ..compiler.generators import generate
+from ..compiler.plan import Plan
+from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
+from ..core.formats import FORMATS
+from ..scene.data import SceneData
+from ..scene.gpu_blocks import frame_block, objects_block
+
+__all__ = ["make_texture", "allocate_resources", "SceneGeometry"]
+
+GL_TEXTURE_2D = 0x0DE1
+GL_DEPTH_COMPONENT = 0x1902
+GL_FLOAT = 0x1406
+GL_SRGB8_ALPHA8 = 0x8C43
+GL_RGBA8 = 0x8058
+
+Own = Callable[[Any], Any]
+
+
+def make_texture(ctx: moderngl.Context, own: Own, gl: Any, fmt: str, size: tuple[int, int], data: bytes | None = None) -> Any:
+    info = FORMATS[fmt]
+    if info.is_depth:
+        tex = own(ctx.depth_texture(size))
+        if fmt == "depth32f":  # moderngl allocates depth24; give it 32-bit float storage
+            gl.glBindTexture(GL_TEXTURE_2D, tex.glo)
+            gl.glTexImage2D(GL_TEXTURE_2D, 0, info.gl_internal, size[0], size[1], 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
+            gl.glBindTexture(GL_TEXTURE_2D, 0)
+        return tex
+    tex = own(ctx.texture(size, info.components, data=data, dtype=info.dtype))
+    tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    return tex
+
+
+def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
+                       scene: SceneData) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(textures, buffers) by resource name; aliased resources share their slot's texture."""
+    slot_tex = {s.index: make_texture(ctx, own, gl, s.format, s.size) for s in plan.slots}
+    textures: dict[str, Any] = {}
+    buffers: dict[str, Any] = {}
+    for name, r in plan.resources.items():
+        if r.kind == "texture" and r.slot is not None:
+            textures[name] = slot_tex[r.slot]
+        elif r.kind == "texture" and r.generator == "noise":
+            data = generate("noise", r.generator_args)
+            if r.format == "rgba16f":
+                data = data.astype(np.float16)
+            textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, np.ascontiguousarray(data).tobytes())
+        elif r.kind == "texture":
+            textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size)
+        elif r.generator == "frame":
+            buffers[name] = own(ctx.buffer(frame_block(scene, plan.size).tobytes()))
+        elif r.generator == "ssao_kernel":
+            buffers[name] = own(ctx.buffer(generate("ssao_kernel", r.generator_args).tobytes()))
+        else:
+            buffers[name] = own(ctx.buffer(reserve=r.nbytes))
+    return textures, buffers
+
+
+class SceneGeometry:
+    """The scene's buffers and material textures, uploaded once and shared by every raster pass."""
+
+    def __init__(self, ctx: moderngl.Context, own: Own, scene: SceneData) -> None:
+        self.ctx, self.own, self.scene = ctx, own, scene
+        first, base, verts, idx = [], [], [], []
+        nv = ni = 0
+        for m in scene.meshes:
+            verts.append(np.hstack([m.positions, m.normals, m.uvs]).astype(np.float32))
+            idx.append(m.indices.reshape(-1).astype(np.uint32))
+            first.append(ni)
+            base.append(nv)
+            nv += len(m.positions)
+            ni += m.indices.size
+        self.mesh_first, self.mesh_base = first, base
+        self.mesh_count = [m.indices.size for m in scene.meshes]
+        self.vbo = self.ibo = self.instance = None
+        if scene.objects:
+            self.vbo = own(ctx.buffer(np.concatenate(verts).tobytes()))
+            self.ibo = own(ctx.buffer(np.concatenate(idx).tobytes()))
+            self.instance = own(ctx.buffer(np.arange(len(scene.objects), dtype=np.uint32).tobytes()))
+            self.objects = own(ctx.buffer(objects_block(scene).tobytes()))
+        else:
+            self.objects = own(ctx.buffer(reserve=OBJECT_BYTES))
+        self._uploaded: dict[int, Any] = {}  # one GL texture per material image, shared
+        white = np.full((1, 1, 4), 255, np.uint8)
+        flat_normal = np.array([[[128, 128, 255, 255]]], np.uint8)
+        self.default_textures = {slot: self._upload(flat_normal if slot == "normal" else white, slot in ("base_color", "emissive"))
+                                 for slot in TEXTURE_SLOTS}
+        self.material_sampler = own(ctx.sampler(filter=(moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
+                                                anisotropy=min(8.0, ctx.max_anisotropy or 1.0)))
+
+    def _upload(self, img: np.ndarray, srgb: bool) -> Any:
+        h, w = img.shape[:2]
+        tex = self.own(self.ctx.texture((w, h), 4, data=np.ascontiguousarray(img).tobytes(),
+                                        internal_format=GL_SRGB8_ALPHA8 if srgb else GL_RGBA8))
+        tex.build_mipmaps()
+        return tex
+
+    def material_texture(self, mat_index: int, slot: str) -> Any:
+        img = self.scene.materials[mat_index].textures.get(slot)
+        if img is None:
+            return self.default_textures[slot]
+        if id(img) not in self._uploaded:
+            self._uploaded[id(img)] = self._upload(img, slot in ("base_color", "emissive"))
+        return self._uploaded[id(img)]

@@ -1,0 +1,202 @@
+"""The scene file's schema: camera, lights, materials and objects as pydantic models.
+
+What a scene author may write and nothing more (every model is strict: unknown keys are errors
+with their location). Loading and building live in :mod:`rgraph.scene.load`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Any, Literal, Union
+
+import numpy as np
+from pydantic import BeforeValidator, Field, WithJsonSchema, field_validator, model_validator
+from pydantic_core import PydanticCustomError
+
+from ..lang.model import Strict
+
+__all__ = ["SceneFile", "Camera", "PointLight", "DirectionalLight", "LambertMaterial", "PBRMaterial", "PBRTextures",
+           "Transform", "Shape", "Grid", "SceneObject"]
+
+def _finite_vec(n: int) -> Any:
+    def check(v: Any) -> Any:
+        if not isinstance(v, (list, tuple)) or len(v) != n:
+            raise PydanticCustomError("wrong_type", f"expected a list of {n} numbers, got {v!r}")
+        out = []
+        for x in v:
+            if isinstance(x, bool) or not isinstance(x, (int, float)):
+                raise PydanticCustomError("wrong_type", f"expected a list of {n} numbers, got {v!r}")
+            if not math.isfinite(x):
+                raise PydanticCustomError("invalid_value", f"non-finite number {x!r} in {list(v)!r}")
+            out.append(float(x))
+        return tuple(out)
+
+    return Annotated[tuple[float, ...], BeforeValidator(check),
+                     WithJsonSchema({"type": "array", "items": {"type": "number"}, "minItems": n, "maxItems": n})]
+
+
+Vec3 = _finite_vec(3)
+Vec2 = _finite_vec(2)
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+
+
+class Camera(Strict):
+    """A perspective camera looking from ``position`` at ``target``."""
+
+    position: Vec3 = (0.0, 1.5, 5.0)
+    target: Vec3 = (0.0, 0.5, 0.0)
+    up: Vec3 = (0.0, 1.0, 0.0)
+    fov: Annotated[float, Field(gt=1, lt=179)] = Field(default=45.0, description="vertical field of view, degrees")
+    near: Positive = 0.1
+    far: Positive = 100.0
+
+    @model_validator(mode="after")
+    def _check(self) -> "Camera":
+        if self.far <= self.near:
+            raise PydanticCustomError("invalid_value", f"far ({self.far}) must be greater than near ({self.near})")
+        d = np.subtract(self.target, self.position)
+        if np.linalg.norm(d) < 1e-9:
+            raise PydanticCustomError("invalid_value", "camera position and target coincide")
+        if np.linalg.norm(np.cross(d, self.up)) < 1e-9 * np.linalg.norm(d):
+            raise PydanticCustomError("invalid_value", "camera 'up' is parallel to the view direction")
+        return self
+
+
+class PointLight(Strict):
+    type: Literal["point"]
+    position: Vec3
+    color: Vec3 = (1.0, 1.0, 1.0)
+    intensity: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1.0
+    radius: Positive = Field(default=10.0, description="influence radius; falls smoothly to 0 there")
+
+
+class DirectionalLight(Strict):
+    type: Literal["directional"]
+    direction: Vec3 = Field(description="direction the light travels")
+    color: Vec3 = (1.0, 1.0, 1.0)
+    intensity: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1.0
+
+    @field_validator("direction")
+    @classmethod
+    def _nonzero(cls, v: tuple[float, ...]) -> tuple[float, ...]:
+        if np.linalg.norm(v) < 1e-12:
+            raise PydanticCustomError("invalid_value", "direction must not be zero")
+        return v
+
+
+Light = Annotated[Union[PointLight, DirectionalLight], Field(discriminator="type")]
+
+NumOrExpr = Union[float, str]
+
+
+class LambertMaterial(Strict):
+    model: Literal["lambert"]
+    albedo: Union[Vec3, str] = (0.8, 0.8, 0.8)
+
+
+class PBRTextures(Strict):
+    base_color: str | None = None
+    metallic_roughness: str | None = None
+    normal: str | None = None
+    occlusion: str | None = None
+    emissive: str | None = None
+
+
+class PBRMaterial(Strict):
+    """Unreal-style metal/roughness material (see the README for the BRDF)."""
+
+    model: Literal["pbr"]
+    albedo: Union[Vec3, str] = (0.8, 0.8, 0.8)
+    roughness: NumOrExpr = 0.5
+    metallic: NumOrExpr = 0.0
+    emissive: Union[Vec3, str] = (0.0, 0.0, 0.0)
+    reflectivity: NumOrExpr = Field(default=0.0, description="> 0 makes the surface a target for SSR")
+    textures: PBRTextures = Field(default_factory=PBRTextures)
+
+
+Material = Annotated[Union[LambertMaterial, PBRMaterial], Field(discriminator="model")]
+
+
+class Transform(Strict):
+    translate: Vec3 = (0.0, 0.0, 0.0)
+    rotate: Vec3 = Field(default=(0.0, 0.0, 0.0), description="Euler XYZ degrees")
+    scale: Union[Finite, Vec3] = 1.0
+
+    @field_validator("scale")
+    @classmethod
+    def _scale(cls, v: Any) -> Any:
+        vals = [v] if isinstance(v, (int, float)) else list(v)
+        if any(abs(x) < 1e-12 for x in vals):
+            raise PydanticCustomError("invalid_value", "scale must not be zero")
+        return v
+
+    def matrix(self) -> np.ndarray:
+        rx, ry, rz = (math.radians(a) for a in self.rotate)
+        cx, sx, cy, sy, cz, sz = math.cos(rx), math.sin(rx), math.cos(ry), math.sin(ry), math.cos(rz), math.sin(rz)
+        Rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
+        Ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
+        Rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
+        s = np.array([self.scale] * 3 if isinstance(self.scale, (int, float)) else self.scale, dtype=np.float64)
+        m = np.eye(4)
+        m[:3, :3] = (Rz @ Ry @ Rx) * s[None, :]
+        m[:3, 3] = self.translate
+        return m
+
+
+class Shape(Strict):
+    """A trimesh primitive."""
+
+    type: Literal["plane", "box", "sphere", "cylinder", "capsule", "torus", "cone"]
+    size: Union[Vec2, Vec3, None] = Field(default=None, description="plane [w, d] or box [w, h, d]")
+    radius: Positive = 0.5
+    height: Positive = 1.0
+    tube: Positive = Field(default=0.2, description="torus tube radius")
+    subdivisions: Annotated[int, Field(ge=0, le=6)] = 3
+    sections: Annotated[int, Field(ge=3, le=512)] = 48
+
+
+class Grid(Strict):
+    """Repeat an object on a regular grid; materials may use ${u}, ${v}, ${w} in [0, 1] and ${i}, ${j}, ${k}."""
+
+    counts: tuple[Annotated[int, Field(ge=1, le=1000)], ...] = Field(min_length=1, max_length=3)
+    spacing: tuple[Finite, ...] = Field(min_length=1, max_length=3)
+    axes: Annotated[str, Field(pattern=r"^[xyz]{1,3}$")] = "xz"
+
+    @model_validator(mode="after")
+    def _check(self) -> "Grid":
+        n = len(self.counts)
+        if len(self.spacing) != n or len(self.axes) != n:
+            raise PydanticCustomError("invalid_value", "counts, spacing and axes must have the same length")
+        if int(np.prod(self.counts)) > 100_000:
+            raise PydanticCustomError("invalid_value", "a grid may hold at most 100000 objects")
+        return self
+
+
+class SceneObject(Strict):
+    name: str | None = None
+    shape: Shape | None = None
+    mesh: str | None = Field(default=None, description="glTF/GLB/OBJ/PLY file, relative to the scene file")
+    material: Union[str, Material, None] = Field(default=None, description="a material name, an inline material, or none for the file's own")
+    transform: Transform = Field(default_factory=Transform)
+    grid: Grid | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> "SceneObject":
+        if (self.shape is None) == (self.mesh is None):
+            raise PydanticCustomError("invalid_value", "an object needs exactly one of 'shape' and 'mesh'")
+        if self.shape is not None and self.material is None:
+            raise PydanticCustomError("invalid_value", "a shape needs a 'material'")
+        return self
+
+
+class SceneFile(Strict):
+    """A whole scene file."""
+
+    description: str = ""
+    camera: Camera = Field(default_factory=Camera)
+    ambient: Vec3 = (0.03, 0.03, 0.03)
+    background: Vec3 = (0.0, 0.0, 0.0)
+    lights: list[Light] = Field(default_factory=list, max_length=64)
+    materials: dict[str, Material] = Field(default_factory=dict)
+    objects: list[SceneObject] = Field(default_factory=list)
