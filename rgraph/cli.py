@@ -6,14 +6,13 @@ import functools
 import json
 import math
 import os
-import re
 import sys
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
 import click
 
-from .core.errors import Diagnostic, Loc, RGraphError, UsageError, YAMLError, format_diagnostics
+from .core.errors import Diagnostic, Loc, RGraphError, UsageError, format_diagnostics
 from .core.sizes import parse_size
 
 __all__ = ["main", "cli"]

@@ -78,32 +78,42 @@ def _table(rows: list[list[str]], indent: str = "  ") -> list[str]:
 
 
 def plan_text(plan: Plan, scene: str | None = None) -> str:
-    out: list[str] = []
+    """What ``rgraph plan`` prints: passes in order, culled passes with reasons, resources, memory."""
+    return "\n".join([*_header(plan, scene), "", *_passes(plan), "", *_culled(plan), "", *_resources(plan), "",
+                      *_memory(plan), *(d.text() for d in plan.warnings)])
+
+
+def _header(plan: Plan, scene: str | None) -> list[str]:
     w, h = plan.size
-    out.append(f"plan: {plan.name} ({plan.path}) at {w}x{h}" + (f", scene {scene}" if scene else ", no scene"))
+    out = [f"plan: {plan.name} ({plan.path}) at {w}x{h}" + (f", scene {scene}" if scene else ", no scene")]
     if plan.features is not None:
         f = plan.features
         out.append("scene features: " + ", ".join(f"{k}={f.describe(k)}" for k in f.__dict__))
     if plan.params:
         out.append("params: " + ", ".join(f"{k}={v}" for k, v in plan.params.items()))
-    out.append("")
-    out.append(f"passes, in order ({len(plan.passes)}):")
+    return out
+
+
+def _passes(plan: Plan) -> list[str]:
+    out = [f"passes, in order ({len(plan.passes)}):"]
     rows = [["#", "pass", "kind", "barriers before", "reads", "writes"]]
     for p in plan.passes:
         rows.append([str(p.index), p.name, p.kind, ", ".join(p.barriers) or "-",
                      ", ".join(sorted(p.reads())) or "-", ", ".join(sorted(p.writes())) or "-"])
     out.extend(_table(rows))
-    for p in plan.passes:
-        for n in p.notes:
-            out.append(f"  note: {p.name}: {n}")
+    out.extend(f"  note: {p.name}: {n}" for p in plan.passes for n in p.notes)
     if plan.final_barriers:
         out.append(f"  before readback: {', '.join(plan.final_barriers)}")
-    out.append("")
-    out.append(f"culled ({len(plan.culled)}):" if plan.culled else "culled: none")
-    for c in plan.culled:
-        out.append(f"  {c.name}: {c.reason}")
-    out.append("")
-    out.append("resources (lifetime in pass indices; 'end' = read back):")
+    return out
+
+
+def _culled(plan: Plan) -> list[str]:
+    return [f"culled ({len(plan.culled)}):" if plan.culled else "culled: none",
+            *(f"  {c.name}: {c.reason}" for c in plan.culled)]
+
+
+def _resources(plan: Plan) -> list[str]:
+    out = ["resources (lifetime in pass indices; 'end' = read back):"]
     rows = [["name", "description", "bytes", "lifetime", "slot"]]
     n = len(plan.passes)
     for name, r in plan.resources.items():
@@ -112,23 +122,23 @@ def plan_text(plan: Plan, scene: str | None = None) -> str:
         elif r.first < 0:
             life = "output only"
         else:
-            last = "end" if r.last >= n else str(r.last)
-            life = f"{r.first}..{last}"
+            life = f"{r.first}..{'end' if r.last >= n else r.last}"
         rows.append([name, r.describe(), human_bytes(r.nbytes), life, "-" if r.slot is None else f"#{r.slot}"])
     out.extend(_table(rows))
     if plan.unallocated:
         out.append("not allocated:")
-        for name, why in plan.unallocated.items():
-            out.append(f"  {name}: {why}")
+        out.extend(f"  {name}: {why}" for name, why in plan.unallocated.items())
     shared = [s for s in plan.slots if len(s.resources) > 1]
     if shared:
         out.append("aliasing (one texture serves several resources):")
-        for s in shared:
-            out.append(f"  #{s.index} {s.format} {s.size[0]}x{s.size[1]}: {', '.join(s.resources)}")
+        out.extend(f"  #{s.index} {s.format} {s.size[0]}x{s.size[1]}: {', '.join(s.resources)}" for s in shared)
+    return out
+
+
+def _memory(plan: Plan) -> list[str]:
     naive, aliased = plan.attachment_memory
     saved = (1 - aliased / naive) * 100 if naive else 0.0
-    out.append("")
-    out.append(f"attachment memory: naive {human_bytes(naive)}, aliased {human_bytes(aliased)} ({saved:.1f}% saved)")
+    out = [f"attachment memory: naive {human_bytes(naive)}, aliased {human_bytes(aliased)} ({saved:.1f}% saved)"]
     if naive:
         def during(i: int) -> str:
             return plan.passes[i].name if i < len(plan.passes) else "readback"
@@ -145,9 +155,7 @@ def plan_text(plan: Plan, scene: str | None = None) -> str:
         out.append(f"  every declared attachment: {human_bytes(declared)}; culling and dropping unread targets "
                    f"left {human_bytes(naive)} ({(1 - naive / declared) * 100:.1f}% less)")
     out.append(f"all resources: naive {human_bytes(plan.memory_naive)}, aliased {human_bytes(plan.memory_aliased)}")
-    for d in plan.warnings:
-        out.append(d.text())
-    return "\n".join(out)
+    return out
 
 
 def _q(s: str) -> str:

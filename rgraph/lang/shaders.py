@@ -59,12 +59,26 @@ def _display(p: Path) -> str:
 
 def preprocess(path: Path, roots: Sequence[Path], defines: Mapping[str, Any], loc: Loc) -> ShaderSource:
     """Expand includes (each file once), put ``defines`` after ``#version``, add ``#line`` markers."""
-    out = ShaderSource("")
-    lines: list[str] = []
-    seen: set[Path] = set()
-    version: list[str] = []
-    cond = _Conditions(defines)
+    pp = _Preprocessor(roots, defines)
+    pp.emit(path, loc, 0)
+    head = pp.version or "#version 430 core"
+    defs = [f"#define {k} {_define_value(v)}" for k, v in defines.items()]
+    pp.out.text = "\n".join([head, *defs, *pp.lines]) + "\n"
+    return pp.out
 
+
+class _Preprocessor:
+    """One shader's expansion: the files it took in (for ``#line`` numbers) and the lines so far."""
+
+    def __init__(self, roots: Sequence[Path], defines: Mapping[str, Any]) -> None:
+        self.roots = roots
+        self.out = ShaderSource("")
+        self.lines: list[str] = []
+        self.seen: set[Path] = set()
+        self.version: str | None = None
+        self.cond = _Conditions(defines)
+
+    @staticmethod
     def read(p: Path, where: Loc) -> list[str]:
         try:
             if p.stat().st_size > MAX_SHADER_BYTES:
@@ -75,53 +89,46 @@ def preprocess(path: Path, roots: Sequence[Path], defines: Mapping[str, Any], lo
         except OSError as exc:
             raise ShaderError.at(where, f"cannot read shader {p.name}: {exc.strerror}", "missing-shader") from None
 
-    def emit(p: Path, where: Loc, depth: int) -> None:
+    def emit(self, p: Path, where: Loc, depth: int) -> None:
         if depth > 32:
             raise ShaderError.at(where, "includes nested deeper than 32 levels", "include-depth")
         rp = p.resolve()
-        if rp in seen:
+        if rp in self.seen:
             return
-        seen.add(rp)
-        num = len(out.files)
-        out.files.append(rp)
-        out.display.append(_display(rp))
-        disp = out.display[-1]
-        lines.append(f"#line 1 {num}")
-        for i, line in enumerate(read(rp, where), start=1):
+        self.seen.add(rp)
+        num = len(self.out.files)
+        self.out.files.append(rp)
+        self.out.display.append(_display(rp))
+        disp = self.out.display[-1]
+        self.lines.append(f"#line 1 {num}")
+        for i, line in enumerate(self.read(rp, where), start=1):
             if _VERSION.match(line):
-                if depth == 0 and not version:
-                    version.append(line.strip())
-                    lines.append(f"#line {i + 1} {num}")
+                if depth == 0 and self.version is None:
+                    self.version = line.strip()
+                    self.lines.append(f"#line {i + 1} {num}")
                     continue
                 raise ShaderError.at(Loc(disp, i, 1), "#version only in the top-level shader", "shader-version")
-            if cond.feed(line):
-                lines.append(line)
-                continue
-            if not cond.active:
-                # keep line numbers; hide includes from moderngl's own #include handling
-                m = _INCLUDE.match(line)
-                lines.append(f"// inactive include: {m.group(1)}" if m else line)
+            if self.cond.feed(line):
+                self.lines.append(line)
                 continue
             m = _INCLUDE.match(line)
-            if m:
-                ref = m.group(1)
-                here = Loc(disp, i, line.index('"') + 2)
-                cands = [rp.parent / ref] + [r / ref for r in roots]
-                target = next((c for c in cands if c.is_file()), None)
-                if target is None:
-                    raise ShaderError.at(here, f"cannot find include {ref!r}", "missing-include")
-                if not _inside(target, roots):
-                    raise ShaderError.at(here, f"include {ref!r} resolves outside the shader roots", "include-escape")
-                emit(target, here, depth + 1)
-                lines.append(f"#line {i + 1} {num}")
-                continue
-            lines.append(line)
+            if not self.cond.active:
+                # keep line numbers; hide includes from moderngl's own #include handling
+                self.lines.append(f"// inactive include: {m.group(1)}" if m else line)
+            elif m:
+                self.include(rp, m.group(1), Loc(disp, i, line.index('"') + 2), depth)
+                self.lines.append(f"#line {i + 1} {num}")
+            else:
+                self.lines.append(line)
 
-    emit(path, loc, 0)
-    head = version[0] if version else "#version 430 core"
-    defs = [f"#define {k} {_define_value(v)}" for k, v in defines.items()]
-    out.text = "\n".join([head, *defs, *lines]) + "\n"
-    return out
+    def include(self, including: Path, ref: str, here: Loc, depth: int) -> None:
+        cands = [including.parent / ref] + [r / ref for r in self.roots]
+        target = next((c for c in cands if c.is_file()), None)
+        if target is None:
+            raise ShaderError.at(here, f"cannot find include {ref!r}", "missing-include")
+        if not _inside(target, self.roots):
+            raise ShaderError.at(here, f"include {ref!r} resolves outside the shader roots", "include-escape")
+        self.emit(target, here, depth + 1)
 
 
 def _define_value(v: Any) -> str:

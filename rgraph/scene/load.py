@@ -18,7 +18,8 @@ import numpy as np
 from ..core.contract import TEXTURE_SLOTS
 from ..core.errors import Loc, PipelineError, SceneError
 from ..lang.expr import interpolation, is_interpolated, suggest
-from ..lang.loader import BUILTIN_SCENES, display_path, find_builtin, validate_tree
+from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
+from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml, locate
 from .data import LightData, MaterialData, MeshData, ObjectData, SceneData
 from .meshes import check_mesh, load_mesh_file, load_texture
@@ -93,77 +94,93 @@ def load_scene(path: str | Path) -> SceneData:
     if not isinstance(tree, YMap):
         raise SceneError.at(getattr(tree, "loc", Loc(disp, 1, 1)), "a scene file must be a mapping", "wrong-type")
     sf: SceneFile = validate_tree(SceneFile, tree, disp, SceneError)
-    base = p.parent
-
-    def where(*keys: Any) -> Loc:
-        return locate(tree, keys) or tree.loc
-
-    named: dict[str, MaterialData] = {}
-    for name, m in sf.materials.items():
-        if not any(is_interpolated(v) for v in m.model_dump().values() if isinstance(v, str)):
-            named[name] = _material_data(m, name, {}, where("materials", name), base)
-    meshes: list[MeshData] = []
-    materials: list[MaterialData] = []
-    mat_index: dict[int, int] = {}
-    objects: list[ObjectData] = []
-    shape_cache: dict[str, int] = {}
-    file_parts: dict[str, list[tuple[int, int, np.ndarray]]] = {}
-
-    def add_material(md: MaterialData) -> int:
-        if id(md) not in mat_index:
-            mat_index[id(md)] = len(materials)
-            materials.append(md)
-        return mat_index[id(md)]
-
+    b = _Builder(sf, tree, p.parent)
     for oi, obj in enumerate(sf.objects):
-        loc_obj = where("objects", oi)
+        b.add_object(oi, obj)
+    for o in b.objects:
+        if not np.all(np.isfinite(o.model)) or abs(np.linalg.det(o.model[:3, :3])) < 1e-18:
+            raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
+    return SceneData(disp, sf.camera, sf.ambient, sf.background, [_light(light) for light in sf.lights], b.meshes,
+                     b.materials, b.objects)
+
+
+def _light(light: Any) -> LightData:
+    if light.type == "point":
+        return LightData("point", light.position, (0.0, -1.0, 0.0), light.color, light.intensity, light.radius)
+    d = np.asarray(light.direction, np.float64) / np.linalg.norm(light.direction)
+    return LightData("directional", (0.0, 0.0, 0.0), (float(d[0]), float(d[1]), float(d[2])), light.color, light.intensity, 0.0)
+
+
+class _Builder:
+    """Accumulates meshes, materials and objects; shapes, mesh files and constant materials are shared."""
+
+    def __init__(self, sf: SceneFile, tree: YMap, base: Path) -> None:
+        self.sf, self.tree, self.base = sf, tree, base
+        self.meshes: list[MeshData] = []
+        self.materials: list[MaterialData] = []
+        self.objects: list[ObjectData] = []
+        self._material_index: dict[int, int] = {}
+        self._shapes: dict[str, int] = {}
+        self._files: dict[str, list[tuple[int, int, np.ndarray]]] = {}
+        self._named: dict[str, MaterialData] = {}  # materials without per-cell expressions, built once
+        for name, m in sf.materials.items():
+            if not any(is_interpolated(v) for v in m.model_dump().values() if isinstance(v, str)):
+                self._named[name] = _material_data(m, name, {}, self.where("materials", name), base)
+
+    def where(self, *keys: Any) -> Loc:
+        return locate(self.tree, keys) or self.tree.loc
+
+    def add_object(self, oi: int, obj: Any) -> None:
         label = obj.name or f"object {oi}"
         base_matrix = obj.transform.matrix()
         for off, env in _grid_offsets(obj.grid):
-            md: MaterialData | None = None
-            if isinstance(obj.material, str):
-                if obj.material not in sf.materials:
-                    raise SceneError.at(where("objects", oi, "material"),
-                                        f"unknown material {obj.material!r}{suggest(obj.material, sf.materials)}", "unknown-material")
-                md = named.get(obj.material) or _material_data(
-                    sf.materials[obj.material], obj.material, env, where("materials", obj.material), base)
-            elif obj.material is not None:
-                key = f"inline:{oi}"
-                md = named.get(key) if not env else None
-                if md is None:
-                    md = _material_data(obj.material, obj.name or key, env, where("objects", oi, "material"), base)
-                    if not env:
-                        named[key] = md
+            md = self._material(oi, obj, env)
             m = base_matrix.copy()
             m[:3, 3] += off
             if obj.shape is not None:
-                skey = obj.shape.model_dump_json()
-                if skey not in shape_cache:
-                    shape_cache[skey] = len(meshes)
-                    meshes.append(check_mesh(shape_mesh(obj.shape), loc_obj, label))
                 assert md is not None
-                objects.append(ObjectData(shape_cache[skey], add_material(md), m, label))
+                self.objects.append(ObjectData(self._shape(obj, oi, label), self._add_material(md), m, label))
             else:
-                assert obj.mesh is not None
-                fkey = f"file:{obj.mesh}:{id(md)}"
-                if fkey not in shape_cache:
-                    loaded = load_mesh_file(base / obj.mesh, where("objects", oi, "mesh"), md)
-                    first = len(meshes)
-                    shape_cache[fkey] = first
-                    parts = []
-                    for mesh, mat, node_m in loaded:
-                        meshes.append(mesh)
-                        parts.append((len(meshes) - 1, add_material(mat), node_m))
-                    file_parts[fkey] = parts
-                for mesh_i, mat_i, node_m in file_parts[fkey]:
-                    objects.append(ObjectData(mesh_i, mat_i, m @ node_m, label))
-    for o in objects:
-        if not np.all(np.isfinite(o.model)) or abs(np.linalg.det(o.model[:3, :3])) < 1e-18:
-            raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
-    lights = [
-        LightData("point", l.position, (0.0, -1.0, 0.0), l.color, l.intensity, l.radius) if l.type == "point"
-        else LightData("directional", (0.0, 0.0, 0.0), tuple(np.asarray(l.direction) / np.linalg.norm(l.direction)),  # type: ignore[arg-type]
-                       l.color, l.intensity, 0.0)
-        for l in sf.lights
-    ]
-    return SceneData(disp, sf.camera, sf.ambient, sf.background, lights, meshes, materials, objects)
+                for mesh_i, mat_i, node_m in self._mesh_file(obj, oi, md):
+                    self.objects.append(ObjectData(mesh_i, mat_i, m @ node_m, label))
+
+    def _material(self, oi: int, obj: Any, env: dict[str, Any]) -> MaterialData | None:
+        if isinstance(obj.material, str):
+            if obj.material not in self.sf.materials:
+                raise SceneError.at(self.where("objects", oi, "material"), f"unknown material {obj.material!r}"
+                                    f"{suggest(obj.material, self.sf.materials)}", "unknown-material")
+            return self._named.get(obj.material) or _material_data(
+                self.sf.materials[obj.material], obj.material, env, self.where("materials", obj.material), self.base)
+        if obj.material is None:
+            return None
+        key = f"inline:{oi}"
+        md = self._named.get(key) if not env else None
+        if md is None:
+            md = _material_data(obj.material, obj.name or key, env, self.where("objects", oi, "material"), self.base)
+            if not env:
+                self._named[key] = md
+        return md
+
+    def _add_material(self, md: MaterialData) -> int:
+        if id(md) not in self._material_index:
+            self._material_index[id(md)] = len(self.materials)
+            self.materials.append(md)
+        return self._material_index[id(md)]
+
+    def _shape(self, obj: Any, oi: int, label: str) -> int:
+        key = obj.shape.model_dump_json()
+        if key not in self._shapes:
+            self._shapes[key] = len(self.meshes)
+            self.meshes.append(check_mesh(shape_mesh(obj.shape), self.where("objects", oi), label))
+        return self._shapes[key]
+
+    def _mesh_file(self, obj: Any, oi: int, md: MaterialData | None) -> list[tuple[int, int, np.ndarray]]:
+        assert obj.mesh is not None
+        key = f"file:{obj.mesh}:{id(md)}"
+        if key not in self._files:
+            parts = []
+            for mesh, mat, node_m in load_mesh_file(self.base / obj.mesh, self.where("objects", oi, "mesh"), md):
+                self.meshes.append(mesh)
+                parts.append((len(self.meshes) - 1, self._add_material(mat), node_m))
+            self._files[key] = parts
+        return self._files[key]

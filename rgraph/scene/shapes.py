@@ -24,7 +24,6 @@ def _plane(w: float, d: float) -> Any:
 
 
 def shape_mesh(s: Shape) -> MeshData:
-    import trimesh
     import trimesh.creation as tc
     from trimesh.graph import smooth_shade
 

@@ -57,17 +57,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         covered = _covered_pixels(ex)
         outputs = ex.outputs() if capture else None
     plan = job.plan
-    passes = []
-    for i, name in enumerate(names):
-        p = plan.passes[i]
-        entry: dict[str, Any] = {"name": name, "kind": p.kind, "gpu_ms": stats(gpu[:, i])}
-        if p.kind == "raster":
-            frag = float(np.median(samples[:, i]))
-            entry["fragments"] = frag
-            cov = covered.get(name)
-            entry["covered_pixels"] = cov
-            entry["overdraw"] = (frag / cov) if cov else None
-        passes.append(entry)
+    passes = _pass_entries(plan, names, gpu, samples, covered)
     frame_gpu = gpu.sum(axis=1)
     return {
         "pipeline": plan.path, "scene": job.scene.path, "size": list(size), "frames": frames, "warmup": warmup,
@@ -83,6 +73,21 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         "warmup_frames": done,
         **({"outputs": outputs} if capture else {}),
     }
+
+
+def _pass_entries(plan: Any, names: list[str], gpu: np.ndarray, samples: np.ndarray,
+                  covered: dict[str, int]) -> list[dict[str, Any]]:
+    """Per pass: GPU ms statistics; for raster passes fragments, covered pixels and overdraw too."""
+    passes = []
+    for i, name in enumerate(names):
+        p = plan.passes[i]
+        entry: dict[str, Any] = {"name": name, "kind": p.kind, "gpu_ms": stats(gpu[:, i])}
+        if p.kind == "raster":
+            frag = float(np.median(samples[:, i]))
+            cov = covered.get(name)
+            entry.update(fragments=frag, covered_pixels=cov, overdraw=(frag / cov) if cov else None)
+        passes.append(entry)
+    return passes
 
 
 def _covered_pixels(ex: Any) -> dict[str, int]:

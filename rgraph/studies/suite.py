@@ -12,7 +12,8 @@ from typing import Any
 from pydantic import Field
 
 from .bench import run_bench
-from ..lang.loader import display_path, validate_tree
+from ..lang.builtins import display_path
+from ..lang.validate import validate_tree
 from ..lang.model import Strict
 from ..lang.yaml_tree import load_yaml
 

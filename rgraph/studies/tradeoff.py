@@ -30,7 +30,8 @@ import numpy as np
 from pydantic import Field
 
 from ..core.errors import Loc, UsageError
-from ..lang.loader import display_path, validate_tree
+from ..lang.builtins import display_path
+from ..lang.validate import validate_tree
 from ..lang.model import Strict
 from ..lang.yaml_tree import load_yaml
 
@@ -62,7 +63,7 @@ class Study(Strict):
 def load_study(path: str) -> Study:
     p = Path(path)
     if not p.is_file():
-        from ..lang.loader import ROOT
+        from ..lang.builtins import ROOT
 
         cand = ROOT / "benchmarks" / "studies" / f"{path}.yaml"
         if cand.is_file():
@@ -157,8 +158,9 @@ def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
 
 def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int], None] | None = None,
                  size: tuple[int, int] | None = None, frames: int | None = None) -> dict[str, Any]:
+    """Render and time every configuration of ``study``, measure each against its references, write the
+    table, plot and strip into ``out_dir``; returns what ``results.json`` holds."""
     from ..core.sizes import parse_size
-    from .oracle import error_stats, reflection_oracle
     from ..scene.load import load_scene
 
     for r in study.references:
@@ -167,9 +169,39 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
     wh = size or parse_size(study.size)
     frames = frames or study.frames
     scene = load_scene(study.scene)
-    rng = np.random.default_rng(2024)
     configs = _configs(study)
     total = len(configs) + 1
+    if progress:
+        progress("reference", 0, total)
+    # the oracles want a precise G-buffer; the 'config' reference is the user's high-quality setting as given
+    precise = [] if study.references == ["config"] else PRECISE
+    ref_run = _render(study.pipeline, scene, wh, [*study.set, *precise, *study.reference_set],
+                      _aovs_for(study, study.pipeline), 1, 0, 0.0)
+    refs = _references(study, ref_run["job"], ref_run["outputs"], np.random.default_rng(2024))
+    rows: list[dict[str, Any]] = []
+    images: list[tuple[str, np.ndarray]] = []
+    for i, cfg in enumerate(configs):
+        label = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.items())
+        if progress:
+            progress(label, i + 1, total)
+        pipe = str(cfg.get("pipeline", study.pipeline))
+        overrides = [*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline")]
+        run = _render(pipe, scene, wh, overrides, _aovs_for(study, pipe), frames, study.warmup, study.warmup_seconds)
+        rows.append(_row(study, cfg, label, pipe, run, refs))
+        images.append((label, _preview(study, run["outputs"])))
+    result = {"study": study.model_dump(), "size": list(wh), "frames": frames, "rows": rows,
+              "device": ref_run["device"], "date": ref_run["date"]}
+    for kind in refs:
+        front = pareto_front([r["effect_gpu_ms"] for r in rows], [r["errors"][kind]["mae"] for r in rows])
+        result.setdefault("pareto", {})[kind] = [rows[i]["label"] for i in front]
+    _write(result, out_dir, images, _preview(study, ref_run["outputs"], reference=True), refs)
+    return result
+
+
+def _aovs_for(study: Study, pipeline: str) -> list[str]:
+    """The AOVs the study's references need that ``pipeline`` has."""
+    from ..lang.loader import load_pipeline
+
     need = {"P", "N", "material", *([study.metric_aov] if study.metric_aov else [])}
     if "oracle-ao" in study.references:
         need |= {"ao"}
@@ -177,21 +209,13 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
         need |= {"albedo", "metallic", "roughness", "reflectivity", "reflection"}
     if "brdf" in study.references:
         need |= {"albedo", "metallic", "roughness", "emissive"}
+    return sorted(need & set(load_pipeline(pipeline).model.outputs.aovs))
 
-    def aovs_for(pipeline: str) -> list[str]:
-        from ..lang.loader import load_pipeline
 
-        have = set(load_pipeline(pipeline).model.outputs.aovs)
-        return sorted(need & have)
+def _references(study: Study, ref_job: Any, ref_out: Any, rng: np.random.Generator) -> dict[str, Any]:
+    """The truth each reference kind measures against, from one precise render of the base configuration."""
+    from .oracle import reflection_oracle
 
-    # the references, from one precise render of the base configuration
-    if progress:
-        progress("reference", 0, total)
-    base_pipe = study.pipeline
-    # the oracles want a precise G-buffer; the 'config' reference is the user's high-quality setting as given
-    precise = [] if study.references == ["config"] else PRECISE
-    ref_run = _render(base_pipe, scene, wh, [*study.set, *precise, *study.reference_set], aovs_for(base_pipe), 1, 0, 0.0)
-    ref_out, ref_job = ref_run["outputs"], ref_run["job"]
     refs: dict[str, Any] = {}
     if "oracle-ao" in study.references:
         refs["oracle-ao"] = _ao_truth(ref_job, ref_out, rng)
@@ -201,53 +225,41 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
         refs["brdf"] = _brdf_truth(ref_job, ref_out)
     if "config" in study.references:
         refs["config"] = (ref_out.aovs[study.metric_aov][1] if study.metric_aov else ref_out.color[..., :3]).astype(np.float64)
+    return refs
 
-    rows: list[dict[str, Any]] = []
-    images: list[tuple[str, np.ndarray]] = []
-    for i, cfg in enumerate(configs):
-        label = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.items())
-        if progress:
-            progress(label, i + 1, total)
-        pipe = str(cfg.get("pipeline", base_pipe))
-        overrides = [*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline")]
-        run = _render(pipe, scene, wh, overrides, aovs_for(pipe), frames, study.warmup, study.warmup_seconds)
-        out = run["outputs"]
-        times = {p["name"]: p["gpu_ms"]["median"] for p in run["passes"]}
-        row: dict[str, Any] = {"config": cfg, "label": label, "pipeline": pipe,
-                               "frame_gpu_ms": run["frame_gpu_ms"]["median"],
-                               "effect_gpu_ms": sum(times.get(n, 0.0) for n in study.passes) if study.passes else run["frame_gpu_ms"]["median"],
-                               "passes_ms": times, "errors": {}}
-        for kind, ref in refs.items():
-            if kind == "oracle-ao":
-                pick, truth = ref
-                got = out.aovs["ao"][1][..., 0].reshape(-1)[pick]
-                e = error_stats(got, truth).as_dict()
-                img = out.aovs["ao"][1][..., 0]
-                e["flip"] = None
-            elif kind == "oracle-reflection":
-                mask = ref["mask"]
-                got = out.aovs["reflection"][1]
-                e = error_stats(got[mask], ref["reference"][mask]).as_dict()
-                e["flip"] = _flip(ref["reference"], got.astype(np.float64))
-            elif kind == "brdf":
-                mask, truth = ref
-                got = out.color[..., :3].astype(np.float64)
-                e = error_stats(got[mask], truth[mask]).as_dict()
-                e["flip"] = _flip(truth, got)
-            else:
-                got = (out.aovs[study.metric_aov][1] if study.metric_aov else out.color[..., :3]).astype(np.float64)
-                e = error_stats(got, ref).as_dict()
-                e["flip"] = _flip(ref, got) if got.shape[-1] == 3 else None
-            row["errors"][kind] = e
-        rows.append(row)
-        images.append((label, _preview(study, out)))
-    result = {"study": study.model_dump(), "size": list(wh), "frames": frames, "rows": rows,
-              "device": ref_run["device"], "date": ref_run["date"]}
-    for kind in refs:
-        front = pareto_front([r["effect_gpu_ms"] for r in rows], [r["errors"][kind]["mae"] for r in rows])
-        result.setdefault("pareto", {})[kind] = [rows[i]["label"] for i in front]
-    _write(result, out_dir, images, _preview(study, ref_out, reference=True), refs)
-    return result
+
+def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str, Any], refs: dict[str, Any]) -> dict[str, Any]:
+    times = {p["name"]: p["gpu_ms"]["median"] for p in run["passes"]}
+    frame = run["frame_gpu_ms"]["median"]
+    effect = sum(times.get(n, 0.0) for n in study.passes) if study.passes else frame
+    errors = {kind: _errors(study, kind, ref, run["outputs"]) for kind, ref in refs.items()}
+    return {"config": cfg, "label": label, "pipeline": pipe, "frame_gpu_ms": frame, "effect_gpu_ms": effect,
+            "passes_ms": times, "errors": errors}
+
+
+def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, Any]:
+    """MAE, RMS, max (and FLIP where the image is colour) of one configuration against one reference."""
+    from .oracle import error_stats
+
+    if kind == "oracle-ao":
+        pick, truth = ref
+        e = error_stats(out.aovs["ao"][1][..., 0].reshape(-1)[pick], truth).as_dict()
+        e["flip"] = None
+    elif kind == "oracle-reflection":
+        mask = ref["mask"]
+        got = out.aovs["reflection"][1]
+        e = error_stats(got[mask], ref["reference"][mask]).as_dict()
+        e["flip"] = _flip(ref["reference"], got.astype(np.float64))
+    elif kind == "brdf":
+        mask, truth = ref
+        got = out.color[..., :3].astype(np.float64)
+        e = error_stats(got[mask], truth[mask]).as_dict()
+        e["flip"] = _flip(truth, got)
+    else:
+        got = (out.aovs[study.metric_aov][1] if study.metric_aov else out.color[..., :3]).astype(np.float64)
+        e = error_stats(got, ref).as_dict()
+        e["flip"] = _flip(ref, got) if got.shape[-1] == 3 else None
+    return e
 
 
 def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:

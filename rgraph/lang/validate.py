@@ -1,0 +1,192 @@
+"""Validation of located trees by pydantic models: every pydantic error becomes one located diagnostic
+(``unknown key 'x'; did you mean 'y'?`` at the key, ``expected a number`` at the value, ...)."""
+
+from __future__ import annotations
+
+import types
+import typing
+from typing import Any, Sequence, Type, TypeVar
+
+import pydantic
+from pydantic import BaseModel
+
+from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError
+from .expr import suggest
+from .yaml_tree import locate
+
+__all__ = ["validate_tree"]
+
+M = TypeVar("M", bound=BaseModel)
+
+
+def _unwrap(tp: Any) -> list[Any]:
+    """The concrete types behind Annotated/Optional/Union."""
+    origin = typing.get_origin(tp)
+    if origin is typing.Annotated:
+        return _unwrap(typing.get_args(tp)[0])
+    if origin in (typing.Union, types.UnionType):
+        out: list[Any] = []
+        for a in typing.get_args(tp):
+            out.extend(_unwrap(a))
+        return out
+    return [tp]
+
+
+def _model_for_tag(candidates: list[Any], tag: Any) -> Any | None:
+    from .model import RESOURCE_TAGS
+
+    if tag in RESOURCE_TAGS:
+        return RESOURCE_TAGS[tag]
+    for c in candidates:
+        if isinstance(c, type) and issubclass(c, BaseModel):
+            kind = c.model_fields.get("kind")
+            if kind is not None and typing.get_args(kind.annotation) == (tag,):
+                return c
+    return None
+
+
+def _fields_at(root: Type[BaseModel], loc: Sequence[Any]) -> list[str]:
+    """Field names of the model that ``loc`` (minus its last part) points into."""
+    types: list[Any] = [root]
+    for part in loc[:-1]:
+        nxt: list[Any] = []
+        for tp in types:
+            for t in _unwrap(tp):
+                origin = typing.get_origin(t)
+                if isinstance(t, type) and issubclass(t, BaseModel):
+                    if isinstance(part, str) and part in t.model_fields:
+                        nxt.append(t.model_fields[part].annotation)
+                elif origin is dict:
+                    nxt.append(typing.get_args(t)[1])
+                elif origin in (list, tuple):
+                    args = typing.get_args(t)
+                    if args:
+                        nxt.append(args[0])
+        if not nxt:
+            # maybe a union tag: choose the member it names
+            cands = [t for tp in types for t in _unwrap(tp)]
+            m = _model_for_tag(cands, part)
+            if m is None:
+                continue
+            nxt = [m]
+        types = nxt
+    for tp in types:
+        for t in _unwrap(tp):
+            if isinstance(t, type) and issubclass(t, BaseModel):
+                return list(t.model_fields)
+    return []
+
+
+def _clean_msg(msg: str) -> str:
+    for prefix in ("Value error, ", "Assertion failed, "):
+        if msg.startswith(prefix):
+            msg = msg[len(prefix):]
+    return msg
+
+
+def _pydantic_diag(err: Any, tree: Any, root: Type[BaseModel], file: str) -> Diagnostic:
+    loc = list(err["loc"])
+    typ = err["type"]
+    ctx = err.get("ctx") or {}
+    inp = err.get("input")
+    fallback = getattr(tree, "loc", None) or Loc(file, 1, 1)
+    if "[key]" in loc:
+        i = loc.index("[key]")
+        where = locate(tree, loc[:i], key=True) or fallback
+        return Diagnostic(where, "error", f"invalid name {loc[i - 1]!r}: {_clean_msg(err['msg'])}", "bad-name")
+    if typ == "extra_forbidden":
+        key = loc[-1]
+        where = locate(tree, loc, key=True) or fallback
+        fields = _fields_at(root, loc)
+        hint = suggest(str(key), fields) if fields else ""
+        allowed = f"; allowed: {', '.join(fields)}" if fields and not hint else ""
+        return Diagnostic(where, "error", f"unknown key {key!r}{hint}{allowed}", "unknown-key")
+    if typ == "missing":
+        where = locate(tree, loc[:-1]) or fallback
+        return Diagnostic(where, "error", f"missing required key {loc[-1]!r}", "missing-key")
+    if typ in ("union_tag_invalid", "union_tag_not_found"):
+        return _union_diag(typ, loc, ctx, tree, fallback)
+    where = locate(tree, loc) or fallback
+    if typ == "bad_enum":
+        return Diagnostic(where, "error", err["msg"], "bad-enum")
+    if typ in ("float_parsing", "int_parsing", "bool_parsing", "float_type", "int_type", "bool_type", "string_type"):
+        want = {"float": "a number", "int": "an integer", "bool": "a boolean", "string": "a string"}[typ.split("_")[0]]
+        return Diagnostic(where, "error", f"expected {want}, got {inp!r}", "wrong-type")
+    if typ in ("literal_error", "enum"):
+        expected = ctx.get("expected", "")
+        return Diagnostic(where, "error", f"expected one of {expected}, got {inp!r}", "bad-enum")
+    if typ == "string_pattern_mismatch":
+        return Diagnostic(where, "error", f"invalid value {inp!r}: must match {ctx.get('pattern')}", "bad-name")
+    if typ == "wrong_type" or typ.endswith("_type") or typ.endswith("_parsing") or typ.startswith("int_from"):
+        msg = err["msg"] if typ == "wrong_type" else f"{_clean_msg(err['msg'])}, got {type(inp).__name__} {inp!r}"
+        return Diagnostic(where, "error", msg[0].lower() + msg[1:] if msg else msg, "wrong-type")
+    return Diagnostic(where, "error", _lower(_clean_msg(err["msg"])), "invalid-value")
+
+
+def _union_diag(typ: str, loc: list[Any], ctx: dict[str, Any], tree: Any, fallback: Loc) -> Diagnostic:
+    """A discriminated union (pass kinds, resource types and generators) with a bad or missing tag."""
+    disc = str(ctx.get("discriminator", "")).strip("'")
+    tag = ctx.get("tag")
+    node = _node_at(tree, loc)
+    if disc.startswith("_resource_tag") or disc == "_resource_tag()" or disc == "":
+        # our callable discriminator on resources: decide which key is wrong
+        from .model import RESOURCE_TAGS
+
+        types = sorted({t.split(":")[0] for t in RESOURCE_TAGS})
+        rtype = node.get("type") if isinstance(node, dict) else None
+        if rtype not in types:
+            key = "type"
+            msg = ("missing required key 'type'" if rtype is None
+                   else f"unknown resource type {rtype!r}{suggest(str(rtype), types)}; expected one of {', '.join(types)}")
+            rule = "missing-key" if rtype is None else "bad-enum"
+        else:
+            key = "generator"
+            gens = [t.split(":")[1] for t in RESOURCE_TAGS if t.startswith(f"{rtype}:")]
+            gen = node.get("generator")
+            msg = f"unknown {rtype} generator {gen!r}{suggest(str(gen), gens)}; expected one of {', '.join(gens)}"
+            rule = "bad-enum"
+        where = locate(tree, [*loc, key]) or fallback
+        return Diagnostic(where, "error", msg, rule)
+    if typ == "union_tag_not_found":
+        where = locate(tree, loc) or fallback
+        return Diagnostic(where, "error", f"missing required key {disc!r}", "missing-key")
+    expected = ctx.get("expected_tags", "")
+    where = locate(tree, [*loc, disc]) or fallback
+    return Diagnostic(where, "error", f"unknown {disc} {tag!r}; expected one of {expected}", "bad-enum")
+
+
+def _lower(s: str) -> str:
+    return s[:1].lower() + s[1:]
+
+
+def _node_at(tree: Any, loc: Sequence[Any]) -> Any:
+    node = tree
+    for part in loc:
+        if isinstance(node, dict) and part in node:
+            node = node[part]
+        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+            node = node[part]
+    return node
+
+
+def _dedupe(errors: list[Any]) -> list[Any]:
+    """Keep one error per location: pydantic may report every union branch."""
+    seen: set[tuple[Any, ...]] = set()
+    out = []
+    for e in errors:
+        key = tuple(p for p in e["loc"] if not (isinstance(p, str) and (":" in p or p in ("raster", "fullscreen", "compute"))))
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append(e)
+    return out
+
+
+def validate_tree(model: Type[M], tree: Any, file: str, error: type[RGraphError] = PipelineError) -> M:
+    """Validate a located tree; every pydantic error becomes a located diagnostic."""
+    try:
+        return model.model_validate(tree)
+    except pydantic.ValidationError as exc:
+        diags = [_pydantic_diag(e, tree, model, file) for e in _dedupe(exc.errors())]
+        diags.sort(key=lambda d: (d.loc.file, d.loc.line, d.loc.col))
+        raise error(diags) from None
