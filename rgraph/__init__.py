@@ -1,34 +1,50 @@
 """rgraph: a data-driven render graph.
 
-YAML pipeline -> pydantic models -> compiled :class:`Plan` (order, culling,
-barriers, lifetimes, aliasing) -> GL executor -> EXR. Only the executor
-imports moderngl; everything before it runs anywhere.
+YAML pipeline -> pydantic models -> compiled :class:`Plan` (order, culling, barriers, lifetimes,
+aliasing) -> GL executor -> images. The names below are the public API; each is imported on first
+use, so ``import rgraph`` (and ``rgraph --help``) loads no GL, image or mesh library.
 """
 
 from __future__ import annotations
 
-from .compiler.compile import compile_plan
-from .compiler.plan import Plan
-from .core.errors import (
-    Diagnostic,
-    ExecutionError,
-    ImageError,
-    Loc,
-    PipelineError,
-    RGraphError,
-    SceneError,
-    ShaderError,
-    UsageError,
-    YAMLError,
-)
-from .lang.loader import LoadedPipeline, load_pipeline
-from .scene.data import Features, SceneData
-from .scene.load import load_scene
+import importlib
+from typing import TYPE_CHECKING, Any
 
-__all__ = [
-    "Plan", "compile_plan", "load_pipeline", "LoadedPipeline", "load_scene", "SceneData", "Features",
-    "Diagnostic", "Loc", "RGraphError", "YAMLError", "PipelineError", "SceneError", "ShaderError",
-    "ExecutionError", "ImageError", "UsageError",
-]
+if TYPE_CHECKING:
+    from .compiler.compile import compile_plan, lint_file
+    from .compiler.plan import Plan
+    from .core.errors import (Diagnostic, ExecutionError, ImageError, Loc, PipelineError, RGraphError, SceneError,
+                              ShaderError, UsageError, YAMLError)
+    from .lang.loader import LoadedPipeline, load_pipeline
+    from .scene.data import Features, SceneData
+    from .scene.load import load_scene
 
-__version__ = "0.1.0"
+# public name -> the module that defines it
+_EXPORTS: dict[str, str] = {
+    "compile_plan": "compiler.compile", "lint_file": "compiler.compile", "Plan": "compiler.plan",
+    "load_pipeline": "lang.loader", "LoadedPipeline": "lang.loader",
+    "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data",
+    **{name: "core.errors" for name in ("Diagnostic", "Loc", "RGraphError", "YAMLError", "PipelineError", "SceneError",
+                                        "ShaderError", "ExecutionError", "ImageError", "UsageError")},
+}
+
+__all__ = sorted([*_EXPORTS, "__version__"])
+
+
+def __getattr__(name: str) -> Any:
+    if name == "__version__":
+        from importlib.metadata import PackageNotFoundError, version
+
+        try:
+            return version("rgraph")
+        except PackageNotFoundError:  # a source tree that was never installed
+            return "0+unknown"
+    if name in _EXPORTS:
+        value = getattr(importlib.import_module(f".{_EXPORTS[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'rgraph' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_EXPORTS])

@@ -120,9 +120,11 @@ def _aov_arg(aovs: Sequence[str]) -> Sequence[str] | str:
 @click.argument("kind", type=click.Choice(["pipeline", "scene"]), default="pipeline")
 def schema(kind: str) -> None:
     """Print the JSON Schema of pipeline or scene files (for yaml-language-server)."""
+    from .lang.model import Pipeline
     from .lang.schema import json_schema
+    from .scene.model import SceneFile
 
-    click.echo(json.dumps(json_schema(kind), indent=2))
+    click.echo(json.dumps(json_schema(Pipeline if kind == "pipeline" else SceneFile, f"rgraph {kind} file"), indent=2))
 
 
 class _Progress:

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from ..core.errors import Loc, PipelineError, YAMLError
+from .model import Pipeline
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SHADERS, display_path, find_builtin
 from .validate import validate_tree
 from .yaml_tree import YList, YMap, load_yaml, locate
@@ -132,8 +133,6 @@ class LoadedPipeline:
 
 def load_pipeline(path: str | Path) -> LoadedPipeline:
     """Read a pipeline (resolving ``extends``/``include`` and built-in names) and validate it."""
-    from .model import Pipeline
-
     p = Path(path)
     if not p.is_file():
         found = find_builtin(str(path), BUILTIN_PIPELINES)

@@ -29,6 +29,8 @@ from pydantic import (
 from pydantic_core import PydanticCustomError
 
 from ..core.formats import FORMAT_NAMES
+from .expr import suggest
+from .params import coerce_param
 
 __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
@@ -77,8 +79,6 @@ IntOrExpr = _number_or_expr(int)
 FloatOrExpr = _number_or_expr(float)
 
 def _format(value: Any) -> str:
-    from .expr import suggest
-
     if isinstance(value, str) and (value in FORMAT_NAMES or "${" in value):
         return value
     hint = suggest(str(value), FORMAT_NAMES) if isinstance(value, str) else ""
@@ -103,8 +103,6 @@ class Param(Strict):
 
     @model_validator(mode="after")
     def _check(self) -> "Param":
-        from .params import coerce_param  # late: _params imports this module
-
         if self.type == "enum" and not self.choices:
             raise PydanticCustomError("invalid_value", "an enum param needs 'choices'")
         if self.min is not None and self.max is not None and self.min > self.max:

@@ -3,22 +3,29 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any, Mapping, Sequence
+from typing import Any, Mapping, Protocol, Sequence
 
 import yaml
 
 from ..core.errors import Diagnostic, Loc, PipelineError
 from .expr import suggest
 
-if TYPE_CHECKING:
-    from .model import Param
-
 __all__ = ["coerce_param", "parse_set", "resolve_params"]
 
 _VEC = {"vec2": 2, "vec3": 3, "vec4": 4}
 
 
-def coerce_param(param: "Param", value: Any, what: str = "value") -> Any:
+class ParamSpec(Protocol):
+    """What a param declares (``rgraph.lang.model.Param`` is one): its type, range and choices."""
+
+    type: str
+    min: float | None
+    max: float | None
+    choices: list[str] | None
+    default: Any
+
+
+def coerce_param(param: ParamSpec, value: Any, what: str = "value") -> Any:
     """Check ``value`` against the param's type, range and choices; return it typed.
 
     Raises ``ValueError`` with a message fit for a one-line error.
@@ -93,7 +100,7 @@ def parse_set(text: str) -> tuple[str, Any]:
 
 
 def resolve_params(
-    params: Mapping[str, "Param"],
+    params: Mapping[str, ParamSpec],
     overrides: Sequence[str],
     locate_param: Any,
     pipeline_loc: Loc,

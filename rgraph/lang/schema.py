@@ -1,18 +1,16 @@
-"""JSON Schema of pipeline and scene files, for editors (yaml-language-server)."""
+"""JSON Schema of a file model, for editors (yaml-language-server)."""
 
 from __future__ import annotations
 
 from typing import Any
 
+from pydantic import BaseModel
+
 __all__ = ["json_schema"]
 
 
-def json_schema(kind: str = "pipeline") -> dict[str, Any]:
-    from .model import Pipeline
-    from ..scene.model import SceneFile
-
-    model = Pipeline if kind == "pipeline" else SceneFile
+def json_schema(model: type[BaseModel], title: str) -> dict[str, Any]:
     schema = model.model_json_schema()
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
-    schema["title"] = f"rgraph {kind} file"
+    schema["title"] = title
     return schema

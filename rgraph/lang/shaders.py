@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from ..core.errors import Diagnostic, Loc, ShaderError
+from .expr import parse_expr
 
 __all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations"]
 
@@ -181,8 +182,6 @@ _COND = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|else|endif|define|undef)\b(.*
 
 
 def _eval_if(expr: str, defs: dict[str, str]) -> bool:
-    from .expr import parse_expr
-
     e = re.sub(r"defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)",
                lambda m: "1" if (m.group(1) or m.group(2)) in defs else "0", expr)
 

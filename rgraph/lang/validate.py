@@ -12,6 +12,7 @@ from pydantic import BaseModel
 
 from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError
 from .expr import suggest
+from .model import RESOURCE_TAGS
 from .yaml_tree import locate
 
 __all__ = ["validate_tree"]
@@ -33,8 +34,6 @@ def _unwrap(tp: Any) -> list[Any]:
 
 
 def _model_for_tag(candidates: list[Any], tag: Any) -> Any | None:
-    from .model import RESOURCE_TAGS
-
     if tag in RESOURCE_TAGS:
         return RESOURCE_TAGS[tag]
     for c in candidates:
@@ -130,8 +129,6 @@ def _union_diag(typ: str, loc: list[Any], ctx: dict[str, Any], tree: Any, fallba
     node = _node_at(tree, loc)
     if disc.startswith("_resource_tag") or disc == "_resource_tag()" or disc == "":
         # our callable discriminator on resources: decide which key is wrong
-        from .model import RESOURCE_TAGS
-
         types = sorted({t.split(":")[0] for t in RESOURCE_TAGS})
         rtype = node.get("type") if isinstance(node, dict) else None
         if rtype not in types:

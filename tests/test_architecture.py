@@ -1,0 +1,116 @@
+"""The shape of the code, checked: layers import only downwards, no import cycle, only the GL layer
+imports moderngl, modules and functions stay small, and ``import rgraph`` loads no heavy library."""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parent.parent / "rgraph"
+# bottom to top: a module may import its own layer and those before it
+LAYERS = ["core", "lang", "scene", "compiler", "images", "gl", "render", "studies", "cli", "__init__", "__main__"]
+MAX_MODULE_LINES = 420
+MAX_FUNCTION_LINES = 60
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for p in PKG.rglob("*.py"):
+        parts = p.relative_to(PKG.parent).with_suffix("").parts
+        out[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = p
+    return out
+
+
+def _imports(mod: str, path: Path) -> set[str]:
+    """Every rgraph module ``mod`` imports, at module level or inside functions."""
+    package = mod if path.name == "__init__.py" else mod.rsplit(".", 1)[0]
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")[: len(package.split(".")) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            names = [f"{target}.{a.name}" for a in node.names]
+            found |= {target} | {n for n in names if n in _modules()}
+        elif isinstance(node, ast.Import):
+            found |= {a.name for a in node.names}
+    return {f for f in found if f == "rgraph" or f.startswith("rgraph.")}
+
+
+def _layer(mod: str) -> str:
+    parts = mod.split(".")
+    return parts[1] if len(parts) > 1 else "__init__"
+
+
+def test_layers_import_only_downwards() -> None:
+    upward = []
+    for mod, path in _modules().items():
+        for dep in _imports(mod, path):
+            if LAYERS.index(_layer(dep)) > LAYERS.index(_layer(mod)):
+                upward.append(f"{mod} imports {dep}")
+    assert upward == []
+
+
+def test_no_import_cycle() -> None:
+    mods = _modules()
+    graph = {m: {d for d in _imports(m, p) if d in mods and d != m} for m, p in mods.items()}
+    # packages' __init__ modules only document their layer: an import of rgraph.x.y does not run rgraph.x's code
+    # that matters here, so edges to a package (not a module) are left out
+    graph = {m: {d for d in ds if mods[d].name != "__init__.py"} for m, ds in graph.items()}
+    state: dict[str, int] = {}
+    cycle: list[str] = []
+
+    def visit(m: str, path: list[str]) -> bool:
+        state[m] = 1
+        for d in sorted(graph[m]):
+            if state.get(d) == 1:
+                cycle.extend(path[path.index(d):] + [d] if d in path else [m, d])
+                return True
+            if d not in state and visit(d, [*path, d]):
+                return True
+        state[m] = 2
+        return False
+
+    for m in sorted(graph):
+        if m not in state and visit(m, [m]):
+            break
+    assert cycle == []
+
+
+def test_only_the_gl_layer_imports_moderngl() -> None:
+    users = []
+    for mod, path in _modules().items():
+        tree = ast.parse(path.read_text())
+        names = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        names |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
+        if any(n == "moderngl" or n.startswith("moderngl.") for n in names):
+            users.append(mod)
+    assert users and all(_layer(m) == "gl" for m in users), users
+
+
+def test_modules_and_functions_stay_small() -> None:
+    long_modules, long_functions = [], []
+    for mod, path in _modules().items():
+        text = path.read_text()
+        if len(text.splitlines()) > MAX_MODULE_LINES:
+            long_modules.append(mod)
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                n = (node.end_lineno or node.lineno) - node.lineno + 1
+                if n > MAX_FUNCTION_LINES:
+                    long_functions.append(f"{mod}.{node.name} ({n} lines)")
+    assert long_modules == [] and long_functions == []
+
+
+@pytest.mark.parametrize("statement", ["import rgraph", "import rgraph.cli", "import rgraph; rgraph.compile_plan"])
+def test_startup_loads_no_heavy_library(statement: str) -> None:
+    code = (f"{statement}\nimport sys\n"
+            "print(sorted(m for m in ('moderngl', 'OpenImageIO', 'trimesh', 'matplotlib', 'PIL', 'embreex') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
