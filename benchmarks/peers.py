@@ -31,19 +31,19 @@ import platform
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from rgraph.studies.bench import run_bench  # noqa: E402
 from rgraph.core.sizes import parse_size  # noqa: E402
-from rgraph.scene.data import projection_matrix, view_matrix  # noqa: E402
-from rgraph.scene.data import SceneData, look_at  # noqa: E402
+from rgraph.scene.data import SceneData, look_at, projection_matrix, view_matrix  # noqa: E402  # noqa: E402
 from rgraph.scene.load import load_scene  # noqa: E402
+from rgraph.studies.bench import run_bench  # noqa: E402
 
 
 def _scene_path(name: str) -> str:

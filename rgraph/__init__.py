@@ -13,8 +13,18 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from .compiler.compile import compile_plan, lint_file
     from .compiler.plan import Plan
-    from .core.errors import (Diagnostic, ExecutionError, ImageError, Loc, PipelineError, RGraphError, SceneError,
-                              ShaderError, UsageError, YAMLError)
+    from .core.errors import (
+        Diagnostic,
+        ExecutionError,
+        ImageError,
+        Loc,
+        PipelineError,
+        RGraphError,
+        SceneError,
+        ShaderError,
+        UsageError,
+        YAMLError,
+    )
     from .lang.loader import LoadedPipeline, load_pipeline
     from .scene.data import Features, SceneData
     from .scene.load import load_scene

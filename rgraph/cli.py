@@ -7,8 +7,9 @@ import json
 import math
 import os
 import sys
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import click
 
@@ -96,8 +97,8 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str]) -> None:
 def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], aovs: Sequence[str], fmt: str) -> None:
     """Show the compiled plan: order, culled passes and why, barriers, lifetimes, memory."""
     from .compiler.compile import compile_plan
-    from .lang.loader import load_pipeline
     from .compiler.explain import plan_dot, plan_json, plan_text
+    from .lang.loader import load_pipeline
 
     wh = parse_size(size)
     lp = load_pipeline(pipeline)
@@ -194,7 +195,8 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
                 "params": json.dumps(job.plan.params, sort_keys=True)}
         names = write_exr(output, out.color, out.aovs, meta)
         if png is not None:
-            img = contact_sheet(out.color, out.aovs, f"{job.plan.name} / {Path(job.scene.path).stem}") if "all" in aovs else tonemap(out.color[..., :3], exposure)
+            title = f"{job.plan.name} / {Path(job.scene.path).stem}"
+            img = contact_sheet(out.color, out.aovs, title) if "all" in aovs else tonemap(out.color[..., :3], exposure)
             write_png(png, img)
     finally:
         progress.done()
@@ -255,10 +257,11 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
 @click.option("--small", is_flag=True, help="with --scaling: fewer, smaller steps (CI)")
 @guarded
 def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
-          warmup_seconds: float, json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None, small: bool) -> None:
+          warmup_seconds: float, json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None,
+          small: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
-    from .studies.bench import bench_table, run_bench
     from .images.exr import atomic_path
+    from .studies.bench import bench_table, run_bench
 
     if scaling_dir is not None:
         from .studies.scaling import run_scaling, write_scaling
@@ -309,8 +312,8 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     import numpy as np
 
     from .images.exr import atomic_path, write_channels
-    from .studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
     from .render import prepare
+    from .studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
 
     wh = parse_size(size)
     job = prepare(pipeline, scene, wh, overrides, AO_AOVS if effect == "ao" else REFLECTION_AOVS)

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, Sequence
+from typing import TYPE_CHECKING, Literal
 
 from .compiler.compile import compile_plan
 from .compiler.plan import Plan
 from .lang.loader import LoadedPipeline, load_pipeline
 from .scene.data import SceneData
 from .scene.load import load_scene
+
+if TYPE_CHECKING:
+    from .gl.executor import Executor
 
 __all__ = ["RenderJob", "prepare"]
 
@@ -22,7 +26,8 @@ class RenderJob:
     scene: SceneData
     plan: Plan
 
-    def executor(self):  # -> Executor; imported late so that planning never loads GL
+    def executor(self) -> Executor:
+        """A GL executor for this job (GL is imported only here, so planning never loads it)."""
         from .gl.executor import Executor
 
         return Executor(self.plan, self.scene, self.pipeline)

@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from rgraph.scene.data import view_matrix
-from rgraph.scene.data import SceneData
+from rgraph.scene.data import SceneData, view_matrix
 
 PI = np.pi
 

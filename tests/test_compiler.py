@@ -5,9 +5,9 @@ from __future__ import annotations
 import json
 
 import pytest
-
 from conftest import ROOT, run_cli
-from rgraph import PipelineError, UsageError, compile_plan, load_pipeline
+
+from rgraph import PipelineError, compile_plan, load_pipeline
 from rgraph.compiler.memory import max_matching as _max_matching
 from rgraph.scene.data import Features
 from rgraph.scene.load import load_scene

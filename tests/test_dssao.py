@@ -4,10 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
-from rgraph.scene.data import view_matrix
-from rgraph.render import prepare
+from conftest import assert_matches_golden, render_job, run_cli
+from conftest import world_positions as world
 
 AOVS = ["P", "material", "dssao_ao", "dssao_sh", "bounce", "direct"]
 

@@ -6,8 +6,8 @@ import re
 from pathlib import Path
 
 import pytest
-
 from conftest import TESTS, run_cli
+
 from rgraph.compiler.compile import lint_file
 
 CORPUS = TESTS / "lint_corpus"

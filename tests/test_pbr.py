@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import reference as ref
-from conftest import asset, assert_matches_golden, render_job, run_cli
+from conftest import assert_matches_golden, asset, render_job, run_cli
+
 from rgraph.render import prepare
 
 PRECISE = ["hdr_format=rgba32f", "gbuffer.normal_format=rgba32f"]  # position: the depth buffer (default)

@@ -7,7 +7,6 @@ import subprocess
 import sys
 
 import numpy as np
-
 from conftest import ROOT
 
 
@@ -28,6 +27,7 @@ def test_peers_harness_runs_rgraph_and_reports_missing_peers(tmp_path) -> None:
 def test_merged_mesh_is_in_world_space() -> None:
     sys.path.insert(0, str(ROOT / "benchmarks"))
     from peers import merged_mesh
+
     from rgraph.scene.load import load_scene
 
     scene = load_scene(ROOT / "scenes" / "default.yaml")

@@ -8,9 +8,9 @@ import tracemalloc
 
 import numpy as np
 
-from rgraph.studies.bench import run_bench
 from rgraph.gl.context import live_object_count
 from rgraph.render import prepare
+from rgraph.studies.bench import run_bench
 
 
 def test_frames_allocate_nothing() -> None:

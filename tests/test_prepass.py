@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pytest
-
 from conftest import run_cli
-from rgraph.studies.bench import run_bench
+
 from rgraph.render import prepare
+from rgraph.studies.bench import run_bench
 
 
 def _gbuffer(result, name="gbuffer_lambert"):

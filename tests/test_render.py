@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import reference as ref
-from conftest import ROOT, asset, assert_matches_golden, render_job, run_cli
+from conftest import assert_matches_golden, asset, render_job, run_cli
+
 from rgraph.gl.context import live_object_count
 from rgraph.images.exr import read_exr
 from rgraph.render import prepare

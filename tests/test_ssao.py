@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import assert_matches_golden, render_job, run_cli
+from conftest import world_positions as world
 
-from conftest import assert_matches_golden, render_job, run_cli, world_positions as world
-from rgraph.scene.data import view_matrix
-from rgraph.studies.oracle import AO_AOVS, ao_oracle
 from rgraph.render import prepare
+from rgraph.studies.oracle import AO_AOVS, ao_oracle
 
 PRECISE = ["gbuffer.normal_format=rgba32f"]
 

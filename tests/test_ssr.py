@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 import reference as ref
 from conftest import assert_matches_golden, render_job, run_cli
+
+from rgraph.render import prepare
 from rgraph.scene.data import view_matrix
 from rgraph.studies.oracle import REFLECTION_AOVS, reflection_oracle
-from rgraph.render import prepare
 
 PRECISE = ["gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
 BOX_MIN, BOX_MAX = np.array([-0.5, 0.0, -0.6]), np.array([0.3, 0.8, 0.2])

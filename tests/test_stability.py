@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 import reference as ref
+
 from rgraph.render import prepare
 
 ALL = ["P", "Z", "N", "albedo", "roughness", "metallic", "occlusion", "emissive", "material"]

@@ -5,9 +5,8 @@ from __future__ import annotations
 import csv
 import json
 
-import pytest
-
 from conftest import run_cli
+
 from rgraph.studies.tradeoff import load_study, pareto_front, run_tradeoff
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
 from conftest import run_cli
+
 from rgraph.core.errors import YAMLError
 from rgraph.lang.yaml_tree import load_yaml, locate, parse_yaml
 

@@ -18,8 +18,9 @@ here: the compiler is pure and runs on any machine.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, Sequence
+from typing import Literal
 
 from ..core.errors import Diagnostic, Loc, RGraphError, UsageError, YAMLError
 from ..core.sizes import DEFAULT_SIZE, MAX_TEXTURE_SIZE

@@ -8,9 +8,9 @@ are kept. :class:`Diagnostics` collects findings so one run reports every error 
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Iterator, Sequence
+from typing import Any
 
 from ..core.contract import MATERIAL_IDS
 from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError

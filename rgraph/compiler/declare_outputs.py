@@ -5,7 +5,8 @@ What is requested here is what output culling walks back from: a pass that feeds
 
 from __future__ import annotations
 
-from typing import Literal, Sequence
+from collections.abc import Sequence
+from typing import Literal
 
 from ..core.errors import Loc, UsageError
 from ..core.formats import FORMATS

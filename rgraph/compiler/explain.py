@@ -178,9 +178,9 @@ def plan_dot(plan: Plan) -> str:
         extra = ", peripheries=2" if r.output else ""
         lines.append(f"  {_q('res:' + name)} [shape={shape}{extra}, label={_q(name + chr(92) + 'n' + r.describe())}];")
     for p in plan.passes:
-        for r in sorted(p.reads()):
-            lines.append(f"  {_q('res:' + r)} -> {_q('pass:' + p.name)};")
-        for r in sorted(p.writes()):
-            lines.append(f"  {_q('pass:' + p.name)} -> {_q('res:' + r)} [color=\"#3060c0\"];")
+        for read in sorted(p.reads()):
+            lines.append(f"  {_q('res:' + read)} -> {_q('pass:' + p.name)};")
+        for written in sorted(p.writes()):
+            lines.append(f"  {_q('pass:' + p.name)} -> {_q('res:' + written)} [color=\"#3060c0\"];")
     lines.append("}")
     return "\n".join(lines)

@@ -1,10 +1,13 @@
-"""The lint-only checks of ``rgraph lint`` (``compile_plan(..., lint=True)``): they judge what is legal but probably wrong: declared barriers
-against the derived ones, depth setups that do nothing, declarations nothing uses.
+"""The lint-only checks of ``rgraph lint`` (``compile_plan(..., lint=True)``).
+
+They judge what is legal but probably wrong: declared barriers against the derived ones, depth setups
+that do nothing, declarations nothing uses.
 """
 
 from __future__ import annotations
 
-from typing import Any, Iterator
+from collections.abc import Iterator
+from typing import Any
 
 from ..lang.loader import LoadedPipeline
 from .context import Diagnostics

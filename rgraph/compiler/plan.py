@@ -7,9 +7,10 @@ changed after construction. So any intermediate result can be kept, printed or t
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Iterator, Literal
+from typing import Any, Literal
 
 from ..core.errors import Diagnostic, Loc
 from ..scene.data import Features
@@ -173,7 +174,7 @@ class PlannedPass:
     def writes(self) -> set[str]:
         return {r for r, a in self.accesses() if a in WRITE_ACCESS}
 
-    def noted(self, *notes: str) -> "PlannedPass":
+    def noted(self, *notes: str) -> PlannedPass:
         """This pass with more notes (what ``plan`` prints about it)."""
         return replace(self, notes=[*self.notes, *notes])
 

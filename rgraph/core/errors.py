@@ -8,8 +8,9 @@ Every user-facing error carries at least one :class:`Diagnostic` with a
 from __future__ import annotations
 
 import json
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
-from typing import Iterable, Literal
+from typing import Literal
 
 __all__ = [
     "Loc",
@@ -42,7 +43,7 @@ class Loc:
             return self.file
         return f"{self.file}:{self.line}:{self.col}"
 
-    def shifted(self, cols: int) -> "Loc":
+    def shifted(self, cols: int) -> Loc:
         """The same line, ``cols`` characters further right (for sub-expressions)."""
         return Loc(self.file, self.line, self.col + cols)
 
@@ -99,7 +100,7 @@ class RGraphError(Exception):
         super().__init__(format_diagnostics(self.diagnostics))
 
     @classmethod
-    def at(cls, loc: Loc, message: str, rule: str) -> "RGraphError":
+    def at(cls, loc: Loc, message: str, rule: str) -> RGraphError:
         """Build the error for a single located problem."""
         return cls(Diagnostic(loc, "error", message, rule))
 

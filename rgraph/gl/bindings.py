@@ -7,7 +7,8 @@ table of scene draws).
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import moderngl
 

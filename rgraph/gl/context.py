@@ -28,10 +28,10 @@ def gl_context() -> moderngl.Context:
     global _context, _gl, _idle_fbo
     if _context is None:
         try:
-            _context = moderngl.create_standalone_context(backend="egl", require=430)
+            _context = moderngl.create_standalone_context(backend="egl", require=430)  # type: ignore[arg-type]
         except Exception as exc:
             raise ExecutionError.at(Loc("gl"), f"cannot create an OpenGL 4.3 context through EGL: {exc}", "gl-context") from None
-        _context.gc_mode = None
+        _context.gc_mode = None  # type: ignore[assignment]  # release explicitly, never by the GC
         _gl = _load_gl()
         _idle_fbo = _context.simple_framebuffer((1, 1))
     return _context

@@ -84,7 +84,7 @@ class Executor:
 
     # ------------------------------------------------------------ lifetime
 
-    def __enter__(self) -> "Executor":
+    def __enter__(self) -> Executor:
         return self
 
     def __exit__(self, *exc: Any) -> None:

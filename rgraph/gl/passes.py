@@ -9,14 +9,23 @@ a frame does not grow with the object count.
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import moderngl
 import numpy as np
 
 from ..compiler.plan import PlannedPass, PlannedResource
-from ..core.contract import (INSTANCE_ATTRIBUTE, MATERIAL_SAMPLER_PREFIX, MATERIAL_TEXTURE_UNIT, OBJECTS_SSBO_BINDING,
-                             TEXTURE_FLAGS_UNIFORM, TEXTURE_SLOTS, VERTEX_ATTRIBUTES, VERTEX_LAYOUT)
+from ..core.contract import (
+    INSTANCE_ATTRIBUTE,
+    MATERIAL_SAMPLER_PREFIX,
+    MATERIAL_TEXTURE_UNIT,
+    OBJECTS_SSBO_BINDING,
+    TEXTURE_FLAGS_UNIFORM,
+    TEXTURE_SLOTS,
+    VERTEX_ATTRIBUTES,
+    VERTEX_LAYOUT,
+)
 from ..scene.gpu_blocks import texture_flags
 from .bindings import Descriptors
 from .resources import SceneGeometry

@@ -6,7 +6,8 @@ index and the per-object table (an SSBO); material images become shared mipmappe
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import moderngl
 import numpy as np

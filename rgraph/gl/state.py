@@ -103,7 +103,7 @@ class RenderTarget:
         self.cull = p.cull
         if p.cull != "none":
             self.flags |= moderngl.CULL_FACE
-        self.blend: tuple[int, ...] | None = None
+        self.blend: Any = None  # a (src, dst) pair as moderngl takes it
         if p.blend != "none":
             self.flags |= moderngl.BLEND
             self.blend = (moderngl.ONE, moderngl.ONE) if p.blend == "additive" else moderngl.DEFAULT_BLENDING

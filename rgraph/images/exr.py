@@ -10,10 +10,10 @@ from __future__ import annotations
 import math
 import os
 import tempfile
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator, Sequence
 
 import numpy as np
 
@@ -111,7 +111,8 @@ def read_exr(path: str | os.PathLike[str]) -> EXRImage:
         raise ImageError.at(Loc(str(path)), "no such image file", "io")
     inp = oiio.ImageInput.open(str(p))
     if inp is None:
-        raise ImageError.at(Loc(str(path)), f"cannot read image: {oiio.geterror().splitlines()[0] if oiio.geterror() else 'unknown format'}", "io")
+        why = oiio.geterror().splitlines()[0] if oiio.geterror() else "unknown format"
+        raise ImageError.at(Loc(str(path)), f"cannot read image: {why}", "io")
     try:
         spec = inp.spec()
         data = inp.read_image(oiio.FLOAT)
@@ -137,7 +138,7 @@ def tonemap(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     out = (np.clip(srgb, 0, 1) * 255 + 0.5).astype(np.uint8)
     bad = ~np.isfinite(rgb).all(axis=-1)
     out[bad] = (255, 0, 255)
-    return out
+    return np.asarray(out, np.uint8)
 
 
 def write_png(path: str | os.PathLike[str], rgb8: np.ndarray) -> None:
@@ -198,7 +199,7 @@ def contact_sheet(color: np.ndarray, aovs: dict[str, tuple[list[str], np.ndarray
         draw.text((6, 3), title, fill=(230, 230, 230), font=font)
     for i, (label, img) in enumerate(tiles):
         r, c = divmod(i, cols)
-        tile = Image.fromarray(img).resize((tw, th), Image.BILINEAR)
+        tile = Image.fromarray(img).resize((tw, th), Image.Resampling.BILINEAR)
         x, y = c * tw, y0 + r * (th + label_h)
         sheet.paste(tile, (x, y))
         draw.text((x + 6, y + th + 3), label, fill=(230, 230, 230), font=font)
@@ -239,7 +240,8 @@ def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = No
             raise ImageError.at(Loc(p), "no such image file", "io")
         buf = oiio.ImageBuf(p)
         if buf.has_error or not buf.init_spec(p, 0, 0):
-            raise ImageError.at(Loc(p), f"cannot read image: {buf.geterror().splitlines()[0] if buf.geterror() else 'unknown format'}", "io")
+            why = buf.geterror().splitlines()[0] if buf.geterror() else "unknown format"
+            raise ImageError.at(Loc(p), f"cannot read image: {why}", "io")
         bufs.append(buf)
     a, b = bufs
     sa, sb = a.spec(), b.spec()

@@ -14,8 +14,9 @@ import difflib
 import math
 import operator
 import re
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
-from typing import Any, Callable, Iterable, Mapping
+from typing import Any
 
 from ..core.errors import Loc, PipelineError
 
@@ -137,7 +138,7 @@ class Expr:
             if d in env:
                 return env[d]
             raise PipelineError.at(
-                self.loc.shifted(n.col_offset), f"unknown name {d!r} in expression{suggest(d, env)}", "unknown-name"
+                self.loc.shifted(getattr(n, "col_offset", 0)), f"unknown name {d!r} in expression{suggest(d, env)}", "unknown-name"
             )
         if isinstance(n, ast.BoolOp):
             if isinstance(n.op, ast.And):

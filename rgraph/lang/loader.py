@@ -7,8 +7,8 @@ from pathlib import Path
 from typing import Any
 
 from ..core.errors import Loc, PipelineError, YAMLError
-from .model import Pipeline
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SHADERS, display_path, find_builtin
+from .model import Pipeline
 from .validate import validate_tree
 from .yaml_tree import YList, YMap, load_yaml, locate
 

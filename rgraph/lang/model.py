@@ -12,7 +12,7 @@ strings here and evaluated by the compiler, which knows the params.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal
 
 from pydantic import (
     BaseModel,
@@ -53,6 +53,7 @@ class Strict(BaseModel):
 
 
 def _number_or_expr(kind: type) -> Any:
+    """A validator accepting a number of ``kind`` or a ``${...}`` string (evaluated by the compiler)."""
     name = "integer" if kind is int else "number"
 
     def validate(value: Any) -> Any:
@@ -71,12 +72,17 @@ def _number_or_expr(kind: type) -> Any:
             return float(value)
         raise PydanticCustomError("wrong_type", f"expected {name}, got {type(value).__name__} {value!r}")
 
-    schema = {"anyOf": [{"type": name}, {"type": "string", "pattern": r"\$\{"}]}
-    return Annotated[Union[kind, str], PlainValidator(validate), WithJsonSchema(schema)]
+    return validate
 
 
-IntOrExpr = _number_or_expr(int)
-FloatOrExpr = _number_or_expr(float)
+def _number_or_expr_schema(name: str) -> dict[str, Any]:
+    return {"anyOf": [{"type": name}, {"type": "string", "pattern": r"\$\{"}]}
+
+
+IntOrExpr = Annotated[int | str, PlainValidator(_number_or_expr(int)), WithJsonSchema(_number_or_expr_schema("integer"))]
+FloatOrExpr = Annotated[float | str, PlainValidator(_number_or_expr(float)),
+                        WithJsonSchema(_number_or_expr_schema("number"))]
+
 
 def _format(value: Any) -> str:
     if isinstance(value, str) and (value in FORMAT_NAMES or "${" in value):
@@ -85,10 +91,11 @@ def _format(value: Any) -> str:
     raise PydanticCustomError("bad_enum", f"unknown format {value!r}{hint}; expected one of {', '.join(FORMAT_NAMES)} or '${{param}}'")
 
 
-FormatOrExpr = Annotated[str, PlainValidator(_format), WithJsonSchema({"anyOf": [{"enum": list(FORMAT_NAMES)}, {"type": "string", "pattern": r"\$\{"}]})]
+FormatOrExpr = Annotated[str, PlainValidator(_format),
+                         WithJsonSchema({"anyOf": [{"enum": list(FORMAT_NAMES)}, {"type": "string", "pattern": r"\$\{"}]})]
 
-Scalar = Union[bool, int, float, str]
-UniformValue = Union[bool, int, float, str, list[float]]
+Scalar = bool | int | float | str
+UniformValue = bool | int | float | str | list[float]
 
 
 class Param(Strict):
@@ -102,7 +109,7 @@ class Param(Strict):
     description: str = ""
 
     @model_validator(mode="after")
-    def _check(self) -> "Param":
+    def _check(self) -> Param:
         if self.type == "enum" and not self.choices:
             raise PydanticCustomError("invalid_value", "an enum param needs 'choices'")
         if self.min is not None and self.max is not None and self.min > self.max:
@@ -130,7 +137,7 @@ class TextureResource(Strict):
     description: str = ""
 
     @model_validator(mode="after")
-    def _one_size(self) -> "TextureResource":
+    def _one_size(self) -> TextureResource:
         if self.scale is not None and self.size is not None:
             raise PydanticCustomError("invalid_value", "give either 'scale' or 'size', not both")
         return self
@@ -198,13 +205,9 @@ RESOURCE_TAGS = {
 }
 
 Resource = Annotated[
-    Union[
-        Annotated[TextureResource, Tag("texture")],
-        Annotated[NoiseTexture, Tag("texture:noise")],
-        Annotated[BufferResource, Tag("buffer")],
-        Annotated[KernelBuffer, Tag("buffer:ssao_kernel")],
-        Annotated[FrameBuffer, Tag("buffer:frame")],
-    ],
+    Annotated[TextureResource, Tag("texture")] | Annotated[NoiseTexture, Tag("texture:noise")]
+    | Annotated[BufferResource, Tag("buffer")] | Annotated[KernelBuffer, Tag("buffer:ssao_kernel")]
+    | Annotated[FrameBuffer, Tag("buffer:frame")],
     Discriminator(_resource_tag),
 ]
 
@@ -299,7 +302,7 @@ class Dispatch(Strict):
     local_size: tuple[int, int] = (8, 8)
 
     @model_validator(mode="after")
-    def _one(self) -> "Dispatch":
+    def _one(self) -> Dispatch:
         if (self.over is None) == (self.groups is None):
             raise PydanticCustomError("invalid_value", "give exactly one of 'over' and 'groups'")
         for n in self.local_size:
@@ -353,7 +356,7 @@ class ComputePass(_PassBase):
     dispatch: Dispatch
 
 
-Pass = Annotated[Union[RasterPass, FullscreenPass, ComputePass], Field(discriminator="kind")]
+Pass = Annotated[RasterPass | FullscreenPass | ComputePass, Field(discriminator="kind")]
 
 # ------------------------------------------------------------------ outputs
 
@@ -368,7 +371,7 @@ class AOV(Strict):
     description: str = ""
 
     @model_validator(mode="after")
-    def _match(self) -> "AOV":
+    def _match(self) -> AOV:
         if self.channels is not None and len(self.channels) != len(self.select):
             raise PydanticCustomError(
                 "invalid_value", f"{len(self.channels)} channel names for {len(self.select)} selected components"

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, Protocol, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any, Protocol
 
 import yaml
 
@@ -18,7 +19,9 @@ _VEC = {"vec2": 2, "vec3": 3, "vec4": 4}
 class ParamSpec(Protocol):
     """What a param declares (``rgraph.lang.model.Param`` is one): its type, range and choices."""
 
-    type: str
+    @property
+    def type(self) -> str: ...
+
     min: float | None
     max: float | None
     choices: list[str] | None

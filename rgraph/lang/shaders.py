@@ -9,9 +9,10 @@ message like ``0:12(5): error`` maps back to ``file:12:5``.
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Literal
 
 from ..core.errors import Diagnostic, Loc, ShaderError
 from .expr import parse_expr
@@ -161,7 +162,7 @@ def map_compile_log(log: str, src: ShaderSource, fallback: Loc) -> list[Diagnost
             file = src.display[n] if n < len(src.display) else fallback.file
             col = int(m.groupdict().get("col") or 1)
             msg = m.group("msg")
-            sev = "warning" if re.match(r"(?i)warning", msg) else "error"
+            sev: Literal["error", "warning"] = "warning" if re.match(r"(?i)warning", msg) else "error"
             msg = re.sub(r"(?i)^(error|warning)\s*(C\d+)?\s*:?\s*", "", msg)
             diags.append(Diagnostic(Loc(file, int(m.group("line")), max(col, 1)), sev, msg, "shader-compile"))
             break

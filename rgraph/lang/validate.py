@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import types
 import typing
-from typing import Any, Sequence, Type, TypeVar
+from collections.abc import Sequence
+from typing import Any, TypeVar
 
 import pydantic
 from pydantic import BaseModel
@@ -44,7 +45,7 @@ def _model_for_tag(candidates: list[Any], tag: Any) -> Any | None:
     return None
 
 
-def _fields_at(root: Type[BaseModel], loc: Sequence[Any]) -> list[str]:
+def _fields_at(root: type[BaseModel], loc: Sequence[Any]) -> list[str]:
     """Field names of the model that ``loc`` (minus its last part) points into."""
     types: list[Any] = [root]
     for part in loc[:-1]:
@@ -83,7 +84,7 @@ def _clean_msg(msg: str) -> str:
     return msg
 
 
-def _pydantic_diag(err: Any, tree: Any, root: Type[BaseModel], file: str) -> Diagnostic:
+def _pydantic_diag(err: Any, tree: Any, root: type[BaseModel], file: str) -> Diagnostic:
     loc = list(err["loc"])
     typ = err["type"]
     ctx = err.get("ctx") or {}
@@ -179,7 +180,7 @@ def _dedupe(errors: list[Any]) -> list[Any]:
     return out
 
 
-def validate_tree(model: Type[M], tree: Any, file: str, error: type[RGraphError] = PipelineError) -> M:
+def validate_tree(model: type[M], tree: Any, file: str, error: type[RGraphError] = PipelineError) -> M:
     """Validate a located tree; every pydantic error becomes a located diagnostic."""
     try:
         return model.model_validate(tree)

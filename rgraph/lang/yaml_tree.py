@@ -11,8 +11,9 @@ back to ``file:line:col`` through :func:`locate`.
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import yaml
 
@@ -32,7 +33,7 @@ _Loader: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _PLAIN_TAGS = {"tag:yaml.org,2002:seq", "tag:yaml.org,2002:map", "tag:yaml.org,2002:omap"}
 
 
-class YMap(dict):
+class YMap(dict[Any, Any]):
     """A mapping that knows the location of itself, its keys and its values."""
 
     __slots__ = ("loc", "key_locs", "value_locs")
@@ -44,7 +45,7 @@ class YMap(dict):
         self.value_locs: dict[Any, Loc] = {}
 
 
-class YList(list):
+class YList(list[Any]):
     """A sequence that knows the location of itself and of each item."""
 
     __slots__ = ("loc", "item_locs")
@@ -82,11 +83,11 @@ class _Builder:
         if isinstance(node, (yaml.SequenceNode, yaml.MappingNode)) and node.tag not in _PLAIN_TAGS:
             raise YAMLError.at(_mark(self.file, node), f"unsupported YAML tag {node.tag!r}", "yaml-syntax")
         if isinstance(node, yaml.SequenceNode):
-            out = YList(_mark(self.file, node))
+            seq = YList(_mark(self.file, node))
             for item in node.value:
-                out.item_locs.append(_mark(self.file, item))
-                out.append(self.build(item, depth + 1))
-            return out
+                seq.item_locs.append(_mark(self.file, item))
+                seq.append(self.build(item, depth + 1))
+            return seq
         if isinstance(node, yaml.MappingNode):
             self.loader.flatten_mapping(node)
             out = YMap(_mark(self.file, node))

@@ -17,8 +17,8 @@ import numpy as np
 
 from ..core.contract import TEXTURE_SLOTS
 from ..core.errors import Loc, PipelineError, SceneError
-from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
+from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml, locate
 from .data import LightData, MaterialData, MeshData, ObjectData, SceneData

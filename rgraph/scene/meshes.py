@@ -53,7 +53,7 @@ def load_mesh_file(path: Path, where: Loc, override: MaterialData | None) -> lis
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            scene = trimesh.load(str(path), force="scene")
+            scene: Any = trimesh.load(str(path), force="scene")
     except Exception as exc:  # trimesh raises many kinds
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise SceneError.at(where, f"cannot load mesh {path.name}: {msg[:200]}", "bad-mesh") from None

@@ -7,7 +7,7 @@ with their location). Loading and building live in :mod:`rgraph.scene.load`.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import BeforeValidator, Field, WithJsonSchema, field_validator, model_validator
@@ -19,6 +19,8 @@ __all__ = ["SceneFile", "Camera", "PointLight", "DirectionalLight", "LambertMate
            "Transform", "Shape", "Grid", "SceneObject"]
 
 def _finite_vec(n: int) -> Any:
+    """A validator of exactly ``n`` finite numbers, as a tuple of floats."""
+
     def check(v: Any) -> Any:
         if not isinstance(v, (list, tuple)) or len(v) != n:
             raise PydanticCustomError("wrong_type", f"expected a list of {n} numbers, got {v!r}")
@@ -31,12 +33,15 @@ def _finite_vec(n: int) -> Any:
             out.append(float(x))
         return tuple(out)
 
-    return Annotated[tuple[float, ...], BeforeValidator(check),
-                     WithJsonSchema({"type": "array", "items": {"type": "number"}, "minItems": n, "maxItems": n})]
+    return check
 
 
-Vec3 = _finite_vec(3)
-Vec2 = _finite_vec(2)
+def _vec_schema(n: int) -> dict[str, Any]:
+    return {"type": "array", "items": {"type": "number"}, "minItems": n, "maxItems": n}
+
+
+Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_finite_vec(3)), WithJsonSchema(_vec_schema(3))]
+Vec2 = Annotated[tuple[float, float], BeforeValidator(_finite_vec(2)), WithJsonSchema(_vec_schema(2))]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 
@@ -52,7 +57,7 @@ class Camera(Strict):
     far: Positive = 100.0
 
     @model_validator(mode="after")
-    def _check(self) -> "Camera":
+    def _check(self) -> Camera:
         if self.far <= self.near:
             raise PydanticCustomError("invalid_value", f"far ({self.far}) must be greater than near ({self.near})")
         d = np.subtract(self.target, self.position)
@@ -85,14 +90,14 @@ class DirectionalLight(Strict):
         return v
 
 
-Light = Annotated[Union[PointLight, DirectionalLight], Field(discriminator="type")]
+Light = Annotated[PointLight | DirectionalLight, Field(discriminator="type")]
 
-NumOrExpr = Union[float, str]
+NumOrExpr = float | str
 
 
 class LambertMaterial(Strict):
     model: Literal["lambert"]
-    albedo: Union[Vec3, str] = (0.8, 0.8, 0.8)
+    albedo: Vec3 | str = (0.8, 0.8, 0.8)
 
 
 class PBRTextures(Strict):
@@ -107,21 +112,21 @@ class PBRMaterial(Strict):
     """Unreal-style metal/roughness material (see the README for the BRDF)."""
 
     model: Literal["pbr"]
-    albedo: Union[Vec3, str] = (0.8, 0.8, 0.8)
+    albedo: Vec3 | str = (0.8, 0.8, 0.8)
     roughness: NumOrExpr = 0.5
     metallic: NumOrExpr = 0.0
-    emissive: Union[Vec3, str] = (0.0, 0.0, 0.0)
+    emissive: Vec3 | str = (0.0, 0.0, 0.0)
     reflectivity: NumOrExpr = Field(default=0.0, description="> 0 makes the surface a target for SSR")
     textures: PBRTextures = Field(default_factory=PBRTextures)
 
 
-Material = Annotated[Union[LambertMaterial, PBRMaterial], Field(discriminator="model")]
+Material = Annotated[LambertMaterial | PBRMaterial, Field(discriminator="model")]
 
 
 class Transform(Strict):
     translate: Vec3 = (0.0, 0.0, 0.0)
     rotate: Vec3 = Field(default=(0.0, 0.0, 0.0), description="Euler XYZ degrees")
-    scale: Union[Finite, Vec3] = 1.0
+    scale: Finite | Vec3 = 1.0
 
     @field_validator("scale")
     @classmethod
@@ -148,7 +153,7 @@ class Shape(Strict):
     """A trimesh primitive."""
 
     type: Literal["plane", "box", "sphere", "cylinder", "capsule", "torus", "cone"]
-    size: Union[Vec2, Vec3, None] = Field(default=None, description="plane [w, d] or box [w, h, d]")
+    size: Vec2 | Vec3 | None = Field(default=None, description="plane [w, d] or box [w, h, d]")
     radius: Positive = 0.5
     height: Positive = 1.0
     tube: Positive = Field(default=0.2, description="torus tube radius")
@@ -164,7 +169,7 @@ class Grid(Strict):
     axes: Annotated[str, Field(pattern=r"^[xyz]{1,3}$")] = "xz"
 
     @model_validator(mode="after")
-    def _check(self) -> "Grid":
+    def _check(self) -> Grid:
         n = len(self.counts)
         if len(self.spacing) != n or len(self.axes) != n:
             raise PydanticCustomError("invalid_value", "counts, spacing and axes must have the same length")
@@ -177,12 +182,12 @@ class SceneObject(Strict):
     name: str | None = None
     shape: Shape | None = None
     mesh: str | None = Field(default=None, description="glTF/GLB/OBJ/PLY file, relative to the scene file")
-    material: Union[str, Material, None] = Field(default=None, description="a material name, an inline material, or none for the file's own")
+    material: str | Material | None = Field(default=None, description="a material name, an inline material, or none for the file's own")
     transform: Transform = Field(default_factory=Transform)
     grid: Grid | None = None
 
     @model_validator(mode="after")
-    def _one(self) -> "SceneObject":
+    def _one(self) -> SceneObject:
         if (self.shape is None) == (self.mesh is None):
             raise PydanticCustomError("invalid_value", "an object needs exactly one of 'shape' and 'mesh'")
         if self.shape is not None and self.material is None:

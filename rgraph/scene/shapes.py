@@ -19,7 +19,8 @@ def _plane(w: float, d: float) -> Any:
     v = np.array([[-w / 2, 0, -d / 2], [w / 2, 0, -d / 2], [w / 2, 0, d / 2], [-w / 2, 0, d / 2]])
     f = np.array([[0, 2, 1], [0, 3, 2]])
     m = trimesh.Trimesh(v, f, process=False)
-    m.visual = trimesh.visual.TextureVisuals(uv=np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=np.float64))
+    m.visual = trimesh.visual.TextureVisuals(uv=  # type: ignore[no-untyped-call]
+       np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=np.float64))
     return m
 
 

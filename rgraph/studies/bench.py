@@ -5,7 +5,8 @@ from __future__ import annotations
 import datetime
 import platform
 import time
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -64,7 +65,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         "params": plan.params, "culled": [c.name for c in plan.culled],
         "device": {"renderer": ctx.info.get("GL_RENDERER"), "vendor": ctx.info.get("GL_VENDOR"),
                    "version": ctx.info.get("GL_VERSION"), "host": platform.node()},
-        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
         "objects": len(job.scene.objects), "triangles": job.scene.triangle_count,
         "passes": passes,
         "frame_gpu_ms": stats(frame_gpu),

@@ -12,11 +12,11 @@ from typing import Any
 
 import numpy as np
 
+from ..compiler.generators import generate
 from ..core.errors import Loc, UsageError
 from ..gl.executor import FrameOutputs
-from ..compiler.generators import generate
-from .raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
 from ..render import RenderJob
+from .raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
 
 __all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats"]
 
@@ -34,7 +34,7 @@ class ErrorStats:
     def line(self, label: str) -> str:
         return f"{label}: MAE {self.mae:.4f}, RMS {self.rms:.4f}, max {self.max:.4f} over {self.pixels} pixels"
 
-    def as_dict(self) -> dict[str, float]:
+    def as_dict(self) -> dict[str, float | None]:
         return {"mae": self.mae, "rms": self.rms, "max": self.max, "pixels": self.pixels}
 
 

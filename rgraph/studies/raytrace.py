@@ -12,8 +12,7 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import ExecutionError, Loc
-from ..scene.data import view_matrix
-from ..scene.data import SceneData
+from ..scene.data import SceneData, view_matrix
 
 __all__ = ["RayScene", "ssao_reference", "box_blur", "noise_at_pixels"]
 
@@ -26,7 +25,8 @@ class RayScene:
             from embreex import rtcore_scene as rtcs
             from embreex.mesh_construction import TriangleMesh
         except ImportError:
-            raise ExecutionError.at(Loc("embreex"), "ray-traced references need embreex (pip install embreex)", "missing-dependency") from None
+            raise ExecutionError.at(Loc("embreex"), "ray-traced references need embreex (pip install embreex)",
+                                    "missing-dependency") from None
         tris = []
         owner = []
         for oi, o in enumerate(scene.objects):
@@ -98,7 +98,7 @@ def ssao_reference(rays: RayScene, P: np.ndarray, N: np.ndarray, rot: np.ndarray
     eps = 1e-4 * np.maximum(1.0, np.linalg.norm(P, axis=1))
     origins = np.repeat(P + N * eps[:, None], s, axis=0)
     occ = rays.occluded(origins, dirs.reshape(-1, 3), np.maximum(length.reshape(-1) - np.repeat(eps, s), 0.0))
-    return 1.0 - occ.reshape(n, s).mean(axis=1)
+    return np.asarray(1.0 - occ.reshape(n, s).mean(axis=1), np.float64)
 
 
 def box_blur(img: np.ndarray, size: int) -> np.ndarray:

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import json
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from .bench import run_bench
 
@@ -26,7 +27,8 @@ def _objects_scene(n: int, folder: Path) -> str:
         "objects:\n"
         f"  - shape: {{type: box, size: [0.3, 0.3, 0.3]}}\n    grid: {{counts: [{side}, {rows}], spacing: [0.5, 0.5], axes: xz}}\n"
         "    material: {model: lambert, albedo: [0.7, 0.5, 0.3]}\n"
-        f"  - shape: {{type: sphere, radius: 0.15, subdivisions: 1}}\n    grid: {{counts: [{side}, {rows}], spacing: [0.5, 0.5], axes: xz}}\n"
+        "  - shape: {type: sphere, radius: 0.15, subdivisions: 1}\n"
+        f"    grid: {{counts: [{side}, {rows}], spacing: [0.5, 0.5], axes: xz}}\n"
         "    transform: {translate: [0.25, 0.2, 0.25]}\n"
         "    material: {model: pbr, albedo: [0.9, 0.8, 0.5], roughness: 0.4, metallic: 1.0}\n"
     )
@@ -82,9 +84,11 @@ def write_scaling(result: dict[str, Any], out_dir: str) -> None:
         tmp.write_text(json.dumps(result, indent=2))
     dev = result.get("device", {}).get("renderer")
     lines = [f"# Scaling of `{result['pipeline']}` ({dev}, {result.get('date')})", ""]
-    for key, label, unit in (("resolution", "resolution", lambda r: f"{r['width']}x{r['height']}"),
-                             ("samples", "SSAO samples", lambda r: str(r["samples"])),
-                             ("objects", "objects", lambda r: str(r["objects"]))):
+    units: list[tuple[str, str, Callable[[dict[str, Any]], str]]] = [
+        ("resolution", "resolution", lambda r: f"{r['width']}x{r['height']}"),
+        ("samples", "SSAO samples", lambda r: str(r["samples"])),
+        ("objects", "objects", lambda r: str(r["objects"]))]
+    for key, label, unit in units:
         lines += [f"## Frame time against {label}", "", f"| {label} | frame GPU ms | frame CPU ms |", "| --- | ---: | ---: |"]
         lines += [f"| {unit(r)} | {r['frame_gpu_ms']:.3f} | {r['frame_cpu_ms']:.3f} |" for r in result[key]]
         lines.append("")

@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..scene.data import view_matrix
-from ..scene.data import SceneData
+from ..scene.data import SceneData, view_matrix
 
 __all__ = ["lights_view", "lambert_radiance", "pbr_radiance", "MIN_ROUGHNESS"]
 
@@ -47,7 +46,7 @@ def lambert_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.
     for light in lights_view(scene):
         E, L = _incident(light, P)
         total += E * np.clip((N * L).sum(1), 0, 1)[:, None]
-    return albedo / np.pi * total + albedo * np.asarray(scene.ambient)[None, :]
+    return np.asarray(albedo / np.pi * total + albedo * np.asarray(scene.ambient)[None, :], np.float64)
 
 
 def pbr_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndarray, roughness: np.ndarray,
@@ -82,4 +81,4 @@ def pbr_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndar
     rr = r[:, None] * c0 + c1
     a004 = np.minimum(rr[:, 0] ** 2, np.power(2.0, -9.28 * NoV)) * rr[:, 0] + rr[:, 1]
     env = np.maximum(F0 * (-1.04 * a004 + rr[:, 2])[:, None] + (1.04 * a004 + rr[:, 3])[:, None], 0.0)
-    return total + (albedo * (1 - metallic)[:, None] + env) * np.asarray(scene.ambient)[None, :]
+    return np.asarray(total + (albedo * (1 - metallic)[:, None] + env) * np.asarray(scene.ambient)[None, :], np.float64)

@@ -11,11 +11,11 @@ from typing import Any
 
 from pydantic import Field
 
-from .bench import run_bench
 from ..lang.builtins import display_path
-from ..lang.validate import validate_tree
 from ..lang.model import Strict
+from ..lang.validate import validate_tree
 from ..lang.yaml_tree import load_yaml
+from .bench import run_bench
 
 __all__ = ["Suite", "SuiteRun", "load_suite", "run_suite", "suite_markdown"]
 
@@ -68,7 +68,8 @@ def suite_markdown(results: list[dict[str, Any]]) -> str:
         for p in r["passes"]:
             g = p["gpu_ms"]
             od = f"{p['overdraw']:.3f}" if p.get("overdraw") else ""
-            lines.append(f"| {r['name']} | {w}x{h} | {p['name']} | {p['kind']} | {g['median']:.3f} | {g['min']:.3f} | {g['max']:.3f} | {od} |")
+            lines.append(f"| {r['name']} | {w}x{h} | {p['name']} | {p['kind']} | {g['median']:.3f} | {g['min']:.3f} "
+                         f"| {g['max']:.3f} | {od} |")
         f, c = r["frame_gpu_ms"], r["frame_cpu_ms"]
         lines.append(f"| {r['name']} | {w}x{h} | **frame (GPU sum)** | | **{f['median']:.3f}** | {f['min']:.3f} | {f['max']:.3f} | |")
         lines.append(f"| {r['name']} | {w}x{h} | frame CPU (submit) | | {c['median']:.3f} | {c['min']:.3f} | {c['max']:.3f} | |")

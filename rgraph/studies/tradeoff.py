@@ -23,16 +23,17 @@ import csv
 import io
 import itertools
 import json
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 from pydantic import Field
 
 from ..core.errors import Loc, UsageError
 from ..lang.builtins import display_path
-from ..lang.validate import validate_tree
 from ..lang.model import Strict
+from ..lang.validate import validate_tree
 from ..lang.yaml_tree import load_yaml
 
 __all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front"]
@@ -91,8 +92,8 @@ def _configs(study: Study) -> list[dict[str, Any]]:
 
 def _render(pipeline: str, scene: Any, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str],
             frames: int, warmup: int, warmup_seconds: float) -> dict[str, Any]:
-    from .bench import run_bench
     from ..render import prepare
+    from .bench import run_bench
 
     job = prepare(pipeline, scene, size, overrides, list(aovs))
     res = run_bench(pipeline, "", size, overrides, frames, warmup, job=job, capture=True, warmup_seconds=warmup_seconds)
@@ -237,7 +238,7 @@ def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str
             "passes_ms": times, "errors": errors}
 
 
-def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, Any]:
+def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, float | None]:
     """MAE, RMS, max (and FLIP where the image is colour) of one configuration against one reference."""
     from .oracle import error_stats
 
@@ -291,7 +292,8 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
     w.writerow([*keys, "effect_gpu_ms", "frame_gpu_ms", *(f"{k}_{m}" for k in kinds for m in ("mae", "rms", "max", "flip"))])
     for r in rows:
         w.writerow([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.4f}", f"{r['frame_gpu_ms']:.4f}",
-                    *(("" if r["errors"][k][m] is None else f"{r['errors'][k][m]:.6g}") for k in kinds for m in ("mae", "rms", "max", "flip"))])
+                    *(("" if r["errors"][k][m] is None else f"{r['errors'][k][m]:.6g}")
+                      for k in kinds for m in ("mae", "rms", "max", "flip"))])
     with atomic_path(d / "table.csv") as tmp:
         tmp.write_text(buf.getvalue())
     # Markdown
@@ -300,7 +302,8 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
     lines = [f"# {Path(out_dir).name}: {study['description']}", "",
              f"`{study['pipeline']}` on `{study['scene']}` at {result['size'][0]}x{result['size'][1]}, "
              f"median of {result['frames']} frames, {dev.get('renderer')} ({result['date']}).", "",
-             "| " + " | ".join([*keys, "effect GPU ms", "frame GPU ms", *(f"{k} MAE" for k in kinds), *(f"{k} FLIP" for k in kinds), "Pareto"]) + " |",
+             "| " + " | ".join([*keys, "effect GPU ms", "frame GPU ms", *(f"{k} MAE" for k in kinds),
+                                *(f"{k} FLIP" for k in kinds), "Pareto"]) + " |",
              "| " + " | ".join(["---"] * (len(keys) + 2 + 2 * len(kinds) + 1)) + " |"]
     for r in rows:
         on = [k for k in kinds if r["label"] in result["pareto"][k]]
@@ -362,6 +365,6 @@ def _strip(images: list[tuple[str, np.ndarray]], ref_img: np.ndarray) -> np.ndar
         font = ImageFont.load_default()
     for i, (label, img) in enumerate(tiles):
         r, c = divmod(i, cols)
-        sheet.paste(Image.fromarray(img).resize((tw, th), Image.BILINEAR), (c * tw, r * (th + 18)))
+        sheet.paste(Image.fromarray(img).resize((tw, th), Image.Resampling.BILINEAR), (c * tw, r * (th + 18)))
         draw.text((c * tw + 3, r * (th + 18) + th + 3), label[:48], fill=(230, 230, 230), font=font)
     return np.asarray(sheet)
