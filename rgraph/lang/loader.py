@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+import yaml
 
 from ..core.errors import Loc, PipelineError, YAMLError
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SHADERS, display_path, find_builtin
 from .model import Pipeline
 from .validate import validate_tree
-from .yaml_tree import YList, YMap, load_yaml, locate
+from .yaml_tree import YList, YMap, load_yaml, locate, parse_yaml
 
 __all__ = ["LoadedPipeline", "load_pipeline", "merge_trees"]
 
@@ -57,10 +60,15 @@ def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None) -> tuple[YM
     if real in seen:
         chain = " -> ".join(display_path(p) for p in (*seen, real))
         raise PipelineError.at(via or Loc(display_path(path)), f"include cycle: {chain}", "include-cycle")
-    tree = load_yaml(path, display_path(path))
+    return _resolve_chain(load_yaml(path, display_path(path)), path, seen)
+
+
+def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...]) -> tuple[YMap, list[Path]]:
+    """Merge what ``tree`` (read from ``path``) extends and includes under it; ``path`` anchors relative names."""
     if not isinstance(tree, YMap):
         raise PipelineError.at(getattr(tree, "loc", Loc(display_path(path), 1, 1)) or Loc(display_path(path), 1, 1),
                                "a pipeline file must be a mapping at the top level", "wrong-type")
+    real = path.resolve()
     files = [real]
     merged: Any = YMap(tree.loc)
     bases: list[tuple[Any, Loc]] = []
@@ -103,7 +111,7 @@ def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None) -> tuple[YM
 class LoadedPipeline:
     """A validated pipeline with the located tree its values came from."""
 
-    model: Any  # _model.Pipeline
+    model: Pipeline
     tree: YMap
     path: Path
     files: list[Path] = field(default_factory=list)
@@ -131,16 +139,27 @@ class LoadedPipeline:
         return roots
 
 
-def load_pipeline(path: str | Path) -> LoadedPipeline:
-    """Read a pipeline (resolving ``extends``/``include`` and built-in names) and validate it."""
-    p = Path(path)
+def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir: str | Path | None = None,
+                  name: str = "<pipeline>") -> LoadedPipeline:
+    """Read a pipeline (resolving ``extends``/``include`` and built-in names) and validate it.
+
+    ``source`` is a file, a built-in pipeline's name, or the pipeline itself as a mapping or a
+    :class:`~rgraph.lang.model.Pipeline`; then ``extends``, ``include`` and shaders resolve against
+    ``base_dir`` (the working directory by default) and messages locate values in its YAML form, named ``name``.
+    """
+    if isinstance(source, (Mapping, Pipeline)):
+        data = source.model_dump(mode="json", exclude_unset=True) if isinstance(source, Pipeline) else dict(source)
+        anchor = Path(base_dir or Path.cwd()) / name
+        tree, files = _resolve_chain(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), anchor, ())
+        tree = _strip_nulls(tree)
+        return LoadedPipeline(model=validate_tree(Pipeline, tree, name), tree=tree, path=Path(name), files=files)
+    p = Path(source)
     if not p.is_file():
-        found = find_builtin(str(path), BUILTIN_PIPELINES)
+        found = find_builtin(str(source), BUILTIN_PIPELINES)
         if found is None:
-            raise YAMLError.at(Loc(str(path)), "no such pipeline file (nor a built-in pipeline of that name)", "io")
+            raise YAMLError.at(Loc(str(source)), "no such pipeline file (nor a built-in pipeline of that name)", "io")
         p = found
     tree, files = _load_chain(p, (), None)
     tree = _strip_nulls(tree)
     model = validate_tree(Pipeline, tree, display_path(p))
     return LoadedPipeline(model=model, tree=tree, path=p, files=files)
-

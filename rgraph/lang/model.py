@@ -193,7 +193,8 @@ def _resource_tag(value: Any) -> str:
     if isinstance(value, dict):
         gen = value.get("generator")
         return f"{value.get('type')}:{gen}" if gen is not None else str(value.get("type"))
-    return type(value).__name__
+    gen = getattr(value, "generator", None)  # a model instance (when a Pipeline is serialised)
+    return f"{getattr(value, 'type', '')}:{gen}" if gen is not None else str(getattr(value, "type", ""))
 
 
 RESOURCE_TAGS = {
