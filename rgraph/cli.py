@@ -170,7 +170,8 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
     import time
 
-    from .images.exr import contact_sheet, tonemap, write_exr, write_png
+    from .images.display import contact_sheet, tonemap, write_png
+    from .images.exr import write_exr
     from .render import prepare
 
     if not output.lower().endswith(".exr"):
@@ -222,7 +223,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
 def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_abs: float | None,
             max_fail_ratio: float | None, fail_threshold: float, diff: str | None) -> None:
     """Compare two EXRs with tolerances. Exit 0 within them, 1 outside, 2 on bad input."""
-    from .images.exr import compare_images
+    from .images.compare import compare_images
 
     chans = [c.strip() for c in channels.split(",") if c.strip()] if channels else None
     res = compare_images(a, b, chans, fail_threshold, diff)

@@ -1,1 +1,2 @@
-"""rgraph.images."""
+"""Images: EXR I/O and atomic writes (``exr``), previews and contact sheets (``display``), tolerant
+comparison (``compare``). May import only :mod:`rgraph.core`; GL-free."""

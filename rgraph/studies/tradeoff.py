@@ -150,7 +150,7 @@ def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
         import flip_evaluator as flip
     except ImportError:
         return None
-    from ..images.exr import tonemap
+    from ..images.display import tonemap
 
     a = tonemap(ref_rgb).astype(np.float32) / 255.0
     b = tonemap(test_rgb).astype(np.float32) / 255.0
@@ -264,7 +264,7 @@ def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, float | No
 
 
 def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
-    from ..images.exr import tonemap
+    from ..images.display import tonemap
 
     if "oracle-ao" in study.references and "ao" in out.aovs:
         ao = np.clip(out.aovs["ao"][1][..., 0], 0, 1)
@@ -276,7 +276,8 @@ def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
 
 def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndarray]], ref_img: np.ndarray,
            refs: dict[str, Any]) -> None:
-    from ..images.exr import atomic_path, write_png
+    from ..images.display import write_png
+    from ..images.exr import atomic_path
 
     d = Path(out_dir)
     d.mkdir(parents=True, exist_ok=True)
