@@ -8,7 +8,6 @@ import math
 import os
 import sys
 from collections.abc import Callable, Sequence
-from pathlib import Path
 from typing import Any
 
 import click
@@ -170,9 +169,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
     import time
 
-    from .images.display import contact_sheet, tonemap, write_png
-    from .images.exr import write_exr
-    from .render import prepare
+    from .renderer import Renderer
 
     if not output.lower().endswith(".exr"):
         raise UsageError.at(Loc("-o", 1, 1), f"output must be an .exr file, got {output!r}", "bad-output")
@@ -182,27 +179,19 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     t0 = time.perf_counter()
     progress = _Progress(quiet)
     try:
-        progress.step("loading pipeline and scene")
-        job = prepare(pipeline, scene, wh, overrides, _aov_arg(aovs))
-        progress.step("compiling shaders and allocating")
-        with job.executor() as ex:
-            progress.step(f"rendering {wh[0]}x{wh[1]}")
-            ex.run_frame()
-            timings = ex.timings()
-            ex.check()
-            out = ex.outputs()
+        with Renderer(wh) as r:
+            progress.step("loading pipeline and scene")
+            job = r.prepare(pipeline, scene, set=list(overrides), aovs=_aov_arg(aovs))
+            progress.step(f"compiling shaders, allocating and rendering {wh[0]}x{wh[1]}")
+            frame = r.run(job)
         progress.step("writing images")
-        meta = {"pipeline": job.plan.path, "scene": job.scene.path, "size": f"{wh[0]}x{wh[1]}",
-                "params": json.dumps(job.plan.params, sort_keys=True)}
-        names = write_exr(output, out.color, out.aovs, meta)
+        names = frame.save_exr(output)
         if png is not None:
-            title = f"{job.plan.name} / {Path(job.scene.path).stem}"
-            img = contact_sheet(out.color, out.aovs, title) if "all" in aovs else tonemap(out.color[..., :3], exposure)
-            write_png(png, img)
+            frame.png(png, exposure=exposure, sheet="all" in aovs)
     finally:
         progress.done()
     if not quiet:
-        gpu = sum(t.gpu_ms for t in timings)
+        gpu = frame.gpu_ms
         gpu_text = "GPU time n/a" if math.isnan(gpu) else f"GPU {gpu:.2f} ms (one cold frame: use `rgraph bench` to measure)"
         click.echo(f"wrote {output} ({wh[0]}x{wh[1]}, {len(names)} channels: {','.join(names)})"
                    + (f" and {png}" if png else "")
@@ -313,15 +302,13 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     import numpy as np
 
     from .images.exr import atomic_path, write_channels
-    from .render import prepare
+    from .renderer import Renderer
     from .studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
 
     wh = parse_size(size)
-    job = prepare(pipeline, scene, wh, overrides, AO_AOVS if effect == "ao" else REFLECTION_AOVS)
-    with job.executor() as ex:
-        ex.run_frame()
-        ex.check()
-        out = ex.outputs()
+    with Renderer(wh) as r:
+        job = r.prepare(pipeline, scene, set=list(overrides), aovs=AO_AOVS if effect == "ao" else REFLECTION_AOVS)
+        out = r.run(job)
     if effect == "ao":
         res = ao_oracle(job, out)
         if "ao_raw" in res:

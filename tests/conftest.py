@@ -35,7 +35,7 @@ def asset(*parts: str) -> Path:
 
 def render_job(pipeline: str, scene: str, size: tuple[int, int], overrides=(), aovs=()):
     """Compile, run one frame and read back: (job, outputs)."""
-    from rgraph.render import prepare
+    from rgraph.renderer import prepare
 
     job = prepare(pipeline, scene, size, list(overrides), aovs)
     with job.executor() as ex:

@@ -156,7 +156,7 @@ def test_schema_is_json_schema() -> None:
 
 
 def test_conditional_sampler_unbinds_and_drops_the_target() -> None:
-    from rgraph.render import prepare
+    from rgraph.renderer import prepare
 
     matte = prepare("deferred", "default", (64, 36)).plan
     comp = matte.pass_named("composition")

@@ -7,7 +7,7 @@ import pytest
 import reference as ref
 from conftest import assert_matches_golden, asset, render_job, run_cli
 
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 
 PRECISE = ["hdr_format=rgba32f", "gbuffer.normal_format=rgba32f"]  # position: the depth buffer (default)
 AOVS = ["P", "N", "albedo", "roughness", "metallic", "occlusion", "emissive", "material"]

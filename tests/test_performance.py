@@ -9,7 +9,7 @@ import tracemalloc
 import numpy as np
 
 from rgraph.gl.context import live_object_count
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 from rgraph.studies.bench import run_bench
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from conftest import run_cli
 
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 from rgraph.studies.bench import run_bench
 
 

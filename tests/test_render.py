@@ -9,7 +9,7 @@ from conftest import assert_matches_golden, asset, render_job, run_cli
 
 from rgraph.gl.context import live_object_count
 from rgraph.images.exr import read_exr
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 
 SIZE = (320, 180)
 

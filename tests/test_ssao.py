@@ -7,7 +7,7 @@ import pytest
 from conftest import assert_matches_golden, render_job, run_cli
 from conftest import world_positions as world
 
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 from rgraph.studies.oracle import AO_AOVS, ao_oracle
 
 PRECISE = ["gbuffer.normal_format=rgba32f"]

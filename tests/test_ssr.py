@@ -7,7 +7,7 @@ import pytest
 import reference as ref
 from conftest import assert_matches_golden, render_job, run_cli
 
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 from rgraph.scene.data import view_matrix
 from rgraph.studies.oracle import REFLECTION_AOVS, reflection_oracle
 

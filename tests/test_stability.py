@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import reference as ref
 
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 
 ALL = ["P", "Z", "N", "albedo", "roughness", "metallic", "occlusion", "emissive", "material"]
 PRECISE = ["hdr_format=rgba32f", "gbuffer.normal_format=rgba32f"]  # position: the depth buffer (default)

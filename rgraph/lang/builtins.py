@@ -1,19 +1,34 @@
-"""Where the built-in pipelines, shaders and scenes live, and how paths are shown in messages."""
+"""Where the built-in pipelines, shaders, scenes and studies live, and how paths are shown in messages.
+
+In a source checkout they are the repository's top-level ``pipelines/``, ``shaders/``, ``scenes/`` and
+``benchmarks/studies/``; an installed wheel carries the same files as package data under
+``rgraph/builtin/`` (see ``pyproject.toml``). Either way the names resolve the same.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "find_builtin", "display_path"]
+__all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "find_builtin",
+           "display_path"]
 
-ROOT = Path(__file__).resolve().parents[2]
-BUILTIN_PIPELINES = ROOT / "pipelines"
-BUILTIN_SHADERS = ROOT / "shaders"
-BUILTIN_SCENES = ROOT / "scenes"
+_PACKAGE = Path(__file__).resolve().parents[1]
+
+
+def _builtin_dirs() -> tuple[Path, Path, Path, Path]:
+    packaged = _PACKAGE / "builtin"
+    if (packaged / "pipelines").is_dir():  # an installed wheel
+        return packaged / "pipelines", packaged / "shaders", packaged / "scenes", packaged / "studies"
+    root = _PACKAGE.parent  # a source checkout (or an editable install of one)
+    return root / "pipelines", root / "shaders", root / "scenes", root / "benchmarks" / "studies"
+
+
+BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES = _builtin_dirs()
+BUILTIN_ROOT = BUILTIN_PIPELINES.parent
 
 
 def find_builtin(name: str, folder: Path) -> Path | None:
-    """``name`` as given, or ``folder/name[.yaml]`` for built-in pipelines and scenes."""
+    """``name`` as given, or ``folder/name[.yaml]`` for built-in pipelines, scenes and studies."""
     p = Path(name)
     if p.is_file():
         return p

@@ -10,17 +10,20 @@ occluder runs no pass for it.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
+from pydantic import BaseModel
 
 from ..core.contract import TEXTURE_SLOTS
 from ..core.errors import Loc, PipelineError, SceneError
 from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
 from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
-from ..lang.yaml_tree import YMap, load_yaml, locate
+from ..lang.yaml_tree import YMap, load_yaml, locate, parse_yaml
 from .data import LightData, MaterialData, MeshData, ObjectData, SceneData
 from .meshes import check_mesh, load_mesh_file, load_texture
 from .model import Grid, SceneFile
@@ -84,17 +87,26 @@ def _grid_offsets(g: Grid | None) -> list[tuple[np.ndarray, dict[str, Any]]]:
     return out
 
 
-def load_scene(path: str | Path) -> SceneData:
-    """Read, validate and build a scene (``path`` or a built-in scene name)."""
-    p = find_builtin(str(path), BUILTIN_SCENES)
+def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: str | Path | None = None,
+               name: str = "<scene>") -> SceneData:
+    """Read, validate and build a scene: a file, a built-in scene's name, or the scene itself as a mapping
+    or a :class:`~rgraph.scene.model.SceneFile` (mesh and texture paths then resolve against ``base_dir``,
+    the working directory by default, and messages locate values in its YAML form, named ``name``)."""
+    if isinstance(source, (Mapping, BaseModel)):
+        data = source.model_dump(mode="json", exclude_unset=True) if isinstance(source, BaseModel) else dict(source)
+        return _build(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), name, Path(base_dir or Path.cwd()))
+    p = find_builtin(str(source), BUILTIN_SCENES)
     if p is None:
-        raise SceneError.at(Loc(str(path)), "no such scene file (nor a built-in scene of that name)", "io")
+        raise SceneError.at(Loc(str(source)), "no such scene file (nor a built-in scene of that name)", "io")
     disp = display_path(p)
-    tree = load_yaml(p, disp)
+    return _build(load_yaml(p, disp), disp, p.parent)
+
+
+def _build(tree: Any, disp: str, base: Path) -> SceneData:
     if not isinstance(tree, YMap):
         raise SceneError.at(getattr(tree, "loc", Loc(disp, 1, 1)), "a scene file must be a mapping", "wrong-type")
     sf: SceneFile = validate_tree(SceneFile, tree, disp, SceneError)
-    b = _Builder(sf, tree, p.parent)
+    b = _Builder(sf, tree, base)
     for oi, obj in enumerate(sf.objects):
         b.add_object(oi, obj)
     for o in b.objects:

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from ..render import prepare
+from ..renderer import Frame, Renderer, RenderJob
 
 __all__ = ["run_bench", "bench_table", "stats"]
 
@@ -21,42 +21,30 @@ def stats(values: np.ndarray) -> dict[str, float]:
 
 
 def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str] = (), frames: int = 50,
-              warmup: int = 5, job: Any = None, capture: bool = False, warmup_seconds: float = 0.0) -> dict[str, Any]:
+              warmup: int = 5, job: RenderJob | None = None, capture: bool = False, warmup_seconds: float = 0.0,
+              renderer: Renderer | None = None) -> dict[str, Any]:
     """Run ``warmup`` + ``frames`` frames; every array is allocated before the first timed frame.
 
     Warm-up lasts ``warmup`` frames and at least ``warmup_seconds``: a GPU that sat idle (while a
     reference was ray traced on the CPU, say) clocks down, and a few millisecond-frames are not enough
     to bring it back — the first tradeoff runs measured doubled frame times in some rows for that.
-    With ``capture`` the last frame's images come back too (under ``"outputs"``), from the same run.
+    With ``capture`` the last frame comes back too (under ``"outputs"``, a :class:`~rgraph.Frame`), from
+    the same run. A ``renderer`` keeps its executor for the next run; without one everything is released.
     """
     from ..gl.context import gl_context
 
-    job = job or prepare(pipeline, scene, size, overrides)
-    ctx = gl_context()
-    with job.executor() as ex:
+    r = renderer or Renderer(size)
+    try:
+        job = job or r.prepare(pipeline, scene, size=size, set=list(overrides))
+        ex = r.executor(job)
         names = ex.pass_names
-        n = len(names)
-        gpu = np.zeros((frames, n))
-        samples = np.zeros((frames, n))
-        cpu = np.zeros(frames)
-        wall = np.zeros(frames)
-        started, done = time.perf_counter(), 0
-        # at least one: a context's first frame compiles, and its first timer query may read nothing
-        while done < max(warmup, 1) or time.perf_counter() - started < warmup_seconds:
-            ex.run_frame()
-            ex.timings_into(gpu[0])
-            done += 1
-        for f in range(frames):
-            t0 = time.perf_counter()
-            ex.run_frame()
-            t1 = time.perf_counter()
-            ex.timings_into(gpu[f], samples[f])  # waits for the GPU
-            t2 = time.perf_counter()
-            cpu[f] = (t1 - t0) * 1e3
-            wall[f] = (t2 - t0) * 1e3
-        ex.check()
+        gpu, samples, cpu, wall, done = _time_frames(ex, len(names), frames, warmup, warmup_seconds)
         covered = _covered_pixels(ex)
-        outputs = ex.outputs() if capture else None
+        outputs = Frame(ex.outputs(), job, ex.timings()) if capture else None
+    finally:
+        if renderer is None:
+            r.close()
+    ctx = gl_context()
     plan = job.plan
     passes = _pass_entries(plan, names, gpu, samples, covered)
     frame_gpu = gpu.sum(axis=1)
@@ -74,6 +62,31 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         "warmup_frames": done,
         **({"outputs": outputs} if capture else {}),
     }
+
+
+def _time_frames(ex: Any, n: int, frames: int, warmup: int,
+                 warmup_seconds: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]:
+    """(GPU ms per frame and pass, samples per frame and pass, CPU ms, wall ms per frame, warm-up frames)."""
+    gpu = np.zeros((frames, n))
+    samples = np.zeros((frames, n))
+    cpu = np.zeros(frames)
+    wall = np.zeros(frames)
+    started, done = time.perf_counter(), 0
+    # at least one: a context's first frame compiles, and its first timer query may read nothing
+    while done < max(warmup, 1) or time.perf_counter() - started < warmup_seconds:
+        ex.run_frame()
+        ex.timings_into(gpu[0])
+        done += 1
+    for f in range(frames):
+        t0 = time.perf_counter()
+        ex.run_frame()
+        t1 = time.perf_counter()
+        ex.timings_into(gpu[f], samples[f])  # waits for the GPU
+        t2 = time.perf_counter()
+        cpu[f] = (t1 - t0) * 1e3
+        wall[f] = (t2 - t0) * 1e3
+    ex.check()
+    return gpu, samples, cpu, wall, done
 
 
 def _pass_entries(plan: Any, names: list[str], gpu: np.ndarray, samples: np.ndarray,

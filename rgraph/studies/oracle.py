@@ -15,7 +15,7 @@ import numpy as np
 from ..compiler.generators import generate
 from ..core.errors import Loc, UsageError
 from ..gl.executor import FrameOutputs
-from ..render import RenderJob
+from ..renderer import Frame, RenderJob
 from .raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
 
 __all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats"]
@@ -49,7 +49,7 @@ def _need(job: RenderJob, names: list[str]) -> None:
         raise UsageError.at(Loc(job.plan.path), f"the AO oracle needs {', '.join(missing)} (an SSAO pipeline)", "not-ssao")
 
 
-def ao_oracle(job: RenderJob, out: FrameOutputs) -> dict[str, Any]:
+def ao_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, Any]:
     """Ray-traced AO of the pipeline's own kernel and noise, and the render's error against it."""
     _need(job, ["ssao_kernel", "ssao_noise", "ssao.radius", "ssao.blur_size"])
     plan = job.plan
@@ -77,7 +77,7 @@ def ao_oracle(job: RenderJob, out: FrameOutputs) -> dict[str, Any]:
     return res
 
 
-def reflection_oracle(job: RenderJob, out: FrameOutputs) -> dict[str, Any]:
+def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, Any]:
     """Ray-traced mirror reflections of every reflective pixel, shaded in float64, against SSR's.
 
     The reference is what SSR approximates: one bounce along R = reflect(V, N) from the G-buffer

@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from ..core.errors import ExecutionError, Loc
+from ..core.extras import require
 from ..scene.data import SceneData, view_matrix
 
 __all__ = ["RayScene", "ssao_reference", "box_blur", "noise_at_pixels"]
@@ -21,12 +21,8 @@ class RayScene:
     """All scene triangles in one Embree scene, queried with view-space rays."""
 
     def __init__(self, scene: SceneData) -> None:
-        try:
-            from embreex import rtcore_scene as rtcs
-            from embreex.mesh_construction import TriangleMesh
-        except ImportError:
-            raise ExecutionError.at(Loc("embreex"), "ray-traced references need embreex (pip install embreex)",
-                                    "missing-dependency") from None
+        rtcs = require("embreex.rtcore_scene", "ray-traced references", "raytrace")
+        TriangleMesh = require("embreex.mesh_construction", "ray-traced references", "raytrace").TriangleMesh
         tris = []
         owner = []
         for oi, o in enumerate(scene.objects):

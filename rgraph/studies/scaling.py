@@ -8,6 +8,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from ..core.extras import require
 from .bench import run_bench
 
 __all__ = ["run_scaling", "SIZES", "SAMPLES", "OBJECTS"]
@@ -71,7 +72,7 @@ def run_scaling(pipeline: str = "full", scene: str = "default", frames: int = 30
 
 
 def write_scaling(result: dict[str, Any], out_dir: str) -> None:
-    import matplotlib
+    matplotlib = require("matplotlib", "rgraph bench --scaling (its plot)", "plots")
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -31,10 +31,12 @@ import numpy as np
 from pydantic import Field
 
 from ..core.errors import Loc, UsageError
+from ..core.extras import require
 from ..lang.builtins import display_path
 from ..lang.model import Strict
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import load_yaml
+from ..renderer import Renderer
 
 __all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front"]
 
@@ -62,13 +64,10 @@ class Study(Strict):
 
 
 def load_study(path: str) -> Study:
-    p = Path(path)
-    if not p.is_file():
-        from ..lang.builtins import ROOT
+    """A study file, or a built-in study by name (``ssr_steps``)."""
+    from ..lang.builtins import BUILTIN_STUDIES, find_builtin
 
-        cand = ROOT / "benchmarks" / "studies" / f"{path}.yaml"
-        if cand.is_file():
-            p = cand
+    p = find_builtin(path, BUILTIN_STUDIES) or Path(path)
     return validate_tree(Study, load_yaml(p, display_path(p)), display_path(p))
 
 
@@ -90,13 +89,13 @@ def _configs(study: Study) -> list[dict[str, Any]]:
     return [dict(zip(names, combo)) for combo in itertools.product(*(study.sweeps[n] for n in names))]
 
 
-def _render(pipeline: str, scene: Any, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str],
+def _render(r: Renderer, pipeline: str, scene: Any, overrides: Sequence[str], aovs: Sequence[str],
             frames: int, warmup: int, warmup_seconds: float) -> dict[str, Any]:
-    from ..render import prepare
     from .bench import run_bench
 
-    job = prepare(pipeline, scene, size, overrides, list(aovs))
-    res = run_bench(pipeline, "", size, overrides, frames, warmup, job=job, capture=True, warmup_seconds=warmup_seconds)
+    job = r.prepare(pipeline, scene, set=list(overrides), aovs=list(aovs))
+    res = run_bench(pipeline, "", job.plan.size, overrides, frames, warmup, job=job, capture=True,
+                    warmup_seconds=warmup_seconds, renderer=r)
     res["job"] = job
     return res
 
@@ -146,11 +145,9 @@ def _brdf_truth(job: Any, out: Any) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
-    try:
-        import flip_evaluator as flip
-    except ImportError:
-        return None
     from ..images.display import tonemap
+
+    flip = require("flip_evaluator", "rgraph tradeoff (FLIP)")
 
     a = tonemap(ref_rgb).astype(np.float32) / 255.0
     b = tonemap(test_rgb).astype(np.float32) / 255.0
@@ -164,19 +161,27 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
     from ..core.sizes import parse_size
     from ..scene.load import load_scene
 
-    for r in study.references:
-        if r not in REFERENCES:
-            raise UsageError.at(Loc("--reference", 1, 1), f"unknown reference {r!r}; known: {', '.join(REFERENCES)}", "bad-reference")
+    for ref in study.references:
+        if ref not in REFERENCES:
+            raise UsageError.at(Loc("--reference", 1, 1), f"unknown reference {ref!r}; known: {', '.join(REFERENCES)}",
+                                "bad-reference")
+    _require_extras(study)
     wh = size or parse_size(study.size)
     frames = frames or study.frames
     scene = load_scene(study.scene)
+    with Renderer(wh) as r:
+        return _sweep(r, study, scene, out_dir, progress, wh, frames)
+
+
+def _sweep(r: Renderer, study: Study, scene: Any, out_dir: str, progress: Callable[[str, int, int], None] | None,
+           wh: tuple[int, int], frames: int) -> dict[str, Any]:
     configs = _configs(study)
     total = len(configs) + 1
     if progress:
         progress("reference", 0, total)
     # the oracles want a precise G-buffer; the 'config' reference is the user's high-quality setting as given
     precise = [] if study.references == ["config"] else PRECISE
-    ref_run = _render(study.pipeline, scene, wh, [*study.set, *precise, *study.reference_set],
+    ref_run = _render(r, study.pipeline, scene, [*study.set, *precise, *study.reference_set],
                       _aovs_for(study, study.pipeline), 1, 0, 0.0)
     refs = _references(study, ref_run["job"], ref_run["outputs"], np.random.default_rng(2024))
     rows: list[dict[str, Any]] = []
@@ -187,16 +192,24 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
             progress(label, i + 1, total)
         pipe = str(cfg.get("pipeline", study.pipeline))
         overrides = [*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline")]
-        run = _render(pipe, scene, wh, overrides, _aovs_for(study, pipe), frames, study.warmup, study.warmup_seconds)
+        run = _render(r, pipe, scene, overrides, _aovs_for(study, pipe), frames, study.warmup, study.warmup_seconds)
         rows.append(_row(study, cfg, label, pipe, run, refs))
         images.append((label, _preview(study, run["outputs"])))
     result = {"study": study.model_dump(), "size": list(wh), "frames": frames, "rows": rows,
               "device": ref_run["device"], "date": ref_run["date"]}
     for kind in refs:
-        front = pareto_front([r["effect_gpu_ms"] for r in rows], [r["errors"][kind]["mae"] for r in rows])
+        front = pareto_front([row["effect_gpu_ms"] for row in rows], [row["errors"][kind]["mae"] for row in rows])
         result.setdefault("pareto", {})[kind] = [rows[i]["label"] for i in front]
     _write(result, out_dir, images, _preview(study, ref_run["outputs"], reference=True), refs)
     return result
+
+
+def _require_extras(study: Study) -> None:
+    """Fail before the first render, in one line, when the tradeoff extra is not installed."""
+    require("matplotlib", "rgraph tradeoff", "tradeoff")
+    require("flip_evaluator", "rgraph tradeoff", "tradeoff")
+    if any(r.startswith("oracle") for r in study.references):
+        require("embreex", "rgraph tradeoff's ray-traced references", "tradeoff")
 
 
 def _aovs_for(study: Study, pipeline: str) -> list[str]:
@@ -319,7 +332,7 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
 
 
 def _plot(result: dict[str, Any], kinds: list[str], path: Path) -> None:
-    import matplotlib
+    matplotlib = require("matplotlib", "rgraph tradeoff (its plot)", "tradeoff")
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

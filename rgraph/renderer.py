@@ -1,0 +1,271 @@
+"""The Python API of rendering: a :class:`Renderer` that reuses one GL context (and its compiled plans,
+loaded scenes and executors) across many renders, and the :class:`Frame` each render returns.
+
+The command line's ``render``, ``bench``, ``oracle`` and ``tradeoff`` go through here too: one path.
+
+    import rgraph
+    with rgraph.Renderer(size=(640, 360)) as r:
+        frame = r.render("ssao", "corner", set={"ssao.samples": 32}, aovs=["ao", "N"])
+        frame["ao"].mean(), frame.gpu_ms, frame.plan.culled
+        frame.save_exr("corner.exr")
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from collections import OrderedDict
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Literal
+
+import numpy as np
+from pydantic import BaseModel
+
+from .compiler.compile import compile_plan
+from .compiler.plan import Plan
+from .core.errors import Loc, UsageError
+from .core.sizes import MAX_TEXTURE_SIZE
+from .lang.loader import LoadedPipeline, load_pipeline
+from .scene.data import SceneData
+from .scene.load import load_scene
+
+if TYPE_CHECKING:
+    from .gl.executor import Executor, FrameOutputs
+    from .gl.timers import PassTiming
+
+__all__ = ["Renderer", "Frame", "RenderJob", "prepare", "overrides_of"]
+
+PipelineSource = str | Path | Mapping[str, Any] | BaseModel | LoadedPipeline
+SceneSource = str | Path | Mapping[str, Any] | BaseModel | SceneData
+Settings = Mapping[str, Any] | Sequence[str] | None
+AOVs = Sequence[str] | Literal["all"]
+
+
+@dataclass(frozen=True)
+class RenderJob:
+    """A pipeline compiled for one scene and size: ready for an executor."""
+
+    pipeline: LoadedPipeline
+    scene: SceneData
+    plan: Plan
+
+    def executor(self) -> Executor:
+        """A GL executor for this job (GL is imported only here, so planning never loads it)."""
+        from .gl.executor import Executor
+
+        return Executor(self.plan, self.scene, self.pipeline)
+
+
+def prepare(pipeline: str | LoadedPipeline, scene: str | SceneData, size: tuple[int, int],
+            overrides: Sequence[str] = (), aovs: AOVs = ()) -> RenderJob:
+    """Load and compile without a :class:`Renderer` (nothing cached)."""
+    lp = pipeline if isinstance(pipeline, LoadedPipeline) else load_pipeline(pipeline)
+    sd = scene if isinstance(scene, SceneData) else load_scene(scene)
+    return RenderJob(lp, sd, compile_plan(lp, overrides=overrides, features=sd.features(), size=size, aovs=aovs))
+
+
+def overrides_of(settings: Settings) -> list[str]:
+    """``{"ssao.samples": 32, "ssao.enabled": True}`` (or ``["ssao.samples=32"]``) as ``--set`` strings."""
+    if settings is None:
+        return []
+    if isinstance(settings, Mapping):
+        return [f"{k}={_set_value(v)}" for k, v in settings.items()]
+    if isinstance(settings, str):
+        return [settings]
+    return list(settings)
+
+
+def _set_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_set_value(x) for x in v) + "]"
+    return str(v)
+
+
+class Frame(Mapping[str, np.ndarray]):
+    """One rendered frame: a mapping from image names (``"color"`` and each AOV) to float32 arrays of shape
+    (height, width, channels), row 0 at the top; with the plan that made it and its per-pass GPU times."""
+
+    def __init__(self, outputs: FrameOutputs, job: RenderJob, timings: list[PassTiming]) -> None:
+        self.color = outputs.color
+        self.aovs = outputs.aovs  # name -> (channel names, array): what the EXR writer takes
+        self.plan = job.plan
+        self.scene = job.scene
+        self.timings = timings
+        self._images = {"color": outputs.color, **{k: v[1] for k, v in outputs.aovs.items()}}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self._images[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._images)
+
+    def __len__(self) -> int:
+        return len(self._images)
+
+    def channels(self, name: str) -> list[str]:
+        """The EXR channel names of an image (``R,G,B,A`` for ``color``, ``N.X`` ... for an AOV)."""
+        if name == "color":
+            return ["R", "G", "B", "A"]
+        chans, _ = self.aovs[name]
+        return [f"{name}.{c}" if c else name for c in chans]
+
+    @property
+    def gpu_ms(self) -> float:
+        """GPU time of the frame (the sum of its passes' timer queries; NaN where a timer had no result)."""
+        return float(sum(t.gpu_ms for t in self.timings))
+
+    @property
+    def metadata(self) -> dict[str, str]:
+        w, h = self.plan.size
+        return {"pipeline": self.plan.path, "scene": self.scene.path, "size": f"{w}x{h}",
+                "params": json.dumps(self.plan.params, sort_keys=True)}
+
+    def save_exr(self, path: str | Path) -> list[str]:
+        """Write the EXR ``rgraph render`` writes (float32; R,G,B,A then the AOVs); returns its channel names."""
+        from .images.exr import write_exr
+
+        return write_exr(path, self.color, self.aovs, self.metadata)
+
+    def preview(self, *, exposure: float = 0.0, sheet: bool = False) -> np.ndarray:
+        """The tonemapped sRGB image (uint8), or with ``sheet`` a labelled contact sheet of every image."""
+        from .images.display import contact_sheet, tonemap
+
+        if sheet:
+            return contact_sheet(self.color, self.aovs, f"{self.plan.name} / {Path(self.scene.path).stem}")
+        return tonemap(self.color[..., :3], exposure)
+
+    def png(self, path: str | Path | None = None, *, exposure: float = 0.0, sheet: bool = False) -> bytes:
+        """The preview as PNG bytes; also written to ``path`` when given."""
+        from PIL import Image
+
+        img = self.preview(exposure=exposure, sheet=sheet)
+        if path is not None:
+            from .images.display import write_png
+
+            write_png(path, img)
+        buf = io.BytesIO()
+        Image.fromarray(img).save(buf, format="PNG")
+        return buf.getvalue()
+
+    def _repr_png_(self) -> bytes:  # Jupyter shows a Frame as its preview
+        return self.png()
+
+    def __repr__(self) -> str:
+        h, w = self.color.shape[:2]
+        return f"<rgraph.Frame {self.plan.name} {w}x{h}: {', '.join(self)}>"
+
+
+class Renderer:
+    """Renders many frames in one process: plans, scenes and executors are cached and reused, and every GL
+    object is released by :meth:`close` (or leaving the ``with`` block)."""
+
+    def __init__(self, size: tuple[int, int] = (1280, 720), *, max_executors: int = 4) -> None:
+        self.size = _check_size(size)
+        self.max_executors = max(1, max_executors)
+        self._pipelines: dict[str, LoadedPipeline] = {}
+        self._scenes: dict[str, SceneData] = {}
+        self._executors: OrderedDict[tuple[Any, ...], tuple[RenderJob, Executor]] = OrderedDict()
+
+    # -------------------------------------------------------------- loading
+
+    def pipeline(self, source: PipelineSource, *, base_dir: str | Path | None = None) -> LoadedPipeline:
+        """A pipeline from a file, a built-in name, a mapping or a model (files and names are cached)."""
+        if isinstance(source, LoadedPipeline):
+            return source
+        if isinstance(source, (Mapping, BaseModel)):
+            return load_pipeline(source, base_dir=base_dir)  # type: ignore[arg-type]
+        key = str(source)
+        if key not in self._pipelines:
+            self._pipelines[key] = load_pipeline(source)
+        return self._pipelines[key]
+
+    def scene(self, source: SceneSource, *, base_dir: str | Path | None = None) -> SceneData:
+        """A scene from a file, a built-in name, a mapping or a model (files and names are cached)."""
+        if isinstance(source, SceneData):
+            return source
+        if isinstance(source, (Mapping, BaseModel)):
+            return load_scene(source, base_dir=base_dir)
+        key = str(source)
+        if key not in self._scenes:
+            self._scenes[key] = load_scene(source)
+        return self._scenes[key]
+
+    def prepare(self, pipeline: PipelineSource, scene: SceneSource, *, size: tuple[int, int] | None = None,
+                set: Settings = None, aovs: AOVs = ()) -> RenderJob:
+        """Load and compile: the job a render runs (its ``plan`` says what will run and why)."""
+        lp, sd = self.pipeline(pipeline), self.scene(scene)
+        plan = compile_plan(lp, overrides=overrides_of(set), features=sd.features(), size=_check_size(size or self.size),
+                            aovs=aovs)
+        return RenderJob(lp, sd, plan)
+
+    def plan(self, pipeline: PipelineSource, scene: SceneSource | None = None, *, size: tuple[int, int] | None = None,
+             set: Settings = None, aovs: AOVs = ()) -> Plan:
+        """The compiled plan, for a scene or (``scene=None``) for any scene."""
+        if scene is not None:
+            return self.prepare(pipeline, scene, size=size, set=set, aovs=aovs).plan
+        return compile_plan(self.pipeline(pipeline), overrides=overrides_of(set), size=_check_size(size or self.size),
+                            aovs=aovs)
+
+    # -------------------------------------------------------------- running
+
+    def executor(self, job: RenderJob) -> Executor:
+        """The executor of ``job``, reused while it stays among the ``max_executors`` most recently used."""
+        key = _job_key(job)
+        if key in self._executors:
+            self._executors.move_to_end(key)
+            return self._executors[key][1]
+        ex = job.executor()
+        self._executors[key] = (job, ex)
+        while len(self._executors) > self.max_executors:
+            _, (_, old) = self._executors.popitem(last=False)
+            old.close()
+        return ex
+
+    def run(self, job: RenderJob, *, frames: int = 1) -> Frame:
+        """Run ``frames`` frames of a prepared job and read the last one back."""
+        if frames < 1:
+            raise UsageError.at(Loc("frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
+        ex = self.executor(job)
+        for _ in range(frames):
+            ex.run_frame()
+        timings = ex.timings()
+        ex.check()
+        return Frame(ex.outputs(), job, timings)
+
+    def render(self, pipeline: PipelineSource, scene: SceneSource, *, size: tuple[int, int] | None = None,
+               set: Settings = None, aovs: AOVs = (), frames: int = 1) -> Frame:
+        """Render ``scene`` with ``pipeline``: the final image as ``frame["color"]`` plus each requested AOV."""
+        return self.run(self.prepare(pipeline, scene, size=size, set=set, aovs=aovs), frames=frames)
+
+    def close(self) -> None:
+        """Release every executor (and so every GL object) this renderer made."""
+        while self._executors:
+            _, (_, ex) = self._executors.popitem()
+            ex.close()
+
+    def __enter__(self) -> Renderer:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _check_size(size: tuple[int, int]) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in size)
+    except (TypeError, ValueError):
+        raise UsageError.at(Loc("size", 1, 1), f"size must be (width, height), got {size!r}", "bad-size") from None
+    if not (1 <= w <= MAX_TEXTURE_SIZE and 1 <= h <= MAX_TEXTURE_SIZE):
+        raise UsageError.at(Loc("size", 1, 1), f"size {w}x{h} is outside 1..{MAX_TEXTURE_SIZE} per side", "bad-size")
+    return w, h
+
+
+def _job_key(job: RenderJob) -> tuple[Any, ...]:
+    """Jobs with the same pipeline, scene and compiled plan can share an executor."""
+    p = job.plan
+    return (id(job.pipeline), id(job.scene), p.size, json.dumps(p.params, sort_keys=True, default=str),
+            tuple(a.name for a in p.aovs))
