@@ -25,7 +25,10 @@ if TYPE_CHECKING:
         UsageError,
         YAMLError,
     )
+    from .images.compare import CompareResult, Tolerance, compare_images
+    from .images.exr import read_exr
     from .lang.loader import LoadedPipeline, load_pipeline
+    from .renderer import Frame, Renderer, RenderJob
     from .scene.data import Features, SceneData
     from .scene.load import load_scene
 
@@ -34,6 +37,9 @@ _EXPORTS: dict[str, str] = {
     "compile_plan": "compiler.compile", "lint_file": "compiler.compile", "Plan": "compiler.plan",
     "load_pipeline": "lang.loader", "LoadedPipeline": "lang.loader",
     "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data",
+    "Renderer": "renderer", "Frame": "renderer", "RenderJob": "renderer",
+    "compare_images": "images.compare", "Tolerance": "images.compare", "CompareResult": "images.compare",
+    "read_exr": "images.exr",
     **{name: "core.errors" for name in ("Diagnostic", "Loc", "RGraphError", "YAMLError", "PipelineError", "SceneError",
                                         "ShaderError", "ExecutionError", "ImageError", "UsageError")},
 }

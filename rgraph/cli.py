@@ -206,26 +206,21 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
 @click.option("--max-mean", type=float, default=None, help="largest allowed mean absolute error")
 @click.option("--max-abs", type=float, default=None, help="largest allowed absolute error of any value")
 @click.option("--max-fail-ratio", type=float, default=None, help="largest allowed fraction of pixels over --fail-threshold")
+# with none of the three, the comparison is strict: any value off by more than 1e-6 fails
 @click.option("--fail-threshold", type=float, default=1e-2, show_default=True, help="per-value error that counts a pixel as failed")
 @click.option("--diff", "diff", default=None, help="write |A-B| as .exr (same channels) or a .png heat map")
 @guarded
 def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_abs: float | None,
             max_fail_ratio: float | None, fail_threshold: float, diff: str | None) -> None:
-    """Compare two EXRs with tolerances. Exit 0 within them, 1 outside, 2 on bad input."""
-    from .images.compare import compare_images
+    """Compare two EXRs. With no tolerance any value differing by more than 1e-6 fails (as idiff);
+    --max-mean, --max-abs and --max-fail-ratio loosen it. Exit 0 within, 1 outside, 2 on bad input."""
+    from .images.compare import Tolerance, compare_images
 
+    tol = Tolerance(max_mean, max_abs, max_fail_ratio, fail_threshold)
     chans = [c.strip() for c in channels.split(",") if c.strip()] if channels else None
     res = compare_images(a, b, chans, fail_threshold, diff)
     click.echo(res.summary())
-    problems = []
-    if res.nonfinite:
-        problems.append(f"{res.nonfinite} non-finite values")
-    if max_mean is not None and res.mean > max_mean:
-        problems.append(f"mean error {res.mean:.6g} > {max_mean:g}")
-    if max_abs is not None and res.max > max_abs:
-        problems.append(f"max error {res.max:.6g} > {max_abs:g}")
-    if max_fail_ratio is not None and res.fail_ratio > max_fail_ratio:
-        problems.append(f"fail ratio {res.fail_ratio:.4%} > {max_fail_ratio:.4%}")
+    problems = res.problems(tol)
     if problems:
         click.echo(f"{b}: error: outside tolerance: {'; '.join(problems)} [compare]", err=True)
         sys.exit(1)

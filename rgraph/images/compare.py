@@ -12,7 +12,31 @@ from ..core.errors import ImageError, Loc
 from .display import write_png
 from .exr import write_channels
 
-__all__ = ["compare_images", "CompareResult"]
+__all__ = ["compare_images", "CompareResult", "Tolerance", "STRICT_MAX_ABS"]
+
+STRICT_MAX_ABS = 1e-6  # with no tolerance given, any value differing by more fails (as OpenImageIO's idiff)
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """What a comparison allows. With none of ``max_mean``, ``max_abs`` and ``max_fail_ratio`` given it is
+    strict: every value within :data:`STRICT_MAX_ABS` and the same channels in both images."""
+
+    max_mean: float | None = None
+    max_abs: float | None = None
+    max_fail_ratio: float | None = None
+    fail_threshold: float = 1e-2
+
+    def __post_init__(self) -> None:
+        for name in ("max_mean", "max_abs", "max_fail_ratio", "fail_threshold"):
+            v = getattr(self, name)
+            if v is not None and not (isinstance(v, (int, float)) and np.isfinite(v) and v >= 0):
+                flag = "--" + name.replace("_", "-")
+                raise ImageError.at(Loc(flag, 1, 1), f"{flag} must be a finite number >= 0, got {v!r}", "bad-tolerance")
+
+    @property
+    def strict(self) -> bool:
+        return self.max_mean is None and self.max_abs is None and self.max_fail_ratio is None
 
 
 @dataclass
@@ -27,12 +51,39 @@ class CompareResult:
     nonfinite: int
     width: int
     height: int
+    only_a: list[str]  # channels only the first image has (not compared)
+    only_b: list[str]
+
+    def problems(self, tol: Tolerance) -> list[str]:
+        """Why the images are outside ``tol`` (empty when within), each naming the tolerance that failed."""
+        out = []
+        if self.nonfinite:
+            out.append(f"{self.nonfinite} non-finite values")
+        if tol.strict:
+            if self.max > STRICT_MAX_ABS:
+                out.append(f"max error {self.max:.6g} > {STRICT_MAX_ABS:g} (the default, strict tolerance; loosen it "
+                           "with --max-abs, --max-mean or --max-fail-ratio)")
+            if self.only_a or self.only_b:
+                out.append("the images have different channels")
+            return out
+        if tol.max_mean is not None and self.mean > tol.max_mean:
+            out.append(f"mean error {self.mean:.6g} > --max-mean {tol.max_mean:g}")
+        if tol.max_abs is not None and self.max > tol.max_abs:
+            out.append(f"max error {self.max:.6g} > --max-abs {tol.max_abs:g}")
+        if tol.max_fail_ratio is not None and self.fail_ratio > tol.max_fail_ratio:
+            out.append(f"fail ratio {self.fail_ratio:.4%} > --max-fail-ratio {tol.max_fail_ratio:.4%} "
+                       f"(pixels off by more than {tol.fail_threshold:g})")
+        return out
 
     def summary(self) -> str:
         x, y = self.max_pixel
-        return (f"channels {','.join(self.channels)}: mean {self.mean:.6g}, rms {self.rms:.6g}, "
+        text = (f"channels {','.join(self.channels)}: mean {self.mean:.6g}, rms {self.rms:.6g}, "
                 f"max {self.max:.6g} at pixel ({x}, {y}) channel {self.max_channel}, "
                 f"fail ratio {self.fail_ratio:.4%}" + (f", {self.nonfinite} non-finite values" if self.nonfinite else ""))
+        if self.only_a or self.only_b:
+            text += (f"; not compared: only in the first {','.join(self.only_a) or '-'}, "
+                     f"only in the second {','.join(self.only_b) or '-'}")
+        return text
 
 
 def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = None, fail_threshold: float = 1e-2,
@@ -54,7 +105,10 @@ def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = No
     if (sa.width, sa.height) != (sb.width, sb.height):
         raise ImageError.at(Loc(b_path), f"size {sb.width}x{sb.height} does not match {a_path} ({sa.width}x{sa.height})", "size-mismatch")
     names_a, names_b = list(sa.channelnames), list(sb.channelnames)
-    chans = list(channels) if channels else names_a
+    chans = list(channels) if channels else [c for c in names_a if c in names_b]
+    if not chans:
+        raise ImageError.at(Loc(b_path), f"no channel in common with {a_path} ({', '.join(names_a)} vs {', '.join(names_b)})",
+                            "missing-channel")
     for name, names, path in ((c, n, p) for c in chans for n, p in ((names_a, a_path), (names_b, b_path))):
         if name not in names:
             raise ImageError.at(Loc(path), f"no channel {name!r} (it has {', '.join(names)})", "missing-channel")
@@ -72,6 +126,8 @@ def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = No
         channels=chans, mean=float(res.meanerror), rms=float(res.rms_error), max=float(res.maxerror),
         max_pixel=(int(res.maxx), int(res.maxy)), max_channel=chans[mc], fail_ratio=float(res.nfail) / max(npx, 1),
         nonfinite=nonfinite, width=sa.width, height=sa.height,
+        only_a=[] if channels else [c for c in names_a if c not in names_b],
+        only_b=[] if channels else [c for c in names_b if c not in names_a],
     )
     if diff_path:
         d = np.where(np.isfinite(diff), diff, 0.0).astype(np.float32)

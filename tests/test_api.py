@@ -1,0 +1,145 @@
+"""The public Python API: the README's example runs, one Renderer serves many renders without leaking GL
+objects, its images equal the CLI's, and `compare` is strict unless told otherwise."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from conftest import ROOT, run_cli
+
+import rgraph
+from rgraph.gl.context import live_object_count
+
+
+def _readme_block(name: str) -> str:
+    text = (ROOT / "README.md").read_text()
+    m = re.search(rf"<!-- readme-example: {name}\b.*?-->\n```python\n(.*?)```", text, re.S)
+    assert m, f"README has no example block {name!r}"
+    return m.group(1)
+
+
+def test_readme_api_example_runs(tmp_path) -> None:
+    # in its own process and folder, as a user would run it
+    script = tmp_path / "example.py"
+    script.write_text(_readme_block("api"))
+    res = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.splitlines()[0] == "(180, 320, 4) (180, 320, 1)"
+    assert (tmp_path / "corner.exr").stat().st_size > 0 and (tmp_path / "corner.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_public_names_resolve_and_are_typed() -> None:
+    for name in rgraph.__all__:
+        assert getattr(rgraph, name) is not None
+    assert (ROOT / "rgraph" / "py.typed").is_file()
+    assert re.fullmatch(r"\d+\.\d+\.\d+.*", rgraph.__version__)
+
+
+def test_twenty_renders_share_one_context_and_leak_nothing() -> None:
+    with rgraph.Renderer(size=(48, 27), max_executors=2) as r:
+        first = r.render("ssao", "corner", aovs=["ao"])
+        live_after_one = live_object_count()
+        for i in range(19):
+            frame = r.render("ssao", "corner", set={"ssao.samples": 8 + 8 * (i % 3)}, aovs=["ao"])
+            assert np.isfinite(frame["color"]).all()
+        # at most two executors alive at once, whatever was rendered
+        assert live_object_count() <= 2 * live_after_one
+        again = r.render("ssao", "corner", aovs=["ao"])
+        np.testing.assert_array_equal(again["color"], first["color"])
+    assert live_object_count() == 0
+
+
+def test_frame_is_a_mapping_with_plan_timings_and_previews() -> None:
+    with rgraph.Renderer(size=(40, 24)) as r:
+        f = r.render("deferred", "default", aovs=["N", "Z"])
+    assert list(f) == ["color", "N", "Z"] and f["N"].shape == (24, 40, 3) and f["color"].dtype == np.float32
+    assert f.channels("N") == ["N.X", "N.Y", "N.Z"] and f.channels("color") == ["R", "G", "B", "A"]
+    assert [t.name for t in f.timings] == [p.name for p in f.plan.passes]
+    assert f._repr_png_()[:4] == b"\x89PNG" and f.preview().shape == (24, 40, 3)
+
+
+def test_api_images_equal_the_cli_with_compare_defaults(tmp_path) -> None:
+    cli_exr, api_exr = tmp_path / "cli.exr", tmp_path / "api.exr"
+    res = run_cli("render", "ssao", "corner", "-o", str(cli_exr), "--size", "64x36", "--set", "ssao.samples=16",
+                  "--aov", "ao", "-q")
+    assert res.exit_code == 0, res.stderr
+    with rgraph.Renderer(size=(64, 36)) as r:
+        r.render("ssao", "corner", set={"ssao.samples": 16}, aovs=["ao"]).save_exr(api_exr)
+    cmp = run_cli("compare", str(cli_exr), str(api_exr))
+    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+
+
+def test_pipelines_and_scenes_as_python_data(tmp_path) -> None:
+    scene = {"camera": {"position": [0, 2, 3], "target": [0, 0, 0]}, "ambient": [0, 0, 0],
+             "lights": [{"type": "directional", "direction": [0, -1, 0], "intensity": 1.0}],
+             "materials": {"m": {"model": "lambert", "albedo": [0.6, 0.6, 0.6]}},  # 153/255: exact in rgba8
+             "objects": [{"shape": {"type": "plane", "size": [10, 10]}, "material": "m"}]}
+    pipeline = rgraph.load_pipeline("deferred").model  # a pydantic model works as well as a dict
+    with rgraph.Renderer(size=(32, 18)) as r:
+        f = r.render(pipeline, scene, set={"hdr_format": "rgba32f"})
+    # a Lambert plane facing a unit light straight down: albedo / pi * 1 * cos(0)
+    centre = f["color"][9, 16, :3]
+    np.testing.assert_allclose(centre, 0.6 / np.pi, rtol=1e-5)
+    with pytest.raises(rgraph.SceneError) as e:
+        rgraph.Renderer().scene({"objects": [{"shape": {"type": "cube"}}]})
+    assert e.value.diagnostics[0].loc.file == "<scene>" and e.value.diagnostics[0].rule == "bad-enum"
+
+
+@pytest.fixture(scope="module")
+def images(tmp_path_factory):
+    d = tmp_path_factory.mktemp("cmp")
+    with rgraph.Renderer(size=(32, 18)) as r:
+        f = r.render("deferred", "default", aovs=["Z"])
+    import OpenImageIO as oiio
+
+    from rgraph.images.exr import write_channels, write_exr
+
+    write_exr(d / "a.exr", f.color, f.aovs)
+    write_exr(d / "plain.exr", f.color, {})
+    for name, delta in (("red", 0.5), ("tiny", 1e-5)):
+        c = f.color.copy()
+        c[..., 0] += delta
+        write_exr(d / f"{name}.exr", c, f.aovs)
+    one = f.color.copy()
+    one[3, 4, 1] += 0.25  # a single value
+    write_exr(d / "one.exr", one, f.aovs)
+    write_channels(d / "nan.exr", np.full((18, 32, 1), np.nan, np.float32), ["R"])
+    assert oiio.ImageInput.open(str(d / "a.exr")) is not None
+    return d
+
+
+def test_compare_is_strict_by_default(images) -> None:
+    same = run_cli("compare", str(images / "a.exr"), str(images / "a.exr"))
+    assert same.exit_code == 0
+    for changed in ("red", "tiny", "one"):
+        res = run_cli("compare", str(images / "a.exr"), str(images / f"{changed}.exr"))
+        assert res.exit_code == 1, changed
+        assert "the default, strict tolerance" in res.stderr and res.stderr.count("\n") == 1
+
+
+def test_tolerances_loosen_it_and_name_what_failed(images) -> None:
+    a, red, tiny = (str(images / f"{n}.exr") for n in ("a", "red", "tiny"))
+    assert run_cli("compare", a, tiny, "--max-abs", "1e-4").exit_code == 0
+    res = run_cli("compare", a, red, "--max-mean", "0.01")
+    assert res.exit_code == 1 and "mean error" in res.stderr and "--max-mean 0.01" in res.stderr
+    assert run_cli("compare", a, red, "--max-mean", "1").exit_code == 0
+    res = run_cli("compare", a, red, "--max-fail-ratio", "0.5")
+    assert res.exit_code == 1 and "--max-fail-ratio" in res.stderr
+
+
+def test_compare_refuses_meaningless_tolerances(images) -> None:
+    res = run_cli("compare", str(images / "a.exr"), str(images / "red.exr"), "--max-mean", "nan")
+    assert res.exit_code == 2 and "--max-mean must be a finite number" in res.stderr
+
+
+def test_compare_channels_both_have(images) -> None:
+    a, plain = str(images / "a.exr"), str(images / "plain.exr")
+    res = run_cli("compare", a, plain)  # strict: a channel only one image has is a difference
+    assert res.exit_code == 1 and "only in the first Z" in res.stdout and "different channels" in res.stderr
+    assert run_cli("compare", a, plain, "--max-abs", "0").exit_code == 0  # the common channels are equal
+    nan = run_cli("compare", a, str(images / "nan.exr"), "--max-abs", "1")
+    assert nan.exit_code == 1 and "non-finite" in nan.stderr
