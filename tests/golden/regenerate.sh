@@ -8,4 +8,5 @@ rgraph render pbr pbr_spheres -o tests/golden/pbr_spheres.exr --size 320x240 -q
 rgraph render ssao corner -o tests/golden/ssao_corner.exr --size 320x240 --aov ao -q
 rgraph render dssao cornell -o tests/golden/dssao_cornell.exr --size 256x256 --aov bounce -q
 rgraph render ssr mirror -o tests/golden/ssr_mirror.exr --size 320x180 --aov reflection -q
+rgraph render examples/fog/fog.yaml default -o tests/golden/fog_default.exr --size 160x90 --aov fog -q
 echo "goldens written to tests/golden/"
