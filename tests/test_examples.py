@@ -9,7 +9,7 @@ from conftest import ROOT, assert_matches_golden, render_job, run_cli
 from rgraph.compiler.compile import compile_plan
 from rgraph.images.exr import read_exr
 from rgraph.lang.loader import load_pipeline
-from rgraph.render import prepare
+from rgraph.renderer import prepare
 from rgraph.scene.data import projection_matrix
 from rgraph.scene.load import load_scene
 

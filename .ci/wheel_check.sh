@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# What users install: build the wheel, install it with no extras in a fresh venv outside the checkout,
+# and from an empty folder plan and render every built-in pipeline x scene, lint, print a schema, run the
+# Python API, and check that a command needing a missing extra says so in one line. No traceback anywhere.
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+python -m build --wheel --outdir "$work/dist" "$repo" >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
+python3 -m venv "$work/venv"
+"$work/venv/bin/python" -m pip install -q --upgrade pip
+"$work/venv/bin/python" -m pip install -q "$work"/dist/rgraph-*.whl
+mkdir "$work/run" && cd "$work/run"
+rg="$work/venv/bin/rgraph"
+py="$work/venv/bin/python"
+errors="$work/stderr.txt"
+: >"$errors"
+
+pipelines=$("$py" -c "from rgraph.lang.builtins import BUILTIN_PIPELINES as d; print(' '.join(sorted(p.stem for p in d.glob('*.yaml'))))")
+scenes=$("$py" -c "from rgraph.lang.builtins import BUILTIN_SCENES as d; print(' '.join(sorted(p.stem for p in d.glob('*.yaml'))))")
+n=0
+for p in $pipelines; do
+  "$rg" plan "$p" >/dev/null 2>>"$errors"
+  "$rg" lint "$("$py" -c "from rgraph.lang.builtins import BUILTIN_PIPELINES as d; print(d / '$p.yaml')")" >/dev/null 2>>"$errors"
+  for s in $scenes; do
+    "$rg" render "$p" "$s" -o "$p-$s.exr" --size 32x18 -q 2>>"$errors"
+    n=$((n + 1))
+  done
+done
+"$rg" schema scene >/dev/null 2>>"$errors"
+"$rg" compare "full-default.exr" "full-default.exr" >/dev/null 2>>"$errors"
+
+"$py" - <<'PY' 2>>"$errors"
+import sys
+import rgraph
+assert "moderngl" not in sys.modules
+with rgraph.Renderer(size=(64, 36)) as r:
+    f = r.render("ssao", "corner", set={"ssao.samples": 16}, aovs=["ao"])
+    assert f["color"].shape == (36, 64, 4) and 0.5 < float(f["ao"].mean()) <= 1.0
+    f.save_exr("api.exr")
+print("api ok", rgraph.__version__)
+PY
+
+set +e
+out=$("$rg" tradeoff --study ssao_scale --out tradeoff 2>&1); code=$?
+set -e
+if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph\[tradeoff\]" <<<"$out"; then
+  echo "tradeoff without its extra: expected one line naming rgraph[tradeoff] and exit 2, got $code: $out"; exit 1
+fi
+if grep -q "Traceback\|internal error" "$errors"; then
+  echo "tracebacks or internal errors from the installed wheel:"; cat "$errors"; exit 1
+fi
+if [ -s "$errors" ]; then echo "unexpected stderr from the installed wheel:"; cat "$errors"; exit 1; fi
+echo "wheel check: $n renders of $(echo $pipelines | wc -w) pipelines x $(echo $scenes | wc -w) scenes, plans, lint, schema, API, missing extra: ok"
