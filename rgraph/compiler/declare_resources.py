@@ -39,12 +39,10 @@ def declare_resources(ev: Evaluator, out: tuple[int, int]) -> dict[str, PlannedR
 
 
 def _noise(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
-    n = _int_value(ev, r.size, name, "size", 1, 1024, "noise size must be an integer in 1..1024", "bad-size")
-    if n is None:
+    sized = _sized_and_seeded(ev, name, r, "size", "noise size must be an integer in 1..1024")
+    if sized is None:
         return None
-    seed = _seed(ev, r.seed, name)
-    if seed is None:
-        return None
+    n, seed = sized
     return dict(format=r.format, size=(n, n), filter=r.filter, wrap=r.wrap, nbytes=texture_bytes(r.format, (n, n)),
                 generator_args={"size": n, "seed": seed, "mode": r.mode})
 
@@ -66,12 +64,10 @@ def _texture(ev: Evaluator, name: str, r: Any, out: tuple[int, int]) -> dict[str
 
 def _buffer(ev: Evaluator, name: str, r: Any, gen: str | None) -> dict[str, Any] | None:
     if gen == "ssao_kernel":
-        n = _int_value(ev, r.count, name, "count", 1, 1024, "kernel count must be an integer in 1..1024", "bad-size")
-        if n is None:
+        sized = _sized_and_seeded(ev, name, r, "count", "kernel count must be an integer in 1..1024")
+        if sized is None:
             return None
-        seed = _seed(ev, r.seed, name)
-        if seed is None:
-            return None
+        n, seed = sized
         return dict(usage=r.usage, nbytes=16 * n, generator_args={"count": n, "seed": seed, "min_scale": r.min_scale})
     if gen == "frame":
         return dict(usage=r.usage, nbytes=FRAME_BYTES)
@@ -117,5 +113,10 @@ def _int_value(ev: Evaluator, raw: Any, name: str, key: str, lo: int, hi: int, m
     return n
 
 
-def _seed(ev: Evaluator, raw: Any, name: str) -> int | None:
-    return _int_value(ev, raw, name, "seed", 0, 2**63 - 1, "seed must be a non-negative integer", "invalid-value")
+def _sized_and_seeded(ev: Evaluator, name: str, r: Any, key: str, message: str) -> tuple[int, int] | None:
+    """A generator's element count (``size`` or ``count``, 1..1024) and its seed, or None once reported."""
+    n = _int_value(ev, getattr(r, key), name, key, 1, 1024, message, "bad-size")
+    if n is None:
+        return None
+    seed = _int_value(ev, r.seed, name, "seed", 0, 2**63 - 1, "seed must be a non-negative integer", "invalid-value")
+    return None if seed is None else (n, seed)
