@@ -15,7 +15,8 @@ params:
 passes:
   gbuffer_lambert:
     description: Lambert objects into the G-buffer.
-    when: "'lambert' in scene.materials"
+    # or the scene has no PBR object either: someone must clear the G-buffer (an empty scene shows the background)
+    when: "'lambert' in scene.materials or 'pbr' not in scene.materials"
     draw: {materials: [lambert]}
 
   gbuffer_pbr:

@@ -2,52 +2,21 @@
 
 from __future__ import annotations
 
-import functools
 import json
 import math
-import os
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import click
 
-from .core.errors import Diagnostic, Loc, RGraphError, UsageError, format_diagnostics
+from .core.errors import Diagnostic, Loc, UsageError, format_diagnostics
 from .core.sizes import parse_size
+from .guard import GuardedGroup
 
 __all__ = ["main", "cli"]
 
-def _fail(exc: RGraphError, fmt: str = "text") -> None:
-    click.echo(format_diagnostics(exc.diagnostics, fmt), err=True)
-    sys.exit(exc.exit_code)
-
-
-def guarded(fn: Callable[..., Any]) -> Callable[..., Any]:
-    """Turn rgraph errors into their diagnostics and exit code; anything else into one line."""
-
-    @functools.wraps(fn)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        try:
-            return fn(*args, **kwargs)
-        except RGraphError as exc:
-            _fail(exc)
-        except KeyboardInterrupt:
-            click.echo("rgraph: interrupted", err=True)
-            sys.exit(130)
-        except click.exceptions.Exit:
-            raise
-        except (click.ClickException, click.Abort):
-            raise
-        except Exception as exc:  # a bug: say so in one line unless debugging
-            if os.environ.get("RGRAPH_DEBUG"):
-                raise
-            click.echo(f"rgraph: internal error: {type(exc).__name__}: {exc} (set RGRAPH_DEBUG=1 for a traceback)", err=True)
-            sys.exit(3)
-
-    return wrapper
-
-
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(cls=GuardedGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="rgraph")
 def cli() -> None:
     """rgraph: data-driven render graphs — lint, plan, render, compare and benchmark YAML pipelines."""
@@ -92,7 +61,6 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str]) -> None:
 @set_option
 @click.option("--aov", "aovs", multiple=True, help="request an AOV (repeat), or 'all'")
 @click.option("--format", "fmt", type=click.Choice(["text", "json", "dot"]), default="text", show_default=True)
-@guarded
 def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], aovs: Sequence[str], fmt: str) -> None:
     """Show the compiled plan: order, culled passes and why, barriers, lifetimes, memory."""
     from .compiler.compile import compile_plan
@@ -163,7 +131,6 @@ class _Progress:
 @click.option("--png", "png", default=None, help="also write a tonemapped sRGB preview (a contact sheet with --aov all)")
 @click.option("--exposure", default=0.0, show_default=True, help="preview exposure in stops")
 @click.option("-q", "--quiet", is_flag=True, help="print nothing on success")
-@guarded
 def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequence[str], aovs: Sequence[str],
            png: str | None, exposure: float, quiet: bool) -> None:
     """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
@@ -209,7 +176,6 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
 # with none of the three, the comparison is strict: any value off by more than 1e-6 fails
 @click.option("--fail-threshold", type=float, default=1e-2, show_default=True, help="per-value error that counts a pixel as failed")
 @click.option("--diff", "diff", default=None, help="write |A-B| as .exr (same channels) or a .png heat map")
-@guarded
 def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_abs: float | None,
             max_fail_ratio: float | None, fail_threshold: float, diff: str | None) -> None:
     """Compare two EXRs. With no tolerance any value differing by more than 1e-6 fails (as idiff);
@@ -240,12 +206,11 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
 @click.option("--markdown", "md_path", default=None, help="with --suite: also write a Markdown table")
 @click.option("--scaling", "scaling_dir", default=None, help="measure scaling (resolution, SSAO samples, objects) into DIR")
 @click.option("--small", is_flag=True, help="with --scaling: fewer, smaller steps (CI)")
-@guarded
 def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
           warmup_seconds: float, json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None,
           small: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
-    from .images.exr import atomic_path
+    from .core.atomic import atomic_path
     from .studies.bench import bench_table, run_bench
 
     if scaling_dir is not None:
@@ -290,13 +255,13 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
 @set_option
 @click.option("--exr", "exr_path", default=None, help="write the effect, its reference and the error as an EXR")
 @click.option("--json", "json_path", default=None, help="write the error figures as JSON")
-@guarded
 def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequence[str], exr_path: str | None,
            json_path: str | None) -> None:
     """Compare an effect with its ray-traced reference (Embree) on the same G-buffer; print the error."""
     import numpy as np
 
-    from .images.exr import atomic_path, write_channels
+    from .core.atomic import atomic_path
+    from .images.exr import write_channels
     from .renderer import Renderer
     from .studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
 
@@ -342,7 +307,6 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
 @click.option("--frames", default=None, type=int, help="timed frames per configuration")
 @set_option
 @click.option("--out", "out_dir", default="out/tradeoff", show_default=True, help="folder for table, plot and image strip")
-@guarded
 def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps: Sequence[str], references: Sequence[str],
              reference_set: Sequence[str], passes: str | None, size: str | None, frames: int | None,
              overrides: Sequence[str], out_dir: str) -> None:

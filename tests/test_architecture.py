@@ -12,7 +12,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parent.parent / "rgraph"
 # bottom to top: a module may import its own layer and those before it
-LAYERS = ["core", "lang", "scene", "compiler", "images", "gl", "renderer", "studies", "cli", "__init__", "__main__"]
+LAYERS = ["core", "lang", "scene", "compiler", "images", "gl", "renderer", "studies", "guard", "cli", "__init__", "__main__"]
 MAX_MODULE_LINES = 420
 MAX_FUNCTION_LINES = 60
 

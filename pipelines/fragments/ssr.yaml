@@ -26,6 +26,7 @@ passes:
       SSR_TOWARD_CAMERA_FADE: "${float(ssr.toward_camera_fade)}"
       SSR_ROUGHNESS_CUTOFF: "${float(ssr.roughness_cutoff)}"
       SSR_ROUGHNESS_FADE_START: "${float(ssr.roughness_cutoff) * 0.5}"
+      HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"   # the reflection fits on top of the lit value
     buffers: {Frame: frame}
     samplers:
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"

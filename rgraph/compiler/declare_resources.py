@@ -71,8 +71,8 @@ def _buffer(ev: Evaluator, name: str, r: Any, gen: str | None) -> dict[str, Any]
         return dict(usage=r.usage, nbytes=16 * n, generator_args={"count": n, "seed": seed, "min_scale": r.min_scale})
     if gen == "frame":
         return dict(usage=r.usage, nbytes=FRAME_BYTES)
-    n = _int_value(ev, r.size, name, "size", 4, 1 << 30, "buffer size must be 4 B .. 1 GiB", "bad-size")
-    return None if n is None else dict(usage=r.usage, nbytes=n)
+    nbytes = _int_value(ev, r.size, name, "size", 4, 1 << 30, "buffer size must be 4 B .. 1 GiB", "bad-size")
+    return None if nbytes is None else dict(usage=r.usage, nbytes=nbytes)
 
 
 def _resolve_size(ev: Evaluator, name: str, res: Any, out: tuple[int, int]) -> tuple[int, int] | None:

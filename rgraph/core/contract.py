@@ -23,7 +23,7 @@ __all__ = [
 MATERIAL_IDS: dict[str, int] = {"lambert": 1, "pbr": 2}
 
 # Lights the ``Frame`` block holds (``u_lights[MAX_LIGHTS]`` in lib/frame.glsl).
-MAX_LIGHTS = 32
+MAX_LIGHTS = 64
 
 # A material's texture slots, in the order of their texture units and of ``TEX_*`` bits.
 TEXTURE_SLOTS = ("base_color", "metallic_roughness", "normal", "occlusion", "emissive")

@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from .exr import atomic_path
+from ..core.atomic import atomic_path
 
 __all__ = ["tonemap", "write_png", "contact_sheet"]
 

@@ -7,37 +7,16 @@ when complete, so a failed run leaves nothing half-written.
 from __future__ import annotations
 
 import os
-import tempfile
-from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from ..core.atomic import atomic_path
 from ..core.errors import ImageError, Loc
 
 __all__ = ["write_exr", "write_channels", "read_exr", "EXRImage", "channel_names", "atomic_path"]
-
-
-@contextmanager
-def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
-    """A temporary path beside ``target`` (same extension), renamed onto it on success."""
-    target = Path(target)
-    if target.parent and not target.parent.exists():
-        try:
-            target.parent.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise ImageError.at(Loc(str(target)), f"cannot create folder: {exc.strerror}", "io") from None
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.stem}.", suffix=target.suffix, dir=target.parent or ".")
-    os.close(fd)
-    tmp_path = Path(tmp)
-    try:
-        yield tmp_path
-        os.replace(tmp_path, target)
-    finally:
-        if tmp_path.exists():
-            tmp_path.unlink()
 
 
 def channel_names(aovs: dict[str, tuple[list[str], np.ndarray]]) -> list[str]:

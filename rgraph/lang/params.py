@@ -10,6 +10,7 @@ import yaml
 
 from ..core.errors import Diagnostic, Loc, PipelineError
 from .expr import suggest
+from .yaml_tree import parse_scalar
 
 __all__ = ["coerce_param", "parse_set", "resolve_params"]
 
@@ -94,7 +95,7 @@ def parse_set(text: str) -> tuple[str, Any]:
     if not name:
         raise ValueError(f"--set {text!r}: empty name")
     try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
+        value = parse_scalar(raw) if raw.strip() else ""
     except yaml.YAMLError:
         value = raw
     if isinstance(value, (dict,)) or value is None:

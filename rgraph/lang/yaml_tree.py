@@ -11,6 +11,7 @@ back to ``file:line:col`` through :func:`locate`.
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -19,7 +20,7 @@ import yaml
 
 from ..core.errors import Loc, YAMLError
 
-__all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "locate", "MAX_FILE_BYTES", "MAX_NODES"]
+__all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "parse_scalar", "locate", "MAX_FILE_BYTES", "MAX_NODES"]
 
 MAX_FILE_BYTES = 4 * 1024 * 1024
 """Pipeline and scene files are small; anything larger is a mistake or an attack."""
@@ -27,7 +28,21 @@ MAX_FILE_BYTES = 4 * 1024 * 1024
 MAX_NODES = 200_000
 """Upper bound on constructed nodes, aliases counted each time they are used."""
 
-_Loader: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """The safe loader, with numbers as YAML 1.2 reads them: ``1e-3`` and ``2e0`` are floats (YAML 1.1,
+    PyYAML's default, wants a dot and reads them as strings)."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
+
+
+def parse_scalar(text: str) -> Any:
+    """One YAML scalar (a ``--set`` value) read with the same rules as the files."""
+    return yaml.load(text, Loader=_Loader)  # noqa: S506 - a safe loader
 
 
 _PLAIN_TAGS = {"tag:yaml.org,2002:seq", "tag:yaml.org,2002:map", "tag:yaml.org,2002:omap"}

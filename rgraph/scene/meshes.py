@@ -30,10 +30,12 @@ def check_mesh(m: MeshData, where: Loc, label: str) -> MeshData:
         raise SceneError.at(where, f"{label}: mesh has non-finite vertex positions", "bad-mesh")
     if m.indices.max() >= n:
         raise SceneError.at(where, f"{label}: triangle index {int(m.indices.max())} out of range ({n} vertices)", "bad-mesh")
-    bad = ~np.isfinite(m.normals).all(1) | (np.linalg.norm(m.normals, axis=1) < 1e-8)
-    if bad.any():
-        m.normals[bad] = (0.0, 0.0, 1.0)  # degenerate normals: a valid fallback, flipped later by facing
-    m.normals /= np.linalg.norm(m.normals, axis=1, keepdims=True)
+    # a missing (zero or non-finite) vertex normal stays zero: the G-buffer shaders then use the
+    # triangle's geometric normal (lib/gbuffer_out.glsl), which no object-space guess can match
+    length = np.linalg.norm(np.nan_to_num(m.normals, nan=0.0, posinf=0.0, neginf=0.0), axis=1)
+    good = np.isfinite(m.normals).all(1) & (length >= 1e-8)
+    m.normals[~good] = 0.0
+    m.normals[good] /= length[good, None]
     if not np.all(np.isfinite(m.uvs)):
         m.uvs = np.nan_to_num(m.uvs, nan=0.0, posinf=0.0, neginf=0.0)
     return m

@@ -13,6 +13,7 @@ import numpy as np
 from pydantic import BeforeValidator, Field, WithJsonSchema, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
+from ..core.contract import MAX_LIGHTS
 from ..lang.model import Strict
 
 __all__ = ["SceneFile", "Camera", "PointLight", "DirectionalLight", "LambertMaterial", "PBRMaterial", "PBRTextures",
@@ -202,6 +203,6 @@ class SceneFile(Strict):
     camera: Camera = Field(default_factory=Camera)
     ambient: Vec3 = (0.03, 0.03, 0.03)
     background: Vec3 = (0.0, 0.0, 0.0)
-    lights: list[Light] = Field(default_factory=list, max_length=64)
+    lights: list[Light] = Field(default_factory=list, max_length=MAX_LIGHTS)  # what the Frame block holds
     materials: dict[str, Material] = Field(default_factory=dict)
     objects: list[SceneObject] = Field(default_factory=list)

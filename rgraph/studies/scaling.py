@@ -77,7 +77,7 @@ def write_scaling(result: dict[str, Any], out_dir: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ..images.exr import atomic_path
+    from ..core.atomic import atomic_path
 
     d = Path(out_dir)
     d.mkdir(parents=True, exist_ok=True)

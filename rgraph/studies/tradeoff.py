@@ -289,8 +289,8 @@ def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
 
 def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndarray]], ref_img: np.ndarray,
            refs: dict[str, Any]) -> None:
+    from ..core.atomic import atomic_path
     from ..images.display import write_png
-    from ..images.exr import atomic_path
 
     d = Path(out_dir)
     d.mkdir(parents=True, exist_ok=True)
@@ -337,7 +337,7 @@ def _plot(result: dict[str, Any], kinds: list[str], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ..images.exr import atomic_path
+    from ..core.atomic import atomic_path
 
     rows = result["rows"]
     fig, axes = plt.subplots(1, len(kinds), figsize=(6.4 * len(kinds), 4.8), squeeze=False)

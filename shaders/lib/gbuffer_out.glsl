@@ -21,15 +21,16 @@ vec4 gbuffer_position_value(vec3 view_pos) {
 
 // A unit normal that faces the viewer: back faces (and degenerate normals) are fixed here,
 // before they reach the G-buffer, so lighting never sees n.v < 0 from a flipped normal.
+// A zero (or NaN) vertex normal — a mesh without one there — falls back to the geometric normal
+// of the triangle, which faces the viewer by construction (screen-space derivatives) and is not flipped.
 vec3 facing_normal(vec3 n, vec3 view_pos) {
     float len2 = dot(n, n);
-    vec3 geo = normalize(cross(dFdx(view_pos), dFdy(view_pos)));
     if (!(len2 > 1e-12)) {
-        n = geo;
+        n = normalize(cross(dFdx(view_pos), dFdy(view_pos)));
     } else {
         n *= inversesqrt(len2);
+        if (!gl_FrontFacing) n = -n;
     }
-    if (!gl_FrontFacing) n = -n;
     if (any(isnan(n))) n = vec3(0.0, 0.0, 1.0);
     return n;
 }

@@ -102,6 +102,10 @@ vec4 ssr_at(ivec2 px) {
     float w = refl * rough_fade * toward_fade * edge_fade * dist_fade;
     vec3 result = radiance * F * w;
     if (any(isnan(result)) || any(isinf(result))) return vec4(0.0);
+#ifdef HDR_MAX
+    // what is added must fit on top of this pixel's lit value: the sum, not each term, is what is clamped
+    result = min(result, max(vec3(HDR_MAX) - texelFetch(u_lit, px, 0).rgb, vec3(0.0)));
+#endif
     return vec4(result, w);
 }
 #endif
