@@ -18,8 +18,18 @@ __all__ = ["main", "cli"]
 
 @click.group(cls=GuardedGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="rgraph")
-def cli() -> None:
+@click.option("--allow-path", "allow_paths", multiple=True, metavar="DIR",
+              help="let extends/include read pipelines under DIR too (default: the pipeline's folder and the built-ins)")
+@click.pass_context
+def cli(ctx: click.Context, allow_paths: Sequence[str]) -> None:
     """rgraph: data-driven render graphs — lint, plan, render, compare and benchmark YAML pipelines."""
+    ctx.obj = {"allow_paths": list(allow_paths)}
+
+
+def _allowed() -> list[str]:
+    """The --allow-path folders given before the command."""
+    obj = click.get_current_context().find_root().obj or {}
+    return list(obj.get("allow_paths", []))
 
 
 set_option = click.option("--set", "overrides", multiple=True, metavar="NAME=VALUE", help="override a pipeline param")
@@ -40,7 +50,7 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str]) -> None:
     diags: list[Diagnostic] = []
     code = 0
     for f in files:
-        found, fatal = lint_file(f, overrides)
+        found, fatal = lint_file(f, overrides, _allowed())
         diags.extend(found)
         if fatal:
             code = 2
@@ -68,7 +78,7 @@ def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], 
     from .lang.loader import load_pipeline
 
     wh = parse_size(size)
-    lp = load_pipeline(pipeline)
+    lp = load_pipeline(pipeline, allow_paths=_allowed())
     features = None
     scene_name = None
     if scene is not None:
@@ -136,6 +146,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
     import time
 
+    from .core.atomic import atomic_paths, check_writable
     from .renderer import Renderer
 
     if not output.lower().endswith(".exr"):
@@ -145,16 +156,18 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     wh = parse_size(size)
     t0 = time.perf_counter()
     progress = _Progress(quiet)
+    targets = [check_writable(output, "-o"), *([check_writable(png, "--png")] if png is not None else [])]
     try:
-        with Renderer(wh) as r:
+        with Renderer(wh, allow_paths=_allowed()) as r:
             progress.step("loading pipeline and scene")
             job = r.prepare(pipeline, scene, set=list(overrides), aovs=_aov_arg(aovs))
             progress.step(f"compiling shaders, allocating and rendering {wh[0]}x{wh[1]}")
             frame = r.run(job)
         progress.step("writing images")
-        names = frame.save_exr(output)
-        if png is not None:
-            frame.png(png, exposure=exposure, sheet="all" in aovs)
+        with atomic_paths(targets) as temps:  # both files, or neither
+            names = frame.save_exr(temps[0])
+            if png is not None:
+                frame.png(temps[1], exposure=exposure, sheet="all" in aovs)
     finally:
         progress.done()
     if not quiet:
@@ -211,6 +224,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
           small: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
     from .core.atomic import atomic_path
+    from .renderer import Renderer
     from .studies.bench import bench_table, run_bench
 
     if scaling_dir is not None:
@@ -240,7 +254,9 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
         return
     if pipeline is None or scene is None:
         raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
-    result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds)
+    with Renderer(parse_size(size), allow_paths=_allowed()) as renderer:
+        result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds,
+                           renderer=renderer)
     click.echo(bench_table(result))
     if json_path:
         with atomic_path(json_path) as tmp:
@@ -266,7 +282,7 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     from .studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
 
     wh = parse_size(size)
-    with Renderer(wh) as r:
+    with Renderer(wh, allow_paths=_allowed()) as r:
         job = r.prepare(pipeline, scene, set=list(overrides), aovs=AO_AOVS if effect == "ao" else REFLECTION_AOVS)
         out = r.run(job)
     if effect == "ao":

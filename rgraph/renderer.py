@@ -163,8 +163,10 @@ class Renderer:
     """Renders many frames in one process: plans, scenes and executors are cached and reused, and every GL
     object is released by :meth:`close` (or leaving the ``with`` block)."""
 
-    def __init__(self, size: tuple[int, int] = (1280, 720), *, max_executors: int = 4) -> None:
+    def __init__(self, size: tuple[int, int] = (1280, 720), *, max_executors: int = 4,
+                 allow_paths: Sequence[str | Path] = ()) -> None:
         self.size = _check_size(size)
+        self.allow_paths = list(allow_paths)  # folders extends/include may read besides the pipeline's own
         self.max_executors = max(1, max_executors)
         self._pipelines: dict[str, LoadedPipeline] = {}
         self._scenes: dict[str, SceneData] = {}
@@ -177,10 +179,10 @@ class Renderer:
         if isinstance(source, LoadedPipeline):
             return source
         if isinstance(source, (Mapping, BaseModel)):
-            return load_pipeline(source, base_dir=base_dir)  # type: ignore[arg-type]
+            return load_pipeline(source, base_dir=base_dir, allow_paths=self.allow_paths)  # type: ignore[arg-type]
         key = str(source)
         if key not in self._pipelines:
-            self._pipelines[key] = load_pipeline(source)
+            self._pipelines[key] = load_pipeline(source, allow_paths=self.allow_paths)
         return self._pipelines[key]
 
     def scene(self, source: SceneSource, *, base_dir: str | Path | None = None) -> SceneData:

@@ -133,10 +133,10 @@ def _warnings(diags: Diagnostics) -> list[Diagnostic]:
     return sorted(unique.values(), key=diag_key)
 
 
-def lint_file(path: str, overrides: Sequence[str] = ()) -> tuple[list[Diagnostic], bool]:
+def lint_file(path: str, overrides: Sequence[str] = (), allow_paths: Sequence[str] = ()) -> tuple[list[Diagnostic], bool]:
     """Findings for one pipeline file, and whether the file could not be read at all."""
     try:
-        lp = load_pipeline(path)
+        lp = load_pipeline(path, allow_paths=allow_paths)
         plan = compile_plan(lp, overrides=overrides, lint=True)
     except YAMLError as exc:
         return exc.diagnostics, True

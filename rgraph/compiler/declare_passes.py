@@ -16,6 +16,7 @@ from typing import Any
 from ..core.contract import FULLSCREEN_VERTEX
 from ..core.errors import Loc, RGraphError, ShaderError
 from ..core.formats import FORMATS
+from ..core.limits import MAX_DISPATCH_GROUPS, MAX_DISPATCH_INVOCATIONS
 from ..lang.expr import Expr, parse_expr, suggest
 from ..lang.model import ComputePass, RasterPass
 from ..lang.shaders import find_shader
@@ -126,6 +127,9 @@ def _samplers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Pl
         loc = ev.loc(*P, "samplers", sname)
         # the texture may be chosen by a parameter: u_position: "${'depth' if ... else 'gbuf_position'}"
         texture = ev.value(b.texture, *P, "samplers", sname)
+        if texture is not None and not isinstance(texture, str):
+            ev.diags.error(loc, f"sampler {sname!r} must name a texture, got {texture!r}", "wrong-type")
+            continue
         if texture is None or not check_ref(ev, resources, texture, loc, "texture"):
             continue
         r = resources[texture]
@@ -228,6 +232,10 @@ def _check_attachments(ev: Evaluator, P: tuple[str, str], p: Any, color: list[At
 def _dispatch(ev: Evaluator, P: tuple[str, str], p: Any,
               resources: dict[str, PlannedResource]) -> tuple[tuple[int, int, int] | None, tuple[int, int]]:
     local = (int(p.dispatch.local_size[0]), int(p.dispatch.local_size[1]))
+    if local[0] * local[1] > 1024:
+        ev.diags.error(ev.loc(*P, "dispatch", "local_size"), f"a work group of {local[0]}x{local[1]} invocations is "
+                                                             "more than OpenGL's 1024", "bad-size")
+        return None, local
     if p.dispatch.over is not None:
         loc = ev.loc(*P, "dispatch", "over")
         if not check_ref(ev, resources, p.dispatch.over, loc, "texture"):
@@ -235,8 +243,14 @@ def _dispatch(ev: Evaluator, P: tuple[str, str], p: Any,
         w, h = resources[p.dispatch.over].texture_size
         return (math.ceil(w / local[0]), math.ceil(h / local[1]), 1), local
     g = [ev.value(v, *P, "dispatch", "groups", i) for i, v in enumerate(p.dispatch.groups)]
-    if all(isinstance(v, int) and 1 <= v <= 65535 for v in g):
-        return (g[0], g[1], g[2]), local
-    if None not in g:
-        ev.diags.error(ev.loc(*P, "dispatch", "groups"), f"dispatch groups must be integers in 1..65535, got {g}", "bad-size")
-    return None, local
+    where = ev.loc(*P, "dispatch", "groups")
+    if not all(isinstance(v, int) and not isinstance(v, bool) and 1 <= v <= MAX_DISPATCH_GROUPS for v in g):
+        if None not in g:
+            ev.diags.error(where, f"dispatch groups must be integers in 1..{MAX_DISPATCH_GROUPS}, got {g}", "bad-size")
+        return None, local
+    if math.prod(g) * local[0] * local[1] > MAX_DISPATCH_INVOCATIONS:
+        ev.diags.error(where, f"{g[0]}x{g[1]}x{g[2]} groups of {local[0]}x{local[1]} are more than "
+                              f"{MAX_DISPATCH_INVOCATIONS} invocations (one per texel of the largest texture)",
+                       "dispatch-limit")
+        return None, local
+    return (g[0], g[1], g[2]), local

@@ -101,21 +101,24 @@ def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | Non
 
 
 def _find_cycle(left: set[str], edges: dict[str, set[str]], by_name: dict[str, PlannedPass]) -> list[str]:
-    start = min(left, key=lambda n: by_name[n].decl_index)
-    path: list[str] = []
-    on: set[str] = set()
+    """A cycle among the passes Kahn's algorithm could not order, starting at its first-declared pass.
 
-    def dfs(n: str) -> list[str] | None:
-        path.append(n)
-        on.add(n)
-        for m in sorted((m for m in edges[n] if m in left), key=lambda m: by_name[m].decl_index):
-            if m in on:
-                return path[path.index(m):] + [m]
-            found = dfs(m)
-            if found:
-                return found
-        path.pop()
-        on.discard(n)
-        return None
+    Every pass left has a predecessor that is left too, so walking back from any of them must come round
+    to a pass already seen: the walk from there is a cycle (passes merely downstream of one are left too,
+    which is why the walk goes backwards).
+    """
+    def decl(n: str) -> int:
+        return by_name[n].decl_index
 
-    return dfs(start) or [start, start]
+    preds: dict[str, list[str]] = {n: sorted((m for m in left if n in edges[m]), key=decl) for n in left}
+    walk: list[str] = []
+    seen: dict[str, int] = {}
+    n = min(left, key=decl)
+    while n not in seen:
+        seen[n] = len(walk)
+        walk.append(n)
+        n = preds[n][0]
+    cycle = walk[seen[n]:][::-1]  # walked against the edges: reverse to follow them
+    k = min(range(len(cycle)), key=lambda i: decl(cycle[i]))
+    cycle = cycle[k:] + cycle[:k]
+    return [*cycle, cycle[0]]

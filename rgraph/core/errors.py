@@ -28,6 +28,7 @@ __all__ = [
 ]
 
 Severity = Literal["error", "warning", "note"]
+MAX_MESSAGE_CHARS = 400
 
 
 @dataclass(frozen=True, order=True)
@@ -57,6 +58,13 @@ class Diagnostic:
     message: str
     rule: str
     notes: tuple[str, ...] = field(default=())
+
+    def __post_init__(self) -> None:
+        # one line, of a readable length, whatever value a message quotes (a 400-digit number, a long name)
+        msg = " ".join(self.message.split())
+        if len(msg) > MAX_MESSAGE_CHARS:
+            msg = msg[: MAX_MESSAGE_CHARS - 25] + " ... " + msg[-20:]
+        object.__setattr__(self, "message", msg)
 
     def text(self) -> str:
         return f"{self.loc}: {self.severity}: {self.message} [{self.rule}]"

@@ -5,10 +5,10 @@ from __future__ import annotations
 import re
 
 from .errors import Loc, UsageError
+from .limits import MAX_TEXTURE_SIZE
 
 __all__ = ["MAX_TEXTURE_SIZE", "DEFAULT_SIZE", "parse_size"]
 
-MAX_TEXTURE_SIZE = 16384
 DEFAULT_SIZE = (1280, 720)
 
 _SIZE = re.compile(r"^\s*(\d{1,9})\s*[xX]\s*(\d{1,9})\s*$")

@@ -21,6 +21,7 @@ from ..core.errors import ExecutionError, Loc
 from ..lang.loader import LoadedPipeline
 from ..scene.data import SceneData
 from .context import ObjectTracker, gl_context, idle_framebuffer, raw_gl
+from .limits import check_plan_fits
 from .passes import KINDS, GPUResources, PassKind
 from .programs import build_program, set_uniform
 from .readback import read_texture
@@ -63,6 +64,7 @@ class Executor:
         try:
             self.ctx.clear_errors()  # a stale error from earlier GL use must not fail this setup
             gl = raw_gl()
+            check_plan_fits(self.ctx, gl, plan)
             self.textures, self.buffers = allocate_resources(self.ctx, self._own, gl, plan, scene)
             gpu = GPUResources(self.ctx, self._own, gl, self.textures, self.buffers, plan.resources,
                                SceneGeometry(self.ctx, self._own, scene))

@@ -26,6 +26,7 @@ from ..core.contract import (
     VERTEX_ATTRIBUTES,
     VERTEX_LAYOUT,
 )
+from ..core.errors import ExecutionError
 from ..scene.gpu_blocks import texture_flags
 from .bindings import Descriptors
 from .resources import SceneGeometry
@@ -71,7 +72,10 @@ class ComputeKind(PassKind):
 def _render_target(p: PlannedPass, gpu: GPUResources) -> RenderTarget:
     color = [gpu.textures[a.resource] for a in p.color]
     depth = gpu.textures[p.depth.resource] if p.depth else None
-    fbo = gpu.own(gpu.ctx.framebuffer(color, depth))
+    try:
+        fbo = gpu.own(gpu.ctx.framebuffer(color, depth))
+    except moderngl.Error as exc:
+        raise ExecutionError.at(p.loc, f"the framebuffer of pass {p.name!r} cannot be made: {exc}", "gl-error") from None
     return RenderTarget(gpu.ctx, gpu.gl, fbo, p, gpu.resources)
 
 

@@ -15,6 +15,7 @@ import numpy as np
 from ..compiler.generators import generate
 from ..compiler.plan import Plan
 from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
+from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
 from ..scene.data import SceneData
 from ..scene.gpu_blocks import frame_block, objects_block
@@ -30,7 +31,9 @@ GL_RGBA8 = 0x8058
 Own = Callable[[Any], Any]
 
 
-def make_texture(ctx: moderngl.Context, own: Own, gl: Any, fmt: str, size: tuple[int, int], data: bytes | None = None) -> Any:
+def make_texture(ctx: moderngl.Context, own: Own, gl: Any, fmt: str, size: tuple[int, int], data: bytes | None = None,
+                 what: str = "a texture", loc: Loc | None = None) -> Any:
+    """A texture of ``fmt`` and ``size``; an allocation the driver refuses is a located one-line error."""
     info = FORMATS[fmt]
     if info.is_depth:
         tex = own(ctx.depth_texture(size))
@@ -38,16 +41,22 @@ def make_texture(ctx: moderngl.Context, own: Own, gl: Any, fmt: str, size: tuple
             gl.glBindTexture(GL_TEXTURE_2D, tex.glo)
             gl.glTexImage2D(GL_TEXTURE_2D, 0, info.gl_internal, size[0], size[1], 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
             gl.glBindTexture(GL_TEXTURE_2D, 0)
-        return tex
-    tex = own(ctx.texture(size, info.components, data=data, dtype=info.dtype))
-    tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    else:
+        tex = own(ctx.texture(size, info.components, data=data, dtype=info.dtype))
+        tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    err = ctx.error
+    if err != "GL_NO_ERROR":
+        mib = info.bytes_per_texel * size[0] * size[1] / 2**20
+        raise ExecutionError.at(loc or Loc("gl"), f"cannot allocate {what} ({fmt} {size[0]}x{size[1]}, {mib:.0f} MiB): "
+                                f"the driver reports {err}", "device-memory")
     return tex
 
 
 def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
                        scene: SceneData) -> tuple[dict[str, Any], dict[str, Any]]:
     """(textures, buffers) by resource name; aliased resources share their slot's texture."""
-    slot_tex = {s.index: make_texture(ctx, own, gl, s.format, s.size) for s in plan.slots}
+    slot_tex = {s.index: make_texture(ctx, own, gl, s.format, s.size, what=" and ".join(s.resources),
+                                      loc=plan.resources[s.resources[0]].loc) for s in plan.slots}
     textures: dict[str, Any] = {}
     buffers: dict[str, Any] = {}
     for name, r in plan.resources.items():
@@ -57,9 +66,10 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
             data = generate("noise", r.generator_args)
             if r.format == "rgba16f":
                 data = data.astype(np.float16)
-            textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, np.ascontiguousarray(data).tobytes())
+            textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, np.ascontiguousarray(data).tobytes(),
+                                          what=name, loc=r.loc)
         elif r.kind == "texture":
-            textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size)
+            textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
         elif r.generator == "frame":
             buffers[name] = own(ctx.buffer(frame_block(scene, plan.size).tobytes()))
         elif r.generator == "ssao_kernel":

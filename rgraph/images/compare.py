@@ -1,16 +1,15 @@
-"""Comparing two EXR images with tolerances (OpenImageIO's ``ImageBufAlgo.compare``)."""
+"""Comparing two images (read by OpenImageIO) value by value, as ``idiff`` does, with explicit tolerances."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from ..core.errors import ImageError, Loc
 from .display import write_png
-from .exr import write_channels
+from .exr import read_exr, write_channels
 
 __all__ = ["compare_images", "CompareResult", "Tolerance", "STRICT_MAX_ABS"]
 
@@ -88,55 +87,47 @@ class CompareResult:
 
 def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = None, fail_threshold: float = 1e-2,
                    diff_path: str | None = None) -> CompareResult:
-    """Compare two images channel by channel with OpenImageIO's ``ImageBufAlgo.compare``."""
-    import OpenImageIO as oiio
-
-    bufs = []
-    for p in (a_path, b_path):
-        if not Path(p).is_file():
-            raise ImageError.at(Loc(p), "no such image file", "io")
-        buf = oiio.ImageBuf(p)
-        if buf.has_error or not buf.init_spec(p, 0, 0):
-            why = buf.geterror().splitlines()[0] if buf.geterror() else "unknown format"
-            raise ImageError.at(Loc(p), f"cannot read image: {why}", "io")
-        bufs.append(buf)
-    a, b = bufs
-    sa, sb = a.spec(), b.spec()
-    if (sa.width, sa.height) != (sb.width, sb.height):
-        raise ImageError.at(Loc(b_path), f"size {sb.width}x{sb.height} does not match {a_path} ({sa.width}x{sa.height})", "size-mismatch")
-    names_a, names_b = list(sa.channelnames), list(sb.channelnames)
-    chans = list(channels) if channels else [c for c in names_a if c in names_b]
+    """Compare two images value by value (as OpenImageIO's ``idiff``): mean, RMS and largest absolute
+    difference, and the fraction of pixels with a value off by more than ``fail_threshold``. Without
+    ``channels``, the channels both images have (those only one has are listed in the result)."""
+    a, b = read_exr(a_path), read_exr(b_path)
+    (ha, wa), (hb, wb) = a.pixels.shape[:2], b.pixels.shape[:2]
+    if (wa, ha) != (wb, hb):
+        raise ImageError.at(Loc(b_path), f"size {wb}x{hb} does not match {a_path} ({wa}x{ha})", "size-mismatch")
+    chans = list(channels) if channels else [c for c in a.channels if c in b.channels]
     if not chans:
-        raise ImageError.at(Loc(b_path), f"no channel in common with {a_path} ({', '.join(names_a)} vs {', '.join(names_b)})",
-                            "missing-channel")
-    for name, names, path in ((c, n, p) for c in chans for n, p in ((names_a, a_path), (names_b, b_path))):
-        if name not in names:
-            raise ImageError.at(Loc(path), f"no channel {name!r} (it has {', '.join(names)})", "missing-channel")
-    sel_a = oiio.ImageBufAlgo.channels(a, tuple(names_a.index(c) for c in chans))
-    sel_b = oiio.ImageBufAlgo.channels(b, tuple(names_b.index(c) for c in chans))
-    pa = np.asarray(sel_a.get_pixels(oiio.FLOAT)).reshape(sa.height, sa.width, len(chans))
-    pb = np.asarray(sel_b.get_pixels(oiio.FLOAT)).reshape(sb.height, sb.width, len(chans))
+        raise ImageError.at(Loc(b_path), f"no channel in common with {a_path} ({', '.join(a.channels)} vs "
+                                         f"{', '.join(b.channels)})", "missing-channel")
+    for name, img, path in ((c, i, p) for c in chans for i, p in ((a, a_path), (b, b_path))):
+        if name not in img.channels:
+            raise ImageError.at(Loc(path), f"no channel {name!r} (it has {', '.join(img.channels)})", "missing-channel")
+    pa = np.stack([a.channel(c) for c in chans], axis=2).astype(np.float64)
+    pb = np.stack([b.channel(c) for c in chans], axis=2).astype(np.float64)
     nonfinite = int((~np.isfinite(pa)).sum() + (~np.isfinite(pb)).sum())
-    res = oiio.ImageBufAlgo.compare(sel_a, sel_b, fail_threshold, fail_threshold)
-    diff = np.abs(np.nan_to_num(pa, nan=np.inf) - np.nan_to_num(pb, nan=np.inf))
-    diff = np.nan_to_num(diff, nan=np.inf)
-    npx = sa.width * sa.height
-    mc = int(res.maxc) if 0 <= int(res.maxc) < len(chans) else 0
+    diff = np.abs(pa - pb)
+    diff[~(np.isfinite(pa) & np.isfinite(pb))] = np.inf  # a NaN or Inf on either side is the largest error
+    finite = np.where(np.isfinite(diff), diff, 0.0)
+    worst = np.unravel_index(int(np.argmax(diff)), diff.shape)
     out = CompareResult(
-        channels=chans, mean=float(res.meanerror), rms=float(res.rms_error), max=float(res.maxerror),
-        max_pixel=(int(res.maxx), int(res.maxy)), max_channel=chans[mc], fail_ratio=float(res.nfail) / max(npx, 1),
-        nonfinite=nonfinite, width=sa.width, height=sa.height,
-        only_a=[] if channels else [c for c in names_a if c not in names_b],
-        only_b=[] if channels else [c for c in names_b if c not in names_a],
+        channels=chans, mean=float(finite.mean()), rms=float(np.sqrt((finite**2).mean())), max=float(diff.max()),
+        max_pixel=(int(worst[1]), int(worst[0])), max_channel=chans[int(worst[2])],
+        fail_ratio=float((diff > fail_threshold).any(axis=2).mean()), nonfinite=nonfinite, width=wa, height=ha,
+        only_a=[] if channels else [c for c in a.channels if c not in b.channels],
+        only_b=[] if channels else [c for c in b.channels if c not in a.channels],
     )
     if diff_path:
-        d = np.where(np.isfinite(diff), diff, 0.0).astype(np.float32)
-        if diff_path.lower().endswith(".png"):
-            m = d.max(axis=2)
-            scale = max(float(m.max()), 1e-12)
-            heat = np.stack([np.clip(m / scale * 3, 0, 1), np.clip(m / scale * 3 - 1, 0, 1), np.clip(m / scale * 3 - 2, 0, 1)], 2)
-            heat[~np.isfinite(diff).all(axis=2)] = (1, 0, 1)
-            write_png(diff_path, (heat * 255 + 0.5).astype(np.uint8))
-        else:
-            write_channels(diff_path, d, chans)
+        _write_diff(diff_path, diff, chans)
     return out
+
+
+def _write_diff(path: str, diff: np.ndarray, chans: list[str]) -> None:
+    """|A-B| as an EXR (same channels), or as a PNG heat map (black to white through red; magenta: non-finite)."""
+    d = np.where(np.isfinite(diff), diff, 0.0).astype(np.float32)
+    if not path.lower().endswith(".png"):
+        write_channels(path, d, chans)
+        return
+    m = d.max(axis=2)
+    scale = max(float(m.max()), 1e-12)
+    heat = np.stack([np.clip(m / scale * 3 - k, 0, 1) for k in range(3)], 2)
+    heat[~np.isfinite(diff).all(axis=2)] = (1, 0, 1)
+    write_png(path, (heat * 255 + 0.5).astype(np.uint8))

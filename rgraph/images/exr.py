@@ -15,6 +15,7 @@ import numpy as np
 
 from ..core.atomic import atomic_path
 from ..core.errors import ImageError, Loc
+from ..core.paths import is_file
 
 __all__ = ["write_exr", "write_channels", "read_exr", "EXRImage", "channel_names", "atomic_path"]
 
@@ -76,22 +77,33 @@ class EXRImage:
         return self.pixels[..., idx]
 
 
+MAX_IMAGE_VALUES = 16384 * 16384 * 32  # what rgraph can write (a 16K image with 32 channels), read as float32
+
+
+def _first_line(text: str | None, default: str) -> str:
+    lines = [line for line in (text or "").splitlines() if line.strip()]
+    return lines[0] if lines else default
+
+
 def read_exr(path: str | os.PathLike[str]) -> EXRImage:
     """Read any image OpenImageIO understands as float32 with its channel names."""
     import OpenImageIO as oiio
 
     p = Path(path)
-    if not p.is_file():
+    if not is_file(p):
         raise ImageError.at(Loc(str(path)), "no such image file", "io")
     inp = oiio.ImageInput.open(str(p))
     if inp is None:
-        why = oiio.geterror().splitlines()[0] if oiio.geterror() else "unknown format"
-        raise ImageError.at(Loc(str(path)), f"cannot read image: {why}", "io")
+        raise ImageError.at(Loc(str(path)), f"cannot read image: {_first_line(oiio.geterror(), 'not an image')}", "io")
     try:
         spec = inp.spec()
+        if spec.width * spec.height * spec.nchannels > MAX_IMAGE_VALUES:
+            raise ImageError.at(Loc(str(path)), f"image of {spec.width}x{spec.height}x{spec.nchannels} values is too large",
+                                "io")
         data = inp.read_image(oiio.FLOAT)
-        if data is None:
-            raise ImageError.at(Loc(str(path)), f"cannot read image: {inp.geterror()}", "io")
+        if data is None or inp.has_error:
+            why = _first_line(inp.geterror(), "truncated or corrupted")
+            raise ImageError.at(Loc(str(path)), f"cannot read image: {why}", "io")
         meta = {a.name[len("rgraph:"):]: str(a.value) for a in spec.extra_attribs if a.name.startswith("rgraph:")}
         arr = np.asarray(data, dtype=np.float32).reshape(spec.height, spec.width, spec.nchannels)
         return EXRImage(arr, list(spec.channelnames), meta)

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..core.paths import is_dir, is_file
+
 __all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "find_builtin",
            "display_path"]
 
@@ -17,7 +19,7 @@ _PACKAGE = Path(__file__).resolve().parents[1]
 
 def _builtin_dirs() -> tuple[Path, Path, Path, Path]:
     packaged = _PACKAGE / "builtin"
-    if (packaged / "pipelines").is_dir():  # an installed wheel
+    if is_dir(packaged / "pipelines"):  # an installed wheel
         return packaged / "pipelines", packaged / "shaders", packaged / "scenes", packaged / "studies"
     root = _PACKAGE.parent  # a source checkout (or an editable install of one)
     return root / "pipelines", root / "shaders", root / "scenes", root / "benchmarks" / "studies"
@@ -30,10 +32,10 @@ BUILTIN_ROOT = BUILTIN_PIPELINES.parent
 def find_builtin(name: str, folder: Path) -> Path | None:
     """``name`` as given, or ``folder/name[.yaml]`` for built-in pipelines, scenes and studies."""
     p = Path(name)
-    if p.is_file():
+    if is_file(p):
         return p
     for cand in (folder / name, folder / f"{name}.yaml"):
-        if cand.is_file():
+        if is_file(cand):
             return cand
     return None
 

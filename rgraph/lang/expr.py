@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..core.errors import Loc, PipelineError
+from ..core.limits import MAX_EXPR_CHARS, MAX_EXPR_DEPTH, MAX_EXPR_INT_BITS, MAX_EXPR_SEQUENCE
 
 __all__ = ["Deferred", "Expr", "parse_expr", "interpolation", "is_interpolated", "FUNCTIONS", "suggest"]
 
@@ -58,6 +59,59 @@ _CMPOPS: dict[type, Callable[[Any, Any], bool]] = {
     ast.In: lambda a, b: a in b,
     ast.NotIn: lambda a, b: a not in b,
 }
+
+
+class _TooBig(Exception):
+    """An operation would make a value past the expression limits (:mod:`rgraph.core.limits`)."""
+
+
+def _bounded(v: Any) -> Any:
+    """``v`` if within the limits; integers, strings and lists past them are errors, not allocations."""
+    if isinstance(v, int) and not isinstance(v, bool) and v.bit_length() > MAX_EXPR_INT_BITS:
+        raise _TooBig(f"an integer over {MAX_EXPR_INT_BITS} bits")
+    if isinstance(v, (str, list)) and len(v) > MAX_EXPR_SEQUENCE:
+        raise _TooBig(f"a {type(v).__name__} longer than {MAX_EXPR_SEQUENCE}")
+    return v
+
+
+def _size_of(v: Any) -> float:
+    """Bits of an integer, length of a sequence: what a product or power of it grows with."""
+    if isinstance(v, bool):
+        return 1.0
+    if isinstance(v, int):
+        return float(max(v.bit_length(), 1))
+    if isinstance(v, (str, list)):
+        return float(len(v))
+    return 0.0
+
+
+def _binop(op: ast.operator, a: Any, b: Any) -> Any:
+    """``a op b``, refused before it is computed when its result would be past the limits."""
+    if isinstance(op, ast.Pow) and isinstance(a, int) and isinstance(b, int) and b > 0 and abs(a) > 1:
+        if b * math.log2(abs(a)) > MAX_EXPR_INT_BITS:
+            raise _TooBig(f"a power over {MAX_EXPR_INT_BITS} bits")
+    if isinstance(op, ast.Mult):
+        seq, n = (a, b) if isinstance(a, (str, list)) else (b, a)
+        if isinstance(seq, (str, list)) and isinstance(n, int) and len(seq) * max(n, 0) > MAX_EXPR_SEQUENCE:
+            raise _TooBig(f"a {type(seq).__name__} longer than {MAX_EXPR_SEQUENCE}")
+        if isinstance(a, int) and isinstance(b, int) and _size_of(a) + _size_of(b) > MAX_EXPR_INT_BITS + 1:
+            raise _TooBig(f"an integer over {MAX_EXPR_INT_BITS} bits")
+    if isinstance(op, ast.Add) and isinstance(a, (str, list)) and isinstance(b, (str, list)):
+        if len(a) + len(b) > MAX_EXPR_SEQUENCE:
+            raise _TooBig(f"a {type(a).__name__} longer than {MAX_EXPR_SEQUENCE}")
+    if isinstance(op, ast.Mod) and isinstance(a, str):
+        raise TypeError("% on a string (formatting) is not supported")
+    return _bounded(_BINOPS[type(op)](a, b))
+
+
+def _depth(tree: ast.AST) -> int:
+    """How deeply nested an expression is (iteratively: a deep tree must not exhaust the stack here)."""
+    deepest, todo = 0, [(tree, 1)]
+    while todo:
+        node, d = todo.pop()
+        deepest = max(deepest, d)
+        todo.extend((c, d + 1) for c in ast.iter_child_nodes(node))
+    return deepest
 
 
 class Deferred(Exception):
@@ -127,12 +181,14 @@ class Expr:
             return self._eval(self.tree.body, env)
         except (PipelineError, Deferred):
             raise
+        except _TooBig as exc:
+            raise PipelineError.at(self.loc, f"cannot evaluate {self.source!r}: it would make {exc}", "expression-limit") from None
         except Exception as exc:  # arithmetic on wrong types, division by zero, ...
             raise PipelineError.at(self.loc, f"cannot evaluate {self.source!r}: {exc}", "bad-expression") from None
 
     def _eval(self, n: ast.AST, env: Mapping[str, Any]) -> Any:
         if isinstance(n, ast.Constant):
-            return n.value
+            return _bounded(n.value)
         d = _dotted(n)
         if d is not None:
             if d in env:
@@ -159,11 +215,11 @@ class Expr:
             if isinstance(n.op, ast.Not):
                 return not v
             if isinstance(n.op, ast.USub):
-                return -v
+                return -v  # never larger than v
             if isinstance(n.op, ast.UAdd):
                 return +v
         if isinstance(n, ast.BinOp) and type(n.op) in _BINOPS:
-            return _BINOPS[type(n.op)](self._eval(n.left, env), self._eval(n.right, env))
+            return _binop(n.op, self._eval(n.left, env), self._eval(n.right, env))
         if isinstance(n, ast.Compare):
             left = self._eval(n.left, env)
             for op, comp in zip(n.ops, n.comparators):
@@ -177,7 +233,7 @@ class Expr:
         if isinstance(n, (ast.List, ast.Tuple)):
             return [self._eval(e, env) for e in n.elts]
         if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and not n.keywords:
-            return FUNCTIONS[n.func.id](*[self._eval(a, env) for a in n.args])
+            return _bounded(FUNCTIONS[n.func.id](*[self._eval(a, env) for a in n.args]))
         raise PipelineError.at(self.loc.shifted(getattr(n, "col_offset", 0)), "unsupported expression", "bad-expression")
 
 
@@ -194,13 +250,17 @@ def parse_expr(source: str, loc: Loc) -> Expr:
     lead = len(source) - len(source.lstrip())
     if not text:
         raise PipelineError.at(loc, "empty expression", "bad-expression")
-    if len(text) > 1000:
-        raise PipelineError.at(loc, "expression longer than 1000 characters", "bad-expression")
+    if len(text) > MAX_EXPR_CHARS:
+        raise PipelineError.at(loc, f"expression longer than {MAX_EXPR_CHARS} characters", "expression-limit")
     try:
         tree = ast.parse(text, mode="eval")
     except SyntaxError as exc:
         col = (exc.offset - 1 if exc.offset else len(text)) + lead
         raise PipelineError.at(loc.shifted(col), f"invalid expression {text!r}: {exc.msg}", "bad-expression") from None
+    except (RecursionError, MemoryError):
+        raise PipelineError.at(loc, f"expression nested deeper than {MAX_EXPR_DEPTH} levels", "expression-limit") from None
+    if _depth(tree) > MAX_EXPR_DEPTH:
+        raise PipelineError.at(loc, f"expression nested deeper than {MAX_EXPR_DEPTH} levels", "expression-limit")
     for node in ast.walk(tree):
         if not isinstance(node, _ALLOWED):
             col = getattr(node, "col_offset", 0) + lead

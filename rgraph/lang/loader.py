@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -10,6 +10,8 @@ from typing import Any
 import yaml
 
 from ..core.errors import Loc, PipelineError, YAMLError
+from ..core.limits import MAX_EXTENDS_DEPTH
+from ..core.paths import is_dir, is_file
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SHADERS, display_path, find_builtin
 from .model import Pipeline
 from .validate import validate_tree
@@ -55,15 +57,23 @@ def _strip_nulls(tree: Any) -> Any:
     return tree
 
 
-def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None) -> tuple[YMap, list[Path]]:
+def _inside(p: Path, roots: Sequence[Path]) -> bool:
+    rp = p.resolve()
+    return any(rp == r or r in rp.parents for r in roots)
+
+
+def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None, roots: Sequence[Path]) -> tuple[YMap, list[Path]]:
     real = path.resolve()
     if real in seen:
         chain = " -> ".join(display_path(p) for p in (*seen, real))
         raise PipelineError.at(via or Loc(display_path(path)), f"include cycle: {chain}", "include-cycle")
-    return _resolve_chain(load_yaml(path, display_path(path)), path, seen)
+    if len(seen) >= MAX_EXTENDS_DEPTH:
+        raise PipelineError.at(via or Loc(display_path(path)), f"extends/include nested deeper than {MAX_EXTENDS_DEPTH} "
+                               "files", "include-depth")
+    return _resolve_chain(load_yaml(path, display_path(path)), path, seen, roots)
 
 
-def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...]) -> tuple[YMap, list[Path]]:
+def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...], roots: Sequence[Path]) -> tuple[YMap, list[Path]]:
     """Merge what ``tree`` (read from ``path``) extends and includes under it; ``path`` anchors relative names."""
     if not isinstance(tree, YMap):
         raise PipelineError.at(getattr(tree, "loc", Loc(display_path(path), 1, 1)) or Loc(display_path(path), 1, 1),
@@ -84,12 +94,15 @@ def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...]) -> tuple[YMap,
         if not isinstance(ref, str) or not ref:
             raise PipelineError.at(loc, f"expected a file name, got {ref!r}", "bad-include")
         target = (path.parent / ref)
-        if not target.is_file():
+        if not is_file(target):
             found = find_builtin(ref, BUILTIN_PIPELINES)
             if found is None:
                 raise PipelineError.at(loc, f"cannot find included pipeline {ref!r}", "bad-include")
             target = found
-        sub, sub_files = _load_chain(target, (*seen, real), loc)
+        if not _inside(target, roots):
+            raise PipelineError.at(loc, f"{ref!r} is outside the pipeline's folder and the built-in pipelines; "
+                                        "allow its folder with --allow-path DIR", "include-escape")
+        sub, sub_files = _load_chain(target, (*seen, real), loc, roots)
         merged = merge_trees(merged, sub)
         files.extend(sub_files)
     own = YMap(tree.loc)
@@ -132,34 +145,39 @@ class LoadedPipeline:
         for f in files:
             d = f.parent
             for cand in (d, d / "shaders", d.parent / "shaders"):
-                if cand.is_dir() and cand.resolve() not in roots:
+                if is_dir(cand) and cand.resolve() not in roots:
                     roots.append(cand.resolve())
-        if BUILTIN_SHADERS.is_dir() and BUILTIN_SHADERS.resolve() not in roots:
+        if is_dir(BUILTIN_SHADERS) and BUILTIN_SHADERS.resolve() not in roots:
             roots.append(BUILTIN_SHADERS.resolve())
         return roots
 
 
 def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir: str | Path | None = None,
-                  name: str = "<pipeline>") -> LoadedPipeline:
+                  name: str = "<pipeline>", allow_paths: Sequence[str | Path] = ()) -> LoadedPipeline:
     """Read a pipeline (resolving ``extends``/``include`` and built-in names) and validate it.
 
     ``source`` is a file, a built-in pipeline's name, or the pipeline itself as a mapping or a
     :class:`~rgraph.lang.model.Pipeline`; then ``extends``, ``include`` and shaders resolve against
     ``base_dir`` (the working directory by default) and messages locate values in its YAML form, named ``name``.
+
+    ``extends`` and ``include`` may name files in the pipeline's folder tree, built-in pipelines, and files
+    under ``allow_paths``: nothing else on the machine is read (nor quoted in an error).
     """
+    allowed = [Path(p).resolve() for p in allow_paths]
     if isinstance(source, (Mapping, Pipeline)):
         data = source.model_dump(mode="json", exclude_unset=True) if isinstance(source, Pipeline) else dict(source)
         anchor = Path(base_dir or Path.cwd()) / name
-        tree, files = _resolve_chain(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), anchor, ())
+        roots = [anchor.parent.resolve(), BUILTIN_PIPELINES.resolve(), *allowed]
+        tree, files = _resolve_chain(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), anchor, (), roots)
         tree = _strip_nulls(tree)
         return LoadedPipeline(model=validate_tree(Pipeline, tree, name), tree=tree, path=Path(name), files=files)
     p = Path(source)
-    if not p.is_file():
+    if not is_file(p):
         found = find_builtin(str(source), BUILTIN_PIPELINES)
         if found is None:
             raise YAMLError.at(Loc(str(source)), "no such pipeline file (nor a built-in pipeline of that name)", "io")
         p = found
-    tree, files = _load_chain(p, (), None)
+    tree, files = _load_chain(p, (), None, [p.resolve().parent, BUILTIN_PIPELINES.resolve(), *allowed])
     tree = _strip_nulls(tree)
     model = validate_tree(Pipeline, tree, display_path(p))
     return LoadedPipeline(model=model, tree=tree, path=p, files=files)

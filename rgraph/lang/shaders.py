@@ -15,13 +15,14 @@ from pathlib import Path
 from typing import Any, Literal
 
 from ..core.errors import Diagnostic, Loc, ShaderError
+from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
+from ..core.paths import is_file
 from .expr import parse_expr
 
 __all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations"]
 
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
 _VERSION = re.compile(r"^\s*#\s*version\b")
-MAX_SHADER_BYTES = 1024 * 1024
 
 
 @dataclass
@@ -44,7 +45,7 @@ def find_shader(ref: str, roots: Sequence[Path], loc: Loc) -> Path:
         raise ShaderError.at(loc, f"shader paths must be relative to the shader roots, got {ref!r}", "shader-path")
     for root in roots:
         cand = root / ref
-        if cand.is_file():
+        if is_file(cand):
             if not _inside(cand, roots):
                 raise ShaderError.at(loc, f"shader {ref!r} resolves outside the shader roots", "shader-path")
             return cand.resolve()
@@ -92,8 +93,8 @@ class _Preprocessor:
             raise ShaderError.at(where, f"cannot read shader {p.name}: {exc.strerror}", "missing-shader") from None
 
     def emit(self, p: Path, where: Loc, depth: int) -> None:
-        if depth > 32:
-            raise ShaderError.at(where, "includes nested deeper than 32 levels", "include-depth")
+        if depth > MAX_INCLUDE_DEPTH:
+            raise ShaderError.at(where, f"includes nested deeper than {MAX_INCLUDE_DEPTH} levels", "include-depth")
         rp = p.resolve()
         if rp in self.seen:
             return
@@ -125,7 +126,7 @@ class _Preprocessor:
 
     def include(self, including: Path, ref: str, here: Loc, depth: int) -> None:
         cands = [including.parent / ref] + [r / ref for r in self.roots]
-        target = next((c for c in cands if c.is_file()), None)
+        target = next((c for c in cands if is_file(c)), None)
         if target is None:
             raise ShaderError.at(here, f"cannot find include {ref!r}", "missing-include")
         if not _inside(target, self.roots):

@@ -19,14 +19,12 @@ from typing import Any
 import yaml
 
 from ..core.errors import Loc, YAMLError
+from ..core.limits import MAX_FILE_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES
+from ..core.paths import is_file
 
 __all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "parse_scalar", "locate", "MAX_FILE_BYTES", "MAX_NODES"]
 
-MAX_FILE_BYTES = 4 * 1024 * 1024
-"""Pipeline and scene files are small; anything larger is a mistake or an attack."""
-
-MAX_NODES = 200_000
-"""Upper bound on constructed nodes, aliases counted each time they are used."""
+MAX_NODES = MAX_YAML_NODES
 
 class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
     """The safe loader, with numbers as YAML 1.2 reads them: ``1e-3`` and ``2e0`` are floats (YAML 1.1,
@@ -91,8 +89,8 @@ class _Builder:
                 f"document expands to more than {MAX_NODES} nodes (alias bomb?)",
                 "yaml-too-large",
             )
-        if depth > 64:
-            raise YAMLError.at(_mark(self.file, node), "nesting deeper than 64 levels", "yaml-too-deep")
+        if depth > MAX_YAML_DEPTH:
+            raise YAMLError.at(_mark(self.file, node), f"nesting deeper than {MAX_YAML_DEPTH} levels", "yaml-too-deep")
         if isinstance(node, yaml.ScalarNode):
             return self.loader.construct_object(node, deep=True)
         if isinstance(node, (yaml.SequenceNode, yaml.MappingNode)) and node.tag not in _PLAIN_TAGS:
@@ -174,7 +172,7 @@ def load_yaml(path: str | os.PathLike[str], display: str | None = None) -> Any:
         size = p.stat().st_size
     except OSError as exc:
         raise YAMLError.at(Loc(name), f"cannot read file: {exc.strerror}", "io") from None
-    if not p.is_file():
+    if not is_file(p):
         raise YAMLError.at(Loc(name), "not a regular file", "io")
     if size > MAX_FILE_BYTES:
         raise YAMLError.at(

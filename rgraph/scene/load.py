@@ -20,6 +20,7 @@ from pydantic import BaseModel
 
 from ..core.contract import TEXTURE_SLOTS
 from ..core.errors import Loc, PipelineError, SceneError
+from ..core.limits import MAX_OBJECTS, MAX_SCENE_TEXTURE_BYTES, MAX_TRIANGLES
 from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
 from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
@@ -109,11 +110,27 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
     b = _Builder(sf, tree, base)
     for oi, obj in enumerate(sf.objects):
         b.add_object(oi, obj)
+    _check_scene_size(b, disp)
     for o in b.objects:
         if not np.all(np.isfinite(o.model)) or abs(np.linalg.det(o.model[:3, :3])) < 1e-18:
             raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
     return SceneData(disp, sf.camera, sf.ambient, sf.background, [_light(light) for light in sf.lights], b.meshes,
                      b.materials, b.objects)
+
+
+def _check_scene_size(b: _Builder, disp: str) -> None:
+    """Objects (mesh files add theirs), drawn triangles and texture bytes within :mod:`rgraph.core.limits`."""
+    if len(b.objects) > MAX_OBJECTS:
+        raise SceneError.at(b.where("objects"), f"the scene holds {len(b.objects)} objects, more than {MAX_OBJECTS}",
+                            "scene-limit")
+    triangles = sum(len(b.meshes[o.mesh].indices) for o in b.objects)
+    if triangles > MAX_TRIANGLES:
+        raise SceneError.at(b.where("objects"), f"the scene draws {triangles} triangles, more than {MAX_TRIANGLES}",
+                            "scene-limit")
+    texture_bytes = sum(img.nbytes for m in b.materials for img in {id(t): t for t in m.textures.values()}.values())
+    if texture_bytes > MAX_SCENE_TEXTURE_BYTES:
+        raise SceneError.at(b.where("materials"), f"the scene's textures take {texture_bytes >> 20} MiB, more than "
+                            f"{MAX_SCENE_TEXTURE_BYTES >> 20} MiB", "scene-limit")
 
 
 def _light(light: Any) -> LightData:
@@ -144,6 +161,10 @@ class _Builder:
 
     def add_object(self, oi: int, obj: Any) -> None:
         label = obj.name or f"object {oi}"
+        copies = math.prod(obj.grid.counts) if obj.grid is not None else 1
+        if len(self.objects) + copies > MAX_OBJECTS:
+            raise SceneError.at(self.where("objects", oi, *(["grid"] if obj.grid is not None else [])),
+                                f"{label}: the scene would hold more than {MAX_OBJECTS} objects", "scene-limit")
         base_matrix = obj.transform.matrix()
         for off, env in _grid_offsets(obj.grid):
             md = self._material(oi, obj, env)

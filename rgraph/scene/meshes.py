@@ -9,11 +9,12 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import Loc, SceneError
+from ..core.limits import MAX_MESH_BYTES, MAX_TEXTURE_PIXELS
+from ..core.paths import is_file
 from .data import MaterialData, MeshData
 
 __all__ = ["load_mesh_file", "check_mesh", "load_texture", "MAX_MESH_BYTES"]
 
-MAX_MESH_BYTES = 512 * 1024 * 1024
 
 
 def _rgba8(img: Any) -> np.ndarray:
@@ -45,7 +46,7 @@ def load_mesh_file(path: Path, where: Loc, override: MaterialData | None) -> lis
     """Read a mesh file with trimesh; return (mesh, material, node transform) per geometry instance."""
     import trimesh
 
-    if not path.is_file():
+    if not is_file(path):
         raise SceneError.at(where, f"mesh file not found: {path}", "missing-mesh")
     total = path.stat().st_size
     if path.suffix.lower() == ".gltf":
@@ -132,11 +133,11 @@ def _material_from_trimesh(mat: Any, name: str) -> MaterialData:
 def load_texture(path: Path, where: Loc, name: str) -> np.ndarray:
     from PIL import Image
 
-    if not path.is_file():
+    if not is_file(path):
         raise SceneError.at(where, f"material {name!r}: texture not found: {path}", "missing-texture")
     try:
         with Image.open(path) as img:
-            if img.width * img.height > 16384 * 16384:
+            if img.width * img.height > MAX_TEXTURE_PIXELS:
                 raise SceneError.at(where, f"texture {path.name} is too large", "bad-texture")
             return _rgba8(img)
     except SceneError:

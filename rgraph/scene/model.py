@@ -14,6 +14,7 @@ from pydantic import BeforeValidator, Field, WithJsonSchema, field_validator, mo
 from pydantic_core import PydanticCustomError
 
 from ..core.contract import MAX_LIGHTS
+from ..core.limits import MAX_OBJECTS
 from ..lang.model import Strict
 
 __all__ = ["SceneFile", "Camera", "PointLight", "DirectionalLight", "LambertMaterial", "PBRMaterial", "PBRTextures",
@@ -161,6 +162,17 @@ class Shape(Strict):
     subdivisions: Annotated[int, Field(ge=0, le=6)] = 3
     sections: Annotated[int, Field(ge=3, le=512)] = 48
 
+    @model_validator(mode="after")
+    def _size(self) -> Shape:
+        want = {"plane": 2, "box": 3}.get(self.type)
+        if self.size is not None and want is None:
+            raise PydanticCustomError("invalid_value", f"a {self.type} has no size (it has radius, height ...)")
+        if self.size is not None and len(self.size) != want:
+            raise PydanticCustomError("invalid_value", f"a {self.type}'s size has {want} numbers, got {len(self.size)}")
+        if self.size is not None and not all(v > 0 for v in self.size):
+            raise PydanticCustomError("invalid_value", f"a {self.type}'s size must be positive, got {list(self.size)}")
+        return self
+
 
 class Grid(Strict):
     """Repeat an object on a regular grid; materials may use ${u}, ${v}, ${w} in [0, 1] and ${i}, ${j}, ${k}."""
@@ -174,8 +186,8 @@ class Grid(Strict):
         n = len(self.counts)
         if len(self.spacing) != n or len(self.axes) != n:
             raise PydanticCustomError("invalid_value", "counts, spacing and axes must have the same length")
-        if int(np.prod(self.counts)) > 100_000:
-            raise PydanticCustomError("invalid_value", "a grid may hold at most 100000 objects")
+        if math.prod(self.counts) > MAX_OBJECTS:
+            raise PydanticCustomError("invalid_value", f"a grid may hold at most {MAX_OBJECTS} objects")
         return self
 
 

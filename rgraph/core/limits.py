@@ -1,0 +1,45 @@
+"""Every limit rgraph enforces, in one place: what a 1 KB file may ask for is bounded in time and memory.
+
+Each limit, when hit, is a one-line error at the location of what asked for too much (tests check each
+returns in under a second). ``docs/limits.md`` lists them with their reasons; a number here is the only
+place to change one.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "MAX_FILE_BYTES", "MAX_YAML_NODES", "MAX_YAML_DEPTH", "MAX_EXTENDS_DEPTH",
+    "MAX_EXPR_CHARS", "MAX_EXPR_DEPTH", "MAX_EXPR_INT_BITS", "MAX_EXPR_SEQUENCE",
+    "MAX_TEXTURE_SIZE", "MAX_DISPATCH_GROUPS", "MAX_DISPATCH_INVOCATIONS", "MAX_BUFFER_BYTES",
+    "MAX_SHADER_BYTES", "MAX_INCLUDE_DEPTH",
+    "MAX_OBJECTS", "MAX_TRIANGLES", "MAX_MESH_BYTES", "MAX_TEXTURE_PIXELS", "MAX_SCENE_TEXTURE_BYTES",
+    "MAX_NAME_BYTES",
+]
+
+# files
+MAX_FILE_BYTES = 4 * 1024 * 1024  # a pipeline or scene file
+MAX_YAML_NODES = 200_000  # constructed YAML nodes, aliases counted each time they are used (alias bombs)
+MAX_YAML_DEPTH = 64  # nesting of mappings and sequences
+MAX_EXTENDS_DEPTH = 32  # a chain of extends/include files
+MAX_NAME_BYTES = 255  # one path component
+
+# expressions (when: and ${...})
+MAX_EXPR_CHARS = 1000
+MAX_EXPR_DEPTH = 50  # nesting of operators, calls and parentheses
+MAX_EXPR_INT_BITS = 256  # any integer an expression makes, operands of ** and * included
+MAX_EXPR_SEQUENCE = 10_000  # any string or list an expression makes
+
+# the graph
+MAX_TEXTURE_SIZE = 16384  # per side, the output included
+MAX_DISPATCH_GROUPS = 65535  # per dimension (OpenGL's guaranteed minimum)
+MAX_DISPATCH_INVOCATIONS = MAX_TEXTURE_SIZE * MAX_TEXTURE_SIZE  # one dispatch: groups x local size
+MAX_BUFFER_BYTES = 1 << 30
+MAX_SHADER_BYTES = 1024 * 1024
+MAX_INCLUDE_DEPTH = 32
+
+# scenes
+MAX_OBJECTS = 100_000  # objects after grids are expanded
+MAX_TRIANGLES = 50_000_000  # drawn triangles, instances counted
+MAX_MESH_BYTES = 512 * 1024 * 1024  # one mesh file (with its .bin buffers)
+MAX_TEXTURE_PIXELS = 16384 * 16384  # one material texture
+MAX_SCENE_TEXTURE_BYTES = 2 * 1024 * 1024 * 1024  # all material textures, decoded to RGBA8

@@ -1,0 +1,57 @@
+"""What the device can hold, checked before anything is allocated: texture and framebuffer sizes against
+the driver's limits, and the plan's memory against what the device has free (where it says)."""
+
+from __future__ import annotations
+
+import ctypes
+import os
+from typing import Any
+
+import moderngl
+
+from ..compiler.plan import Plan
+from ..core.errors import ExecutionError, Loc
+
+__all__ = ["check_plan_fits", "available_memory_bytes"]
+
+GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX = 0x9049
+
+
+def available_memory_bytes(ctx: moderngl.Context, gl: Any) -> int | None:
+    """Free device memory: NVIDIA's GL_NVX_gpu_memory_info, or the free RAM a software renderer draws
+    from; None where the driver does not say."""
+    if "GL_NVX_gpu_memory_info" in ctx.extensions:
+        value = ctypes.c_int(0)
+        gl.glGetIntegerv.argtypes = [ctypes.c_uint, ctypes.POINTER(ctypes.c_int)]
+        gl.glGetIntegerv(GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, ctypes.byref(value))
+        ctx.clear_errors()
+        return int(value.value) * 1024 if value.value > 0 else None
+    renderer = str(ctx.info.get("GL_RENDERER", "")).lower()
+    if "llvmpipe" in renderer or "softpipe" in renderer:
+        try:
+            return int(os.sysconf("SC_AVPHYS_PAGES")) * int(os.sysconf("SC_PAGE_SIZE"))
+        except (ValueError, OSError):
+            return None
+    return None
+
+
+def check_plan_fits(ctx: moderngl.Context, gl: Any, plan: Plan) -> None:
+    """One located error, before any allocation, for a plan this device cannot hold."""
+    max_tex = int(ctx.info.get("GL_MAX_TEXTURE_SIZE", 16384))
+    max_fb = (int(ctx.info.get("GL_MAX_FRAMEBUFFER_WIDTH", max_tex)), int(ctx.info.get("GL_MAX_FRAMEBUFFER_HEIGHT", max_tex)))
+    attached = {a.resource for p in plan.passes for a in p.attachments}
+    for r in plan.resources.values():
+        if r.size is None:
+            continue
+        w, h = r.size
+        if max(w, h) > max_tex:
+            raise ExecutionError.at(r.loc, f"{r.name} is {w}x{h}; this device's textures are at most {max_tex} a side",
+                                    "device-limit")
+        if r.name in attached and (w > max_fb[0] or h > max_fb[1]):
+            raise ExecutionError.at(r.loc, f"{r.name} is {w}x{h}; this device renders to at most {max_fb[0]}x{max_fb[1]}",
+                                    "device-limit")
+    free = available_memory_bytes(ctx, gl)
+    need = plan.memory_aliased
+    if free is not None and need > free:
+        raise ExecutionError.at(Loc(plan.path), f"the plan needs {need / 2**30:.2f} GiB of device memory at "
+                                f"{plan.size[0]}x{plan.size[1]}; {free / 2**30:.2f} GiB is free", "device-memory")
