@@ -11,7 +11,8 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from .compiler.compile import compile_plan, lint_file
+    from .compiler.compile import compile_plan
+    from .compiler.lint_file import lint_file
     from .compiler.plan import Plan
     from .core.errors import (
         Diagnostic,
@@ -34,7 +35,7 @@ if TYPE_CHECKING:
 
 # public name -> the module that defines it
 _EXPORTS: dict[str, str] = {
-    "compile_plan": "compiler.compile", "lint_file": "compiler.compile", "Plan": "compiler.plan",
+    "compile_plan": "compiler.compile", "lint_file": "compiler.lint_file", "Plan": "compiler.plan",
     "load_pipeline": "lang.loader", "LoadedPipeline": "lang.loader",
     "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data",
     "Renderer": "renderer", "Frame": "renderer", "RenderJob": "renderer",

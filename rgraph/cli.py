@@ -40,17 +40,19 @@ size_option = click.option("--size", default="1280x720", show_default=True, help
 @click.argument("files", nargs=-1, required=True)
 @click.option("--format", "fmt", type=click.Choice(["text", "json", "github"]), default="text", show_default=True)
 @set_option
-def lint(files: Sequence[str], fmt: str, overrides: Sequence[str]) -> None:
+@click.option("--kind", type=click.Choice(["auto", "pipeline", "scene", "fragment"]), default="auto", show_default=True,
+              help="what the files are (auto: told from their top-level keys)")
+def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str) -> None:
     """Check pipelines: schema, graph, hazards, barriers and depth setups.
 
     Exit 0 when clean, 1 on findings, 2 on unreadable or malformed files.
     """
-    from .compiler.compile import lint_file
+    from .compiler.lint_file import lint_file
 
     diags: list[Diagnostic] = []
     code = 0
     for f in files:
-        found, fatal = lint_file(f, overrides, _allowed())
+        found, fatal = lint_file(f, overrides, _allowed(), None if kind == "auto" else kind)  # type: ignore[arg-type]
         diags.extend(found)
         if fatal:
             code = 2

@@ -22,10 +22,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
-from ..core.errors import Diagnostic, Loc, RGraphError, UsageError, YAMLError
+from ..core.errors import Diagnostic, Loc, UsageError
 from ..core.sizes import DEFAULT_SIZE, MAX_TEXTURE_SIZE
 from ..lang.expr import Expr
-from ..lang.loader import LoadedPipeline, load_pipeline
+from ..lang.loader import LoadedPipeline
 from ..scene.data import Features
 from .context import Diagnostics, Evaluator, diag_key, environment
 from .cull import cull_by_outputs, cull_by_scene, drop_unread_attachments, unbind_conditional
@@ -40,7 +40,7 @@ from .programs import with_defines, with_sources
 from .repair import check_output_producers, clear_readback, repair_inputs
 from .schedule import schedule
 
-__all__ = ["compile_plan", "lint_file"]
+__all__ = ["compile_plan"]
 
 
 @dataclass(frozen=True)
@@ -131,15 +131,3 @@ def _cull(ev: Evaluator, d: _Declared) -> _Culled:
 def _warnings(diags: Diagnostics) -> list[Diagnostic]:
     unique = {(d.loc, d.rule, d.message): d for d in diags.warnings}
     return sorted(unique.values(), key=diag_key)
-
-
-def lint_file(path: str, overrides: Sequence[str] = (), allow_paths: Sequence[str] = ()) -> tuple[list[Diagnostic], bool]:
-    """Findings for one pipeline file, and whether the file could not be read at all."""
-    try:
-        lp = load_pipeline(path, allow_paths=allow_paths)
-        plan = compile_plan(lp, overrides=overrides, lint=True)
-    except YAMLError as exc:
-        return exc.diagnostics, True
-    except RGraphError as exc:
-        return exc.diagnostics, False
-    return plan.warnings, False

@@ -12,7 +12,7 @@ __all__ = [
     "MAX_EXPR_CHARS", "MAX_EXPR_DEPTH", "MAX_EXPR_INT_BITS", "MAX_EXPR_SEQUENCE",
     "MAX_TEXTURE_SIZE", "MAX_DISPATCH_GROUPS", "MAX_DISPATCH_INVOCATIONS", "MAX_BUFFER_BYTES",
     "MAX_SHADER_BYTES", "MAX_INCLUDE_DEPTH",
-    "MAX_OBJECTS", "MAX_TRIANGLES", "MAX_MESH_BYTES", "MAX_TEXTURE_PIXELS", "MAX_SCENE_TEXTURE_BYTES",
+    "MAX_OBJECTS", "MAX_SCENE_VALUE", "MAX_TRIANGLES", "MAX_MESH_BYTES", "MAX_TEXTURE_PIXELS", "MAX_SCENE_TEXTURE_BYTES",
     "MAX_NAME_BYTES",
 ]
 
@@ -39,6 +39,7 @@ MAX_INCLUDE_DEPTH = 32
 
 # scenes
 MAX_OBJECTS = 100_000  # objects after grids are expanded
+MAX_SCENE_VALUE = 1e12  # any coordinate, scale, colour or intensity: products of a few stay finite in float32
 MAX_TRIANGLES = 50_000_000  # drawn triangles, instances counted
 MAX_MESH_BYTES = 512 * 1024 * 1024  # one mesh file (with its .bin buffers)
 MAX_TEXTURE_PIXELS = 16384 * 16384  # one material texture

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .limits import MAX_NAME_BYTES
 
-__all__ = ["is_file", "is_dir", "too_long", "MAX_NAME_BYTES"]
+__all__ = ["is_file", "is_dir", "too_long", "why_not_a_file", "MAX_NAME_BYTES"]
 
 
 
@@ -31,3 +31,20 @@ def is_dir(p: str | os.PathLike[str]) -> bool:
         return not too_long(p) and Path(p).is_dir()
     except (OSError, ValueError):
         return False
+
+
+def why_not_a_file(p: str | os.PathLike[str], what: str) -> str:
+    """Why ``p`` cannot be read as ``what`` ("a pipeline file"), in the words of a one-line error."""
+    if too_long(p):
+        return f"a file or folder name is longer than {MAX_NAME_BYTES} bytes"
+    try:
+        mode = os.stat(p).st_mode
+    except FileNotFoundError:
+        return f"no such {what}"
+    except OSError as exc:
+        return f"cannot read it: {exc.strerror}"
+    if stat.S_ISDIR(mode):
+        return f"a folder, not {what}"
+    if not stat.S_ISREG(mode):
+        return f"not a regular file (a pipe or a device), not {what}"
+    return f"cannot read it as {what}"

@@ -34,7 +34,7 @@ BARRIER_BITS: dict[str, int] = {
     "shader_storage": 0x2000,
 }
 # the depth compare ops of the language as moderngl's depth_func strings
-COMPARE_FUNCS = {"never": "0", "less": "<", "equal": "=", "less_equal": "<=", "greater": ">", "not_equal": "!=",
+COMPARE_FUNCS = {"never": "0", "less": "<", "equal": "==", "less_equal": "<=", "greater": ">", "not_equal": "!=",
                  "greater_equal": ">=", "always": "1"}
 
 GL_COLOR = 0x1800

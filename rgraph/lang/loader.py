@@ -11,13 +11,13 @@ import yaml
 
 from ..core.errors import Loc, PipelineError, YAMLError
 from ..core.limits import MAX_EXTENDS_DEPTH
-from ..core.paths import is_dir, is_file
+from ..core.paths import is_dir, is_file, why_not_a_file
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SHADERS, display_path, find_builtin
 from .model import Pipeline
 from .validate import validate_tree
 from .yaml_tree import YList, YMap, load_yaml, locate, parse_yaml
 
-__all__ = ["LoadedPipeline", "load_pipeline", "merge_trees"]
+__all__ = ["LoadedPipeline", "load_pipeline", "merge_trees", "strip_nulls"]
 
 
 # ------------------------------------------------------------------ merging
@@ -44,16 +44,16 @@ def merge_trees(base: Any, over: Any) -> Any:
     return over
 
 
-def _strip_nulls(tree: Any) -> Any:
+def strip_nulls(tree: Any) -> Any:
     """``key: null`` in a file that overrides nothing just means "absent"."""
     if isinstance(tree, YMap):
         for k in [k for k, v in tree.items() if v is None]:
             del tree[k]
         for v in tree.values():
-            _strip_nulls(v)
+            strip_nulls(v)
     elif isinstance(tree, YList):
         for v in tree:
-            _strip_nulls(v)
+            strip_nulls(v)
     return tree
 
 
@@ -169,15 +169,17 @@ def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir
         anchor = Path(base_dir or Path.cwd()) / name
         roots = [anchor.parent.resolve(), BUILTIN_PIPELINES.resolve(), *allowed]
         tree, files = _resolve_chain(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), anchor, (), roots)
-        tree = _strip_nulls(tree)
+        tree = strip_nulls(tree)
         return LoadedPipeline(model=validate_tree(Pipeline, tree, name), tree=tree, path=Path(name), files=files)
     p = Path(source)
     if not is_file(p):
         found = find_builtin(str(source), BUILTIN_PIPELINES)
         if found is None:
-            raise YAMLError.at(Loc(str(source)), "no such pipeline file (nor a built-in pipeline of that name)", "io")
+            why = why_not_a_file(p, "pipeline file")
+            hint = " (nor a built-in pipeline of that name)" if why.startswith("no such") else ""
+            raise YAMLError.at(Loc(str(source)), why + hint, "io")
         p = found
     tree, files = _load_chain(p, (), None, [p.resolve().parent, BUILTIN_PIPELINES.resolve(), *allowed])
-    tree = _strip_nulls(tree)
+    tree = strip_nulls(tree)
     model = validate_tree(Pipeline, tree, display_path(p))
     return LoadedPipeline(model=model, tree=tree, path=p, files=files)

@@ -400,3 +400,9 @@ class Pipeline(Strict):
     resources: dict[Ident, Resource] = Field(default_factory=dict)
     passes: dict[Ident, Pass] = Field(default_factory=dict)
     outputs: Outputs
+
+
+class Fragment(Pipeline):
+    """A file meant for another pipeline's ``include:``: pipeline keys without the outputs of a whole one."""
+
+    outputs: Outputs | None = None  # type: ignore[assignment]

@@ -21,7 +21,9 @@ from .expr import parse_expr
 
 __all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations"]
 
-_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*$')
+# an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
+_INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*(?://.*|/\*.*)?$')
+_ANY_INCLUDE = re.compile(r"^\s*#\s*include\b")
 _VERSION = re.compile(r"^\s*#\s*version\b")
 
 
@@ -104,7 +106,10 @@ class _Preprocessor:
         self.out.display.append(_display(rp))
         disp = self.out.display[-1]
         self.lines.append(f"#line 1 {num}")
-        for i, line in enumerate(self.read(rp, where), start=1):
+        source = self.read(rp, where)
+        if depth == 0 and not any(line.strip() for line in source):
+            raise ShaderError.at(where, f"shader {rp.name} is empty", "empty-shader")
+        for i, line in enumerate(source, start=1):
             if _VERSION.match(line):
                 if depth == 0 and self.version is None:
                     self.version = line.strip()
@@ -121,6 +126,9 @@ class _Preprocessor:
             elif m:
                 self.include(rp, m.group(1), Loc(disp, i, line.index('"') + 2), depth)
                 self.lines.append(f"#line {i + 1} {num}")
+            elif _ANY_INCLUDE.match(line):
+                raise ShaderError.at(Loc(disp, i, line.index("#") + 1), 'expected #include "file" (quotes, one name, '
+                                     "nothing after it but a comment)", "bad-include")
             else:
                 self.lines.append(line)
 

@@ -21,6 +21,7 @@ from pydantic import BaseModel
 from ..core.contract import TEXTURE_SLOTS
 from ..core.errors import Loc, PipelineError, SceneError
 from ..core.limits import MAX_OBJECTS, MAX_SCENE_TEXTURE_BYTES, MAX_TRIANGLES
+from ..core.paths import why_not_a_file
 from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
 from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
@@ -98,7 +99,9 @@ def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: 
         return _build(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), name, Path(base_dir or Path.cwd()))
     p = find_builtin(str(source), BUILTIN_SCENES)
     if p is None:
-        raise SceneError.at(Loc(str(source)), "no such scene file (nor a built-in scene of that name)", "io")
+        why = why_not_a_file(str(source), "scene file")
+        hint = " (nor a built-in scene of that name)" if why.startswith("no such") else ""
+        raise SceneError.at(Loc(str(source)), why + hint, "io")
     disp = display_path(p)
     return _build(load_yaml(p, disp), disp, p.parent)
 
@@ -111,9 +114,11 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
     for oi, obj in enumerate(sf.objects):
         b.add_object(oi, obj)
     _check_scene_size(b, disp)
-    for o in b.objects:
-        if not np.all(np.isfinite(o.model)) or abs(np.linalg.det(o.model[:3, :3])) < 1e-18:
-            raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
+    with np.errstate(all="ignore"):  # a bad transform is reported, not warned about
+        for o in b.objects:
+            det = np.linalg.det(o.model[:3, :3]) if np.all(np.isfinite(o.model)) else np.nan
+            if not np.isfinite(det) or abs(det) < 1e-18 or not np.all(np.abs(o.model) < 3e38):
+                raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
     return SceneData(disp, sf.camera, sf.ambient, sf.background, [_light(light) for light in sf.lights], b.meshes,
                      b.materials, b.objects)
 

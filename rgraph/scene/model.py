@@ -14,7 +14,7 @@ from pydantic import BeforeValidator, Field, WithJsonSchema, field_validator, mo
 from pydantic_core import PydanticCustomError
 
 from ..core.contract import MAX_LIGHTS
-from ..core.limits import MAX_OBJECTS
+from ..core.limits import MAX_OBJECTS, MAX_SCENE_VALUE
 from ..lang.model import Strict
 
 __all__ = ["SceneFile", "Camera", "PointLight", "DirectionalLight", "LambertMaterial", "PBRMaterial", "PBRTextures",
@@ -32,6 +32,9 @@ def _finite_vec(n: int) -> Any:
                 raise PydanticCustomError("wrong_type", f"expected a list of {n} numbers, got {v!r}")
             if not math.isfinite(x):
                 raise PydanticCustomError("invalid_value", f"non-finite number {x!r} in {list(v)!r}")
+            if abs(x) > MAX_SCENE_VALUE:
+                raise PydanticCustomError("invalid_value", f"{x!r} is beyond ±{MAX_SCENE_VALUE:g}, the range a scene's "
+                                          "numbers may take (their products must stay finite on the GPU)")
             out.append(float(x))
         return tuple(out)
 
@@ -44,8 +47,8 @@ def _vec_schema(n: int) -> dict[str, Any]:
 
 Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_finite_vec(3)), WithJsonSchema(_vec_schema(3))]
 Vec2 = Annotated[tuple[float, float], BeforeValidator(_finite_vec(2)), WithJsonSchema(_vec_schema(2))]
-Finite = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+Finite = Annotated[float, Field(allow_inf_nan=False, ge=-MAX_SCENE_VALUE, le=MAX_SCENE_VALUE)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False, le=MAX_SCENE_VALUE)]
 
 
 class Camera(Strict):

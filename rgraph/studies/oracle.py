@@ -38,9 +38,10 @@ class ErrorStats:
         return {"mae": self.mae, "rms": self.rms, "max": self.max, "pixels": self.pixels}
 
 
-def error_stats(a: np.ndarray, b: np.ndarray) -> ErrorStats:
+def error_stats(a: np.ndarray, b: np.ndarray, channels: int = 1) -> ErrorStats:
+    """Errors over every value; ``pixels`` counts pixels (``channels`` values each), not values."""
     d = np.abs(a.astype(np.float64) - b.astype(np.float64))
-    return ErrorStats(float(d.mean()), float(np.sqrt((d * d).mean())), float(d.max()), int(d.size))
+    return ErrorStats(float(d.mean()), float(np.sqrt((d * d).mean())), float(d.max()), int(d.size) // max(channels, 1))
 
 
 def _need(job: RenderJob, names: list[str]) -> None:
@@ -119,8 +120,8 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, An
     ssr = a["reflection"]
     hits = np.zeros((h, w), dtype=bool)
     hits[mask] = hit
-    return {"reference": ref, "mask": mask, "reflection": error_stats(ssr[mask], ref[mask]),
-            "reflection_on_hits": error_stats(ssr[hits], ref[hits]) if hits.any() else error_stats(np.zeros(1), np.zeros(1)),
+    return {"reference": ref, "mask": mask, "reflection": error_stats(ssr[mask], ref[mask], 3),
+            "reflection_on_hits": error_stats(ssr[hits], ref[hits], 3) if hits.any() else error_stats(np.zeros(3), np.zeros(3), 3),
             "hit_fraction": float(hit.mean()) if len(hit) else 0.0,
             "mean_reference": float(ref[mask].mean()) if mask.any() else 0.0,
             "mean_ssr": float(ssr[mask].mean()) if mask.any() else 0.0}

@@ -262,16 +262,16 @@ def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, float | No
     elif kind == "oracle-reflection":
         mask = ref["mask"]
         got = out.aovs["reflection"][1]
-        e = error_stats(got[mask], ref["reference"][mask]).as_dict()
+        e = error_stats(got[mask], ref["reference"][mask], 3).as_dict()
         e["flip"] = _flip(ref["reference"], got.astype(np.float64))
     elif kind == "brdf":
         mask, truth = ref
         got = out.color[..., :3].astype(np.float64)
-        e = error_stats(got[mask], truth[mask]).as_dict()
+        e = error_stats(got[mask], truth[mask], 3).as_dict()
         e["flip"] = _flip(truth, got)
     else:
         got = (out.aovs[study.metric_aov][1] if study.metric_aov else out.color[..., :3]).astype(np.float64)
-        e = error_stats(got, ref).as_dict()
+        e = error_stats(got, ref, got.shape[-1] if got.ndim == 3 else 1).as_dict()
         e["flip"] = _flip(ref, got) if got.shape[-1] == 3 else None
     return e
 
