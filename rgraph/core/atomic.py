@@ -32,8 +32,9 @@ class Terminated(BaseException):
 
 
 def _fail(target: Path, why: str, flag: str | None = None) -> ImageError:
-    loc = Loc(flag, 1, 1) if flag else Loc(str(target))
-    return ImageError.at(loc, f"cannot write {target}: {why}" if flag else f"cannot write: {why}", "io")  # type: ignore[return-value]
+    name = str(target) if len(str(target)) <= 80 else f"{str(target)[:50]}...{str(target)[-20:]}"
+    loc = Loc(flag, 1, 1) if flag else Loc(name)
+    return ImageError.at(loc, f"cannot write {name}: {why}" if flag else f"cannot write: {why}", "io")  # type: ignore[return-value]
 
 
 def check_writable(target: str | os.PathLike[str], flag: str | None = None) -> Path:
