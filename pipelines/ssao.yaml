@@ -53,6 +53,7 @@ passes:
     kind: fullscreen
     description: "AOV only, culled unless --aov ao: the blurred AO at the output size."
     fragment: aov_upsample.frag
+    buffers: {Frame: frame}
     samplers: {u_src: {texture: ao, optional: true}, u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"}
     color: [{target: ao_full, load: dont_care}]
 
@@ -60,6 +61,7 @@ passes:
     kind: fullscreen
     description: "AOV only, culled unless --aov ao_raw: the raw AO at the output size."
     fragment: aov_upsample.frag
+    buffers: {Frame: frame}
     samplers: {u_src: {texture: ao_raw, optional: true}, u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"}
     color: [{target: ao_raw_full, load: dont_care}]
 

@@ -42,7 +42,8 @@ size_option = click.option("--size", default="1280x720", show_default=True, help
 @set_option
 @click.option("--kind", type=click.Choice(["auto", "pipeline", "scene", "fragment"]), default="auto", show_default=True,
               help="what the files are (auto: told from their top-level keys)")
-def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str) -> None:
+@click.option("--no-gl", is_flag=True, help="skip the shader-interface checks that need an OpenGL context")
+def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str, no_gl: bool) -> None:
     """Check pipelines: schema, graph, hazards, barriers and depth setups.
 
     Exit 0 when clean, 1 on findings, 2 on unreadable or malformed files.
@@ -53,6 +54,8 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str) ->
     code = 0
     for f in files:
         found, fatal = lint_file(f, overrides, _allowed(), None if kind == "auto" else kind)  # type: ignore[arg-type]
+        if not no_gl and not any(d.severity == "error" for d in found):
+            found = found + _gl_findings(f, overrides, kind)
         diags.extend(found)
         if fatal:
             code = 2
@@ -64,6 +67,29 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str) ->
     elif fmt == "json":
         click.echo("[]")
     sys.exit(code)
+
+
+def _gl_findings(path: str, overrides: Sequence[str], kind: str) -> list[Diagnostic]:
+    """The shader-interface checks of a pipeline (programs compiled and reflected), or a note saying why not."""
+    from .compiler.compile import compile_plan
+    from .compiler.lint_file import file_kind
+    from .core.errors import ExecutionError
+    from .lang.builtins import BUILTIN_PIPELINES, find_builtin
+    from .lang.loader import load_pipeline
+    from .lang.yaml_tree import load_yaml
+
+    found = find_builtin(path, BUILTIN_PIPELINES)
+    if found is None or (kind if kind != "auto" else file_kind(load_yaml(found))) != "pipeline":
+        return []
+    lp = load_pipeline(path, allow_paths=_allowed())
+    plan = compile_plan(lp, overrides=overrides, lint=True)
+    try:
+        from .gl.interface import lint_interfaces
+
+        return lint_interfaces(lp, plan)
+    except ExecutionError as exc:
+        click.echo(f"{path}: note: shader interfaces not checked: {exc.diagnostics[0].message}", err=True)
+        return []
 
 
 @cli.command()

@@ -272,7 +272,8 @@ def test_15_sigterm_to_a_render_leaves_nothing_behind(tmp_path: Path) -> None:
     time.sleep(1.5)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=60)
-    assert proc.returncode in (0, 143), err
+    # 143: the guard unwound it; -15: it was still importing (nothing written yet); 0: it had finished
+    assert proc.returncode in (0, 143, -signal.SIGTERM), err
     assert "Traceback" not in err.decode()
     assert [p.name for p in tmp_path.iterdir()] in ([], ["x.exr"])
 

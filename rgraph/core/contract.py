@@ -16,7 +16,7 @@ __all__ = [
     "MATERIAL_IDS", "MAX_LIGHTS", "TEXTURE_SLOTS", "TEXTURE_FLAGS", "MATERIAL_TEXTURE_UNIT", "OBJECTS_SSBO_BINDING",
     "FIRST_PASS_SSBO_BINDING", "FIRST_UBO_BINDING", "FRAME_HEADER_VEC4S", "FRAME_LIGHT_VEC4S", "FRAME_BYTES",
     "OBJECT_BYTES", "VERTEX_LAYOUT", "VERTEX_ATTRIBUTES", "INSTANCE_ATTRIBUTE", "TEXTURE_FLAGS_UNIFORM",
-    "MATERIAL_SAMPLER_PREFIX", "FULLSCREEN_VERTEX", "global_defines",
+    "MATERIAL_SAMPLER_PREFIX", "FULLSCREEN_VERTEX", "OBJECTS_BLOCK", "FRAME_BLOCK", "global_defines",
 ]
 
 # Material models as the G-buffer's material-id target stores them (0 is the background).
@@ -50,6 +50,9 @@ OBJECT_BYTES = 16 * 4 + 12 * 4 + 3 * 16
 VERTEX_LAYOUT = "3f 3f 2f"
 VERTEX_ATTRIBUTES = ("in_position", "in_normal", "in_uv")
 INSTANCE_ATTRIBUTE = "in_object"  # the object's row in the per-object table (uint, per instance)
+OBJECTS_BLOCK = "Objects"  # the per-object table's storage block (lib/objects.glsl), bound for raster passes
+FRAME_BLOCK = "Frame"  # the camera/viewport/lights block (lib/frame.glsl): the system binds it to any pass that
+# uses it without binding it itself (a std140 block is active wherever it is declared, used or not)
 
 FULLSCREEN_VERTEX = "lib/fullscreen.vert"  # a fullscreen pass's vertex shader unless it names one
 

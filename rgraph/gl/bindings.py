@@ -13,7 +13,7 @@ from typing import Any
 import moderngl
 
 from ..compiler.plan import PlannedPass, PlannedResource
-from ..core.contract import FIRST_PASS_SSBO_BINDING, FIRST_UBO_BINDING
+from ..core.contract import FIRST_PASS_SSBO_BINDING, FIRST_UBO_BINDING, FRAME_BLOCK
 from ..core.formats import FORMATS
 
 __all__ = ["Descriptors"]
@@ -23,7 +23,8 @@ class Descriptors:
     """What one pass binds, prepared at setup; :meth:`bind` issues it without allocating."""
 
     def __init__(self, ctx: moderngl.Context, own: Callable[[Any], Any], prog: Any, p: PlannedPass,
-                 textures: dict[str, Any], buffers: dict[str, Any], resources: dict[str, PlannedResource]) -> None:
+                 textures: dict[str, Any], buffers: dict[str, Any], resources: dict[str, PlannedResource],
+                 system_frame: Any = None) -> None:
         members = set(prog)
         self.samplers = self._samplers(ctx, own, prog, members, p, textures, resources)
         self.images = self._images(prog, members, p, textures, resources)
@@ -42,6 +43,9 @@ class Descriptors:
                 prog[b.name].binding = ssbo_point
                 self.ssbos.append((buf, ssbo_point))
                 ssbo_point += 1
+        if FRAME_BLOCK in members and FRAME_BLOCK not in {b.name for b in p.buffers} and system_frame is not None:
+            prog[FRAME_BLOCK].binding = ubo_point  # the system's Frame block (see the shader contract)
+            self.ubos.append((system_frame, ubo_point))
 
     @staticmethod
     def _samplers(ctx: moderngl.Context, own: Callable[[Any], Any], prog: Any, members: set[str], p: PlannedPass,

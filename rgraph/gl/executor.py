@@ -17,10 +17,11 @@ import moderngl
 import numpy as np
 
 from ..compiler.plan import Plan, PlannedPass
-from ..core.errors import ExecutionError, Loc
+from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ..lang.loader import LoadedPipeline
 from ..scene.data import SceneData
 from .context import ObjectTracker, gl_context, idle_framebuffer, raw_gl
+from .interface import interface_diagnostics
 from .limits import check_plan_fits
 from .passes import KINDS, GPUResources, PassKind
 from .programs import build_program, set_uniform
@@ -67,8 +68,11 @@ class Executor:
             check_plan_fits(self.ctx, gl, plan)
             self.textures, self.buffers = allocate_resources(self.ctx, self._own, gl, plan, scene)
             gpu = GPUResources(self.ctx, self._own, gl, self.textures, self.buffers, plan.resources,
-                               SceneGeometry(self.ctx, self._own, scene))
+                               SceneGeometry(self.ctx, self._own, scene, plan.size))
+            self._interface: list[Diagnostic] = []
             self._steps = [self._prepare(p, gpu) for p in plan.passes]
+            if self._interface:  # every pass checked, every mismatch reported at once
+                raise ShaderError(sorted(self._interface, key=lambda d: (d.loc.file, d.loc.line, d.loc.col)))
             self._final_bits = barrier_bits(plan.final_barriers)
             self._check_gl("setup")
         except BaseException:
@@ -77,6 +81,7 @@ class Executor:
 
     def _prepare(self, p: PlannedPass, gpu: GPUResources) -> _Step:
         prog = build_program(self.ctx, self._own, self.lp, p)
+        self._interface += interface_diagnostics(self.lp, p, prog, p.sources, self.plan.resources)
         kind = KINDS[p.kind](p, prog, gpu)
         for name, value in p.uniforms.items():
             set_uniform(prog, name, value, self.lp, p)

@@ -52,7 +52,8 @@ class PassKind:
 
     def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
         self.name, self.kind, self.prog = p.name, p.kind, prog
-        self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources)
+        self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources,
+                                       gpu.geometry.frame)
 
     def run(self) -> None:
         raise NotImplementedError

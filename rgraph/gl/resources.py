@@ -82,8 +82,9 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
 class SceneGeometry:
     """The scene's buffers and material textures, uploaded once and shared by every raster pass."""
 
-    def __init__(self, ctx: moderngl.Context, own: Own, scene: SceneData) -> None:
+    def __init__(self, ctx: moderngl.Context, own: Own, scene: SceneData, size: tuple[int, int]) -> None:
         self.ctx, self.own, self.scene = ctx, own, scene
+        self.frame = own(ctx.buffer(frame_block(scene, size).tobytes()))  # the system's Frame block
         first, base, verts, idx = [], [], [], []
         nv = ni = 0
         for m in scene.meshes:

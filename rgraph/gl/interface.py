@@ -1,0 +1,221 @@
+"""The shader interface, checked: what a linked program uses against what its pass declares.
+
+After linking, every active sampler, image, uniform block, storage block, plain uniform and (for raster
+passes) vertex attribute of the program is held against the pass: each must be bound or set by the pass's
+YAML, or provided by the system (the shader contract, :mod:`rgraph.core.contract`); each ``uniforms:`` key
+and each binding must name something the shaders declare; sampler types must match their textures
+(integer, depth, shadow). A mismatch is an error at the YAML binding, with the GLSL declaration's
+``file:line`` in the message — so a missing binding is an error, never a read of whatever the previous
+pass left bound.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+import moderngl
+
+from ..compiler.plan import PlannedPass, PlannedResource
+from ..core.contract import (
+    FRAME_BLOCK,
+    INSTANCE_ATTRIBUTE,
+    MATERIAL_SAMPLER_PREFIX,
+    OBJECTS_BLOCK,
+    TEXTURE_FLAGS_UNIFORM,
+    VERTEX_ATTRIBUTES,
+)
+from ..core.errors import Diagnostic, Loc
+from ..core.formats import FORMATS
+from ..lang.loader import LoadedPipeline
+from ..lang.shaders import ShaderSource
+
+__all__ = ["interface_diagnostics", "SAMPLER_KINDS"]
+
+# GL sampler types -> (texture kind they read, shadow comparison)
+SAMPLER_KINDS: dict[int, tuple[str, bool]] = {
+    0x8B5E: ("float", False),  # sampler2D
+    0x8B62: ("float", True),  # sampler2DShadow
+    0x8DCA: ("int", False),  # isampler2D
+    0x8DD2: ("uint", False),  # usampler2D
+}
+IMAGE_TYPES = {0x904D, 0x9058, 0x9063}  # image2D, iimage2D, uimage2D
+_OTHER_SAMPLERS = range(0x8B5D, 0x8B65)  # the remaining sampler1D/3D/Cube/... types
+_SYSTEM_RASTER_UNIFORMS = {TEXTURE_FLAGS_UNIFORM}
+
+
+def interface_diagnostics(lp: LoadedPipeline, p: PlannedPass, prog: Any, sources: dict[str, ShaderSource],
+                          resources: dict[str, PlannedResource]) -> list[Diagnostic]:
+    """Every way ``prog`` and pass ``p`` disagree (empty when they agree)."""
+    members = {name: prog[name] for name in prog}
+    where = _Where(lp, p, sources)
+    out: list[Diagnostic] = []
+    out += _samplers_and_images(p, members, resources, where)
+    out += _blocks(p, members, where)
+    out += _uniforms(p, members, where)
+    if p.kind == "raster":
+        out += _attributes(members, where)
+    return out
+
+
+class _Where:
+    """Locations: of a pass's YAML keys, and of a name's declaration in its GLSL."""
+
+    def __init__(self, lp: LoadedPipeline, p: PlannedPass, sources: dict[str, ShaderSource]) -> None:
+        self.lp, self.p, self.sources = lp, p, sources
+
+    def yaml(self, *path: Any) -> Loc:
+        return self.lp.loc("passes", self.p.name, *path)
+
+    def glsl(self, name: str) -> str:
+        for src in self.sources.values():
+            loc = declaration(src, name)
+            if loc is not None:
+                return f" (declared at {loc})"
+        return ""
+
+    def error(self, loc: Loc, msg: str, rule: str, name: str) -> Diagnostic:
+        return Diagnostic(loc, "error", msg + self.glsl(name), rule)
+
+
+def _samplers_and_images(p: PlannedPass, members: dict[str, Any], resources: dict[str, PlannedResource],
+                         where: _Where) -> list[Diagnostic]:
+    out = []
+    bound = {b.name: b for b in p.samplers}
+    images = {b.name for b in p.images}
+    for name, m in members.items():
+        gl_type = getattr(m, "gl_type", None)
+        if not isinstance(m, moderngl.Uniform) or gl_type is None:
+            continue
+        if gl_type in SAMPLER_KINDS or gl_type in _OTHER_SAMPLERS:
+            if name in bound:
+                out += _sampler_type(p, name, gl_type, resources[bound[name].resource], where)
+            elif not (p.kind == "raster" and name.startswith(MATERIAL_SAMPLER_PREFIX)):
+                why = (f"its binding was left unbound ({_why_unbound(p, name)}): use it only under #ifdef HAS_{name.upper()}"
+                       if name in p.unbound else "bind it under samplers:")
+                out.append(where.error(p.loc, f"pass {p.name!r}: sampler {name!r} is used by the shaders but {why}",
+                                       "unbound-sampler", name))
+        elif gl_type in IMAGE_TYPES and name not in images:
+            out.append(where.error(p.loc, f"pass {p.name!r}: image {name!r} is used by the shaders but not bound "
+                                          "under images:", "unbound-sampler", name))
+    return out
+
+
+def _why_unbound(p: PlannedPass, name: str) -> str:
+    note = next((n for n in p.notes if n.startswith(f"{name}:")), "")
+    return note.split(": ", 1)[1].split(", left unbound")[0] if note else "culled"
+
+
+def _sampler_type(p: PlannedPass, name: str, gl_type: int, r: PlannedResource, where: _Where) -> list[Diagnostic]:
+    info = FORMATS[r.texture_format]
+    kind, shadow = SAMPLER_KINDS.get(gl_type, ("other", False))
+    want = "uint" if info.kind == "uint" else "int" if info.kind == "int" else "float"
+    loc = where.yaml("samplers", name)
+    if kind == "other":
+        return [where.error(loc, f"sampler {name!r} is not a 2D sampler; rgraph binds 2D textures", "sampler-type", name)]
+    if kind != want:
+        prefix = {"uint": "u", "int": "i"}.get(want, "")
+        return [where.error(loc, f"{r.name!r} is {r.format} but {name!r} is a {kind} sampler; use {prefix}sampler2D",
+                            "sampler-type", name)]
+    if shadow and not info.is_depth:
+        return [where.error(loc, f"{name!r} is a sampler2DShadow but {r.name!r} ({r.format}) is not a depth texture",
+                            "sampler-type", name)]
+    return []
+
+
+def _blocks(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diagnostic]:
+    out = []
+    declared = {b.name for b in p.buffers}
+    for name, m in members.items():
+        if not isinstance(m, (moderngl.UniformBlock, moderngl.StorageBlock)) or name in declared:
+            continue
+        if p.kind == "raster" and name == OBJECTS_BLOCK and isinstance(m, moderngl.StorageBlock):
+            continue  # the per-object table of scene draws
+        if name == FRAME_BLOCK and isinstance(m, moderngl.UniformBlock):
+            continue  # the system's camera block, bound when the pass does not bind one
+        kind = "uniform block" if isinstance(m, moderngl.UniformBlock) else "storage block"
+        out.append(where.error(p.loc, f"pass {p.name!r}: {kind} {name!r} is used by the shaders but not bound under "
+                                      "buffers:", "unbound-block", name))
+    for b in p.buffers:
+        if b.name not in members and not _declared_anywhere(where, b.name):
+            out.append(Diagnostic(where.yaml("buffers", b.name), "error", f"the shaders of pass {p.name!r} declare no "
+                                  f"block {b.name!r}", "unknown-binding"))
+    return out
+
+
+def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diagnostic]:
+    out = []
+    set_by_pass = set(p.uniforms)
+    system = _SYSTEM_RASTER_UNIFORMS if p.kind == "raster" else set()
+    for name, m in members.items():
+        if not isinstance(m, moderngl.Uniform) or name in set_by_pass or name in system:
+            continue
+        gl_type = getattr(m, "gl_type", None)
+        if gl_type in SAMPLER_KINDS or gl_type in _OTHER_SAMPLERS or gl_type in IMAGE_TYPES:
+            continue
+        if _has_initializer(where, name):
+            continue  # `uniform float k = 1.0;`: the shader's own default
+        out.append(where.error(p.loc, f"pass {p.name!r}: uniform {name!r} is used by the shaders but never set "
+                                      "(give it under uniforms:)", "unset-uniform", name))
+    for name in p.uniforms:
+        if name not in members and not _declared_anywhere(where, name):
+            out.append(Diagnostic(where.yaml("uniforms", name), "error", f"the shaders of pass {p.name!r} declare no "
+                                  f"uniform {name!r}", "unknown-binding"))
+    return out
+
+
+def _attributes(members: dict[str, Any], where: _Where) -> list[Diagnostic]:
+    provided = {*VERTEX_ATTRIBUTES, INSTANCE_ATTRIBUTE}
+    return [where.error(where.p.loc, f"pass {where.p.name!r}: vertex attribute {name!r} is not one the scene provides "
+                                     f"({', '.join(sorted(provided))})", "unknown-attribute", name)
+            for name, m in members.items() if isinstance(m, moderngl.Attribute) and name not in provided
+            and not name.startswith("gl_")]
+
+
+def _has_initializer(where: _Where, name: str) -> bool:
+    pattern = re.compile(rf"\buniform\b[^;]*\b{re.escape(name)}\s*(\[[^\]]*\])?\s*=")
+    return any(pattern.search(src.text) for src in where.sources.values())
+
+
+def _declared_anywhere(where: _Where, name: str) -> bool:
+    return any(declaration(src, name) is not None for src in where.sources.values())
+
+
+_LINE = re.compile(r"^\s*#\s*line\s+(\d+)\s+(\d+)")
+
+
+def declaration(src: ShaderSource, name: str) -> Loc | None:
+    """Where ``name`` is declared (a uniform, block, buffer or input) in the files ``src`` came from."""
+    decl = re.compile(rf"\b(uniform|buffer|in)\b[^;{{]*\b{re.escape(name)}\b")
+    line, file = 0, 0
+    for text in src.text.splitlines():
+        m = _LINE.match(text)
+        if m:
+            line, file = int(m.group(1)) - 1, int(m.group(2))
+            continue
+        line += 1
+        code = text.split("//", 1)[0]
+        if decl.search(code) and file < len(src.display):
+            return Loc(src.display[file], line, code.index(name) + 1 if name in code else 1)
+    return None
+
+
+def lint_interfaces(lp: LoadedPipeline, plan: Any) -> list[Diagnostic]:
+    """``rgraph lint``'s GL checks: every pass's program compiled, linked and held against its pass.
+    Nothing is allocated but the programs, each released before the next is made."""
+    from ..core.errors import ShaderError
+    from .context import ObjectTracker, gl_context
+    from .programs import build_program
+
+    ctx = gl_context()
+    out: list[Diagnostic] = []
+    for p in plan.passes:
+        own = ObjectTracker()
+        try:
+            prog = build_program(ctx, own, lp, p)
+            out += interface_diagnostics(lp, p, prog, p.sources, plan.resources)
+        except ShaderError as exc:
+            out += exc.diagnostics
+        finally:
+            own.release()
+    return out
