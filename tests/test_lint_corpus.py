@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from conftest import TESTS, run_cli
 
-from rgraph.compiler.compile import lint_file
+from rgraph.compiler.lint_file import lint_file
 
 CORPUS = TESTS / "lint_corpus"
 CASES = sorted(p for p in CORPUS.glob("*.yaml") if p.read_text().startswith("# expect:"))
