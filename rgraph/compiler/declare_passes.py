@@ -137,7 +137,12 @@ def _samplers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Pl
         if FORMATS[r.texture_format].is_integer and filt == "linear":
             ev.diags.error(loc, f"integer texture {texture!r} ({r.format}) cannot be sampled with a linear filter",
                            "integer-filter")
-        out.append(Binding(sname, texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when, b.local))
+        if b.compare is not None and not FORMATS[r.texture_format].is_depth:
+            ev.diags.error(loc, f"sampler {sname!r} compares depth, but {texture!r} ({r.format}) is not a depth texture",
+                           "sampler-compare")
+        border = tuple(b.border) if b.border is not None else None
+        out.append(Binding(sname, texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when, b.local,
+                           b.compare, border))
     return out
 
 

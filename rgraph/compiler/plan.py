@@ -100,6 +100,8 @@ class Binding:
     wrap: str | None = None
     when: str | None = None
     local: bool = False  # a sampler read only at the invocation's own pixel
+    compare: str | None = None  # depth comparison: a shadow sampler
+    border: tuple[float, ...] | None = None
 
 
 @dataclass(frozen=True)

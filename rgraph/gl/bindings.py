@@ -7,6 +7,7 @@ table of scene draws).
 
 from __future__ import annotations
 
+import ctypes
 from collections.abc import Callable
 from typing import Any
 
@@ -15,8 +16,25 @@ import moderngl
 from ..compiler.plan import PlannedPass, PlannedResource
 from ..core.contract import FIRST_PASS_SSBO_BINDING, FIRST_UBO_BINDING, FRAME_BLOCK
 from ..core.formats import FORMATS
+from .context import raw_gl
+from .state import COMPARE_FUNCS
 
-__all__ = ["Descriptors"]
+__all__ = ["Descriptors", "WRAP_MODES"]
+
+GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR = 0x2802, 0x2803, 0x1004
+WRAP_MODES = {"clamp": 0x812F, "repeat": 0x2901, "mirror": 0x8370, "border": 0x812D}  # the GL values of wrap:
+
+
+def _wrap(gl: Any, sampler: int, wrap: str, border: tuple[float, ...] | None) -> None:
+    """Set a sampler's wrap mode (moderngl has no mirrored repeat) and border colour."""
+    gl.glSamplerParameteri.argtypes = [ctypes.c_uint, ctypes.c_uint, ctypes.c_int]
+    for axis in (GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T):
+        gl.glSamplerParameteri(sampler, axis, WRAP_MODES[wrap])
+    if wrap == "border":
+        values = list(border or (0.0,))
+        rgba = values * 4 if len(values) == 1 else (values + [0.0, 0.0, 0.0, 1.0][len(values):])[:4]
+        gl.glSamplerParameterfv.argtypes = [ctypes.c_uint, ctypes.c_uint, ctypes.POINTER(ctypes.c_float)]
+        gl.glSamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR, (ctypes.c_float * 4)(*rgba))
 
 
 class Descriptors:
@@ -50,16 +68,16 @@ class Descriptors:
     @staticmethod
     def _samplers(ctx: moderngl.Context, own: Callable[[Any], Any], prog: Any, members: set[str], p: PlannedPass,
                   textures: dict[str, Any], resources: dict[str, PlannedResource]) -> list[tuple[Any, int]]:
+        gl = raw_gl()
         out = []
         for unit, b in enumerate(p.samplers):
             info = FORMATS[resources[b.resource].texture_format]
             filt = moderngl.LINEAR if (b.filter == "linear" and not info.is_integer) else moderngl.NEAREST
-            rep = b.wrap == "repeat"
-            smp = own(ctx.sampler(filter=(filt, filt), repeat_x=rep, repeat_y=rep, texture=textures[b.resource]))
+            smp = own(ctx.sampler(filter=(filt, filt), texture=textures[b.resource]))
             if info.is_depth:
-                smp.compare_func = ""  # the depth values themselves (a sampler2D), not a shadow comparison
-            if b.wrap == "mirror":
-                smp.repeat_x = smp.repeat_y = True  # moderngl exposes no mirrored repeat; repeat is the closest
+                # a shadow sampler compares (hardware PCF with a linear filter); else the depth values themselves
+                smp.compare_func = COMPARE_FUNCS[b.compare] if b.compare else ""
+            _wrap(gl, smp._glo, b.wrap or "clamp", b.border)  # moderngl has no mirrored repeat: set wraps in GL
             if b.name in members:
                 prog[b.name].value = unit
             out.append((smp, unit))

@@ -120,6 +120,13 @@ def _sampler_type(p: PlannedPass, name: str, gl_type: int, r: PlannedResource, w
     if shadow and not info.is_depth:
         return [where.error(loc, f"{name!r} is a sampler2DShadow but {r.name!r} ({r.format}) is not a depth texture",
                             "sampler-type", name)]
+    binding = next(b for b in p.samplers if b.name == name)
+    if shadow and binding.compare is None:
+        return [where.error(loc, f"{name!r} is a sampler2DShadow: give the binding a depth comparison "
+                                 "(compare: less_equal)", "sampler-compare", name)]
+    if not shadow and binding.compare is not None:
+        return [where.error(loc, f"{name!r} compares depth (compare: {binding.compare}) but is declared sampler2D; "
+                                 "declare it sampler2DShadow", "sampler-compare", name)]
     return []
 
 
@@ -137,7 +144,11 @@ def _blocks(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diag
         out.append(where.error(p.loc, f"pass {p.name!r}: {kind} {name!r} is used by the shaders but not bound under "
                                       "buffers:", "unbound-block", name))
     for b in p.buffers:
-        if b.name not in members and not _declared_anywhere(where, b.name):
+        if isinstance(members.get(b.name), moderngl.Uniform):
+            out.append(Diagnostic(where.yaml("buffers", b.name), "error", f"{b.name!r} is a plain uniform in the shaders "
+                                  f"of pass {p.name!r}, not a block: bind buffers to uniform or storage blocks, or give "
+                                  "its values under uniforms:", "buffer-to-uniform"))
+        elif b.name not in members and not _declared_anywhere(where, b.name):
             out.append(Diagnostic(where.yaml("buffers", b.name), "error", f"the shaders of pass {p.name!r} declare no "
                                   f"block {b.name!r}", "unknown-binding"))
     return out

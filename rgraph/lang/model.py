@@ -121,7 +121,7 @@ class Param(Strict):
 # ---------------------------------------------------------------- resources
 
 Filter = Literal["linear", "nearest"]
-Wrap = Literal["clamp", "repeat", "mirror"]
+Wrap = Literal["clamp", "repeat", "mirror", "border"]
 
 
 class TextureResource(Strict):
@@ -257,6 +257,10 @@ class SamplerBinding(Strict):
     when: str | None = Field(default=None, description="bind only when this holds (else unbound, HAS_<NAME> undefined)")
     local: bool = Field(default=False, description="read only at the invocation's own pixel (texelFetch at its "
                         "coordinate): an output of this pass may then take the texture's memory if this pass reads it last")
+    compare: CompareOp | None = Field(default=None, description="depth comparison (a sampler2DShadow): the texture "
+                                      "lookup returns ref <op> depth, filtered (hardware PCF with filter: linear)")
+    border: list[float] | None = Field(default=None, min_length=1, max_length=4,
+                                       description="border colour for wrap: border (default 0; a shadow map wants 1)")
 
 
 class ImageBinding(Strict):
