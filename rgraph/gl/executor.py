@@ -18,6 +18,7 @@ import numpy as np
 
 from ..compiler.plan import Plan, PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
+from ..core.formats import FORMATS
 from ..lang.loader import LoadedPipeline
 from ..scene.data import SceneData
 from .context import ObjectTracker, gl_context, idle_framebuffer, raw_gl
@@ -25,7 +26,7 @@ from .interface import interface_diagnostics
 from .limits import check_plan_fits
 from .passes import KINDS, GPUResources, PassKind
 from .programs import build_program, set_uniform
-from .readback import read_texture
+from .readback import read_texture, resample
 from .resources import SceneGeometry, allocate_resources
 from .state import barrier_bits
 from .timers import PassTiming, elapsed_ms
@@ -164,7 +165,8 @@ class Executor:
             if a.constant is not None:  # the producer was culled: the AOV's declared default
                 aovs[a.name] = (a.channels, np.full((h, w, len(a.select)), a.constant, np.float32))
                 continue
-            data = self.read_texture(a.texture)
-            aovs[a.name] = (a.channels, data[..., ["rgba".index(c) for c in a.select]])
+            data = self.read_texture(a.texture)[..., ["rgba".index(c) for c in a.select]]
+            r = self.plan.resources[a.texture]
+            aovs[a.name] = (a.channels, resample(data, (w, h), nearest=FORMATS[r.texture_format].is_integer))
         self._check_gl("readback")
         return FrameOutputs(col, aovs)

@@ -7,6 +7,7 @@ from collections.abc import Callable
 from typing import Any
 
 import moderngl
+import numpy as np
 
 from ..compiler.plan import PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
@@ -42,10 +43,30 @@ def set_uniform(prog: Any, name: str, value: Any, lp: LoadedPipeline, p: Planned
     try:
         if isinstance(value, bool):
             value = int(value)
-        member.value = tuple(value) if isinstance(value, list) else value
+        if isinstance(value, list):
+            _write_array(member, value)
+        else:
+            member.value = value
     except Exception as exc:
         raise ExecutionError.at(lp.loc("passes", p.name, "uniforms", name),
                                 f"cannot set uniform {name!r} to {value!r}: {exc}", "bad-uniform") from None
+
+
+# GL types whose components are 32-bit integers (int, uint, bool vectors); the rest are floats
+_INT_TYPES = {0x1404, 0x8B53, 0x8B54, 0x8B55, 0x1405, 0x8DC6, 0x8DC7, 0x8DC8, 0x8B56, 0x8B57, 0x8B58, 0x8B59}
+
+
+def _write_array(member: Any, value: list[Any]) -> None:
+    """A vector, matrix or array of them from a flat list or a list of lists (std layout: tightly packed
+    for glUniform, which is what ``write`` calls)."""
+    flat = np.asarray(value, dtype=np.float64).reshape(-1)
+    # the driver reports an array only up to the last element the shaders use: those are what is written
+    want = member.dimension * member.array_length
+    if flat.size % member.dimension or flat.size < want:
+        raise ValueError(f"it holds {member.dimension} numbers an element (at least {member.array_length} used), "
+                         f"got {flat.size}")
+    dtype = np.int32 if member.gl_type in _INT_TYPES else np.float32
+    member.write(flat[:want].astype(dtype).tobytes())
 
 
 def _shader_error(exc: Exception, sources: dict[str, ShaderSource], locs: dict[str, Loc]) -> ShaderError:

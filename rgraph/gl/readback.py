@@ -9,7 +9,7 @@ import numpy as np
 from ..compiler.plan import PlannedResource
 from ..core.formats import FORMATS
 
-__all__ = ["read_texture"]
+__all__ = ["read_texture", "resample"]
 
 _DTYPES = {"f1": np.uint8, "f2": np.float16, "f4": np.float32, "u1": np.uint8, "u2": np.uint16, "u4": np.uint32,
            "i4": np.int32}
@@ -24,3 +24,26 @@ def read_texture(tex: Any, r: PlannedResource) -> np.ndarray:
         arr = np.frombuffer(tex.read(), dtype=_DTYPES[info.dtype]).reshape(h, w, info.components)
         arr = arr.astype(np.float32) / 255.0 if info.kind == "unorm" else arr.astype(np.float32)
     return np.ascontiguousarray(arr[::-1])
+
+
+def resample(img: np.ndarray, size: tuple[int, int], nearest: bool) -> np.ndarray:
+    """``img`` (h, w, c) at ``size`` (w, h): bilinear between texel centres, or nearest for integer data
+    (an AOV of a half-resolution target, or a 64x1 debug buffer, shown at the output's size)."""
+    h, w = img.shape[:2]
+    W, H = size
+    if (w, h) == (W, H):
+        return img
+    ys = (np.arange(H) + 0.5) * h / H - 0.5
+    xs = (np.arange(W) + 0.5) * w / W - 0.5
+    if nearest:
+        yi = np.clip(np.round(ys).astype(int), 0, h - 1)
+        xi = np.clip(np.round(xs).astype(int), 0, w - 1)
+        return np.ascontiguousarray(img[yi][:, xi])
+    y0 = np.clip(np.floor(ys).astype(int), 0, h - 1)
+    x0 = np.clip(np.floor(xs).astype(int), 0, w - 1)
+    y1, x1 = np.minimum(y0 + 1, h - 1), np.minimum(x0 + 1, w - 1)
+    fy = np.clip(ys - y0, 0.0, 1.0)[:, None, None]
+    fx = np.clip(xs - x0, 0.0, 1.0)[None, :, None]
+    top = img[y0][:, x0] * (1 - fx) + img[y0][:, x1] * fx
+    bottom = img[y1][:, x0] * (1 - fx) + img[y1][:, x1] * fx
+    return np.ascontiguousarray((top * (1 - fy) + bottom * fy).astype(np.float32))

@@ -12,6 +12,7 @@ strings here and evaluated by the compiler, which knows the params.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any, Literal
 
 from pydantic import (
@@ -95,7 +96,27 @@ FormatOrExpr = Annotated[str, PlainValidator(_format),
                          WithJsonSchema({"anyOf": [{"enum": list(FORMAT_NAMES)}, {"type": "string", "pattern": r"\$\{"}]})]
 
 Scalar = bool | int | float | str
-UniformValue = bool | int | float | str | list[float]
+def _uniform_value(value: Any) -> Any:
+    """A uniform's value: a number, a boolean, a ``${...}`` string, a vector (list of numbers) or an array of
+    vectors or matrices (list of lists of numbers, or one flat list)."""
+    def number(v: Any) -> bool:
+        return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+    if isinstance(value, bool) or number(value) or (isinstance(value, str) and "${" in value):
+        return value
+    if isinstance(value, list) and value and len(value) <= 4096:
+        if all(number(v) or (isinstance(v, str) and "${" in v) for v in value):
+            return value
+        if all(isinstance(v, list) and v and all(number(x) for x in v) and len(v) == len(value[0]) for v in value):
+            return value
+    raise PydanticCustomError("wrong_type", f"a uniform value is a number, a boolean, '${{expr}}', a list of numbers or a "
+                              f"list of equal-length lists of numbers; got {value!r}")
+
+
+UniformValue = Annotated[Any, PlainValidator(_uniform_value),
+                         WithJsonSchema({"anyOf": [{"type": ["number", "boolean", "string"]},
+                                                   {"type": "array", "items": {"type": ["number", "string"]}},
+                                                   {"type": "array", "items": {"type": "array", "items": {"type": "number"}}}]})]
 
 
 class Param(Strict):

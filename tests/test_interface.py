@@ -1,0 +1,149 @@
+"""Issue 18: the shader interface checked. The six silent failures of a ported tutorial pipeline, each now
+an error at its YAML location or working as meant; a corpus case per new rule; and no binding of any
+built-in pipeline is optional by accident."""
+
+from __future__ import annotations
+
+import copy
+import re
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from conftest import ROOT, TESTS, run_cli
+
+import rgraph
+from rgraph.compiler.compile import compile_plan
+from rgraph.gl.context import ObjectTracker, gl_context
+from rgraph.gl.interface import interface_diagnostics
+from rgraph.gl.programs import build_program
+
+GL_CORPUS = sorted((TESTS / "lint_corpus" / "gl").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", GL_CORPUS, ids=lambda p: p.stem)
+def test_gl_rules_at_their_location(path: Path) -> None:
+    expected = sorted(e.strip() for e in re.match(r"# expect: (.*)", path.read_text()).group(1).split(","))  # type: ignore[union-attr]
+    res = run_cli("lint", str(path.relative_to(ROOT)))
+    assert res.exit_code == 1 and "Traceback" not in res.stderr
+    found = sorted(f"{m.group(1)}:{m.group(2)} {m.group(3)}"
+                   for m in re.finditer(r"^[^\n]*?:(\d+):(\d+): error: .*\[([a-z-]+)\]$", res.stderr, re.M))
+    assert found == expected, res.stderr
+
+
+def _ssao_model() -> dict[str, Any]:
+    return rgraph.load_pipeline("ssao").model.model_dump(mode="json", exclude_unset=True)
+
+
+def test_1_a_tutorials_names_are_errors_not_black_images() -> None:
+    # unknown attributes, model/view/projection never set, a buffer bound to a plain uniform array
+    res = run_cli("lint", "tests/lint_corpus/gl/unknown_attribute.yaml")
+    assert "[unknown-attribute]" in res.stderr and "'model' is used by the shaders but never set" in res.stderr
+    assert "[buffer-to-uniform]" in run_cli("lint", "tests/lint_corpus/gl/buffer_to_uniform.yaml").stderr
+
+
+def test_2_a_dropped_block_binding_cannot_read_another_buffer() -> None:
+    m = _ssao_model()
+    del m["passes"]["ssao"]["buffers"]["Kernel"]
+    with pytest.raises(rgraph.ShaderError) as e:
+        rgraph.Renderer(size=(16, 9)).render(m, "corner")
+    d = e.value.diagnostics[0]
+    assert d.rule == "unbound-block" and "'Kernel'" in d.message and "ssao.glsl" in d.message
+    # Frame is the system's: a pass that omits it still reads the right camera, not the kernel
+    m = _ssao_model()
+    del m["passes"]["ssao"]["buffers"]["Frame"]
+    with rgraph.Renderer(size=(48, 27)) as r:
+        dropped = r.render(m, "corner", aovs=["ao"])["ao"]
+        kept = r.render("ssao", "corner", aovs=["ao"])["ao"]
+    np.testing.assert_array_equal(dropped, kept)
+
+
+def test_3_a_misspelt_uniform_is_an_error() -> None:
+    m = _ssao_model()
+    m["passes"]["composition"].setdefault("uniforms", {})["u_exposre"] = 1.0
+    with pytest.raises(rgraph.ShaderError) as e:
+        rgraph.Renderer(size=(16, 9)).render(m, "corner")
+    assert e.value.diagnostics[0].rule == "unknown-binding" and "'u_exposre'" in e.value.diagnostics[0].message
+
+
+def test_4_a_shadow_sampler_compares(tmp_path: Path) -> None:
+    # a depth texture cleared to 0.5 read through sampler2DShadow with compare: less_equal: ref 0.25 passes, 0.75 fails
+    shader = ("#version 430 core\nuniform sampler2DShadow u_shadow;\nuniform float u_ref;\nin vec2 v_uv;\nout vec4 o_color;\n"
+              "void main() { o_color = vec4(texture(u_shadow, vec3(v_uv, u_ref))); }\n")
+    (tmp_path / "shadow.frag").write_text(shader)
+    (tmp_path / "fill.frag").write_text((TESTS / "pipelines/shaders/fill.frag").read_text())
+    def pipe(ref: float) -> dict[str, Any]:
+        return {"version": 1, "resources": {"depth": {"type": "texture", "format": "depth32f"}, "c": {"type": "texture", "format": "rgba8"},
+                                            "out": {"type": "texture", "format": "rgba32f"}},
+                "passes": {"clear": {"kind": "fullscreen", "fragment": "fill.frag", "color": [{"target": "c"}],
+                                     "depth": {"target": "depth", "load": "clear", "clear": 0.5, "test": False, "write": True}},
+                           "show": {"kind": "fullscreen", "fragment": "shadow.frag", "uniforms": {"u_ref": ref},
+                                    "samplers": {"u_shadow": {"texture": "depth", "compare": "less_equal", "filter": "linear"}},
+                                    "color": [{"target": "out"}]}},
+                "outputs": {"color": "out"}}
+    with rgraph.Renderer(size=(8, 8)) as r:
+        lit = r.render(r.pipeline(pipe(0.25), base_dir=tmp_path), "default")["color"]
+        dark = r.render(r.pipeline(pipe(0.75), base_dir=tmp_path), "default")["color"]
+    assert np.all(lit[..., 0] == 1.0) and np.all(dark[..., 0] == 0.0)
+
+
+def test_5_include_comments_and_small_aovs() -> None:
+    m = _ssao_model()
+    m["outputs"]["aovs"]["ao_half"] = {"texture": "ao", "select": "r"}
+    with rgraph.Renderer(size=(64, 36)) as r:
+        f = r.render(m, "corner", set={"ssao.scale": 0.5}, aovs=["ao_half", "ao"])
+    assert f["ao_half"].shape == f["ao"].shape == (36, 64, 1)
+    assert float(np.abs(f["ao_half"] - f["ao"]).mean()) < 0.01  # bilinear vs the pipeline's depth-aware upsample
+
+
+def test_6_lint_lints_a_scene_as_a_scene() -> None:
+    res = run_cli("lint", "scenes/corner.yaml")
+    assert res.exit_code == 0 and res.stderr == ""
+
+
+def test_uniform_arrays_from_yaml(tmp_path: Path) -> None:
+    base = rgraph.load_pipeline("tests/lint_corpus/gl/unknown_uniform.yaml")  # frame_blit.frag: u_taps[4], u_gain
+    m = base.model.model_dump(mode="json", exclude_unset=True)
+    m["resources"]["out"]["format"] = "rgba32f"
+    m["passes"]["show"]["uniforms"] = {"u_gain": 0.0, "u_taps": [[0, 0, 0], [1, 2, 3], [0, 0, 0], [0, 0, 0]]}
+    with rgraph.Renderer(size=(4, 4)) as r:
+        f = r.render(r.pipeline(m, base_dir=TESTS / "lint_corpus" / "gl"), "default")
+    np.testing.assert_allclose(f["color"][0, 0, :3], [1, 2, 3])
+
+
+def _bindings(model: dict[str, Any]) -> list[tuple[str, str, str]]:
+    out = []
+    for name, p in model["passes"].items():
+        for kind in ("samplers", "images", "buffers"):
+            for b, spec in (p.get(kind) or {}).items():
+                optional = isinstance(spec, dict) and (spec.get("optional") or spec.get("when"))
+                if not optional and not (kind == "buffers" and b == "Frame"):  # Frame: the system's, by design
+                    out.append((name, kind, b))
+    return out
+
+
+@pytest.mark.parametrize("pipeline", sorted(p.stem for p in (ROOT / "pipelines").glob("*.yaml")))
+def test_every_binding_of_every_builtin_pipeline_is_needed(pipeline: str) -> None:
+    """Delete each binding in turn: the compiler or the interface check must report it."""
+    model = rgraph.load_pipeline(pipeline).model.model_dump(mode="json", exclude_unset=True)
+    ctx = gl_context()
+    for pass_name, kind, binding in _bindings(model):
+        m = copy.deepcopy(model)
+        del m["passes"][pass_name][kind][binding]
+        try:
+            lp = rgraph.load_pipeline(m, base_dir=ROOT / "pipelines")
+            plan = compile_plan(lp, lint=True)
+        except rgraph.RGraphError:
+            continue  # reported by the compiler (the graph changed: read-before-write, missing producer, ...)
+        p = next((q for q in plan.passes if q.name == pass_name), None)
+        if p is None:
+            continue  # culled without it: reported as culled by plan
+        own = ObjectTracker()
+        try:
+            diags = interface_diagnostics(lp, p, build_program(ctx, own, lp, p), p.sources, plan.resources)
+        except rgraph.ShaderError:
+            diags = ["compile error"]  # type: ignore[list-item]
+        finally:
+            own.release()
+        assert diags, f"{pipeline}: deleting {kind}.{binding} of {pass_name} went unnoticed"
