@@ -1,0 +1,83 @@
+"""The value types of the pipeline language: a number or a ``${...}`` expression, a format name or one, a
+uniform's value. Each is a pydantic type whose validator gives the one-line message a user sees."""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Any
+
+from pydantic import PlainValidator, WithJsonSchema
+from pydantic_core import PydanticCustomError
+
+from ..core.formats import FORMAT_NAMES
+from .expr import suggest
+
+__all__ = ["IntOrExpr", "FloatOrExpr", "FormatOrExpr", "Scalar", "UniformValue"]
+
+
+def _number_or_expr(kind: type) -> Any:
+    """A validator accepting a number of ``kind`` or a ``${...}`` string (evaluated by the compiler)."""
+    name = "integer" if kind is int else "number"
+
+    def validate(value: Any) -> Any:
+        if isinstance(value, bool):
+            raise PydanticCustomError("wrong_type", f"expected {name}, got a boolean")
+        if isinstance(value, str):
+            if "${" in value:
+                return value
+            raise PydanticCustomError("wrong_type", f"expected {name} or '${{expr}}', got string {value!r}")
+        if kind is int:
+            if isinstance(value, int):
+                return value
+            if isinstance(value, float) and value.is_integer():
+                return int(value)
+        elif isinstance(value, (int, float)):
+            return float(value)
+        raise PydanticCustomError("wrong_type", f"expected {name}, got {type(value).__name__} {value!r}")
+
+    return validate
+
+
+def _number_or_expr_schema(name: str) -> dict[str, Any]:
+    return {"anyOf": [{"type": name}, {"type": "string", "pattern": r"\$\{"}]}
+
+
+IntOrExpr = Annotated[int | str, PlainValidator(_number_or_expr(int)), WithJsonSchema(_number_or_expr_schema("integer"))]
+FloatOrExpr = Annotated[float | str, PlainValidator(_number_or_expr(float)),
+                        WithJsonSchema(_number_or_expr_schema("number"))]
+
+
+def _format(value: Any) -> str:
+    if isinstance(value, str) and (value in FORMAT_NAMES or "${" in value):
+        return value
+    hint = suggest(str(value), FORMAT_NAMES) if isinstance(value, str) else ""
+    raise PydanticCustomError("bad_enum", f"unknown format {value!r}{hint}; expected one of {', '.join(FORMAT_NAMES)} or '${{param}}'")
+
+
+FormatOrExpr = Annotated[str, PlainValidator(_format),
+                         WithJsonSchema({"anyOf": [{"enum": list(FORMAT_NAMES)}, {"type": "string", "pattern": r"\$\{"}]})]
+
+Scalar = bool | int | float | str
+
+
+def _uniform_value(value: Any) -> Any:
+    """A uniform's value: a number, a boolean, a ``${...}`` string, a vector (list of numbers) or an array of
+    vectors or matrices (list of lists of numbers, or one flat list)."""
+    def number(v: Any) -> bool:
+        return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+    if isinstance(value, bool) or number(value) or (isinstance(value, str) and "${" in value):
+        return value
+    if isinstance(value, list) and value and len(value) <= 4096:
+        if all(number(v) or (isinstance(v, str) and "${" in v) for v in value):
+            return value
+        if all(isinstance(v, list) and v and all(number(x) for x in v) and len(v) == len(value[0]) for v in value):
+            return value
+    raise PydanticCustomError("wrong_type", f"a uniform value is a number, a boolean, '${{expr}}', a list of numbers or a "
+                              f"list of equal-length lists of numbers; got {value!r}")
+
+
+UniformValue = Annotated[Any, PlainValidator(_uniform_value),
+                         WithJsonSchema({"anyOf": [{"type": ["number", "boolean", "string"]},
+                                                   {"type": "array", "items": {"type": ["number", "string"]}},
+                                                   {"type": "array", "items": {"type": "array", "items": {"type": "number"}}}]})]
