@@ -147,3 +147,18 @@ def test_every_binding_of_every_builtin_pipeline_is_needed(pipeline: str) -> Non
         finally:
             own.release()
         assert diags, f"{pipeline}: deleting {kind}.{binding} of {pass_name} went unnoticed"
+
+
+def test_depth_bias_moves_a_pass_behind_or_in_front_of_the_prepass_depth() -> None:
+    model = rgraph.load_pipeline("deferred_prepass").model.model_dump(mode="json", exclude_unset=True)
+    g = model["passes"]["gbuffer_lambert"]["depth"]
+    with rgraph.Renderer(size=(32, 18)) as r:
+        base = r.render(copy.deepcopy(model), "default", aovs=["albedo"])
+        g["bias"] = [0.0, 2000.0]  # pushed back: fails less_equal against the pre-pass everywhere
+        behind = r.render(copy.deepcopy(model), "default", aovs=["albedo"])
+        g["bias"] = [-1.0, -2000.0]  # pulled forward: passes everywhere, the same image
+        front = r.render(copy.deepcopy(model), "default", aovs=["albedo"])
+    geo = base["albedo"].max(axis=2) > 0
+    assert geo.mean() > 0.2
+    assert behind["albedo"][geo].max() == 0.0  # no G-buffer fragment passed the biased test
+    np.testing.assert_allclose(front["color"], base["color"], atol=2e-3)

@@ -205,7 +205,12 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
             r = resources[d.target]
             if not FORMATS[r.texture_format].is_depth:
                 ev.diags.error(loc, f"colour texture {d.target!r} ({r.format}) used as the depth attachment", "color-as-depth")
-            depth = Attachment(d.target, d.load, d.store, (d.clear,), loc, d.test, d.compare, d.write)
+            bias = [ev.value(v, *P, "depth", "bias", i, scene=True) for i, v in enumerate(d.bias)]
+            if not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in bias):
+                ev.diags.error(ev.loc(*P, "depth", "bias"), f"depth bias must be two finite numbers, got {bias}", "bad-value")
+                bias = [0.0, 0.0]
+            depth = Attachment(d.target, d.load, d.store, (d.clear,), loc, d.test, d.compare, d.write,
+                               bias=(float(bias[0]), float(bias[1])))
     return color, depth
 
 

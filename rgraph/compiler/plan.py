@@ -118,6 +118,7 @@ class Attachment:
     write: bool = True
     promoted: bool = False
     location: int = 0  # the fragment output it receives (kept when earlier attachments are dropped)
+    bias: tuple[float, float] = (0.0, 0.0)  # depth bias (slope factor, constant units)
 
 
 @dataclass(frozen=True)

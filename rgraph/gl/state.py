@@ -100,6 +100,7 @@ class RenderTarget:
             self.flags |= moderngl.DEPTH_TEST
             self.depth_func = COMPARE_FUNCS[depth.compare] if depth.test else "1"
         self.depth_mask = bool(depth is not None and depth.write)
+        self.bias = depth.bias if depth is not None else (0.0, 0.0)
         self.cull = p.cull
         if p.cull != "none":
             self.flags |= moderngl.CULL_FACE
@@ -122,6 +123,7 @@ class RenderTarget:
         self.fbo.depth_mask = self.depth_mask
         ctx.enable_only(self.flags)
         ctx.depth_func = self.depth_func
+        ctx.polygon_offset = self.bias  # (0, 0) turns it off: no pass inherits another's bias
         if self.cull != "none":
             ctx.cull_face = self.cull
         if self.blend is not None:

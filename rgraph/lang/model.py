@@ -196,6 +196,9 @@ class DepthTarget(Strict):
     test: bool = True
     compare: CompareOp = "less"
     write: bool = True
+    bias: tuple[FloatOrExpr, FloatOrExpr] = Field(default=(0.0, 0.0), description="depth bias [slope, constant] "
+                                                  "(glPolygonOffset: factor x the depth slope + units x the smallest "
+                                                  "step): a shadow map's pass against acne")
 
 
 class SamplerBinding(Strict):
