@@ -99,7 +99,7 @@ outputs:
     N: {texture: gbuf_normal, select: rgb, channels: [X, Y, Z], description: view-space normal}
     albedo: {texture: gbuf_albedo, select: rgb}
     emissive: {texture: gbuf_emissive, select: rgb}
-    material: {texture: gbuf_material, select: r, description: material id (0 background, 1 lambert, 2 pbr)}
+    material: {texture: gbuf_material, select: r, description: "material id (0 background, 1 lambert, 2 pbr)"}
     roughness: {texture: gbuf_normal, select: a, description: perceptual roughness (before the floor)}
     metallic: {texture: gbuf_albedo, select: a}
     occlusion: {texture: gbuf_emissive, select: a, description: the material's occlusion texture}

@@ -85,8 +85,9 @@ def _resolve_size(ev: Evaluator, name: str, res: Any, out: tuple[int, int]) -> t
         where = ev.loc("resources", name, "scale") if res.scale is not None else ev.loc("resources", name, key=True)
         if scale is None:
             return None
-        if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not math.isfinite(scale) or scale <= 0:
-            ev.diags.error(where, f"scale must be a positive number, got {scale!r}", "bad-size")
+        if (isinstance(scale, bool) or not isinstance(scale, (int, float)) or not math.isfinite(scale) or scale <= 0
+                or scale > MAX_TEXTURE_SIZE):
+            ev.diags.error(where, f"scale must be a positive number up to {MAX_TEXTURE_SIZE}, got {scale!r}", "bad-size")
             return None
         w, h = max(1, round(out[0] * scale)), max(1, round(out[1] * scale))
     if w is None or h is None:

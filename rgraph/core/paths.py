@@ -35,6 +35,8 @@ def is_dir(p: str | os.PathLike[str]) -> bool:
 
 def why_not_a_file(p: str | os.PathLike[str], what: str) -> str:
     """Why ``p`` cannot be read as ``what`` ("a pipeline file"), in the words of a one-line error."""
+    if not str(p):
+        return "an empty file name"
     if too_long(p):
         return f"a file or folder name is longer than {MAX_NAME_BYTES} bytes"
     try:

@@ -24,7 +24,10 @@ __all__ = ["LoadedPipeline", "load_pipeline", "merge_trees", "strip_nulls"]
 
 
 def merge_trees(base: Any, over: Any) -> Any:
-    """Deep-merge ``over`` onto ``base``: mappings merge by key, ``null`` deletes, anything else replaces."""
+    """Deep-merge ``over`` onto ``base``: mappings merge by key, ``null`` deletes, anything else replaces.
+
+    A ``null`` that deletes nothing (the key is not in ``base``) stays, so validation still sees the key: a
+    misspelt ``colour:`` with no value is an unknown key, not silently nothing."""
     if isinstance(base, YMap) and isinstance(over, YMap):
         out = YMap(over.loc)
         for k, v in base.items():
@@ -32,8 +35,8 @@ def merge_trees(base: Any, over: Any) -> Any:
             out.key_locs[k] = base.key_locs[k]
             out.value_locs[k] = base.value_locs[k]
         for k, v in over.items():
-            if v is None:
-                out.pop(k, None)
+            if v is None and k in out:
+                out.pop(k)
                 out.key_locs.pop(k, None)
                 out.value_locs.pop(k, None)
                 continue
@@ -169,17 +172,15 @@ def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir
         anchor = Path(base_dir or Path.cwd()) / name
         roots = [anchor.parent.resolve(), BUILTIN_PIPELINES.resolve(), *allowed]
         tree, files = _resolve_chain(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), anchor, (), roots)
-        tree = strip_nulls(tree)
         return LoadedPipeline(model=validate_tree(Pipeline, tree, name), tree=tree, path=Path(name), files=files)
     p = Path(source)
     if not is_file(p):
         found = find_builtin(str(source), BUILTIN_PIPELINES)
         if found is None:
-            why = why_not_a_file(p, "pipeline file")
+            why = why_not_a_file(str(source), "pipeline file")
             hint = " (nor a built-in pipeline of that name)" if why.startswith("no such") else ""
-            raise YAMLError.at(Loc(str(source)), why + hint, "io")
+            raise YAMLError.at(Loc(str(source) or "''"), why + hint, "io")
         p = found
     tree, files = _load_chain(p, (), None, [p.resolve().parent, BUILTIN_PIPELINES.resolve(), *allowed])
-    tree = strip_nulls(tree)
     model = validate_tree(Pipeline, tree, display_path(p))
     return LoadedPipeline(model=model, tree=tree, path=p, files=files)

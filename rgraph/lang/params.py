@@ -59,13 +59,19 @@ def coerce_param(param: ParamSpec, value: Any, what: str = "value") -> Any:
             raise ValueError(f"{what} must be a list of {n} numbers, got {value!r}")
         out = []
         for v in value:
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or (isinstance(v, int) and v.bit_length() > 63) \
+                    or not math.isfinite(v):
                 raise ValueError(f"{what} must be {n} finite numbers, got {value!r}")
+            if (param.min is not None and v < param.min) or (param.max is not None and v > param.max):
+                raise ValueError(f"{what} {_num(v)} is outside {_num(param.min) if param.min is not None else '-inf'}.."
+                                 f"{_num(param.max) if param.max is not None else 'inf'}")
             out.append(float(v))
         return out
     # numbers
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"{what} must be {'an integer' if t == 'int' else 'a number'}, got {value!r}")
+    if isinstance(value, int) and value.bit_length() > 63:
+        raise ValueError(f"{what} must fit in 64 bits, got an integer of {len(str(abs(value)))} digits")
     if t == "int":
         if isinstance(value, float):
             if not value.is_integer():

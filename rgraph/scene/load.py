@@ -101,7 +101,7 @@ def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: 
     if p is None:
         why = why_not_a_file(str(source), "scene file")
         hint = " (nor a built-in scene of that name)" if why.startswith("no such") else ""
-        raise SceneError.at(Loc(str(source)), why + hint, "io")
+        raise SceneError.at(Loc(str(source) or "''"), why + hint, "io")
     disp = display_path(p)
     return _build(load_yaml(p, disp), disp, p.parent)
 

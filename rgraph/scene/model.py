@@ -30,6 +30,9 @@ def _finite_vec(n: int) -> Any:
         for x in v:
             if isinstance(x, bool) or not isinstance(x, (int, float)):
                 raise PydanticCustomError("wrong_type", f"expected a list of {n} numbers, got {v!r}")
+            if isinstance(x, int) and abs(x) > MAX_SCENE_VALUE:
+                raise PydanticCustomError("invalid_value", f"an integer of {len(str(abs(x)))} digits is beyond "
+                                          f"±{MAX_SCENE_VALUE:g}, the range a scene's numbers may take")
             if not math.isfinite(x):
                 raise PydanticCustomError("invalid_value", f"non-finite number {x!r} in {list(v)!r}")
             if abs(x) > MAX_SCENE_VALUE:
