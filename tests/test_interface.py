@@ -162,3 +162,21 @@ def test_depth_bias_moves_a_pass_behind_or_in_front_of_the_prepass_depth() -> No
     assert geo.mean() > 0.2
     assert behind["albedo"][geo].max() == 0.0  # no G-buffer fragment passed the biased test
     np.testing.assert_allclose(front["color"], base["color"], atol=2e-3)
+
+
+@pytest.mark.parametrize("falloff, weight", [("quadratic", lambda t: t * t), ("linear", lambda t: t), ("none", lambda t: 1.0)])
+def test_kernel_length_distribution_is_data(falloff: str, weight: Any) -> None:
+    from rgraph.compiler.generators import generate
+
+    k = generate("ssao_kernel", {"count": 32, "seed": 3, "min_scale": 0.2, "falloff": falloff})
+    lengths = np.linalg.norm(k[:, :3], axis=1)
+    want = [0.2 + 0.8 * weight(i / 32) for i in range(32)]
+    np.testing.assert_allclose(lengths, want, rtol=1e-5)
+    assert (k[:, 2] >= 0).all()
+
+
+def test_tangent_noise_is_the_tutorials_z_zero_vectors() -> None:
+    from rgraph.compiler.generators import generate
+
+    n = generate("noise", {"size": 4, "seed": 1, "mode": "tangent"})
+    assert np.all(n[..., 2:] == 0) and np.all(np.abs(n[..., :2]) <= 1) and np.ptp(np.linalg.norm(n[..., :2], axis=2)) > 0.1

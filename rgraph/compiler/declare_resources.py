@@ -68,7 +68,8 @@ def _buffer(ev: Evaluator, name: str, r: Any, gen: str | None) -> dict[str, Any]
         if sized is None:
             return None
         n, seed = sized
-        return dict(usage=r.usage, nbytes=16 * n, generator_args={"count": n, "seed": seed, "min_scale": r.min_scale})
+        return dict(usage=r.usage, nbytes=16 * n, generator_args={"count": n, "seed": seed, "min_scale": r.min_scale,
+                                                                           "falloff": r.falloff})
     if gen == "frame":
         return dict(usage=r.usage, nbytes=FRAME_BYTES)
     nbytes = _int_value(ev, r.size, name, "size", 4, 1 << 30, "buffer size must be 4 B .. 1 GiB", "bad-size")

@@ -14,7 +14,7 @@ import numpy as np
 __all__ = ["ssao_kernel", "noise_texture", "generate"]
 
 
-def ssao_kernel(count: int, seed: int, min_scale: float = 0.1) -> np.ndarray:
+def ssao_kernel(count: int, seed: int, min_scale: float = 0.1, falloff: str = "quadratic") -> np.ndarray:
     """``count`` hemisphere samples (z >= 0) as vec4, lengths growing quadratically from ``min_scale`` to 1."""
     if not 1 <= count <= 1024:
         raise ValueError(f"kernel count must be in 1..1024, got {count}")
@@ -29,7 +29,8 @@ def ssao_kernel(count: int, seed: int, min_scale: float = 0.1) -> np.ndarray:
             continue  # reject: outside the unit ball, degenerate, or grazing the tangent plane
         v /= n
         t = i / count
-        scale = min_scale + (1.0 - min_scale) * t * t
+        w = t * t if falloff == "quadratic" else t if falloff == "linear" else 1.0
+        scale = min_scale + (1.0 - min_scale) * w
         out[i, :3] = v * scale  # length fixed by the index: more samples close to the origin
         i += 1
     return out
@@ -44,6 +45,8 @@ def noise_texture(size: int, seed: int, mode: str = "rotation") -> np.ndarray:
     if mode == "rotation":
         a = rng.uniform(0.0, 2.0 * math.pi, (size, size))
         out[..., 0], out[..., 1] = np.cos(a), np.sin(a)
+    elif mode == "tangent":
+        out[..., :2] = rng.uniform(-1.0, 1.0, (size, size, 2))
     elif mode == "uniform":
         out[:] = rng.uniform(0.0, 1.0, (size, size, 4))
     else:
@@ -54,7 +57,8 @@ def noise_texture(size: int, seed: int, mode: str = "rotation") -> np.ndarray:
 def generate(kind: str, args: dict[str, Any]) -> np.ndarray:
     """Dispatch a scene-independent generator by name (used by the executor and ``plan``)."""
     if kind == "ssao_kernel":
-        return ssao_kernel(int(args["count"]), int(args["seed"]), float(args.get("min_scale", 0.1)))
+        return ssao_kernel(int(args["count"]), int(args["seed"]), float(args.get("min_scale", 0.1)),
+                           str(args.get("falloff", "quadratic")))
     if kind == "noise":
         return noise_texture(int(args["size"]), int(args["seed"]), str(args.get("mode", "rotation")))
     raise KeyError(kind)

@@ -101,9 +101,10 @@ class NoiseTexture(Strict):
     generator: Literal["noise"]
     size: IntOrExpr = 4
     seed: IntOrExpr = 0
-    mode: Literal["rotation", "uniform", "signed"] = Field(
-        default="rotation", description="rotation: unit xy in the plane, z=0; uniform: [0,1); signed: [-1,1)"
-    )
+    mode: Literal["rotation", "tangent", "uniform", "signed"] = Field(
+        default="rotation", description="rotation: unit xy, z=0 (a rotation about the normal); tangent: xy in "
+        "[-1,1), z=0, not unit (the classic tutorial's noise; Gram-Schmidt makes it a rotation too); "
+        "uniform: [0,1); signed: [-1,1)")
     format: Literal["rgba16f", "rgba32f"] = "rgba32f"
     filter: Filter = "nearest"
     wrap: Wrap = "repeat"
@@ -127,6 +128,9 @@ class KernelBuffer(Strict):
     count: IntOrExpr = 64
     seed: IntOrExpr = 0
     min_scale: float = Field(default=0.1, gt=0.0, le=1.0)
+    falloff: Literal["quadratic", "linear", "none"] = Field(
+        default="quadratic", description="sample lengths from min_scale to 1 along the kernel: quadratic crowds "
+        "them near the origin (the usual choice), linear spreads them, none puts every sample at length 1")
     usage: Literal["uniform", "storage"] = "uniform"
     description: str = ""
 
