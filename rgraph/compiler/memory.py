@@ -32,7 +32,15 @@ def allocate(final: list[PlannedPass], declared: list[PlannedPass], resources: d
             unallocated[n] = f"dropped from {', '.join(dropped[n])}: nothing reads it"
             continue
         users = [p.name for p in declared if n in {r for r, _ in p.accesses()}]
-        unallocated[n] = f"used only by culled passes ({', '.join(users)})" if users else "not used by any pass"
+        live = {p.name for p in final}
+        culled, unbinding = [u for u in users if u not in live], [u for u in users if u in live]
+        if not users:
+            unallocated[n] = "not used by any pass"
+        elif unbinding:  # read only through bindings that were left unbound (optional, or when: false)
+            unallocated[n] = (f"left unbound in {', '.join(unbinding)}"
+                              + (f"; its other users are culled ({', '.join(culled)})" if culled else ""))
+        else:
+            unallocated[n] = f"used only by culled passes ({', '.join(users)})"
     return kept, unallocated
 
 

@@ -15,6 +15,10 @@ from ..core.errors import ExecutionError, Loc
 __all__ = ["check_plan_fits", "available_memory_bytes"]
 
 GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX = 0x9049
+# llvmpipe refuses (GL_OUT_OF_MEMORY) a texture over about 1.5 GiB: 14000² rgba16f (1.46 GiB) allocates, 15000²
+# (1.68 GiB) does not (Mesa 22.3.6, measured). Refused up front, a plan fails at once instead of after
+# allocating its other textures (seconds, for a 16384² plan); the allocation check catches any other driver.
+SOFTWARE_MAX_TEXTURE_BYTES = 3 << 29
 
 
 def available_memory_bytes(ctx: moderngl.Context, gl: Any) -> int | None:
@@ -50,6 +54,11 @@ def check_plan_fits(ctx: moderngl.Context, gl: Any, plan: Plan) -> None:
         if r.name in attached and (w > max_fb[0] or h > max_fb[1]):
             raise ExecutionError.at(r.loc, f"{r.name} is {w}x{h}; this device renders to at most {max_fb[0]}x{max_fb[1]}",
                                     "device-limit")
+    software = any(s in str(ctx.info.get("GL_RENDERER", "")).lower() for s in ("llvmpipe", "softpipe"))
+    for r in plan.resources.values():
+        if software and r.is_attachment and r.nbytes > SOFTWARE_MAX_TEXTURE_BYTES:
+            raise ExecutionError.at(r.loc, f"{r.name} ({r.describe()}) is {r.nbytes / 2**30:.2f} GiB; llvmpipe allocates "
+                                    f"at most {SOFTWARE_MAX_TEXTURE_BYTES / 2**30:.1f} GiB per texture", "device-memory")
     free = available_memory_bytes(ctx, gl)
     need = plan.memory_aliased
     if free is not None and need > free:
