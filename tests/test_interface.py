@@ -180,3 +180,25 @@ def test_tangent_noise_is_the_tutorials_z_zero_vectors() -> None:
 
     n = generate("noise", {"size": 4, "seed": 1, "mode": "tangent"})
     assert np.all(n[..., 2:] == 0) and np.all(np.abs(n[..., :2]) <= 1) and np.ptp(np.linalg.norm(n[..., :2], axis=2)) > 0.1
+
+
+def test_buffers_carry_constant_data_inline_or_from_npy(tmp_path: Path) -> None:
+    (tmp_path / "show.comp").write_text(
+        "#version 430 core\nlayout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;\n"
+        "layout(std140) uniform Taps { vec4 taps[2]; };\n"
+        "layout(std430) readonly buffer Weights { float weights[]; };\n"
+        "layout(rgba32f) uniform writeonly image2D u_out;\n"
+        "void main() { imageStore(u_out, ivec2(gl_GlobalInvocationID.xy), taps[1] * weights[2]); }\n")
+    np.save(tmp_path / "weights.npy", np.array([0.0, 0.0, 2.0, 0.0], np.float32))
+    (tmp_path / "p.yaml").write_text(
+        "version: 1\nresources:\n  out: {type: texture, format: rgba32f}\n"
+        "  taps: {type: buffer, usage: uniform, data: [[0, 0, 0, 0], [1, 2, 3, 4]]}\n"
+        "  weights: {type: buffer, data: weights.npy}\n"
+        "passes:\n  show: {kind: compute, compute: show.comp, buffers: {Taps: taps, Weights: weights},"
+        " images: {u_out: {image: out, access: write}}, dispatch: {over: out}}\noutputs: {color: out}\n")
+    with rgraph.Renderer(size=(4, 4)) as r:
+        f = r.render(str(tmp_path / "p.yaml"), "default")
+    np.testing.assert_allclose(f["color"][0, 0], [2, 4, 6, 8])
+    (tmp_path / "q.yaml").write_text((tmp_path / "p.yaml").read_text().replace("weights.npy", "../../etc/passwd.npy"))
+    res = run_cli("plan", str(tmp_path / "q.yaml"))
+    assert res.exit_code == 2 and "[bad-data]" in res.stderr

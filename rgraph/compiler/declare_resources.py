@@ -8,10 +8,15 @@ Which of them are allocated is decided later, by culling and the memory phase.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from ..core.contract import FRAME_BYTES
 from ..core.formats import FORMATS
+from ..core.limits import MAX_BUFFER_BYTES
+from ..core.paths import is_dir, is_file
 from ..core.sizes import MAX_TEXTURE_SIZE
 from ..lang.expr import suggest
 from .context import Evaluator
@@ -34,7 +39,7 @@ def declare_resources(ev: Evaluator, out: tuple[int, int]) -> dict[str, PlannedR
         else:
             pr = _buffer(ev, name, r, gen)
         if pr is not None:
-            res[name] = PlannedResource(name=name, kind=r.type, loc=loc, generator=gen, **pr)
+            res[name] = PlannedResource(name=name, kind=r.type, loc=loc, **{"generator": gen, **pr})
     return res
 
 
@@ -72,8 +77,41 @@ def _buffer(ev: Evaluator, name: str, r: Any, gen: str | None) -> dict[str, Any]
                                                                            "falloff": r.falloff})
     if gen == "frame":
         return dict(usage=r.usage, nbytes=FRAME_BYTES)
+    if getattr(r, "data", None) is not None:
+        values = _buffer_data(ev, name, r)
+        if values is None:
+            return None
+        return dict(usage=r.usage, nbytes=int(values.nbytes), generator="data", generator_args={"values": values})
     nbytes = _int_value(ev, r.size, name, "size", 4, 1 << 30, "buffer size must be 4 B .. 1 GiB", "bad-size")
     return None if nbytes is None else dict(usage=r.usage, nbytes=nbytes)
+
+
+def _buffer_data(ev: Evaluator, name: str, r: Any) -> np.ndarray | None:
+    """A data buffer's contents: inline numbers, or a .npy file in the folder of the file that names it."""
+    loc = ev.loc("resources", name, "data")
+    if isinstance(r.data, str):
+        base = Path(loc.file).parent if is_dir(Path(loc.file).parent) else ev.lp.path.parent
+        path = base / r.data
+        if not path.resolve().is_relative_to(base.resolve()) or not is_file(path):
+            ev.diags.error(loc, f"data file {r.data!r} must be a .npy file in {base}", "bad-data")
+            return None
+        try:
+            if path.stat().st_size > MAX_BUFFER_BYTES + 1024:
+                raise ValueError("larger than 1 GiB")
+            raw = np.load(path, allow_pickle=False)
+        except (OSError, ValueError) as exc:
+            ev.diags.error(loc, f"cannot read {r.data!r} as .npy: {exc}", "bad-data")
+            return None
+    else:
+        raw = np.asarray(r.data, dtype=np.float64)
+    if raw.size == 0 or not np.issubdtype(raw.dtype, np.number) or not np.all(np.isfinite(raw)):
+        ev.diags.error(loc, "data must be a non-empty array of finite numbers", "bad-data")
+        return None
+    values = np.ascontiguousarray(raw.reshape(-1).astype(r.dtype))
+    if values.nbytes > MAX_BUFFER_BYTES:
+        ev.diags.error(loc, f"data of {values.nbytes} bytes is more than {MAX_BUFFER_BYTES}", "bad-size")
+        return None
+    return values
 
 
 def _resolve_size(ev: Evaluator, name: str, res: Any, out: tuple[int, int]) -> tuple[int, int] | None:

@@ -72,6 +72,8 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
         elif r.generator == "frame":
             buffers[name] = own(ctx.buffer(frame_block(scene, plan.size).tobytes()))
+        elif r.generator == "data":  # constant contents from the pipeline, uploaded once
+            buffers[name] = own(ctx.buffer(r.generator_args["values"].tobytes()))
         elif r.generator == "ssao_kernel":
             buffers[name] = own(ctx.buffer(generate("ssao_kernel", r.generator_args).tobytes()))
         else:

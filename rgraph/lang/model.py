@@ -112,12 +112,22 @@ class NoiseTexture(Strict):
 
 
 class BufferResource(Strict):
-    """A plain uniform or storage buffer of ``size`` bytes, written by passes."""
+    """A plain uniform or storage buffer: ``size`` bytes written by passes, or constant ``data``."""
 
     type: Literal["buffer"]
     usage: Literal["uniform", "storage"] = "storage"
-    size: IntOrExpr
+    size: IntOrExpr | None = None
+    data: list[float] | list[list[float]] | str | None = Field(
+        default=None, description="constant contents, uploaded once: numbers (a flat list, or rows padded to vec4 "
+        "as std140 wants), or a .npy file next to the pipeline file")
+    dtype: Literal["float32", "int32", "uint32"] = Field(default="float32", description="what the numbers become")
     description: str = ""
+
+    @model_validator(mode="after")
+    def _size_or_data(self) -> BufferResource:
+        if (self.size is None) == (self.data is None):
+            raise PydanticCustomError("invalid_value", "give exactly one of 'size' and 'data'")
+        return self
 
 
 class KernelBuffer(Strict):
