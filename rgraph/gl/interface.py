@@ -51,6 +51,7 @@ def interface_diagnostics(lp: LoadedPipeline, p: PlannedPass, prog: Any, sources
     where = _Where(lp, p, sources)
     out: list[Diagnostic] = []
     out += _samplers_and_images(p, members, resources, where)
+    out += _image_formats(p, resources, where)
     out += _blocks(p, members, where)
     out += _uniforms(p, members, where)
     if p.kind == "raster":
@@ -98,6 +99,30 @@ def _samplers_and_images(p: PlannedPass, members: dict[str, Any], resources: dic
         elif gl_type in IMAGE_TYPES and name not in images:
             out.append(where.error(p.loc, f"pass {p.name!r}: image {name!r} is used by the shaders but not bound "
                                           "under images:", "unbound-sampler", name))
+    return out
+
+
+_IMAGE_DECL = re.compile(r"layout\s*\(([^)]*)\)\s*(?:(?:readonly|writeonly|coherent|volatile|restrict)\s+)*"
+                         r"uniform\s+(?:(?:readonly|writeonly|coherent|volatile|restrict)\s+)*[iu]?image2D\s+(\w+)")
+
+
+def _image_formats(p: PlannedPass, resources: dict[str, PlannedResource], where: _Where) -> list[Diagnostic]:
+    """An image's layout format qualifier must be its texture's (another is undefined behaviour in GL)."""
+    out = []
+    declared: dict[str, str] = {}
+    for src in where.sources.values():
+        for m in _IMAGE_DECL.finditer(src.text):
+            quals = [q.strip() for q in m.group(1).split(",")]
+            fmt = next((str(p.defines.get(q, q)) for q in quals if "=" not in q), None)
+            if fmt is not None:
+                declared[m.group(2)] = fmt
+    for b in {b.name: b for b in p.images}.values():
+        want = FORMATS[resources[b.resource].texture_format].image_qualifier
+        got = declared.get(b.name)
+        if got is not None and want is not None and got != want:
+            out.append(where.error(where.yaml("images", b.name), f"image {b.name!r} is declared layout({got}) but "
+                                   f"{b.resource!r} is {resources[b.resource].format} (layout({want}))", "image-format",
+                                   b.name))
     return out
 
 
