@@ -67,7 +67,7 @@ def _check_unused(lp: LoadedPipeline, declared: list[PlannedPass], resources: di
 def _all_strings(tree: Any) -> Iterator[str]:
     if isinstance(tree, dict):
         for k, v in tree.items():
-            if k == "params":
+            if k in ("params", "description"):  # a param named in prose is not a param used
                 continue
             yield from _all_strings(v)
     elif isinstance(tree, list):
