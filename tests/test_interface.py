@@ -202,3 +202,30 @@ def test_buffers_carry_constant_data_inline_or_from_npy(tmp_path: Path) -> None:
     (tmp_path / "q.yaml").write_text((tmp_path / "p.yaml").read_text().replace("weights.npy", "../../etc/passwd.npy"))
     res = run_cli("plan", str(tmp_path / "q.yaml"))
     assert res.exit_code == 2 and "[bad-data]" in res.stderr
+
+
+def test_a_pass_repeated_with_ping_pong_targets(tmp_path: Path) -> None:
+    (tmp_path / "zero.frag").write_text("#version 430 core\nout vec4 o_color;\nvoid main() { o_color = vec4(0.0); }\n")
+    (tmp_path / "add.frag").write_text(
+        "#version 430 core\nuniform sampler2D u_src;\nuniform float u_step;\nout vec4 o_color;\n"
+        "void main() { o_color = texelFetch(u_src, ivec2(gl_FragCoord.xy), 0) + vec4(u_step); }\n")
+    (tmp_path / "p.yaml").write_text(
+        "version: 1\nparams:\n  steps: {type: int, default: 5, min: 1, max: 20}\n"
+        "resources:\n  pp_a: {type: texture, format: rgba32f}\n  pp_b: {type: texture, format: rgba32f}\n"
+        "  out: {type: texture, format: rgba32f}\n"
+        "passes:\n  start: {kind: fullscreen, fragment: zero.frag, color: [{target: pp_a}]}\n"
+        "  add:\n    kind: fullscreen\n    fragment: add.frag\n    repeat: {count: \"${steps}\", pingpong: [pp_a, pp_b]}\n"
+        "    samplers: {u_src: \"${repeat.read}\"}\n    uniforms: {u_step: \"${repeat.index + 1}\"}\n"
+        "    color: [{target: \"${repeat.write}\", load: dont_care}]\n"
+        "  show:\n    kind: fullscreen\n    fragment: add.frag\n"
+        "    samplers: {u_src: \"${'pp_b' if steps % 2 == 1 else 'pp_a'}\"}\n    uniforms: {u_step: 0.0}\n"
+        "    color: [{target: out}]\n"
+        "outputs: {color: out}\n")
+    with rgraph.Renderer(size=(4, 4)) as r:
+        for steps in (1, 4, 5):
+            f = r.render(str(tmp_path / "p.yaml"), "default", set={"steps": steps})
+            assert float(f["color"][0, 0, 0]) == steps * (steps + 1) / 2, steps
+            assert [p.name for p in f.plan.passes] == ["start", *(f"add.{i}" for i in range(steps)), "show"]
+    bad = (tmp_path / "p.yaml").read_text().replace('count: "${steps}"', "count: 1000")
+    (tmp_path / "q.yaml").write_text(bad)
+    assert "repeat count must be an integer in 1..64" in run_cli("plan", str(tmp_path / "q.yaml")).stderr

@@ -30,7 +30,7 @@ def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mappin
     live: list[PlannedPass] = []
     culled: list[CulledPass] = []
     for p in passes:
-        e = whens.get(p.name)
+        e = whens.get(p.key)
         if e is None:
             live.append(p)
             continue
@@ -61,7 +61,7 @@ def _unbind_conditional(p: PlannedPass, ev: Evaluator) -> PlannedPass:
     for b in p.samplers:
         if b.when is not None:
             try:
-                e = parse_expr(b.when, ev.loc("passes", p.name, "samplers", b.name, "when"))
+                e = parse_expr(b.when, ev.loc("passes", p.key, "samplers", b.name, "when"))
                 e.check_names(ev.env.known)
                 bind = e.evaluate(ev.env.scene)
             except Deferred:

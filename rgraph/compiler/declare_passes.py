@@ -10,6 +10,7 @@ at the YAML again.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -44,12 +45,41 @@ def parse_whens(ev: Evaluator) -> dict[str, Expr]:
 
 
 def declare_passes(ev: Evaluator, resources: dict[str, PlannedResource]) -> list[PlannedPass]:
-    """The valid passes in declaration order; each invalid one is reported and left out."""
+    """The valid passes in declaration order (a repeated pass as its copies); each invalid one is reported
+    and left out."""
     out = []
-    for i, (name, p) in enumerate(ev.lp.model.passes.items()):
-        info = _pass_info(ev, i, name, p, resources)
-        if info is not None:
-            out.append(info)
+    index = 0
+    for name, p in ev.lp.model.passes.items():
+        for copy_name, copy_ev in _copies(ev, name, p):
+            info = _pass_info(copy_ev, index, copy_name, p, resources, name)
+            index += 1
+            if info is not None:
+                out.append(info)
+    return out
+
+
+MAX_REPEAT = 64
+
+
+def _copies(ev: Evaluator, name: str, p: Any) -> list[tuple[str, Evaluator]]:
+    """``[(name, ev)]``, or for ``repeat:`` one ``(name.i, ev with repeat.* names)`` per copy."""
+    if p.repeat is None:
+        return [(name, ev)]
+    n = ev.value(p.repeat.count, "passes", name, "repeat", "count")
+    if n is None:
+        return []
+    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_REPEAT:
+        ev.diags.error(ev.loc("passes", name, "repeat", "count"), f"repeat count must be an integer in 1..{MAX_REPEAT}, "
+                                                                  f"got {n!r}", "bad-size")
+        return []
+    out = []
+    for i in range(n):
+        names: dict[str, Any] = {"repeat.index": i, "repeat.count": n, "repeat.first": i == 0, "repeat.last": i == n - 1}
+        if p.repeat.pingpong:
+            names["repeat.read"], names["repeat.write"] = p.repeat.pingpong[i % 2], p.repeat.pingpong[(i + 1) % 2]
+        env = replace(ev.env, base={**ev.env.base, **names}, assumed={**ev.env.assumed, **names},
+                      known=ev.env.known | frozenset(names))
+        out.append((f"{name}.{i}", Evaluator(ev.lp, env, ev.diags)))
     return out
 
 
@@ -67,8 +97,9 @@ def check_ref(ev: Evaluator, resources: dict[str, PlannedResource], name: str, l
     return True
 
 
-def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str, PlannedResource]) -> PlannedPass | None:
-    P = ("passes", name)
+def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str, PlannedResource],
+               yaml_name: str) -> PlannedPass | None:
+    P = ("passes", yaml_name)
     before = len(ev.diags.errors)
     shaders, shader_locs = _shaders(ev, P, p)
     defines = {k: ev.value(v, *P, "defines", k, scene=True) for k, v in p.defines.items()}
@@ -98,7 +129,7 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
         cull=(p.cull if isinstance(p, RasterPass) else "none"),
         blend=(p.blend if not isinstance(p, ComputePass) else "none"),
         groups=groups, local_size=local, when=p.when,
-        declared_barriers=list(p.barriers) if p.barriers is not None else None,
+        declared_barriers=list(p.barriers) if p.barriers is not None else None, yaml_name=yaml_name,
     )
 
 
@@ -150,8 +181,10 @@ def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Plan
     out: list[Binding] = []
     for iname, b in p.images.items():
         loc = ev.loc(*P, "images", iname)
-        if not check_ref(ev, resources, b.image, loc, "texture"):
+        image = ev.value(b.image, *P, "images", iname, "image", scene=True)
+        if not isinstance(image, str) or not check_ref(ev, resources, image, loc, "texture"):
             continue
+        b = b.model_copy(update={"image": image})
         r = resources[b.image]
         if FORMATS[r.texture_format].image_qualifier is None:
             ev.diags.error(loc, f"{b.image!r} ({r.format}) cannot be used as an image (load/store)", "image-format")
@@ -189,8 +222,10 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
     color: list[Attachment] = []
     for i, t in enumerate(p.color):
         loc = ev.loc(*P, "color", i, "target")
-        if not check_ref(ev, resources, t.target, loc, "texture"):
+        target = ev.value(t.target, *P, "color", i, "target", scene=True)
+        if not isinstance(target, str) or not check_ref(ev, resources, target, loc, "texture"):
             continue
+        t = t.model_copy(update={"target": target})
         r = resources[t.target]
         if FORMATS[r.texture_format].is_depth:
             ev.diags.error(loc, f"depth texture {t.target!r} ({r.format}) used as a colour attachment", "depth-as-color")

@@ -30,7 +30,7 @@ def _check_barriers(lp: LoadedPipeline, final: list[PlannedPass], diags: Diagnos
         if declared is None and not lp.model.strict_barriers:
             continue
         need, have = set(p.barriers), set(declared or [])
-        where = lp.loc("passes", p.name, "barriers") if declared is not None else p.loc
+        where = lp.loc("passes", p.key, "barriers") if declared is not None else p.loc
         for b in sorted(need - have):
             diags.error(where, f"pass {p.name!r} needs a {b} barrier (after {incoherent_writer(final, p, b)})", "missing-barrier")
         for b in sorted(have - need):

@@ -150,6 +150,12 @@ class PlannedPass:
     unbound: list[str] = field(default_factory=list)
     sources: dict[str, Any] = field(default_factory=dict)  # stage -> preprocessed ShaderSource (built once here)
     index: int = -1
+    yaml_name: str = ""  # the pass's key in the YAML (a repeated pass's copies are name.0, name.1, ...)
+
+    @property
+    def key(self) -> str:
+        """The YAML key of this pass, for locations (``passes.<key>...``)."""
+        return self.yaml_name or self.name
 
     @property
     def attachments(self) -> list[Attachment]:

@@ -4,7 +4,8 @@ Writers of one resource run in declaration order, each making a new version; a r
 writer is read after it wherever its readers are declared. When a resource has several writers, a
 reader sees the newest version it can without a cycle: the last writer that does not itself depend
 on the reader (so a pass may read the lit image that a later pass adds to), and the next writer
-waits for the reader (write after read). Declaration order breaks the remaining ties.
+waits for the reader (write after read). The copies of a ``repeat:`` pass run in order, each after the
+one before, so each reads what its predecessor wrote. Declaration order breaks the remaining ties.
 """
 
 from __future__ import annotations
@@ -74,6 +75,9 @@ def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | Non
         for r in sorted(p.writes()):
             writers.setdefault(r, []).append(p)
     graph = _Graph(passes)
+    for a, b in zip(passes, passes[1:]):  # the copies of a repeat: chain run one after the other
+        if a.yaml_name and a.yaml_name == b.yaml_name and a.name != a.yaml_name:
+            graph.add(a, b, f"{b.name} repeats {a.name}")
     for r, ws in writers.items():
         for a, b in zip(ws, ws[1:]):
             graph.add(a, b, f"{b.name} writes {r!r} after {a.name}")

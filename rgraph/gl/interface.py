@@ -66,7 +66,7 @@ class _Where:
         self.lp, self.p, self.sources = lp, p, sources
 
     def yaml(self, *path: Any) -> Loc:
-        return self.lp.loc("passes", self.p.name, *path)
+        return self.lp.loc("passes", self.p.key, *path)
 
     def glsl(self, name: str) -> str:
         for src in self.sources.values():

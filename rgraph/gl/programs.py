@@ -48,7 +48,7 @@ def set_uniform(prog: Any, name: str, value: Any, lp: LoadedPipeline, p: Planned
         else:
             member.value = value
     except Exception as exc:
-        raise ExecutionError.at(lp.loc("passes", p.name, "uniforms", name),
+        raise ExecutionError.at(lp.loc("passes", p.key, "uniforms", name),
                                 f"cannot set uniform {name!r} to {value!r}: {exc}", "bad-uniform") from None
 
 

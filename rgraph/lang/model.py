@@ -284,8 +284,17 @@ class Dispatch(Strict):
         return self
 
 
+class Repeat(Strict):
+    """Run a pass ``count`` times; copy ``i`` sees ``repeat.index`` = i, ``repeat.count``, and with ``pingpong``
+    ``repeat.read`` = pingpong[i % 2] and ``repeat.write`` = pingpong[(i + 1) % 2] (a blur chain)."""
+
+    count: IntOrExpr
+    pingpong: list[Ident] | None = Field(default=None, min_length=2, max_length=2)
+
+
 class _PassBase(Strict):
     description: str = ""
+    repeat: Repeat | None = Field(default=None, description="run the pass several times (ping-pong targets)")
     when: str | None = Field(default=None, description="condition on scene features and params")
     defines: dict[Ident, Scalar] = Field(default_factory=dict)
     uniforms: dict[str, UniformValue] = Field(default_factory=dict)
