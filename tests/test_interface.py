@@ -229,3 +229,19 @@ def test_a_pass_repeated_with_ping_pong_targets(tmp_path: Path) -> None:
     bad = (tmp_path / "p.yaml").read_text().replace('count: "${steps}"', "count: 1000")
     (tmp_path / "q.yaml").write_text(bad)
     assert "repeat count must be an integer in 1..64" in run_cli("plan", str(tmp_path / "q.yaml")).stderr
+
+
+def test_a_raster_pass_draws_by_tag() -> None:
+    scene = {"camera": {"position": [0, 0, 5], "target": [0, 0, 0]},
+             "materials": {"m": {"model": "lambert", "albedo": [0.6, 0.6, 0.6]}},
+             "objects": [{"shape": {"type": "box", "size": [1, 1, 1]}, "material": "m", "tags": ["left"],
+                          "transform": {"translate": [-1.5, 0, 0]}},
+                         {"shape": {"type": "box", "size": [1, 1, 1]}, "material": "m", "tags": ["right"],
+                          "transform": {"translate": [1.5, 0, 0]}}]}
+    model = rgraph.load_pipeline("deferred").model.model_dump(mode="json", exclude_unset=True)
+    with rgraph.Renderer(size=(64, 32)) as r:
+        both = r.render(copy.deepcopy(model), scene, aovs=["albedo"])["albedo"].max(axis=2) > 0
+        model["passes"]["gbuffer_lambert"]["draw"] = {"tags": ["left"]}
+        left = r.render(model, scene, aovs=["albedo"])["albedo"].max(axis=2) > 0
+    assert both[:, :32].any() and both[:, 32:].any()
+    assert left[:, :32].sum() == both[:, :32].sum() and not left[:, 32:].any()

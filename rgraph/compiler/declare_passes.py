@@ -126,6 +126,7 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
         name=name, kind=p.kind, decl_index=index, loc=ev.loc(*P, key=True), shaders=shaders, shader_locs=shader_locs,
         defines=defines, uniforms=uniforms, samplers=samplers, images=images, buffers=buffers, color=color, depth=depth,
         draw_materials=(p.draw.materials if isinstance(p, RasterPass) else None),
+        draw_tags=(p.draw.tags if isinstance(p, RasterPass) else None),
         cull=(p.cull if isinstance(p, RasterPass) else "none"),
         blend=(p.blend if not isinstance(p, ComputePass) else "none"),
         groups=groups, local_size=local, when=p.when,

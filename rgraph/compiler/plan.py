@@ -139,6 +139,7 @@ class PlannedPass:
     color: list[Attachment]
     depth: Attachment | None
     draw_materials: list[str] | None = None
+    draw_tags: list[str] | None = None  # draw only objects with one of these tags
     cull: str = "none"
     blend: str = "none"
     groups: tuple[int, int, int] | None = None

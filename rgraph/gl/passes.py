@@ -125,10 +125,11 @@ class RasterKind(PassKind):
         if geo.vbo is None:
             return [], None, None
         wanted = set(p.draw_materials) if p.draw_materials is not None else None
+        tags = set(p.draw_tags) if p.draw_tags is not None else None
         groups: dict[tuple[int, ...], list[int]] = {}
         for oi, o in enumerate(sc.objects):
             mat = sc.materials[o.material]
-            if wanted is None or mat.model in wanted:
+            if (wanted is None or mat.model in wanted) and (tags is None or tags & set(o.tags)):
                 groups.setdefault(mat.texture_key(), []).append(oi)
         if not groups:
             return [], None, None

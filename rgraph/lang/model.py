@@ -256,9 +256,10 @@ def _shorthand(key: str) -> Any:
 
 
 class SceneDraw(Strict):
-    """Which scene objects a raster pass draws: all, or those of some material models."""
+    """Which scene objects a raster pass draws: all, or those of some material models and/or tags."""
 
     materials: list[str] | None = Field(default=None, description="material models to draw (default: all)")
+    tags: list[str] | None = Field(default=None, description="draw only objects with one of these tags (default: all)")
 
 
 def _scene_draw(value: Any) -> Any:

@@ -58,6 +58,7 @@ class ObjectData:
     material: int
     model: np.ndarray  # (4, 4) float64 object -> world
     name: str = ""
+    tags: tuple[str, ...] = ()
 
 
 @dataclass

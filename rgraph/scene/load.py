@@ -177,10 +177,11 @@ class _Builder:
             m[:3, 3] += off
             if obj.shape is not None:
                 assert md is not None
-                self.objects.append(ObjectData(self._shape(obj, oi, label), self._add_material(md), m, label))
+                self.objects.append(ObjectData(self._shape(obj, oi, label), self._add_material(md), m, label,
+                                               tuple(obj.tags)))
             else:
                 for mesh_i, mat_i, node_m in self._mesh_file(obj, oi, md):
-                    self.objects.append(ObjectData(mesh_i, mat_i, m @ node_m, label))
+                    self.objects.append(ObjectData(mesh_i, mat_i, m @ node_m, label, tuple(obj.tags)))
 
     def _material(self, oi: int, obj: Any, env: dict[str, Any]) -> MaterialData | None:
         if isinstance(obj.material, str):

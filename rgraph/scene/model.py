@@ -204,6 +204,8 @@ class SceneObject(Strict):
     material: str | Material | None = Field(default=None, description="a material name, an inline material, or none for the file's own")
     transform: Transform = Field(default_factory=Transform)
     grid: Grid | None = None
+    tags: list[Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_.-]*$")]] = Field(
+        default_factory=list, description="names a raster pass can draw by (draw: {tags: [...]})")
 
     @model_validator(mode="after")
     def _one(self) -> SceneObject:
