@@ -23,6 +23,18 @@ from rgraph.core.contract import MAX_LIGHTS
 ERROR_LINE = r"^\S.*:\d+:\d+: error: .+ \[[a-z-]+\]$"
 
 
+def quickly(*args: str) -> Any:
+    """``run_cli(*args)``, asserted to return in under a second: the best of two runs, so that a stall of a
+    loaded machine is not taken for unbounded work (which takes minutes, not seconds)."""
+    times, res = [], None
+    for _ in range(2):
+        t = time.perf_counter()
+        res = run_cli(*args)
+        times.append(time.perf_counter() - t)
+    assert min(times) < 1.0, times
+    return res
+
+
 def one_error(res: Any, rule: str, code: int = 2) -> str:
     """The command failed with exactly one located error line of ``rule``, no traceback."""
     assert res.exit_code == code, (res.exit_code, res.stdout, res.stderr)
@@ -195,10 +207,7 @@ PIPE_HEAD = ("version: 1\nresources:\n  out: {type: texture, format: rgba8}\n  f
 ])
 def test_10_13_pipelines_asking_too_much(tmp_path: Path, body: str, rule: str) -> None:
     (tmp_path / "p.yaml").write_text(PIPE_HEAD + body + "outputs: {color: out}\n")
-    t = time.perf_counter()
-    res = run_cli("plan", str(tmp_path / "p.yaml"), "--scene", "default")
-    assert time.perf_counter() - t < 1.0
-    one_error(res, rule)
+    one_error(quickly("plan", str(tmp_path / "p.yaml"), "--scene", "default"), rule)
 
 
 @pytest.mark.parametrize("objects, rule", [
@@ -208,9 +217,7 @@ def test_10_13_pipelines_asking_too_much(tmp_path: Path, body: str, rule: str) -
 ])
 def test_10_13_scenes_asking_too_much(tmp_path: Path, objects: list[Any], rule: str) -> None:
     scene = scene_file(tmp_path, {"materials": {"m": {"model": "lambert"}}, "objects": objects})
-    t = time.perf_counter()
-    res = run_cli("plan", "deferred", "--scene", str(scene))
-    assert time.perf_counter() - t < 1.0
+    res = quickly("plan", "deferred", "--scene", str(scene))
     assert res.exit_code == 2 and f"[{rule}]" in res.stderr and "Traceback" not in res.stderr
 
 
@@ -218,9 +225,7 @@ def test_10_a_long_chain_of_extends(tmp_path: Path) -> None:
     for i in range(1200):
         (tmp_path / f"p{i}.yaml").write_text(f"version: 1\nextends: p{i + 1}.yaml\n")
     (tmp_path / "p1200.yaml").write_text("version: 1\nextends: deferred\n")
-    t = time.perf_counter()
-    one_error(run_cli("plan", str(tmp_path / "p0.yaml")), "include-depth")
-    assert time.perf_counter() - t < 1.0
+    one_error(quickly("plan", str(tmp_path / "p0.yaml")), "include-depth")
 
 
 # 11 --------------------------------------------------------------------------------------------------

@@ -111,6 +111,7 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
         raise SceneError.at(getattr(tree, "loc", Loc(disp, 1, 1)), "a scene file must be a mapping", "wrong-type")
     sf: SceneFile = validate_tree(SceneFile, tree, disp, SceneError)
     b = _Builder(sf, tree, base)
+    _check_object_count(sf, b)
     for oi, obj in enumerate(sf.objects):
         b.add_object(oi, obj)
     _check_scene_size(b, disp)
@@ -121,6 +122,17 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
                 raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
     return SceneData(disp, sf.camera, sf.ambient, sf.background, [_light(light) for light in sf.lights], b.meshes,
                      b.materials, b.objects)
+
+
+def _check_object_count(sf: SceneFile, b: _Builder) -> None:
+    """Grids counted before any is expanded: the object that would pass the limit is named, at once."""
+    total = 0
+    for oi, obj in enumerate(sf.objects):
+        total += math.prod(obj.grid.counts) if obj.grid is not None else 1
+        if total > MAX_OBJECTS:
+            raise SceneError.at(b.where("objects", oi, *(["grid"] if obj.grid is not None else [])),
+                                f"{obj.name or f'object {oi}'}: the scene would hold more than {MAX_OBJECTS} objects",
+                                "scene-limit")
 
 
 def _check_scene_size(b: _Builder, disp: str) -> None:
