@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import sys
@@ -53,9 +54,8 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str, no
     diags: list[Diagnostic] = []
     code = 0
     for f in files:
-        found, fatal = lint_file(f, overrides, _allowed(), None if kind == "auto" else kind)  # type: ignore[arg-type]
-        if not no_gl and not any(d.severity == "error" for d in found):
-            found = found + _gl_findings(f, overrides, kind)
+        found, fatal = lint_file(f, overrides, _allowed(), None if kind == "auto" else kind,  # type: ignore[arg-type]
+                                 None if no_gl else functools.partial(_gl_findings, f))
         diags.extend(found)
         if fatal:
             code = 2
@@ -69,20 +69,11 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str, no
     sys.exit(code)
 
 
-def _gl_findings(path: str, overrides: Sequence[str], kind: str) -> list[Diagnostic]:
-    """The shader-interface checks of a pipeline (programs compiled and reflected), or a note saying why not."""
-    from .compiler.compile import compile_plan
-    from .compiler.lint_file import file_kind
+def _gl_findings(path: str, lp: Any, plan: Any) -> list[Diagnostic]:
+    """The shader-interface checks of a linted pipeline (programs compiled and reflected), or a note saying
+    why they could not run."""
     from .core.errors import ExecutionError
-    from .lang.builtins import BUILTIN_PIPELINES, find_builtin
-    from .lang.loader import load_pipeline
-    from .lang.yaml_tree import load_yaml
 
-    found = find_builtin(path, BUILTIN_PIPELINES)
-    if found is None or (kind if kind != "auto" else file_kind(load_yaml(found))) != "pipeline":
-        return []
-    lp = load_pipeline(path, allow_paths=_allowed())
-    plan = compile_plan(lp, overrides=overrides, lint=True)
     try:
         from .gl.interface import lint_interfaces
 

@@ -8,19 +8,20 @@ top-level keys unless given.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Literal
 
 from ..core.errors import Diagnostic, RGraphError, YAMLError
 from ..lang.builtins import BUILTIN_PIPELINES, display_path, find_builtin
-from ..lang.loader import load_pipeline, strip_nulls
+from ..lang.loader import LoadedPipeline, load_pipeline, strip_nulls
 from ..lang.model import Fragment
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml
 from ..scene.load import load_scene
 from ..scene.model import SceneFile
 from .compile import compile_plan
+from .plan import Plan
 
 __all__ = ["lint_file", "FileKind", "file_kind"]
 
@@ -43,9 +44,14 @@ def file_kind(tree: object) -> FileKind:
     return "pipeline"
 
 
+# checks that need more than the compiler (the GL layer's shader-interface check), given the compiled pipeline
+ExtraChecks = Callable[[LoadedPipeline, Plan], list[Diagnostic]]
+
+
 def lint_file(path: str, overrides: Sequence[str] = (), allow_paths: Sequence[str] = (),
-              kind: FileKind | None = None) -> tuple[list[Diagnostic], bool]:
-    """Findings for one file, and whether the file could not be read at all."""
+              kind: FileKind | None = None, extra: ExtraChecks | None = None) -> tuple[list[Diagnostic], bool]:
+    """Findings for one file, and whether the file could not be read at all. ``extra`` runs on a pipeline
+    the compiler found no error in."""
     try:
         kind = kind or _kind_of(path)
         if kind == "scene":
@@ -53,7 +59,10 @@ def lint_file(path: str, overrides: Sequence[str] = (), allow_paths: Sequence[st
             return [], False
         if kind == "fragment":
             return _lint_fragment(path), False
-        plan = compile_plan(load_pipeline(path, allow_paths=allow_paths), overrides=overrides, lint=True)
+        lp = load_pipeline(path, allow_paths=allow_paths)
+        plan = compile_plan(lp, overrides=overrides, lint=True)
+        if extra is not None:  # compiled: no error (errors raise), only warnings
+            return plan.warnings + extra(lp, plan), False
     except YAMLError as exc:
         return exc.diagnostics, True
     except RGraphError as exc:
