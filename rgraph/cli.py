@@ -98,14 +98,13 @@ def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], 
 
     wh = parse_size(size)
     lp = load_pipeline(pipeline, allow_paths=_allowed())
-    features = None
-    scene_name = None
+    sd = None
     if scene is not None:
         from .scene.load import load_scene
 
         sd = load_scene(scene)
-        features, scene_name = sd.features(), sd.path
-    pl = compile_plan(lp, overrides=overrides, features=features, size=wh, aovs=_aov_arg(aovs))
+    pl = compile_plan(lp, overrides=overrides, scene=sd, size=wh, aovs=_aov_arg(aovs))
+    scene_name = sd.path if sd is not None else None
     click.echo({"text": lambda: plan_text(pl, scene_name), "json": lambda: plan_json(pl), "dot": lambda: plan_dot(pl)}[fmt]())
 
 

@@ -63,7 +63,7 @@ def prepare(pipeline: str | LoadedPipeline, scene: str | SceneData, size: tuple[
     """Load and compile without a :class:`Renderer` (nothing cached)."""
     lp = pipeline if isinstance(pipeline, LoadedPipeline) else load_pipeline(pipeline)
     sd = scene if isinstance(scene, SceneData) else load_scene(scene)
-    return RenderJob(lp, sd, compile_plan(lp, overrides=overrides, features=sd.features(), size=size, aovs=aovs))
+    return RenderJob(lp, sd, compile_plan(lp, overrides=overrides, scene=sd, size=size, aovs=aovs))
 
 
 def overrides_of(settings: Settings) -> list[str]:
@@ -200,7 +200,7 @@ class Renderer:
                 set: Settings = None, aovs: AOVs = ()) -> RenderJob:
         """Load and compile: the job a render runs (its ``plan`` says what will run and why)."""
         lp, sd = self.pipeline(pipeline), self.scene(scene)
-        plan = compile_plan(lp, overrides=overrides_of(set), features=sd.features(), size=_check_size(size or self.size),
+        plan = compile_plan(lp, overrides=overrides_of(set), scene=sd, size=_check_size(size or self.size),
                             aovs=aovs)
         return RenderJob(lp, sd, plan)
 

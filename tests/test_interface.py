@@ -228,7 +228,7 @@ def test_a_pass_repeated_with_ping_pong_targets(tmp_path: Path) -> None:
             assert [p.name for p in f.plan.passes] == ["start", *(f"add.{i}" for i in range(steps)), "show"]
     bad = (tmp_path / "p.yaml").read_text().replace('count: "${steps}"', "count: 1000")
     (tmp_path / "q.yaml").write_text(bad)
-    assert "repeat count must be an integer in 1..64" in run_cli("plan", str(tmp_path / "q.yaml")).stderr
+    assert "repeat count must be an integer in 0..64" in run_cli("plan", str(tmp_path / "q.yaml")).stderr
 
 
 def test_a_raster_pass_draws_by_tag() -> None:

@@ -19,14 +19,15 @@ here: the compiler is pure and runs on any machine.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
+from ..core.contract import MAX_LIGHT_VIEWS
 from ..core.errors import Diagnostic, Loc, UsageError
 from ..core.sizes import DEFAULT_SIZE, MAX_TEXTURE_SIZE
 from ..lang.expr import Expr
 from ..lang.loader import LoadedPipeline
-from ..scene.data import Features
+from ..scene.data import Features, SceneData
 from .context import Diagnostics, Evaluator, diag_key, environment
 from .cull import cull_by_outputs, cull_by_scene, drop_unread_attachments, unbind_conditional
 from .declare_outputs import declare_outputs
@@ -61,8 +62,12 @@ class _Culled:
 
 
 def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features: Features | None = None,
-                 size: tuple[int, int] = DEFAULT_SIZE, aovs: Sequence[str] | Literal["all"] = (), lint: bool = False) -> Plan:
+                 size: tuple[int, int] = DEFAULT_SIZE, aovs: Sequence[str] | Literal["all"] = (), lint: bool = False,
+                 scene: SceneData | None = None) -> Plan:
     """Compile a loaded pipeline for one scene, size and set of requested AOVs.
+
+    ``scene`` gives the scene itself (its features, and the values ``scene.light.*``, ``object.*``,
+    light cameras read); ``features`` alone compiles for any scene with those features.
 
     With ``lint=True`` every AOV is requested, scene-dependent ``when:`` conditions are assumed true,
     and the extra checks of ``rgraph lint`` (declared barriers, depth setups, unused declarations)
@@ -70,13 +75,16 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
     """
     _check_output_size(size)
     diags = Diagnostics()
-    ev = Evaluator(lp, environment(lp, overrides, features, size), diags)
+    ev = Evaluator(lp, environment(lp, overrides, features, size, scene), diags)
+    features = ev.env.features
     declared = _declare(ev, size, aovs, lint)
     culled = _cull(ev, declared)
     color_out = lp.model.outputs.color
     readback = {color_out, *(a.texture for a in culled.aovs if a.constant is None)}
     passes = [with_defines(p, i, declared.resources) for i, p in enumerate(clear_readback(culled.kept, readback))]
     check_stores(passes, {color_out, *(a.texture for a in culled.aovs)}, diags)
+    diags.raise_errors()
+    passes, light_views = assign_light_views(passes, ev)
     diags.raise_errors()
     passes, final_barriers = assign_barriers(passes, readback)
     resources, unallocated = allocate(passes, declared.passes, declared.resources, readback, culled.dropped)
@@ -91,7 +99,23 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
         culled=culled.culled, resources=resources, unallocated=unallocated, slots=slots, color_output=color_out,
         aovs=culled.aovs, final_barriers=final_barriers, features=features, warnings=_warnings(diags),
         declared_attachment_bytes=sum(r.nbytes for r in declared.resources.values() if r.is_attachment),
+        light_views=light_views,
     ))
+
+
+def assign_light_views(passes: list[PlannedPass], ev: Evaluator) -> tuple[list[PlannedPass], list[tuple[int, int]]]:
+    """The light cameras of the passes that run, as the ``Frame`` block lists them: by light, then face
+    (a point light's faces in order), each pass told its view's index."""
+    views = sorted({(p.camera.light, p.camera.face) for p in passes if p.camera is not None and p.camera.light >= 0})
+    if len(views) > MAX_LIGHT_VIEWS:
+        first = next(p for p in passes if p.camera is not None and (p.camera.light, p.camera.face) == views[MAX_LIGHT_VIEWS])
+        ev.diags.error(first.loc, f"the passes render from {len(views)} light views; the Frame block holds "
+                                  f"{MAX_LIGHT_VIEWS}", "light-views")
+        return passes, []
+    index = {v: i for i, v in enumerate(views)}
+    out = [replace(p, camera=replace(p.camera, view=index[(p.camera.light, p.camera.face)]))
+           if p.camera is not None and p.camera.light >= 0 else p for p in passes]
+    return out, views
 
 
 def _check_output_size(size: tuple[int, int]) -> None:
@@ -125,7 +149,14 @@ def _cull(ev: Evaluator, d: _Declared) -> _Culled:
     aovs = check_output_producers(kept, color_out, d.aovs, d.resources, ev)
     diags.raise_errors()
     kept, dropped = drop_unread_attachments(kept, {color_out, *(a.texture for a in aovs)})
-    return _Culled(order, kept, by_scene + by_outputs, aovs, dropped)
+    return _Culled(order, kept, _repeated_never(ev, d.passes) + by_scene + by_outputs, aovs, dropped)
+
+
+def _repeated_never(ev: Evaluator, declared: list[PlannedPass]) -> list[CulledPass]:
+    """Passes whose ``repeat: {count}`` came to 0 (no light casts shadows, say): culled, and ``plan`` says so."""
+    keys = {p.key for p in declared}
+    return [CulledPass(name, f"repeat count {p.repeat.count!r} is 0 for this scene", ev.loc("passes", name, key=True))
+            for name, p in ev.lp.model.passes.items() if name not in keys and p.repeat is not None]
 
 
 def _warnings(diags: Diagnostics) -> list[Diagnostic]:

@@ -9,15 +9,16 @@ are kept. :class:`Diagnostics` collects findings so one run reports every error 
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from ..core.contract import MATERIAL_IDS
 from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError
-from ..lang.expr import Deferred, expressions_in, interpolation, is_interpolated
+from ..lang.expr import Deferred, KnownNames, expressions_in, interpolation, is_interpolated
 from ..lang.loader import LoadedPipeline
 from ..lang.params import resolve_params
-from ..scene.data import FEATURE_NAMES, Features
+from ..scene.data import FEATURE_NAMES, Features, SceneData
+from ..scene.values import SCENE_VALUE_PREFIXES, is_scene_value, placeholder, scene_values
 
 __all__ = ["Diagnostics", "SceneUnknown", "Environment", "Evaluator", "environment", "diag_key"]
 
@@ -64,18 +65,41 @@ class SceneUnknown(Mapping[str, Any]):
     def __getitem__(self, k: str) -> Any:
         if k in self.base:
             return self.base[k]
-        if k in FEATURE_NAMES:
+        if k in FEATURE_NAMES or is_scene_value(k):
             raise Deferred(k)
         raise KeyError(k)
 
     def __contains__(self, k: object) -> bool:
-        return k in self.base or k in FEATURE_NAMES
+        return k in self.base or k in FEATURE_NAMES or (isinstance(k, str) and is_scene_value(k))
 
     def __iter__(self) -> Iterator[str]:
         return iter([*self.base, *FEATURE_NAMES])
 
     def __len__(self) -> int:
         return len(self.base) + len(FEATURE_NAMES)
+
+
+class _Placeholders(Mapping[str, Any]):
+    """The assumed scene when none is given: its values read as placeholders of the right shape."""
+
+    def __init__(self, base: dict[str, Any]) -> None:
+        self.base = base
+
+    def __getitem__(self, k: str) -> Any:
+        if k in self.base:
+            return self.base[k]
+        if is_scene_value(k):
+            return placeholder(k)
+        raise KeyError(k)
+
+    def __contains__(self, k: object) -> bool:
+        return k in self.base or (isinstance(k, str) and is_scene_value(k))
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.base)
+
+    def __len__(self) -> int:
+        return len(self.base)
 
 
 @dataclass(frozen=True)
@@ -87,21 +111,38 @@ class Environment:
     params: dict[str, Any]
     base: dict[str, Any]
     scene: Mapping[str, Any]
-    assumed: dict[str, Any]
+    assumed: Mapping[str, Any]
     known: frozenset[str]
     features: Features | None
+    values: Mapping[str, Any] | None = None  # the scene's values (scene.light.*, ...) when a scene is given
+    scene_data: SceneData | None = None  # the scene itself (per-object draw uniforms), when given
+
+    def with_names(self, names: Mapping[str, Any]) -> Environment:
+        """This environment with more names everywhere (a repeat copy's ``repeat.*``)."""
+        assumed: Mapping[str, Any] = (_Placeholders({**self.assumed.base, **names}) if isinstance(self.assumed, _Placeholders)
+                                      else {**self.assumed, **names})
+        scene: Mapping[str, Any] = (SceneUnknown({**self.scene.base, **names}) if isinstance(self.scene, SceneUnknown)
+                                    else {**self.scene, **names})
+        return replace(self, base={**self.base, **names}, scene=scene, assumed=assumed, known=self.known | frozenset(names))
 
 
 def environment(lp: LoadedPipeline, overrides: Sequence[str], features: Features | None,
-                size: tuple[int, int]) -> Environment:
+                size: tuple[int, int], scene: SceneData | None = None) -> Environment:
+    """The names of one compile; with ``scene``, its features and values (``features`` is then ignored)."""
     params = resolve_params(lp.model.params, list(overrides), lambda n: lp.loc("params", n, key=True),
                             lp.loc("params", key=True) if "params" in lp.tree else lp.tree.loc)
     base: dict[str, Any] = dict(params)
     base["output.width"], base["output.height"] = size
-    scene: Mapping[str, Any] = {**base, **features.env()} if features is not None else SceneUnknown(base)
-    assumed = features or Features(frozenset(MATERIAL_IDS), 1, 1, 1, 1, 1, 1, 1, 1)
-    return Environment(params, base, scene, {**base, **assumed.env()}, frozenset(base) | frozenset(FEATURE_NAMES),
-                       features)
+    if scene is not None:
+        features = scene.features()
+    if features is None:
+        assumed = Features(frozenset(MATERIAL_IDS), 1, 1, 1, 1, 1, 1, 1, 1, 1)
+        known = KnownNames(frozenset(base) | frozenset(FEATURE_NAMES), SCENE_VALUE_PREFIXES)
+        return Environment(params, base, SceneUnknown(base), _Placeholders({**base, **assumed.env()}), known, None)
+    vals = scene_values(scene, size) if scene is not None else {}
+    known = KnownNames(frozenset(base) | frozenset(FEATURE_NAMES) | frozenset(vals))
+    return Environment(params, base, {**base, **features.env(), **vals}, {**base, **features.env(), **vals}, known,
+                       features, vals if scene is not None else None, scene)
 
 
 class Evaluator:

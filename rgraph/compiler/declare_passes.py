@@ -22,6 +22,7 @@ from ..lang.expr import Expr, parse_expr, suggest
 from ..lang.model import ComputePass, RasterPass
 from ..lang.shaders import find_shader
 from .context import Evaluator
+from .declare_raster import draw_uniforms, pass_camera, pass_viewport
 from .plan import Attachment, Binding, PlannedPass, PlannedResource
 
 __all__ = ["declare_passes", "parse_whens", "check_ref"]
@@ -45,31 +46,57 @@ def parse_whens(ev: Evaluator) -> dict[str, Expr]:
 
 
 def declare_passes(ev: Evaluator, resources: dict[str, PlannedResource]) -> list[PlannedPass]:
-    """The valid passes in declaration order (a repeated pass as its copies); each invalid one is reported
-    and left out."""
+    """The valid passes in declaration order (a repeated pass as its copies, a repeat group's copies
+    interleaved); each invalid one is reported and left out."""
     out = []
     index = 0
-    for name, p in ev.lp.model.passes.items():
-        for copy_name, copy_ev in _copies(ev, name, p):
-            info = _pass_info(copy_ev, index, copy_name, p, resources, name)
+    for group in _units(ev):
+        for copy_name, yaml_name, p, copy_ev, tag in group:
+            info = _pass_info(copy_ev, index, copy_name, p, resources, yaml_name)
             index += 1
             if info is not None:
-                out.append(info)
+                out.append(replace(info, repeat_group=tag))
     return out
 
 
 MAX_REPEAT = 64
+_Copy = tuple[str, str, Any, Evaluator, str]  # copy name, YAML key, pass, evaluator, repeat tag
+
+
+def _units(ev: Evaluator) -> list[list[_Copy]]:
+    """The passes as units that run in order: a plain pass, a repeated pass's copies, or a repeat
+    group's copies (copy i of each member, in declaration order, before copy i + 1)."""
+    units: list[list[_Copy]] = []
+    done: set[str] = set()
+    passes = ev.lp.model.passes
+    for name, p in passes.items():
+        if name in done:
+            continue
+        group = p.repeat.group if p.repeat is not None else None
+        members = [(n, q) for n, q in passes.items() if group and q.repeat is not None and q.repeat.group == group]
+        if not group:
+            members = [(name, p)]
+        done |= {n for n, _ in members}
+        copies = [[(c, n, q, e, (group or n) if q.repeat is not None else "") for c, e in _copies(ev, n, q)]
+                  for n, q in members]
+        counts = {len(c) for c in copies}
+        if len(counts) > 1:
+            ev.diags.error(ev.loc("passes", members[0][0], "repeat", "count"), f"the passes of repeat group {group!r} "
+                           f"repeat different numbers of times ({sorted(counts)})", "repeat-group")
+            continue
+        units.append([c[i] for i in range(counts.pop() if counts else 0) for c in copies])
+    return units
 
 
 def _copies(ev: Evaluator, name: str, p: Any) -> list[tuple[str, Evaluator]]:
     """``[(name, ev)]``, or for ``repeat:`` one ``(name.i, ev with repeat.* names)`` per copy."""
     if p.repeat is None:
         return [(name, ev)]
-    n = ev.value(p.repeat.count, "passes", name, "repeat", "count")
+    n = ev.value(p.repeat.count, "passes", name, "repeat", "count", scene=True)
     if n is None:
         return []
-    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_REPEAT:
-        ev.diags.error(ev.loc("passes", name, "repeat", "count"), f"repeat count must be an integer in 1..{MAX_REPEAT}, "
+    if isinstance(n, bool) or not isinstance(n, int) or not 0 <= n <= MAX_REPEAT:
+        ev.diags.error(ev.loc("passes", name, "repeat", "count"), f"repeat count must be an integer in 0..{MAX_REPEAT}, "
                                                                   f"got {n!r}", "bad-size")
         return []
     out = []
@@ -77,9 +104,7 @@ def _copies(ev: Evaluator, name: str, p: Any) -> list[tuple[str, Evaluator]]:
         names: dict[str, Any] = {"repeat.index": i, "repeat.count": n, "repeat.first": i == 0, "repeat.last": i == n - 1}
         if p.repeat.pingpong:
             names["repeat.read"], names["repeat.write"] = p.repeat.pingpong[i % 2], p.repeat.pingpong[(i + 1) % 2]
-        env = replace(ev.env, base={**ev.env.base, **names}, assumed={**ev.env.assumed, **names},
-                      known=ev.env.known | frozenset(names))
-        out.append((f"{name}.{i}", Evaluator(ev.lp, env, ev.diags)))
+        out.append((f"{name}.{i}", Evaluator(ev.lp, ev.env.with_names(names), ev.diags)))
     return out
 
 
@@ -120,6 +145,11 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
                                                  "with write access)", "no-attachments")
         defines.setdefault("LOCAL_SIZE_X", local[0])
         defines.setdefault("LOCAL_SIZE_Y", local[1])
+    raster: dict[str, Any] = {}
+    if isinstance(p, RasterPass):
+        raster = dict(camera=pass_camera(ev, P, p), viewport=pass_viewport(ev, P, p, [*color, *([depth] if depth else [])],
+                                                                            resources),
+                      draw_uniforms=draw_uniforms(ev, P, p))
     if len(ev.diags.errors) > before:
         return None
     return PlannedPass(
@@ -130,7 +160,7 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
         cull=(p.cull if isinstance(p, RasterPass) else "none"),
         blend=(p.blend if not isinstance(p, ComputePass) else "none"),
         groups=groups, local_size=local, when=p.when,
-        declared_barriers=list(p.barriers) if p.barriers is not None else None, yaml_name=yaml_name,
+        declared_barriers=list(p.barriers) if p.barriers is not None else None, yaml_name=yaml_name, **raster,
     )
 
 

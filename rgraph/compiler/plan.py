@@ -122,6 +122,17 @@ class Attachment:
 
 
 @dataclass(frozen=True)
+class CameraRef:
+    """A raster pass's light camera: ``scene.lights[light]`` (-1 when compiled without a scene), cube
+    face ``face``, and its index in the plan's light views (the ``Frame`` block's ``u_light_views``)."""
+
+    light: int
+    face: int
+    label: str
+    view: int = -1
+
+
+@dataclass(frozen=True)
 class PlannedPass:
     """A pass as declared (after the declare phase) and, in a plan, as it will run."""
 
@@ -152,6 +163,10 @@ class PlannedPass:
     sources: dict[str, Any] = field(default_factory=dict)  # stage -> preprocessed ShaderSource (built once here)
     index: int = -1
     yaml_name: str = ""  # the pass's key in the YAML (a repeated pass's copies are name.0, name.1, ...)
+    repeat_group: str = ""  # copies of one repeat (or repeat group) run in order, one after the other
+    camera: CameraRef | None = None  # render from a light instead of the scene camera
+    viewport: tuple[int, int, int, int] | None = None  # x, y, w, h inside the targets (None: all of them)
+    draw_uniforms: dict[str, tuple[Any, ...]] = field(default_factory=dict)  # uniform -> value per scene object
 
     @property
     def key(self) -> str:
@@ -235,6 +250,7 @@ class Plan:
     warnings: list[Diagnostic]
     features: Features | None
     notes: list[str] = field(default_factory=list)
+    light_views: list[tuple[int, int]] = field(default_factory=list)  # (light, face) of each light camera, in order
     # every declared attachment at its size, as an executor without culling or dropping would allocate
     declared_attachment_bytes: int = 0
     # (bytes, pass index) of the most attachment memory live at once, a pass's inputs and outputs counted

@@ -75,9 +75,9 @@ def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | Non
         for r in sorted(p.writes()):
             writers.setdefault(r, []).append(p)
     graph = _Graph(passes)
-    for a, b in zip(passes, passes[1:]):  # the copies of a repeat: chain run one after the other
-        if a.yaml_name and a.yaml_name == b.yaml_name and a.name != a.yaml_name:
-            graph.add(a, b, f"{b.name} repeats {a.name}")
+    for a, b in zip(passes, passes[1:]):  # the copies of a repeat (or repeat group) run one after the other
+        if a.repeat_group and a.repeat_group == b.repeat_group:
+            graph.add(a, b, f"{b.name} repeats after {a.name}")
     for r, ws in writers.items():
         for a, b in zip(ws, ws[1:]):
             graph.add(a, b, f"{b.name} writes {r!r} after {a.name}")

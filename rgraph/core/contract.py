@@ -15,6 +15,7 @@ from typing import Any
 __all__ = [
     "MATERIAL_IDS", "MAX_LIGHTS", "TEXTURE_SLOTS", "TEXTURE_FLAGS", "MATERIAL_TEXTURE_UNIT", "OBJECTS_SSBO_BINDING",
     "FIRST_PASS_SSBO_BINDING", "FIRST_UBO_BINDING", "FRAME_HEADER_VEC4S", "FRAME_LIGHT_VEC4S", "FRAME_BYTES",
+    "MAX_LIGHT_VIEWS", "FRAME_VIEW_VEC4S",
     "OBJECT_BYTES", "VERTEX_LAYOUT", "VERTEX_ATTRIBUTES", "INSTANCE_ATTRIBUTE", "TEXTURE_FLAGS_UNIFORM",
     "MATERIAL_SAMPLER_PREFIX", "FULLSCREEN_VERTEX", "OBJECTS_BLOCK", "FRAME_BLOCK", "global_defines",
 ]
@@ -38,11 +39,17 @@ OBJECTS_SSBO_BINDING = 0
 FIRST_PASS_SSBO_BINDING = 1
 FIRST_UBO_BINDING = 0
 
+# Light views (a raster pass with ``camera: {light: ...}``) the ``Frame`` block describes to later
+# passes: a directional light's orthographic view, or one cube face of a point light.
+MAX_LIGHT_VIEWS = 24
+
 # std140 ``Frame``: five mat4 (view, proj, inv_proj, inv_view, view_proj), then viewport, clip,
-# ambient, background and counts (one vec4 each), then MAX_LIGHTS lights of three vec4.
+# ambient, background and counts (one vec4 each), then MAX_LIGHT_VIEWS light views (mat4 + vec4),
+# then MAX_LIGHTS lights of five vec4.
 FRAME_HEADER_VEC4S = 5 * 4 + 5
-FRAME_LIGHT_VEC4S = 3
-FRAME_BYTES = (FRAME_HEADER_VEC4S + MAX_LIGHTS * FRAME_LIGHT_VEC4S) * 16
+FRAME_VIEW_VEC4S = 5
+FRAME_LIGHT_VEC4S = 5
+FRAME_BYTES = (FRAME_HEADER_VEC4S + MAX_LIGHT_VIEWS * FRAME_VIEW_VEC4S + MAX_LIGHTS * FRAME_LIGHT_VEC4S) * 16
 # std430 per-object row: mat4 model, mat3 normal (3 x vec4), albedo+id, roughness/metallic/reflectivity/flags, emissive
 OBJECT_BYTES = 16 * 4 + 12 * 4 + 3 * 16
 
@@ -59,7 +66,7 @@ FULLSCREEN_VERTEX = "lib/fullscreen.vert"  # a fullscreen pass's vertex shader u
 
 def global_defines() -> dict[str, Any]:
     """Defines every shader gets, so GLSL and Python share one source of truth."""
-    out: dict[str, Any] = {"RGRAPH": 1, "MAX_LIGHTS": MAX_LIGHTS}
+    out: dict[str, Any] = {"RGRAPH": 1, "MAX_LIGHTS": MAX_LIGHTS, "MAX_LIGHT_VIEWS": MAX_LIGHT_VIEWS}
     out.update({f"MATERIAL_{k.upper()}": v for k, v in MATERIAL_IDS.items()})
     out.update({f"TEX_{k.upper()}": v for k, v in TEXTURE_FLAGS.items()})
     return out

@@ -181,7 +181,7 @@ def _blocks(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diag
 
 def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diagnostic]:
     out = []
-    set_by_pass = set(p.uniforms)
+    set_by_pass = set(p.uniforms) | set(p.draw_uniforms)
     system = _SYSTEM_RASTER_UNIFORMS if p.kind == "raster" else set()
     for name, m in members.items():
         if not isinstance(m, moderngl.Uniform) or name in set_by_pass or name in system:
@@ -193,10 +193,11 @@ def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Di
             continue  # `uniform float k = 1.0;`: the shader's own default
         out.append(where.error(p.loc, f"pass {p.name!r}: uniform {name!r} is used by the shaders but never set "
                                       "(give it under uniforms:)", "unset-uniform", name))
-    for name in p.uniforms:
-        if name not in members and not _declared_anywhere(where, name):
-            out.append(Diagnostic(where.yaml("uniforms", name), "error", f"the shaders of pass {p.name!r} declare no "
-                                  f"uniform {name!r}", "unknown-binding"))
+    for path, names in ((("uniforms",), p.uniforms), (("draw", "uniforms"), p.draw_uniforms)):
+        for name in names:
+            if name not in members and not _declared_anywhere(where, name):
+                out.append(Diagnostic(where.yaml(*path, name), "error", f"the shaders of pass {p.name!r} declare no "
+                                      f"uniform {name!r}", "unknown-binding"))
     return out
 
 

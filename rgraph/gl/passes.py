@@ -29,6 +29,7 @@ from ..core.contract import (
 from ..core.errors import ExecutionError
 from ..scene.gpu_blocks import texture_flags
 from .bindings import Descriptors
+from .programs import INT_TYPES
 from .resources import SceneGeometry
 from .state import RenderTarget
 
@@ -52,8 +53,10 @@ class PassKind:
 
     def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
         self.name, self.kind, self.prog = p.name, p.kind, prog
-        self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources,
-                                       gpu.geometry.frame)
+        frame = gpu.geometry.frame
+        if p.camera is not None and p.camera.light >= 0:  # a light's camera: its own view of the Frame block
+            frame = gpu.geometry.camera_frame(p.camera, _viewport_size(p, gpu))
+        self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources, frame)
 
     def run(self) -> None:
         raise NotImplementedError
@@ -68,6 +71,14 @@ class ComputeKind(PassKind):
     def run(self) -> None:
         self.descriptors.bind()
         self.prog.run(*self.groups)
+
+
+def _viewport_size(p: PlannedPass, gpu: GPUResources) -> tuple[int, int]:
+    if p.viewport is not None:
+        return p.viewport[2], p.viewport[3]
+    first = p.attachments[0].resource
+    w, h = gpu.resources[first].texture_size
+    return w, h
 
 
 def _render_target(p: PlannedPass, gpu: GPUResources) -> RenderTarget:
@@ -95,10 +106,13 @@ class FullscreenKind(PassKind):
 
 
 class _Draw:
-    """One indirect multi-draw: the objects of one material texture set."""
+    """One indirect multi-draw: the objects of one material texture set (or, with per-draw uniforms,
+    one object and the uniform bytes written before it)."""
 
-    def __init__(self, count: int, first: int, textures: list[tuple[Any, int]], flags: int) -> None:
+    def __init__(self, count: int, first: int, textures: list[tuple[Any, int]], flags: int,
+                 uniforms: list[tuple[Any, bytes]] | None = None) -> None:
         self.count, self.first, self.textures, self.flags = count, first, textures, flags
+        self.uniforms = uniforms or []
 
 
 class RasterKind(PassKind):
@@ -126,11 +140,12 @@ class RasterKind(PassKind):
             return [], None, None
         wanted = set(p.draw_materials) if p.draw_materials is not None else None
         tags = set(p.draw_tags) if p.draw_tags is not None else None
-        groups: dict[tuple[int, ...], list[int]] = {}
+        groups: dict[Any, list[int]] = {}
         for oi, o in enumerate(sc.objects):
             mat = sc.materials[o.material]
             if (wanted is None or mat.model in wanted) and (tags is None or tags & set(o.tags)):
-                groups.setdefault(mat.texture_key(), []).append(oi)
+                # per-draw uniforms: one draw per object (its uniforms set before it), else one per texture set
+                groups.setdefault(oi if p.draw_uniforms else mat.texture_key(), []).append(oi)
         if not groups:
             return [], None, None
         content = [(geo.vbo, VERTEX_LAYOUT, *VERTEX_ATTRIBUTES), (geo.instance, "1u/i", INSTANCE_ATTRIBUTE)]
@@ -151,7 +166,8 @@ class RasterKind(PassKind):
                 if uname in members:
                     prog[uname].value = MATERIAL_TEXTURE_UNIT + k
                     textures.append((geo.material_texture(mat_index, slot), MATERIAL_TEXTURE_UNIT + k))
-            draws.append(_Draw(len(objs), first, textures, texture_flags(sc.materials[mat_index].textures)))
+            draws.append(_Draw(len(objs), first, textures, texture_flags(sc.materials[mat_index].textures),
+                               _draw_uniform_bytes(prog, p, objs[0])))
         cmds = gpu.own(gpu.ctx.buffer(np.asarray(commands, dtype=np.uint32).tobytes()))
         return draws, vao, cmds
 
@@ -166,7 +182,26 @@ class RasterKind(PassKind):
                 tex.use(unit)
             if self.flags_uniform is not None:
                 self.flags_uniform.value = d.flags
+            for member, data in d.uniforms:
+                member.write(data)
             self.vao.render_indirect(self.commands, moderngl.TRIANGLES, count=d.count, first=d.first)
+
+
+def _draw_uniform_bytes(prog: Any, p: PlannedPass, obj: int) -> list[tuple[Any, bytes]]:
+    """The per-draw uniforms of object ``obj`` as the bytes ``Uniform.write`` takes (built once)."""
+    out = []
+    for name, values in p.draw_uniforms.items():
+        if name not in prog or not values:
+            continue
+        member = prog[name]
+        flat = np.asarray(values[obj], dtype=np.float64).reshape(-1)
+        want = member.dimension * member.array_length
+        if flat.size < want:
+            raise ExecutionError.at(p.loc, f"per-draw uniform {name!r} of pass {p.name!r} needs {want} numbers, "
+                                           f"object {obj} gives {flat.size}", "bad-uniform")
+        dtype = np.int32 if member.gl_type in INT_TYPES else np.float32
+        out.append((member, flat[:want].astype(dtype).tobytes()))
+    return out
 
 
 KINDS: dict[str, type[PassKind]] = {"compute": ComputeKind, "fullscreen": FullscreenKind, "raster": RasterKind}

@@ -14,7 +14,7 @@ from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ..lang.loader import LoadedPipeline
 from ..lang.shaders import ShaderSource, map_compile_log, preprocess
 
-__all__ = ["build_program", "set_uniform"]
+__all__ = ["build_program", "set_uniform", "INT_TYPES"]
 
 
 def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], lp: LoadedPipeline, p: PlannedPass) -> Any:
@@ -53,7 +53,7 @@ def set_uniform(prog: Any, name: str, value: Any, lp: LoadedPipeline, p: Planned
 
 
 # GL types whose components are 32-bit integers (int, uint, bool vectors); the rest are floats
-_INT_TYPES = {0x1404, 0x8B53, 0x8B54, 0x8B55, 0x1405, 0x8DC6, 0x8DC7, 0x8DC8, 0x8B56, 0x8B57, 0x8B58, 0x8B59}
+INT_TYPES = {0x1404, 0x8B53, 0x8B54, 0x8B55, 0x1405, 0x8DC6, 0x8DC7, 0x8DC8, 0x8B56, 0x8B57, 0x8B58, 0x8B59}
 
 
 def _write_array(member: Any, value: list[Any]) -> None:
@@ -65,7 +65,7 @@ def _write_array(member: Any, value: list[Any]) -> None:
     if flat.size % member.dimension or flat.size < want:
         raise ValueError(f"it holds {member.dimension} numbers an element (at least {member.array_length} used), "
                          f"got {flat.size}")
-    dtype = np.int32 if member.gl_type in _INT_TYPES else np.float32
+    dtype = np.int32 if member.gl_type in INT_TYPES else np.float32
     member.write(flat[:want].astype(dtype).tobytes())
 
 

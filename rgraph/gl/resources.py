@@ -6,17 +6,18 @@ index and the per-object table (an SSBO); material images become shared mipmappe
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import moderngl
 import numpy as np
 
 from ..compiler.generators import generate
-from ..compiler.plan import Plan
+from ..compiler.plan import CameraRef, Plan
 from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
+from ..scene.cameras import light_camera
 from ..scene.data import SceneData
 from ..scene.gpu_blocks import frame_block, objects_block
 
@@ -84,9 +85,11 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
 class SceneGeometry:
     """The scene's buffers and material textures, uploaded once and shared by every raster pass."""
 
-    def __init__(self, ctx: moderngl.Context, own: Own, scene: SceneData, size: tuple[int, int]) -> None:
-        self.ctx, self.own, self.scene = ctx, own, scene
-        self.frame = own(ctx.buffer(frame_block(scene, size).tobytes()))  # the system's Frame block
+    def __init__(self, ctx: moderngl.Context, own: Own, scene: SceneData, size: tuple[int, int],
+                 views: Sequence[tuple[int, int]] = ()) -> None:
+        self.ctx, self.own, self.scene, self.views = ctx, own, scene, list(views)
+        self.frame = own(ctx.buffer(frame_block(scene, size, views=self.views).tobytes()))  # the system's Frame block
+        self._camera_frames: dict[tuple[int, int, tuple[int, int]], Any] = {}
         first, base, verts, idx = [], [], [], []
         nv = ni = 0
         for m in scene.meshes:
@@ -113,6 +116,15 @@ class SceneGeometry:
                                  for slot in TEXTURE_SLOTS}
         self.material_sampler = own(ctx.sampler(filter=(moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
                                                 anisotropy=min(8.0, ctx.max_anisotropy or 1.0)))
+
+    def camera_frame(self, camera: CameraRef, size: tuple[int, int]) -> Any:
+        """The ``Frame`` block as seen from a light's camera (one buffer per light view and size, made once)."""
+        key = (camera.light, camera.face, size)
+        if key not in self._camera_frames:
+            cam = light_camera(self.scene, camera.light, camera.face)
+            block = frame_block(self.scene, size, views=self.views, camera=cam)
+            self._camera_frames[key] = self.own(self.ctx.buffer(block.tobytes()))
+        return self._camera_frames[key]
 
     def _upload(self, img: np.ndarray, srgb: bool) -> Any:
         h, w = img.shape[:2]

@@ -40,6 +40,7 @@ COMPARE_FUNCS = {"never": "0", "less": "<", "equal": "==", "less_equal": "<=", "
 GL_COLOR = 0x1800
 GL_DEPTH = 0x1801
 GL_NONE = 0
+GL_SCISSOR_TEST = 0x0C11
 GL_COLOR_ATTACHMENT0 = 0x8CE0
 
 
@@ -90,6 +91,9 @@ class RenderTarget:
 
     def __init__(self, ctx: moderngl.Context, gl: Any, fbo: Any, p: PlannedPass, resources: dict[str, PlannedResource]) -> None:
         self.ctx, self.gl, self.fbo = ctx, gl, fbo
+        self.viewport = p.viewport  # draws and clears confined to it (a scissor), or the whole target
+        if p.viewport is not None:
+            fbo.viewport = p.viewport
         self.draw_buffers = _draw_buffers(p)
         self.clears = _clears(p, resources)
         self.clear_fns = {"f": gl.glClearBufferfv, "u": gl.glClearBufferuiv, "i": gl.glClearBufferiv}
@@ -112,6 +116,11 @@ class RenderTarget:
     def begin(self) -> None:
         ctx, gl = self.ctx, self.gl
         self.fbo.use()
+        if self.viewport is not None:
+            gl.glEnable(GL_SCISSOR_TEST)
+            gl.glScissor(*self.viewport)
+        else:
+            gl.glDisable(GL_SCISSOR_TEST)  # no pass inherits another's scissor
         if self.draw_buffers is not None:
             gl.glDrawBuffers(*self.draw_buffers)
         self.fbo.depth_mask = True

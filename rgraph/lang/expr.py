@@ -21,7 +21,7 @@ from typing import Any
 from ..core.errors import Loc, PipelineError
 from ..core.limits import MAX_EXPR_CHARS, MAX_EXPR_DEPTH, MAX_EXPR_INT_BITS, MAX_EXPR_SEQUENCE
 
-__all__ = ["Deferred", "Expr", "parse_expr", "interpolation", "is_interpolated", "FUNCTIONS", "suggest"]
+__all__ = ["Deferred", "Expr", "KnownNames", "parse_expr", "interpolation", "is_interpolated", "FUNCTIONS", "suggest"]
 
 _INTERP = re.compile(r"\$\{([^}]*)\}")
 
@@ -137,6 +137,20 @@ def _dotted(node: ast.AST) -> str | None:
     return None
 
 
+class KnownNames(frozenset[str]):
+    """Names an expression may use, plus every name under ``prefixes`` (values of a scene not given)."""
+
+    prefixes: tuple[str, ...]
+
+    def __new__(cls, names: Iterable[str] = (), prefixes: Iterable[str] = ()) -> KnownNames:
+        self = super().__new__(cls, names)
+        self.prefixes = tuple(prefixes)
+        return self
+
+    def __or__(self, other: Iterable[str]) -> KnownNames:  # type: ignore[override]
+        return KnownNames(frozenset(self) | frozenset(other), self.prefixes + getattr(other, "prefixes", ()))
+
+
 @dataclass(frozen=True)
 class Expr:
     """A parsed expression with the location of its first character."""
@@ -166,10 +180,12 @@ class Expr:
         return out
 
     def check_names(self, known: Iterable[str], rule: str = "unknown-name") -> None:
-        """Raise on the first dotted name that is neither known nor a prefix of a known name."""
-        known = set(known)
+        """Raise on the first dotted name that is not known (a :class:`KnownNames` may also admit every
+        name under some prefixes: the scene's values when no scene is given)."""
+        prefixes = known.prefixes if isinstance(known, KnownNames) else ()
+        known = known if isinstance(known, frozenset) else set(known)
         for name, col in self.names:
-            if name in known:
+            if name in known or name.startswith(prefixes):
                 continue
             raise PipelineError.at(
                 self.loc.shifted(col), f"unknown name {name!r} in expression{suggest(name, known)}", rule

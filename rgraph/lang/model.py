@@ -260,6 +260,25 @@ class SceneDraw(Strict):
 
     materials: list[str] | None = Field(default=None, description="material models to draw (default: all)")
     tags: list[str] | None = Field(default=None, description="draw only objects with one of these tags (default: all)")
+    uniforms: dict[str, UniformValue] = Field(
+        default_factory=dict, description="uniforms set before each object's draw, from ${object.<property>} "
+                                          "(object.model, object.albedo, ... built in): one draw call per object")
+    defaults: dict[Ident, UniformValue] = Field(
+        default_factory=dict, description="object.<name> for objects without that property")
+
+
+class PassCamera(Strict):
+    """The camera a raster pass renders from, instead of the scene's: a light's view."""
+
+    light: int | str | None = Field(default=None, description="a light's name or index in the scene (or ${...})")
+    shadow: IntOrExpr | None = Field(default=None, description="the i-th light that casts shadows (scene order)")
+    face: IntOrExpr = Field(default=0, description="a point light's cube face, 0..5 (+X -X +Y -Y +Z -Z)")
+
+    @model_validator(mode="after")
+    def _one(self) -> PassCamera:
+        if (self.light is None) == (self.shadow is None):
+            raise PydanticCustomError("invalid_value", "give exactly one of 'light' and 'shadow'")
+        return self
 
 
 def _scene_draw(value: Any) -> Any:
@@ -291,6 +310,8 @@ class Repeat(Strict):
 
     count: IntOrExpr
     pingpong: list[Ident] | None = Field(default=None, min_length=2, max_length=2)
+    group: Ident | None = Field(default=None, description="passes of one group repeat together: copy i of each, "
+                                                         "in declaration order, before copy i + 1")
 
 
 class _PassBase(Strict):
@@ -316,6 +337,9 @@ class RasterPass(_PassBase):
     draw: Annotated[SceneDraw, BeforeValidator(_scene_draw)] = Field(default_factory=SceneDraw)
     color: list[ColorTarget] = Field(default_factory=list)
     depth: DepthTarget | None = None
+    camera: PassCamera | None = Field(default=None, description="render from a light (default: the scene camera)")
+    viewport: tuple[IntOrExpr, IntOrExpr, IntOrExpr, IntOrExpr] | None = Field(
+        default=None, description="[x, y, width, height] of the targets it draws into and clears (default: all)")
     cull: Literal["none", "back", "front"] = "back"
     blend: Literal["none", "additive", "alpha"] = "none"
 

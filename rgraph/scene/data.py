@@ -13,7 +13,7 @@ from typing import Any, Literal
 import numpy as np
 
 from ..core.contract import MATERIAL_IDS, TEXTURE_SLOTS
-from .model import Camera
+from .model import Camera, Shadow
 
 __all__ = ["SceneData", "Features", "MeshData", "MaterialData", "ObjectData", "LightData", "FEATURE_NAMES",
            "look_at", "perspective", "view_matrix", "projection_matrix"]
@@ -59,6 +59,7 @@ class ObjectData:
     model: np.ndarray  # (4, 4) float64 object -> world
     name: str = ""
     tags: tuple[str, ...] = ()
+    properties: dict[str, float | tuple[float, ...]] = field(default_factory=dict)  # what object.<name> reads
 
 
 @dataclass
@@ -69,6 +70,8 @@ class LightData:
     color: tuple[float, float, float]
     intensity: float
     radius: float
+    name: str = ""
+    shadow: Shadow | None = None  # set when the light casts shadows
 
 
 @dataclass(frozen=True)
@@ -84,6 +87,7 @@ class Features:
     reflective: int
     textured: int
     emissive: int
+    shadowed_lights: int = 0  # lights with ``shadow:``
 
     def env(self) -> dict[str, Any]:
         return {f"scene.{k}": (sorted(v) if isinstance(v, frozenset) else v) for k, v in self.__dict__.items()}
@@ -126,6 +130,7 @@ class SceneData:
             textured=sum(1 for m in {id(m): m for m in used}.values() if m.textures),
             emissive=sum(1 for m in {id(m): m for m in used}.values()
                          if max(m.emissive) > 0 or "emissive" in m.textures),
+            shadowed_lights=sum(1 for l in self.lights if l.shadow is not None),
         )
 
     @property

@@ -120,8 +120,7 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
             det = np.linalg.det(o.model[:3, :3]) if np.all(np.isfinite(o.model)) else np.nan
             if not np.isfinite(det) or abs(det) < 1e-18 or not np.all(np.abs(o.model) < 3e38):
                 raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
-    return SceneData(disp, sf.camera, sf.ambient, sf.background, [_light(light) for light in sf.lights], b.meshes,
-                     b.materials, b.objects)
+    return SceneData(disp, sf.camera, sf.ambient, sf.background, _lights(sf, b), b.meshes, b.materials, b.objects)
 
 
 def _check_object_count(sf: SceneFile, b: _Builder) -> None:
@@ -150,11 +149,26 @@ def _check_scene_size(b: _Builder, disp: str) -> None:
                             f"{MAX_SCENE_TEXTURE_BYTES >> 20} MiB", "scene-limit")
 
 
-def _light(light: Any) -> LightData:
+def _lights(sf: SceneFile, b: _Builder) -> list[LightData]:
+    """The lights with their names (``light<i>`` unless named), each name once."""
+    out: list[LightData] = []
+    for i, light in enumerate(sf.lights):
+        name = light.name or f"light{i}"
+        if any(l.name == name for l in out):
+            raise SceneError.at(b.where("lights", i, *(["name"] if light.name else [])),
+                                f"two lights are named {name!r}", "duplicate-name")
+        out.append(_light(light, name))
+    return out
+
+
+def _light(light: Any, name: str) -> LightData:
+    shadow = light.shadow
     if light.type == "point":
-        return LightData("point", light.position, (0.0, -1.0, 0.0), light.color, light.intensity, light.radius)
+        return LightData("point", light.position, (0.0, -1.0, 0.0), light.color, light.intensity, light.radius, name,
+                         shadow)
     d = np.asarray(light.direction, np.float64) / np.linalg.norm(light.direction)
-    return LightData("directional", (0.0, 0.0, 0.0), (float(d[0]), float(d[1]), float(d[2])), light.color, light.intensity, 0.0)
+    return LightData("directional", (0.0, 0.0, 0.0), (float(d[0]), float(d[1]), float(d[2])), light.color,
+                     light.intensity, 0.0, name, shadow)
 
 
 class _Builder:
@@ -190,10 +204,11 @@ class _Builder:
             if obj.shape is not None:
                 assert md is not None
                 self.objects.append(ObjectData(self._shape(obj, oi, label), self._add_material(md), m, label,
-                                               tuple(obj.tags)))
+                                               tuple(obj.tags), dict(obj.properties)))
             else:
                 for mesh_i, mat_i, node_m in self._mesh_file(obj, oi, md):
-                    self.objects.append(ObjectData(mesh_i, mat_i, m @ node_m, label, tuple(obj.tags)))
+                    self.objects.append(ObjectData(mesh_i, mat_i, m @ node_m, label, tuple(obj.tags),
+                                                   dict(obj.properties)))
 
     def _material(self, oi: int, obj: Any, env: dict[str, Any]) -> MaterialData | None:
         if isinstance(obj.material, str):

@@ -18,7 +18,7 @@ from ..core.limits import MAX_OBJECTS, MAX_SCENE_VALUE
 from ..lang.model import Strict
 
 __all__ = ["SceneFile", "Camera", "PointLight", "DirectionalLight", "LambertMaterial", "PBRMaterial", "PBRTextures",
-           "Transform", "Shape", "Grid", "SceneObject"]
+           "Transform", "Shape", "Grid", "SceneObject", "Shadow"]
 
 def _finite_vec(n: int) -> Any:
     """A validator of exactly ``n`` finite numbers, as a tuple of floats."""
@@ -76,19 +76,64 @@ class Camera(Strict):
         return self
 
 
+LightName = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", max_length=64)]
+PropertyName = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", max_length=64)]
+
+
+def _property_value(v: Any) -> Any:
+    """An object property: a number or a list of 2, 3, 4, 9 or 16 numbers (a vector or a matrix)."""
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return _finite_vec(1)([v])[0]
+    if isinstance(v, (list, tuple)) and len(v) in (2, 3, 4, 9, 16):
+        return _finite_vec(len(v))(v)
+    raise PydanticCustomError("wrong_type", f"a property is a number or a list of 2, 3, 4, 9 or 16 numbers, got {v!r}")
+
+
+PropertyValue = Annotated[float | tuple[float, ...], BeforeValidator(_property_value)]
+
+
+class Shadow(Strict):
+    """How a light's shadow map is made and sampled (``shadow: true`` takes these defaults)."""
+
+    resolution: Annotated[int, Field(ge=16, le=8192)] = Field(default=1024, description="shadow map size, texels a side")
+    bias: Annotated[float, Field(ge=0, le=64)] = Field(default=1.0, description="depth bias along the light, in texels")
+    normal_bias: Annotated[float, Field(ge=0, le=64)] = Field(default=1.0, description="offset along the surface normal, in texels")
+    pcf: Annotated[int, Field(ge=1, le=9)] = Field(default=3, description="percentage-closer filter width, texels (odd)")
+
+    @field_validator("pcf")
+    @classmethod
+    def _odd(cls, v: int) -> int:
+        if v % 2 == 0:
+            raise PydanticCustomError("invalid_value", f"pcf must be odd (a kernel centred on the texel), got {v}")
+        return v
+
+
+def _shadow(v: Any) -> Any:
+    if v is True:
+        return {}
+    return v
+
+
+ShadowOption = Annotated[Shadow | None, BeforeValidator(lambda v: None if v is False else _shadow(v))]
+
+
 class PointLight(Strict):
     type: Literal["point"]
+    name: LightName | None = Field(default=None, description="how passes name it (camera: {light: NAME}); default light<i>")
     position: Vec3
     color: Vec3 = (1.0, 1.0, 1.0)
     intensity: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1.0
     radius: Positive = Field(default=10.0, description="influence radius; falls smoothly to 0 there")
+    shadow: ShadowOption = Field(default=None, description="cast shadows (true, or the shadow map's settings)")
 
 
 class DirectionalLight(Strict):
     type: Literal["directional"]
+    name: LightName | None = Field(default=None, description="how passes name it (camera: {light: NAME}); default light<i>")
     direction: Vec3 = Field(description="direction the light travels")
     color: Vec3 = (1.0, 1.0, 1.0)
     intensity: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1.0
+    shadow: ShadowOption = Field(default=None, description="cast shadows (true, or the shadow map's settings)")
 
     @field_validator("direction")
     @classmethod
@@ -206,6 +251,8 @@ class SceneObject(Strict):
     grid: Grid | None = None
     tags: list[Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_.-]*$")]] = Field(
         default_factory=list, description="names a raster pass can draw by (draw: {tags: [...]})")
+    properties: dict[PropertyName, PropertyValue] = Field(
+        default_factory=dict, max_length=64, description="values per-draw uniforms read as object.<name>")
 
     @model_validator(mode="after")
     def _one(self) -> SceneObject:

@@ -1,0 +1,140 @@
+"""Phase 1b, declare passes — what only raster passes have: the camera they render from, the viewport
+they draw into, and the uniforms set before each object's draw.
+
+A ``camera: {light: ...}`` names a light of the scene (by name or index, or ``shadow: i``: the i-th light
+that casts shadows), resolved here against the scene's values so the executor only looks up matrices.
+Per-draw uniforms are evaluated here, once per object, from ``object.<property>`` (the object's own
+properties, then its material and transform, then the pass's ``draw.defaults``): a frame only sets them.
+Without a scene (``rgraph lint``) nothing is resolved, but every name is checked.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from ..core.errors import Loc, PipelineError, RGraphError
+from ..lang.expr import KnownNames, expressions_in, interpolation, is_interpolated, suggest
+from ..scene.values import OBJECT_PREFIX, object_values
+from .context import Evaluator
+from .plan import Attachment, CameraRef, PlannedResource
+
+__all__ = ["pass_camera", "pass_viewport", "draw_uniforms"]
+
+_CUBE_FACES = 6
+
+
+def _light_names(values: Mapping[str, Any]) -> dict[str, int]:
+    return {k[len("scene.light."):-len(".index")]: v for k, v in values.items()
+            if k.startswith("scene.light.") and k.endswith(".index")}
+
+
+def pass_camera(ev: Evaluator, P: tuple[str, str], p: Any) -> CameraRef | None:
+    """The light a raster pass renders from, resolved against the scene (light -1 without one)."""
+    cam = p.camera
+    if cam is None:
+        return None
+    key = "light" if cam.light is not None else "shadow"
+    which = ev.value(getattr(cam, key), *P, "camera", key, scene=True)
+    face = ev.value(cam.face, *P, "camera", "face", scene=True)
+    if which is None or face is None:
+        return None
+    if isinstance(face, bool) or not isinstance(face, int) or not 0 <= face < _CUBE_FACES:
+        ev.diags.error(ev.loc(*P, "camera", "face"), f"face must be an integer in 0..5, got {face!r}", "bad-value")
+        return None
+    if ev.env.values is None:  # no scene: checked when one is given
+        return CameraRef(-1, face, f"{key} {which!r}")
+    names = _light_names(ev.env.values)
+    index = _light_index(ev, P, key, which, names)
+    if index is None:
+        return None
+    label = next(n for n, i in names.items() if i == index)
+    directional = ev.env.values[f"scene.light.{label}.directional"]
+    if directional and face != 0:
+        ev.diags.error(ev.loc(*P, "camera", "face"), f"light {label!r} is directional: it has one view, face 0, "
+                                                     f"not {face}", "bad-value")
+        return None
+    return CameraRef(index, face, f"light {label!r}" + ("" if directional else f" face {face}"))
+
+
+def _light_index(ev: Evaluator, P: tuple[str, str], key: str, which: Any, names: dict[str, int]) -> int | None:
+    loc = ev.loc(*P, "camera", key)
+    by_index = sorted(names.values())
+    if key == "shadow":
+        shadowed = [i for n, i in sorted(names.items(), key=lambda t: t[1]) if ev.env.values
+                    and ev.env.values[f"scene.light.{n}.shadow"]]
+        if isinstance(which, bool) or not isinstance(which, int) or not 0 <= which < len(shadowed):
+            ev.diags.error(loc, f"shadow {which!r}: the scene has {len(shadowed)} light(s) that cast shadows",
+                           "camera-light")
+            return None
+        return shadowed[which]
+    if isinstance(which, str):
+        if which not in names:
+            ev.diags.error(loc, f"the scene has no light named {which!r}{suggest(which, names)} "
+                                f"(its lights: {', '.join(names) or 'none'})", "camera-light")
+            return None
+        return names[which]
+    if isinstance(which, bool) or not isinstance(which, int) or which not in by_index:
+        ev.diags.error(loc, f"light {which!r}: the scene has {len(by_index)} light(s); give a name or an index",
+                       "camera-light")
+        return None
+    return which
+
+
+def pass_viewport(ev: Evaluator, P: tuple[str, str], p: Any, attached: list[Attachment],
+                  resources: dict[str, PlannedResource]) -> tuple[int, int, int, int] | None:
+    """``[x, y, w, h]`` inside the pass's targets (row 0 at the bottom, as OpenGL counts), or None."""
+    if p.viewport is None:
+        return None
+    vals = [ev.value(v, *P, "viewport", i, scene=True) for i, v in enumerate(p.viewport)]
+    if None in vals:
+        return None
+    loc = ev.loc(*P, "viewport")
+    if not all(isinstance(v, int) and not isinstance(v, bool) for v in vals):
+        ev.diags.error(loc, f"viewport must be 4 integers [x, y, width, height], got {vals}", "bad-viewport")
+        return None
+    x, y, w, h = vals
+    sizes = [resources[a.resource].texture_size for a in attached if a.resource in resources]
+    tw, th = sizes[0] if sizes else (0, 0)
+    if x < 0 or y < 0 or w < 1 or h < 1 or x + w > tw or y + h > th:
+        ev.diags.error(loc, f"viewport [{x}, {y}, {w}, {h}] is not inside the {tw}x{th} target", "bad-viewport")
+        return None
+    return x, y, w, h
+
+
+def draw_uniforms(ev: Evaluator, P: tuple[str, str], p: Any) -> dict[str, tuple[Any, ...]]:
+    """Per-draw uniform -> its value for each scene object (empty tuples without a scene)."""
+    draw = p.draw
+    known = KnownNames(ev.env.known | frozenset(f"{OBJECT_PREFIX}{k}" for k in draw.defaults), (OBJECT_PREFIX,))
+    defaults = {f"{OBJECT_PREFIX}{k}": ev.value(v, *P, "draw", "defaults", k, scene=True) for k, v in draw.defaults.items()}
+    out: dict[str, tuple[Any, ...]] = {}
+    for name, raw in draw.uniforms.items():
+        loc = ev.loc(*P, "draw", "uniforms", name)
+        try:
+            if is_interpolated(raw):
+                for e in expressions_in(raw, loc):
+                    e.check_names(known)
+            out[name] = _per_object(ev, loc, raw, defaults)
+        except RGraphError as exc:
+            ev.diags.absorb(exc)
+    return out
+
+
+def _per_object(ev: Evaluator, loc: Loc, raw: Any, defaults: dict[str, Any]) -> tuple[Any, ...]:
+    scene = ev.env.scene_data
+    if scene is None:
+        return ()
+    if not is_interpolated(raw):
+        return tuple(raw for _ in scene.objects)
+    fn = interpolation(raw, loc)
+    values = []
+    for oi, o in enumerate(scene.objects):
+        env = {**ev.env.assumed, **defaults, **object_values(scene, oi)}
+        for e in expressions_in(raw, loc):
+            missing = [n for n, _ in e.names if n.startswith(OBJECT_PREFIX) and n not in env]
+            if missing:
+                raise PipelineError.at(loc, f"object {o.name!r} has no property {missing[0][len(OBJECT_PREFIX):]!r}: "
+                                            "give it 'properties:' in the scene, or this pass 'draw: {defaults: ...}'",
+                                       "object-property")
+        values.append(fn(env))
+    return tuple(values)
