@@ -5,7 +5,7 @@ camera: {position: [4.5, 3.2, 5.5], target: [0.0, 0.5, 0.0], fov: 45, near: 0.1,
 ambient: [0.04, 0.045, 0.05]
 background: [0.02, 0.02, 0.03]
 lights:
-  - {name: sun, type: directional, direction: [-0.55, -0.6, -0.45], color: [1.0, 0.95, 0.85], intensity: 3.0,
+  - {name: sun, type: directional, direction: [0.75, -0.5, -0.4], color: [1.0, 0.95, 0.85], intensity: 3.0,
      shadow: {resolution: 1024, pcf: 3}}
   - {name: fill, type: point, position: [3.0, 2.5, 3.0], color: [0.6, 0.7, 1.0], intensity: 2.0, radius: 12}
 materials:
