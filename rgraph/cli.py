@@ -44,7 +44,8 @@ size_option = click.option("--size", default="1280x720", show_default=True, help
 @click.option("--kind", type=click.Choice(["auto", "pipeline", "scene", "fragment"]), default="auto", show_default=True,
               help="what the files are (auto: told from their top-level keys)")
 @click.option("--no-gl", is_flag=True, help="skip the shader-interface checks that need an OpenGL context")
-def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str, no_gl: bool) -> None:
+@click.option("--scene", default=None, help="lint pipelines against this scene (lights, objects, values) instead of any")
+def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str, no_gl: bool, scene: str | None) -> None:
     """Check pipelines: schema, graph, hazards, barriers and depth setups.
 
     Exit 0 when clean, 1 on findings, 2 on unreadable or malformed files.
@@ -55,7 +56,7 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str, no
     code = 0
     for f in files:
         found, fatal = lint_file(f, overrides, _allowed(), None if kind == "auto" else kind,  # type: ignore[arg-type]
-                                 None if no_gl else functools.partial(_gl_findings, f))
+                                 None if no_gl else functools.partial(_gl_findings, f), scene)
         diags.extend(found)
         if fatal:
             code = 2

@@ -42,7 +42,8 @@ def test_corpus_is_large_enough() -> None:
 def test_rule_and_location(path: Path) -> None:
     expected, args = _expected(path)
     overrides = [args[i + 1] for i, a in enumerate(args) if a == "--set"]
-    diags, fatal = lint_file(str(path.relative_to(TESTS.parent)), overrides)
+    scene = next((args[i + 1] for i, a in enumerate(args) if a == "--scene"), None)
+    diags, fatal = lint_file(str(path.relative_to(TESTS.parent)), overrides, scene=scene)
     assert _found(path, diags) == expected
     assert fatal == any(e.split()[-1] in FATAL_RULES for e in expected)
 

@@ -130,3 +130,80 @@ def test_goldens(tmp_path) -> None:
                           "R,G,B,A,bloom.R,bloom.G,bloom.B")
     assert_matches_golden("tutorial_ssao_corner", tmp_path, [TUTORIAL, "corner", "--size", "240x135", "--aov", "ao"],
                           "R,G,B,A,ao")
+
+
+def test_light_cameras_hold_what_they_must() -> None:
+    """A directional light's orthographic fit holds every corner of the scene's bounds inside its clip
+    volume; a point light's six faces each see the point straight along their axis, at the right depth."""
+    from rgraph.scene.cameras import CUBE_FACES, light_camera
+    from rgraph.scene.load import load_scene
+
+    scene = load_scene("sunlit")
+    lo, hi = scene.bounds()
+    corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    sun = light_camera(scene, 0)
+    clip = corners @ sun.view_proj.T
+    assert np.all(np.abs(clip[:, :3] / clip[:, 3:]) <= 1.0)
+    fill = scene.lights[1]
+    for face, (axis, _) in enumerate(CUBE_FACES):
+        cam = light_camera(scene, 1, face)
+        p = np.array([*(np.asarray(fill.position) + 2.0 * np.asarray(axis)), 1.0]) @ cam.view_proj.T
+        ndc = p[:3] / p[3]
+        assert np.allclose(ndc[:2], 0.0, atol=1e-9)
+        z_view = -2.0  # 2 units along the face's axis
+        expected = (cam.far + cam.near) / (cam.near - cam.far) + 2 * cam.far * cam.near / (cam.near - cam.far) / z_view
+        assert ndc[2] == pytest.approx(-expected, rel=1e-9) or ndc[2] == pytest.approx(expected, rel=1e-9)
+
+
+def test_point_light_faces_into_an_atlas_with_viewports() -> None:
+    """Six repeat copies render the fill light's cube faces into six viewports of one atlas: every face
+    the scene is in gets depth, the atlas outside the viewports keeps its clear, and the Frame block
+    lists the six views in face order."""
+    pipe = {"version": 1, "params": {"res": {"type": "int", "default": 64}},
+            "resources": {"atlas": {"type": "texture", "format": "depth32f", "size": ["${6 * res}", "${res}"]}},
+            "passes": {"faces": {"kind": "raster", "repeat": {"count": 6}, "vertex": "depth_prepass.vert",
+                                 "camera": {"light": "fill", "face": "${repeat.index}"}, "cull": "none",
+                                 "viewport": ["${repeat.index * res}", 0, "${res}", "${res}"],
+                                 "depth": {"target": "atlas"}}},
+            "outputs": {"color": "atlas"}}
+    with Renderer(size=(64, 64)) as r:
+        job = r.prepare(r.pipeline(pipe, base_dir=ROOT / "pipelines"), "sunlit")
+        assert job.plan.light_views == [(1, f) for f in range(6)]
+        assert [p.camera.view for p in job.plan.passes] == list(range(6))
+        ex = r.executor(job)
+        ex.run_frame()
+        atlas = ex.read_texture("atlas")[..., 0]
+    faces = [atlas[:, 64 * f: 64 * (f + 1)] for f in range(6)]
+    covered = [float(np.mean(f < 1.0)) for f in faces]
+    assert covered[3] > 0.3  # -Y: the ground (up to its edge) under the face looking down
+    assert covered[2] < 0.05  # +Y: nothing above the light
+    assert covered[1] > 0.05 and covered[5] > 0.05 and covered[0] == 0.0, covered  # the objects lie towards -X, -Z
+
+
+def test_duplicate_light_names_are_located() -> None:
+    from rgraph.core.errors import SceneError
+    from rgraph.scene.load import load_scene
+
+    text = ("lights:\n  - {type: point, name: key, position: [0, 1, 0]}\n"
+            "  - {type: directional, name: key, direction: [0, -1, 0]}\n")
+    with pytest.raises(SceneError) as e:
+        load_scene(__import__("yaml").safe_load(text) | {})
+    assert "two lights are named 'key'" in str(e.value) and e.value.diagnostics[0].rule == "duplicate-name"
+
+
+def test_draw_uniform_defaults_fill_missing_properties() -> None:
+    """object.<name> from the object's properties where it has one, else from draw.defaults."""
+    pipe = load_pipeline({"version": 1, "extends": TUTORIAL, "passes": {"geometry": {"draw": {
+        "uniforms": {"model": "${object.model}", "u_albedo": "${object.tint}"}, "defaults": {"tint": [0.25, 0.5, 1.0]}}}}},
+        base_dir=ROOT)
+    import yaml
+
+    corner = yaml.safe_load((ROOT / "scenes" / "corner.yaml").read_text())
+    corner["objects"][2]["properties"] = {"tint": [0.8, 1.0, 0.9]}
+    with Renderer(size=(32, 32)) as r:
+        plain = r.prepare(pipe, "corner").plan
+        tinted = r.prepare(pipe, r.scene(corner, base_dir=ROOT / "scenes")).plan
+    geometry = next(p for p in plain.passes if p.name == "geometry")
+    assert geometry.draw_uniforms["u_albedo"] == tuple([[0.25, 0.5, 1.0]] * 4)
+    assert next(p for p in tinted.passes if p.name == "geometry").draw_uniforms["u_albedo"][1:3] == \
+        ([0.25, 0.5, 1.0], [0.8, 1.0, 0.9])

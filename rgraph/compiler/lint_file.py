@@ -49,9 +49,11 @@ ExtraChecks = Callable[[LoadedPipeline, Plan], list[Diagnostic]]
 
 
 def lint_file(path: str, overrides: Sequence[str] = (), allow_paths: Sequence[str] = (),
-              kind: FileKind | None = None, extra: ExtraChecks | None = None) -> tuple[list[Diagnostic], bool]:
+              kind: FileKind | None = None, extra: ExtraChecks | None = None,
+              scene: str | None = None) -> tuple[list[Diagnostic], bool]:
     """Findings for one file, and whether the file could not be read at all. ``extra`` runs on a pipeline
-    the compiler found no error in."""
+    the compiler found no error in; ``scene`` lints a pipeline against one scene (its lights, objects and
+    values) instead of any."""
     try:
         kind = kind or _kind_of(path)
         if kind == "scene":
@@ -60,7 +62,7 @@ def lint_file(path: str, overrides: Sequence[str] = (), allow_paths: Sequence[st
         if kind == "fragment":
             return _lint_fragment(path), False
         lp = load_pipeline(path, allow_paths=allow_paths)
-        plan = compile_plan(lp, overrides=overrides, lint=True)
+        plan = compile_plan(lp, overrides=overrides, lint=True, scene=load_scene(scene) if scene is not None else None)
         if extra is not None:  # compiled: no error (errors raise), only warnings
             return plan.warnings + extra(lp, plan), False
     except YAMLError as exc:
