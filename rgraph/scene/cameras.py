@@ -37,7 +37,8 @@ class CameraView:
 
     @property
     def view_proj(self) -> np.ndarray:
-        return self.proj @ self.view
+        out: np.ndarray = self.proj @ self.view
+        return out
 
 
 def orthographic(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
