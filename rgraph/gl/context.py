@@ -32,7 +32,6 @@ def gl_context() -> moderngl.Context:
         except Exception as exc:
             raise ExecutionError.at(Loc("gl"), f"cannot create an OpenGL 4.3 context through EGL: {exc}", "gl-context") from None
         _context.gc_mode = None  # type: ignore[assignment]  # release explicitly, never by the GC
-        _gl = _load_gl()
         _idle_fbo = _context.simple_framebuffer((1, 1))
     return _context
 
@@ -47,13 +46,21 @@ def release_context() -> None:
 
 
 def raw_gl() -> Any:
-    """The ctypes GL library (glClearBuffer*, glDrawBuffers, glTexImage2D...), once a context exists."""
-    gl_context()
+    """The ctypes GL library (glClearBuffer*, glDrawBuffers, glTexImage2D...). Its calls go to the context
+    current on this thread: the headless one, or a window's context an executor was given (``rgraph view``).
+    Loading it creates no context, so an executor on a window's context never makes the EGL one current."""
+    global _gl
+    if _gl is None:
+        _gl = _load_gl()
     return _gl
 
 
-def idle_framebuffer() -> Any:
-    return _idle_fbo
+def idle_framebuffer(ctx: moderngl.Context | None = None) -> Any:
+    """What to bind when an executor on ``ctx`` closes: the headless context's 1x1 framebuffer, or a window
+    context's own default framebuffer (the headless one belongs to another context)."""
+    if ctx is None or ctx is _context:
+        return _idle_fbo
+    return ctx.screen
 
 
 def live_object_count() -> int:

@@ -100,7 +100,7 @@ class Executor:
 
     def close(self) -> None:
         if not self._closed:
-            idle = idle_framebuffer()
+            idle = idle_framebuffer(self.ctx)
             if idle is not None:
                 idle.use()
             self._own.release()
