@@ -152,6 +152,45 @@ class _Progress:
 @cli.command()
 @click.argument("pipeline")
 @click.argument("scene")
+@click.option("--size", default="640x360", show_default=True, help="window and output size WxH")
+@set_option
+@click.option("--aov", "aovs", multiple=True, help="AOVs a capture writes (repeat), or 'all'; they can be inspected too")
+@click.option("--frames", type=click.IntRange(min=1), default=None, help="close after N frames")
+@click.option("--script", default=None, metavar="FILE", help="replay timed input events (YAML or JSONL; docs/viewer.md)")
+@click.option("--screenshot", default=None, metavar="PNG", help="write what the window shows on the last frame")
+@click.option("--report", default=None, metavar="JSON", help="write frame times, overhead, latency and events")
+@click.option("--vsync", is_flag=True, help="wait for the display's refresh (off: as fast as it renders)")
+def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: Sequence[str], frames: int | None,
+         script: str | None, screenshot: str | None, report: str | None, vsync: bool) -> None:
+    """Run PIPELINE on SCENE live in a window: camera, params, live reload, inspector, capture.
+
+    Needs the 'view' extra (moderngl-window, imgui-bundle) and a display (xvfb-run gives a virtual one).
+    """
+    import os
+
+    from .core.extras import require
+
+    require("moderngl_window", "rgraph view", "view")
+    require("imgui_bundle", "rgraph view", "view")
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise UsageError.at(Loc("view", 1, 1), "rgraph view needs a display: none is set (DISPLAY); "
+                            "`xvfb-run -a rgraph view ...` gives a virtual one", "no-display")
+    from .viewer.app import ViewerApp, write_report
+    from .viewer.script import load_script
+
+    app = ViewerApp(pipeline, scene, parse_size(size), overrides=overrides, aovs=_aov_arg(aovs), allow_paths=_allowed(),
+                    script=load_script(script) if script else None, frames=frames, screenshot=screenshot, vsync=vsync)
+    result = app.run()
+    if report:
+        write_report(result, report)
+    o = result["overhead"]
+    click.echo(f"{result['frames']} frames, {result['fps']} fps; viewer overhead {o.get('median_ms', float('nan')):.3f} ms "
+               f"a frame (median); {result['counts']['rebuilds']} rebuilds, {result['counts']['failures']} failed changes", err=True)
+
+
+@cli.command()
+@click.argument("pipeline")
+@click.argument("scene")
 @click.option("-o", "--output", required=True, help="EXR file to write (float32, linear)")
 @size_option
 @set_option

@@ -12,7 +12,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parent.parent / "rgraph"
 # bottom to top: a module may import its own layer and those before it
-LAYERS = ["core", "lang", "scene", "compiler", "images", "gl", "renderer", "studies", "guard", "cli", "__init__", "__main__"]
+LAYERS = ["core", "lang", "scene", "compiler", "images", "gl", "renderer", "studies", "viewer", "guard", "cli", "__init__", "__main__"]
 MAX_MODULE_LINES = 420
 MAX_FUNCTION_LINES = 60
 
@@ -92,6 +92,22 @@ def test_only_the_gl_layer_imports_moderngl() -> None:
         if any(n == "moderngl" or n.startswith("moderngl.") for n in names):
             users.append(mod)
     assert users and all(_layer(m) == "gl" for m in users), users
+
+
+def _top_imports(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text())
+    names = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+    names |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module and not n.level}
+    return {n.split(".")[0] for n in names}
+
+
+def test_window_and_ui_libraries_stay_in_their_layers() -> None:
+    """The window library (moderngl_window) is GL code: only the GL layer imports it. Dear ImGui's widget calls
+    (imgui_bundle) may also be made by the viewer layer, whose panels they are; nothing else imports either."""
+    allowed = {"moderngl_window": {"gl"}, "imgui_bundle": {"gl", "viewer"}}
+    wrong = [f"{mod} imports {lib}" for mod, path in _modules().items() for lib in _top_imports(path) & set(allowed)
+             if _layer(mod) not in allowed[lib]]
+    assert wrong == []
 
 
 def test_modules_and_functions_stay_small() -> None:

@@ -15,6 +15,8 @@ EXTRAS: dict[str, tuple[str, str]] = {
     "embreex": ("embreex", "raytrace"),
     "matplotlib": ("matplotlib", "plots"),
     "flip_evaluator": ("flip-evaluator", "tradeoff"),
+    "moderngl_window": ("moderngl-window", "view"),
+    "imgui_bundle": ("imgui-bundle", "view"),
 }
 
 

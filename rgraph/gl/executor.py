@@ -70,6 +70,7 @@ class Executor:
             self.textures, self.buffers = allocate_resources(self.ctx, self._own, gl, plan, scene)
             gpu = GPUResources(self.ctx, self._own, gl, self.textures, self.buffers, plan.resources,
                                SceneGeometry(self.ctx, self._own, scene, plan.size, plan.light_views))
+            self._gpu = gpu  # rgraph.gl.live rewrites its Frame block (the viewer's camera)
             self._interface: list[Diagnostic] = []
             self._steps = [self._prepare(p, gpu) for p in plan.passes]
             if self._interface:  # every pass checked, every mismatch reported at once

@@ -1,0 +1,123 @@
+"""Recorded input for ``rgraph view --script``: timed events replayed without a person.
+
+A script is YAML (a list of mappings) or JSON Lines (one mapping a line). Each event names the frame it
+happens at — ``frame: N`` (0-based) or ``after: N`` frames after the previous event — and one action:
+
+=====================================  ====================================================================
+``orbit: [yaw, pitch]``                turn the eye around the target (degrees)
+``pan: [dx, dy]``                      slide the view (fractions of the view height)
+``zoom: f``                            scale the distance to the target (< 1 is closer)
+``fly: {forward, right, up, yaw, pitch}``  fly-mode move (world units) and turn (degrees)
+``set: {param: value, ...}``           change pipeline params, as the widgets do
+``light: {index, position, color, intensity}``  edit a scene light
+``edit: {file, text | replace: [old, new] | append}``  write a file on disk (the watcher picks it up)
+``select: name`` or ``{resource, channel, mode, lo, hi, exposure}``  inspect a resource (``color``: the output)
+``key: name``                          a key press: capture, reset, fly, ui, quit
+``screenshot: PATH``                   write what the window shows (PNG)
+``capture: PATH``                      write PATH.exr (colour + AOVs, as ``render``) and PATH.png
+``write_camera: PATH``                 write the scene with the current camera (for ``rgraph render``)
+``ui: true|false``                     show or hide the panels (the error overlay always shows)
+``sleep: seconds``                     wait (wall time) before the frame, e.g. for a file watcher
+``quit: true``                         close the window
+=====================================  ====================================================================
+
+Relative paths are relative to the script's folder.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ..core.errors import Loc, UsageError
+
+__all__ = ["ScriptEvent", "load_script", "ACTIONS", "Script"]
+
+ACTIONS = ("orbit", "pan", "zoom", "fly", "set", "light", "edit", "select", "key", "screenshot", "capture",
+           "write_camera", "ui", "sleep", "quit")
+PATH_ACTIONS = ("screenshot", "capture", "write_camera")
+
+
+@dataclass(frozen=True)
+class ScriptEvent:
+    frame: int
+    action: str
+    value: Any
+    loc: Loc
+
+
+def _event(raw: Any, prev: int, where: Loc, base: Path) -> ScriptEvent:
+    if not isinstance(raw, dict):
+        raise UsageError.at(where, f"a script event must be a mapping, got {type(raw).__name__}", "bad-script")
+    frame = raw.get("frame")
+    if frame is None:
+        frame = prev + int(raw.get("after", 1))
+    acts = [k for k in raw if k not in ("frame", "after")]
+    if len(acts) != 1 or acts[0] not in ACTIONS:
+        raise UsageError.at(where, f"a script event needs exactly one action of {', '.join(ACTIONS)}; got {acts}", "bad-script")
+    if not isinstance(frame, int) or frame < 0 or frame < prev:
+        raise UsageError.at(where, f"event frames must be integers >= 0 in order, got {frame!r}", "bad-script")
+    act = acts[0]
+    value = raw[act]
+    if act in PATH_ACTIONS:
+        value = str(base / str(value))
+    elif act == "edit":
+        if not isinstance(value, dict) or "file" not in value:
+            raise UsageError.at(where, "edit needs {file: PATH, text | replace: [old, new] | append: TEXT}", "bad-script")
+        value = {**value, "file": str(base / str(value["file"]))}
+    return ScriptEvent(frame, act, value, where)
+
+
+class Script:
+    """Events by frame; :meth:`due` hands out those of one frame."""
+
+    def __init__(self, events: list[ScriptEvent]) -> None:
+        self.events = events
+        self._next = 0
+
+    def due(self, frame: int) -> list[ScriptEvent]:
+        out = []
+        while self._next < len(self.events) and self.events[self._next].frame <= frame:
+            out.append(self.events[self._next])
+            self._next += 1
+        return out
+
+    @property
+    def last_frame(self) -> int:
+        return self.events[-1].frame if self.events else 0
+
+
+def load_script(path: str | Path) -> Script:
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise UsageError.at(Loc(str(p)), f"cannot read script: {exc.strerror}", "io") from None
+    rows: list[tuple[Any, Loc]] = []
+    if p.suffix in (".jsonl", ".ndjson"):
+        for i, line in enumerate(text.splitlines(), start=1):
+            if line.strip() and not line.lstrip().startswith("#"):
+                try:
+                    rows.append((json.loads(line), Loc(str(p), i, 1)))
+                except json.JSONDecodeError as exc:
+                    raise UsageError.at(Loc(str(p), i, exc.colno), f"bad JSON: {exc.msg}", "bad-script") from None
+    else:
+        try:
+            data = yaml.safe_load(text) or []
+        except yaml.YAMLError as exc:
+            raise UsageError.at(Loc(str(p)), f"bad YAML: {exc}".splitlines()[0], "bad-script") from None
+        if not isinstance(data, list):
+            raise UsageError.at(Loc(str(p), 1, 1), "a script is a list of events", "bad-script")
+        rows = [(ev, Loc(str(p), 1, 1)) for ev in data]
+    events: list[ScriptEvent] = []
+    for i, (raw, where) in enumerate(rows):
+        loc = where if where.line > 1 or p.suffix in (".jsonl", ".ndjson") else Loc(str(p), 1, 1)
+        try:
+            events.append(_event(raw, events[-1].frame if events else 0, loc, p.parent))
+        except (TypeError, ValueError):
+            raise UsageError.at(loc, f"event {i + 1}: malformed", "bad-script") from None
+    return Script(events)
