@@ -7,6 +7,7 @@ triangle; everything is allocated once and tracked, so :meth:`Presenter.close` r
 
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass
 from typing import Any
 
@@ -14,11 +15,12 @@ import moderngl
 import numpy as np
 
 from ..core.formats import FORMATS
-from .context import ObjectTracker
+from .context import ObjectTracker, raw_gl
 
 __all__ = ["Presenter", "Display", "MODES"]
 
 MODES = ("tonemap", "range", "false", "ids")
+_GL_READ_FRAMEBUFFER, _GL_BACK, _GL_PACK_ALIGNMENT, _GL_RGB, _GL_UNSIGNED_BYTE = 0x8CA8, 0x0405, 0x0D05, 0x1907, 0x1401
 
 _VERT = """#version 430 core
 out vec2 v_uv;
@@ -130,9 +132,24 @@ class Presenter:
         self.sampler.clear(0)
 
     def read_screen(self, size: tuple[int, int]) -> np.ndarray:
-        """What the window shows (the back buffer before the swap), (h, w, 3) uint8, row 0 at the top."""
-        data = self.ctx.screen.read(viewport=(0, 0, *size), components=3, alignment=1)
-        return np.frombuffer(data, np.uint8).reshape(size[1], size[0], 3)[::-1].copy()
+        """What the window shows (the back buffer before the swap), (h, w, 3) uint8, row 0 at the top.
+
+        Read with glReadPixels from GL_BACK: moderngl's ``screen.read`` selects a colour attachment as the
+        read buffer, which the default framebuffer has not (GL_INVALID_OPERATION)."""
+        gl = raw_gl()
+        gl.glReadBuffer.argtypes = [ctypes.c_uint]
+        gl.glBindFramebuffer.argtypes = [ctypes.c_uint, ctypes.c_uint]
+        gl.glPixelStorei.argtypes = [ctypes.c_uint, ctypes.c_int]
+        gl.glReadPixels.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_uint, ctypes.c_uint,
+                                    ctypes.c_void_p]
+        w, h = size
+        out = np.empty((h, w, 3), np.uint8)
+        self.ctx.screen.use()
+        gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, 0)
+        gl.glReadBuffer(_GL_BACK)
+        gl.glPixelStorei(_GL_PACK_ALIGNMENT, 1)
+        gl.glReadPixels(0, 0, w, h, _GL_RGB, _GL_UNSIGNED_BYTE, out.ctypes.data)
+        return out[::-1].copy()
 
     def close(self) -> None:
         self._own.release()

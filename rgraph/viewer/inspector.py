@@ -3,6 +3,7 @@ memory, and the resource shown full-window with how it is shown (channel, range,
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,6 +23,8 @@ class TimingRing:
     def __init__(self, passes: int, window: int = 32) -> None:
         self.data = np.full((window, max(passes, 1)), np.nan)
         self.i = 0
+        self._medians = np.full(self.data.shape[1], np.nan)
+        self._at = -1
 
     def row(self) -> np.ndarray:
         r = self.data[self.i % len(self.data)]
@@ -29,11 +32,14 @@ class TimingRing:
         return r
 
     def medians(self) -> np.ndarray:
-        rows = self.data[: min(self.i, len(self.data))]
-        if not len(rows) or np.all(np.isnan(rows)):
-            return np.full(self.data.shape[1], np.nan)
-        with np.errstate(all="ignore"):
-            return np.asarray(np.nanmedian(rows, axis=0))
+        """Per-pass medians, recomputed every 8 frames (NaN for a pass whose timer has no result yet)."""
+        if self._at < 0 or self.i - self._at >= 8:
+            self._at = self.i
+            rows = self.data[: min(self.i, len(self.data))]
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN columns: no timings yet
+                self._medians = np.asarray(np.nanmedian(rows, axis=0)) if len(rows) else self._medians
+        return self._medians
 
 
 def default_display(fmt: str, is_output: bool, values: np.ndarray | None = None) -> Display:

@@ -1,0 +1,267 @@
+"""``rgraph view``: the pipeline live in a real window (Xvfb + llvmpipe GLX), driven by a script.
+
+One scripted session (module fixture) opens ssao.yaml on corner from a copy of the pipelines and shaders,
+orbits, changes ssao.radius, edits a shader, breaks an included shader and fixes it, inspects the AO and
+captures it; the tests check its screenshots, captures and report. Reload leaks, uniform-only changes,
+the camera maths and the script format are tested in-process (headless EGL, no window).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, run_cli
+
+SIZE = (640, 360)
+GREEN = ["o_color = compose(ivec2(gl_FragCoord.xy));", "o_color = compose(ivec2(gl_FragCoord.xy)) * vec4(0.2, 1.0, 0.2, 1.0);"]
+BROKEN = "\nfloat this_is_not_glsl = ;\n"
+
+
+def _display_runner() -> list[str]:
+    if shutil.which("xvfb-run"):
+        return ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"]
+    if os.environ.get("DISPLAY"):
+        return []
+    pytest.skip("no X server: install Debian's xvfb (xvfb-run) to run the viewer tests")
+
+
+def _need_view_extra() -> None:
+    for mod in ("moderngl_window", "imgui_bundle"):
+        pytest.importorskip(mod, reason="the 'view' extra is not installed")
+
+
+def _script(tmp: Path, original_blur: str) -> list[dict]:
+    return [
+        {"frame": 0, "ui": False},
+        {"frame": 2, "screenshot": "01_start.png"},
+        {"frame": 3, "orbit": [35, 10]},
+        {"frame": 4, "screenshot": "02_orbit.png"},
+        {"frame": 5, "select": "ao"},
+        {"frame": 6, "screenshot": "03_ao.png"},
+        {"frame": 6, "capture": "ao_before"},
+        {"frame": 7, "set": {"ssao.radius": 2.0}},
+        {"frame": 8, "screenshot": "04_ao_radius.png"},
+        {"frame": 8, "capture": "ao_radius"},
+        {"frame": 9, "select": "color"},
+        {"frame": 10, "edit": {"file": "shaders/composition.frag", "replace": GREEN}},
+        {"frame": 11, "sleep": 0.2},
+        {"frame": 14, "screenshot": "05_shader_edit.png"},
+        {"frame": 15, "edit": {"file": "shaders/lib/box_blur.glsl", "append": BROKEN}},
+        {"frame": 16, "sleep": 0.2},
+        {"frame": 19, "screenshot": "06_broken.png"},
+        {"frame": 20, "orbit": [-10, 0]},
+        {"frame": 21, "screenshot": "07_broken_still_running.png"},
+        {"frame": 22, "edit": {"file": "shaders/lib/box_blur.glsl", "text": original_blur}},
+        {"frame": 23, "sleep": 0.2},
+        {"frame": 26, "screenshot": "08_fixed.png"},
+        {"frame": 27, "write_camera": "camera_scene.yaml"},
+        {"frame": 27, "select": "ao"},
+        {"frame": 28, "screenshot": "09_inspect_ao.png"},
+        {"frame": 28, "capture": "inspect"},
+        {"frame": 29, "ui": True},
+        {"frame": 31, "screenshot": "10_ui.png"},
+        {"frame": 32, "quit": True},
+    ]
+
+
+@pytest.fixture(scope="module")
+def viewed(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
+    _need_view_extra()
+    runner = _display_runner()
+    tmp = tmp_path_factory.mktemp("view")
+    shutil.copytree(ROOT / "pipelines", tmp / "pipelines")
+    shutil.copytree(ROOT / "shaders", tmp / "shaders")
+    original = (tmp / "shaders/lib/box_blur.glsl").read_text()
+    (tmp / "script.yaml").write_text(json.dumps(_script(tmp, original)))  # JSON is YAML
+    cmd = [*runner, sys.executable, "-m", "rgraph", "view", str(tmp / "pipelines/ssao.yaml"), "corner", "--size", "640x360",
+           "--aov", "ao", "--script", str(tmp / "script.yaml"), "--report", str(tmp / "report.json")]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return tmp, json.loads((tmp / "report.json").read_text())
+
+
+def _png(path: Path) -> np.ndarray:
+    from PIL import Image
+
+    return np.asarray(Image.open(path).convert("RGB"), np.float64) / 255.0
+
+
+def _event(report: dict, path: str) -> dict:
+    return next(e for e in report["events"] if any(p.endswith(path) for p in e.get("paths", [])))
+
+
+def _exr_channel(path: Path, name: str) -> np.ndarray:
+    from rgraph.images.exr import read_exr
+
+    return read_exr(path).channel(name)
+
+
+TOP = slice(0, 200)  # rows above the error overlay (bottom of the window)
+
+
+def test_opens_ssao_on_corner(viewed: tuple[Path, dict]) -> None:
+    tmp, report = viewed
+    start = _png(tmp / "01_start.png")
+    assert start.shape == (360, 640, 3) and start.mean() > 0.1
+    assert report["frames"] == 33 and _event(report, "01_start.png")["errors"] == []
+
+
+def test_scripted_orbit_changes_the_image(viewed: tuple[Path, dict]) -> None:
+    tmp, _ = viewed
+    assert np.abs(_png(tmp / "01_start.png") - _png(tmp / "02_orbit.png")).mean() > 0.02
+
+
+def test_radius_change_changes_the_ao(viewed: tuple[Path, dict]) -> None:
+    tmp, report = viewed
+    before, after = _exr_channel(tmp / "ao_before.exr", "ao"), _exr_channel(tmp / "ao_radius.exr", "ao")
+    assert np.abs(before - after).mean() > 0.01
+    assert np.abs(_png(tmp / "03_ao.png") - _png(tmp / "04_ao_radius.png")).mean() > 0.005
+    change = next(e for e in report["events"] if e["action"] == "set")
+    assert change["result"] == "rebuild" and change["errors"] == []  # a define: recompiled
+
+
+def test_shader_edit_on_disk_is_shown(viewed: tuple[Path, dict]) -> None:
+    tmp, _ = viewed
+    before, after = _png(tmp / "02_orbit.png"), _png(tmp / "05_shader_edit.png")
+    assert before[..., 1].mean() < 1.0 * before[..., 0].mean()
+    assert after[..., 1].mean() > 1.5 * after[..., 0].mean()  # the edited composition tints green
+
+
+def test_broken_shader_shows_the_error_while_the_last_image_keeps_rendering(viewed: tuple[Path, dict]) -> None:
+    tmp, report = viewed
+    errors = _event(report, "06_broken.png")["errors"]
+    assert errors and any("box_blur.glsl:" in e and "error" in e for e in errors), errors
+    good, broken, moved = (_png(tmp / f) for f in ("05_shader_edit.png", "06_broken.png", "07_broken_still_running.png"))
+    assert np.abs(good[TOP] - broken[TOP]).max() < 2 / 255  # the previous graph's image, unchanged above the overlay
+    assert np.abs(good[300:] - broken[300:]).mean() > 0.02  # the overlay
+    assert np.abs(broken[TOP] - moved[TOP]).mean() > 0.01  # and it keeps running: the orbit is shown
+    assert _event(report, "07_broken_still_running.png")["errors"]
+
+
+def test_fixing_the_shader_recovers(viewed: tuple[Path, dict]) -> None:
+    tmp, report = viewed
+    fixed, broken = _event(report, "08_fixed.png"), _event(report, "06_broken.png")
+    assert fixed["errors"] == [] and fixed["rebuilds"] > broken["rebuilds"]
+    img = _png(tmp / "08_fixed.png")
+    assert img[..., 1].mean() > 1.5 * img[..., 0].mean()  # the green edit is still in place
+
+
+def test_inspected_resource_matches_render_aov(viewed: tuple[Path, dict], tmp_path: Path) -> None:
+    tmp, report = viewed
+    assert _event(report, "09_inspect_ao.png")["selected"] == "ao_full"
+    out = tmp_path / "render.exr"
+    r = run_cli("render", str(tmp / "pipelines/ssao.yaml"), str(tmp / "camera_scene.yaml"), "-o", str(out), "--size", "640x360",
+                "--aov", "ao", "--set", "ssao.radius=2.0", "-q")
+    assert r.exit_code == 0, r.stderr
+    from rgraph.images.compare import Tolerance, compare_images
+
+    res = compare_images(str(tmp / "inspect.exr"), str(out), channels=["ao"])
+    assert res.problems(Tolerance(max_abs=1e-3)) == [], res.summary()
+    shown = _png(tmp / "09_inspect_ao.png")[..., 0]  # the window's grey 0..1 display of the AO
+    assert np.abs(shown - np.clip(_exr_channel(out, "ao"), 0, 1)).max() < 1.5 / 255
+
+
+def test_closing_releases_everything_and_overhead_is_small(viewed: tuple[Path, dict]) -> None:
+    _, report = viewed
+    assert report["live_objects_after_close"] == 0
+    assert report["overhead"]["median_ms"] < 1.0, report["overhead"]
+    assert report["counts"]["failures"] >= 1 and report["counts"]["rebuilds"] >= 3
+
+
+# ------------------------------------------------------------- in process, no window
+
+
+def test_no_gl_object_leaks_over_100_reloads(tmp_path: Path) -> None:
+    pytest.importorskip("moderngl")
+    from rgraph.gl.context import live_object_count
+    from rgraph.viewer.session import LiveSession
+
+    shutil.copytree(ROOT / "pipelines", tmp_path / "pipelines")
+    shutil.copytree(ROOT / "shaders", tmp_path / "shaders")
+    blur = tmp_path / "shaders/lib/box_blur.glsl"
+    good = blur.read_text()
+    base = live_object_count()
+    s = LiveSession(str(tmp_path / "pipelines/ssao.yaml"), "corner", (32, 18))
+    s.run_frame()
+    running = live_object_count()
+    for i in range(100):
+        blur.write_text(good + BROKEN if i % 10 == 5 else good)  # every tenth reload fails to compile
+        ok = s.reload({"shaders", "pipeline"} if i % 2 else {"shaders"})
+        assert ok == (i % 10 != 5)
+        s.run_frame()
+        assert live_object_count() == running
+    assert s.counts["rebuilds"] == 90 and s.counts["failures"] == 10
+    s.close()
+    assert live_object_count() == base
+
+
+def test_uniform_only_change_keeps_the_executor() -> None:
+    pytest.importorskip("moderngl")
+    from rgraph.viewer.session import LiveSession
+
+    s = LiveSession(str(ROOT / "examples/fog/fog.yaml"), "corner", (64, 36))
+    try:
+        s.run_frame()
+        before, ex = s.ex.read_texture(s.plan.color_output), s.ex
+        assert s.set_params({"fog.density": 2.0}) and s.last_change == "uniforms" and s.ex is ex
+        s.run_frame()
+        assert np.abs(s.ex.read_texture(s.plan.color_output) - before).mean() > 0.01
+        assert s.set_params({"fog.enabled": False}) and s.last_change == "rebuild"  # a when: flips
+        assert not s.set_params({"fog.density": 99.0}) and "above the maximum" in s.errors[0].message
+        assert s.ex is not ex and s.param_value("fog.density") == 2.0
+    finally:
+        s.close()
+
+
+def test_camera_controller_and_write_back(tmp_path: Path) -> None:
+    from rgraph.scene.load import load_scene
+    from rgraph.viewer.camera import CameraController, write_scene_with_camera
+
+    cam = load_scene("corner").camera
+    c = CameraController(cam)
+    assert np.allclose(c.position, cam.position) and np.allclose(c.target, cam.target)
+    d = c.distance
+    c.orbit(90, 20)
+    assert np.isclose(np.linalg.norm(c.position - c.target), d)
+    c.pan(0.1, 0.0)
+    c.zoom(0.5)
+    assert np.isclose(c.distance, d / 2)
+    eye = c.position.copy()
+    c.fly(dyaw_deg=30)  # turning in fly mode keeps the eye
+    assert np.allclose(c.position, eye)
+    c.fly(forward=1.0)
+    assert np.isclose(np.linalg.norm(c.position - eye), 1.0)
+    out = write_scene_with_camera("corner", c.camera(), tmp_path / "v.yaml")
+    again = load_scene(str(out)).camera
+    assert np.allclose(again.position, c.position, atol=1e-5) and np.allclose(again.target, c.target, atol=1e-5)
+    c.reset()
+    assert np.allclose(c.position, cam.position)
+
+
+def test_script_formats(tmp_path: Path) -> None:
+    from rgraph.core.errors import UsageError
+    from rgraph.viewer.script import load_script
+
+    (tmp_path / "s.jsonl").write_text('{"frame": 2, "orbit": [10, 0]}\n# a comment\n{"after": 3, "screenshot": "a.png"}\n')
+    s = load_script(tmp_path / "s.jsonl")
+    assert [(e.frame, e.action) for e in s.events] == [(2, "orbit"), (5, "screenshot")]
+    assert s.events[1].value == str(tmp_path / "a.png") and s.due(4) == [s.events[0]] and s.due(5) == [s.events[1]]
+    (tmp_path / "bad.jsonl").write_text('{"frame": 1, "orbit": [1, 0], "zoom": 2}\n')
+    with pytest.raises(UsageError, match="exactly one action"):
+        load_script(tmp_path / "bad.jsonl")
+
+
+def test_view_without_a_display_is_a_one_line_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    _need_view_extra()
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    r = run_cli("view", "ssao", "corner")
+    assert r.exit_code == 2 and "needs a display" in r.stderr and len(r.stderr.strip().splitlines()) == 1
