@@ -28,18 +28,19 @@ class ViewerWindow:
     def __init__(self, size: tuple[int, int], title: str, handler: InputHandler, vsync: bool = False) -> None:
         mglw = require("moderngl_window", "rgraph view", "view")
         self.imgui = require("imgui_bundle", "rgraph view", "view").imgui
-        from moderngl_window.integrations.imgui_bundle import ModernglWindowRenderer
+        integration = require("moderngl_window.integrations.imgui_bundle", "rgraph view", "view")
 
         cls = mglw.get_local_window_cls("pyglet")
         self.wnd = cls(size=size, title=title, gl_version=(4, 3), resizable=False, vsync=vsync, aspect_ratio=None)
         mglw.activate_context(window=self.wnd)
         self.ctx = self.wnd.ctx
-        self.ctx.gc_mode = None  # type: ignore[assignment]  # everything is released explicitly
+        self.ctx.gc_mode = None  # everything is released explicitly
         self.size = size
         self.handler = handler
         self.imgui.create_context()
+        self.imgui.get_io().font_global_scale = 0.85  # small panels: the image is what matters
         self.imgui.get_io().set_ini_filename("")  # no imgui.ini next to the user's files
-        self.ui = ModernglWindowRenderer(self.wnd)
+        self.ui = integration.ModernglWindowRenderer(self.wnd)
         self.presenter = Presenter(self.ctx)
         keys = self.wnd.keys
         self._names = {getattr(keys, k): k.lower() for k in _KEY_NAMES if hasattr(keys, k)}

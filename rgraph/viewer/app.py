@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -66,7 +66,7 @@ class ViewerApp:
         self._probed_at = 0.0
         self._input_at: float | None = None  # when the first input not yet on screen arrived
         self.log: list[dict[str, Any]] = []
-        self.times: dict[str, list[float]] = {"frame": [], "overhead": [], "latency": [], "poll": [], "ui": []}
+        self.times: dict[str, list[float]] = {"frame": [], "overhead": [], "latency": [], "poll": [], "ui": [], "overhead_cpu": []}
 
     # ---------------------------------------------------------------- input (InputHandler)
 
@@ -80,7 +80,7 @@ class ViewerApp:
             return
         if not pressed:
             return
-        actions = {"c": self.capture, "r": self.session.camera.reset, "p": self.print_camera,
+        actions: dict[str, Callable[[], Any]] = {"c": self.capture, "r": self.session.camera.reset, "p": self.print_camera,
                    "escape": self._quit, "f": self._toggle_fly, "tab": self._toggle_ui}
         if name in actions:
             self._mark_input()
@@ -201,24 +201,25 @@ class ViewerApp:
         return report
 
     def _frame(self, i: int) -> None:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         dt, self._t_prev = t0 - self._t_prev, t0
         if i:
             self.times["frame"].append(dt)
             self.fps = 0.9 * self.fps + 0.1 / max(dt, 1e-6) if self.fps else 1.0 / max(dt, 1e-6)
         pending: list[ScriptEvent] = []
         changes = self.session.counts["rebuilds"] + self.session.counts["failures"]
-        for ev in self.script.due(i):
+        due = self.script.due(i)
+        for ev in due:
             self._apply(ev, pending)
         self._fly_step(dt)
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.thread_time()
         self.session.poll_files(t1)
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.thread_time()
         self.window.begin_ui(dt)
         self.ui.build(self.show_ui)
         self.window.end_ui()
         self.session.update_frame_block()
-        t3 = time.perf_counter()
+        t3, c3 = time.perf_counter(), time.thread_time()
         self._draw()
         last = self.quit or (self.frames is not None and i == self.frames - 1)
         if last and self.screenshot:
@@ -226,12 +227,13 @@ class ViewerApp:
         for ev in pending:
             self._output(ev)
         self.window.swap()
-        t4 = time.perf_counter()
+        t4, c4 = time.perf_counter(), time.thread_time()
         self._after_swap(t4)
-        t5 = time.perf_counter()
-        busy = self.session.counts["rebuilds"] + self.session.counts["failures"] != changes or pending
-        if not busy:  # a recompile or a file written is not per-frame overhead (reported as reload times)
+        t5, c5 = time.perf_counter(), time.thread_time()
+        busy = self.session.counts["rebuilds"] + self.session.counts["failures"] != changes or due
+        if not busy:  # a scripted event (a recompile, a file written, a sleep) or a reload is not per-frame overhead
             self.times["overhead"].append((t1 - t0) + (t3 - t2) + (t5 - t4))
+            self.times["overhead_cpu"].append((c1 - c0) + (c3 - c2) + (c5 - c4))  # this thread's CPU time only
             self.times["poll"].append(t2 - t1)
             self.times["ui"].append(t3 - t2)
 
@@ -286,6 +288,7 @@ class ViewerApp:
         after_close = live_object_count()  # executors' and the presenter's GL objects still alive
         return {"frames": frames, "size": list(self.size), "counts": counts,
                 "frame": _stats(self.times["frame"]), "overhead": _stats(self.times["overhead"]),
+                "overhead_cpu": _stats(self.times["overhead_cpu"]),
                 "poll": _stats(self.times["poll"]), "ui_build": _stats(self.times["ui"]),
                 "latency": _stats(self.times["latency"]),
                 "fps": round(1e3 / _stats(self.times["frame"])["median_ms"], 2) if self.times["frame"] else None,

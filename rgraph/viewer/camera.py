@@ -50,7 +50,8 @@ class CameraController:
 
     @property
     def position(self) -> np.ndarray:
-        return self.target + self._offset()
+        eye: np.ndarray = self.target + self._offset()
+        return eye
 
     def basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(forward, right, camera up) in world space."""

@@ -27,7 +27,7 @@ class TimingRing:
         self._at = -1
 
     def row(self) -> np.ndarray:
-        r = self.data[self.i % len(self.data)]
+        r: np.ndarray = self.data[self.i % len(self.data)]
         self.i += 1
         return r
 

@@ -41,7 +41,7 @@ def format_value(v: Any) -> str:
 def _diagnostics(exc: BaseException) -> list[Diagnostic]:
     if isinstance(exc, RGraphError):
         return list(exc.diagnostics)
-    return [Diagnostic(Loc("viewer"), f"{type(exc).__name__}: {exc}", "internal")]
+    return [Diagnostic(Loc("viewer"), "error", f"{type(exc).__name__}: {exc}", "internal")]
 
 
 class LiveSession:

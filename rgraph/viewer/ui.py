@@ -49,9 +49,10 @@ class ViewerUI:
     def _left_panel(self) -> None:
         w, h = self.app.size
         imgui.set_next_window_pos(imgui.ImVec2(4, 4), imgui.Cond_.first_use_ever)
-        imgui.set_next_window_size(imgui.ImVec2(min(300, w // 2), h - 8), imgui.Cond_.first_use_ever)
-        imgui.set_next_window_bg_alpha(0.75)
+        imgui.set_next_window_size(imgui.ImVec2(min(250, w // 2 - 8), h - 8), imgui.Cond_.first_use_ever)
+        imgui.set_next_window_bg_alpha(0.6)
         imgui.begin("rgraph view")
+        imgui.push_item_width(90)
         s = self.app.session
         imgui.text(f"{s.plan.name}  {s.plan.size[0]}x{s.plan.size[1]}  {self.app.fps:.1f} fps")
         if imgui.collapsing_header("Parameters", imgui.TreeNodeFlags_.default_open):
@@ -66,6 +67,7 @@ class ViewerUI:
             self._camera()
         if imgui.collapsing_header("Lights"):
             self._lights()
+        imgui.pop_item_width()
         imgui.end()
 
     @staticmethod
@@ -134,12 +136,15 @@ class ViewerUI:
 
     def _inspector_panel(self) -> None:
         w, h = self.app.size
-        imgui.set_next_window_pos(imgui.ImVec2(w - min(320, w // 2) - 4, 4), imgui.Cond_.first_use_ever)
-        imgui.set_next_window_size(imgui.ImVec2(min(320, w // 2), h - 8), imgui.Cond_.first_use_ever)
-        imgui.set_next_window_bg_alpha(0.75)
+        pw = min(270, w // 2 - 8)
+        imgui.set_next_window_pos(imgui.ImVec2(w - pw - 4, 4), imgui.Cond_.first_use_ever)
+        imgui.set_next_window_size(imgui.ImVec2(pw, h - 8), imgui.Cond_.first_use_ever)
+        imgui.set_next_window_bg_alpha(0.6)
         imgui.begin("Inspector")
+        imgui.push_item_width(110)
         self._passes()
         self._resources()
+        imgui.pop_item_width()
         imgui.end()
 
     def _passes(self) -> None:
@@ -147,10 +152,10 @@ class ViewerUI:
         rows = ins.rows(s.plan)
         top = max([r.median_ms for r in rows if not math.isnan(r.median_ms)] + [1e-6])
         total = sum(r.median_ms for r in rows if not math.isnan(r.median_ms))
-        imgui.text(f"passes (GPU, median of {len(ins.ring.data)} frames): {total:.2f} ms")
+        imgui.text(f"GPU ms (median of {len(ins.ring.data)}): {total:.2f}")
         for r in rows:
             ms = 0.0 if math.isnan(r.median_ms) else r.median_ms
-            imgui.progress_bar(ms / top, imgui.ImVec2(110, 0), f"{ms:.2f} ms")
+            imgui.progress_bar(ms / top, imgui.ImVec2(70, 0), f"{ms:.2f}")
             imgui.same_line()
             imgui.text(f"{r.name} ({r.kind})")
         for c in s.plan.culled:
@@ -190,7 +195,7 @@ class ViewerUI:
         imgui.set_next_window_bg_alpha(0.85)
         flags = imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_saved_settings
         imgui.begin("errors", None, flags)
-        imgui.text_colored(_RED, "error — the last good graph keeps running; save a fix to reload")
+        imgui.text_colored(_RED, "error: the last good graph keeps running; save a fix to reload")
         for d in self.app.session.errors[:8]:
             imgui.text_wrapped(d.text())
         imgui.end()
