@@ -4,15 +4,12 @@ error overlay. Building them is CPU work only; :mod:`rgraph.gl.window` draws the
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from imgui_bundle import imgui
 
 from .inspector import OUTPUT
 from .widgets import Widget, coerce_widget_value, widgets_of
-
-if TYPE_CHECKING:
-    from .app import ViewerApp
 
 __all__ = ["ViewerUI"]
 
@@ -29,7 +26,7 @@ def _mib(n: int) -> str:
 class ViewerUI:
     """Builds the panels each frame from the app's state and applies what the user changes."""
 
-    def __init__(self, app: ViewerApp) -> None:
+    def __init__(self, app: Any) -> None:  # a rgraph.viewer.app.ViewerApp (which imports this module)
         self.app = app
         self.widgets: list[Widget] = widgets_of(app.session.lp)
         self._lp = app.session.lp
