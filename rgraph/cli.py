@@ -166,26 +166,14 @@ def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: S
 
     Needs the 'view' extra (moderngl-window, imgui-bundle) and a display (xvfb-run gives a virtual one).
     """
-    import os
-
     from .core.extras import require
 
     require("moderngl_window", "rgraph view", "view")
     require("imgui_bundle", "rgraph view", "view")
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        raise UsageError.at(Loc("view", 1, 1), "rgraph view needs a display: none is set (DISPLAY); "
-                            "`xvfb-run -a rgraph view ...` gives a virtual one", "no-display")
-    from .viewer.app import ViewerApp, write_report
-    from .viewer.script import load_script
+    from .viewer.app import view_command
 
-    app = ViewerApp(pipeline, scene, parse_size(size), overrides=overrides, aovs=_aov_arg(aovs), allow_paths=_allowed(),
-                    script=load_script(script) if script else None, frames=frames, screenshot=screenshot, vsync=vsync)
-    result = app.run()
-    if report:
-        write_report(result, report)
-    o = result["overhead"]
-    click.echo(f"{result['frames']} frames, {result['fps']} fps; viewer overhead {o.get('median_ms', float('nan')):.3f} ms "
-               f"a frame (median); {result['counts']['rebuilds']} rebuilds, {result['counts']['failures']} failed changes", err=True)
+    click.echo(view_command(pipeline, scene, parse_size(size), overrides, _aov_arg(aovs), _allowed(), frames, script,
+                            screenshot, report, vsync), err=True)
 
 
 @cli.command()

@@ -9,6 +9,7 @@ swap, and any recompile a change set off) is measured each frame; ``--report`` w
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
 from collections.abc import Callable, Sequence
@@ -18,12 +19,12 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ..core.errors import Loc
+from ..core.errors import Loc, UsageError
 from ..gl.context import live_object_count
 from ..gl.window import ViewerWindow
 from .camera import camera_mapping, write_scene_with_camera
 from .inspector import OUTPUT, Inspector
-from .script import Script, ScriptEvent
+from .script import Script, ScriptEvent, load_script
 from .session import LiveSession
 from .ui import ViewerUI
 
@@ -310,3 +311,20 @@ def _edit_file(v: dict[str, Any]) -> None:
 
 def write_report(report: dict[str, Any], path: str) -> None:
     Path(path).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+
+
+def view_command(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str] | str,
+                 allow_paths: Sequence[str], frames: int | None, script: str | None, screenshot: str | None,
+                 report: str | None, vsync: bool) -> str:
+    """``rgraph view``: run the window until it closes (or the frames or script end); the summary line."""
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise UsageError.at(Loc("view", 1, 1), "rgraph view needs a display: none is set (DISPLAY); "
+                            "`xvfb-run -a rgraph view ...` gives a virtual one", "no-display")
+    app = ViewerApp(pipeline, scene, size, overrides=overrides, aovs=aovs, allow_paths=allow_paths,
+                    script=load_script(script) if script else None, frames=frames, screenshot=screenshot, vsync=vsync)
+    result = app.run()
+    if report:
+        write_report(result, report)
+    o, c = result["overhead_cpu"], result["counts"]
+    return (f"{result['frames']} frames, {result['fps']} fps; viewer overhead {o.get('median_ms', float('nan')):.3f} ms CPU "
+            f"a frame (median); {c['rebuilds']} rebuilds, {c['uniform_updates']} uniform updates, {c['failures']} failed changes")

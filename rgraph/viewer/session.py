@@ -176,7 +176,8 @@ class LiveSession:
         key = (self.camera.version, self._lights_version)
         if key == self._frame_key:
             return False
-        write_frame_block(self.ex, frame_block(self.view_scene(), self.plan.size))
+        # the main camera's Frame block (light views included); per-light camera blocks stay as built
+        write_frame_block(self.ex, frame_block(self.view_scene(), self.plan.size, views=self.plan.light_views))
         self._frame_key = key
         return True
 
