@@ -31,7 +31,7 @@ from ..scene.data import Features, SceneData
 from .context import Diagnostics, Evaluator, diag_key, environment
 from .cull import cull_by_outputs, cull_by_scene, drop_unread_attachments, unbind_conditional
 from .declare_outputs import declare_outputs
-from .declare_passes import declare_passes, parse_whens
+from .declare_passes import declare_passes, parse_whens, zero_repeat_writes
 from .declare_resources import declare_resources
 from .hazards import assign_barriers, check_stores
 from .lint import lint_checks
@@ -104,9 +104,12 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
 
 
 def assign_light_views(passes: list[PlannedPass], ev: Evaluator) -> tuple[list[PlannedPass], list[tuple[int, int]]]:
-    """The light cameras of the passes that run, as the ``Frame`` block lists them: by light, then face
-    (a point light's faces in order), each pass told its view's index."""
-    views = sorted({(p.camera.light, p.camera.face) for p in passes if p.camera is not None and p.camera.light >= 0})
+    """The light cameras of the passes that run, as the ``Frame`` block lists them: the scene's shadow
+    views first, in their order (so shadow view i is ``u_light_views[i]``, the slot a shadow atlas gives
+    it), then any other light view by light and face; each pass is told its view's index."""
+    shadow_rank = {v: i for i, v in enumerate(ev.env.scene_data.shadow_views())} if ev.env.scene_data else {}
+    used = {(p.camera.light, p.camera.face) for p in passes if p.camera is not None and p.camera.light >= 0}
+    views = sorted(used, key=lambda v: (0, shadow_rank[v], 0) if v in shadow_rank else (1, *v))
     if len(views) > MAX_LIGHT_VIEWS:
         first = next(p for p in passes if p.camera is not None and (p.camera.light, p.camera.face) == views[MAX_LIGHT_VIEWS])
         ev.diags.error(first.loc, f"the passes render from {len(views)} light views; the Frame block holds "
@@ -145,11 +148,12 @@ def _cull(ev: Evaluator, d: _Declared) -> _Culled:
     assert order is not None
     color_out = ev.lp.model.outputs.color
     kept, by_outputs = cull_by_outputs(order, {color_out, *(a.texture for a in d.aovs)})
-    kept = repair_inputs(kept, d.passes, live, d.resources, by_scene, diags)
+    never = _repeated_never(ev, d.passes)
+    kept = repair_inputs(kept, d.passes, live, d.resources, by_scene + never, diags, zero_repeat_writes(ev))
     aovs = check_output_producers(kept, color_out, d.aovs, d.resources, ev)
     diags.raise_errors()
     kept, dropped = drop_unread_attachments(kept, {color_out, *(a.texture for a in aovs)})
-    return _Culled(order, kept, _repeated_never(ev, d.passes) + by_scene + by_outputs, aovs, dropped)
+    return _Culled(order, kept, never + by_scene + by_outputs, aovs, dropped)
 
 
 def _repeated_never(ev: Evaluator, declared: list[PlannedPass]) -> list[CulledPass]:

@@ -21,11 +21,11 @@ from ..core.limits import MAX_DISPATCH_GROUPS, MAX_DISPATCH_INVOCATIONS
 from ..lang.expr import Expr, parse_expr, suggest
 from ..lang.model import ComputePass, RasterPass
 from ..lang.shaders import find_shader
-from .context import Evaluator
+from .context import Diagnostics, Evaluator
 from .declare_raster import draw_uniforms, pass_camera, pass_viewport
 from .plan import Attachment, Binding, PlannedPass, PlannedResource
 
-__all__ = ["declare_passes", "parse_whens", "check_ref"]
+__all__ = ["declare_passes", "parse_whens", "check_ref", "zero_repeat_writes"]
 
 _STAGES = {"raster": ("vertex", "fragment"), "fullscreen": ("vertex", "fragment"), "compute": ("compute",)}
 
@@ -86,6 +86,28 @@ def _units(ev: Evaluator) -> list[list[_Copy]]:
             continue
         units.append([c[i] for i in range(counts.pop() if counts else 0) for c in copies])
     return units
+
+
+def zero_repeat_writes(ev: Evaluator) -> dict[str, list[str]]:
+    """Resource -> the passes repeated 0 times (for this scene) that would write it: an optional input they
+    would have produced is left unbound, as when its producer is culled."""
+    out: dict[str, list[str]] = {}
+    for name, p in ev.lp.model.passes.items():
+        if p.repeat is None:
+            continue
+        n = Evaluator(ev.lp, ev.env, Diagnostics()).value(p.repeat.count, "passes", name, "repeat", "count", scene=True)
+        if n != 0:
+            continue
+        depth = getattr(p, "depth", None)
+        targets = [t.target for t in getattr(p, "color", [])] + ([depth.target] if depth is not None else [])
+        targets += [b.image for b in p.images.values() if b.access != "read"]
+        muted = Evaluator(ev.lp, ev.env.with_names({"repeat.index": 0, "repeat.count": 0, "repeat.first": True,
+                                                    "repeat.last": True}), Diagnostics())
+        for t in targets:
+            r = muted.value(t, "passes", name, scene=True)
+            if isinstance(r, str):
+                out.setdefault(r, []).append(name)
+    return out
 
 
 def _copies(ev: Evaluator, name: str, p: Any) -> list[tuple[str, Evaluator]]:

@@ -1,8 +1,9 @@
 """Phase 1b, declare passes — what only raster passes have: the camera they render from, the viewport
 they draw into, and the uniforms set before each object's draw.
 
-A ``camera: {light: ...}`` names a light of the scene (by name or index, or ``shadow: i``: the i-th light
-that casts shadows), resolved here against the scene's values so the executor only looks up matrices.
+A ``camera: {light: ...}`` names a light of the scene (by name or index, with a cube ``face`` for a point
+light), or ``camera: {shadow: i}`` the scene's i-th shadow map; either is resolved here against the
+scene's values so the executor only looks up matrices.
 Per-draw uniforms are evaluated here, once per object, from ``object.<property>`` (the object's own
 properties, then its material and transform, then the pass's ``draw.defaults``): a frame only sets them.
 Without a scene (``rgraph lint``) nothing is resolved, but every name is checked.
@@ -30,22 +31,23 @@ def _light_names(values: Mapping[str, Any]) -> dict[str, int]:
 
 
 def pass_camera(ev: Evaluator, P: tuple[str, str], p: Any) -> CameraRef | None:
-    """The light a raster pass renders from, resolved against the scene (light -1 without one)."""
+    """The light view a raster pass renders from, resolved against the scene (light -1 without one)."""
     cam = p.camera
     if cam is None:
         return None
-    key = "light" if cam.light is not None else "shadow"
-    which = ev.value(getattr(cam, key), *P, "camera", key, scene=True)
-    face = ev.value(cam.face, *P, "camera", "face", scene=True)
+    if cam.shadow is not None:
+        return _shadow_view(ev, P, cam)
+    which = ev.value(cam.light, *P, "camera", "light", scene=True)
+    face = ev.value(cam.face if cam.face is not None else 0, *P, "camera", "face", scene=True)
     if which is None or face is None:
         return None
     if isinstance(face, bool) or not isinstance(face, int) or not 0 <= face < _CUBE_FACES:
         ev.diags.error(ev.loc(*P, "camera", "face"), f"face must be an integer in 0..5, got {face!r}", "bad-value")
         return None
     if ev.env.values is None:  # no scene: checked when one is given
-        return CameraRef(-1, face, f"{key} {which!r}")
+        return CameraRef(-1, face, f"light {which!r}")
     names = _light_names(ev.env.values)
-    index = _light_index(ev, P, key, which, names)
+    index = _light_index(ev, P, which, names)
     if index is None:
         return None
     label = next(n for n, i in names.items() if i == index)
@@ -57,17 +59,35 @@ def pass_camera(ev: Evaluator, P: tuple[str, str], p: Any) -> CameraRef | None:
     return CameraRef(index, face, f"light {label!r}" + ("" if directional else f" face {face}"))
 
 
-def _light_index(ev: Evaluator, P: tuple[str, str], key: str, which: Any, names: dict[str, int]) -> int | None:
-    loc = ev.loc(*P, "camera", key)
+def _shadow_view(ev: Evaluator, P: tuple[str, str], cam: Any) -> CameraRef | None:
+    """``shadow: i``: the scene's i-th shadow map (lights with ``shadow:`` in order, a point light's six
+    faces in order) — so ``repeat: {count: "${scene.shadow_views}"}`` renders every one."""
+    loc = ev.loc(*P, "camera", "shadow")
+    if cam.face is not None:
+        ev.diags.error(ev.loc(*P, "camera", "face"), "'face' goes with 'light'; a shadow view knows its face",
+                       "bad-value")
+        return None
+    i = ev.value(cam.shadow, *P, "camera", "shadow", scene=True)
+    if i is None:
+        return None
+    if isinstance(i, bool) or not isinstance(i, int):
+        ev.diags.error(loc, f"shadow must be an integer, the index of a shadow view, got {i!r}", "bad-value")
+        return None
+    scene = ev.env.scene_data
+    if scene is None:
+        return CameraRef(-1, 0, f"shadow view {i}")
+    views = scene.shadow_views()
+    if not 0 <= i < len(views):
+        ev.diags.error(loc, f"shadow view {i}: the scene's lights cast {len(views)} shadow map(s)", "camera-light")
+        return None
+    light, face = views[i]
+    li = scene.lights[light]
+    return CameraRef(light, face, f"shadow view {i} (light {li.name!r}" + (f" face {face})" if li.kind == "point" else ")"))
+
+
+def _light_index(ev: Evaluator, P: tuple[str, str], which: Any, names: dict[str, int]) -> int | None:
+    loc = ev.loc(*P, "camera", "light")
     by_index = sorted(names.values())
-    if key == "shadow":
-        shadowed = [i for n, i in sorted(names.items(), key=lambda t: t[1]) if ev.env.values
-                    and ev.env.values[f"scene.light.{n}.shadow"]]
-        if isinstance(which, bool) or not isinstance(which, int) or not 0 <= which < len(shadowed):
-            ev.diags.error(loc, f"shadow {which!r}: the scene has {len(shadowed)} light(s) that cast shadows",
-                           "camera-light")
-            return None
-        return shadowed[which]
     if isinstance(which, str):
         if which not in names:
             ev.diags.error(loc, f"the scene has no light named {which!r}{suggest(which, names)} "

@@ -1,7 +1,9 @@
 """Phase 1a, declare resources: every declared texture and buffer with its format, size and bytes.
 
-Sizes and formats are evaluated here (they may be ``${...}`` of params and the output size, never of
-the scene); a resource that fails is reported and left out, so later phases see only valid ones.
+Sizes and formats are evaluated here: formats of params and the output size, texture sizes of those and
+of the scene too (a shadow atlas holds ``scene.shadow_views`` maps of ``scene.shadow_resolution`` texels:
+nothing is allocated for lights that cast no shadow; without a scene, one shadow-casting light of 1024
+texels is assumed). A resource that fails is reported and left out, so later phases see only valid ones.
 Which of them are allocated is decided later, by culling and the memory phase.
 """
 
@@ -116,11 +118,11 @@ def _buffer_data(ev: Evaluator, name: str, r: Any) -> np.ndarray | None:
 
 def _resolve_size(ev: Evaluator, name: str, res: Any, out: tuple[int, int]) -> tuple[int, int] | None:
     if res.size is not None:
-        w = ev.value(res.size[0], "resources", name, "size", 0)
-        h = ev.value(res.size[1], "resources", name, "size", 1)
+        w = ev.value(res.size[0], "resources", name, "size", 0, scene=True)
+        h = ev.value(res.size[1], "resources", name, "size", 1, scene=True)
         where = ev.loc("resources", name, "size")
     else:
-        scale = ev.value(res.scale if res.scale is not None else 1.0, "resources", name, "scale")
+        scale = ev.value(res.scale if res.scale is not None else 1.0, "resources", name, "scale", scene=True)
         where = ev.loc("resources", name, "scale") if res.scale is not None else ev.loc("resources", name, key=True)
         if scale is None:
             return None

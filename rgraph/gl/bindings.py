@@ -53,6 +53,8 @@ class Descriptors:
             if b.name not in members:
                 continue
             buf = buffers[b.resource]
+            if resources[b.resource].generator == "frame" and p.camera is not None and system_frame is not None:
+                buf = system_frame  # a pass rendering from a light sees the Frame block of that light's camera
             if resources[b.resource].usage == "uniform":
                 prog[b.name].binding = ubo_point
                 self.ubos.append((buf, ubo_point))

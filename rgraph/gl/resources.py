@@ -72,7 +72,7 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
         elif r.kind == "texture":
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
         elif r.generator == "frame":
-            buffers[name] = own(ctx.buffer(frame_block(scene, plan.size).tobytes()))
+            buffers[name] = own(ctx.buffer(frame_block(scene, plan.size, views=plan.light_views).tobytes()))
         elif r.generator == "data":  # constant contents from the pipeline, uploaded once
             buffers[name] = own(ctx.buffer(r.generator_args["values"].tobytes()))
         elif r.generator == "ssao_kernel":

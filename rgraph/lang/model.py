@@ -271,8 +271,10 @@ class PassCamera(Strict):
     """The camera a raster pass renders from, instead of the scene's: a light's view."""
 
     light: int | str | None = Field(default=None, description="a light's name or index in the scene (or ${...})")
-    shadow: IntOrExpr | None = Field(default=None, description="the i-th light that casts shadows (scene order)")
-    face: IntOrExpr = Field(default=0, description="a point light's cube face, 0..5 (+X -X +Y -Y +Z -Z)")
+    shadow: IntOrExpr | None = Field(default=None, description="the scene's i-th shadow map (lights with shadow: in "
+                                                              "order; a point light's six faces in order)")
+    face: IntOrExpr | None = Field(default=None, description="with light: a point light's cube face, 0..5 "
+                                                            "(+X -X +Y -Y +Z -Z); default 0")
 
     @model_validator(mode="after")
     def _one(self) -> PassCamera:

@@ -88,6 +88,8 @@ class Features:
     textured: int
     emissive: int
     shadowed_lights: int = 0  # lights with ``shadow:``
+    shadow_views: int = 0  # their shadow maps: one per directional light, six (cube faces) per point light
+    shadow_resolution: int = 0  # the largest of their resolutions (texels a side)
 
     def env(self) -> dict[str, Any]:
         return {f"scene.{k}": (sorted(v) if isinstance(v, frozenset) else v) for k, v in self.__dict__.items()}
@@ -117,6 +119,7 @@ class SceneData:
 
     def features(self) -> Features:
         used = [self.materials[o.material] for o in self.objects]
+        shadowed = self.shadow_casters()
         convex_single = len(self.objects) == 1 and self.meshes[self.objects[0].mesh].convex
         occluders = 0 if (len(self.objects) == 0 or convex_single) else len(self.objects)
         return Features(
@@ -130,8 +133,18 @@ class SceneData:
             textured=sum(1 for m in {id(m): m for m in used}.values() if m.textures),
             emissive=sum(1 for m in {id(m): m for m in used}.values()
                          if max(m.emissive) > 0 or "emissive" in m.textures),
-            shadowed_lights=sum(1 for l in self.lights if l.shadow is not None),
+            shadowed_lights=len(shadowed),
+            shadow_views=sum(1 if l.kind == "directional" else 6 for l in shadowed),
+            shadow_resolution=max((l.shadow.resolution for l in shadowed if l.shadow is not None), default=0),
         )
+
+    def shadow_casters(self) -> list[LightData]:
+        return [l for l in self.lights if l.shadow is not None]
+
+    def shadow_views(self) -> list[tuple[int, int]]:
+        """(light, face) of every shadow map, in order: lights in scene order, a point light's six faces."""
+        return [(i, f) for i, l in enumerate(self.lights) if l.shadow is not None
+                for f in range(1 if l.kind == "directional" else 6)]
 
     @property
     def triangle_count(self) -> int:

@@ -65,7 +65,7 @@ vec3 pbr_direct(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic)
         float NoH = clamp(dot(N, H), 0.0, 1.0);
         float VoH = clamp(dot(V, H), 0.0, 1.0);
         vec3 spec = D_GGX(N, H, NoH, alpha) * V_SchlickGGX(NoL, NoV, roughness) * F_Schlick(F0, VoH);
-        sum += (diffuse + spec) * E * (NoL * LIGHT_VISIBILITY(L));
+        sum += (diffuse + spec) * E * (NoL * LIGHT_VISIBILITY(L) * LIGHT_SHADOW(i));
     }
     return sum;
 }

@@ -12,6 +12,12 @@ uniform sampler2D u_bounce;
 vec4 g_visibility = vec4(1.0, 0.0, 0.0, 0.0);
 #define LIGHT_VISIBILITY(L) sh_visibility(g_visibility, N, L)
 #endif
+#include "lib/shadow_params.glsl"
+#ifdef HAS_U_SHADOW_ATLAS
+// shadow maps: each light's term times its shadow-map visibility
+#include "lib/shadows.glsl"
+#define LIGHT_SHADOW(i) shadow_visibility(i, P, N)
+#endif
 #include "lib/lighting.glsl"
 #if MATERIAL_PBR_ENABLED
 #include "lib/brdf.glsl"

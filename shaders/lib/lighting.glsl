@@ -11,6 +11,10 @@ const float PI = 3.14159265358979;
 #ifndef LIGHT_VISIBILITY
 #define LIGHT_VISIBILITY(L) 1.0
 #endif
+// How much of light i reaches P unblocked: the shadow maps' verdict where the composition has them.
+#ifndef LIGHT_SHADOW
+#define LIGHT_SHADOW(i) 1.0
+#endif
 const float MIN_LIGHT_DIST2 = 1e-4;   // 1 cm: a light on the surface stays finite
 
 float light_window(float dist, float radius) {
@@ -40,7 +44,9 @@ vec3 lambert_direct(vec3 P, vec3 N, vec3 albedo) {
     for (int i = 0; i < u_counts.x; ++i) {
         vec3 L;
         vec3 E = light_incident(i, P, L);
-        sum += E * (clamp(dot(N, L), 0.0, 1.0) * LIGHT_VISIBILITY(L));
+        float NoL = clamp(dot(N, L), 0.0, 1.0);
+        if (NoL <= 0.0) continue;
+        sum += E * (NoL * LIGHT_VISIBILITY(L) * LIGHT_SHADOW(i));
     }
     return albedo * (1.0 / PI) * sum;
 }

@@ -1,0 +1,56 @@
+# Fragment: shadow maps for the lights that cast shadows (scene lights with `shadow:`), and their use in
+# the composition. One depth pass per shadow map — a directional light's orthographic view fitted to the
+# scene, or one of a point light's six cube faces — into its slot of one atlas, then the composition
+# multiplies each light's term by its comparison-sampled, PCF-filtered visibility (lib/shadows.glsl).
+# On a scene where no light casts shadows the passes repeat 0 times (culled, and `plan` says so), the
+# atlas is never allocated and the composition is exactly the one without this fragment.
+params:
+  shadow.slope_bias: {type: float, default: 1.5, min: 0.0, max: 16.0, description: "depth-pass polygon offset factor (scaled by the depth slope)"}
+  shadow.constant_bias: {type: float, default: 2.0, min: 0.0, max: 1000.0, description: "depth-pass polygon offset units"}
+  shadow.columns: {type: int, default: 4, min: 1, max: 8, description: "atlas slots per row"}
+  shadow.aov_light: {type: int, default: -1, min: -1, max: 63, description: "the light the shadow AOV shows (-1: the first that casts shadows)"}
+resources:
+  shadow_aov: {type: texture, format: r16f, description: "AOV only: one light's visibility"}
+  shadow_atlas:
+    type: texture
+    format: depth32f
+    # one slot per shadow map, each as large as the largest light's resolution
+    size: ["${max(1, scene.shadow_resolution) * max(1, min(scene.shadow_views, shadow.columns))}",
+           "${max(1, scene.shadow_resolution) * max(1, ceil(scene.shadow_views / shadow.columns))}"]
+    filter: linear
+    description: "every shadow map of the scene, one slot each (not allocated when no light casts shadows)"
+passes:
+  shadow_maps:
+    kind: raster
+    description: "scene depth from shadow view i (a directional light, or a point light's cube face) into slot i"
+    repeat: {count: "${scene.shadow_views}"}
+    camera: {shadow: "${repeat.index}"}
+    viewport: ["${repeat.index % shadow.columns * scene.shadow_resolution}",
+               "${repeat.index // shadow.columns * scene.shadow_resolution}",
+               "${scene.shadow_resolution}", "${scene.shadow_resolution}"]
+    vertex: depth_prepass.vert
+    depth: {target: shadow_atlas, bias: ["${shadow.slope_bias}", "${shadow.constant_bias}"]}
+    cull: none   # both faces cast: open and thin objects too
+  composition:
+    samplers:
+      u_shadow_atlas: {texture: shadow_atlas, compare: less_equal, filter: linear, optional: true}
+    uniforms:
+      u_shadow_columns: "${shadow.columns}"
+      u_shadow_slot: "${max(1, scene.shadow_resolution)}"
+  aov_shadow:
+    kind: fullscreen
+    description: "AOV only, culled unless --aov shadow: one light's shadow-map visibility (what the composition uses)"
+    when: scene.shadowed_lights > 0
+    fragment: aov_shadow.frag
+    samplers:
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
+      u_normal: gbuf_normal
+      u_shadow_atlas: {texture: shadow_atlas, compare: less_equal, filter: linear}
+    uniforms:
+      u_light: "${shadow.aov_light}"
+      u_shadow_columns: "${shadow.columns}"
+      u_shadow_slot: "${max(1, scene.shadow_resolution)}"
+    color: [{target: shadow_aov}]
+outputs:
+  aovs:
+    shadow: {texture: shadow_aov, select: r, default: 1.0, description: "shadow-map visibility of shadow.aov_light (1 where no light casts shadows)"}

@@ -1,0 +1,65 @@
+"""Ground truth for shadow maps: one Embree ray from every G-buffer position to a light (lights have no
+area, so one ray is exact), and the shadow maps' error against it — the fraction of pixels whose lit or
+shadowed state differs, the mean visibility error, and the radiance that error costs (the light's own
+unshadowed contribution in float64, times the visibility error)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from ..scene.data import SceneData
+from .raytrace import RayScene
+
+__all__ = ["ray_traced_visibility", "shadow_errors", "first_shadow_light", "pixels"]
+
+
+def first_shadow_light(scene: SceneData) -> int:
+    return next((i for i, l in enumerate(scene.lights) if l.shadow is not None), -1)
+
+
+def ray_traced_visibility(scene: SceneData, light: int, P: np.ndarray, N: np.ndarray,
+                          rays: RayScene | None = None) -> np.ndarray:
+    """1 where the view-space points ``P`` (n, 3) see light ``light``, else 0; a surface facing away from
+    the light is in its own shadow. Rays start a hair off the surface, on the side the normal faces."""
+    rays = rays or RayScene(scene)
+    li = scene.lights[light]
+    view = rays.view
+    if li.kind == "directional":
+        L = -(view[:3, :3] @ np.asarray(li.direction, np.float64))
+        L = np.broadcast_to(L / np.linalg.norm(L), P.shape).copy()
+        dist = np.full(len(P), 1e6)
+    else:
+        lp = (view @ np.array([*li.position, 1.0]))[:3]
+        d = lp - P
+        dist = np.linalg.norm(d, axis=1)
+        L = d / np.maximum(dist, 1e-12)[:, None]
+    eps = 1e-3 * np.maximum(np.linalg.norm(P, axis=1), 1.0)
+    facing = (N * L).sum(1) > 0
+    origin = P + N * eps[:, None]
+    hit = rays.occluded(origin, L, np.maximum(dist - eps, 1e-6))
+    out: np.ndarray = (facing & ~hit).astype(np.float64)
+    return out
+
+
+def shadow_errors(scene: SceneData, light: int, P: np.ndarray, N: np.ndarray, albedo: np.ndarray,
+                  visibility: np.ndarray, truth: np.ndarray) -> dict[str, float]:
+    """The shadow maps' ``visibility`` (n,) against ``truth`` (n,) at the same pixels."""
+    from .shading import lambert_radiance
+
+    alone = replace(scene, lights=[scene.lights[light]], ambient=(0.0, 0.0, 0.0))
+    radiance = lambert_radiance(alone, P, N, albedo)  # the light's unshadowed direct term
+    dv = np.abs(visibility - truth)
+    return {"mismatch": float(np.mean((visibility > 0.5) != (truth > 0.5))), "visibility_mae": float(dv.mean()),
+            "radiance_mae": float((dv[:, None] * radiance).mean()), "radiance_mean": float(radiance.mean()),
+            "shadowed": float(np.mean(truth < 0.5))}
+
+
+def pixels(out: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(mask, P, N, albedo, shadow) of the geometry pixels of a frame's AOVs (``P``, ``N``, ``albedo``, ``shadow``)."""
+    P = out["P"].astype(np.float64)
+    geo = np.linalg.norm(P, axis=-1) > 0
+    return geo, P[geo], out["N"].astype(np.float64)[geo], out["albedo"].astype(np.float64)[geo], \
+        out["shadow"][..., 0].astype(np.float64)[geo]

@@ -1,0 +1,105 @@
+"""Shadow maps (pipelines/shadows.yaml, fragments/shadows.yaml, in full.yaml too) against ray-traced
+visibility, and the promise that a scene without shadow-casting lights gets exactly today's image."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import yaml
+from conftest import ROOT, run_cli
+
+from rgraph.renderer import Renderer
+from rgraph.studies.raytrace import RayScene
+from rgraph.studies.shadow_oracle import pixels, ray_traced_visibility, shadow_errors
+
+pytest.importorskip("embreex")
+AOVS = ["P", "N", "albedo", "shadow"]
+
+
+def _sunlit(**lights: dict) -> dict:
+    """The built-in sunlit scene with some light settings replaced (by light name)."""
+    s = yaml.safe_load((ROOT / "scenes" / "sunlit.yaml").read_text())
+    for li in s["lights"]:
+        li.update(lights.get(li["name"], {}))
+    return s
+
+
+def _measure(pipeline: str, scene: dict | str, size=(320, 180), light: int = -1, **settings):
+    """(frame, errors over every geometry pixel, errors away from the light's terminator, |N.L| > 0.15)."""
+    with Renderer(size=size) as r:
+        sd = r.scene(scene, base_dir=ROOT / "scenes")
+        frame = r.render(pipeline, sd, aovs=AOVS, set={"shadow.aov_light": light, **settings})
+    index = light if light >= 0 else next(i for i, l in enumerate(sd.lights) if l.shadow is not None)
+    geo, P, N, albedo, vis = pixels(frame)
+    truth = ray_traced_visibility(sd, index, P, N)
+    rays = RayScene(sd)
+    li = sd.lights[index]
+    if li.kind == "directional":
+        L = -(rays.view[:3, :3] @ np.asarray(li.direction))
+        cos = N @ (L / np.linalg.norm(L))
+    else:
+        d = (rays.view @ np.array([*li.position, 1.0]))[:3] - P
+        cos = (N * d).sum(1) / np.linalg.norm(d, axis=1)
+    away = np.abs(cos) > 0.15
+    return (frame, shadow_errors(sd, index, P, N, albedo, vis, truth),
+            shadow_errors(sd, index, P[away], N[away], albedo[away], vis[away], truth[away]))
+
+
+@pytest.mark.parametrize("pipeline", ["shadows", "full"])
+def test_directional_shadow_matches_ray_tracing(pipeline: str) -> None:
+    """The sun's shadow map against one Embree ray per pixel. Measured at 320x180: 1.06% of the pixels
+    differ, over half of them where the sun grazes a tessellated curve (the shading normal faces the sun
+    while the facets shadow each other: the ray sees that, the biased map does not); 0.45% elsewhere
+    (PCF-softened edges, contact gaps of a texel)."""
+    frame, e, away = _measure(pipeline, "sunlit")
+    assert 0.05 < e["shadowed"] < 0.6, e  # there are shadows to get right
+    assert e["mismatch"] < 0.015 and away["mismatch"] < 0.006, (e, away)
+    assert e["radiance_mae"] < 0.02 * e["radiance_mean"], e
+    assert np.all(np.isfinite(frame["color"]))
+
+
+def test_point_light_cube_shadow_matches_ray_tracing() -> None:
+    """A point light's six cube faces in the atlas (measured: 0.6% differ: face seams and PCF edges)."""
+    scene = _sunlit(sun={"shadow": False}, fill={"shadow": {"resolution": 512, "pcf": 3},
+                                                 "position": [1.5, 2.0, 1.0], "intensity": 6.0})
+    with Renderer(size=(64, 64)) as r:
+        plan = r.prepare("shadows", r.scene(scene, base_dir=ROOT / "scenes")).plan
+    assert plan.light_views == [(1, f) for f in range(6)]
+    assert plan.resources["shadow_atlas"].size == (4 * 512, 2 * 512)
+    frame, e, away = _measure("shadows", scene)
+    assert 0.03 < e["shadowed"] < 0.7, e
+    assert e["mismatch"] < 0.02 and away["mismatch"] < 0.01, (e, away)
+
+
+def test_both_lights_cast_each_into_its_own_slots() -> None:
+    scene = _sunlit(fill={"shadow": True, "position": [1.5, 2.0, 1.0]})
+    sun = _measure("shadows", scene, light=0)[2]
+    fill = _measure("shadows", scene, light=1)[2]
+    assert sun["mismatch"] < 0.006 and fill["mismatch"] < 0.01, (sun, fill)
+
+
+def test_no_shadow_casting_light_is_exactly_pbr_and_allocates_nothing(tmp_path) -> None:
+    with Renderer(size=(160, 90)) as r:
+        plain = r.render("pbr", "mirror")
+        shadowed = r.render("shadows", "mirror")
+        plan = shadowed.plan
+    plain.save_exr(tmp_path / "a.exr")
+    shadowed.save_exr(tmp_path / "b.exr")
+    assert run_cli("compare", str(tmp_path / "a.exr"), str(tmp_path / "b.exr")).exit_code == 0  # compare's defaults
+    assert np.array_equal(plain["color"], shadowed["color"])
+    assert "shadow_atlas" in plan.unallocated and "shadow_atlas" not in {n for s in plan.slots for n in s.resources}
+    culled = {c.name: c.reason for c in plan.culled}
+    assert "is 0 for this scene" in culled["shadow_maps"]
+    res = run_cli("plan", "shadows", "--scene", "mirror")
+    assert "shadow_maps: repeat count '${scene.shadow_views}' is 0 for this scene" in res.stdout
+
+
+def test_shadows_do_not_break_at_grazing_sun() -> None:
+    """A sun 1° above the horizon: long shadows, no NaN/Inf, nothing above the unshadowed image."""
+    scene = _sunlit(sun={"direction": [0.75, -0.0175, -0.4]})
+    with Renderer(size=(160, 90)) as r:
+        sd = r.scene(scene, base_dir=ROOT / "scenes")
+        lit = r.render("shadows", sd, aovs=["shadow"])
+        unlit = r.render("pbr", sd)
+    assert np.all(np.isfinite(lit["color"])) and np.all(np.isfinite(lit["shadow"]))
+    assert np.all(lit["color"][..., :3] <= unlit["color"][..., :3] + 1e-3)
