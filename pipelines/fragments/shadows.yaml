@@ -8,6 +8,10 @@ params:
   shadow.slope_bias: {type: float, default: 1.5, min: 0.0, max: 16.0, description: "depth-pass polygon offset factor (scaled by the depth slope)"}
   shadow.constant_bias: {type: float, default: 2.0, min: 0.0, max: 1000.0, description: "depth-pass polygon offset units"}
   shadow.columns: {type: int, default: 4, min: 1, max: 8, description: "atlas slots per row"}
+  shadow.resolution: {type: int, default: 0, min: 0, max: 8192, description: "every shadow map's size, texels a side (0: the scene's largest light resolution)"}
+  shadow.pcf: {type: int, default: 0, min: 0, max: 9, description: "PCF width for every light, texels, odd (0: each light's own)"}
+  shadow.bias: {type: float, default: -1.0, min: -1.0, max: 64.0, description: "lookup bias along the light for every light, texels (-1: each light's own)"}
+  shadow.normal_bias: {type: float, default: -1.0, min: -1.0, max: 64.0, description: "normal bias for every light, texels (-1: each light's own)"}
   shadow.aov_light: {type: int, default: -1, min: -1, max: 63, description: "the light the shadow AOV shows (-1: the first that casts shadows)"}
 resources:
   shadow_aov: {type: texture, format: r16f, description: "AOV only: one light's visibility"}
@@ -15,8 +19,8 @@ resources:
     type: texture
     format: depth32f
     # one slot per shadow map, each as large as the largest light's resolution
-    size: ["${max(1, scene.shadow_resolution) * max(1, min(scene.shadow_views, shadow.columns))}",
-           "${max(1, scene.shadow_resolution) * max(1, ceil(scene.shadow_views / shadow.columns))}"]
+    size: ["${max(1, shadow.resolution or scene.shadow_resolution) * max(1, min(scene.shadow_views, shadow.columns))}",
+           "${max(1, shadow.resolution or scene.shadow_resolution) * max(1, ceil(scene.shadow_views / shadow.columns))}"]
     filter: linear
     description: "every shadow map of the scene, one slot each (not allocated when no light casts shadows)"
 passes:
@@ -25,9 +29,9 @@ passes:
     description: "scene depth from shadow view i (a directional light, or a point light's cube face) into slot i"
     repeat: {count: "${scene.shadow_views}"}
     camera: {shadow: "${repeat.index}"}
-    viewport: ["${repeat.index % shadow.columns * scene.shadow_resolution}",
-               "${repeat.index // shadow.columns * scene.shadow_resolution}",
-               "${scene.shadow_resolution}", "${scene.shadow_resolution}"]
+    viewport: ["${repeat.index % shadow.columns * (shadow.resolution or scene.shadow_resolution)}",
+               "${repeat.index // shadow.columns * (shadow.resolution or scene.shadow_resolution)}",
+               "${shadow.resolution or scene.shadow_resolution}", "${shadow.resolution or scene.shadow_resolution}"]
     vertex: depth_prepass.vert
     depth: {target: shadow_atlas, bias: ["${shadow.slope_bias}", "${shadow.constant_bias}"]}
     cull: none   # both faces cast: open and thin objects too
@@ -36,7 +40,8 @@ passes:
       u_shadow_atlas: {texture: shadow_atlas, compare: less_equal, filter: linear, optional: true}
     uniforms:
       u_shadow_columns: "${shadow.columns}"
-      u_shadow_slot: "${max(1, scene.shadow_resolution)}"
+      u_shadow_slot: "${max(1, shadow.resolution or scene.shadow_resolution)}"
+      u_shadow_override: ["${shadow.pcf}", "${shadow.bias}", "${shadow.normal_bias}", 0]
   aov_shadow:
     kind: fullscreen
     description: "AOV only, culled unless --aov shadow: one light's shadow-map visibility (what the composition uses)"
@@ -49,7 +54,8 @@ passes:
     uniforms:
       u_light: "${shadow.aov_light}"
       u_shadow_columns: "${shadow.columns}"
-      u_shadow_slot: "${max(1, scene.shadow_resolution)}"
+      u_shadow_slot: "${max(1, shadow.resolution or scene.shadow_resolution)}"
+      u_shadow_override: ["${shadow.pcf}", "${shadow.bias}", "${shadow.normal_bias}", 0]
     color: [{target: shadow_aov}]
 outputs:
   aovs:

@@ -63,3 +63,27 @@ def pixels(out: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np
     geo = np.linalg.norm(P, axis=-1) > 0
     return geo, P[geo], out["N"].astype(np.float64)[geo], out["albedo"].astype(np.float64)[geo], \
         out["shadow"][..., 0].astype(np.float64)[geo]
+
+
+def shadow_reference(job: Any, out: Any) -> dict[str, Any]:
+    """``rgraph tradeoff``'s ``oracle-shadow``: ray-traced visibility of ``shadow.aov_light`` (or the first
+    shadow-casting light) at every geometry pixel of the precise reference render."""
+    aovs = {k: v[1] for k, v in out.aovs.items()}
+    P = aovs["P"].astype(np.float64)
+    mask = np.linalg.norm(P, axis=-1) > 0
+    light = int(job.plan.params.get("shadow.aov_light", -1))
+    light = light if light >= 0 else first_shadow_light(job.scene)
+    N = aovs["N"].astype(np.float64)[mask]
+    truth = ray_traced_visibility(job.scene, light, P[mask], N)
+    return {"mask": mask, "truth": truth, "light": light, "P": P[mask], "N": N,
+            "albedo": aovs["albedo"].astype(np.float64)[mask]}
+
+
+def shadow_study_errors(ref: dict[str, Any], out: Any, scene: SceneData) -> dict[str, float | None]:
+    """A configuration's shadow AOV against the reference's ray-traced visibility (``mae`` is the mean
+    visibility error, what the Pareto front ranks)."""
+    vis = out.aovs["shadow"][1][..., 0].astype(np.float64)[ref["mask"]]
+    e = shadow_errors(scene, ref["light"], ref["P"], ref["N"], ref["albedo"], vis, ref["truth"])
+    dv = np.abs(vis - ref["truth"])
+    return {"mae": e["visibility_mae"], "rms": float(np.sqrt(np.mean(dv ** 2))), "max": float(dv.max(initial=0.0)),
+            "mismatch": e["mismatch"], "radiance_mae": e["radiance_mae"], "flip": None}

@@ -9,6 +9,9 @@ against a reference:
   on a precise G-buffer) against the ``ao`` AOV;
 - ``oracle-reflection``: ray-traced mirror reflections (see ``rgraph oracle reflection``) against the
   ``reflection`` AOV;
+- ``oracle-shadow``: one Embree ray per pixel to the shadow-casting light (``rgraph.studies.shadow_oracle``)
+  against the ``shadow`` AOV: mean visibility error, the fraction of pixels lit/shadowed wrongly, and
+  the radiance that costs;
 - ``brdf``: the float64 numpy BRDF (exact Schlick power-5 Fresnel, which the spherical-Gaussian form
   approximates) on a precise G-buffer, against the final image.
 
@@ -40,7 +43,7 @@ from ..renderer import Renderer
 
 __all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front"]
 
-REFERENCES = ("config", "oracle-ao", "oracle-reflection", "brdf")
+REFERENCES = ("config", "oracle-ao", "oracle-reflection", "oracle-shadow", "brdf")
 PRECISE = ["gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
 AO_PIXELS = 20000
 
@@ -223,12 +226,15 @@ def _aovs_for(study: Study, pipeline: str) -> list[str]:
         need |= {"albedo", "metallic", "roughness", "reflectivity", "reflection"}
     if "brdf" in study.references:
         need |= {"albedo", "metallic", "roughness", "emissive"}
+    if "oracle-shadow" in study.references:
+        need |= {"albedo", "shadow"}
     return sorted(need & set(load_pipeline(pipeline).model.outputs.aovs))
 
 
 def _references(study: Study, ref_job: Any, ref_out: Any, rng: np.random.Generator) -> dict[str, Any]:
     """The truth each reference kind measures against, from one precise render of the base configuration."""
     from .oracle import reflection_oracle
+    from .shadow_oracle import shadow_reference
 
     refs: dict[str, Any] = {}
     if "oracle-ao" in study.references:
@@ -237,6 +243,8 @@ def _references(study: Study, ref_job: Any, ref_out: Any, rng: np.random.Generat
         refs["oracle-reflection"] = reflection_oracle(ref_job, ref_out)
     if "brdf" in study.references:
         refs["brdf"] = _brdf_truth(ref_job, ref_out)
+    if "oracle-shadow" in study.references:
+        refs["oracle-shadow"] = {**shadow_reference(ref_job, ref_out), "scene": ref_job.scene}
     if "config" in study.references:
         refs["config"] = (ref_out.aovs[study.metric_aov][1] if study.metric_aov else ref_out.color[..., :3]).astype(np.float64)
     return refs
@@ -254,7 +262,10 @@ def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str
 def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, float | None]:
     """MAE, RMS, max (and FLIP where the image is colour) of one configuration against one reference."""
     from .oracle import error_stats
+    from .shadow_oracle import shadow_study_errors
 
+    if kind == "oracle-shadow":
+        return shadow_study_errors(ref, out, ref["scene"])
     if kind == "oracle-ao":
         pick, truth = ref
         e = error_stats(out.aovs["ao"][1][..., 0].reshape(-1)[pick], truth).as_dict()
@@ -282,6 +293,9 @@ def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
     if "oracle-ao" in study.references and "ao" in out.aovs:
         ao = np.clip(out.aovs["ao"][1][..., 0], 0, 1)
         return (np.repeat(ao[..., None], 3, axis=2) * 255 + 0.5).astype(np.uint8)
+    if "oracle-shadow" in study.references and "shadow" in out.aovs:
+        vis = np.clip(out.aovs["shadow"][1][..., 0], 0, 1)
+        return (np.repeat(vis[..., None], 3, axis=2) * 255 + 0.5).astype(np.uint8)
     if "oracle-reflection" in study.references and "reflection" in out.aovs and not reference:
         return tonemap(out.aovs["reflection"][1].astype(np.float64) * 4.0)
     return tonemap(out.color[..., :3])

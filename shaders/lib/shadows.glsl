@@ -40,7 +40,9 @@ float shadow_visibility(int i, vec3 P, vec3 N) {
     }
     float cos_t = clamp(dot(N, L), 0.0, 1.0);
     float sin_t = sqrt(max(1.0 - cos_t * cos_t, 0.0));
-    vec3 Pb = P + N * (li.shadow.z * texel * sin_t) + L * (li.shadow.y * texel);
+    float bias = u_shadow_override.y >= 0.0 ? u_shadow_override.y : li.shadow.y;
+    float normal_bias = u_shadow_override.z >= 0.0 ? u_shadow_override.z : li.shadow.z;
+    vec3 Pb = P + N * (normal_bias * texel * sin_t) + L * (bias * texel);
     vec4 clip = u_light_views[v].view_proj * vec4(Pb, 1.0);
     if (clip.w <= 0.0) return 1.0;
     vec3 ndc = clip.xyz / clip.w;
@@ -50,7 +52,7 @@ float shadow_visibility(int i, vec3 P, vec3 N) {
     vec2 origin = vec2(float(v % u_shadow_columns), float(v / u_shadow_columns)) * res;
     vec2 at = origin + (ndc.xy * 0.5 + 0.5) * res;
     vec2 lo = origin + 0.5, hi = origin + res - 0.5;
-    int r = int(li.shadow.w) / 2;
+    int r = int(u_shadow_override.x > 0.0 ? u_shadow_override.x : li.shadow.w) / 2;
     float sum = 0.0;
     for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x)
