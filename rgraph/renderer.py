@@ -30,6 +30,7 @@ from .core.sizes import MAX_TEXTURE_SIZE
 from .lang.loader import LoadedPipeline, load_pipeline
 from .scene.data import SceneData
 from .scene.load import load_scene
+from .scene.model import Camera
 
 if TYPE_CHECKING:
     from .gl.executor import Executor, FrameOutputs
@@ -227,11 +228,13 @@ class Renderer:
             old.close()
         return ex
 
-    def run(self, job: RenderJob, *, frames: int = 1) -> Frame:
-        """Run ``frames`` frames of a prepared job and read the last one back."""
+    def run(self, job: RenderJob, *, frames: int = 1, camera: Camera | None = None) -> Frame:
+        """Run ``frames`` frames of a prepared job and read the last one back; ``camera`` (default: the
+        scene's) views it from elsewhere without rebuilding anything (a batch of views costs frames)."""
         if frames < 1:
             raise UsageError.at(Loc("frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
         ex = self.executor(job)
+        ex.set_camera(camera or job.scene.camera)
         for _ in range(frames):
             ex.run_frame()
         timings = ex.timings()
@@ -239,9 +242,10 @@ class Renderer:
         return Frame(ex.outputs(), job, timings)
 
     def render(self, pipeline: PipelineSource, scene: SceneSource, *, size: tuple[int, int] | None = None,
-               set: Settings = None, aovs: AOVs = (), frames: int = 1) -> Frame:
-        """Render ``scene`` with ``pipeline``: the final image as ``frame["color"]`` plus each requested AOV."""
-        return self.run(self.prepare(pipeline, scene, size=size, set=set, aovs=aovs), frames=frames)
+               set: Settings = None, aovs: AOVs = (), frames: int = 1, camera: Camera | None = None) -> Frame:
+        """Render ``scene`` with ``pipeline``: the final image as ``frame["color"]`` plus each requested AOV
+        (seen from ``camera`` when given, else from the scene's own)."""
+        return self.run(self.prepare(pipeline, scene, size=size, set=set, aovs=aovs), frames=frames, camera=camera)
 
     def close(self) -> None:
         """Release every executor (and so every GL object) this renderer made."""

@@ -10,6 +10,7 @@ prepared passes, issues the plan's barriers, and wraps each pass in a GL timer q
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -21,6 +22,8 @@ from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ..core.formats import FORMATS
 from ..lang.loader import LoadedPipeline
 from ..scene.data import SceneData
+from ..scene.gpu_blocks import frame_block
+from ..scene.model import Camera
 from .context import ObjectTracker, gl_context, idle_framebuffer, raw_gl
 from .interface import interface_diagnostics
 from .limits import check_plan_fits
@@ -68,8 +71,11 @@ class Executor:
             gl = raw_gl()
             check_plan_fits(self.ctx, gl, plan)
             self.textures, self.buffers = allocate_resources(self.ctx, self._own, gl, plan, scene)
-            gpu = GPUResources(self.ctx, self._own, gl, self.textures, self.buffers, plan.resources,
-                               SceneGeometry(self.ctx, self._own, scene, plan.size))
+            geometry = SceneGeometry(self.ctx, self._own, scene, plan.size)
+            gpu = GPUResources(self.ctx, self._own, gl, self.textures, self.buffers, plan.resources, geometry)
+            self._camera = scene.camera
+            self._frame_buffers = [geometry.frame, *(self.buffers[n] for n, r in plan.resources.items()
+                                                     if r.kind != "texture" and r.generator == "frame")]
             self._interface: list[Diagnostic] = []
             self._steps = [self._prepare(p, gpu) for p in plan.passes]
             if self._interface:  # every pass checked, every mismatch reported at once
@@ -110,6 +116,16 @@ class Executor:
         err = self.ctx.error
         if err != "GL_NO_ERROR":
             raise ExecutionError.at(Loc(self.plan.path), f"OpenGL error {err} during {where}", "gl-error")
+
+    def set_camera(self, camera: Camera) -> None:
+        """View the scene from ``camera`` from the next frame on: only the Frame blocks are rewritten (the
+        bytes a scene with that camera would upload), nothing is rebuilt."""
+        if camera == self._camera:
+            return
+        data = frame_block(dataclasses.replace(self.scene, camera=camera), self.plan.size).tobytes()
+        for buf in self._frame_buffers:
+            buf.write(data)
+        self._camera = camera
 
     # -------------------------------------------------------------- frames
 
