@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import os
 from typing import Any
 
 import moderngl
@@ -28,13 +29,19 @@ def gl_context() -> moderngl.Context:
     global _context, _gl, _idle_fbo
     if _context is None:
         try:
-            _context = moderngl.create_standalone_context(backend="egl", require=430)  # type: ignore[arg-type]
+            _context = moderngl.create_standalone_context(backend="egl", require=430, **_device())  # type: ignore[arg-type]
         except Exception as exc:
             raise ExecutionError.at(Loc("gl"), f"cannot create an OpenGL 4.3 context through EGL: {exc}", "gl-context") from None
         _context.gc_mode = None  # type: ignore[assignment]  # release explicitly, never by the GC
         _gl = _load_gl()
         _idle_fbo = _context.simple_framebuffer((1, 1))
     return _context
+
+
+def _device() -> dict[str, int]:
+    """``RGRAPH_EGL_DEVICE=N`` picks the N-th EGL device (a batch worker pinned to one GPU sets it)."""
+    dev = os.environ.get("RGRAPH_EGL_DEVICE", "").strip()
+    return {"device_index": int(dev)} if dev.isdigit() else {}
 
 
 def release_context() -> None:

@@ -1,0 +1,178 @@
+"""Where jobs run: :class:`LocalPool` (``--workers 1``: a loop in this process) or :class:`RayPool` (Ray actors,
+one per GPU, or one per CPU slot on llvmpipe), both calling the same :meth:`Worker.run`.
+
+The Ray pool keeps every actor fed (``PREFETCH`` jobs in flight each). When an actor's process dies (killed,
+out of memory, a driver crash) its in-flight jobs go back to the queue, to whichever actor is free first, and
+the actor is replaced by a fresh one (at most ``MAX_REPLACEMENTS`` per slot); a job that has lost its worker
+``MAX_ATTEMPTS`` times fails. A result is handed on once per job, so every job completes exactly once.
+
+Ray is imported only here, and only when a Ray pool is built: ``import rgraph`` stays light.
+"""
+
+from __future__ import annotations
+
+import collections
+import logging
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from ..core.errors import Loc, UsageError
+from ..core.extras import require
+from .jobs import Job
+from .worker import JobResult, Worker, WorkerInfo
+
+__all__ = ["LocalPool", "RayPool", "OnResult", "MAX_ATTEMPTS"]
+
+OnResult = Callable[[Job, JobResult, int], None]  # (job, result, attempts)
+PREFETCH = 2  # jobs in flight per actor: one running, one ready so the actor never waits on the driver
+MAX_ATTEMPTS = 3  # times a job may lose its worker before it fails
+MAX_REPLACEMENTS = 3  # fresh actors per slot after deaths
+MAX_WORKERS = 1024
+
+
+class LocalPool:
+    """``--workers 1``: the jobs run one after another in this process, through the same :class:`Worker`."""
+
+    size = 1
+
+    def __init__(self, allow_paths: Sequence[str] = ()) -> None:
+        self.worker = Worker(list(allow_paths))
+
+    def infos(self) -> list[WorkerInfo]:
+        return [self.worker.info()]
+
+    def run(self, jobs: Sequence[Job], on_result: OnResult) -> None:
+        for job in jobs:
+            on_result(job, self.worker.run(job), 1)
+
+    def close(self) -> None:
+        self.worker.close()
+
+
+class _ActorBody:
+    """What each Ray actor holds: one :class:`Worker` in its own process (so its own GL context)."""
+
+    def __init__(self, allow_paths: list[str], lp_threads: int | None) -> None:
+        import ray
+
+        gpus = ray.get_gpu_ids()
+        if gpus:  # EGL's device list follows CUDA's order on NVIDIA drivers; see docs/distributed.md
+            os.environ.setdefault("RGRAPH_EGL_DEVICE", str(gpus[0]))
+        self.worker = Worker(allow_paths, lp_threads)
+
+    def info(self) -> WorkerInfo:
+        return self.worker.info()
+
+    def run(self, job: Job) -> JobResult:
+        return self.worker.run(job)
+
+
+@dataclass
+class _Slot:
+    actor: Any
+    generation: int = 0
+    inflight: int = 0
+    replacements: int = 0
+    dead: bool = False
+
+
+class RayPool:
+    """Ray actors over a local Ray instance (started here, with ``workers`` CPU slots) or a cluster (``address``)."""
+
+    def __init__(self, workers: int | None, address: str | None, allow_paths: Sequence[str] = ()) -> None:
+        self.ray = ray = require("ray", "rgraph batch with --workers N > 1 or --ray", "batch")
+        self._owns_ray = not ray.is_initialized()
+        if self._owns_ray:
+            cpus = os.cpu_count() or 1
+            kw: dict[str, Any] = {"address": address} if address else {"num_cpus": max(workers or cpus, cpus),
+                                                                          "include_dashboard": False}
+            try:
+                ray.init(logging_level=logging.ERROR, log_to_driver=False, **kw)
+            except (ConnectionError, RuntimeError, ValueError) as exc:
+                raise UsageError.at(Loc("--ray", 1, 1), f"cannot connect to Ray at {address or 'a local instance'}: "
+                                    f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}", "ray") from None
+        res = ray.cluster_resources()
+        gpus, cpus = int(res.get("GPU", 0)), max(1, int(res.get("CPU", 1)))
+        n = min(workers or gpus or cpus, MAX_WORKERS)
+        self.size = n
+        if gpus:  # one actor per GPU (a share of one when more workers than GPUs are asked for)
+            self._options: dict[str, Any] = {"num_gpus": min(1.0, gpus / n), "num_cpus": 0}
+            lp = None
+        else:  # llvmpipe: one actor per CPU slot, each rasterising on its share of the cores
+            self._options = {"num_cpus": min(1.0, cpus / n)}
+            lp = max(1, (os.cpu_count() or 1) // n) if not address else None
+        self._args = (list(allow_paths), int(os.environ.get("LP_NUM_THREADS", 0)) or lp)
+        self._remote = ray.remote(_ActorBody).options(max_restarts=0, max_task_retries=0, **self._options)
+        self.slots = [_Slot(self._remote.remote(*self._args)) for _ in range(n)]
+
+    def infos(self) -> list[WorkerInfo]:
+        out: list[WorkerInfo] = self.ray.get([s.actor.info.remote() for s in self.slots])
+        return out
+
+    def _replace(self, slot: _Slot) -> None:
+        self.ray.kill(slot.actor, no_restart=True)
+        if slot.replacements >= MAX_REPLACEMENTS:
+            slot.dead = True
+            return
+        slot.actor = self._remote.remote(*self._args)
+        slot.generation += 1
+        slot.replacements += 1
+        slot.inflight = 0
+
+    def run(self, jobs: Sequence[Job], on_result: OnResult) -> None:
+        ray = self.ray
+        queue = collections.deque(jobs)
+        attempts: collections.Counter[str] = collections.Counter()
+        inflight: dict[Any, tuple[_Slot, int, Job]] = {}
+        while queue or inflight:
+            for slot in self.slots:
+                while queue and not slot.dead and slot.inflight < PREFETCH:
+                    job = queue.popleft()
+                    attempts[job.id] += 1
+                    inflight[slot.actor.run.remote(job)] = (slot, slot.generation, job)
+                    slot.inflight += 1
+            if not inflight:  # every slot is dead: the rest cannot run
+                for job in queue:
+                    on_result(job, _lost(job, "every worker process died"), attempts[job.id])
+                return
+            ready, _ = ray.wait(list(inflight), num_returns=1, timeout=1.0)
+            for ref in ready:
+                slot, gen, job = inflight.pop(ref)
+                result = self._result(ref, job)
+                if result is not None:
+                    slot.inflight -= gen == slot.generation
+                    on_result(job, result, attempts[job.id])
+                    continue
+                if gen == slot.generation:  # the first of its lost jobs to come back replaces the actor
+                    self._replace(slot)
+                if attempts[job.id] >= MAX_ATTEMPTS:
+                    on_result(job, _lost(job, f"its worker process died {attempts[job.id]} times"), attempts[job.id])
+                else:
+                    queue.appendleft(job)
+
+    def _result(self, ref: Any, job: Job) -> JobResult | None:
+        """The job's result; None when its worker died (the job is to run again)."""
+        exc = self.ray.exceptions
+        try:
+            result: JobResult = self.ray.get(ref)
+            return result
+        except exc.RayTaskError as e:  # Worker.run raised after all: a bug, this job fails
+            return _lost(job, f"internal error: {str(e).splitlines()[0][:200]}")
+        except exc.RayError:
+            return None
+
+    def close(self) -> None:
+        for slot in self.slots:
+            try:
+                self.ray.kill(slot.actor, no_restart=True)
+            except Exception:
+                pass
+        if self._owns_ray:
+            self.ray.shutdown()
+
+
+def _lost(job: Job, why: str) -> JobResult:
+    return JobResult(job.id, False, diagnostics=[f"{job.where}: error: job {job.view} of {job.pipeline} on {job.scene}: "
+                                                 f"{why} [worker-lost]"])

@@ -1,0 +1,91 @@
+"""The results table of a batch: ``DIR/results.jsonl``, one JSON object a line per job — its parameters, its
+output (relative to DIR), the EXR's sha256, GPU and render milliseconds, and the device, host and process
+that rendered it (or ``status: failed`` with the diagnostics).
+
+Rows are appended (flushed and synced) as jobs finish, so a killed run keeps what it did; a torn last line
+is ignored. At the end the table is rewritten atomically with one row per job. A job is done when its
+last row says ``ok`` and its output exists with that checksum: a rerun skips exactly those.
+"""
+
+from __future__ import annotations
+
+import datetime
+import hashlib
+import json
+import os
+from collections.abc import Iterable
+from pathlib import Path
+from typing import IO, Any
+
+from ..core.atomic import atomic_path
+
+__all__ = ["ResultsTable", "sha256_file"]
+
+TABLE = "results.jsonl"
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+class ResultsTable:
+    """The rows of ``DIR/results.jsonl``, by job id (the last row of an id wins)."""
+
+    def __init__(self, out_dir: Path) -> None:
+        self.dir = out_dir
+        self.path = out_dir / TABLE
+        self.rows: dict[str, dict[str, Any]] = {}
+        self._file: IO[str] | None = None
+        if self.path.is_file():
+            with open(self.path, encoding="utf-8", errors="replace") as f:
+                for line in f:
+                    try:
+                        row = json.loads(line)
+                    except ValueError:
+                        continue  # a line torn by a killed run
+                    if isinstance(row, dict) and isinstance(row.get("id"), str):
+                        self.rows[row["id"]] = row
+
+    def done(self, job_id: str) -> bool:
+        """The job's last row is ``ok`` and its output exists with the recorded checksum."""
+        row = self.rows.get(job_id)
+        if not row or row.get("status") != "ok" or not isinstance(row.get("output"), str):
+            return False
+        out = self.dir / row["output"]
+        try:
+            return out.is_file() and sha256_file(out) == row.get("sha256")
+        except OSError:
+            return False
+
+    def append(self, row: dict[str, Any]) -> None:
+        row = {"time": datetime.datetime.now(datetime.UTC).isoformat(timespec="milliseconds"), **row}
+        if self._file is None:
+            self.dir.mkdir(parents=True, exist_ok=True)
+            torn = self.path.is_file() and self.path.stat().st_size > 0 and not self.path.read_bytes().endswith(b"\n")
+            self._file = open(self.path, "a", encoding="utf-8")
+            if torn:
+                self._file.write("\n")
+        self._file.write(json.dumps(row, sort_keys=True) + "\n")
+        self._file.flush()
+        os.fsync(self._file.fileno())
+        self.rows[row["id"]] = row
+
+    def compact(self, order: Iterable[str]) -> None:
+        """Rewrite the table atomically: one row per job, the manifest's jobs first in its order."""
+        self.close()
+        if not self.rows:
+            return
+        ids = [i for i in dict.fromkeys(order) if i in self.rows]
+        seen = set(ids)
+        ids += [i for i in self.rows if i not in seen]
+        with atomic_path(self.path) as tmp:
+            tmp.write_text("".join(json.dumps(self.rows[i], sort_keys=True) + "\n" for i in ids), encoding="utf-8")
+
+    def close(self) -> None:
+        if self._file is not None:
+            self._file.close()
+            self._file = None
