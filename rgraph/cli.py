@@ -382,6 +382,29 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
     click.echo(f"wrote {out_dir}/table.md, table.csv, results.json, plot.png, strip.png")
 
 
+@cli.command()
+@click.argument("manifest")
+@click.option("--out", "out_dir", required=True, help="folder for the EXRs and results.jsonl (a rerun skips what is done)")
+@click.option("--workers", type=int, default=None,
+              help="worker processes: 1 renders in this process; default one per GPU, or per CPU core on llvmpipe (local Ray)")
+@click.option("--ray", "ray_address", default=None, metavar="ADDRESS", help="run on a Ray cluster (e.g. auto, or HOST:6379)")
+@click.option("-q", "--quiet", is_flag=True, help="no progress and no summary")
+def batch(manifest: str, out_dir: str, workers: int | None, ray_address: str | None, quiet: bool) -> None:
+    """Render every job of a MANIFEST (pipelines x scenes x sizes x set sweeps x cameras x AOVs): one EXR and one
+    results.jsonl row each. Exit 0 when every job is done, 1 when some failed (each distinct error shown once),
+    2 on a bad manifest."""
+    from .batch.run import run_batch
+
+    summary = run_batch(manifest, out_dir, workers=workers, ray_address=ray_address, allow_paths=_allowed(),
+                        progress=not quiet and sys.stderr.isatty(), echo=lambda t: click.echo(t, err=True))
+    if not quiet:
+        click.echo(summary.text())
+    if summary.failed:
+        click.echo(f"batch: {summary.failed} jobs failed with {len(summary.failures)} distinct error"
+                   f"{'s' * (len(summary.failures) != 1)} (above); a rerun retries them", err=True)
+        sys.exit(1)
+
+
 def main(argv: Sequence[str] | None = None) -> None:
     """Console entry point."""
     try:

@@ -12,7 +12,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parent.parent / "rgraph"
 # bottom to top: a module may import its own layer and those before it
-LAYERS = ["core", "lang", "scene", "compiler", "images", "gl", "renderer", "studies", "guard", "cli", "__init__", "__main__"]
+LAYERS = ["core", "lang", "scene", "compiler", "images", "gl", "renderer", "studies", "batch", "guard", "cli", "__init__", "__main__"]
 MAX_MODULE_LINES = 420
 MAX_FUNCTION_LINES = 60
 
@@ -111,6 +111,6 @@ def test_modules_and_functions_stay_small() -> None:
 @pytest.mark.parametrize("statement", ["import rgraph", "import rgraph.cli", "import rgraph; rgraph.compile_plan"])
 def test_startup_loads_no_heavy_library(statement: str) -> None:
     code = (f"{statement}\nimport sys\n"
-            "print(sorted(m for m in ('moderngl', 'OpenImageIO', 'trimesh', 'matplotlib', 'PIL', 'embreex') if m in sys.modules))")
+            "print(sorted(m for m in ('moderngl', 'OpenImageIO', 'trimesh', 'matplotlib', 'PIL', 'embreex', 'ray') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"

@@ -76,6 +76,46 @@ class _Slot:
     inflight: int = 0
     replacements: int = 0
     dead: bool = False
+    last: str = ""  # the cache key of its latest job
+
+
+def _key(job: Job) -> str:
+    """What a worker compiles once and reuses: the job less its camera."""
+    return repr((job.pipeline, job.scene, job.size, job.overrides, job.aovs))
+
+
+class _Queue:
+    """Jobs grouped by cache key, so each worker keeps rendering what it has compiled: a slot takes the next
+    job of its own key, else a key no other slot works on (the largest), else steals the tail of another's."""
+
+    def __init__(self, jobs: Sequence[Job]) -> None:
+        self.keys: dict[str, collections.deque[Job]] = {}
+        for j in jobs:
+            self.keys.setdefault(_key(j), collections.deque()).append(j)
+        self.owner: dict[str, int] = {}
+
+    def __bool__(self) -> bool:
+        return any(self.keys.values())
+
+    def take(self, slot_id: int, last: str) -> Job:
+        if self.keys.get(last):
+            return self.keys[last].popleft()
+        live = [k for k, q in self.keys.items() if q]
+        free = [k for k in live if self.owner.get(k, slot_id) == slot_id]
+        if free:
+            k = max(free, key=lambda k: len(self.keys[k]))
+            self.owner[k] = slot_id
+            return self.keys[k].popleft()
+        k = max(live, key=lambda k: len(self.keys[k]))
+        return self.keys[k].pop()
+
+    def put_back(self, job: Job) -> None:
+        self.keys.setdefault(_key(job), collections.deque()).appendleft(job)
+
+    def drain(self) -> list[Job]:
+        out = [j for q in self.keys.values() for j in q]
+        self.keys.clear()
+        return out
 
 
 class RayPool:
@@ -123,18 +163,19 @@ class RayPool:
 
     def run(self, jobs: Sequence[Job], on_result: OnResult) -> None:
         ray = self.ray
-        queue = collections.deque(jobs)
+        queue = _Queue(jobs)
         attempts: collections.Counter[str] = collections.Counter()
         inflight: dict[Any, tuple[_Slot, int, Job]] = {}
         while queue or inflight:
-            for slot in self.slots:
+            for i, slot in enumerate(self.slots):
                 while queue and not slot.dead and slot.inflight < PREFETCH:
-                    job = queue.popleft()
+                    job = queue.take(i, slot.last)
+                    slot.last = _key(job)
                     attempts[job.id] += 1
                     inflight[slot.actor.run.remote(job)] = (slot, slot.generation, job)
                     slot.inflight += 1
             if not inflight:  # every slot is dead: the rest cannot run
-                for job in queue:
+                for job in queue.drain():
                     on_result(job, _lost(job, "every worker process died"), attempts[job.id])
                 return
             ready, _ = ray.wait(list(inflight), num_returns=1, timeout=1.0)
@@ -150,7 +191,7 @@ class RayPool:
                 if attempts[job.id] >= MAX_ATTEMPTS:
                     on_result(job, _lost(job, f"its worker process died {attempts[job.id]} times"), attempts[job.id])
                 else:
-                    queue.appendleft(job)
+                    queue.put_back(job)
 
     def _result(self, ref: Any, job: Job) -> JobResult | None:
         """The job's result; None when its worker died (the job is to run again)."""

@@ -83,8 +83,10 @@ class Worker:
             if len(self._prepared) >= MAX_CACHED_JOBS:
                 self._prepared.pop(next(iter(self._prepared)))
             try:
-                self._prepared[key] = self.renderer.prepare(job.pipeline, job.scene, size=job.size, set=list(job.overrides),
-                                                            aovs=list(job.aovs))
+                prepared = self.renderer.prepare(job.pipeline, job.scene, size=job.size, set=list(job.overrides),
+                                                 aovs=list(job.aovs))
+                self.renderer.executor(prepared)  # shaders compiled now: a pipeline that fails, fails once here
+                self._prepared[key] = prepared
             except RGraphError as exc:
                 self._prepared[key] = _texts(exc.diagnostics, job)
         return self._prepared[key]
@@ -116,7 +118,7 @@ class Worker:
 
         tmp = self._tmp / f"{job.id}.exr"
         meta = {**frame.metadata, "scene": job.scene, "pipeline": job.pipeline, "camera": json.dumps(dict(job.camera)),
-                "rgraph.job": job.id}
+                "view": job.view, "job": job.id}
         try:
             write_exr(tmp, frame.color, frame.aovs, meta)
             return tmp.read_bytes()

@@ -15,6 +15,7 @@ EXTRAS: dict[str, tuple[str, str]] = {
     "embreex": ("embreex", "raytrace"),
     "matplotlib": ("matplotlib", "plots"),
     "flip_evaluator": ("flip-evaluator", "tradeoff"),
+    "ray": ("ray", "batch"),
 }
 
 
