@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Run every built-in tradeoff study (benchmarks/studies/) at its size into DIR (default docs/results/tradeoff).
 #   bash benchmarks/run_studies.sh [DIR] [extra rgraph tradeoff options...]
+# On a Ray cluster (the batch workers; docs/distributed.md), every study's configurations fan out over it:
+#   ray start --head ...; bash benchmarks/run_studies.sh docs/results/tradeoff --ray auto
 set -euo pipefail
 out=${1:-docs/results/tradeoff}
 shift || true

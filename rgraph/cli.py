@@ -342,9 +342,12 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
 @click.option("--frames", default=None, type=int, help="timed frames per configuration")
 @set_option
 @click.option("--out", "out_dir", default="out/tradeoff", show_default=True, help="folder for table, plot and image strip")
+@click.option("--ray", "ray_address", default=None, metavar="ADDRESS",
+              help="time the configurations on the workers of a Ray cluster (one device class; see docs/distributed.md)")
+@click.option("--workers", type=int, default=None, help="time them on N local Ray workers (on llvmpipe they share the cores)")
 def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps: Sequence[str], references: Sequence[str],
              reference_set: Sequence[str], passes: str | None, size: str | None, frames: int | None,
-             overrides: Sequence[str], out_dir: str) -> None:
+             overrides: Sequence[str], out_dir: str, ray_address: str | None, workers: int | None) -> None:
     """Error against time for every configuration of a sweep, on your scene (table, plot, image strip)."""
     import yaml as _yaml
 
@@ -374,7 +377,15 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
         def step(label: str, i: int, n: int) -> None:
             bar.update(task, completed=i, description=label[:40])
 
-        res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames)
+        if ray_address is None and workers is None:
+            res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames)
+        else:
+            from .batch.fanout import RayConfigs
+
+            if workers is not None and workers < 1:
+                raise UsageError.at(Loc("--workers", 1, 1), f"--workers must be at least 1, got {workers}", "bad-count")
+            with RayConfigs(workers, ray_address, _allowed(), lambda t: click.echo(t, err=True)) as many:
+                res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames, many)
     kinds = list(res["pareto"])
     for r in res["rows"]:
         errs = "  ".join(f"{k}: MAE {r['errors'][k]['mae']:.5f}" for k in kinds)

@@ -179,3 +179,32 @@ def test_a_camera_override_renders_what_a_scene_with_that_camera_renders() -> No
         fresh = r.render("ssao", dataclasses.replace(r.scene("default"), camera=cam), aovs=["ao", "N"])
     assert all(np.array_equal(moved[k], fresh[k]) and np.array_equal(back[k], own[k]) for k in moved)
     assert not np.array_equal(moved["color"], back["color"]) and math.isfinite(float(moved["ao"].mean()))
+
+
+def test_tradeoff_fans_out_to_the_same_workers_and_numbers(local_ray, tmp_path) -> None:
+    pytest.importorskip("flip_evaluator")
+    pytest.importorskip("matplotlib")
+    from rgraph.batch.fanout import RayConfigs
+    from rgraph.studies.tradeoff import Study, run_tradeoff
+
+    study = Study(pipeline="ssao_compute", scene="corner", size="64x48", sweeps={"ssao.samples": [8, 16, 32]},
+                  references=["config"], reference_set=["ssao.samples=64"], frames=2, warmup=1, warmup_seconds=0.0)
+    here = run_tradeoff(study, str(tmp_path / "here"))
+    with RayConfigs(2, None) as many:
+        fanned = run_tradeoff(study, str(tmp_path / "ray"), render_many=many)
+    assert [r["label"] for r in fanned["rows"]] == [r["label"] for r in here["rows"]]
+    assert [r["errors"]["config"]["mae"] for r in fanned["rows"]] == [r["errors"]["config"]["mae"] for r in here["rows"]]
+    assert len({r["device"] for r in fanned["rows"]}) == 1 and all(r["device"] for r in fanned["rows"])
+    assert (tmp_path / "ray" / "plot.png").is_file()
+
+
+def test_a_table_timed_on_two_device_models_gets_no_pareto_plot(tmp_path) -> None:
+    from rgraph.core.errors import RGraphError
+    from rgraph.studies.tradeoff import _one_device
+
+    rows = [{"label": "a", "device": "NVIDIA H100"}, {"label": "b", "device": "llvmpipe"}]
+    _one_device(rows[:1], str(tmp_path), {"rows": rows[:1]})  # one model: fine
+    with pytest.raises(RGraphError) as e:
+        _one_device(rows, str(tmp_path), {"rows": rows})
+    assert e.value.diagnostics[0].rule == "mixed-devices" and "2 device models" in e.value.diagnostics[0].message
+    assert json.loads((tmp_path / "results.json").read_text())["rows"] == rows and not (tmp_path / "plot.png").exists()

@@ -156,7 +156,7 @@ def _product_jobs(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, base: P
     sweep_names = list(keys["sweep"])
     combos = [dict(zip(sweep_names, c)) for c in itertools.product(*(keys["sweep"][n] for n in sweep_names))]
     cams_at = _key_path(tree, at, "cameras")
-    views = []
+    views: list[tuple[str, dict[str, Any], str]] = []
     for ci, cs in enumerate(keys["cameras"]):
         where = str(locate(tree, [*cams_at, ci]) or tree.loc)
         label = cs.name or cs.kind

@@ -18,7 +18,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from ..core.errors import Loc, UsageError
+from ..core.errors import Loc, RGraphError, UsageError
 from ..core.extras import require
 from .jobs import Job
 from .worker import JobResult, Worker, WorkerInfo
@@ -68,6 +68,15 @@ class _ActorBody:
     def run(self, job: Job) -> JobResult:
         return self.worker.run(job)
 
+    def render_config(self, spec: Any) -> dict[str, Any]:
+        """One timed tradeoff configuration (:func:`rgraph.studies.tradeoff.render_config`) on this worker."""
+        from ..studies.configs import render_config
+
+        try:
+            return render_config(self.worker.renderer, spec)
+        except RGraphError as exc:  # a configuration that does not compile: the driver reports it
+            return {"error": exc.diagnostics}
+
 
 @dataclass
 class _Slot:
@@ -88,16 +97,17 @@ class _Queue:
     """Jobs grouped by cache key, so each worker keeps rendering what it has compiled: a slot takes the next
     job of its own key, else a key no other slot works on (the largest), else steals the tail of another's."""
 
-    def __init__(self, jobs: Sequence[Job]) -> None:
-        self.keys: dict[str, collections.deque[Job]] = {}
-        for j in jobs:
-            self.keys.setdefault(_key(j), collections.deque()).append(j)
+    def __init__(self, items: Sequence[Any], key: Callable[[Any], str]) -> None:
+        self.key = key
+        self.keys: dict[str, collections.deque[Any]] = {}
+        for j in items:
+            self.keys.setdefault(key(j), collections.deque()).append(j)
         self.owner: dict[str, int] = {}
 
     def __bool__(self) -> bool:
         return any(self.keys.values())
 
-    def take(self, slot_id: int, last: str) -> Job:
+    def take(self, slot_id: int, last: str) -> Any:
         if self.keys.get(last):
             return self.keys[last].popleft()
         live = [k for k, q in self.keys.items() if q]
@@ -109,10 +119,10 @@ class _Queue:
         k = max(live, key=lambda k: len(self.keys[k]))
         return self.keys[k].pop()
 
-    def put_back(self, job: Job) -> None:
-        self.keys.setdefault(_key(job), collections.deque()).appendleft(job)
+    def put_back(self, item: Any) -> None:
+        self.keys.setdefault(self.key(item), collections.deque()).appendleft(item)
 
-    def drain(self) -> list[Job]:
+    def drain(self) -> list[Any]:
         out = [j for q in self.keys.values() for j in q]
         self.keys.clear()
         return out
@@ -162,45 +172,51 @@ class RayPool:
         slot.inflight = 0
 
     def run(self, jobs: Sequence[Job], on_result: OnResult) -> None:
-        ray = self.ray
-        queue = _Queue(jobs)
+        """Every job once, on whichever actor is free (favouring the one that compiled its pipeline)."""
+        self.map(jobs, "run", lambda j: j.id, _key, on_result, _lost)
+
+    def map(self, items: Sequence[Any], method: str, ident: Callable[[Any], str], key: Callable[[Any], str],
+            on_done: Callable[[Any, Any, int], None], lost: Callable[[Any, str], Any]) -> None:
+        """Call the actors' ``method`` on every item; ``on_done(item, result, attempts)`` once per item (with
+        ``lost(item, why)`` as the result of an item whose workers kept dying, or that raised)."""
+        queue = _Queue(items, key)
         attempts: collections.Counter[str] = collections.Counter()
-        inflight: dict[Any, tuple[_Slot, int, Job]] = {}
+        inflight: dict[Any, tuple[_Slot, int, Any]] = {}
         while queue or inflight:
             for i, slot in enumerate(self.slots):
                 while queue and not slot.dead and slot.inflight < PREFETCH:
-                    job = queue.take(i, slot.last)
-                    slot.last = _key(job)
-                    attempts[job.id] += 1
-                    inflight[slot.actor.run.remote(job)] = (slot, slot.generation, job)
+                    item = queue.take(i, slot.last)
+                    slot.last = key(item)
+                    attempts[ident(item)] += 1
+                    inflight[getattr(slot.actor, method).remote(item)] = (slot, slot.generation, item)
                     slot.inflight += 1
             if not inflight:  # every slot is dead: the rest cannot run
-                for job in queue.drain():
-                    on_result(job, _lost(job, "every worker process died"), attempts[job.id])
+                for item in queue.drain():
+                    on_done(item, lost(item, "every worker process died"), attempts[ident(item)])
                 return
-            ready, _ = ray.wait(list(inflight), num_returns=1, timeout=1.0)
+            ready, _ = self.ray.wait(list(inflight), num_returns=1, timeout=1.0)
             for ref in ready:
-                slot, gen, job = inflight.pop(ref)
-                result = self._result(ref, job)
+                slot, gen, item = inflight.pop(ref)
+                n = attempts[ident(item)]
+                result = self._result(ref, item, lost)
                 if result is not None:
                     slot.inflight -= gen == slot.generation
-                    on_result(job, result, attempts[job.id])
+                    on_done(item, result, n)
                     continue
-                if gen == slot.generation:  # the first of its lost jobs to come back replaces the actor
+                if gen == slot.generation:  # the first of its lost items to come back replaces the actor
                     self._replace(slot)
-                if attempts[job.id] >= MAX_ATTEMPTS:
-                    on_result(job, _lost(job, f"its worker process died {attempts[job.id]} times"), attempts[job.id])
+                if n >= MAX_ATTEMPTS:
+                    on_done(item, lost(item, f"its worker process died {n} times"), n)
                 else:
-                    queue.put_back(job)
+                    queue.put_back(item)
 
-    def _result(self, ref: Any, job: Job) -> JobResult | None:
-        """The job's result; None when its worker died (the job is to run again)."""
+    def _result(self, ref: Any, item: Any, lost: Callable[[Any, str], Any]) -> Any:
+        """The item's result; None when its worker died (the item is to run again)."""
         exc = self.ray.exceptions
         try:
-            result: JobResult = self.ray.get(ref)
-            return result
-        except exc.RayTaskError as e:  # Worker.run raised after all: a bug, this job fails
-            return _lost(job, f"internal error: {str(e).splitlines()[0][:200]}")
+            return self.ray.get(ref)
+        except exc.RayTaskError as e:  # the method raised: a bug, this item fails
+            return lost(item, f"internal error: {str(e).splitlines()[0][:200]}")
         except exc.RayError:
             return None
 

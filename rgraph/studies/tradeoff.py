@@ -30,15 +30,17 @@ from typing import Any
 import numpy as np
 from pydantic import Field
 
-from ..core.errors import Loc, UsageError
+from ..core.errors import Loc, RGraphError, UsageError
 from ..core.extras import require
 from ..lang.builtins import display_path
 from ..lang.model import Strict
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import load_yaml
 from ..renderer import Renderer
+from .configs import Captured, ConfigRender, RenderMany, local_many, render_config
 
-__all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front"]
+__all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front", "ConfigRender", "Captured", "RenderMany",
+           "render_config"]
 
 REFERENCES = ("config", "oracle-ao", "oracle-reflection", "brdf")
 PRECISE = ["gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
@@ -87,17 +89,6 @@ def _fmt(v: Any) -> str:
 def _configs(study: Study) -> list[dict[str, Any]]:
     names = list(study.sweeps)
     return [dict(zip(names, combo)) for combo in itertools.product(*(study.sweeps[n] for n in names))]
-
-
-def _render(r: Renderer, pipeline: str, scene: Any, overrides: Sequence[str], aovs: Sequence[str],
-            frames: int, warmup: int, warmup_seconds: float) -> dict[str, Any]:
-    from .bench import run_bench
-
-    job = r.prepare(pipeline, scene, set=list(overrides), aovs=list(aovs))
-    res = run_bench(pipeline, "", job.plan.size, overrides, frames, warmup, job=job, capture=True,
-                    warmup_seconds=warmup_seconds, renderer=r)
-    res["job"] = job
-    return res
 
 
 def _ao_truth(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
@@ -155,11 +146,12 @@ def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
 
 
 def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int], None] | None = None,
-                 size: tuple[int, int] | None = None, frames: int | None = None) -> dict[str, Any]:
+                 size: tuple[int, int] | None = None, frames: int | None = None,
+                 render_many: RenderMany | None = None) -> dict[str, Any]:
     """Render and time every configuration of ``study``, measure each against its references, write the
-    table, plot and strip into ``out_dir``; returns what ``results.json`` holds."""
+    table, plot and strip into ``out_dir``; returns what ``results.json`` holds. ``render_many`` runs the
+    renders elsewhere (``rgraph tradeoff --ray``: on Ray workers); by default they run here, one by one."""
     from ..core.sizes import parse_size
-    from ..scene.load import load_scene
 
     for ref in study.references:
         if ref not in REFERENCES:
@@ -168,40 +160,72 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
     _require_extras(study)
     wh = size or parse_size(study.size)
     frames = frames or study.frames
-    scene = load_scene(study.scene)
     with Renderer(wh) as r:
-        return _sweep(r, study, scene, out_dir, progress, wh, frames)
+        r.scene(study.scene)  # a bad scene fails here, before any render
+        return _sweep(r, study, out_dir, progress, wh, frames, render_many or local_many(r))
 
 
-def _sweep(r: Renderer, study: Study, scene: Any, out_dir: str, progress: Callable[[str, int, int], None] | None,
-           wh: tuple[int, int], frames: int) -> dict[str, Any]:
-    configs = _configs(study)
-    total = len(configs) + 1
-    if progress:
-        progress("reference", 0, total)
+def _specs(study: Study, wh: tuple[int, int], frames: int) -> tuple[list[ConfigRender], list[dict[str, Any]], list[str]]:
+    """The reference's render, then each configuration's: (specs, configurations, labels)."""
+    scene = str(Path(study.scene).resolve()) if Path(study.scene).is_file() else study.scene  # the same file on any worker
     # the oracles want a precise G-buffer; the 'config' reference is the user's high-quality setting as given
     precise = [] if study.references == ["config"] else PRECISE
-    ref_run = _render(r, study.pipeline, scene, [*study.set, *precise, *study.reference_set],
-                      _aovs_for(study, study.pipeline), 1, 0, 0.0)
-    refs = _references(study, ref_run["job"], ref_run["outputs"], np.random.default_rng(2024))
-    rows: list[dict[str, Any]] = []
-    images: list[tuple[str, np.ndarray]] = []
-    for i, cfg in enumerate(configs):
-        label = ", ".join(f"{k}={_fmt(v)}" for k, v in cfg.items())
-        if progress:
-            progress(label, i + 1, total)
+    specs = [ConfigRender(study.pipeline, scene, wh, (*study.set, *precise, *study.reference_set),
+                          tuple(_aovs_for(study, study.pipeline)), 1, 0, 0.0)]
+    configs = _configs(study)
+    labels = ["reference"]
+    for cfg in configs:
+        labels.append(", ".join(f"{k}={_fmt(v)}" for k, v in cfg.items()))
         pipe = str(cfg.get("pipeline", study.pipeline))
-        overrides = [*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline")]
-        run = _render(r, pipe, scene, overrides, _aovs_for(study, pipe), frames, study.warmup, study.warmup_seconds)
-        rows.append(_row(study, cfg, label, pipe, run, refs))
-        images.append((label, _preview(study, run["outputs"])))
+        overrides = (*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline"))
+        specs.append(ConfigRender(pipe, scene, wh, overrides, tuple(_aovs_for(study, pipe)), frames, study.warmup,
+                                  study.warmup_seconds))
+    return specs, configs, labels
+
+
+def _sweep(r: Renderer, study: Study, out_dir: str, progress: Callable[[str, int, int], None] | None,
+           wh: tuple[int, int], frames: int, render_many: RenderMany) -> dict[str, Any]:
+    specs, configs, labels = _specs(study, wh, frames)
+    finished = [0]
+
+    def done(i: int) -> None:
+        finished[0] += 1
+        if progress:
+            progress(labels[i], finished[0], len(specs))
+
+    if progress:
+        progress(labels[0], 0, len(specs))
+    runs = render_many(specs, done)
+    ref_spec, ref_run = specs[0], runs[0]
+    ref_job = r.prepare(ref_spec.pipeline, ref_spec.scene, size=wh, set=list(ref_spec.overrides),  # compiled only: no GL
+                        aovs=list(ref_spec.aovs))
+    refs = _references(study, ref_job, ref_run["outputs"], np.random.default_rng(2024))
+    rows = [_row(study, cfg, label, spec.pipeline, run, refs)
+            for cfg, label, spec, run in zip(configs, labels[1:], specs[1:], runs[1:])]
+    images = [(label, _preview(study, run["outputs"])) for label, run in zip(labels[1:], runs[1:])]
     result = {"study": study.model_dump(), "size": list(wh), "frames": frames, "rows": rows,
               "device": ref_run["device"], "date": ref_run["date"]}
+    _one_device(rows, out_dir, result)
     for kind in refs:
         front = pareto_front([row["effect_gpu_ms"] for row in rows], [row["errors"][kind]["mae"] for row in rows])
         result.setdefault("pareto", {})[kind] = [rows[i]["label"] for i in front]
     _write(result, out_dir, images, _preview(study, ref_run["outputs"], reference=True), refs)
     return result
+
+
+def _one_device(rows: list[dict[str, Any]], out_dir: str, result: dict[str, Any]) -> None:
+    """Times from different device models are not comparable: such a table is kept, with no Pareto plot."""
+    models = sorted({str(row["device"]) for row in rows})
+    if len(models) <= 1:
+        return
+    from ..core.atomic import atomic_path
+
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    with atomic_path(Path(out_dir) / "results.json") as tmp:
+        tmp.write_text(json.dumps(result, indent=2, default=str))
+    counts = ", ".join(f"{m} ({sum(str(r['device']) == m for r in rows)} rows)" for m in models)
+    raise RGraphError.at(Loc(out_dir), f"configurations were timed on {len(models)} device models ({counts}); no Pareto "
+                         "plot mixes them: run on one device class (results.json keeps the rows)", "mixed-devices")
 
 
 def _require_extras(study: Study) -> None:
@@ -248,7 +272,7 @@ def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str
     effect = sum(times.get(n, 0.0) for n in study.passes) if study.passes else frame
     errors = {kind: _errors(study, kind, ref, run["outputs"]) for kind, ref in refs.items()}
     return {"config": cfg, "label": label, "pipeline": pipe, "frame_gpu_ms": frame, "effect_gpu_ms": effect,
-            "passes_ms": times, "errors": errors}
+            "passes_ms": times, "errors": errors, "device": run["device"].get("renderer"), "host": run["device"].get("host")}
 
 
 def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, float | None]:
