@@ -48,6 +48,16 @@ set -e
 if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph\[tradeoff\]" <<<"$out"; then
   echo "tradeoff without its extra: expected one line naming rgraph[tradeoff] and exit 2, got $code: $out"; exit 1
 fi
+# batch: in-process without the extra; on Ray workers, one line naming rgraph[batch]
+printf 'size: 32x18\npipelines: [deferred]\nscenes: [default]\ncameras: [{orbit: {views: 2, radius: 5, height: 2}}]\naovs: [N]\n' >batch.yaml
+"$rg" batch batch.yaml --out batch --workers 1 -q 2>>"$errors"
+[ "$(ls batch/deferred/default/*.exr | wc -l)" = 2 ] || { echo "batch --workers 1 from the wheel: expected 2 EXRs"; exit 1; }
+set +e
+out=$("$rg" batch batch.yaml --out batch2 2>&1); code=$?
+set -e
+if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph\[batch\]" <<<"$out"; then
+  echo "batch without its extra: expected one line naming rgraph[batch] and exit 2, got $code: $out"; exit 1
+fi
 if grep -q "Traceback\|internal error" "$errors"; then
   echo "tracebacks or internal errors from the installed wheel:"; cat "$errors"; exit 1
 fi

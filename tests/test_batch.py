@@ -208,3 +208,21 @@ def test_a_table_timed_on_two_device_models_gets_no_pareto_plot(tmp_path) -> Non
         _one_device(rows, str(tmp_path), {"rows": rows})
     assert e.value.diagnostics[0].rule == "mixed-devices" and "2 device models" in e.value.diagnostics[0].message
     assert json.loads((tmp_path / "results.json").read_text())["rows"] == rows and not (tmp_path / "plot.png").exists()
+
+
+def test_one_worker_runs_in_process_without_importing_ray(tmp_path) -> None:
+    import subprocess
+    import sys
+
+    (tmp_path / "m.yaml").write_text("size: 32x24\npipelines: [deferred]\nscenes: [corner]\ncameras: [{orbit: {views: 2, radius: 5}}]\n")
+    code = ("import sys\nfrom rgraph.batch.run import run_batch\n"
+            f"s = run_batch({str(tmp_path / 'm.yaml')!r}, {str(tmp_path / 'out')!r}, workers=1)\n"
+            "print(s.rendered, 'ray' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["2", "False"]
+
+
+def test_an_address_nothing_listens_on_is_one_line(tmp_path) -> None:
+    (tmp_path / "m.yaml").write_text("pipelines: [deferred]\nscenes: [corner]\n")
+    res = CliRunner().invoke(cli, ["batch", str(tmp_path / "m.yaml"), "--out", str(tmp_path / "out"), "--ray", "127.0.0.1:1"])
+    assert res.exit_code == 2 and res.stderr.startswith("--ray:1:1: error: cannot connect to Ray at 127.0.0.1:1") and res.stderr.count("\n") == 1

@@ -14,6 +14,7 @@ from __future__ import annotations
 import collections
 import logging
 import os
+import socket
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -132,9 +133,11 @@ class RayPool:
     """Ray actors over a local Ray instance (started here, with ``workers`` CPU slots) or a cluster (``address``)."""
 
     def __init__(self, workers: int | None, address: str | None, allow_paths: Sequence[str] = ()) -> None:
-        self.ray = ray = require("ray", "rgraph batch with --workers N > 1 or --ray", "batch")
+        self.ray = ray = require("ray", "rgraph batch on Ray workers (all but --workers 1)", "batch")
         self._owns_ray = not ray.is_initialized()
         if self._owns_ray:
+            if address:
+                _probe(address)
             cpus = os.cpu_count() or 1
             kw: dict[str, Any] = {"address": address} if address else {"num_cpus": max(workers or cpus, cpus),
                                                                           "include_dashboard": False}
@@ -228,6 +231,17 @@ class RayPool:
                 pass
         if self._owns_ray:
             self.ray.shutdown()
+
+
+def _probe(address: str) -> None:
+    """``HOST:PORT`` that nothing listens on: one line now, not Ray's minutes of retries."""
+    host, sep, port = address.rpartition(":")
+    if address.startswith("ray://") or not sep or not port.isdigit() or not host:
+        return  # 'auto', a Ray Client address: Ray tells quickly itself
+    try:
+        socket.create_connection((host, int(port)), timeout=5).close()
+    except OSError as exc:
+        raise UsageError.at(Loc("--ray", 1, 1), f"cannot connect to Ray at {address}: {exc.strerror or exc}", "ray") from None
 
 
 def _lost(job: Job, why: str) -> JobResult:
