@@ -134,10 +134,10 @@ class RayPool:
 
     def __init__(self, workers: int | None, address: str | None, allow_paths: Sequence[str] = ()) -> None:
         self.ray = ray = require("ray", "rgraph batch on Ray workers (all but --workers 1)", "batch")
+        if address:
+            _probe(address)
         self._owns_ray = not ray.is_initialized()
         if self._owns_ray:
-            if address:
-                _probe(address)
             cpus = os.cpu_count() or 1
             kw: dict[str, Any] = {"address": address} if address else {"num_cpus": max(workers or cpus, cpus),
                                                                           "include_dashboard": False}
