@@ -377,15 +377,10 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
         def step(label: str, i: int, n: int) -> None:
             bar.update(task, completed=i, description=label[:40])
 
-        if ray_address is None and workers is None:
-            res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames)
-        else:
-            from .batch.fanout import RayConfigs
+        from .batch.fanout import fan_out
 
-            if workers is not None and workers < 1:
-                raise UsageError.at(Loc("--workers", 1, 1), f"--workers must be at least 1, got {workers}", "bad-count")
-            with RayConfigs(workers, ray_address, _allowed(), lambda t: click.echo(t, err=True)) as many:
-                res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames, many)
+        with fan_out(workers, ray_address, _allowed(), lambda t: click.echo(t, err=True)) as many:  # None: renders here
+            res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames, many)
     kinds = list(res["pareto"])
     for r in res["rows"]:
         errs = "  ".join(f"{k}: MAE {r['errors'][k]['mae']:.5f}" for k in kinds)
@@ -411,8 +406,7 @@ def batch(manifest: str, out_dir: str, workers: int | None, ray_address: str | N
     if not quiet:
         click.echo(summary.text())
     if summary.failed:
-        click.echo(f"batch: {summary.failed} jobs failed with {len(summary.failures)} distinct error"
-                   f"{'s' * (len(summary.failures) != 1)} (above); a rerun retries them", err=True)
+        click.echo(summary.failure_text(), err=True)
         sys.exit(1)
 
 

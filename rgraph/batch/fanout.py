@@ -9,14 +9,15 @@ and the study refuses a table that mixes models all the same.
 from __future__ import annotations
 
 import collections
+import contextlib
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from ..core.errors import Diagnostic, ExecutionError, Loc, RGraphError
+from ..core.errors import Diagnostic, ExecutionError, Loc, RGraphError, UsageError
 from ..studies.configs import ConfigRender
-from .pool import RayPool
+from .pool import MAX_WORKERS, RayPool
 
-__all__ = ["RayConfigs"]
+__all__ = ["RayConfigs", "fan_out"]
 
 
 class RayConfigs:
@@ -24,6 +25,8 @@ class RayConfigs:
 
     def __init__(self, workers: int | None, address: str | None, allow_paths: Sequence[str] = (),
                  echo: Callable[[str], None] | None = None) -> None:
+        if workers is not None and not 1 <= workers <= MAX_WORKERS:
+            raise UsageError.at(Loc("--workers", 1, 1), f"--workers must be 1..{MAX_WORKERS}, got {workers}", "bad-count")
         self.pool = RayPool(workers, address, allow_paths)
         try:
             infos = self.pool.infos()
@@ -70,3 +73,11 @@ class RayConfigs:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def fan_out(workers: int | None, address: str | None, allow_paths: Sequence[str] = (),
+            echo: Callable[[str], None] | None = None) -> contextlib.AbstractContextManager[RayConfigs | None]:
+    """``tradeoff --workers N / --ray ADDRESS``: Ray workers for the configurations; neither: None (they render here)."""
+    if address is None and workers is None:
+        return contextlib.nullcontext(None)
+    return RayConfigs(workers, address, allow_paths, echo)

@@ -50,6 +50,11 @@ class BatchSummary:
                 f"{self.startup_seconds:.2f} s); devices: {devices}; table {self.out_dir}/results.jsonl")
 
 
+    def failure_text(self) -> str:
+        n = len(self.failures)
+        return f"batch: {self.failed} jobs failed with {n} distinct error{'s' * (n != 1)} (above); a rerun retries them"
+
+
 class _Progress:
     """rich progress on a terminal (done / failed / jobs per second / ETA); nothing otherwise."""
 
