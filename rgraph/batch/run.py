@@ -77,7 +77,7 @@ class _Progress:
 
     def report(self, text: str) -> None:
         if self.bar is not None:
-            self.bar.console.print(text, markup=False, highlight=False)
+            self.bar.console.print(text, markup=False, highlight=False, soft_wrap=True)
         else:
             self.echo(text)
 
