@@ -17,6 +17,7 @@ EXTRAS: dict[str, tuple[str, str]] = {
     "flip_evaluator": ("flip-evaluator", "tradeoff"),
     "moderngl_window": ("moderngl-window", "view"),
     "imgui_bundle": ("imgui-bundle", "view"),
+    "ray": ("ray", "batch"),
 }
 
 

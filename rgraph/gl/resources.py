@@ -126,6 +126,11 @@ class SceneGeometry:
             self._camera_frames[key] = self.own(self.ctx.buffer(block.tobytes()))
         return self._camera_frames[key]
 
+    def rewrite_camera_frames(self, scene: SceneData) -> None:
+        """The light cameras' Frame blocks for ``scene`` (moved camera or edited lights), in place."""
+        for (light, face, size), buf in self._camera_frames.items():
+            buf.write(frame_block(scene, size, views=self.views, camera=light_camera(scene, light, face)).tobytes())
+
     def _upload(self, img: np.ndarray, srgb: bool) -> Any:
         h, w = img.shape[:2]
         tex = self.own(self.ctx.texture((w, h), 4, data=np.ascontiguousarray(img).tobytes(),

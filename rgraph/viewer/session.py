@@ -19,12 +19,11 @@ from ..compiler.compile import compile_plan
 from ..compiler.plan import Plan
 from ..core.errors import Diagnostic, Loc, RGraphError
 from ..gl.executor import Executor
-from ..gl.live import set_plan_uniforms, write_frame_block
+from ..gl.live import set_plan_uniforms
 from ..lang.builtins import BUILTIN_SCENES, find_builtin
 from ..lang.loader import LoadedPipeline, load_pipeline
 from ..renderer import Frame, RenderJob, overrides_of
 from ..scene.data import LightData, SceneData
-from ..scene.gpu_blocks import frame_block
 from ..scene.load import load_scene
 from .camera import CameraController
 from .plans import only_uniforms_differ
@@ -176,8 +175,8 @@ class LiveSession:
         key = (self.camera.version, self._lights_version)
         if key == self._frame_key:
             return False
-        # the main camera's Frame block (light views included); per-light camera blocks stay as built
-        write_frame_block(self.ex, frame_block(self.view_scene(), self.plan.size, views=self.plan.light_views))
+        # every Frame block: the camera's (light views included) and each light camera's
+        self.ex.set_scene_view(self.view_scene())
         self._frame_key = key
         return True
 

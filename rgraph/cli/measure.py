@@ -1,0 +1,203 @@
+"""The measuring commands: ``bench``, ``oracle``, ``tradeoff`` and ``batch`` (registered on :data:`rgraph.cli.cli`)."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+import click
+
+from ..core.errors import Loc, UsageError
+from ..core.sizes import parse_size
+from . import _allowed, cli, set_option, size_option
+
+
+@cli.command()
+@click.argument("pipeline", required=False)
+@click.argument("scene", required=False)
+@size_option
+@set_option
+@click.option("--frames", default=50, show_default=True, help="timed frames")
+@click.option("--warmup", default=5, show_default=True, help="untimed frames first")
+@click.option("--warmup-seconds", default=0.5, show_default=True, type=float,
+              help="and warm up for at least this long (an idle GPU clocks down)")
+@click.option("--json", "json_path", default=None, help="also write the results as JSON")
+@click.option("--suite", "suite_path", default=None, help="run every benchmark of a suite file instead")
+@click.option("--markdown", "md_path", default=None, help="with --suite: also write a Markdown table")
+@click.option("--scaling", "scaling_dir", default=None, help="measure scaling (resolution, SSAO samples, objects) into DIR")
+@click.option("--small", is_flag=True, help="with --scaling: fewer, smaller steps (CI)")
+def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
+          warmup_seconds: float, json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None,
+          small: bool) -> None:
+    """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
+    from ..core.atomic import atomic_path
+    from ..renderer import Renderer
+    from ..studies.bench import bench_table, run_bench
+
+    if scaling_dir is not None:
+        from ..studies.scaling import run_scaling, write_scaling
+
+        res = run_scaling(pipeline or "full", scene or "default", frames, warmup, lambda t: click.echo(t, err=True), small,
+                          warmup_seconds)
+        write_scaling(res, scaling_dir)
+        click.echo(f"wrote {scaling_dir}/scaling.md, scaling.json, scaling.png")
+        return
+
+    if frames < 1 or warmup < 0 or not 0 <= warmup_seconds <= 60:
+        raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1, --warmup >= 0 and 0 <= --warmup-seconds <= 60", "bad-count")
+    if suite_path is not None:
+        from ..studies.suite import load_suite, run_suite, suite_markdown
+
+        suite = load_suite(suite_path)
+        results = run_suite(suite, lambda i, n, name: click.echo(f"[{i + 1}/{n}] {name}", err=True))
+        for r in results:
+            click.echo(bench_table(r))
+        if json_path:
+            with atomic_path(json_path) as tmp:
+                tmp.write_text(json.dumps(results, indent=2))
+        if md_path:
+            with atomic_path(md_path) as tmp:
+                tmp.write_text(suite_markdown(results) + "\n")
+        return
+    if pipeline is None or scene is None:
+        raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
+    with Renderer(parse_size(size), allow_paths=_allowed()) as renderer:
+        result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds,
+                           renderer=renderer)
+    click.echo(bench_table(result))
+    if json_path:
+        with atomic_path(json_path) as tmp:
+            tmp.write_text(json.dumps(result, indent=2))
+
+
+@cli.command()
+@click.argument("effect", type=click.Choice(["ao", "reflection"]))
+@click.argument("pipeline")
+@click.argument("scene")
+@size_option
+@set_option
+@click.option("--exr", "exr_path", default=None, help="write the effect, its reference and the error as an EXR")
+@click.option("--json", "json_path", default=None, help="write the error figures as JSON")
+def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequence[str], exr_path: str | None,
+           json_path: str | None) -> None:
+    """Compare an effect with its ray-traced reference (Embree) on the same G-buffer; print the error."""
+    import numpy as np
+
+    from ..core.atomic import atomic_path
+    from ..images.exr import write_channels
+    from ..renderer import Renderer
+    from ..studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
+
+    wh = parse_size(size)
+    with Renderer(wh, allow_paths=_allowed()) as r:
+        job = r.prepare(pipeline, scene, set=list(overrides), aovs=AO_AOVS if effect == "ao" else REFLECTION_AOVS)
+        out = r.run(job)
+    if effect == "ao":
+        res = ao_oracle(job, out)
+        if "ao_raw" in res:
+            click.echo(res["ao_raw"].line("ao_raw vs ray-traced (same kernel and rotations)"))
+        click.echo(res["ao"].line("ao (blurred) vs ray-traced, blurred alike"))
+        click.echo(f"mean AO {res['mean_ao']:.4f}, mean reference {res['mean_reference']:.4f}")
+        planes = {"ao_raw": out.aovs["ao_raw"][1][..., 0], "ao": out.aovs["ao"][1][..., 0],
+                  "ref": res["reference"], "ref_blurred": res["reference_blurred"]}
+    else:
+        res = reflection_oracle(job, out)
+        click.echo(res["reflection"].line("SSR reflection vs ray-traced mirror reflection"))
+        click.echo(res["reflection_on_hits"].line("  where the reference ray hits geometry"))
+        click.echo(f"mean SSR {res['mean_ssr']:.4f}, mean reference {res['mean_reference']:.4f}, "
+                   f"reference rays hitting geometry {res['hit_fraction']:.1%}")
+        ssr, ref = out.aovs["reflection"][1], res["reference"]
+        planes = {f"ssr.{c}": ssr[..., i] for i, c in enumerate("RGB")}
+        planes.update({f"ref.{c}": ref[..., i] for i, c in enumerate("RGB")})
+    if json_path:
+        data = {k: v.as_dict() for k, v in res.items() if hasattr(v, "as_dict")}
+        data.update(pipeline=job.plan.path, scene=job.scene.path, size=list(wh), params=job.plan.params)
+        with atomic_path(json_path) as tmp:
+            tmp.write_text(json.dumps(data, indent=2))
+    if exr_path:
+        write_channels(exr_path, np.stack(list(planes.values()), axis=2), list(planes), {"scene": job.scene.path})
+
+
+@cli.command()
+@click.argument("pipeline", required=False)
+@click.argument("scene", required=False)
+@click.option("--study", default=None, help="a study file, or a built-in study name (benchmarks/studies/)")
+@click.option("--sweep", "sweeps", multiple=True, metavar="NAME=V1,V2,...", help="a param (or 'pipeline') and its values")
+@click.option("--reference", "references", multiple=True, type=click.Choice(["config", "oracle-ao", "oracle-reflection", "brdf"]))
+@click.option("--reference-set", "reference_set", multiple=True, metavar="NAME=VALUE", help="the 'config' reference's overrides")
+@click.option("--passes", default=None, help="comma-separated passes whose time is the effect's cost (default: the frame)")
+@click.option("--size", default=None, help="output size WxH (default: the study's, or 1280x720)")
+@click.option("--frames", default=None, type=int, help="timed frames per configuration")
+@set_option
+@click.option("--out", "out_dir", default="out/tradeoff", show_default=True, help="folder for table, plot and image strip")
+@click.option("--ray", "ray_address", default=None, metavar="ADDRESS",
+              help="time the configurations on the workers of a Ray cluster (one device class; see docs/distributed.md)")
+@click.option("--workers", type=int, default=None, help="time them on N local Ray workers (on llvmpipe they share the cores)")
+def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps: Sequence[str], references: Sequence[str],
+             reference_set: Sequence[str], passes: str | None, size: str | None, frames: int | None,
+             overrides: Sequence[str], out_dir: str, ray_address: str | None, workers: int | None) -> None:
+    """Error against time for every configuration of a sweep, on your scene (table, plot, image strip)."""
+    import yaml as _yaml
+
+    from ..studies.tradeoff import Study, load_study, run_tradeoff
+
+    if study is not None:
+        st = load_study(study)
+        if overrides:
+            st.set = [*st.set, *overrides]
+    else:
+        if not pipeline or not scene or not sweeps or not references:
+            raise UsageError.at(Loc("tradeoff", 1, 1), "give PIPELINE SCENE --sweep ... --reference ..., or --study", "usage")
+        parsed: dict[str, list[Any]] = {}
+        for text in sweeps:
+            name, _, values = text.partition("=")
+            if not name or not values:
+                raise UsageError.at(Loc("--sweep", 1, 1), f"expected NAME=V1,V2,..., got {text!r}", "bad-sweep")
+            parsed[name.strip()] = [_yaml.safe_load(v) for v in values.split(",")]
+        st = Study(pipeline=pipeline, scene=scene, size=size or "1280x720", sweeps=parsed, references=list(references),
+                   reference_set=list(reference_set), set=list(overrides),
+                   passes=[p for p in (passes or "").split(",") if p])
+    from rich.progress import Progress
+
+    with Progress(transient=True, disable=not sys.stderr.isatty()) as bar:
+        task = bar.add_task("tradeoff", total=math.prod(len(v) for v in st.sweeps.values()) + 1)
+
+        def step(label: str, i: int, n: int) -> None:
+            bar.update(task, completed=i, description=label[:40])
+
+        from ..batch.fanout import fan_out
+
+        with fan_out(workers, ray_address, _allowed(), lambda t: click.echo(t, err=True)) as many:  # None: renders here
+            res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames, many)
+    kinds = list(res["pareto"])
+    for r in res["rows"]:
+        errs = "  ".join(f"{k}: MAE {r['errors'][k]['mae']:.5f}" for k in kinds)
+        click.echo(f"{r['label']:<48} {r['effect_gpu_ms']:8.3f} ms  {errs}")
+    click.echo(f"wrote {out_dir}/table.md, table.csv, results.json, plot.png, strip.png")
+
+
+@cli.command()
+@click.argument("manifest")
+@click.option("--out", "out_dir", required=True, help="folder for the EXRs and results.jsonl (a rerun skips what is done)")
+@click.option("--workers", type=int, default=None,
+              help="worker processes: 1 renders in this process; default one per GPU, or per CPU core on llvmpipe (local Ray)")
+@click.option("--ray", "ray_address", default=None, metavar="ADDRESS", help="run on a Ray cluster (e.g. auto, or HOST:6379)")
+@click.option("-q", "--quiet", is_flag=True, help="no progress and no summary")
+def batch(manifest: str, out_dir: str, workers: int | None, ray_address: str | None, quiet: bool) -> None:
+    """Render every job of a MANIFEST (pipelines x scenes x sizes x set sweeps x cameras x AOVs): one EXR and one
+    results.jsonl row each. Exit 0 when every job is done, 1 when some failed (each distinct error shown once),
+    2 on a bad manifest."""
+    from ..batch.run import run_batch
+
+    summary = run_batch(manifest, out_dir, workers=workers, ray_address=ray_address, allow_paths=_allowed(),
+                        progress=not quiet and sys.stderr.isatty(), echo=lambda t: click.echo(t, err=True))
+    if not quiet:
+        click.echo(summary.text())
+    if summary.failed:
+        click.echo(summary.failure_text(), err=True)
+        sys.exit(1)
+
+
