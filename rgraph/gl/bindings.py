@@ -14,7 +14,14 @@ from typing import Any
 import moderngl
 
 from ..compiler.plan import PlannedPass, PlannedResource
-from ..core.contract import FIRST_PASS_SSBO_BINDING, FIRST_UBO_BINDING, FRAME_BLOCK
+from ..core.contract import (
+    FIRST_PASS_SSBO_BINDING,
+    FIRST_UBO_BINDING,
+    FRAME_BLOCK,
+    OBJECTS_BLOCK,
+    OBJECTS_SSBO_BINDING,
+    SCENE_BLOCKS,
+)
 from ..core.formats import FORMATS
 from .context import raw_gl
 from .state import COMPARE_FUNCS
@@ -42,7 +49,7 @@ class Descriptors:
 
     def __init__(self, ctx: moderngl.Context, own: Callable[[Any], Any], prog: Any, p: PlannedPass,
                  textures: dict[str, Any], buffers: dict[str, Any], resources: dict[str, PlannedResource],
-                 system_frame: Any = None) -> None:
+                 system_frame: Any = None, system_blocks: Callable[[], dict[str, Any]] | None = None) -> None:
         members = set(prog)
         self.samplers = self._samplers(ctx, own, prog, members, p, textures, resources)
         self.images = self._images(prog, members, p, textures, resources)
@@ -66,6 +73,21 @@ class Descriptors:
         if FRAME_BLOCK in members and FRAME_BLOCK not in {b.name for b in p.buffers} and system_frame is not None:
             prog[FRAME_BLOCK].binding = ubo_point  # the system's Frame block (see the shader contract)
             self.ubos.append((system_frame, ubo_point))
+        if system_blocks is not None:
+            self._system_blocks(prog, members, p, system_blocks)
+
+    def _system_blocks(self, prog: Any, members: set[str], p: PlannedPass, provider: Callable[[], dict[str, Any]]) -> None:
+        """The scene's storage blocks (the per-object table, the geometry) at their contract binding points,
+        for the ones the shaders use and the pass does not bind itself."""
+        points = {OBJECTS_BLOCK: OBJECTS_SSBO_BINDING, **SCENE_BLOCKS}
+        own = {b.name for b in p.buffers}
+        used = [n for n in points if n in members and n not in own]
+        if not used:
+            return
+        buffers = provider()
+        for name in used:
+            prog[name].binding = points[name]
+            self.ssbos.append((buffers[name], points[name]))
 
     @staticmethod
     def _samplers(ctx: moderngl.Context, own: Callable[[Any], Any], prog: Any, members: set[str], p: PlannedPass,

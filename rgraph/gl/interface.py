@@ -22,6 +22,7 @@ from ..core.contract import (
     INSTANCE_ATTRIBUTE,
     MATERIAL_SAMPLER_PREFIX,
     OBJECTS_BLOCK,
+    SCENE_BLOCKS,
     TEXTURE_FLAGS_UNIFORM,
     VERTEX_ATTRIBUTES,
 )
@@ -42,6 +43,7 @@ SAMPLER_KINDS: dict[int, tuple[str, bool]] = {
 IMAGE_TYPES = {0x904D, 0x9058, 0x9063}  # image2D, iimage2D, uimage2D
 _OTHER_SAMPLERS = range(0x8B5D, 0x8B65)  # the remaining sampler1D/3D/Cube/... types
 _SYSTEM_RASTER_UNIFORMS = {TEXTURE_FLAGS_UNIFORM}
+_SYSTEM_STORAGE_BLOCKS = {OBJECTS_BLOCK, *SCENE_BLOCKS}  # provided by the system to any pass that uses them
 
 
 def interface_diagnostics(lp: LoadedPipeline, p: PlannedPass, prog: Any, sources: dict[str, ShaderSource],
@@ -161,8 +163,8 @@ def _blocks(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diag
     for name, m in members.items():
         if not isinstance(m, (moderngl.UniformBlock, moderngl.StorageBlock)) or name in declared:
             continue
-        if p.kind == "raster" and name == OBJECTS_BLOCK and isinstance(m, moderngl.StorageBlock):
-            continue  # the per-object table of scene draws
+        if name in _SYSTEM_STORAGE_BLOCKS and isinstance(m, moderngl.StorageBlock):
+            continue  # the per-object table and the scene's geometry (see the shader contract)
         if name == FRAME_BLOCK and isinstance(m, moderngl.UniformBlock):
             continue  # the system's camera block, bound when the pass does not bind one
         kind = "uniform block" if isinstance(m, moderngl.UniformBlock) else "storage block"

@@ -20,6 +20,7 @@ from ..core.contract import (
     INSTANCE_ATTRIBUTE,
     MATERIAL_SAMPLER_PREFIX,
     MATERIAL_TEXTURE_UNIT,
+    OBJECTS_BLOCK,
     OBJECTS_SSBO_BINDING,
     TEXTURE_FLAGS_UNIFORM,
     TEXTURE_SLOTS,
@@ -31,6 +32,7 @@ from ..scene.gpu_blocks import texture_flags
 from .bindings import Descriptors
 from .programs import INT_TYPES
 from .resources import SceneGeometry
+from .scene_blocks import scene_block_buffers
 from .state import RenderTarget
 
 __all__ = ["PassKind", "ComputeKind", "FullscreenKind", "RasterKind", "GPUResources", "KINDS"]
@@ -43,6 +45,14 @@ class GPUResources:
                  buffers: dict[str, Any], resources: dict[str, PlannedResource], geometry: SceneGeometry) -> None:
         self.ctx, self.own, self.gl = ctx, own, gl
         self.textures, self.buffers, self.resources, self.geometry = textures, buffers, resources, geometry
+        self._scene_blocks: dict[str, Any] | None = None
+
+    def scene_blocks(self) -> dict[str, Any]:
+        """The system's storage blocks for compute and fullscreen passes (built on first use)."""
+        if self._scene_blocks is None:
+            self._scene_blocks = {OBJECTS_BLOCK: self.geometry.objects,
+                                  **scene_block_buffers(self.ctx, self.own, self.geometry)}
+        return self._scene_blocks
 
 
 class PassKind:
@@ -56,7 +66,8 @@ class PassKind:
         frame = gpu.geometry.frame
         if p.camera is not None and p.camera.light >= 0:  # a light's camera: its own view of the Frame block
             frame = gpu.geometry.camera_frame(p.camera, _viewport_size(p, gpu))
-        self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources, frame)
+        blocks = gpu.scene_blocks if p.kind != "raster" else None  # raster passes bind Objects per draw
+        self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources, frame, blocks)
 
     def run(self) -> None:
         raise NotImplementedError

@@ -13,6 +13,7 @@ from ..compiler.plan import PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ..lang.loader import LoadedPipeline
 from ..lang.shaders import ShaderSource, map_compile_log, preprocess
+from .scene_blocks import system_defines
 
 __all__ = ["build_program", "set_uniform", "INT_TYPES"]
 
@@ -24,15 +25,26 @@ def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], lp: LoadedPi
         if stage not in sources:
             loc = p.shader_locs[stage]
             sources[stage] = preprocess(path, lp.shader_roots(loc.file), p.defines, loc)
+    text = {stage: with_system_defines(ctx, src.text) for stage, src in sources.items()}
     try:
         if p.kind == "compute":
-            return own(ctx.compute_shader(sources["compute"].text))
+            return own(ctx.compute_shader(text["compute"]))
         return own(ctx.program(
-            vertex_shader=sources["vertex"].text,
-            fragment_shader=sources["fragment"].text if "fragment" in sources else None,
+            vertex_shader=text["vertex"],
+            fragment_shader=text["fragment"] if "fragment" in text else None,
         ))
     except moderngl.Error as exc:
         raise _shader_error(exc, sources, p.shader_locs) from None
+
+
+def with_system_defines(ctx: moderngl.Context, text: str) -> str:
+    """The source with the device's system defines (``RGRAPH_ATOMIC_INT64``) after ``#version``, for a
+    shader that reads them; every other source is passed through unchanged."""
+    wanted = {k: v for k, v in system_defines(ctx).items() if k in text}
+    if not wanted:
+        return text
+    head, _, rest = text.partition("\n")
+    return "\n".join([head, *(f"#define {k} {v}" for k, v in wanted.items()), rest])
 
 
 def set_uniform(prog: Any, name: str, value: Any, lp: LoadedPipeline, p: PlannedPass) -> None:

@@ -1,0 +1,140 @@
+# `full` with a visibility-buffer G-buffer: the scene's triangles are rasterised in compute (the
+# system's scene storage blocks, lib/scene_geometry.glsl) into a per-pixel (depth, triangle id) buffer,
+# and a resolve pass rebuilds the very G-buffer targets and depth the raster passes write, so SSAO,
+# the composition, SSR and the AOVs run unchanged. `gbuffer.path: raster` (or a textured scene: the
+# resolve reads no material textures) culls the visibility passes and keeps full's raster passes.
+#
+# Atomics: with 64-bit integer atomics (GL_NV_shader_atomic_int64; the GL layer's system define
+# RGRAPH_ATOMIC_INT64) one pass per triangle kind writes depth << 32 | id with atomicMin; otherwise two
+# 32-bit passes, the depth first, then the id where the depth is the pixel's (visibility.atomics picks
+# or forces one; the id passes then return at once).
+version: 1
+extends: full.yaml
+name: visibility
+description: full with a compute visibility-buffer rasteriser + resolve in place of the raster G-buffer passes.
+
+params:
+  gbuffer.path:
+    type: enum
+    choices: [visibility, raster]
+    default: visibility
+    description: "visibility: compute rasteriser + resolve; raster: full's depth pre-pass and G-buffer passes"
+  visibility.atomics:
+    type: enum
+    choices: [auto, int64, two_pass]
+    default: auto
+    description: "auto: 64-bit atomics where the device has them (RGRAPH_ATOMIC_INT64), else two 32-bit passes"
+  visibility.groups: {type: int, default: 512, min: 1, max: 65535, description: work groups of 64 of the per-triangle passes}
+  visibility.tile_groups: {type: int, default: 1024, min: 1, max: 65535, description: work groups of the tile passes}
+  visibility.small_area: {type: int, default: 64, min: 1, max: 65536, description: "bounds (pixels) above which a triangle is binned into tiles"}
+  visibility.bin_capacity: {type: int, default: 262144, min: 1024, max: 16777216, description: tile bin entries}
+  visibility.cull: {type: enum, choices: [back, none], default: back, description: back-face culling (the raster passes cull back faces)}
+
+resources:
+  vis: {type: buffer, size: "${output.width * output.height * 8}", description: "per pixel: triangle id, depth bits"}
+  vis_bins: {type: buffer, size: "${16 + visibility.bin_capacity * 8}", description: "tile bins of large triangles"}
+
+passes:
+  depth_prepass:
+    when: "not (gbuffer.path == 'visibility' and scene.textured == 0)"
+  gbuffer_lambert:
+    when: "('lambert' in scene.materials or 'pbr' not in scene.materials) and not (gbuffer.path == 'visibility' and scene.textured == 0)"
+  gbuffer_pbr:
+    when: "'pbr' in scene.materials and not (gbuffer.path == 'visibility' and scene.textured == 0)"
+
+  vis_clear:
+    kind: compute
+    description: The visibility buffer empty, the tile bins too.
+    when: &vis "gbuffer.path == 'visibility' and scene.textured == 0"
+    compute: vis_clear.comp
+    buffers:
+      Frame: frame
+      VisBuffer: {buffer: vis, access: write}
+      VisBins: {buffer: vis_bins, access: write}
+    dispatch: {over: hdr, local_size: [8, 8]}
+
+  vis_raster:
+    kind: compute
+    description: "One invocation a triangle: culling, small triangles rasterised, large ones binned (depth, or the 64-bit key)."
+    when: *vis
+    compute: vis_raster.comp
+    defines:
+      VIS_PHASE: 0
+      VIS_TILES: 0
+      VIS_ATOMICS: "${0 if visibility.atomics == 'auto' else 1 if visibility.atomics == 'int64' else 2}"
+      VIS_CULL_BACK: "${visibility.cull == 'back'}"
+      VIS_SMALL_AREA: "${visibility.small_area}"
+      VIS_TILE: 32
+      VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
+      VIS_EDGE_EPS: 1.0e-6
+    buffers: &vis_buffers
+      Frame: frame
+      VisBuffer: {buffer: vis, access: read_write}
+      VisBins: {buffer: vis_bins, access: read_write}
+    dispatch: {groups: ["${visibility.groups}", 1, 1], local_size: [64, 1]}
+
+  vis_raster_tiles:
+    kind: compute
+    description: "One work group a bin entry (a large triangle's 32x32 tile)."
+    when: *vis
+    compute: vis_raster.comp
+    defines:
+      VIS_PHASE: 0
+      VIS_TILES: 1
+      VIS_ATOMICS: "${0 if visibility.atomics == 'auto' else 1 if visibility.atomics == 'int64' else 2}"
+      VIS_CULL_BACK: "${visibility.cull == 'back'}"
+      VIS_SMALL_AREA: "${visibility.small_area}"
+      VIS_TILE: 32
+      VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
+      VIS_EDGE_EPS: 1.0e-6
+    buffers: *vis_buffers
+    dispatch: {groups: ["${visibility.tile_groups}", 1, 1], local_size: [128, 1]}
+
+  vis_ids:
+    kind: compute
+    description: "Two-pass atomics only: the id where the triangle's depth is the pixel's (returns at once with 64-bit atomics)."
+    when: *vis
+    compute: vis_raster.comp
+    defines:
+      VIS_PHASE: 1
+      VIS_TILES: 0
+      VIS_ATOMICS: "${0 if visibility.atomics == 'auto' else 1 if visibility.atomics == 'int64' else 2}"
+      VIS_CULL_BACK: "${visibility.cull == 'back'}"
+      VIS_SMALL_AREA: "${visibility.small_area}"
+      VIS_TILE: 32
+      VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
+      VIS_EDGE_EPS: 1.0e-6
+    buffers: *vis_buffers
+    dispatch: {groups: ["${visibility.groups}", 1, 1], local_size: [64, 1]}
+
+  vis_ids_tiles:
+    kind: compute
+    description: "Two-pass atomics only: the ids of the binned tiles."
+    when: *vis
+    compute: vis_raster.comp
+    defines:
+      VIS_PHASE: 1
+      VIS_TILES: 1
+      VIS_ATOMICS: "${0 if visibility.atomics == 'auto' else 1 if visibility.atomics == 'int64' else 2}"
+      VIS_CULL_BACK: "${visibility.cull == 'back'}"
+      VIS_SMALL_AREA: "${visibility.small_area}"
+      VIS_TILE: 32
+      VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
+      VIS_EDGE_EPS: 1.0e-6
+    buffers: *vis_buffers
+    dispatch: {groups: ["${visibility.tile_groups}", 1, 1], local_size: [128, 1]}
+
+  vis_resolve:
+    kind: fullscreen
+    description: Visibility buffer -> the G-buffer targets and depth of the raster path.
+    when: *vis
+    fragment: vis_resolve.frag
+    buffers: {Frame: frame, VisBuffer: vis}
+    color:
+      - {target: gbuf_normal, load: dont_care}
+      - {target: gbuf_albedo, load: dont_care}
+      - {target: gbuf_material, load: dont_care}
+      - {target: gbuf_reflect, load: dont_care}
+      - {target: gbuf_emissive, load: dont_care}
+      - {target: gbuf_position, load: clear}
+    depth: {target: depth, load: clear, clear: 1.0, test: true, compare: always, write: true}
