@@ -35,6 +35,7 @@ from .declare_passes import declare_passes, parse_whens, zero_repeat_writes
 from .declare_resources import declare_resources
 from .hazards import assign_barriers, check_stores
 from .lint import lint_checks
+from .once import check_once_inputs, persist_once_outputs
 from .memory import allocate, assign_slots, lifetimes, with_memory_bounds
 from .plan import AOVOutput, CulledPass, Plan, PlannedPass, PlannedResource
 from .programs import with_defines, with_sources
@@ -78,6 +79,8 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
     ev = Evaluator(lp, environment(lp, overrides, features, size, scene), diags)
     features = ev.env.features
     declared = _declare(ev, size, aovs, lint)
+    declared = replace(declared, resources=persist_once_outputs(declared.passes, declared.resources))
+    check_once_inputs(declared.passes, declared.resources, diags)
     culled = _cull(ev, declared)
     color_out = lp.model.outputs.color
     readback = {color_out, *(a.texture for a in culled.aovs if a.constant is None)}

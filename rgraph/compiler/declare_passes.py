@@ -181,7 +181,7 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
         draw_tags=(p.draw.tags if isinstance(p, RasterPass) else None),
         cull=(p.cull if isinstance(p, RasterPass) else "none"),
         blend=(p.blend if not isinstance(p, ComputePass) else "none"),
-        groups=groups, local_size=local, when=p.when,
+        groups=groups, local_size=local, when=p.when, once=p.once,
         declared_barriers=list(p.barriers) if p.barriers is not None else None, yaml_name=yaml_name, **raster,
     )
 
@@ -218,7 +218,7 @@ def _samplers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Pl
             continue
         r = resources[texture]
         filt = b.filter or r.filter
-        if FORMATS[r.texture_format].is_integer and filt == "linear":
+        if FORMATS[r.texture_format].is_integer and filt != "nearest":
             ev.diags.error(loc, f"integer texture {texture!r} ({r.format}) cannot be sampled with a linear filter",
                            "integer-filter")
         if b.compare is not None and not FORMATS[r.texture_format].is_depth:

@@ -37,12 +37,21 @@ def declare_resources(ev: Evaluator, out: tuple[int, int]) -> dict[str, PlannedR
         loc = ev.loc("resources", name, key=True)
         gen = getattr(r, "generator", None)
         if r.type == "texture":
-            pr = _noise(ev, name, r) if gen == "noise" else _texture(ev, name, r, out)
+            pr = (_noise(ev, name, r) if gen == "noise" else _environment(ev, name, r) if gen == "environment"
+                  else _texture(ev, name, r, out))
         else:
             pr = _buffer(ev, name, r, gen)
         if pr is not None:
             res[name] = PlannedResource(name=name, kind=r.type, loc=loc, **{"generator": gen, **pr})
     return res
+
+
+def _environment(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
+    size = _resolve_size(ev, name, r, (1, 1))
+    if size is None:
+        return None
+    return dict(format=r.format, size=size, filter=r.filter, wrap=r.wrap, generator_args={},
+                nbytes=texture_bytes(r.format, size) * 4 // 3)  # with its mip chain
 
 
 def _noise(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:

@@ -164,6 +164,7 @@ class PlannedPass:
     index: int = -1
     yaml_name: str = ""  # the pass's key in the YAML (a repeated pass's copies are name.0, name.1, ...)
     repeat_group: str = ""  # copies of one repeat (or repeat group) run in order, one after the other
+    once: bool = False  # run on the first frame only (what it writes is kept: never aliased)
     camera: CameraRef | None = None  # render from a light instead of the scene camera
     viewport: tuple[int, int, int, int] | None = None  # x, y, w, h inside the targets (None: all of them)
     draw_uniforms: dict[str, tuple[Any, ...]] = field(default_factory=dict)  # uniform -> value per scene object

@@ -43,9 +43,10 @@ def _unbind_orphans(p: PlannedPass, writers: dict[str, list[PlannedPass]], live_
     drop: list[Any] = []
     for b in [*p.samplers, *p.buffers, *(i for i in p.images if i.access == "image_read")]:
         r = resources[b.resource]
-        if b.access not in READ_ACCESS or r.generator is not None or r.persistent:
-            continue
         ws = writers.get(b.resource, [])
+        # generated and persistent resources need no writer (a persistent one written by passes does)
+        if b.access not in READ_ACCESS or r.generator is not None or (r.persistent and not ws):
+            continue
         if any(w.name in live_names for w in ws if w.name != p.name):
             continue
         if b.optional and never_run.get(b.resource) and not any(w.name != p.name for w in ws):

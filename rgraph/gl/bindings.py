@@ -74,8 +74,9 @@ class Descriptors:
         out = []
         for unit, b in enumerate(p.samplers):
             info = FORMATS[resources[b.resource].texture_format]
-            filt = moderngl.LINEAR if (b.filter == "linear" and not info.is_integer) else moderngl.NEAREST
-            smp = own(ctx.sampler(filter=(filt, filt), texture=textures[b.resource]))
+            filt = moderngl.LINEAR if (b.filter in ("linear", "mipmap") and not info.is_integer) else moderngl.NEAREST
+            minf = moderngl.LINEAR_MIPMAP_LINEAR if (b.filter == "mipmap" and not info.is_integer) else filt
+            smp = own(ctx.sampler(filter=(minf, filt), texture=textures[b.resource]))
             if info.is_depth:
                 # a shadow sampler compares (hardware PCF with a linear filter); else the depth values themselves
                 smp.compare_func = COMPARE_FUNCS[b.compare] if b.compare else ""

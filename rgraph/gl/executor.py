@@ -52,6 +52,7 @@ class _Step:
     pass_: PassKind
     barrier_bits: int
     query: Any
+    once: bool = False  # runs on the first frame only
 
 
 class Executor:
@@ -65,6 +66,7 @@ class Executor:
         self.buffers: dict[str, Any] = {}
         self._steps: list[_Step] = []
         self.draw_calls: dict[str, int] = {}  # GL draw/dispatch calls each pass makes per frame
+        self.frames_run = 0
         self._closed = False
         try:
             self.ctx.clear_errors()  # a stale error from earlier GL use must not fail this setup
@@ -95,7 +97,7 @@ class Executor:
             set_uniform(prog, name, value, self.lp, p)
         self.draw_calls[p.name] = kind.draw_calls
         bits = barrier_bits(p.barriers) | barrier_bits(p.declared_barriers)
-        return _Step(kind, bits, self._own(self.ctx.query(time=True, samples=kind.counts_samples)))
+        return _Step(kind, bits, self._own(self.ctx.query(time=True, samples=kind.counts_samples)), p.once)
 
     # ------------------------------------------------------------ lifetime
 
@@ -138,25 +140,35 @@ class Executor:
     # -------------------------------------------------------------- frames
 
     def run_frame(self) -> None:
-        """Execute every pass once. Allocates nothing; timings are read with :meth:`timings`."""
+        """Execute every pass once (``once`` passes on the first frame only). Allocates nothing; timings are
+        read with :meth:`timings`."""
         ctx = self.ctx
+        first = self.frames_run == 0
         for step in self._steps:
+            if step.once and not first:
+                continue
             if step.barrier_bits:
                 ctx.memory_barrier(step.barrier_bits)
             with step.query:
                 step.pass_.run()
         if self._final_bits:
             ctx.memory_barrier(self._final_bits)
+        self.frames_run += 1
+
+    def _ran_last(self, s: _Step) -> bool:
+        return not s.once or self.frames_run <= 1
 
     def timings(self) -> list[PassTiming]:
-        """GPU time of each pass in the last frame (waits for the GPU); NaN where the timer has none."""
-        return [PassTiming(s.pass_.name, s.pass_.kind, elapsed_ms(s.query), s.query.samples if s.pass_.counts_samples else 0)
+        """GPU time of each pass in the last frame (waits for the GPU); NaN where the timer has none, 0 for
+        a once-pass after the first frame (it did not run)."""
+        return [PassTiming(s.pass_.name, s.pass_.kind, elapsed_ms(s.query) if self._ran_last(s) else 0.0,
+                           s.query.samples if s.pass_.counts_samples and self._ran_last(s) else 0)
                 for s in self._steps]
 
     def timings_into(self, row: np.ndarray, samples: np.ndarray | None = None) -> None:
         """Write the last frame's pass times (ms) into a preallocated row: no allocation per frame."""
         for i, s in enumerate(self._steps):
-            row[i] = elapsed_ms(s.query)
+            row[i] = elapsed_ms(s.query) if self._ran_last(s) else 0.0
             if samples is not None and s.pass_.counts_samples:
                 samples[i] = s.query.samples
 

@@ -18,6 +18,7 @@ from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
 from ..scene.cameras import light_camera
+from ..scene.environment import uv_to_direction
 from ..scene.data import SceneData
 from ..scene.gpu_blocks import frame_block, objects_block
 
@@ -69,6 +70,8 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
                 data = data.astype(np.float16)
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, np.ascontiguousarray(data).tobytes(),
                                           what=name, loc=r.loc)
+        elif r.kind == "texture" and r.generator == "environment":
+            textures[name] = _environment_texture(ctx, own, gl, r, scene)
         elif r.kind == "texture":
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
         elif r.generator == "frame":
@@ -80,6 +83,24 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
         else:
             buffers[name] = own(ctx.buffer(reserve=r.nbytes))
     return textures, buffers
+
+
+def _environment_texture(ctx: moderngl.Context, own: Own, gl: Any, r: Any, scene: SceneData) -> Any:
+    """The scene's environment resampled (bilinear, float64) to the resource's size, rotation and intensity
+    applied, with its mip chain; black without one."""
+    w, h = r.texture_size
+    img = np.zeros((h, w, 4), np.float32)
+    img[..., 3] = 1.0
+    if scene.environment is not None:
+        v, u = np.mgrid[0:h, 0:w]
+        d = uv_to_direction(np.stack([(u + 0.5) / w, (v + 0.5) / h], axis=-1).reshape(-1, 2))
+        img[..., :3] = scene.environment.radiance(d).reshape(h, w, 3)
+    data = img[::-1]  # OpenGL's row 0 is the bottom: v = 1 (down) first
+    if r.format == "rgba16f":
+        data = np.minimum(data, 65000.0).astype(np.float16)
+    tex = make_texture(ctx, own, gl, r.texture_format, (w, h), np.ascontiguousarray(data).tobytes(), what=r.name, loc=r.loc)
+    tex.build_mipmaps()
+    return tex
 
 
 class SceneGeometry:

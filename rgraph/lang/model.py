@@ -30,7 +30,7 @@ from .params import coerce_param
 from .values import FloatOrExpr, FormatOrExpr, IntOrExpr, Scalar, UniformValue
 
 __all__ = [
-    "Strict", "Param", "TextureResource", "NoiseTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
+    "Strict", "Param", "TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
     "Resource", "ColorTarget", "DepthTarget", "SamplerBinding", "ImageBinding", "BufferBinding",
     "SceneDraw", "Dispatch", "RasterPass", "FullscreenPass", "ComputePass", "Pass", "AOV", "Outputs",
     "Pipeline", "BarrierName", "IDENT", "PARAM_NAME",
@@ -71,7 +71,7 @@ class Param(Strict):
 
 # ---------------------------------------------------------------- resources
 
-Filter = Literal["linear", "nearest"]
+Filter = Literal["linear", "nearest", "mipmap"]  # mipmap: trilinear over the texture's mip chain
 Wrap = Literal["clamp", "repeat", "mirror", "border"]
 
 
@@ -107,6 +107,19 @@ class NoiseTexture(Strict):
         "uniform: [0,1); signed: [-1,1)")
     format: Literal["rgba16f", "rgba32f"] = "rgba32f"
     filter: Filter = "nearest"
+    wrap: Wrap = "repeat"
+    description: str = ""
+
+
+class EnvironmentTexture(Strict):
+    """The scene's environment (its ``environment:``) resampled to an equirectangular texture of ``size``,
+    uploaded once with its mip chain; black where the scene has none."""
+
+    type: Literal["texture"]
+    generator: Literal["environment"]
+    size: tuple[IntOrExpr, IntOrExpr] = (512, 256)
+    format: Literal["rgba16f", "rgba32f"] = "rgba16f"
+    filter: Filter = "mipmap"
     wrap: Wrap = "repeat"
     description: str = ""
 
@@ -165,6 +178,7 @@ def _resource_tag(value: Any) -> str:
 RESOURCE_TAGS = {
     "texture": TextureResource,
     "texture:noise": NoiseTexture,
+    "texture:environment": EnvironmentTexture,
     "buffer": BufferResource,
     "buffer:ssao_kernel": KernelBuffer,
     "buffer:frame": FrameBuffer,
@@ -172,6 +186,7 @@ RESOURCE_TAGS = {
 
 Resource = Annotated[
     Annotated[TextureResource, Tag("texture")] | Annotated[NoiseTexture, Tag("texture:noise")]
+    | Annotated[EnvironmentTexture, Tag("texture:environment")]
     | Annotated[BufferResource, Tag("buffer")] | Annotated[KernelBuffer, Tag("buffer:ssao_kernel")]
     | Annotated[FrameBuffer, Tag("buffer:frame")],
     Discriminator(_resource_tag),
@@ -320,6 +335,8 @@ class _PassBase(Strict):
     description: str = ""
     repeat: Repeat | None = Field(default=None, description="run the pass several times (ping-pong targets)")
     when: str | None = Field(default=None, description="condition on scene features and params")
+    once: bool = Field(default=False, description="run on the first frame only and keep what it writes "
+                                                  "(precomputation: IBL's irradiance, prefiltered maps, LUT)")
     defines: dict[Ident, Scalar] = Field(default_factory=dict)
     uniforms: dict[str, UniformValue] = Field(default_factory=dict)
     samplers: Annotated[dict[Ident, SamplerBinding], _shorthand("texture")] = Field(default_factory=dict)

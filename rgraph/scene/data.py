@@ -13,6 +13,7 @@ from typing import Any, Literal
 import numpy as np
 
 from ..core.contract import MATERIAL_IDS, TEXTURE_SLOTS
+from .environment import EnvironmentData
 from .model import Camera, Shadow
 
 __all__ = ["SceneData", "Features", "MeshData", "MaterialData", "ObjectData", "LightData", "FEATURE_NAMES",
@@ -90,6 +91,7 @@ class Features:
     shadowed_lights: int = 0  # lights with ``shadow:``
     shadow_views: int = 0  # their shadow maps: one per directional light, six (cube faces) per point light
     shadow_resolution: int = 0  # the largest of their resolutions (texels a side)
+    environment: int = 0  # 1 when the scene has image-based lighting
 
     def env(self) -> dict[str, Any]:
         return {f"scene.{k}": (sorted(v) if isinstance(v, frozenset) else v) for k, v in self.__dict__.items()}
@@ -116,6 +118,7 @@ class SceneData:
     meshes: list[MeshData]
     materials: list[MaterialData]
     objects: list[ObjectData]
+    environment: EnvironmentData | None = None
 
     def features(self) -> Features:
         used = [self.materials[o.material] for o in self.objects]
@@ -136,6 +139,7 @@ class SceneData:
             shadowed_lights=len(shadowed),
             shadow_views=sum(1 if l.kind == "directional" else 6 for l in shadowed),
             shadow_resolution=max((l.shadow.resolution for l in shadowed if l.shadow is not None), default=0),
+            environment=int(self.environment is not None),
         )
 
     def shadow_casters(self) -> list[LightData]:

@@ -26,6 +26,7 @@ from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
 from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml, locate, parse_yaml
+from .environment import EnvironmentData, read_environment, sky_image
 from .data import LightData, MaterialData, MeshData, ObjectData, SceneData
 from .meshes import check_mesh, load_mesh_file, load_texture
 from .model import Grid, SceneFile
@@ -120,7 +121,21 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
             det = np.linalg.det(o.model[:3, :3]) if np.all(np.isfinite(o.model)) else np.nan
             if not np.isfinite(det) or abs(det) < 1e-18 or not np.all(np.abs(o.model) < 3e38):
                 raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
-    return SceneData(disp, sf.camera, sf.ambient, sf.background, _lights(sf, b), b.meshes, b.materials, b.objects)
+    return SceneData(disp, sf.camera, sf.ambient, sf.background, _lights(sf, b), b.meshes, b.materials, b.objects,
+                     _environment(sf, b, base))
+
+
+def _environment(sf: SceneFile, b: _Builder, base: Path) -> EnvironmentData | None:
+    env = sf.environment
+    if env is None:
+        return None
+    if env.sky is not None:
+        s = env.sky
+        img = sky_image(s.zenith, s.horizon, s.ground, s.sun_direction, s.sun_color, s.sun_size, s.resolution)
+        return EnvironmentData(img, env.intensity, env.rotation, "sky")
+    assert env.file is not None
+    img = read_environment(base / env.file, b.where("environment", "file"))
+    return EnvironmentData(img, env.intensity, env.rotation, env.file)
 
 
 def _check_object_count(sf: SceneFile, b: _Builder) -> None:

@@ -18,7 +18,7 @@ from ..core.limits import MAX_OBJECTS, MAX_SCENE_VALUE
 from ..lang.model import Strict
 
 __all__ = ["SceneFile", "Camera", "PointLight", "DirectionalLight", "LambertMaterial", "PBRMaterial", "PBRTextures",
-           "Transform", "Shape", "Grid", "SceneObject", "Shadow"]
+           "Transform", "Shape", "Grid", "SceneObject", "Shadow", "Environment", "Sky"]
 
 def _finite_vec(n: int) -> Any:
     """A validator of exactly ``n`` finite numbers, as a tuple of floats."""
@@ -263,6 +263,33 @@ class SceneObject(Strict):
         return self
 
 
+class Sky(Strict):
+    """A procedural sky (no asset needed): a zenith-to-horizon gradient, a ground colour, an optional sun disk."""
+
+    zenith: Vec3 = (0.25, 0.45, 0.9)
+    horizon: Vec3 = (0.8, 0.85, 0.95)
+    ground: Vec3 = (0.25, 0.22, 0.2)
+    sun_direction: Vec3 | None = Field(default=None, description="direction the sunlight travels (a disk in the sky)")
+    sun_color: Vec3 = (40.0, 38.0, 34.0)
+    sun_size: Annotated[float, Field(gt=0, le=45)] = Field(default=1.5, description="angular radius, degrees")
+    resolution: Annotated[int, Field(ge=16, le=4096)] = Field(default=256, description="equirectangular width")
+
+
+class Environment(Strict):
+    """Image-based lighting: an equirectangular HDR image, or a procedural sky."""
+
+    file: str | None = Field(default=None, description="equirectangular .exr/.hdr, relative to the scene file")
+    sky: Sky | None = None
+    intensity: Annotated[float, Field(ge=0, le=MAX_SCENE_VALUE, allow_inf_nan=False)] = 1.0
+    rotation: Finite = Field(default=0.0, description="degrees about +Y")
+
+    @model_validator(mode="after")
+    def _one(self) -> Environment:
+        if (self.file is None) == (self.sky is None):
+            raise PydanticCustomError("invalid_value", "an environment needs exactly one of 'file' and 'sky'")
+        return self
+
+
 class SceneFile(Strict):
     """A whole scene file."""
 
@@ -270,6 +297,7 @@ class SceneFile(Strict):
     camera: Camera = Field(default_factory=Camera)
     ambient: Vec3 = (0.03, 0.03, 0.03)
     background: Vec3 = (0.0, 0.0, 0.0)
+    environment: Environment | None = Field(default=None, description="image-based lighting (pipelines/ibl.yaml)")
     lights: list[Light] = Field(default_factory=list, max_length=MAX_LIGHTS)  # what the Frame block holds
     materials: dict[str, Material] = Field(default_factory=dict)
     objects: list[SceneObject] = Field(default_factory=list)

@@ -18,7 +18,8 @@ from .data import SceneData
 
 __all__ = ["SCENE_VALUE_PREFIXES", "OBJECT_PREFIX", "scene_values", "object_values", "placeholder", "is_scene_value"]
 
-SCENE_VALUE_PREFIXES = ("scene.light.", "scene.bounds.", "scene.camera.", "scene.ambient", "scene.background")
+SCENE_VALUE_PREFIXES = ("scene.light.", "scene.bounds.", "scene.camera.", "scene.ambient", "scene.background",
+                        "scene.environment.")
 OBJECT_PREFIX = "object."
 
 _VEC3 = {"position", "direction", "color", "min", "max", "center", "size", "target", "up", "ambient", "background",
@@ -53,6 +54,9 @@ def scene_values(scene: SceneData, size: tuple[int, int]) -> dict[str, Any]:
         lo = hi = np.zeros(3)
     out.update({"scene.bounds.min": _vec(lo), "scene.bounds.max": _vec(hi), "scene.bounds.center": _vec((lo + hi) / 2),
                 "scene.bounds.size": _vec(hi - lo), "scene.bounds.radius": float(np.linalg.norm(hi - lo) / 2)})
+    env = scene.environment
+    out.update({"scene.environment.intensity": float(env.intensity) if env else 0.0,
+                "scene.environment.rotation": float(env.rotation) if env else 0.0})
     c, cam = scene.camera, scene_camera(scene, size)
     out.update({"scene.camera.position": _vec(c.position), "scene.camera.target": _vec(c.target),
                 "scene.camera.up": _vec(c.up), "scene.camera.fov": float(c.fov), "scene.camera.near": float(c.near),

@@ -22,6 +22,10 @@ vec4 g_visibility = vec4(1.0, 0.0, 0.0, 0.0);
 #if MATERIAL_PBR_ENABLED
 #include "lib/brdf.glsl"
 #endif
+#ifdef HAS_U_PREFILTERED
+// image-based lighting replaces the constant ambient (fragments/ibl.yaml)
+#include "lib/ibl_shading.glsl"
+#endif
 
 uniform sampler2D u_position;
 #include "lib/gbuffer_position.glsl"
@@ -42,7 +46,11 @@ uniform sampler2D u_reflection;
 vec4 compose(ivec2 px) {
     // the background is where the depth says so: the material target is not cleared
     vec4 pos = load_position(u_position, px);
+#ifdef HAS_U_PREFILTERED
+    if (!(pos.w > 0.0)) return vec4(environment_background(px), 0.0);
+#else
     if (!(pos.w > 0.0)) return vec4(u_background.rgb, 0.0);
+#endif
     uint material = texelFetch(u_material, px, 0).r;
     vec4 nr = texelFetch(u_normal, px, 0);
     vec4 am = texelFetch(u_albedo, px, 0);
@@ -63,12 +71,20 @@ vec4 compose(ivec2 px) {
 #if MATERIAL_PBR_ENABLED
     if (material == uint(MATERIAL_PBR)) {
         direct = pbr_direct(P, N, albedo, nr.w, am.a);
+#ifdef HAS_U_PREFILTERED
+        ambient = pbr_ibl(P, N, albedo, nr.w, am.a);
+#else
         ambient = pbr_ambient(P, N, albedo, nr.w, am.a) * u_ambient.rgb;
+#endif
     } else
 #endif
     {
         direct = lambert_direct(P, N, albedo);
+#ifdef HAS_U_PREFILTERED
+        ambient = albedo * (1.0 / PI) * irradiance(N);
+#else
         ambient = albedo * u_ambient.rgb;
+#endif
     }
     ambient *= em.a;   // the material's own occlusion texture
 

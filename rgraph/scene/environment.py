@@ -1,0 +1,125 @@
+"""Environment lighting: an equirectangular HDR image (``.exr``/``.hdr`` through OpenImageIO) or a small
+procedural sky, as float32 radiance in world space.
+
+Equirectangular convention (the GLSL side, ``shaders/lib/ibl.glsl``, uses the same): row 0 is the top
+(+Y, up), column u runs with the azimuth phi = 2 pi u - pi measured from -Z towards +X, so a direction
+d = (sin(theta) sin(phi), cos(theta), -sin(theta) cos(phi)) with theta the angle from +Y. ``rotation``
+turns the environment about +Y (degrees, counter-clockwise seen from above).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..core.errors import Loc, SceneError
+from ..core.paths import is_file
+
+__all__ = ["EnvironmentData", "sky_image", "read_environment", "direction_to_uv", "uv_to_direction",
+           "sample_environment", "MAX_ENVIRONMENT_PIXELS"]
+
+MAX_ENVIRONMENT_PIXELS = 8192 * 4096
+
+
+@dataclass(frozen=True)
+class EnvironmentData:
+    image: np.ndarray  # (h, w, 3) float32 linear radiance, row 0 = up
+    intensity: float
+    rotation: float  # degrees about +Y
+    source: str
+
+    def radiance(self, d_world: np.ndarray) -> np.ndarray:
+        """Radiance arriving from world directions (n, 3), bilinear, intensity applied (float64)."""
+        return self.intensity * sample_environment(self.image, rotate_y(d_world, -self.rotation))
+
+
+def rotate_y(d: np.ndarray, degrees: float) -> np.ndarray:
+    a = math.radians(degrees)
+    c, s = math.cos(a), math.sin(a)
+    out = d.astype(np.float64).copy()
+    out[..., 0] = c * d[..., 0] + s * d[..., 2]
+    out[..., 2] = -s * d[..., 0] + c * d[..., 2]
+    return out
+
+
+def direction_to_uv(d: np.ndarray) -> np.ndarray:
+    """World direction(s) (..., 3) -> equirectangular (u, v), v = 0 at the top."""
+    d = d / np.maximum(np.linalg.norm(d, axis=-1, keepdims=True), 1e-30)
+    phi = np.arctan2(d[..., 0], -d[..., 2])
+    theta = np.arccos(np.clip(d[..., 1], -1.0, 1.0))
+    return np.stack([(phi + np.pi) / (2 * np.pi), theta / np.pi], axis=-1)
+
+
+def uv_to_direction(uv: np.ndarray) -> np.ndarray:
+    phi = uv[..., 0] * 2 * np.pi - np.pi
+    theta = uv[..., 1] * np.pi
+    st = np.sin(theta)
+    return np.stack([st * np.sin(phi), np.cos(theta), -st * np.cos(phi)], axis=-1)
+
+
+def sample_environment(img: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Bilinear lookup (wrapping in u, clamped in v) of ``img`` along directions ``d`` (n, 3), float64."""
+    h, w = img.shape[:2]
+    uv = direction_to_uv(d)
+    x = uv[..., 0] * w - 0.5
+    y = np.clip(uv[..., 1] * h - 0.5, 0.0, h - 1.0)
+    x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
+    fx, fy = (x - x0)[..., None], (y - y0)[..., None]
+    x0 %= w
+    x1, y1 = (x0 + 1) % w, np.minimum(y0 + 1, h - 1)
+    f = img.astype(np.float64)
+    top = f[y0, x0] * (1 - fx) + f[y0, x1] * fx
+    bottom = f[y1, x0] * (1 - fx) + f[y1, x1] * fx
+    return np.asarray(top * (1 - fy) + bottom * fy, np.float64)
+
+
+def sky_image(zenith: tuple[float, float, float], horizon: tuple[float, float, float],
+              ground: tuple[float, float, float], sun_direction: tuple[float, float, float] | None,
+              sun_color: tuple[float, float, float], sun_size: float, width: int = 256) -> np.ndarray:
+    """A procedural sky: zenith to horizon by the elevation (sqrt falloff), a darker ground below a soft
+    horizon line, and optionally a sun disk of angular radius ``sun_size`` degrees (smooth edge)."""
+    h = width // 2
+    v, u = np.mgrid[0:h, 0:width]
+    d = uv_to_direction(np.stack([(u + 0.5) / width, (v + 0.5) / h], axis=-1))
+    y = d[..., 1:2]
+    up = np.sqrt(np.clip(y, 0.0, 1.0))
+    sky = np.asarray(horizon) * (1 - up) + np.asarray(zenith) * up
+    below = np.clip(-y * 8.0, 0.0, 1.0)  # a soft horizon line instead of a hard step
+    img = sky * (1 - below) + np.asarray(ground) * below
+    if sun_direction is not None:
+        s = -np.asarray(sun_direction, np.float64)  # towards the sun
+        s /= np.linalg.norm(s)
+        ang = np.degrees(np.arccos(np.clip((d * s).sum(-1), -1.0, 1.0)))[..., None]
+        disk = np.clip((sun_size - ang) / max(sun_size * 0.25, 1e-6) + 0.5, 0.0, 1.0)
+        img = img + disk * np.asarray(sun_color)
+    return np.asarray(img, np.float32)
+
+
+def read_environment(path: Path, where: Loc) -> np.ndarray:
+    """An equirectangular HDR image file as (h, w, 3) float32, checked (2:1, finite, within the size limit)."""
+    oiio = __import__("OpenImageIO")
+    if not is_file(path):
+        raise SceneError.at(where, f"environment image not found: {path}", "missing-environment")
+    inp = oiio.ImageInput.open(str(path))
+    if inp is None:
+        raise SceneError.at(where, f"cannot read environment image {path.name}: {oiio.geterror()}", "bad-environment")
+    try:
+        spec = inp.spec()
+        if spec.width * spec.height > MAX_ENVIRONMENT_PIXELS or spec.nchannels < 3:
+            raise SceneError.at(where, f"environment image {path.name} is {spec.width}x{spec.height} with "
+                                       f"{spec.nchannels} channels: at most {MAX_ENVIRONMENT_PIXELS} pixels, RGB", "bad-environment")
+        pixels = inp.read_image(format="float")
+    finally:
+        inp.close()
+    if pixels is None:
+        raise SceneError.at(where, f"cannot read environment image {path.name}", "bad-environment")
+    img = np.asarray(pixels, np.float32).reshape(spec.height, spec.width, spec.nchannels)[..., :3]
+    if spec.width != 2 * spec.height:
+        raise SceneError.at(where, f"environment image {path.name} is {spec.width}x{spec.height}: an equirectangular "
+                                   "map is twice as wide as high", "bad-environment")
+    if not np.all(np.isfinite(img)) or img.min() < 0:
+        raise SceneError.at(where, f"environment image {path.name} has negative or non-finite pixels", "bad-environment")
+    return img
