@@ -35,8 +35,8 @@ from .declare_passes import declare_passes, parse_whens, zero_repeat_writes
 from .declare_resources import declare_resources
 from .hazards import assign_barriers, check_stores
 from .lint import lint_checks
-from .once import check_once_inputs, persist_once_outputs
 from .memory import allocate, assign_slots, lifetimes, with_memory_bounds
+from .once import check_once_inputs, persist_once_outputs
 from .plan import AOVOutput, CulledPass, Plan, PlannedPass, PlannedResource
 from .programs import with_defines, with_sources
 from .repair import check_output_producers, clear_readback, repair_inputs

@@ -18,8 +18,8 @@ from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
 from ..scene.cameras import light_camera
-from ..scene.environment import uv_to_direction
 from ..scene.data import SceneData
+from ..scene.environment import uv_to_direction
 from ..scene.gpu_blocks import frame_block, objects_block
 
 __all__ = ["make_texture", "allocate_resources", "SceneGeometry"]

@@ -13,7 +13,7 @@ from pydantic import BaseModel
 
 from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError
 from .expr import suggest
-from .model import RESOURCE_TAGS
+from .model_resources import RESOURCE_TAGS
 from .yaml_tree import locate
 
 __all__ = ["validate_tree"]

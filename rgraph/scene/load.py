@@ -26,8 +26,8 @@ from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
 from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml, locate, parse_yaml
-from .environment import EnvironmentData, read_environment, sky_image
 from .data import LightData, MaterialData, MeshData, ObjectData, SceneData
+from .environment import EnvironmentData, read_environment, sky_image
 from .meshes import check_mesh, load_mesh_file, load_texture
 from .model import Grid, SceneFile
 from .shapes import shape_mesh

@@ -38,7 +38,9 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         job = job or r.prepare(pipeline, scene, size=size, set=list(overrides))
         ex = r.executor(job)
         names = ex.pass_names
-        gpu, samples, cpu, wall, done = _time_frames(ex, len(names), frames, warmup, warmup_seconds)
+        fresh = ex.frames_run == 0  # a reused executor ran its once-passes already
+        first = np.zeros(len(names))
+        gpu, samples, cpu, wall, done = _time_frames(ex, len(names), frames, warmup, warmup_seconds, first)
         covered = _covered_pixels(ex)
         outputs = Frame(ex.outputs(), job, ex.timings()) if capture else None
     finally:
@@ -60,13 +62,17 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
         "frame_cpu_ms": stats(cpu),
         "frame_wall_ms": stats(wall),
         "warmup_frames": done,
+        # what the once-passes (precomputation) cost, on the first frame: not part of the frame time
+        "once_gpu_ms": ({n: float(first[i]) for i, (n, p) in enumerate(zip(names, plan.passes)) if p.once}
+                        if fresh else None),
         **({"outputs": outputs} if capture else {}),
     }
 
 
-def _time_frames(ex: Any, n: int, frames: int, warmup: int,
-                 warmup_seconds: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]:
-    """(GPU ms per frame and pass, samples per frame and pass, CPU ms, wall ms per frame, warm-up frames)."""
+def _time_frames(ex: Any, n: int, frames: int, warmup: int, warmup_seconds: float,
+                 first: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, int]:
+    """(GPU ms per frame and pass, samples per frame and pass, CPU ms, wall ms per frame, warm-up frames);
+    ``first`` receives the first warm-up frame's pass times (the only frame ``once`` passes run in)."""
     gpu = np.zeros((frames, n))
     samples = np.zeros((frames, n))
     cpu = np.zeros(frames)
@@ -76,6 +82,8 @@ def _time_frames(ex: Any, n: int, frames: int, warmup: int,
     while done < max(warmup, 1) or time.perf_counter() - started < warmup_seconds:
         ex.run_frame()
         ex.timings_into(gpu[0])
+        if done == 0 and first is not None:
+            first[:] = gpu[0]
         done += 1
     for f in range(frames):
         t0 = time.perf_counter()
@@ -140,6 +148,9 @@ def bench_table(result: dict[str, Any]) -> str:
     console = Console(width=140, record=True, file=open("/dev/null", "w"))
     console.print(t)
     text = console.export_text()
+    if result.get("once_gpu_ms"):
+        once = ", ".join(f"{n} {ms:.3f} ms" for n, ms in result["once_gpu_ms"].items())
+        text += f"once, on the first frame only (not in the frame time): {once}\n"
     if result["culled"]:
         text += f"culled: {', '.join(result['culled'])}\n"
     return text.rstrip()

@@ -11,6 +11,8 @@ against a reference:
   ``reflection`` AOV;
 - ``oracle-shadow``: one Embree ray per pixel to the shadowed light (:mod:`rgraph.studies.shadow_oracle`)
   against the ``shadow`` AOV: visibility error, pixels wrongly lit or shadowed, the radiance it costs;
+- ``oracle-ibl``: a float64 Monte-Carlo integral of the environment with the exact BRDF at random pixels
+  (:mod:`rgraph.studies.ibl_oracle`) against the final image of a scene without lights;
 - ``brdf``: the float64 numpy BRDF (exact Schlick power-5 Fresnel, which the spherical-Gaussian form
   approximates) on a precise G-buffer, against the final image.
 
@@ -40,13 +42,14 @@ from ..lang.validate import validate_tree
 from ..lang.yaml_tree import load_yaml
 from ..renderer import Renderer
 from .configs import Captured, ConfigRender, RenderMany, local_many, render_config
+from .references import errors as reference_errors
+from .references import references
 
 __all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front", "ConfigRender", "Captured", "RenderMany",
            "render_config"]
 
-REFERENCES = ("config", "oracle-ao", "oracle-reflection", "oracle-shadow", "brdf")
+REFERENCES = ("config", "oracle-ao", "oracle-reflection", "oracle-shadow", "oracle-ibl", "brdf")
 PRECISE = ["gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
-AO_PIXELS = 20000
 
 
 class Study(Strict):
@@ -91,60 +94,6 @@ def _fmt(v: Any) -> str:
 def _configs(study: Study) -> list[dict[str, Any]]:
     names = list(study.sweeps)
     return [dict(zip(names, combo)) for combo in itertools.product(*(study.sweeps[n] for n in names))]
-
-
-def _ao_truth(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    """Converged ray-traced AO at a random subset of geometry pixels: (pixel indices, AO)."""
-    from ..compiler.generators import generate
-    from .raytrace import RayScene, ssao_reference
-
-    geo = out.aovs["material"][1][..., 0] > 0
-    flat = np.flatnonzero(geo)
-    pick = np.sort(rng.choice(flat, min(AO_PIXELS, len(flat)), replace=False))
-    P = out.aovs["P"][1].reshape(-1, 3)[pick].astype(np.float64)
-    N = out.aovs["N"][1].reshape(-1, 3)[pick].astype(np.float64)
-    args = dict(job.plan.resources["ssao_kernel"].generator_args)
-    args.update(count=512, seed=12345)
-    kernel = generate("ssao_kernel", args)
-    rays = RayScene(job.scene)
-    radius = float(job.plan.params["ssao.radius"])
-    ao = np.empty(len(pick))
-    for i in range(0, len(pick), 2048):
-        rot = rng.normal(size=(min(2048, len(pick) - i), 3))
-        ao[i:i + 2048] = ssao_reference(rays, P[i:i + 2048], N[i:i + 2048], rot, kernel, radius)
-    return pick, ao
-
-
-def _brdf_truth(job: Any, out: Any) -> tuple[np.ndarray, np.ndarray]:
-    """The float64 BRDF (exact Schlick power 5) on the precise G-buffer: (mask, rgb)."""
-    from .shading import lambert_radiance, pbr_radiance
-
-    a = {k: v[1].astype(np.float64) for k, v in out.aovs.items()}
-    mat = a["material"][..., 0].astype(int)
-    ref = np.zeros(a["P"].shape)
-    ref[mat == 0] = job.scene.background  # what the composition writes there
-    for mid in (1, 2):
-        m = mat == mid
-        if not m.any():
-            continue
-        if mid == 1:
-            rad = lambert_radiance(job.scene, a["P"][m], a["N"][m], a["albedo"][m])
-        else:
-            rad = pbr_radiance(job.scene, a["P"][m], a["N"][m], a["albedo"][m], a["roughness"][m][:, 0],
-                               a["metallic"][m][:, 0], fresnel="schlick_pow5")
-            rad = rad + a["emissive"][m]
-        ref[m] = rad
-    return mat > 0, ref
-
-
-def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
-    from ..images.display import tonemap
-
-    flip = require("flip_evaluator", "rgraph tradeoff (FLIP)")
-
-    a = tonemap(ref_rgb).astype(np.float32) / 255.0
-    b = tonemap(test_rgb).astype(np.float32) / 255.0
-    return float(flip.evaluate(a, b, "LDR", applyMagma=False)[1])
 
 
 def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int], None] | None = None,
@@ -201,7 +150,7 @@ def _sweep(r: Renderer, study: Study, out_dir: str, progress: Callable[[str, int
     ref_spec, ref_run = specs[0], runs[0]
     ref_job = r.prepare(ref_spec.pipeline, ref_spec.scene, size=wh, set=list(ref_spec.overrides),  # compiled only: no GL
                         aovs=list(ref_spec.aovs))
-    refs = _references(study, ref_job, ref_run["outputs"], np.random.default_rng(2024))
+    refs = references(study, ref_job, ref_run["outputs"], np.random.default_rng(2024))
     rows = [_row(study, cfg, label, spec.pipeline, run, refs)
             for cfg, label, spec, run in zip(configs, labels[1:], specs[1:], runs[1:])]
     images = [(label, _preview(study, run["outputs"])) for label, run in zip(labels[1:], runs[1:])]
@@ -251,63 +200,18 @@ def _aovs_for(study: Study, pipeline: str) -> list[str]:
         need |= {"albedo", "metallic", "roughness", "emissive"}
     if "oracle-shadow" in study.references:
         need |= {"albedo", "shadow"}
+    if "oracle-ibl" in study.references:
+        need |= {"albedo", "roughness", "metallic"}
     return sorted(need & set(load_pipeline(pipeline).model.outputs.aovs))
-
-
-def _references(study: Study, ref_job: Any, ref_out: Any, rng: np.random.Generator) -> dict[str, Any]:
-    """The truth each reference kind measures against, from one precise render of the base configuration."""
-    from .oracle import reflection_oracle
-    from .shadow_oracle import shadow_reference
-
-    refs: dict[str, Any] = {}
-    if "oracle-ao" in study.references:
-        refs["oracle-ao"] = _ao_truth(ref_job, ref_out, rng)
-    if "oracle-reflection" in study.references:
-        refs["oracle-reflection"] = reflection_oracle(ref_job, ref_out)
-    if "brdf" in study.references:
-        refs["brdf"] = _brdf_truth(ref_job, ref_out)
-    if "oracle-shadow" in study.references:
-        refs["oracle-shadow"] = {**shadow_reference(ref_job, ref_out), "scene": ref_job.scene}
-    if "config" in study.references:
-        refs["config"] = (ref_out.aovs[study.metric_aov][1] if study.metric_aov else ref_out.color[..., :3]).astype(np.float64)
-    return refs
 
 
 def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str, Any], refs: dict[str, Any]) -> dict[str, Any]:
     times = {p["name"]: p["gpu_ms"]["median"] for p in run["passes"]}
     frame = run["frame_gpu_ms"]["median"]
     effect = sum(times.get(n, 0.0) for n in study.passes) if study.passes else frame
-    errors = {kind: _errors(study, kind, ref, run["outputs"]) for kind, ref in refs.items()}
+    errs = {kind: reference_errors(study, kind, ref, run["outputs"]) for kind, ref in refs.items()}
     return {"config": cfg, "label": label, "pipeline": pipe, "frame_gpu_ms": frame, "effect_gpu_ms": effect,
-            "passes_ms": times, "errors": errors, "device": run["device"].get("renderer"), "host": run["device"].get("host")}
-
-
-def _errors(study: Study, kind: str, ref: Any, out: Any) -> dict[str, float | None]:
-    """MAE, RMS, max (and FLIP where the image is colour) of one configuration against one reference."""
-    from .oracle import error_stats
-    from .shadow_oracle import shadow_study_errors
-
-    if kind == "oracle-shadow":
-        return shadow_study_errors(ref, out, ref["scene"])
-    if kind == "oracle-ao":
-        pick, truth = ref
-        e = error_stats(out.aovs["ao"][1][..., 0].reshape(-1)[pick], truth).as_dict()
-        e["flip"] = None
-    elif kind == "oracle-reflection":
-        mask = ref["mask"]
-        got = out.aovs["reflection"][1]
-        e = error_stats(got[mask], ref["reference"][mask], 3).as_dict()
-        e["flip"] = _flip(ref["reference"], got.astype(np.float64))
-    elif kind == "brdf":
-        mask, truth = ref
-        got = out.color[..., :3].astype(np.float64)
-        e = error_stats(got[mask], truth[mask], 3).as_dict()
-        e["flip"] = _flip(truth, got)
-    else:
-        got = (out.aovs[study.metric_aov][1] if study.metric_aov else out.color[..., :3]).astype(np.float64)
-        e = error_stats(got, ref, got.shape[-1] if got.ndim == 3 else 1).as_dict()
-        e["flip"] = _flip(ref, got) if got.shape[-1] == 3 else None
-    return e
+            "passes_ms": times, "errors": errs, "device": run["device"].get("renderer"), "host": run["device"].get("host")}
 
 
 def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:

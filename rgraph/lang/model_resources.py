@@ -1,0 +1,135 @@
+"""The pipeline language: the models of ``resources:`` — textures and buffers, some generated from data
+(SSAO kernels, noise, the scene's environment, per-frame globals) — told apart by ``type`` and ``generator``."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Discriminator, Field, Tag, model_validator
+from pydantic_core import PydanticCustomError
+
+from .model_base import Filter, Strict, Wrap
+from .values import FloatOrExpr, FormatOrExpr, IntOrExpr
+
+__all__ = ["TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
+           "Resource", "RESOURCE_TAGS"]
+
+
+
+class TextureResource(Strict):
+    """A 2D texture; transient unless ``persistent``, so it may share memory with others."""
+
+    type: Literal["texture"]
+    format: FormatOrExpr = Field(description="texel format, or '${param}'")
+    scale: FloatOrExpr | None = Field(default=None, description="size relative to the output")
+    size: tuple[IntOrExpr, IntOrExpr] | None = Field(default=None, description="absolute size [w, h]")
+    filter: Filter | None = Field(default=None, description="default: linear for float formats, nearest otherwise")
+    wrap: Wrap = "clamp"
+    persistent: bool = Field(default=False, description="never aliased with another texture")
+    description: str = ""
+
+    @model_validator(mode="after")
+    def _one_size(self) -> TextureResource:
+        if self.scale is not None and self.size is not None:
+            raise PydanticCustomError("invalid_value", "give either 'scale' or 'size', not both")
+        return self
+
+
+class NoiseTexture(Strict):
+    """A small tiling texture of random vectors, generated from a seed (SSAO's rotation noise)."""
+
+    type: Literal["texture"]
+    generator: Literal["noise"]
+    size: IntOrExpr = 4
+    seed: IntOrExpr = 0
+    mode: Literal["rotation", "tangent", "uniform", "signed"] = Field(
+        default="rotation", description="rotation: unit xy, z=0 (a rotation about the normal); tangent: xy in "
+        "[-1,1), z=0, not unit (the classic tutorial's noise; Gram-Schmidt makes it a rotation too); "
+        "uniform: [0,1); signed: [-1,1)")
+    format: Literal["rgba16f", "rgba32f"] = "rgba32f"
+    filter: Filter = "nearest"
+    wrap: Wrap = "repeat"
+    description: str = ""
+
+
+class EnvironmentTexture(Strict):
+    """The scene's environment (its ``environment:``) resampled to an equirectangular texture of ``size``,
+    uploaded once with its mip chain; black where the scene has none."""
+
+    type: Literal["texture"]
+    generator: Literal["environment"]
+    size: tuple[IntOrExpr, IntOrExpr] = (512, 256)
+    format: Literal["rgba16f", "rgba32f"] = "rgba16f"
+    filter: Filter = "mipmap"
+    wrap: Wrap = "repeat"
+    description: str = ""
+
+
+class BufferResource(Strict):
+    """A plain uniform or storage buffer: ``size`` bytes written by passes, or constant ``data``."""
+
+    type: Literal["buffer"]
+    usage: Literal["uniform", "storage"] = "storage"
+    size: IntOrExpr | None = None
+    data: list[float] | list[list[float]] | str | None = Field(
+        default=None, description="constant contents, uploaded once: numbers (a flat list, or rows padded to vec4 "
+        "as std140 wants), or a .npy file next to the pipeline file")
+    dtype: Literal["float32", "int32", "uint32"] = Field(default="float32", description="what the numbers become")
+    description: str = ""
+
+    @model_validator(mode="after")
+    def _size_or_data(self) -> BufferResource:
+        if (self.size is None) == (self.data is None):
+            raise PydanticCustomError("invalid_value", "give exactly one of 'size' and 'data'")
+        return self
+
+
+class KernelBuffer(Strict):
+    """Hemisphere sample kernel (z >= 0, denser near the origin), as vec4[count]."""
+
+    type: Literal["buffer"]
+    generator: Literal["ssao_kernel"]
+    count: IntOrExpr = 64
+    seed: IntOrExpr = 0
+    min_scale: float = Field(default=0.1, gt=0.0, le=1.0)
+    falloff: Literal["quadratic", "linear", "none"] = Field(
+        default="quadratic", description="sample lengths from min_scale to 1 along the kernel: quadratic crowds "
+        "them near the origin (the usual choice), linear spreads them, none puts every sample at length 1")
+    usage: Literal["uniform", "storage"] = "uniform"
+    description: str = ""
+
+
+class FrameBuffer(Strict):
+    """Per-frame globals from the scene and camera: matrices, viewport, lights, ambient."""
+
+    type: Literal["buffer"]
+    generator: Literal["frame"]
+    usage: Literal["uniform"] = "uniform"
+    description: str = ""
+
+
+def _resource_tag(value: Any) -> str:
+    if isinstance(value, dict):
+        gen = value.get("generator")
+        return f"{value.get('type')}:{gen}" if gen is not None else str(value.get("type"))
+    gen = getattr(value, "generator", None)  # a model instance (when a Pipeline is serialised)
+    return f"{getattr(value, 'type', '')}:{gen}" if gen is not None else str(getattr(value, "type", ""))
+
+
+RESOURCE_TAGS = {
+    "texture": TextureResource,
+    "texture:noise": NoiseTexture,
+    "texture:environment": EnvironmentTexture,
+    "buffer": BufferResource,
+    "buffer:ssao_kernel": KernelBuffer,
+    "buffer:frame": FrameBuffer,
+}
+
+Resource = Annotated[
+    Annotated[TextureResource, Tag("texture")] | Annotated[NoiseTexture, Tag("texture:noise")]
+    | Annotated[EnvironmentTexture, Tag("texture:environment")]
+    | Annotated[BufferResource, Tag("buffer")] | Annotated[KernelBuffer, Tag("buffer:ssao_kernel")]
+    | Annotated[FrameBuffer, Tag("buffer:frame")],
+    Discriminator(_resource_tag),
+]
+

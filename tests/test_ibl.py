@@ -1,0 +1,148 @@
+"""Image-based lighting (pipelines/ibl.yaml, fragments/ibl.yaml) against a float64 Monte-Carlo integral of
+the environment with the exact BRDF (rgraph.studies.ibl_oracle), and the promise that a scene without
+an environment keeps exactly its image."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import yaml
+from conftest import ROOT, run_cli
+
+from rgraph.renderer import Renderer
+from rgraph.scene.data import view_matrix
+from rgraph.studies.ibl_oracle import ibl_reference, split_sum
+
+AOVS = ["P", "N", "albedo", "roughness", "metallic", "material"]
+
+
+def _sky_scene(**sky) -> dict:
+    """sky_spheres without its lights (the IBL term alone), its sky changed by ``sky``."""
+    s = yaml.safe_load((ROOT / "scenes" / "sky_spheres.yaml").read_text())
+    s["lights"] = []
+    s["environment"]["sky"].update(sky)
+    return s
+
+
+def _pixels(scene: dict, count: int, seed: int = 1, **settings):
+    """(scene data, world N, world V, albedo, roughness, metallic, GPU radiance) at ``count`` random
+    geometry pixels of a 320x180 render (fp32 targets, so storage adds no error)."""
+    with Renderer(size=(320, 180)) as r:
+        sd = r.scene(scene, base_dir=ROOT / "scenes")
+        f = r.render("ibl", sd, aovs=AOVS, set={"hdr_format": "rgba32f", "gbuffer.normal_format": "rgba32f", **settings})
+    flat = {k: f[k].reshape(len(f[k].reshape(-1)) // f[k].shape[-1], -1).astype(np.float64) for k in AOVS}
+    geo = np.flatnonzero(flat["material"][:, 0] > 0)
+    pick = np.random.default_rng(seed).choice(geo, min(count, len(geo)), replace=False)
+    inv = np.linalg.inv(view_matrix(sd))[:3, :3]
+    N = flat["N"][pick] @ inv.T
+    V = -(flat["P"][pick] @ inv.T)
+    N /= np.linalg.norm(N, axis=1, keepdims=True)
+    V /= np.linalg.norm(V, axis=1, keepdims=True)
+    color = f["color"][..., :3].reshape(-1, 3).astype(np.float64)[pick]
+    return sd, N, V, flat["albedo"][pick], flat["roughness"][pick, 0], flat["metallic"][pick, 0], color
+
+
+def _rel(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.abs(a - b).mean() / np.abs(b).mean())
+
+
+def test_ibl_matches_the_monte_carlo_integral_per_roughness() -> None:
+    """Measured on the sky without a sun, 400 pixels, 2048 samples (Monte-Carlo noise 0.2%), mean relative
+    error per roughness band [0, .3) / [.3, .7) / [.7, 1]: the split sum itself (exact float64) 1.3 / 2.9 /
+    1.1% — the approximation's own error, largest at mid roughness where N = V = R bends the lobe most —
+    and the whole GPU term 1.8 / 4.1 / 1.6% (its SH9 irradiance, fp16 environment, 6 levels, 64^2 LUT add
+    1.5 / 2.1 / 1.4%). Bounds: those with a margin."""
+    sd, N, V, albedo, rough, metal, gpu = _pixels(_sky_scene(), 400)
+    ref = ibl_reference(sd.environment, N, V, albedo, rough, metal, 2048)
+    ss = split_sum(sd.environment, N, V, albedo, rough, metal, 2048)
+    assert _rel(ibl_reference(sd.environment, N, V, albedo, rough, metal, 2048, seed=3), ref) < 0.005  # converged
+    for (lo, hi), (whole, approx, added) in zip([(0.0, 0.3), (0.3, 0.7), (0.7, 1.01)],
+                                                 [(0.03, 0.02, 0.025), (0.06, 0.04, 0.03), (0.025, 0.02, 0.025)]):
+        m = (rough >= lo) & (rough < hi)
+        assert m.sum() >= 10, (lo, hi)
+        assert _rel(gpu[m], ref[m]) < whole, (lo, hi, _rel(gpu[m], ref[m]))
+        assert _rel(ss[m], ref[m]) < approx, (lo, hi, _rel(ss[m], ref[m]))
+        assert _rel(gpu[m], ss[m]) < added, (lo, hi, _rel(gpu[m], ss[m]))
+
+
+@pytest.mark.parametrize("rotation", [0.0, 90.0])
+def test_the_environment_is_looked_up_the_right_way_round(rotation: float) -> None:
+    """A wide dim sun breaks the sky's symmetry: the GPU agrees with the integral (measured 1.6-1.8%) at
+    a third of the error it would have if the map were mirrored (4.7-5.5%), rotated or not."""
+    from rgraph.scene.environment import EnvironmentData
+
+    scene = _sky_scene(sun_direction=[-0.6, -0.35, -0.7], sun_color=[4.0, 3.0, 2.0], sun_size=12.0)
+    scene["environment"]["rotation"] = rotation
+    sd, N, V, albedo, rough, metal, gpu = _pixels(scene, 300)
+    ref = ibl_reference(sd.environment, N, V, albedo, rough, metal, 1024)
+    mirrored = EnvironmentData(sd.environment.image[:, ::-1].copy(), 1.0, rotation, "mirrored")
+    assert _rel(gpu, ref) < 0.025
+    assert _rel(gpu, ibl_reference(mirrored, N, V, albedo, rough, metal, 1024)) > 2 * _rel(gpu, ref)
+
+
+def test_a_small_bright_sun_stays_finite_and_bounded() -> None:
+    """A 2-degree sun 300x brighter than the sky: filtered importance sampling keeps the prefiltered map
+    free of fireflies (no texel of the rough levels above the sky's mean by more than the sun's share)
+    and the image finite."""
+    scene = _sky_scene(sun_direction=[-0.4, -0.55, -0.7], sun_color=[300.0, 290.0, 260.0], sun_size=2.0)
+    with Renderer(size=(160, 90)) as r:
+        job = r.prepare("ibl", r.scene(scene, base_dir=ROOT / "scenes"), set={"hdr_format": "rgba32f"})
+        ex = r.executor(job)
+        ex.run_frame()
+        pre = ex.read_texture("prefiltered")[..., :3]
+        color = ex.outputs().color
+    assert np.all(np.isfinite(color)) and np.all(np.isfinite(pre))
+    levels = int(job.plan.params["ibl.levels"])
+    h = pre.shape[0] // levels
+    roughest = pre[:h]  # read-back rows are top first: the last level (roughness 1) is the top band
+    assert roughest.max() < 20 * np.median(roughest), (roughest.max(), np.median(roughest))
+
+
+def test_analytic_fit_is_close_to_the_lut() -> None:
+    sd, N, V, albedo, rough, metal, lut = _pixels(_sky_scene(), 300)
+    *_, fit = _pixels(_sky_scene(), 300, **{"ibl.brdf": "analytic"})
+    assert _rel(fit, lut) < 0.05
+
+
+def test_without_an_environment_nothing_runs_and_the_image_is_pbr(tmp_path) -> None:
+    with Renderer(size=(160, 90)) as r:
+        a = r.render("pbr", "mirror")
+        b = r.render("ibl", "mirror")
+    assert np.array_equal(a["color"], b["color"])
+    assert {"ibl_irradiance", "ibl_prefilter", "ibl_brdf_lut"} <= {c.name for c in b.plan.culled}
+    assert {"environment", "prefiltered", "brdf_lut", "irradiance_sh"} <= set(b.plan.unallocated)
+    a.save_exr(tmp_path / "a.exr")
+    b.save_exr(tmp_path / "b.exr")
+    assert run_cli("compare", str(tmp_path / "a.exr"), str(tmp_path / "b.exr")).exit_code == 0
+
+
+def test_once_passes_run_on_the_first_frame_only() -> None:
+    with Renderer(size=(64, 36)) as r:
+        job = r.prepare("ibl", "sky_spheres")
+        ex = r.executor(job)
+        ex.run_frame()
+        first = {t.name: t.gpu_ms for t in ex.timings()}
+        ex.run_frame()
+        second = {t.name: t.gpu_ms for t in ex.timings()}
+        f1 = r.run(job, frames=1)
+    once = {p.name for p in job.plan.passes if p.once}
+    assert once == {"ibl_irradiance", "ibl_prefilter", "ibl_brdf_lut"}
+    assert all(second[n] == 0.0 for n in once) and all(job.plan.resources[n].persistent for n in ("prefiltered", "brdf_lut"))
+    assert np.all(np.isfinite(f1["color"]))
+    del first
+
+
+def test_a_once_pass_reading_a_per_frame_target_is_an_error() -> None:
+    res = run_cli("lint", "tests/lint_corpus/once_reads_frame.yaml")
+    assert res.exit_code == 1 and "[once-reads-frame]" in res.stderr
+
+
+@pytest.mark.parametrize("bad, message", [
+    ({"file": "nowhere.exr"}, "environment image not found"),
+    ({"sky": {}, "file": "x.exr"}, "exactly one of 'file' and 'sky'"),
+])
+def test_bad_environments_are_one_line_errors(tmp_path, bad, message) -> None:
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump({"environment": bad, "objects": []}))
+    res = run_cli("render", "ibl", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "16x16")
+    assert res.exit_code == 2 and message in res.stderr and "Traceback" not in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1
