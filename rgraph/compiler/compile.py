@@ -36,6 +36,7 @@ from .declare_resources import declare_resources
 from .hazards import assign_barriers, check_stores
 from .lint import lint_checks
 from .memory import allocate, assign_slots, lifetimes, with_memory_bounds
+from .once import check_once_inputs, persist_once_outputs
 from .plan import AOVOutput, CulledPass, Plan, PlannedPass, PlannedResource
 from .programs import with_defines, with_sources
 from .repair import check_output_producers, clear_readback, repair_inputs
@@ -78,6 +79,8 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
     ev = Evaluator(lp, environment(lp, overrides, features, size, scene), diags)
     features = ev.env.features
     declared = _declare(ev, size, aovs, lint)
+    declared = replace(declared, resources=persist_once_outputs(declared.passes, declared.resources))
+    check_once_inputs(declared.passes, declared.resources, diags)
     culled = _cull(ev, declared)
     color_out = lp.model.outputs.color
     readback = {color_out, *(a.texture for a in culled.aovs if a.constant is None)}
