@@ -16,8 +16,18 @@ peers) from the same camera at the same size, and each frame is timed from submi
 - PyVista/VTK: ``Plotter.enable_ssao(kernel_size=64)`` (VTK's SSAO pass, blur on by default).
 - pyrender: its PBR forward renderer (metallic-roughness materials, the scene's lights); its
   ``render()`` also reads the colour and depth back, which the others do not.
+- Open3D (PyPI ``open3d``, Filament): ``OffscreenRenderer`` with ``set_ambient_occlusion(True)`` (Filament's
+  SAO, its own sample count and blur) on the merged mesh, one ``defaultLit`` material, timed through
+  ``render_to_image()`` (which reads the colour back). Headless it needs a Vulkan driver: on a machine
+  without a GPU ``apt-get install libusb-1.0-0 libvulkan1 mesa-vulkan-drivers`` (Mesa's lavapipe).
 - rgraph: ``pipelines/ssao.yaml`` (fragment SSAO + blur + composition) at full and half AO resolution,
-  and ``pipelines/pbr.yaml`` for the PBR comparison, through ``rgraph bench``'s own loop.
+  and ``pipelines/pbr.yaml`` for the PBR comparison, through ``rgraph bench``'s own loop. At the peers'
+  quality (issue 22: full-resolution 64-sample AO with its blur, same scene, same size) also the
+  configurations a user would pick: ``ssao_compute`` (compute SSAO and blur), ``full`` (pre-pass, PBR
+  G-buffer, compute SSAO + blur + composition; SSR and shadows culled where the scene has none) and
+  ``visibility`` (``full`` with the compute visibility-buffer G-buffer), and ``ssao`` with the linear-depth
+  position target (``gbuffer.position_format=r32f``: SSAO's 64 reads a pixel are then plain r32f fetches).
+  The ratio table gives each peer's frame time over each rgraph row's.
 
 Absent peers are skipped with a note, so the script runs with whatever is installed.
 """
@@ -268,6 +278,27 @@ def bench_pyrender_pbr(scene: SceneData, size: tuple[int, int], frames: int, war
     return {"wall": wall}
 
 
+# ------------------------------------------------------------------------------------------ Open3D
+
+
+def bench_open3d_ssao(scene: SceneData, size: tuple[int, int], frames: int, warmup: int) -> dict[str, Any]:
+    import open3d as o3d
+
+    pos, nrm, idx = merged_mesh(scene)
+    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(pos.astype(np.float64)),
+                                     o3d.utility.Vector3iVector(idx.reshape(-1, 3).astype(np.int32)))
+    mesh.vertex_normals = o3d.utility.Vector3dVector(nrm.astype(np.float64))
+    r = o3d.visualization.rendering.OffscreenRenderer(*size)
+    mat = o3d.visualization.rendering.MaterialRecord()
+    mat.shader = "defaultLit"
+    r.scene.add_geometry("scene", mesh, mat)
+    c = scene.camera
+    r.setup_camera(float(c.fov), list(map(float, c.target)), list(map(float, c.position)), list(map(float, c.up)))
+    r.scene.view.set_ambient_occlusion(True)
+    wall = timed(lambda: r.render_to_image(), lambda: None, frames, warmup)  # render_to_image() reads back
+    return {"wall": wall, "open3d": o3d.__version__}
+
+
 # ------------------------------------------------------------------------------------------ rgraph
 
 
@@ -278,7 +309,7 @@ def bench_rgraph(pipeline: str, scene: str, size: tuple[int, int], overrides: li
     w = r["frame_wall_ms"]
     return {"wall": {"median_ms": w["median"], "min_ms": w["min"], "max_ms": w["max"]},
             "passes_gpu_ms": passes, "ssao_blur_gpu_ms": passes.get("ssao", 0.0) + passes.get("ssao_blur", 0.0),
-            "renderer": r["device"]["renderer"]}
+            "renderer": r["device"]["renderer"], "params": r["params"]}
 
 
 def contenders(a: argparse.Namespace) -> dict[str, tuple[str, str, Callable[[], dict[str, Any]]]]:
@@ -293,6 +324,17 @@ def contenders(a: argparse.Namespace) -> dict[str, tuple[str, str, Callable[[], 
         "rgraph_ssao": ("rgraph ssao (fragment, full-resolution AO)", "ssao", lambda: bench_rgraph("ssao", ssao, size, [], f, w)),
         "rgraph_ssao_half": ("rgraph ssao (fragment, ssao.scale=0.5)", "ssao",
                              lambda: bench_rgraph("ssao", ssao, size, ["ssao.scale=0.5"], f, w)),
+        "open3d": ("Open3D OffscreenRenderer + set_ambient_occlusion", "ssao",
+                   lambda: bench_open3d_ssao(load_scene(ssao), size, f, w)),
+        # equal quality (issue 22): full-resolution 64-sample AO with its blur, the configurations a user picks
+        "rgraph_ssao_r32f": ("rgraph ssao (fragment, full-res AO, position_format=r32f)", "ssao",
+                             lambda: bench_rgraph("ssao", ssao, size, ["gbuffer.position_format=r32f"], f, w)),
+        "rgraph_ssao_compute": ("rgraph ssao_compute (compute SSAO + blur, full-res AO)", "ssao",
+                                lambda: bench_rgraph("ssao_compute", ssao, size, [], f, w)),
+        "rgraph_full": ("rgraph full (compute SSAO + blur + composition, full-res AO)", "ssao",
+                        lambda: bench_rgraph("full", ssao, size, [], f, w)),
+        "rgraph_visibility": ("rgraph visibility (full + compute visibility buffer, full-res AO)", "ssao",
+                              lambda: bench_rgraph("visibility", ssao, size, [], f, w)),
         "pyrender": ("pyrender PBR forward", "pbr", lambda: bench_pyrender_pbr(load_scene(pbr), size, f, w)),
         "rgraph_pbr": ("rgraph pbr", "pbr", lambda: bench_rgraph("pbr", pbr, size, [], f, w)),
     }
@@ -311,7 +353,7 @@ def _versions() -> dict[str, str]:
     from importlib.metadata import PackageNotFoundError, version
 
     out = {}
-    for dist in ("rgraph", "moderngl", "pyvista", "vtk", "pyrender", "PyOpenGL"):
+    for dist in ("rgraph", "moderngl", "pyvista", "vtk", "pyrender", "open3d", "PyOpenGL"):
         try:
             out[dist] = version(dist)
         except PackageNotFoundError:
@@ -323,6 +365,20 @@ def _source_of(programs: Path) -> str:
     """Where the example's shaders came from: the checkout's commit when there is one."""
     proc = subprocess.run(["git", "-C", str(programs), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
     return f"commit {proc.stdout.strip()}" if proc.returncode == 0 else f"files in {programs}"
+
+
+def ratio_table(rows: list[tuple[str, str, dict[str, Any] | None]]) -> list[str]:
+    """Each SSAO peer's frame time over each rgraph SSAO row's (> 1: rgraph is faster), per setting."""
+    peers = [(l, r) for l, k, r in rows if r and k == "ssao" and not l.startswith("rgraph")]
+    ours = [(l, r) for l, k, r in rows if r and k == "ssao" and l.startswith("rgraph")]
+    if not peers or not ours:
+        return []
+    out = ["| rgraph setting | frame ms | " + " | ".join(f"{l} / rgraph" for l, _ in peers) + " |",
+           "| --- | ---: | " + " | ".join("---:" for _ in peers) + " |"]
+    for label, r in ours:
+        ms = r["wall"]["median_ms"]
+        out.append(f"| {label} | {ms:.1f} | " + " | ".join(f"{p['wall']['median_ms'] / ms:.2f}x" for _, p in peers) + " |")
+    return out
 
 
 def main() -> int:
@@ -376,6 +432,7 @@ def main() -> int:
         ao = f"{r['ssao_blur_gpu_ms']:.1f}" if r.get("ssao_blur_gpu_ms") else ""
         vs = "" if label.startswith("rgraph") or not best[kind] else f"{ms / best[kind]:.1f}x rgraph's best"
         md.append(f"| {label} | {a.ssao_scene if kind == 'ssao' else a.pbr_scene} | {ms:.1f} | {ao} | {vs} |")
+    md += ["", *ratio_table(rows)]
     renderers = sorted({r["renderer"] for _, _, r in rows if r and r.get("renderer")})
     md += ["", f"Renderer: {', '.join(renderers)}; {a.size}, median of {a.frames} frames after {a.warmup}; "
            f"{result['date']}. Versions: {', '.join(f'{k} {v}' for k, v in versions.items())}.",

@@ -17,8 +17,15 @@ def test_peers_harness_runs_rgraph_and_reports_missing_peers(tmp_path) -> None:
     assert proc.returncode == 0, proc.stderr
     data = json.loads(out.read_text())
     rows = {r["label"]: r for r in data["results"]}
-    for label in ("rgraph ssao (fragment, full-resolution AO)", "rgraph ssao (fragment, ssao.scale=0.5)", "rgraph pbr"):
+    for label in ("rgraph ssao (fragment, full-resolution AO)", "rgraph ssao (fragment, ssao.scale=0.5)", "rgraph pbr",
+                  # the equal-quality rows of issue 22: full-resolution 64-sample AO + blur in every configuration
+                  "rgraph ssao_compute (compute SSAO + blur, full-res AO)",
+                  "rgraph full (compute SSAO + blur + composition, full-res AO)",
+                  "rgraph visibility (full + compute visibility buffer, full-res AO)",
+                  "rgraph ssao (fragment, full-res AO, position_format=r32f)"):
         assert rows[label]["wall"]["median_ms"] > 0
+        if "full-res" in label:
+            assert rows[label]["params"]["ssao.samples"] == 64 and rows[label]["params"]["ssao.scale"] == 1.0
     assert rows["rgraph ssao (fragment, full-resolution AO)"]["ssao_blur_gpu_ms"] > 0
     assert any("moderngl-window SSAO example: skipped (no --mglw-programs)" in n for n in data["notes"])
     assert not list(tmp_path.glob("*.tmp"))  # written through a temporary file
