@@ -61,21 +61,23 @@ bool ssao_frame(ivec2 px, out SsaoFrame f) {
 }
 
 // Sample i: its point S, and how much it is occluded (0..1, range-checked). 'hit' is the G-buffer
-// pixel it projects to (valid when the return value is > 0).
+// pixel it projects to (valid when the return value is > 0). Branch-free: every lane fetches (at a
+// clamped pixel) and the validity multiplies, which a SIMD software rasteriser (llvmpipe) runs faster
+// than the per-lane early returns; the value is the same.
 float ssao_sample(int i, SsaoFrame f, out vec3 S, out ivec2 hit) {
     vec3 k = u_kernel[i].xyz;
     S = f.P + f.TBN * (k * SSAO_RADIUS);
-    hit = ivec2(0);
     vec4 clip = f.clip_p + f.clip_tbn * k;
-    if (clip.w <= 1e-6) return 0.0;                        // behind the camera: unoccluded
-    vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-    if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return 0.0;  // off screen
-    hit = ivec2(uv * f.size);
+    bool front = clip.w > 1e-6;                            // behind the camera: unoccluded
+    vec2 uv = clip.xy / (front ? clip.w : 1.0) * 0.5 + 0.5;
+    bool on_screen = front && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0)));
+    hit = clamp(ivec2(uv * f.size), ivec2(0), ivec2(f.size) - 1);
     float depth = load_depth(u_position, hit);
-    if (!(depth > 0.0)) return 0.0;                        // background never occludes
     float scene_z = -depth;
     float range = smoothstep(0.0, 1.0, SSAO_RADIUS / max(abs(f.P.z - scene_z), 1e-6));
-    return (scene_z >= S.z + SSAO_BIAS ? 1.0 : 0.0) * range;
+    // off screen, or background (never occludes): 0
+    bool occludes = on_screen && depth > 0.0 && scene_z >= S.z + SSAO_BIAS;
+    return occludes ? range : 0.0;
 }
 
 float ssao_at(ivec2 px) {
