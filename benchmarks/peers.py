@@ -340,9 +340,13 @@ def contenders(a: argparse.Namespace) -> dict[str, tuple[str, str, Callable[[], 
     }
 
 
-def _run_isolated(key: str, argv: list[str]) -> tuple[dict[str, Any] | None, str]:
+def _run_isolated(key: str, argv: list[str], timeout: float) -> tuple[dict[str, Any] | None, str]:
     """One contender in its own process: GL contexts of different libraries never share a thread."""
-    proc = subprocess.run([sys.executable, __file__, *argv, "--run", key], capture_output=True, text=True)
+    try:
+        proc = subprocess.run([sys.executable, __file__, *argv, "--run", key], capture_output=True, text=True,
+                              timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, f"timed out after {timeout:.0f} s"
     if proc.returncode == 0:
         return json.loads(proc.stdout.strip().splitlines()[-1]), ""
     err = (proc.stderr.strip().splitlines() or ["exit status %d" % proc.returncode])[-1]
@@ -391,6 +395,8 @@ def main() -> int:
     ap.add_argument("--warmup", type=int, default=3)
     ap.add_argument("--json", type=Path)
     ap.add_argument("--markdown", type=Path)
+    ap.add_argument("--skip", default="", help="comma-separated contender keys not run (e.g. open3d)")
+    ap.add_argument("--timeout", type=float, default=300.0, help="seconds a contender may take (then skipped)")
     ap.add_argument("--run", help=argparse.SUPPRESS)  # internal: run one contender, print its JSON
     a = ap.parse_args()
     table = contenders(a)
@@ -405,11 +411,14 @@ def main() -> int:
     notes: list[str] = []
     rows: list[tuple[str, str, dict[str, Any] | None]] = []
     for key, (label, kind, _) in table.items():
+        if key in a.skip.split(","):
+            notes.append(f"{label}: skipped (--skip)")
+            continue
         if key == "mglw" and not a.mglw_programs:
             notes.append(f"{label}: skipped (no --mglw-programs)")
             continue
         print(f"... {label}", file=sys.stderr, flush=True)
-        r, err = _run_isolated(key, argv)
+        r, err = _run_isolated(key, argv, a.timeout)
         if r is None:
             notes.append(f"{label}: skipped ({err})")
         rows.append((label, kind, r))
