@@ -62,6 +62,6 @@ done
 
 peer_args=()
 [ -d "$MGLW" ] && peer_args+=(--mglw-programs "$MGLW")
-timeout 300 $PY benchmarks/peers.py "${peer_args[@]}" --size $SIZE --frames $FRAMES --warmup $WARMUP \
+timeout 300 $PY benchmarks/peers.py "${peer_args[@]}" --timeout 60 --size $SIZE --frames $FRAMES --warmup $WARMUP \
   --json "$OUT/peers_gpu.json" --markdown "$OUT/peers_gpu.md" > /dev/null 2>> "$OUT/bench.txt"
 ls -l "$OUT"
