@@ -58,8 +58,9 @@ def measure(scenes: list[str], sizes: list[tuple[int, int]], frames: int, warmup
 
 
 def markdown(rows: list[dict[str, Any]]) -> str:
-    out = ["| scene | triangles | size | raster part: hardware ms | visibility ms | ratio | frame: full ms | visibility ms |",
-           "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: |"]
+    out = ["| scene | triangles | size | raster part: hardware ms | visibility ms | ratio | frame GPU: full ms | visibility ms "
+           "| frame wall: full ms | visibility ms |",
+           "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     keyed = {(r["scene"], tuple(r["size"]), r["path"]): r for r in rows}
     for (scene, size, path), r in keyed.items():
         if path != "raster":
@@ -67,9 +68,11 @@ def markdown(rows: list[dict[str, Any]]) -> str:
         v, f = keyed[(scene, size, "visibility")], keyed[(scene, size, "full.yaml")]
         ratio = r["raster_part_ms"] / v["raster_part_ms"] if v["raster_part_ms"] > 0 else float("nan")
         out.append(f"| {scene} | {r['triangles']:,} | {size[0]}x{size[1]} | {r['raster_part_ms']:.3f} | "
-                   f"{v['raster_part_ms']:.3f} | {ratio:.2f}x | {f['frame_gpu_ms']:.3f} | {v['frame_gpu_ms']:.3f} |")
+                   f"{v['raster_part_ms']:.3f} | {ratio:.2f}x | {f['frame_gpu_ms']:.3f} | {v['frame_gpu_ms']:.3f} | "
+                   f"{f['frame_wall_ms']:.3f} | {v['frame_wall_ms']:.3f} |")
     renderers = sorted({r["renderer"] for r in rows})
-    out += ["", f"GPU time (timer queries), median; {', '.join(renderers)}. Ratio > 1: the visibility path is faster."]
+    out += ["", f"GPU time (timer queries), median; {', '.join(renderers)}. Ratio > 1: the visibility path is faster. "
+            "On llvmpipe the timer queries do not see compute passes (they read ~0): compare the frame wall times there."]
     return "\n".join(out)
 
 

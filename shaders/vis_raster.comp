@@ -17,11 +17,14 @@ layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
 #include "lib/visibility.glsl"
 #include "lib/vis_buffer.glsl"
 
+// A plain read first: a fragment already behind the stored one skips the atomic (atomicMin only ever
+// lowers the value, so the result is the same).
 void vis_write(uint i, uint depth_bits, uint t) {
 #if VIS_INT64
-    atomicMin(vis_keys[i], (uint64_t(depth_bits) << 32) | uint64_t(t));
+    uint64_t key = (uint64_t(depth_bits) << 32) | uint64_t(t);
+    if (vis_keys[i] > key) atomicMin(vis_keys[i], key);
 #elif VIS_PHASE == 0
-    atomicMin(vis_words[2u * i + 1u], depth_bits);
+    if (vis_words[2u * i + 1u] > depth_bits) atomicMin(vis_words[2u * i + 1u], depth_bits);
 #else
     if (vis_words[2u * i + 1u] == depth_bits) atomicMin(vis_words[2u * i], t);
 #endif
