@@ -13,9 +13,15 @@ vec2 pixel_ndc(ivec2 px, ivec2 size) {
     return (vec2(px) + 0.5) / vec2(size) * 2.0 - 1.0;
 }
 
-float load_depth(sampler2D positions, ivec2 px) {
-#if defined(U_POSITION_IS_DEPTH)
-    float d = texelFetch(positions, px, 0).r;
+// A depth texture's texel, sampled at its centre: the texel itself under nearest filtering (the
+// bindings' default) or linear, on any device. llvmpipe samples a depth texture several times faster
+// than it texelFetches one (SSAO's 64 lookups a pixel: the frame 54.5 -> 44.4 ms at 640x360).
+float depth_texel(sampler2D depth, ivec2 px) {
+    return textureLod(depth, (vec2(px) + 0.5) / vec2(textureSize(depth, 0)), 0.0).r;
+}
+
+// The linear depth of a depth-buffer value (0 on background, the clear value 1.0).
+float linear_depth(float d) {
     if (!(d < 1.0)) return 0.0;
     // -z from the depth alone: rows 2 and 3 of the inverse projection, whose x and y terms are 0 for
     // perspective (symmetric or not) and orthographic projections
@@ -23,6 +29,11 @@ float load_depth(sampler2D positions, ivec2 px) {
     float z = u_inv_proj[2][2] * zn + u_inv_proj[3][2];
     float w = u_inv_proj[2][3] * zn + u_inv_proj[3][3];
     return max(-z / w, 0.0);
+}
+
+float load_depth(sampler2D positions, ivec2 px) {
+#if defined(U_POSITION_IS_DEPTH)
+    return linear_depth(depth_texel(positions, px));
 #elif U_POSITION_COMPONENTS == 1
     return texelFetch(positions, px, 0).r;
 #else
@@ -33,7 +44,7 @@ float load_depth(sampler2D positions, ivec2 px) {
 // (P.xyz, linear depth); P = 0 on background
 vec4 load_position(sampler2D positions, ivec2 px) {
 #if defined(U_POSITION_IS_DEPTH)
-    float d = texelFetch(positions, px, 0).r;
+    float d = depth_texel(positions, px);
     if (!(d < 1.0)) return vec4(0.0);
     vec4 p = u_inv_proj * vec4(pixel_ndc(px, textureSize(positions, 0)), d * 2.0 - 1.0, 1.0);
     vec3 P = p.xyz / p.w;

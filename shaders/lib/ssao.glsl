@@ -34,6 +34,7 @@ struct SsaoFrame {
     vec4 clip_p;      // u_proj * P
     mat3x4 clip_tbn;  // u_proj * (TBN * SSAO_RADIUS)
     vec2 size;        // of the position texture
+    vec2 inv_size;
 };
 
 // false on background
@@ -45,6 +46,7 @@ bool ssao_frame(ivec2 px, out SsaoFrame f) {
     f.clip_p = vec4(0.0, 0.0, 0.0, 1.0);
     f.clip_tbn = mat3x4(0.0);
     f.size = vec2(textureSize(u_position, 0));
+    f.inv_size = 1.0 / f.size;
     if (!(pos.w > 0.0)) return false;
     vec3 N = safe_unit(texelFetch(u_normal, px, 0).xyz, vec3(0.0, 0.0, 1.0));
     ivec2 nsize = textureSize(u_noise, 0);
@@ -72,7 +74,11 @@ float ssao_sample(int i, SsaoFrame f, out vec3 S, out ivec2 hit) {
     vec2 uv = clip.xy / (front ? clip.w : 1.0) * 0.5 + 0.5;
     bool on_screen = front && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0)));
     hit = clamp(ivec2(uv * f.size), ivec2(0), ivec2(f.size) - 1);
+#if defined(U_POSITION_IS_DEPTH)
+    float depth = linear_depth(textureLod(u_position, (vec2(hit) + 0.5) * f.inv_size, 0.0).r);  // depth_texel
+#else
     float depth = load_depth(u_position, hit);
+#endif
     float scene_z = -depth;
     float range = smoothstep(0.0, 1.0, SSAO_RADIUS / max(abs(f.P.z - scene_z), 1e-6));
     // off screen, or background (never occludes): 0
