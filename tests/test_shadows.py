@@ -103,3 +103,15 @@ def test_shadows_do_not_break_at_grazing_sun() -> None:
         unlit = r.render("pbr", sd)
     assert np.all(np.isfinite(lit["color"])) and np.all(np.isfinite(lit["shadow"]))
     assert np.all(lit["color"][..., :3] <= unlit["color"][..., :3] + 1e-3)
+
+
+@pytest.mark.parametrize("light", [0, 1, 2])
+def test_shadowed_default_scene_agrees_on_99_percent(light: int) -> None:
+    """The built-in default scene with one of its point lights casting shadows (six cube faces), default
+    settings: the lit/shadowed state of >= 99% of the geometry pixels agrees with one ray per pixel
+    (measured 99.1 / 99.3 / 99.25%; away from the light's terminator 99.8 / 99.9 / 99.7% — the rest are
+    the faceted spheres' terminators, where the ray sees the facets shadow each other)."""
+    scene = yaml.safe_load((ROOT / "scenes" / "default.yaml").read_text())
+    scene["lights"][light]["shadow"] = True
+    _, e, away = _measure("shadows", scene, light=light)
+    assert e["mismatch"] <= 0.01 and away["mismatch"] < 0.005, (e, away)

@@ -21,6 +21,7 @@ resources:
   prefiltered: {type: texture, format: rgba16f, filter: linear,
                 size: ["${ibl.prefilter_size}", "${ibl.prefilter_size // 2 * ibl.levels}"]}
   brdf_lut: {type: texture, format: rg16f, filter: linear, size: ["${ibl.lut_size}", "${ibl.lut_size}"]}
+  irradiance_aov: {type: texture, format: rgba16f, description: "AOV only"}
 passes:
   ibl_irradiance:
     kind: compute
@@ -60,3 +61,17 @@ passes:
       u_brdf_lut: {texture: brdf_lut, optional: true, filter: linear}
     buffers:
       IrradianceSH: {buffer: irradiance_sh, optional: true}
+  aov_irradiance:
+    kind: fullscreen
+    description: "AOV only, culled unless --aov irradiance: E(N) from the SH coefficients at every pixel"
+    when: scene.environment > 0
+    fragment: aov_irradiance.frag
+    samplers:
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
+      u_normal: gbuf_normal
+    buffers: {IrradianceSH: irradiance_sh}
+    color: [{target: irradiance_aov}]
+outputs:
+  aovs:
+    irradiance: {texture: irradiance_aov, select: rgb, default: 0.0, description: "diffuse IBL irradiance at the pixel's normal"}
+    prefiltered: {texture: prefiltered, select: rgb, default: 0.0, description: "the prefiltered levels, roughness 0 at the bottom (resampled)"}

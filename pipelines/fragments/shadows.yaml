@@ -60,3 +60,4 @@ passes:
 outputs:
   aovs:
     shadow: {texture: shadow_aov, select: r, default: 1.0, description: "shadow-map visibility of shadow.aov_light (1 where no light casts shadows)"}
+    shadow_map: {texture: shadow_atlas, select: r, default: 1.0, description: "the shadow atlas's depths (resampled to the output)"}

@@ -75,7 +75,9 @@ def load_study(path: str) -> Study:
     from ..lang.builtins import BUILTIN_STUDIES, find_builtin
 
     p = find_builtin(path, BUILTIN_STUDIES) or Path(path)
-    return validate_tree(Study, load_yaml(p, display_path(p)), display_path(p))
+    study: Study = validate_tree(Study, load_yaml(p, display_path(p)), display_path(p))
+    beside = p.parent / study.scene  # a scene file next to the study (scenes/sky_only.yaml), in a wheel too
+    return study.model_copy(update={"scene": str(beside)}) if beside.suffix in (".yaml", ".yml") and beside.is_file() else study
 
 
 def pareto_front(times: Sequence[float], errors: Sequence[float]) -> list[int]:
