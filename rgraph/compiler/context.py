@@ -56,50 +56,56 @@ class Diagnostics:
             raise PipelineError(sorted(self.items, key=diag_key))
 
 
-class SceneUnknown(Mapping[str, Any]):
+class _WithoutScene(Mapping[str, Any]):
+    """Names when no scene is given: ``base`` as given, and the scene's names (features, values) answered
+    by :meth:`_scene_name` — the two views below differ only in that answer."""
+
+    extra: tuple[str, ...] = ()  # names listed besides base
+
+    def __init__(self, base: dict[str, Any]) -> None:
+        self.base = base
+
+    def _known(self, k: str) -> bool:
+        return k in FEATURE_NAMES or is_scene_value(k)
+
+    def _scene_name(self, k: str) -> Any:
+        raise NotImplementedError
+
+    def __getitem__(self, k: str) -> Any:
+        if k in self.base:
+            return self.base[k]
+        if self._known(k):
+            return self._scene_name(k)
+        raise KeyError(k)
+
+    def __contains__(self, k: object) -> bool:
+        return k in self.base or (isinstance(k, str) and self._known(k))
+
+    def __iter__(self) -> Iterator[str]:
+        return iter([*self.base, *self.extra])
+
+    def __len__(self) -> int:
+        return len(self.base) + len(self.extra)
+
+
+class SceneUnknown(_WithoutScene):
     """The environment when no scene is given: scene names exist but cannot be read."""
 
-    def __init__(self, base: dict[str, Any]) -> None:
-        self.base = base
+    extra = FEATURE_NAMES
 
-    def __getitem__(self, k: str) -> Any:
-        if k in self.base:
-            return self.base[k]
-        if k in FEATURE_NAMES or is_scene_value(k):
-            raise Deferred(k)
-        raise KeyError(k)
-
-    def __contains__(self, k: object) -> bool:
-        return k in self.base or k in FEATURE_NAMES or (isinstance(k, str) and is_scene_value(k))
-
-    def __iter__(self) -> Iterator[str]:
-        return iter([*self.base, *FEATURE_NAMES])
-
-    def __len__(self) -> int:
-        return len(self.base) + len(FEATURE_NAMES)
+    def _scene_name(self, k: str) -> Any:
+        raise Deferred(k)
 
 
-class _Placeholders(Mapping[str, Any]):
-    """The assumed scene when none is given: its values read as placeholders of the right shape."""
+class _Placeholders(_WithoutScene):
+    """The assumed scene when none is given: its values read as placeholders of the right shape (features
+    are in ``base``, assumed present)."""
 
-    def __init__(self, base: dict[str, Any]) -> None:
-        self.base = base
+    def _known(self, k: str) -> bool:
+        return is_scene_value(k)
 
-    def __getitem__(self, k: str) -> Any:
-        if k in self.base:
-            return self.base[k]
-        if is_scene_value(k):
-            return placeholder(k)
-        raise KeyError(k)
-
-    def __contains__(self, k: object) -> bool:
-        return k in self.base or (isinstance(k, str) and is_scene_value(k))
-
-    def __iter__(self) -> Iterator[str]:
-        return iter(self.base)
-
-    def __len__(self) -> int:
-        return len(self.base)
+    def _scene_name(self, k: str) -> Any:
+        return placeholder(k)
 
 
 @dataclass(frozen=True)
