@@ -196,8 +196,8 @@ def _draw_uniform_bytes(prog: Any, p: PlannedPass, obj: int) -> list[tuple[Any, 
         member = prog[name]
         flat = np.asarray(values[obj], dtype=np.float64).reshape(-1)
         want = member.dimension * member.array_length
-        if flat.size < want:
-            raise ExecutionError.at(p.loc, f"per-draw uniform {name!r} of pass {p.name!r} needs {want} numbers, "
+        if flat.size < want or (member.array_length == 1 and flat.size != want) or flat.size % member.dimension:
+            raise ExecutionError.at(p.loc, f"per-draw uniform {name!r} of pass {p.name!r} takes {want} number(s), "
                                            f"object {obj} gives {flat.size}", "bad-uniform")
         dtype = np.int32 if member.gl_type in INT_TYPES else np.float32
         out.append((member, flat[:want].astype(dtype).tobytes()))

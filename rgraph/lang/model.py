@@ -17,6 +17,7 @@ from typing import Annotated, Any, Literal
 from pydantic import (
     BeforeValidator,
     Field,
+    PlainValidator,
     StringConstraints,
     model_validator,
 )
@@ -157,10 +158,19 @@ class SceneDraw(Strict):
         default_factory=dict, description="object.<name> for objects without that property")
 
 
+def _light_ref(v: Any) -> int | str:
+    if isinstance(v, bool) or not isinstance(v, (int, str)):
+        raise PydanticCustomError("wrong_type", f"expected a light's name or index, got {v!r}")
+    return v
+
+
+LightRef = Annotated[int | str, PlainValidator(_light_ref)]
+
+
 class PassCamera(Strict):
     """The camera a raster pass renders from, instead of the scene's: a light's view."""
 
-    light: int | str | None = Field(default=None, description="a light's name or index in the scene (or ${...})")
+    light: LightRef | None = Field(default=None, description="a light's name or index in the scene (or ${...})")
     shadow: IntOrExpr | None = Field(default=None, description="the scene's i-th shadow map (lights with shadow: in "
                                                               "order; a point light's six faces in order)")
     face: IntOrExpr | None = Field(default=None, description="with light: a point light's cube face, 0..5 "
