@@ -67,7 +67,7 @@ def _texture(ev: Evaluator, name: str, r: Any, out: tuple[int, int]) -> dict[str
     fmt = ev.value(r.format, "resources", name, "format")
     if fmt is None:
         return None
-    if fmt not in FORMATS:
+    if not isinstance(fmt, str) or fmt not in FORMATS:  # an expression may give any value: a list is no format
         ev.diags.error(ev.loc("resources", name, "format"), f"unknown format {fmt!r}{suggest(str(fmt), FORMATS)}", "bad-enum")
         return None
     size = _resolve_size(ev, name, r, out)
