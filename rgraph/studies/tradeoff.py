@@ -244,11 +244,13 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
     buf = io.StringIO()
     w = csv.writer(buf)
     keys = list(rows[0]["config"]) if rows else []
-    w.writerow([*keys, "effect_gpu_ms", "frame_gpu_ms", *(f"{k}_{m}" for k in kinds for m in ("mae", "rms", "max", "flip"))])
+    # a reference's own measures beyond the four (oracle-shadow's mismatch, oracle-ibl's relative error, ...)
+    extra = [(k, m) for k in kinds for m in (rows[0]["errors"][k] if rows else {}) if m not in ("mae", "rms", "max", "flip")]
+    metrics = [(k, m) for k in kinds for m in ("mae", "rms", "max", "flip")] + extra
+    w.writerow([*keys, "effect_gpu_ms", "frame_gpu_ms", *(f"{k}_{m}" for k, m in metrics)])
     for r in rows:
         w.writerow([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.4f}", f"{r['frame_gpu_ms']:.4f}",
-                    *(("" if r["errors"][k][m] is None else f"{r['errors'][k][m]:.6g}")
-                      for k in kinds for m in ("mae", "rms", "max", "flip"))])
+                    *(("" if r["errors"][k][m] is None else f"{r['errors'][k][m]:.6g}") for k, m in metrics)])
     with atomic_path(d / "table.csv") as tmp:
         tmp.write_text(buf.getvalue())
     # Markdown
@@ -258,13 +260,14 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
              f"`{study['pipeline']}` on `{study['scene']}` at {result['size'][0]}x{result['size'][1]}, "
              f"median of {result['frames']} frames, {dev.get('renderer')} ({result['date']}).", "",
              "| " + " | ".join([*keys, "effect GPU ms", "frame GPU ms", *(f"{k} MAE" for k in kinds),
-                                *(f"{k} FLIP" for k in kinds), "Pareto"]) + " |",
-             "| " + " | ".join(["---"] * (len(keys) + 2 + 2 * len(kinds) + 1)) + " |"]
+                                *(f"{k} FLIP" for k in kinds), *(f"{k} {m}" for k, m in extra), "Pareto"]) + " |",
+             "| " + " | ".join(["---"] * (len(keys) + 2 + 2 * len(kinds) + len(extra) + 1)) + " |"]
     for r in rows:
         on = [k for k in kinds if r["label"] in result["pareto"][k]]
         flips = [("" if r["errors"][k]["flip"] is None else f"{r['errors'][k]['flip']:.4f}") for k in kinds]
         lines.append("| " + " | ".join([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.3f}", f"{r['frame_gpu_ms']:.3f}",
-                                         *(f"{r['errors'][k]['mae']:.5f}" for k in kinds), *flips, "★" if on else ""]) + " |")
+                                         *(f"{r['errors'][k]['mae']:.5f}" for k in kinds), *flips,
+                                         *(f"{r['errors'][k][m]:.5f}" for k, m in extra), "★" if on else ""]) + " |")
     lines += ["", "![error against time](plot.png)", "", "![configurations beside the reference](strip.png)", ""]
     with atomic_path(d / "table.md") as tmp:
         tmp.write_text("\n".join(lines))
