@@ -1,31 +1,13 @@
-"""What a live viewer changes on a running executor without rebuilding it: the system ``Frame`` block
-(camera and lights: the same buffers rewritten, nothing allocated) and the passes' uniform values."""
+"""What a live viewer changes on a running executor without rebuilding it, besides the Frame blocks
+(:meth:`rgraph.gl.executor.Executor.set_scene_view`): the passes' uniform values."""
 
 from __future__ import annotations
-
-from typing import Any
-
-import numpy as np
 
 from ..compiler.plan import Plan
 from .executor import Executor
 from .programs import set_uniform
 
-__all__ = ["write_frame_block", "set_plan_uniforms"]
-
-
-def _frame_buffers(ex: Executor) -> list[Any]:
-    """The system Frame block every pass binds, and any ``generator: frame`` buffers the pipeline declares."""
-    bufs = [ex._gpu.geometry.frame]
-    bufs += [ex.buffers[n] for n, r in ex.plan.resources.items() if r.generator == "frame" and n in ex.buffers]
-    return bufs
-
-
-def write_frame_block(ex: Executor, block: np.ndarray) -> None:
-    """Overwrite the Frame block (``rgraph.scene.gpu_blocks.frame_block``'s bytes) in place."""
-    data = np.ascontiguousarray(block, np.float32).tobytes()
-    for b in _frame_buffers(ex):
-        b.write(data)
+__all__ = ["set_plan_uniforms"]
 
 
 def set_plan_uniforms(ex: Executor, plan: Plan) -> None:
