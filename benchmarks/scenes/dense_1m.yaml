@@ -10,6 +10,6 @@ objects:
   - {name: floor, shape: {type: plane, size: [14, 14]}, material: {model: lambert, albedo: [0.7, 0.7, 0.7]}}
   - name: spheres
     shape: {type: sphere, radius: 0.7, subdivisions: 6}
-    grid: {counts: [4, 1, 4], spacing: [1.8, 1.8, 1.8], axes: xzy}
+    grid: {counts: [4, 4, 1], spacing: [1.8, 1.8, 1.8], axes: xzy}
     transform: {translate: [-2.7, 0.7, -2.7]}
     material: {model: pbr, albedo: [0.8, 0.6, 0.4], roughness: "${0.2 + 0.6 * u}", metallic: "${v}"}
