@@ -115,3 +115,37 @@ def test_shadowed_default_scene_agrees_on_99_percent(light: int) -> None:
     scene["lights"][light]["shadow"] = True
     _, e, away = _measure("shadows", scene, light=light)
     assert e["mismatch"] <= 0.01 and away["mismatch"] < 0.005, (e, away)
+
+
+def _long_view(cascades: int) -> dict:
+    """A ground 80 units deep seen from near it, posts near and far: one map spreads its texels thin."""
+    objs = [{"name": "ground", "shape": {"type": "box", "size": [80, 0.1, 80]}, "material": "m",
+             "transform": {"translate": [0, -0.05, -30]}}]
+    for i, z in enumerate([2, -2, -8, -20, -40]):
+        for x in (-1.5, 1.5):
+            objs.append({"shape": {"type": "box", "size": [0.3, 1.0 + 0.3 * i, 0.3]}, "material": "m",
+                         "transform": {"translate": [x + 0.3 * i, 0.5 + 0.15 * i, z]}})
+    return {"camera": {"position": [0, 1.6, 6], "target": [0, 0.8, 0], "fov": 50, "near": 0.1, "far": 120},
+            "materials": {"m": {"model": "lambert", "albedo": [0.7, 0.7, 0.7]}},
+            "lights": [{"name": "sun", "type": "directional", "direction": [0.6, -0.5, -0.3], "intensity": 3,
+                        "shadow": {"resolution": 512, "cascades": cascades}}],
+            "objects": objs}
+
+
+def test_cascades_fit_the_view_and_beat_one_map() -> None:
+    """2-4 cascades (practical split scheme) against one scene-wide map of the same resolution, on a long
+    view: the pixels whose state differs from the ray-traced truth fall from 1.79% to 0.34 / 0.28 / 0.20%
+    (measured, 320x180, 512 texels a map)."""
+    with Renderer(size=(64, 36)) as r:
+        plan = r.prepare("shadows", r.scene(_long_view(3))).plan
+    assert plan.light_views == [(0, 0), (0, 1), (0, 2)] and plan.resources["shadow_atlas"].size == (3 * 512, 512)
+    one = _measure("shadows", _long_view(1))[1]["mismatch"]
+    three = _measure("shadows", _long_view(3))[1]["mismatch"]
+    assert one > 0.01 and three < 0.005 and three < one / 3, (one, three)
+
+
+def test_cascades_are_for_directional_lights_only(tmp_path) -> None:
+    (tmp_path / "s.yaml").write_text(yaml.safe_dump({"lights": [{"type": "point", "position": [0, 1, 0],
+                                                                  "shadow": {"cascades": 2}}]}))
+    res = run_cli("plan", "shadows", "--scene", str(tmp_path / "s.yaml"))
+    assert res.exit_code == 2 and "cascades are for directional lights" in res.stderr

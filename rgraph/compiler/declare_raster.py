@@ -52,9 +52,10 @@ def pass_camera(ev: Evaluator, P: tuple[str, str], p: Any) -> CameraRef | None:
         return None
     label = next(n for n, i in names.items() if i == index)
     directional = ev.env.values[f"scene.light.{label}.directional"]
-    if directional and face != 0:
-        ev.diags.error(ev.loc(*P, "camera", "face"), f"light {label!r} is directional: it has one view, face 0, "
-                                                     f"not {face}", "bad-value")
+    cascades = int(ev.env.values[f"scene.light.{label}.cascades"])
+    if directional and face >= cascades:
+        ev.diags.error(ev.loc(*P, "camera", "face"), f"light {label!r} is directional with {cascades} cascade(s): "
+                                                     f"face (its cascade) must be below {cascades}, not {face}", "bad-value")
         return None
     return CameraRef(index, face, f"light {label!r}" + ("" if directional else f" face {face}"))
 

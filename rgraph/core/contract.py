@@ -53,7 +53,7 @@ MAX_LIGHT_VIEWS = 24
 # ambient, background and counts (one vec4 each), then MAX_LIGHT_VIEWS light views (mat4 + vec4),
 # then MAX_LIGHTS lights of five vec4.
 FRAME_HEADER_VEC4S = 5 * 4 + 5
-FRAME_VIEW_VEC4S = 5
+FRAME_VIEW_VEC4S = 6
 FRAME_LIGHT_VEC4S = 5
 FRAME_BYTES = (FRAME_HEADER_VEC4S + MAX_LIGHT_VIEWS * FRAME_VIEW_VEC4S + MAX_LIGHTS * FRAME_LIGHT_VEC4S) * 16
 # std430 per-object row: mat4 model, mat3 normal (3 x vec4), albedo+id, roughness/metallic/reflectivity/flags, emissive

@@ -108,7 +108,7 @@ class SceneGeometry:
 
     def __init__(self, ctx: moderngl.Context, own: Own, scene: SceneData, size: tuple[int, int],
                  views: Sequence[tuple[int, int]] = ()) -> None:
-        self.ctx, self.own, self.scene, self.views = ctx, own, scene, list(views)
+        self.ctx, self.own, self.scene, self.views, self.size = ctx, own, scene, list(views), size
         self.frame = own(ctx.buffer(frame_block(scene, size, views=self.views).tobytes()))  # the system's Frame block
         self._camera_frames: dict[tuple[int, int, tuple[int, int]], Any] = {}
         first, base, verts, idx = [], [], [], []
@@ -142,7 +142,7 @@ class SceneGeometry:
         """The ``Frame`` block as seen from a light's camera (one buffer per light view and size, made once)."""
         key = (camera.light, camera.face, size)
         if key not in self._camera_frames:
-            cam = light_camera(self.scene, camera.light, camera.face)
+            cam = light_camera(self.scene, camera.light, camera.face, self.size)  # cascades fit the output's view
             block = frame_block(self.scene, size, views=self.views, camera=cam)
             self._camera_frames[key] = self.own(self.ctx.buffer(block.tobytes()))
         return self._camera_frames[key]
@@ -150,7 +150,8 @@ class SceneGeometry:
     def rewrite_camera_frames(self, scene: SceneData) -> None:
         """The light cameras' Frame blocks for ``scene`` (moved camera or edited lights), in place."""
         for (light, face, size), buf in self._camera_frames.items():
-            buf.write(frame_block(scene, size, views=self.views, camera=light_camera(scene, light, face)).tobytes())
+            cam = light_camera(scene, light, face, self.size)
+            buf.write(frame_block(scene, size, views=self.views, camera=cam).tobytes())
 
     def _upload(self, img: np.ndarray, srgb: bool) -> Any:
         h, w = img.shape[:2]

@@ -137,7 +137,7 @@ class SceneData:
             emissive=sum(1 for m in {id(m): m for m in used}.values()
                          if max(m.emissive) > 0 or "emissive" in m.textures),
             shadowed_lights=len(shadowed),
-            shadow_views=sum(1 if l.kind == "directional" else 6 for l in shadowed),
+            shadow_views=len(self.shadow_views()),
             shadow_resolution=max((l.shadow.resolution for l in shadowed if l.shadow is not None), default=0),
             environment=int(self.environment is not None),
         )
@@ -146,9 +146,10 @@ class SceneData:
         return [l for l in self.lights if l.shadow is not None]
 
     def shadow_views(self) -> list[tuple[int, int]]:
-        """(light, face) of every shadow map, in order: lights in scene order, a point light's six faces."""
+        """(light, face) of every shadow map, in order: lights in scene order, a directional light's cascades
+        (nearest first), a point light's six faces."""
         return [(i, f) for i, l in enumerate(self.lights) if l.shadow is not None
-                for f in range(1 if l.kind == "directional" else 6)]
+                for f in range(l.shadow.cascades if l.kind == "directional" else 6)]
 
     @property
     def triangle_count(self) -> int:

@@ -52,7 +52,7 @@ def frame_block(scene: SceneData, size: tuple[int, int], frame: int = 0, views: 
     ints = buf.view(np.int32)
     n = min(len(scene.lights), MAX_LIGHTS)
     ints[o + 16 : o + 20] = (n, frame, min(len(views), MAX_LIGHT_VIEWS), 0)
-    _write_views(buf, np.linalg.inv(scene_camera(scene, size).view), scene, views)
+    _write_views(buf, np.linalg.inv(scene_camera(scene, size).view), scene, views, size)
     base = (FRAME_HEADER_VEC4S + MAX_LIGHT_VIEWS * FRAME_VIEW_VEC4S) * 4
     for i, light in enumerate(scene.lights[:MAX_LIGHTS]):
         _write_light(buf, base + i * FRAME_LIGHT_VEC4S * 4, view, light, _view_range(views, i))
@@ -64,13 +64,15 @@ def _view_range(views: Sequence[tuple[int, int]], light: int) -> tuple[int, int]
     return (idx[0], len(idx)) if idx else (-1, 0)
 
 
-def _write_views(buf: np.ndarray, inv_view: np.ndarray, scene: SceneData, views: Sequence[tuple[int, int]]) -> None:
+def _write_views(buf: np.ndarray, inv_view: np.ndarray, scene: SceneData, views: Sequence[tuple[int, int]],
+                 size: tuple[int, int]) -> None:
     base = FRAME_HEADER_VEC4S * 4
     for k, (light, face) in enumerate(views[:MAX_LIGHT_VIEWS]):
-        cam = light_camera(scene, light, face)
+        cam = light_camera(scene, light, face, size)
         j = base + k * FRAME_VIEW_VEC4S * 4
         buf[j : j + 16] = (cam.view_proj @ inv_view).T.reshape(-1)
         buf[j + 16 : j + 20] = (*cam.extent, cam.near, cam.far)
+        buf[j + 20] = cam.split
 
 
 def _write_light(buf: np.ndarray, j: int, view: np.ndarray, light: LightData, views: tuple[int, int]) -> None:

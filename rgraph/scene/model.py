@@ -99,6 +99,8 @@ class Shadow(Strict):
     bias: Annotated[float, Field(ge=0, le=64)] = Field(default=1.0, description="depth bias along the light, in texels")
     normal_bias: Annotated[float, Field(ge=0, le=64)] = Field(default=1.0, description="offset along the surface normal, in texels")
     pcf: Annotated[int, Field(ge=1, le=9)] = Field(default=3, description="percentage-closer filter width, texels (odd)")
+    cascades: Annotated[int, Field(ge=1, le=4)] = Field(
+        default=1, description="directional lights: maps fitted to 1-4 slices of the camera's view (1: the whole scene)")
 
     @field_validator("pcf")
     @classmethod
@@ -117,6 +119,12 @@ def _shadow(v: Any) -> Any:
 ShadowOption = Annotated[Shadow | None, BeforeValidator(lambda v: None if v is False else _shadow(v))]
 
 
+def _no_cascades(light: Any) -> Any:
+    if light.shadow is not None and light.shadow.cascades > 1:
+        raise PydanticCustomError("invalid_value", "cascades are for directional lights (a point light's map is a cube)")
+    return light
+
+
 class PointLight(Strict):
     type: Literal["point"]
     name: LightName | None = Field(default=None, description="how passes name it (camera: {light: NAME}); default light<i>")
@@ -125,6 +133,10 @@ class PointLight(Strict):
     intensity: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1.0
     radius: Positive = Field(default=10.0, description="influence radius; falls smoothly to 0 there")
     shadow: ShadowOption = Field(default=None, description="cast shadows (true, or the shadow map's settings)")
+
+    @model_validator(mode="after")
+    def _cube_only(self) -> PointLight:
+        return _no_cascades(self)  # type: ignore[no-any-return]
 
 
 class DirectionalLight(Strict):

@@ -25,7 +25,7 @@ OBJECT_PREFIX = "object."
 _VEC3 = {"position", "direction", "color", "min", "max", "center", "size", "target", "up", "ambient", "background",
          "albedo", "emissive"}
 _MAT4 = {"view", "projection", "view_projection", "model"}
-_INT = {"index", "material_id"}
+_INT = {"index", "material_id", "cascades"}
 _BOOL = {"directional", "shadow"}
 
 
@@ -48,7 +48,8 @@ def scene_values(scene: SceneData, size: tuple[int, int]) -> dict[str, Any]:
         p = f"scene.light.{li.name or f'light{i}'}."
         out.update({p + "index": i, p + "position": _vec(li.position), p + "direction": _vec(li.direction),
                     p + "color": _vec(li.color), p + "intensity": float(li.intensity), p + "radius": float(li.radius),
-                    p + "directional": li.kind == "directional", p + "shadow": li.shadow is not None})
+                    p + "directional": li.kind == "directional", p + "shadow": li.shadow is not None,
+                    p + "cascades": li.shadow.cascades if li.shadow is not None else 1})
     lo, hi = scene.bounds()
     if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
         lo = hi = np.zeros(3)

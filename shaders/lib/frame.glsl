@@ -16,6 +16,7 @@ struct LightView {
     mat4 view_proj;         // camera VIEW space -> the light's clip space (the pass's u_proj * u_view * u_inv_view)
     vec4 params;            // x, y: world size of the view's extent (orthographic) or 2 tan(fov/2) (perspective);
                             // z near, w far (positive distances along the light's view axis)
+    vec4 cascade;           // x: a directional light's cascade ends at this camera view depth (0: not a cascade)
 };
 
 layout(std140) uniform Frame {

@@ -28,6 +28,8 @@ float shadow_visibility(int i, vec3 P, vec3 N) {
     vec3 L;
     float texel;   // world size of one shadow-map texel at P
     if (li.position_type.w > 0.5) {
+        // cascades (nearest first): the first whose slice reaches this depth
+        for (int c = 0; c < li.views.y - 1 && -P.z > u_light_views[v].cascade.x; ++c) v += 1;
         L = -li.direction_radius.xyz;
         texel = max(u_light_views[v].params.x, u_light_views[v].params.y) / res;
     } else {
