@@ -31,7 +31,7 @@ from ..scene.data import Features, SceneData
 from .context import Diagnostics, Evaluator, diag_key, environment
 from .cull import cull_by_outputs, cull_by_scene, drop_unread_attachments, unbind_conditional
 from .declare_outputs import declare_outputs
-from .declare_passes import declare_passes, parse_whens, zero_repeat_writes
+from .declare_passes import declare_passes, parse_whens, zero_repeat_passes
 from .declare_resources import declare_resources
 from .hazards import assign_barriers, check_stores
 from .lint import lint_checks
@@ -151,19 +151,14 @@ def _cull(ev: Evaluator, d: _Declared) -> _Culled:
     assert order is not None
     color_out = ev.lp.model.outputs.color
     kept, by_outputs = cull_by_outputs(order, {color_out, *(a.texture for a in d.aovs)})
-    never = _repeated_never(ev, d.passes)
-    kept = repair_inputs(kept, d.passes, live, d.resources, by_scene + never, diags, zero_repeat_writes(ev))
+    zero = zero_repeat_passes(ev)
+    never = [CulledPass(n, f"repeat count {ev.lp.model.passes[n].repeat.count!r} is 0 for this scene",  # type: ignore[union-attr]
+                        ev.loc("passes", n, key=True)) for n in zero]
+    kept = repair_inputs(kept, d.passes, live, d.resources, by_scene + never, diags, set().union(*zero.values()))
     aovs = check_output_producers(kept, color_out, d.aovs, d.resources, ev)
     diags.raise_errors()
     kept, dropped = drop_unread_attachments(kept, {color_out, *(a.texture for a in aovs)})
     return _Culled(order, kept, never + by_scene + by_outputs, aovs, dropped)
-
-
-def _repeated_never(ev: Evaluator, declared: list[PlannedPass]) -> list[CulledPass]:
-    """Passes whose ``repeat: {count}`` came to 0 (no light casts shadows, say): culled, and ``plan`` says so."""
-    keys = {p.key for p in declared}
-    return [CulledPass(name, f"repeat count {p.repeat.count!r} is 0 for this scene", ev.loc("passes", name, key=True))
-            for name, p in ev.lp.model.passes.items() if name not in keys and p.repeat is not None]
 
 
 def _warnings(diags: Diagnostics) -> list[Diagnostic]:

@@ -25,7 +25,7 @@ from .context import Diagnostics, Evaluator
 from .declare_raster import draw_uniforms, pass_camera, pass_viewport
 from .plan import Attachment, Binding, PlannedPass, PlannedResource
 
-__all__ = ["declare_passes", "parse_whens", "check_ref", "zero_repeat_writes"]
+__all__ = ["declare_passes", "parse_whens", "check_ref", "zero_repeat_passes"]
 
 _STAGES = {"raster": ("vertex", "fragment"), "fullscreen": ("vertex", "fragment"), "compute": ("compute",)}
 
@@ -88,25 +88,20 @@ def _units(ev: Evaluator) -> list[list[_Copy]]:
     return units
 
 
-def zero_repeat_writes(ev: Evaluator) -> dict[str, list[str]]:
-    """Resource -> the passes repeated 0 times (for this scene) that would write it: an optional input they
-    would have produced is left unbound, as when its producer is culled."""
-    out: dict[str, list[str]] = {}
+def zero_repeat_passes(ev: Evaluator) -> dict[str, set[str]]:
+    """The passes repeated 0 times for this scene (no light casts shadows, say), each with the resources it
+    would write: culled, with the reason, and an optional input they would have produced is left unbound,
+    as when its producer is culled."""
+    out: dict[str, set[str]] = {}
+    muted = Evaluator(ev.lp, ev.env.with_names({"repeat.index": 0, "repeat.count": 0, "repeat.first": True,
+                                                "repeat.last": True}), Diagnostics())
     for name, p in ev.lp.model.passes.items():
-        if p.repeat is None:
-            continue
-        n = Evaluator(ev.lp, ev.env, Diagnostics()).value(p.repeat.count, "passes", name, "repeat", "count", scene=True)
-        if n != 0:
+        if p.repeat is None or muted.value(p.repeat.count, "passes", name, "repeat", "count", scene=True) != 0:
             continue
         depth = getattr(p, "depth", None)
         targets = [t.target for t in getattr(p, "color", [])] + ([depth.target] if depth is not None else [])
         targets += [b.image for b in p.images.values() if b.access != "read"]
-        muted = Evaluator(ev.lp, ev.env.with_names({"repeat.index": 0, "repeat.count": 0, "repeat.first": True,
-                                                    "repeat.last": True}), Diagnostics())
-        for t in targets:
-            r = muted.value(t, "passes", name, scene=True)
-            if isinstance(r, str):
-                out.setdefault(r, []).append(name)
+        out[name] = {r for r in (muted.value(t, "passes", name, scene=True) for t in targets) if isinstance(r, str)}
     return out
 
 

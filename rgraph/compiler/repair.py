@@ -20,10 +20,10 @@ __all__ = ["repair_inputs", "check_output_producers", "clear_readback"]
 
 def repair_inputs(final: list[PlannedPass], declared: list[PlannedPass], live: list[PlannedPass],
                   resources: dict[str, PlannedResource], culled: list[CulledPass], diags: Diagnostics,
-                  never_run: dict[str, list[str]] | None = None) -> list[PlannedPass]:
+                  never_written: set[str] | None = None) -> list[PlannedPass]:
     """Each kept pass with inputs of culled producers unbound (optional) or reported, and loads of culled
-    writers' attachments promoted to what those writers did. ``never_run``: resource -> passes repeated
-    0 times that would write it (their optional readers are unbound too)."""
+    writers' attachments promoted to what those writers did. ``never_written``: what passes repeated 0 times
+    would write (their optional readers are unbound too)."""
     writers: dict[str, list[PlannedPass]] = {}
     for p in declared:
         for r in p.writes():
@@ -32,14 +32,14 @@ def repair_inputs(final: list[PlannedPass], declared: list[PlannedPass], live: l
     reasons = {c.name: c.reason for c in culled}
     out = []
     for p in final:
-        p = _unbind_orphans(p, writers, live_names, resources, reasons, diags, never_run or {})
+        p = _unbind_orphans(p, writers, live_names, resources, reasons, diags, never_written or set())
         out.append(_promote_loads(p, writers, live_names, resources, diags))
     return out
 
 
 def _unbind_orphans(p: PlannedPass, writers: dict[str, list[PlannedPass]], live_names: set[str],
                     resources: dict[str, PlannedResource], reasons: dict[str, str], diags: Diagnostics,
-                    never_run: dict[str, list[str]]) -> PlannedPass:
+                    never_written: set[str]) -> PlannedPass:
     drop: list[Any] = []
     for b in [*p.samplers, *p.buffers, *(i for i in p.images if i.access == "image_read")]:
         r = resources[b.resource]
@@ -49,7 +49,7 @@ def _unbind_orphans(p: PlannedPass, writers: dict[str, list[PlannedPass]], live_
             continue
         if any(w.name in live_names for w in ws if w.name != p.name):
             continue
-        if b.optional and never_run.get(b.resource) and not any(w.name != p.name for w in ws):
+        if b.optional and b.resource in never_written and not any(w.name != p.name for w in ws):
             drop.append(b)
         elif not ws or all(w.name == p.name for w in ws):
             diags.error(b.loc, f"pass {p.name!r} reads {b.resource!r} but no pass writes it", "read-before-write")
