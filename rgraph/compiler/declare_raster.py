@@ -11,11 +11,11 @@ Without a scene (``rgraph lint``) nothing is resolved, but every name is checked
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any
 
 from ..core.errors import Loc, PipelineError, RGraphError
 from ..lang.expr import KnownNames, expressions_in, interpolation, is_interpolated, suggest
+from ..scene.data import SceneData
 from ..scene.values import OBJECT_PREFIX, object_values
 from .context import Evaluator
 from .plan import Attachment, CameraRef, PlannedResource
@@ -23,11 +23,6 @@ from .plan import Attachment, CameraRef, PlannedResource
 __all__ = ["pass_camera", "pass_viewport", "draw_uniforms"]
 
 _CUBE_FACES = 6
-
-
-def _light_names(values: Mapping[str, Any]) -> dict[str, int]:
-    return {k[len("scene.light."):-len(".index")]: v for k, v in values.items()
-            if k.startswith("scene.light.") and k.endswith(".index")}
 
 
 def pass_camera(ev: Evaluator, P: tuple[str, str], p: Any) -> CameraRef | None:
@@ -44,20 +39,19 @@ def pass_camera(ev: Evaluator, P: tuple[str, str], p: Any) -> CameraRef | None:
     if isinstance(face, bool) or not isinstance(face, int) or not 0 <= face < _CUBE_FACES:
         ev.diags.error(ev.loc(*P, "camera", "face"), f"face must be an integer in 0..5, got {face!r}", "bad-value")
         return None
-    if ev.env.values is None:  # no scene: checked when one is given
+    scene = ev.env.scene_data
+    if scene is None:  # no scene: checked when one is given
         return CameraRef(-1, face, f"light {which!r}")
-    names = _light_names(ev.env.values)
-    index = _light_index(ev, P, which, names)
+    index = _light_index(ev, P, which, scene)
     if index is None:
         return None
-    label = next(n for n, i in names.items() if i == index)
-    directional = ev.env.values[f"scene.light.{label}.directional"]
-    cascades = int(ev.env.values[f"scene.light.{label}.cascades"])
-    if directional and face >= cascades:
-        ev.diags.error(ev.loc(*P, "camera", "face"), f"light {label!r} is directional with {cascades} cascade(s): "
+    li = scene.lights[index]
+    cascades = li.shadow.cascades if li.shadow is not None else 1
+    if li.kind == "directional" and face >= cascades:
+        ev.diags.error(ev.loc(*P, "camera", "face"), f"light {li.name!r} is directional with {cascades} cascade(s): "
                                                      f"face (its cascade) must be below {cascades}, not {face}", "bad-value")
         return None
-    return CameraRef(index, face, f"light {label!r}" + ("" if directional else f" face {face}"))
+    return CameraRef(index, face, f"light {li.name!r}" + ("" if li.kind == "directional" else f" face {face}"))
 
 
 def _shadow_view(ev: Evaluator, P: tuple[str, str], cam: Any) -> CameraRef | None:
@@ -86,17 +80,17 @@ def _shadow_view(ev: Evaluator, P: tuple[str, str], cam: Any) -> CameraRef | Non
     return CameraRef(light, face, f"shadow view {i} (light {li.name!r}" + (f" face {face})" if li.kind == "point" else ")"))
 
 
-def _light_index(ev: Evaluator, P: tuple[str, str], which: Any, names: dict[str, int]) -> int | None:
+def _light_index(ev: Evaluator, P: tuple[str, str], which: Any, scene: SceneData) -> int | None:
     loc = ev.loc(*P, "camera", "light")
-    by_index = sorted(names.values())
+    names = [li.name for li in scene.lights]
     if isinstance(which, str):
         if which not in names:
             ev.diags.error(loc, f"the scene has no light named {which!r}{suggest(which, names)} "
                                 f"(its lights: {', '.join(names) or 'none'})", "camera-light")
             return None
-        return names[which]
-    if isinstance(which, bool) or not isinstance(which, int) or which not in by_index:
-        ev.diags.error(loc, f"light {which!r}: the scene has {len(by_index)} light(s); give a name or an index",
+        return names.index(which)
+    if isinstance(which, bool) or not isinstance(which, int) or not 0 <= which < len(names):
+        ev.diags.error(loc, f"light {which!r}: the scene has {len(names)} light(s); give a name or an index",
                        "camera-light")
         return None
     return which
