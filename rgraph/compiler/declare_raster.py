@@ -11,6 +11,8 @@ Without a scene (``rgraph lint``) nothing is resolved, but every name is checked
 
 from __future__ import annotations
 
+from collections import ChainMap
+from collections.abc import Mapping
 from typing import Any
 
 from ..core.errors import Loc, PipelineError, RGraphError
@@ -122,6 +124,7 @@ def draw_uniforms(ev: Evaluator, P: tuple[str, str], p: Any) -> dict[str, tuple[
     draw = p.draw
     known = KnownNames(ev.env.known | frozenset(f"{OBJECT_PREFIX}{k}" for k in draw.defaults), (OBJECT_PREFIX,))
     defaults = {f"{OBJECT_PREFIX}{k}": ev.value(v, *P, "draw", "defaults", k, scene=True) for k, v in draw.defaults.items()}
+    envs: list[Mapping[str, Any]] = []  # per object, made once for all the pass's uniforms
     out: dict[str, tuple[Any, ...]] = {}
     for name, raw in draw.uniforms.items():
         loc = ev.loc(*P, "draw", "uniforms", name)
@@ -129,22 +132,25 @@ def draw_uniforms(ev: Evaluator, P: tuple[str, str], p: Any) -> dict[str, tuple[
             if is_interpolated(raw):
                 for e in expressions_in(raw, loc):
                     e.check_names(known)
-            out[name] = _per_object(ev, loc, raw, defaults)
+            out[name] = _per_object(ev, loc, raw, defaults, envs)
         except RGraphError as exc:
             ev.diags.absorb(exc)
     return out
 
 
-def _per_object(ev: Evaluator, loc: Loc, raw: Any, defaults: dict[str, Any]) -> tuple[Any, ...]:
+def _per_object(ev: Evaluator, loc: Loc, raw: Any, defaults: dict[str, Any],
+                envs: list[Mapping[str, Any]]) -> tuple[Any, ...]:
     scene = ev.env.scene_data
     if scene is None:
         return ()
     if not is_interpolated(raw):
         return tuple(raw for _ in scene.objects)
+    if not envs:
+        base = {**ev.env.assumed, **defaults}  # copied once; each object's values in front of it
+        envs += [ChainMap(object_values(scene, oi), base) for oi in range(len(scene.objects))]
     fn = interpolation(raw, loc)
     values = []
-    for oi, o in enumerate(scene.objects):
-        env = {**ev.env.assumed, **defaults, **object_values(scene, oi)}
+    for o, env in zip(scene.objects, envs):
         for e in expressions_in(raw, loc):
             missing = [n for n, _ in e.names if n.startswith(OBJECT_PREFIX) and n not in env]
             if missing:
