@@ -148,8 +148,8 @@ def environment(lp: LoadedPipeline, overrides: Sequence[str], features: Features
         return Environment(params, base, SceneUnknown(base), _Placeholders({**base, **assumed.env()}), known, None)
     vals = scene_values(scene, size) if scene is not None else {}
     known = KnownNames(frozenset(base) | frozenset(FEATURE_NAMES) | frozenset(vals))
-    return Environment(params, base, {**base, **features.env(), **vals}, {**base, **features.env(), **vals}, known,
-                       features, vals if scene is not None else None, scene)
+    names = {**base, **features.env(), **vals}  # with a scene, `when:` and uniforms read the same names
+    return Environment(params, base, names, names, known, features, vals if scene is not None else None, scene)
 
 
 class Evaluator:
