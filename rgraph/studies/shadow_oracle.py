@@ -68,15 +68,11 @@ def pixels(out: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np
 def shadow_reference(job: Any, out: Any) -> dict[str, Any]:
     """``rgraph tradeoff``'s ``oracle-shadow``: ray-traced visibility of ``shadow.aov_light`` (or the first
     shadow-casting light) at every geometry pixel of the precise reference render."""
-    aovs = {k: v[1] for k, v in out.aovs.items()}
-    P = aovs["P"].astype(np.float64)
-    mask = np.linalg.norm(P, axis=-1) > 0
+    mask, P, N, albedo, _ = pixels({k: v[1] for k, v in out.aovs.items()})
     light = int(job.plan.params.get("shadow.aov_light", -1))
     light = light if light >= 0 else first_shadow_light(job.scene)
-    N = aovs["N"].astype(np.float64)[mask]
-    truth = ray_traced_visibility(job.scene, light, P[mask], N)
-    return {"mask": mask, "truth": truth, "light": light, "P": P[mask], "N": N,
-            "albedo": aovs["albedo"].astype(np.float64)[mask]}
+    truth = ray_traced_visibility(job.scene, light, P, N)
+    return {"mask": mask, "truth": truth, "light": light, "P": P, "N": N, "albedo": albedo}
 
 
 def shadow_study_errors(ref: dict[str, Any], out: Any, scene: SceneData) -> dict[str, float | None]:
