@@ -17,10 +17,9 @@ from ..compiler.plan import CameraRef, Plan
 from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
-from ..scene.cameras import light_camera
 from ..scene.data import SceneData
 from ..scene.environment import uv_to_direction
-from ..scene.gpu_blocks import frame_block, objects_block
+from ..scene.gpu_blocks import frame_block, light_frame_block, objects_block
 
 __all__ = ["make_texture", "allocate_resources", "SceneGeometry"]
 
@@ -142,16 +141,14 @@ class SceneGeometry:
         """The ``Frame`` block as seen from a light's camera (one buffer per light view and size, made once)."""
         key = (camera.light, camera.face, size)
         if key not in self._camera_frames:
-            cam = light_camera(self.scene, camera.light, camera.face, self.size)  # cascades fit the output's view
-            block = frame_block(self.scene, size, views=self.views, camera=cam)
+            block = light_frame_block(self.scene, camera.light, camera.face, size, self.size, self.views)
             self._camera_frames[key] = self.own(self.ctx.buffer(block.tobytes()))
         return self._camera_frames[key]
 
     def rewrite_camera_frames(self, scene: SceneData) -> None:
         """The light cameras' Frame blocks for ``scene`` (moved camera or edited lights), in place."""
         for (light, face, size), buf in self._camera_frames.items():
-            cam = light_camera(scene, light, face, self.size)
-            buf.write(frame_block(scene, size, views=self.views, camera=cam).tobytes())
+            buf.write(light_frame_block(scene, light, face, size, self.size, self.views).tobytes())
 
     def _upload(self, img: np.ndarray, srgb: bool) -> Any:
         h, w = img.shape[:2]

@@ -20,9 +20,9 @@ from ..core.contract import (
     TEXTURE_FLAGS,
 )
 from .cameras import CameraView, light_camera, scene_camera
-from .data import LightData, SceneData
+from .data import LightData, SceneData, view_matrix
 
-__all__ = ["frame_block", "objects_block", "texture_flags"]
+__all__ = ["frame_block", "light_frame_block", "objects_block", "texture_flags"]
 
 
 def texture_flags(textures: dict[str, Any]) -> int:
@@ -30,13 +30,21 @@ def texture_flags(textures: dict[str, Any]) -> int:
     return sum(bit for name, bit in TEXTURE_FLAGS.items() if name in textures)
 
 
+def light_frame_block(scene: SceneData, light: int, face: int, viewport: tuple[int, int], output: tuple[int, int],
+                      views: Sequence[tuple[int, int]] = ()) -> np.ndarray:
+    """The ``Frame`` block of a raster pass rendering from light view (``light``, ``face``) into a
+    ``viewport``; the view (a cascade) and the listed light views are fitted to the ``output``'s camera."""
+    return frame_block(scene, viewport, views=views, camera=light_camera(scene, light, face, output), output=output)
+
+
 def frame_block(scene: SceneData, size: tuple[int, int], frame: int = 0, views: Sequence[tuple[int, int]] = (),
-                camera: CameraView | None = None) -> np.ndarray:
+                camera: CameraView | None = None, output: tuple[int, int] | None = None) -> np.ndarray:
     """The std140 ``Frame`` uniform block as float32 (ints reinterpreted in place).
 
     Lights are given in view space, the space every screen pass works in. ``views`` are the plan's
     light views, (light, face) in order: each gets the matrix from camera view space to its clip space.
-    ``camera`` replaces the scene's camera (a raster pass rendering from a light).
+    ``camera`` replaces the scene's camera (a raster pass rendering from a light; ``size`` is then its
+    viewport and ``output`` the size the light views' cascades are fitted to).
     """
     cam = camera or scene_camera(scene, size)
     view, proj = cam.view, cam.proj
@@ -52,7 +60,7 @@ def frame_block(scene: SceneData, size: tuple[int, int], frame: int = 0, views: 
     ints = buf.view(np.int32)
     n = min(len(scene.lights), MAX_LIGHTS)
     ints[o + 16 : o + 20] = (n, frame, min(len(views), MAX_LIGHT_VIEWS), 0)
-    _write_views(buf, np.linalg.inv(scene_camera(scene, size).view), scene, views, size)
+    _write_views(buf, np.linalg.inv(view_matrix(scene)), scene, views, output or size)
     base = (FRAME_HEADER_VEC4S + MAX_LIGHT_VIEWS * FRAME_VIEW_VEC4S) * 4
     for i, light in enumerate(scene.lights[:MAX_LIGHTS]):
         _write_light(buf, base + i * FRAME_LIGHT_VEC4S * 4, view, light, _view_range(views, i))
