@@ -113,7 +113,7 @@ def test_tutorial_uniforms_transform_like_the_system() -> None:
     with Renderer(size=size) as r:
         tut = r.render(TUTORIAL, "corner", aovs=["position", "ao"])
         ref = r.render("deferred", "corner", aovs=["P"])
-        assert r.prepare(TUTORIAL, "corner").executor().draw_calls["geometry"] == 4  # one per object
+        assert r.executor(r.prepare(TUTORIAL, "corner")).draw_calls["geometry"] == 4  # one per object (closed with r)
     p, q = tut["position"], ref["P"]
     geo = np.linalg.norm(q, axis=-1) > 0
     assert geo.mean() > 0.9
