@@ -264,3 +264,30 @@ def test_view_without_a_display_is_a_one_line_error(monkeypatch: pytest.MonkeyPa
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     r = run_cli("view", "ssao", "corner")
     assert r.exit_code == 2 and "needs a display" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_offscreen_viewer_shows_what_render_writes(tmp_path: Path) -> None:
+    """``--offscreen`` (no display: an EGL context and a framebuffer) runs the same loop: what it shows of the
+    AO is the AO ``render`` writes, and it closes with nothing alive."""
+    _need_view_extra()
+    script = [{"frame": 0, "ui": False}, {"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}]
+    (tmp_path / "script.yaml").write_text(json.dumps(script))
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", "320x180", "--offscreen", "--frames", "4",
+           "--script", "script.yaml", "--report", "report.json"]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert report["frames"] == 4 and report["live_objects_after_close"] == 0
+    out = tmp_path / "render.exr"
+    r = run_cli("render", "ssao", "corner", "-o", str(out), "--size", "320x180", "--aov", "ao", "-q")
+    assert r.exit_code == 0, r.stderr
+    shown = _png(tmp_path / "ao.png")
+    assert shown.shape == (180, 320, 3)
+    assert np.abs(shown[..., 0] - np.clip(_exr_channel(out, "ao"), 0, 1)).max() < 1.5 / 255
+
+
+def test_offscreen_viewer_needs_a_frame_count() -> None:
+    _need_view_extra()
+    r = run_cli("view", "ssao", "corner", "--offscreen")
+    assert r.exit_code == 2 and "--frames" in r.stderr and len(r.stderr.strip().splitlines()) == 1

@@ -164,11 +164,14 @@ class _Progress:
 @click.option("--screenshot", default=None, metavar="PNG", help="write what the window shows on the last frame")
 @click.option("--report", default=None, metavar="JSON", help="write frame times, overhead, latency and events")
 @click.option("--vsync", is_flag=True, help="wait for the display's refresh (off: as fast as it renders)")
+@click.option("--offscreen", is_flag=True,
+              help="no display: the same loop on an EGL context and a framebuffer of --size (needs --frames)")
 def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: Sequence[str], frames: int | None,
-         script: str | None, screenshot: str | None, report: str | None, vsync: bool) -> None:
+         script: str | None, screenshot: str | None, report: str | None, vsync: bool, offscreen: bool) -> None:
     """Run PIPELINE on SCENE live in a window: camera, params, live reload, inspector, capture.
 
-    Needs the 'view' extra (moderngl-window, imgui-bundle) and a display (xvfb-run gives a virtual one).
+    Needs the 'view' extra (moderngl-window, imgui-bundle) and a display (xvfb-run gives a virtual one), or
+    --offscreen (scripted runs and measurements on a machine without one: a GPU server, CI).
     """
     from ..core.extras import require
 
@@ -177,7 +180,7 @@ def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: S
     from ..viewer.app import view_command
 
     click.echo(view_command(pipeline, scene, parse_size(size), overrides, _aov_arg(aovs), _allowed(), frames, script,
-                            screenshot, report, vsync), err=True)
+                            screenshot, report, vsync, offscreen), err=True)
 
 
 @cli.command()

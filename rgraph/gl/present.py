@@ -99,10 +99,10 @@ def sampler_kind(fmt: str) -> str:
 
 
 class Presenter:
-    """Draws a texture over the whole window (the default framebuffer)."""
+    """Draws a texture over the whole window: ``target``, the default framebuffer (``default``) or an off-screen one."""
 
-    def __init__(self, ctx: moderngl.Context) -> None:
-        self.ctx = ctx
+    def __init__(self, ctx: moderngl.Context, target: Any, default: bool = True) -> None:
+        self.ctx, self.target, self.default = ctx, target, default
         self._own = ObjectTracker()
         self.programs: dict[str, Any] = {}
         self.vaos: dict[str, Any] = {}
@@ -123,7 +123,7 @@ class Presenter:
                             ("u_exposure", display.exposure), ("u_lo", display.lo), ("u_hi", display.hi), ("u_tex", 0)):
             if name in prog:
                 prog[name].value = value
-        self.ctx.screen.use()
+        self.target.use()
         self.ctx.viewport = viewport
         self.ctx.enable_only(moderngl.NOTHING)
         self.sampler.use(0)
@@ -135,16 +135,20 @@ class Presenter:
         """What the window shows (the back buffer before the swap), (h, w, 3) uint8, row 0 at the top.
 
         Read with glReadPixels from GL_BACK: moderngl's ``screen.read`` selects a colour attachment as the
-        read buffer, which the default framebuffer has not (GL_INVALID_OPERATION)."""
+        read buffer, which the default framebuffer has not (GL_INVALID_OPERATION). An off-screen target has
+        one, and is read as any framebuffer."""
+        w, h = size
+        if not self.default:
+            data = self.target.read(viewport=(0, 0, w, h), components=3, alignment=1)
+            return np.frombuffer(data, np.uint8).reshape(h, w, 3)[::-1].copy()
         gl = raw_gl()
         gl.glReadBuffer.argtypes = [ctypes.c_uint]
         gl.glBindFramebuffer.argtypes = [ctypes.c_uint, ctypes.c_uint]
         gl.glPixelStorei.argtypes = [ctypes.c_uint, ctypes.c_int]
         gl.glReadPixels.argtypes = [ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_uint, ctypes.c_uint,
                                     ctypes.c_void_p]
-        w, h = size
         out = np.empty((h, w, 3), np.uint8)
-        self.ctx.screen.use()
+        self.target.use()
         gl.glBindFramebuffer(_GL_READ_FRAMEBUFFER, 0)
         gl.glReadBuffer(_GL_BACK)
         gl.glPixelStorei(_GL_PACK_ALIGNMENT, 1)

@@ -1,6 +1,10 @@
 """The viewer's window: a moderngl-window (pyglet) window with an OpenGL 4.3+ context, Dear ImGui
 (imgui-bundle) drawn through moderngl-window's renderer, and input turned into plain names for the
 viewer layer (which imports no window library: it gets ``key("w", True)``, ``drag(dx, dy, "left")``...).
+
+Off screen (``offscreen=True``) the same window is moderngl-window's headless one: an EGL context with a
+framebuffer of the window's size instead of a display's surface, and a "swap" that waits for the GPU. It is
+how the viewer is measured where no display can be shown (a GPU server) and scripted without Xvfb.
 """
 
 from __future__ import annotations
@@ -25,15 +29,23 @@ class InputHandler(Protocol):
 class ViewerWindow:
     """A window of ``size`` (its framebuffer is the image); :attr:`ctx` is the moderngl context executors run on."""
 
-    def __init__(self, size: tuple[int, int], title: str, handler: InputHandler, vsync: bool = False) -> None:
+    def __init__(self, size: tuple[int, int], title: str, handler: InputHandler, vsync: bool = False,
+                 offscreen: bool = False) -> None:
         mglw = require("moderngl_window", "rgraph view", "view")
         self.imgui = require("imgui_bundle", "rgraph view", "view").imgui
         integration = require("moderngl_window.integrations.imgui_bundle", "rgraph view", "view")
 
-        cls = mglw.get_local_window_cls("pyglet")
-        self.wnd = cls(size=size, title=title, gl_version=(4, 3), resizable=False, vsync=vsync, aspect_ratio=None)
+        if offscreen:
+            self.wnd = mglw.get_local_window_cls("headless")(size=size, title=title, gl_version=(4, 3), backend="egl",
+                                                             aspect_ratio=None)
+        else:
+            self.wnd = mglw.get_local_window_cls("pyglet")(size=size, title=title, gl_version=(4, 3), resizable=False,
+                                                           vsync=vsync, aspect_ratio=None)
         mglw.activate_context(window=self.wnd)
         self.ctx = self.wnd.ctx
+        self.offscreen = offscreen
+        # what the window shows: the display's default framebuffer, or the headless window's own
+        self.framebuffer = self.wnd.fbo if offscreen else self.ctx.screen
         self.ctx.gc_mode = None  # everything is released explicitly
         self.size = size
         self.handler = handler
@@ -41,7 +53,7 @@ class ViewerWindow:
         self.imgui.get_io().font_global_scale = 0.85  # small panels: the image is what matters
         self.imgui.get_io().set_ini_filename("")  # no imgui.ini next to the user's files
         self.ui = integration.ModernglWindowRenderer(self.wnd)
-        self.presenter = Presenter(self.ctx)
+        self.presenter = Presenter(self.ctx, self.framebuffer, default=not offscreen)
         keys = self.wnd.keys
         self._names = {getattr(keys, k): k.lower() for k in _KEY_NAMES if hasattr(keys, k)}
         self.wnd.key_event_func = self._key
@@ -97,7 +109,7 @@ class ViewerWindow:
         self.imgui.render()
 
     def draw_ui(self) -> None:
-        self.ctx.screen.use()
+        self.framebuffer.use()
         self.ui.render(self.imgui.get_draw_data())
 
     def swap(self) -> None:

@@ -46,9 +46,10 @@ class ViewerApp:
 
     def __init__(self, pipeline: str, scene: str, size: tuple[int, int], *, overrides: Sequence[str] = (),
                  aovs: Sequence[str] | str = (), allow_paths: Sequence[str] = (), script: Script | None = None,
-                 frames: int | None = None, screenshot: str | None = None, vsync: bool = False) -> None:
+                 frames: int | None = None, screenshot: str | None = None, vsync: bool = False,
+                 offscreen: bool = False) -> None:
         self.size = size
-        self.window = ViewerWindow(size, f"rgraph view — {pipeline} / {scene}", self, vsync=vsync)
+        self.window = ViewerWindow(size, f"rgraph view — {pipeline} / {scene}", self, vsync=vsync, offscreen=offscreen)
         try:
             self.session = LiveSession(pipeline, scene, size, overrides, aovs, ctx=self.window.ctx, allow_paths=allow_paths)
         except BaseException:
@@ -315,13 +316,17 @@ def write_report(report: dict[str, Any], path: str) -> None:
 
 def view_command(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str] | str,
                  allow_paths: Sequence[str], frames: int | None, script: str | None, screenshot: str | None,
-                 report: str | None, vsync: bool) -> str:
+                 report: str | None, vsync: bool, offscreen: bool = False) -> str:
     """``rgraph view``: run the window until it closes (or the frames or script end); the summary line."""
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    if offscreen and frames is None:
+        raise UsageError.at(Loc("--offscreen", 1, 1), "an off-screen viewer has no window to close: give --frames N",
+                            "bad-option")
+    if not offscreen and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise UsageError.at(Loc("view", 1, 1), "rgraph view needs a display: none is set (DISPLAY); "
                             "`xvfb-run -a rgraph view ...` gives a virtual one", "no-display")
     app = ViewerApp(pipeline, scene, size, overrides=overrides, aovs=aovs, allow_paths=allow_paths,
-                    script=load_script(script) if script else None, frames=frames, screenshot=screenshot, vsync=vsync)
+                    script=load_script(script) if script else None, frames=frames, screenshot=screenshot, vsync=vsync,
+                    offscreen=offscreen)
     result = app.run()
     if report:
         write_report(result, report)
