@@ -61,6 +61,7 @@ OBJECT_BYTES = 16 * 4 + 12 * 4 + 3 * 16
 
 # Vertex attributes the scene provides to raster passes (one interleaved buffer) and per draw.
 VERTEX_LAYOUT = "3f 3f 2f"
+POSITION_LAYOUT = "3f"  # the positions-only stream depth-only passes read
 VERTEX_FLOATS = 8  # position, normal, uv: the stride of SceneVertices in floats
 VERTEX_ATTRIBUTES = ("in_position", "in_normal", "in_uv")
 INSTANCE_ATTRIBUTE = "in_object"  # the object's row in the per-object table (uint, per instance)

@@ -22,6 +22,7 @@ from ..core.contract import (
     MATERIAL_TEXTURE_UNIT,
     OBJECTS_BLOCK,
     OBJECTS_SSBO_BINDING,
+    POSITION_LAYOUT,
     TEXTURE_FLAGS_UNIFORM,
     TEXTURE_SLOTS,
     VERTEX_ATTRIBUTES,
@@ -159,10 +160,12 @@ class RasterKind(PassKind):
                 groups.setdefault(oi if p.draw_uniforms else mat.texture_key(), []).append(oi)
         if not groups:
             return [], None, None
-        content = [(geo.vbo, VERTEX_LAYOUT, *VERTEX_ATTRIBUTES), (geo.instance, "1u/i", INSTANCE_ATTRIBUTE)]
-        # skip_errors: a depth-only vertex shader uses only in_position and in_object
-        vao = gpu.own(gpu.ctx.vertex_array(prog, content, index_buffer=geo.ibo, index_element_size=4, skip_errors=True))
         members = set(prog)
+        content = [(geo.vbo, VERTEX_LAYOUT, *VERTEX_ATTRIBUTES), (geo.instance, "1u/i", INSTANCE_ATTRIBUTE)]
+        if members.isdisjoint(VERTEX_ATTRIBUTES[1:]):  # positions only (a depth pass): 12 bytes a vertex, not 32
+            content[0] = (geo.position_vbo(), POSITION_LAYOUT, VERTEX_ATTRIBUTES[0])
+        # skip_errors: a shader may leave in_position or in_object unused
+        vao = gpu.own(gpu.ctx.vertex_array(prog, content, index_buffer=geo.ibo, index_element_size=4, skip_errors=True))
         commands: list[list[int]] = []
         draws: list[_Draw] = []
         for objs in groups.values():

@@ -1,7 +1,9 @@
 """GPU memory: the plan's textures (one per aliasing slot) and buffers, and the scene's geometry.
 
 The scene is uploaded once: one interleaved vertex buffer, one index buffer, a per-instance object
-index and the per-object table (an SSBO); material images become shared mipmapped textures.
+index and the per-object table (an SSBO); material images become shared mipmapped textures. A
+positions-only copy of the vertices is made (once) only for a plan with a depth-only raster pass: its
+vertex fetch is then 12 bytes a vertex instead of the interleaved 32.
 """
 
 from __future__ import annotations
@@ -121,7 +123,7 @@ class SceneGeometry:
             ni += m.indices.size
         self.mesh_first, self.mesh_base = first, base
         self.mesh_count = [m.indices.size for m in scene.meshes]
-        self.vbo = self.ibo = self.instance = None
+        self.vbo = self.ibo = self.instance = self._positions = None
         if scene.objects:
             self.vbo = own(ctx.buffer(np.concatenate(verts).tobytes()))
             self.ibo = own(ctx.buffer(np.concatenate(idx).tobytes()))
@@ -136,6 +138,13 @@ class SceneGeometry:
                                  for slot in TEXTURE_SLOTS}
         self.material_sampler = own(ctx.sampler(filter=(moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
                                                 anisotropy=min(8.0, ctx.max_anisotropy or 1.0)))
+
+    def position_vbo(self) -> Any:
+        """The vertices' positions alone (``3f``, same order as :attr:`vbo`), uploaded on first use."""
+        if self._positions is None:
+            data = np.concatenate([m.positions for m in self.scene.meshes]).astype(np.float32)
+            self._positions = self.own(self.ctx.buffer(data.tobytes()))
+        return self._positions
 
     def camera_frame(self, camera: CameraRef, size: tuple[int, int]) -> Any:
         """The ``Frame`` block as seen from a light's camera (one buffer per light view and size, made once)."""
