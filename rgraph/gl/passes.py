@@ -165,7 +165,9 @@ class RasterKind(PassKind):
         if members.isdisjoint(VERTEX_ATTRIBUTES[1:]):  # positions only (a depth pass): 12 bytes a vertex, not 32
             content[0] = (geo.position_vbo(), POSITION_LAYOUT, VERTEX_ATTRIBUTES[0])
         # skip_errors: a shader may leave in_position or in_object unused
-        vao = gpu.own(gpu.ctx.vertex_array(prog, content, index_buffer=geo.ibo, index_element_size=4, skip_errors=True))
+        indices, element_size = geo.draw_indices()
+        vao = gpu.own(gpu.ctx.vertex_array(prog, content, index_buffer=indices, index_element_size=element_size,
+                                           skip_errors=True))
         commands: list[list[int]] = []
         draws: list[_Draw] = []
         for objs in groups.values():

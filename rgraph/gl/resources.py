@@ -3,7 +3,8 @@
 The scene is uploaded once: one interleaved vertex buffer, one index buffer, a per-instance object
 index and the per-object table (an SSBO); material images become shared mipmapped textures. A
 positions-only copy of the vertices is made (once) only for a plan with a depth-only raster pass: its
-vertex fetch is then 12 bytes a vertex instead of the interleaved 32.
+vertex fetch is then 12 bytes a vertex instead of the interleaved 32. Draws read 16-bit indices where
+every mesh has fewer than 65,535 vertices (indices are mesh-local; each draw adds its base vertex).
 """
 
 from __future__ import annotations
@@ -124,9 +125,10 @@ class SceneGeometry:
         self.mesh_first, self.mesh_base = first, base
         self.mesh_count = [m.indices.size for m in scene.meshes]
         self.vbo = self.ibo = self.instance = self._positions = None
+        self._draw_indices: tuple[Any, int] | None = None
         if scene.objects:
             self.vbo = own(ctx.buffer(np.concatenate(verts).tobytes()))
-            self.ibo = own(ctx.buffer(np.concatenate(idx).tobytes()))
+            self.ibo = own(ctx.buffer(np.concatenate(idx).tobytes()))  # 32-bit: the SceneIndices block reads it too
             self.instance = own(ctx.buffer(np.arange(len(scene.objects), dtype=np.uint32).tobytes()))
             self.objects = own(ctx.buffer(objects_block(scene).tobytes()))
         else:
@@ -145,6 +147,17 @@ class SceneGeometry:
             data = np.concatenate([m.positions for m in self.scene.meshes]).astype(np.float32)
             self._positions = self.own(self.ctx.buffer(data.tobytes()))
         return self._positions
+
+    def draw_indices(self) -> tuple[Any, int]:
+        """The index buffer draws read and its element size: 16-bit where every mesh's vertices allow it (below
+        0xFFFF, moderngl's fixed primitive-restart index), else the 32-bit :attr:`ibo`; made once."""
+        if self._draw_indices is None:
+            if max(len(m.positions) for m in self.scene.meshes) < 0xFFFF:
+                data = np.concatenate([m.indices.reshape(-1) for m in self.scene.meshes]).astype(np.uint16)
+                self._draw_indices = (self.own(self.ctx.buffer(data.tobytes())), 2)
+            else:
+                self._draw_indices = (self.ibo, 4)
+        return self._draw_indices
 
     def camera_frame(self, camera: CameraRef, size: tuple[int, int]) -> Any:
         """The ``Frame`` block as seen from a light's camera (one buffer per light view and size, made once)."""
