@@ -152,7 +152,7 @@ class SceneGeometry:
         """The index buffer draws read and its element size: 16-bit where every mesh's vertices allow it (below
         0xFFFF, moderngl's fixed primitive-restart index), else the 32-bit :attr:`ibo`; made once."""
         if self._draw_indices is None:
-            if max(len(m.positions) for m in self.scene.meshes) < 0xFFFF:
+            if max((len(m.positions) for m in self.scene.meshes), default=0) < 0xFFFF:
                 data = np.concatenate([m.indices.reshape(-1) for m in self.scene.meshes]).astype(np.uint16)
                 self._draw_indices = (self.own(self.ctx.buffer(data.tobytes())), 2)
             else:
