@@ -75,7 +75,7 @@ float ssao_sample(int i, SsaoFrame f, out vec3 S, out ivec2 hit) {
     bool on_screen = front && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0)));
     hit = clamp(ivec2(uv * f.size), ivec2(0), ivec2(f.size) - 1);
 #if defined(U_POSITION_IS_DEPTH)
-    float depth = linear_depth(textureLod(u_position, (vec2(hit) + 0.5) * f.inv_size, 0.0).r);  // depth_texel
+    float depth = linear_depth(textureLod(u_position, uv, 0.0).r);  // nearest, clamped: the texel 'hit' names
 #else
     float depth = load_depth(u_position, hit);
 #endif
