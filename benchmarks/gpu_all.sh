@@ -15,7 +15,8 @@
 #     in .peers/mglw-ssao)
 #  6. the shadow-map and IBL tradeoff studies (error against GPU ms)
 #  7. the visibility, raster-stream, shadow and IBL tests on this device (64-bit atomics where it has them)
-# Files back: $OUT/check.txt (everything printed) and $OUT/results.tar.gz (reports, tables, plots).
+# Files back: $OUT/check.txt (everything printed) and $OUT/results.tar.gz (bench_*.json, ab_*.json, view_*.json,
+# the study's and the tradeoffs' tables, JSON and plots, peers).
 # .whl needs only what that machine lacks (KINDS.md lists what it has: numpy, matplotlib, pillow, rich,
 # click, pyyaml, pytest, hypothesis): moderngl, glcontext, pydantic(-core), annotated-types,
 # typing-inspection, trimesh, embreex, flip-evaluator, imgui-bundle, moderngl-window, pyglm, munch.
@@ -45,7 +46,9 @@ print(c.info['GL_RENDERER'], '|', c.info['GL_VERSION']); print('RGRAPH_ATOMIC_IN
 for args in "full default" "full mirror" "shadows sunlit" "ibl sky_spheres" "full sky_spheres" "full sunlit" \
             "visibility default" "full many_objects" "visibility many_objects" "full $dense" "visibility $dense"; do
   step "bench $args $SIZE"
-  timeout 30 python3 -m rgraph bench $args --size $SIZE --frames $FRAMES --warmup 10 >> "$log" 2>&1
+  name=$(echo "$args" | sed 's#benchmarks/scenes/##; s#\.yaml##; s# #_#g')
+  timeout 30 python3 -m rgraph bench $args --size $SIZE --frames $FRAMES --warmup 10 --json "$res/bench_$name.json" \
+    >> "$log" 2>&1
 done
 
 for run in "full default" "ssao corner"; do
@@ -55,7 +58,7 @@ for run in "full default" "ssao corner"; do
     --script docs/viewer/measure.jsonl --report "$res/view_$1.json" >> "$log" 2>&1
 done
 
-if [ -d .ab/base ]; then
+if [ -d .ab/base ] && [ "$(left)" -gt 90 ]; then
   step "raster floor"
   timeout 30 python3 benchmarks/raster_floor.py --size $SIZE --frames 100 >> "$log" 2>&1
   for tree in base positions; do  # the files each step changed, over a copy of this tree
@@ -66,7 +69,8 @@ if [ -d .ab/base ]; then
     for tree in /tmp/ab/base /tmp/ab/positions "$root"; do
       step "A/B $(basename "$tree") full $scene"
       (cd "$tree" && PYTHONPATH="$tree:/tmp/site" timeout 40 python3 -m rgraph bench full "$arg" --size $SIZE \
-        --frames 100 --warmup 10 2>&1 | grep -E "depth_prepass|gbuffer_|frame") >> "$log"
+        --frames 100 --warmup 10 --json "$res/ab_$(basename "$tree")_$(basename "$scene" .yaml).json" 2>&1 \
+        | grep -E "depth_prepass|gbuffer_|frame") >> "$log"
     done
   done
 fi
