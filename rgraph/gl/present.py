@@ -99,10 +99,11 @@ def sampler_kind(fmt: str) -> str:
 
 
 class Presenter:
-    """Draws a texture over the whole window: ``target``, the default framebuffer (``default``) or an off-screen one."""
+    """Draws a texture over the whole window: ``target``, the default framebuffer or an off-screen one."""
 
-    def __init__(self, ctx: moderngl.Context, target: Any, default: bool = True) -> None:
-        self.ctx, self.target, self.default = ctx, target, default
+    def __init__(self, ctx: moderngl.Context, target: Any) -> None:
+        self.ctx, self.target = ctx, target
+        self.default = target.glo == 0  # the display's framebuffer: read from GL_BACK
         self._own = ObjectTracker()
         self.programs: dict[str, Any] = {}
         self.vaos: dict[str, Any] = {}

@@ -43,7 +43,6 @@ class ViewerWindow:
                                                            vsync=vsync, aspect_ratio=None)
         mglw.activate_context(window=self.wnd)
         self.ctx = self.wnd.ctx
-        self.offscreen = offscreen
         # what the window shows: the display's default framebuffer, or the headless window's own
         self.framebuffer = self.wnd.fbo if offscreen else self.ctx.screen
         self.ctx.gc_mode = None  # everything is released explicitly
@@ -53,7 +52,7 @@ class ViewerWindow:
         self.imgui.get_io().font_global_scale = 0.85  # small panels: the image is what matters
         self.imgui.get_io().set_ini_filename("")  # no imgui.ini next to the user's files
         self.ui = integration.ModernglWindowRenderer(self.wnd)
-        self.presenter = Presenter(self.ctx, self.framebuffer, default=not offscreen)
+        self.presenter = Presenter(self.ctx, self.framebuffer)
         keys = self.wnd.keys
         self._names = {getattr(keys, k): k.lower() for k in _KEY_NAMES if hasattr(keys, k)}
         self.wnd.key_event_func = self._key
