@@ -36,6 +36,8 @@ resources:
   gbuf_reflect: {type: texture, format: r8, description: "SSR reflectivity; dropped (never allocated) when nothing reads it"}
   depth: {type: texture, format: depth32f}
   hdr: {type: texture, format: "${hdr_format}"}
+  ambient_specular: {type: texture, format: rgba16f,
+                     description: "the composition's occluded ambient specular, what SSR's hits replace; dropped (never allocated) when nothing reads it"}
   position_aov: {type: texture, format: rgba32f, description: "view-space P + depth at any position format (AOV only)"}
 
 passes:
@@ -80,8 +82,10 @@ passes:
       u_albedo: {texture: gbuf_albedo, local: true}
       u_emissive: {texture: gbuf_emissive, local: true, when: "scene.emissive > 0 or scene.textured > 0"}
       u_material: {texture: gbuf_material, local: true}
+    # location 1: the ambient specular it added (shaders/composition.frag), read only by SSR's apply
     color:
       - {target: hdr, load: dont_care}
+      - {target: ambient_specular, load: dont_care}
 
   aov_position:
     kind: fullscreen

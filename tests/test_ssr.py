@@ -91,6 +91,65 @@ def test_mirror_floor_reflects_the_box_where_geometry_says(tmp_path) -> None:
     assert np.median(rel) < 0.03 and np.quantile(rel, 0.9) < 0.1, (np.median(rel), np.quantile(rel, 0.9))
 
 
+def lit_mirror_scene(tmp_path, reflectivity: float, ambient: float, environment: bool) -> str:
+    """The mirror floor and red box under a uniform ambient of radiance ``ambient``: the constant
+    ambient, or a white sky of that radiance (image-based lighting), and one point light."""
+    c, e = (BOX_MIN + BOX_MAX) / 2, BOX_MAX - BOX_MIN
+    rgb = f"[{ambient}, {ambient}, {ambient}]"
+    sky = f"environment: {{sky: {{zenith: {rgb}, horizon: {rgb}, ground: {rgb}}}}}\n"
+    f = tmp_path / f"lit_mirror_{reflectivity}_{environment}.yaml"
+    f.write_text(
+        "camera: {position: [0.0, 1.2, 4.0], target: [0.0, 0.4, 0.0], fov: 45}\n"
+        + (f"ambient: [0, 0, 0]\n{sky}" if environment else f"ambient: {rgb}\n")
+        + "lights: [{type: point, position: [1.5, 2.5, 3.0], intensity: 20, radius: 20}]\n"
+        "materials:\n"
+        f"  mirror: {{model: pbr, albedo: [0.95, 0.95, 0.95], roughness: 0.0, metallic: 1.0, reflectivity: {reflectivity}}}\n"
+        "  red: {model: lambert, albedo: [0.9, 0.1, 0.05]}\n"
+        "objects:\n"
+        "  - {shape: {type: plane, size: [40, 40]}, material: mirror}\n"
+        f"  - {{shape: {{type: box, size: [{e[0]}, {e[1]}, {e[2]}]}}, material: red, transform: {{translate: [{c[0]}, {c[1]}, {c[2]}]}}}}\n"
+    )
+    return str(f)
+
+
+@pytest.mark.parametrize("pipeline,environment", [("full", True), ("ssr", False), ("ssr_compute", False)])
+def test_a_reflection_replaces_the_ambient_mirror_image_it_hides(tmp_path, pipeline, environment) -> None:
+    """Where the mirror's ray hits the box, the box hides the ambient (constant or the sky) from the
+    mirror: the image there is the mirror's direct light plus Fresnel x the box's radiance, not plus
+    the ambient's mirror image as well. Checked against the same floor without SSR (reflectivity 0,
+    whose image is direct + Fresnel x ambient) and the box's radiance computed independently."""
+    from scipy.ndimage import binary_erosion
+
+    a = 0.6
+    sets = [*PRECISE, "ssao.enabled=false"] if pipeline == "full" else PRECISE
+    job, out = render(pipeline, lit_mirror_scene(tmp_path, 1.0, a, environment), (320, 240), sets)
+    _, plain = render(pipeline, lit_mirror_scene(tmp_path, 0.0, a, environment), (320, 240), sets)
+    assert {"ssr", "ssr_apply"} <= {p.name for p in job.plan.passes}
+    floor, hit, H, n, inv = analytic_mirror(job, out)
+    inner = hit & binary_erosion(hit, iterations=3)
+    assert inner.sum() > 1000
+    V = view_matrix(job.scene)
+    Hv, Nv = H[inner] @ V[:3, :3].T + V[:3, 3], n[inner] @ V[:3, :3].T
+    box = ref.lambert(job.scene, Hv, Nv, np.tile([0.9, 0.1, 0.05], (len(Hv), 1)))
+    if environment:
+        box += np.array([0.9, 0.1, 0.05]) * a   # the sky's diffuse light: albedo x its radiance
+    Pv = out.aovs["P"][1][inner].astype(np.float64)
+    Nf = out.aovs["N"][1][inner].astype(np.float64)
+    NoV = np.clip((Nf * -Pv / np.linalg.norm(Pv, axis=1, keepdims=True)).sum(1), 1e-4, 1)
+    F = (0.95 + 0.05 * np.power(2.0, (-5.55473 * NoV - 6.98316) * NoV))[:, None]
+    want = plain.color[inner][:, :3].astype(np.float64) + F * (box - a)
+    got = out.color[inner][:, :3].astype(np.float64)
+    rel = np.abs(got[:, 0] - want[:, 0]) / want[:, 0]
+    assert np.median(rel) < 0.03 and np.quantile(rel, 0.9) < 0.1, (np.median(rel), np.quantile(rel, 0.9))
+    # the box's green and blue are dim: there the image must drop below the plain mirror's ambient image
+    assert np.median(got[:, 1]) < np.median(plain.color[inner][:, 1]) - 0.5 * a
+    # where the ray misses the box, the ambient's mirror image stays as it was
+    miss = floor & ~hit
+    far = miss & binary_erosion(miss, iterations=4)
+    assert np.abs(out.color[far] - plain.color[far]).max() < 1e-3
+    assert np.isfinite(out.color).all() and out.color.min() >= 0.0
+
+
 def test_rays_leaving_the_screen_fade_out_without_streaks(tmp_path) -> None:
     # look down at the floor in front of the box: the box is above the screen, its reflection on it
     scene = mirror_scene(tmp_path, "{position: [0.0, 1.0, 2.2], target: [-0.1, 0.0, 0.6], fov: 40}")
@@ -135,6 +194,12 @@ def test_ssr_is_culled_on_a_matte_scene(tmp_path) -> None:
     assert "ssr_apply: when `scene.reflective > 0` is false (scene.reflective = 0)" in res.stdout
     assert "reflection: used only by culled passes (ssr, ssr_apply)" in res.stdout
     assert "gbuf_reflect: dropped from gbuffer_lambert: nothing reads it" in res.stdout
+    assert "ambient_specular: dropped from composition: nothing reads it" in res.stdout
+    # the compute composition's image store is dropped the same way: unbound, its HAS_ undefined
+    full = prepare("full", "default", (64, 36)).plan
+    comp = full.pass_named("composition")
+    assert [b.resource for b in comp.images] == ["hdr"] and "u_ambient_specular" in comp.unbound
+    assert "HAS_U_AMBIENT_SPECULAR" not in comp.defines and "ambient_specular" not in full.resources
     bench = run_cli("bench", "ssr", "default", "--size", "64x36", "--frames", "1", "--warmup", "0", "--json", str(tmp_path / "b.json"))
     assert bench.exit_code == 0
     names = [p["name"] for p in json.loads((tmp_path / "b.json").read_text())["passes"]]

@@ -7,5 +7,7 @@ passes:
     color: null
     compute: composition.comp
     defines: {HDR_IMAGE_FORMAT: "${hdr_format}"}
-    images: {u_out: {image: hdr, access: write}}
+    images:
+      u_out: {image: hdr, access: write}
+      u_ambient_specular: {image: ambient_specular, access: write, optional: true}   # dropped unless SSR reads it
     dispatch: {over: hdr, local_size: [8, 8]}

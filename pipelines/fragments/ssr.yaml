@@ -1,6 +1,9 @@
 # Fragment: screen-space reflections (the practice's free part). The SSR pass reads the lit image and
 # the G-buffer and writes the reflections; ssr_apply adds them into the lit image with additive
-# blending. Both are culled, and nothing is allocated for them, when no material is reflective.
+# blending, taking out, in the proportion of each hit's weight, the ambient specular the composition
+# added there (the constant ambient's or the environment's mirror image, which the hit object hides):
+# a reflection replaces the ambient's, it does not add to it. Both are culled, and nothing is
+# allocated for them, when no material is reflective.
 params:
   ssr.steps: {type: int, default: 48, min: 4, max: 512, description: linear march steps}
   ssr.refine: {type: int, default: 6, min: 0, max: 16, description: binary-search refinement steps}
@@ -41,9 +44,11 @@ passes:
     when: scene.reflective > 0
     fragment: ssr_apply.frag
     defines: {HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"}
-    samplers: {u_reflection: {texture: reflection, filter: nearest, local: true}}
+    samplers:
+      u_reflection: {texture: reflection, filter: nearest, local: true}
+      u_ambient_specular: {texture: ambient_specular, filter: nearest, local: true, optional: true}
     blend: additive
     color: [{target: hdr, load: load}]
 outputs:
   aovs:
-    reflection: {texture: reflection, select: rgb, default: 0, description: what SSR added to the image}
+    reflection: {texture: reflection, select: rgb, default: 0, description: "the reflected radiance SSR puts in the image (x Fresnel x weight), in place of that weight's share of the ambient specular"}

@@ -1,4 +1,5 @@
-# Fragment: SSR's apply pass as compute, adding the reflections in place with image load/store.
+# Fragment: SSR's apply pass as compute, adding the reflections in place with image load/store (and
+# taking out the ambient specular they replace, as the fragment pass does).
 passes:
   ssr_apply:
     kind: compute

@@ -6,7 +6,8 @@ Four ways something stops existing, each with the reason ``plan`` prints:
   undefined) before the graph is built, so it creates no dependency;
 - :func:`cull_by_outputs` — walking back from the final image and the requested AOVs, a pass that
   feeds none of them;
-- :func:`drop_unread_attachments` — a colour attachment nothing reads is detached and never allocated.
+- :func:`drop_unread_attachments` — a colour attachment or an ``optional`` write-only image nothing
+  reads is detached and never allocated.
 What culling breaks (inputs whose producer is gone) is mended by :mod:`rgraph.compiler.repair`.
 """
 
@@ -19,7 +20,7 @@ from typing import Any
 from ..core.errors import RGraphError
 from ..lang.expr import Deferred, Expr, parse_expr
 from .context import Diagnostics, Evaluator
-from .plan import CulledPass, PlannedPass
+from .plan import Attachment, Binding, CulledPass, PlannedPass
 
 __all__ = ["cull_by_scene", "unbind_conditional", "cull_by_outputs", "drop_unread_attachments"]
 
@@ -93,27 +94,42 @@ def cull_by_outputs(order: list[PlannedPass], outputs: set[str]) -> tuple[list[P
 
 
 def drop_unread_attachments(final: list[PlannedPass], outputs: set[str]) -> tuple[list[PlannedPass], dict[str, list[str]]]:
-    """A pass's colour attachments that no later pass reads and no output needs are dropped.
+    """A pass's colour attachments and ``optional`` write-only images that no later pass reads and no
+    output needs are dropped.
 
     The shader's writes to those locations go nowhere (the executor points their draw buffers at
     GL_NONE, and the others keep their locations), and the texture is never allocated: that is how an
     optional G-buffer channel (SSR's reflectivity, the emissive target) costs nothing in a pipeline or
-    scene that never reads it. Returns the passes and, per dropped texture, the passes it was dropped from.
+    scene that never reads it. A dropped image's uniform is left unbound, so a compute shader stores to
+    it only under ``#ifdef HAS_<NAME>`` (the composition's ambient specular, read only by SSR): hence
+    only images marked ``optional``, whose shaders promise that guard. Returns the passes and, per
+    dropped texture, the passes it was dropped from.
     """
     read_later: set[str] = set(outputs)
     dropped: dict[str, list[str]] = {}
     out: list[PlannedPass] = []
     for p in reversed(final):
-        inputs = {b.resource for b in p.samplers + p.images}
-        keep = [a for a in p.color if a.resource in read_later or a.resource in inputs]
+        inputs = {b.resource for b in p.samplers + p.images if b.access != "image_write"}
         gone = [a for a in p.color if not (a.resource in read_later or a.resource in inputs)]
-        for a in gone:
-            dropped.setdefault(a.resource, []).insert(0, p.name)
-        if gone:
-            p = replace(p, color=keep, notes=[*p.notes, *(f"attachment {a.resource!r} dropped: nothing reads it" for a in gone)])
+        gone_images = [b for b in p.images if b.access == "image_write" and b.optional
+                       and b.resource not in read_later | inputs]
+        for r in [a.resource for a in gone] + [b.resource for b in gone_images]:
+            dropped.setdefault(r, []).insert(0, p.name)
+        if gone or gone_images:
+            p = _without_unread(p, gone, gone_images)
         out.append(p)
         read_later |= p.reads()
     return out[::-1], dropped
+
+
+def _without_unread(p: PlannedPass, gone: list[Attachment], gone_images: list[Binding]) -> PlannedPass:
+    """``p`` without the attachments and write-only images nothing reads (an image's uniform is left
+    unbound: ``HAS_<NAME>`` undefined, so the shader skips the store)."""
+    notes = [f"attachment {a.resource!r} dropped: nothing reads it" for a in gone]
+    notes += [f"{b.name}: image {b.resource!r} dropped: nothing reads it (HAS_{b.name.upper()} undefined)"
+              for b in gone_images]
+    return replace(p, color=[a for a in p.color if a not in gone], images=[b for b in p.images if b not in gone_images],
+                   unbound=[*p.unbound, *(b.name for b in gone_images)], notes=[*p.notes, *notes])
 
 
 def _show(env: Mapping[str, Any], n: str) -> str:

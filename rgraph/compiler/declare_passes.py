@@ -239,7 +239,7 @@ def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Plan
         if b.access in ("read", "read_write"):
             out.append(Binding(iname, b.image, "image_read", loc))
         if b.access in ("write", "read_write"):
-            out.append(Binding(iname, b.image, "image_write", loc))
+            out.append(Binding(iname, b.image, "image_write", loc, b.optional and b.access == "write"))
     return out
 
 

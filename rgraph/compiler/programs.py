@@ -1,7 +1,7 @@
 """Phase 6, compile passes: each live pass's defines and preprocessed shader sources, checked against
 its bindings.
 
-Shaders adapt to what the plan bound: ``HAS_<BINDING>`` for every bound input, ``<SAMPLER>_COMPONENTS``
+Shaders adapt to what the plan bound: ``HAS_<BINDING>`` for every bound sampler, image and block, ``<SAMPLER>_COMPONENTS``
 from each sampled texture's format (and ``<SAMPLER>_IS_DEPTH`` for a depth texture),
 ``OUT<i>_COMPONENTS`` for each colour attachment, and the shader contract's global defines. The
 sources are preprocessed once here (``#include``, ``#line``) and handed to the executor; their
@@ -27,7 +27,7 @@ __all__ = ["with_defines", "with_sources"]
 def with_defines(p: PlannedPass, index: int, resources: dict[str, PlannedResource]) -> PlannedPass:
     """The pass at its place in the order, with the defines that let its shaders adapt to their bindings."""
     d: dict[str, Any] = dict(p.defines)
-    for b in p.samplers + p.buffers:
+    for b in p.samplers + p.images + p.buffers:
         d.setdefault(f"HAS_{b.name.upper()}", 1)
     for b in p.samplers:
         fmt = FORMATS[resources[b.resource].texture_format]

@@ -127,6 +127,8 @@ class ImageBinding(Strict):
 
     image: str
     access: Literal["read", "write", "read_write"]
+    optional: bool = Field(default=False, description="write-only: when no later pass or output reads the image, "
+                           "leave it unbound (HAS_<NAME> undefined: guard the store) and never allocate it")
 
 
 class BufferBinding(Strict):

@@ -70,8 +70,8 @@ vec3 pbr_direct(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic)
     return sum;
 }
 
-// Ambient: diffuse colour plus Unreal's analytic environment BRDF (EnvBRDFApprox, Karis 2014).
-vec3 pbr_ambient(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic) {
+// Ambient specular: Unreal's analytic environment BRDF (EnvBRDFApprox, Karis 2014) for a uniform ambient.
+vec3 pbr_ambient_specular(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic) {
     float roughness = clamp_roughness(roughness_in);
     vec3 V = safe_normalize(-P, N);
     float NoV = max(dot(N, V), MIN_NOV);
@@ -82,7 +82,7 @@ vec3 pbr_ambient(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic
     float a004 = min(r.x * r.x, exp2(-9.28 * NoV)) * r.x + r.y;
     vec2 AB = vec2(-1.04, 1.04) * a004 + r.zw;
     // AB.y dips below zero for rough surfaces (-0.0024 at roughness 1): clamp, or a black metal goes negative
-    return albedo * (1.0 - metallic) + max(F0 * AB.x + AB.y, vec3(0.0));
+    return max(F0 * AB.x + AB.y, vec3(0.0));
 }
 
 #endif

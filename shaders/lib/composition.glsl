@@ -43,6 +43,10 @@ uniform sampler2D u_ao;
 uniform sampler2D u_reflection;
 #endif
 
+// The occluded ambient specular compose() added at its pixel (0 for Lambert and the background):
+// the composition stores it only where SSR reads it (HAS_U_AMBIENT_SPECULAR / an attached location 1).
+vec3 g_ambient_specular = vec3(0.0);
+
 vec4 compose(ivec2 px) {
     // the background is where the depth says so: the material target is not cleared
     vec4 pos = load_position(u_position, px);
@@ -68,13 +72,16 @@ vec4 compose(ivec2 px) {
 #endif
     vec3 direct;
     vec3 ambient;
+    vec3 ambient_specular = vec3(0.0);   // the part of the ambient that is a mirror image of the surroundings
 #if MATERIAL_PBR_ENABLED
     if (material == uint(MATERIAL_PBR)) {
         direct = pbr_direct(P, N, albedo, nr.w, am.a);
 #ifdef HAS_U_PREFILTERED
-        ambient = pbr_ibl(P, N, albedo, nr.w, am.a);
+        ambient_specular = ibl_specular(P, N, albedo, nr.w, am.a);
+        ambient = ibl_diffuse(N, albedo, am.a) + ambient_specular;
 #else
-        ambient = pbr_ambient(P, N, albedo, nr.w, am.a) * u_ambient.rgb;
+        ambient_specular = pbr_ambient_specular(P, N, albedo, nr.w, am.a) * u_ambient.rgb;
+        ambient = albedo * (1.0 - am.a) * u_ambient.rgb + ambient_specular;
 #endif
     } else
 #endif
@@ -86,23 +93,30 @@ vec4 compose(ivec2 px) {
         ambient = albedo * u_ambient.rgb;
 #endif
     }
-    ambient *= em.a;   // the material's own occlusion texture
-
+    // the material's own occlusion texture, then SSAO's or DSSAO's: what occludes the ambient
+    float ambient_occlusion = em.a;
+#ifdef HAS_U_VISIBILITY
+    // directional occlusion already weighted each light; the mean visibility occludes the ambient,
+    // and occluders send one diffuse bounce
+    ambient_occlusion *= g_visibility.x;
+    vec3 color = direct + ambient * ambient_occlusion;
+    color += albedo * (1.0 - am.a) * (1.0 / PI) * max(texelFetch(u_bounce, px, 0).rgb, vec3(0.0)) * DSSAO_BOUNCE;
+#else
     float ao = 1.0;
 #ifdef HAS_U_AO
     ao = ao_upsample(u_ao, u_position, px, pos.w);
 #endif
-#ifdef HAS_U_VISIBILITY
-    // directional occlusion already weighted each light; the mean visibility occludes the ambient,
-    // and occluders send one diffuse bounce
-    vec3 color = direct + ambient * g_visibility.x;
-    color += albedo * (1.0 - am.a) * (1.0 / PI) * max(texelFetch(u_bounce, px, 0).rgb, vec3(0.0)) * DSSAO_BOUNCE;
-#elif AO_AMBIENT_ONLY
-    vec3 color = direct + ambient * ao;
+    ambient_occlusion *= ao;
+#if AO_AMBIENT_ONLY
+    vec3 color = direct + ambient * ambient_occlusion;
 #else
     // As the practice asks: the occlusion multiplies the result of the lights.
-    vec3 color = (direct + ambient) * ao;
+    vec3 color = (direct + ambient * em.a) * ao;
 #endif
+#endif
+    // what SSR's hits replace (ssr_apply): exactly the ambient specular added here, occluded as it was
+    g_ambient_specular = min(ambient_specular * ambient_occlusion, vec3(HDR_MAX));
+    if (any(isnan(g_ambient_specular))) g_ambient_specular = vec3(0.0);
 #ifdef HAS_U_REFLECTION
     color += texelFetch(u_reflection, px, 0).rgb;
 #endif

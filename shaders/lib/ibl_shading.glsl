@@ -29,15 +29,18 @@ vec2 env_brdf(float NoV, float roughness) {
 #endif
 }
 
-vec3 pbr_ibl(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic) {
+// The split sum's specular term: the environment prefiltered along R times F0 * A + B.
+vec3 ibl_specular(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic) {
     float roughness = clamp(roughness_in, 0.0, 1.0);
     vec3 V = normalize(-P);
     float NoV = clamp(dot(N, V), 1e-4, 1.0);
     vec3 F0 = mix(vec3(0.04), albedo, metallic);
-    vec3 R = reflect(-V, N);
     vec2 AB = env_brdf(NoV, roughness);
-    vec3 diffuse = albedo * (1.0 - metallic) * (1.0 / IBL_PI) * irradiance(N);
-    return diffuse + prefiltered(world_dir(R), roughness) * (F0 * AB.x + AB.y);
+    return prefiltered(world_dir(reflect(-V, N)), roughness) * (F0 * AB.x + AB.y);
+}
+
+vec3 ibl_diffuse(vec3 N, vec3 albedo, float metallic) {
+    return albedo * (1.0 - metallic) * (1.0 / IBL_PI) * irradiance(N);
 }
 
 vec3 environment_background(ivec2 px) {
