@@ -236,6 +236,9 @@ def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Plan
         r = resources[b.image]
         if FORMATS[r.texture_format].image_qualifier is None:
             ev.diags.error(loc, f"{b.image!r} ({r.format}) cannot be used as an image (load/store)", "image-format")
+        if b.optional and b.access != "write":
+            ev.diags.error(ev.loc(*P, "images", iname, "optional"), f"image {iname!r} is read by its pass: only a "
+                           "write-only image can be optional (dropped when nothing reads it)", "optional-image")
         if b.access in ("read", "read_write"):
             out.append(Binding(iname, b.image, "image_read", loc))
         if b.access in ("write", "read_write"):
