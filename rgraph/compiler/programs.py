@@ -17,7 +17,7 @@ from ..core.contract import MATERIAL_SAMPLER_PREFIX, global_defines
 from ..core.errors import ShaderError
 from ..core.formats import FORMATS
 from ..lang.loader import LoadedPipeline
-from ..lang.shaders import active_declarations, preprocess
+from ..lang.shaders import active_declarations, active_outputs, preprocess
 from .context import Diagnostics
 from .plan import PlannedPass, PlannedResource
 
@@ -54,7 +54,23 @@ def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, Planne
         sources[stage] = src
         decls.update(active_declarations(src.text))
     _check_bindings(p, decls, resources, diags)
+    if "fragment" in sources:
+        _check_outputs(p, active_outputs(sources["fragment"].text), diags)
     return replace(p, sources=sources)
+
+
+def _check_outputs(p: PlannedPass, outputs: set[int] | None, diags: Diagnostics) -> None:
+    """A ``load: dont_care`` colour attachment must receive a fragment output: one that gets none holds
+    undefined memory (whatever an aliased texture left there), which its readers would take for this
+    pass's result. (A cleared or loaded attachment without an output keeps its clear or its contents.)"""
+    if outputs is None:
+        return
+    for a in p.color:
+        if a.load == "dont_care" and a.location not in outputs:
+            diags.error(a.loc, f"attachment {a.resource!r} of pass {p.name!r} is at location {a.location}, but its "
+                        f"fragment shader ({p.shaders['fragment'].name}) declares no output there: declare "
+                        f"layout(location = {a.location}) out ... (its load is dont_care: undefined otherwise), or drop "
+                        "the attachment", "unwritten-attachment")
 
 
 def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, PlannedResource], diags: Diagnostics) -> None:

@@ -19,7 +19,7 @@ from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
 from ..core.paths import is_file
 from .expr import parse_expr
 
-__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations"]
+__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations", "active_outputs"]
 
 # an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*(?://.*|/\*.*)?$')
@@ -189,6 +189,12 @@ _DECL = re.compile(
     r"(?P<type>[iu]?(?:sampler|image)\w+)\s+(?P<name>\w+)"
 )
 _COND = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|else|endif|define|undef)\b(.*)$")
+# a global output: `layout(location = N) out vec4 name;` (or `[k]` locations from N), or one without a layout
+_OUT = re.compile(
+    r"(?:\blayout\s*\(\s*location\s*=\s*(?P<loc>\d+)\s*\)\s*)?\bout\s+"
+    r"(?:(?:highp|mediump|lowp|flat|smooth|noperspective|invariant)\s+)*\w+\s+(?P<name>\w+)\s*"
+    r"(?:\[\s*(?P<count>\d+)\s*\])?\s*;"
+)
 
 
 def _eval_if(expr: str, defs: dict[str, str]) -> bool:
@@ -254,6 +260,26 @@ class _Conditions:
         elif kw == "undef" and self.active and rest:
             self.defs.pop(rest.split()[0], None)
         return True
+
+
+def active_outputs(text: str) -> set[int] | None:
+    """The output locations a fragment shader declares after the preprocessor, or None when they cannot
+    be told without the GLSL compiler (several outputs, some without ``layout(location = N)``)."""
+    cond = _Conditions()
+    located: set[int] = set()
+    unlocated = 0
+    for line in text.splitlines():
+        if cond.feed(line) or not cond.active:
+            continue
+        for m in _OUT.finditer(line.split("//", 1)[0]):
+            if m.group("loc") is None:
+                unlocated += 1
+                continue
+            first, count = int(m.group("loc")), int(m.group("count") or 1)
+            located.update(range(first, first + min(count, 64)))
+    if unlocated == 0:
+        return located
+    return {0} if unlocated == 1 and not located else None
 
 
 def active_declarations(text: str) -> dict[str, str]:
