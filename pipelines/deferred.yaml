@@ -36,7 +36,7 @@ resources:
   gbuf_reflect: {type: texture, format: r8, description: "SSR reflectivity; dropped (never allocated) when nothing reads it"}
   depth: {type: texture, format: depth32f}
   hdr: {type: texture, format: "${hdr_format}"}
-  ambient_specular: {type: texture, format: rgba16f,
+  ambient_specular: {type: texture, format: "${hdr_format}",
                      description: "the composition's occluded ambient specular, what SSR's hits replace; dropped (never allocated) when nothing reads it"}
   position_aov: {type: texture, format: rgba32f, description: "view-space P + depth at any position format (AOV only)"}
 

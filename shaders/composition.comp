@@ -5,7 +5,7 @@ layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
 layout(HDR_IMAGE_FORMAT) uniform writeonly image2D u_out;
 #ifdef HAS_U_AMBIENT_SPECULAR
 // bound only where SSR runs: the ambient specular its hits replace
-layout(rgba16f) uniform writeonly image2D u_ambient_specular;
+layout(HDR_IMAGE_FORMAT) uniform writeonly image2D u_ambient_specular;
 #endif
 void main() {
     ivec2 px = ivec2(gl_GlobalInvocationID.xy);

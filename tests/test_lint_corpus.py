@@ -83,3 +83,22 @@ def test_missing_file_is_exit_2() -> None:
     res = run_cli("lint", "tests/lint_corpus/nope.yaml")
     assert res.exit_code == 2
     assert res.stderr.strip() == "tests/lint_corpus/nope.yaml: error: no such pipeline file (nor a built-in pipeline of that name) [io]"
+
+
+@pytest.mark.parametrize("source,locations", [
+    ("layout(location = 0) out vec4 o;", {0}),
+    ("out vec4 c;", {0}),
+    ("layout(location = 0) out vec4 o[3];", {0, 1, 2}),
+    ("layout(location = 1)\n  out vec4\n  o;", {1}),                       # a declaration over lines
+    ("/* layout(location = 1) out vec4 x; */ layout(location = 0) out vec4 o;", {0}),
+    ("void f(out vec3 S,\n       out ivec2 hit) { S = vec3(0); }\nlayout(location = 2) out vec4 o;", {2}),
+    ("#if 0\nlayout(location = 1) out vec4 x;\n#endif\nlayout(location = 0) out vec4 o;", {0}),
+    ("layout(location = 0) out vec4 o[NOUT];", None),                        # unknowable without the compiler
+    ("out vec4 a, b;", None),
+    ("layout(location = 0x1) out vec4 o;", None),
+    ("out vec4 a;\nlayout(location = 1) out vec4 b;", None),
+])
+def test_fragment_output_locations_for_unwritten_attachment(source, locations) -> None:
+    from rgraph.lang.shaders import active_outputs
+
+    assert active_outputs("#version 430 core\n" + source) == locations

@@ -245,3 +245,37 @@ def test_full_pipeline_compute_composition_matches_the_fragment_pipelines(tmp_pa
     plan = prepare("full", "mirror", (64, 36)).plan
     assert plan.pass_named("composition").kind == "compute" and plan.pass_named("ssr_apply").kind == "compute"
     assert plan.pass_named("ssr_apply").barriers == ["shader_image_access", "texture_fetch"]
+
+
+EXTREME_MIRRORS = {
+    # a light of negative colour: the lit value falls below the ambient specular the reflection replaces
+    "negative_light": ("ambient: [0.6, 0.6, 0.6]\n"
+                       "lights: [{type: point, position: [-0.1, 0.3, 1.2], color: [-1, -1, -1], intensity: 30, radius: 20}]\n",
+                       "{model: lambert, albedo: [0, 0, 0]}"),
+    # the fp16 range: an ambient of 30000 and a box emitting 40000, so the sum passes HDR_MAX
+    "saturated": ("ambient: [30000.0, 30000.0, 30000.0]\nlights: []\n",
+                  "{model: pbr, albedo: [0.9, 0.9, 0.9], roughness: 1.0, metallic: 0.0, emissive: [40000, 40000, 40000]}"),
+}
+
+
+@pytest.mark.parametrize("pipeline", ["ssr", "full"])
+@pytest.mark.parametrize("case", sorted(EXTREME_MIRRORS))
+def test_replacing_the_ambient_specular_stays_in_range(tmp_path, pipeline, case) -> None:
+    """What a hit takes out is bounded where the lit value is known (the SSR pass), so the fragment
+    apply (a blend, which cannot clamp) and the compute one agree: never negative, never past HDR_MAX,
+    and at rgba16f the image is the rgba32f one clipped to HDR_MAX (within the fp16 clamp of the
+    reflected radiance itself)."""
+    lights, box = EXTREME_MIRRORS[case]
+    f = tmp_path / f"{case}.yaml"
+    f.write_text("camera: {position: [0.0, 1.2, 4.0], target: [0.0, 0.4, 0.0], fov: 45}\n" + lights +
+                 "materials:\n  mirror: {model: pbr, albedo: [0.95, 0.95, 0.95], roughness: 0.15, metallic: 1.0, "
+                 f"reflectivity: 1.0}}\n  box: {box}\nobjects:\n  - {{shape: {{type: plane, size: [40, 40]}}, material: mirror}}\n"
+                 "  - {shape: {type: box, size: [0.8, 0.8, 0.8]}, material: box, transform: {translate: [-0.1, 0.4, -0.2]}}\n")
+    _, half = render(pipeline, str(f), (160, 90), ["hdr_format=rgba16f"], ["reflection"])
+    _, full = render(pipeline, str(f), (160, 90), ["hdr_format=rgba32f"], ["reflection"])
+    for out in (half, full):
+        assert np.isfinite(out.color).all() and out.color.min() >= 0.0
+    assert half.color[..., :3].max() <= 64992.0
+    want = np.minimum(full.color[..., :3].astype(np.float64), 64992.0)
+    err = np.abs(half.color[..., :3] - want)
+    assert np.median(err / np.maximum(want, 1e-3)) < 1e-3 and (err <= 0.05 * want + 2e-3).all(), err.max()

@@ -13,7 +13,7 @@ params:
   ssr.toward_camera_fade: {type: float, default: 0.6, min: 0.01, max: 1.0, description: "fade rays whose view-space z reaches this towards the camera"}
   ssr.roughness_cutoff: {type: float, default: 0.4, min: 0.0, max: 1.0, description: no reflection above this roughness}
 resources:
-  reflection: {type: texture, format: rgba16f, description: "reflected radiance x Fresnel x fades, a = weight"}
+  reflection: {type: texture, format: rgba16f, description: "reflected radiance x Fresnel x fades, a = the share of the ambient specular it replaces"}
 passes:
   ssr:
     kind: fullscreen
@@ -37,6 +37,8 @@ passes:
       u_albedo: {texture: gbuf_albedo, local: true}
       u_reflect: {texture: gbuf_reflect, local: true}
       u_lit: hdr
+      # what a hit may take out of the pixel (the apply pass does): bounded here, where the lit image is known
+      u_ambient_specular: {texture: ambient_specular, local: true, optional: true}
     color: [{target: reflection, load: dont_care}]
   ssr_apply:
     kind: fullscreen

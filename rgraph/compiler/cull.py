@@ -126,7 +126,7 @@ def _without_unread(p: PlannedPass, gone: list[Attachment], gone_images: list[Bi
     """``p`` without the attachments and write-only images nothing reads (an image's uniform is left
     unbound: ``HAS_<NAME>`` undefined, so the shader skips the store)."""
     notes = [f"attachment {a.resource!r} dropped: nothing reads it" for a in gone]
-    notes += [f"{b.name}: image {b.resource!r} dropped: nothing reads it (HAS_{b.name.upper()} undefined)"
+    notes += [f"{b.name}: image {b.resource!r} dropped, nothing reads it, left unbound (HAS_{b.name.upper()} undefined)"
               for b in gone_images]
     return replace(p, color=[a for a in p.color if a not in gone], images=[b for b in p.images if b not in gone_images],
                    unbound=[*p.unbound, *(b.name for b in gone_images)], notes=[*p.notes, *notes])

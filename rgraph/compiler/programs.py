@@ -85,6 +85,16 @@ def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, 
             want = f"{info.glsl_sampler_prefix}sampler2D"
             diags.error(b.loc, f"{b.resource!r} is {info.name} ({info.kind}) but {b.name!r} is declared {t}; use {want}",
                         "sampler-type")
+    read_images = {b.name for b in p.images if b.access == "image_read"}
+    for b in p.images:
+        if b.name in decls:
+            continue
+        if b.access == "image_write" and b.name not in read_images:
+            diags.error(b.loc, f"image {b.name!r} ({b.resource!r}, write-only) is not declared in the shaders of pass "
+                        f"{p.name!r}: nothing would write {b.resource!r}, and its readers would see undefined memory",
+                        "unwritten-attachment")
+        elif b.access == "image_read":
+            diags.warn(b.loc, f"image {b.name!r} is not declared in the shaders of pass {p.name!r}", "unused-binding")
     bound = {b.name for b in p.samplers + p.images} | set(p.unbound)
     for name, t in decls.items():
         if name in bound or (p.kind == "raster" and name.startswith(MATERIAL_SAMPLER_PREFIX)):

@@ -99,8 +99,10 @@ def _samplers_and_images(p: PlannedPass, members: dict[str, Any], resources: dic
                 out.append(where.error(p.loc, f"pass {p.name!r}: sampler {name!r} is used by the shaders but {why}",
                                        "unbound-sampler", name))
         elif gl_type in IMAGE_TYPES and name not in images:
-            out.append(where.error(p.loc, f"pass {p.name!r}: image {name!r} is used by the shaders but not bound "
-                                          "under images:", "unbound-sampler", name))
+            why = (f"its binding was left unbound ({_why_unbound(p, name)}): use it only under #ifdef HAS_{name.upper()}"
+                   if name in p.unbound else "not bound under images:")
+            out.append(where.error(p.loc, f"pass {p.name!r}: image {name!r} is used by the shaders but {why}",
+                                   "unbound-sampler", name))
     return out
 
 

@@ -189,12 +189,11 @@ _DECL = re.compile(
     r"(?P<type>[iu]?(?:sampler|image)\w+)\s+(?P<name>\w+)"
 )
 _COND = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|else|endif|define|undef)\b(.*)$")
-# a global output: `layout(location = N) out vec4 name;` (or `[k]` locations from N), or one without a layout
-_OUT = re.compile(
-    r"(?:\blayout\s*\(\s*location\s*=\s*(?P<loc>\d+)\s*\)\s*)?\bout\s+"
-    r"(?:(?:highp|mediump|lowp|flat|smooth|noperspective|invariant)\s+)*\w+\s+(?P<name>\w+)\s*"
-    r"(?:\[\s*(?P<count>\d+)\s*\])?\s*;"
-)
+# a global output declaration, one statement: `layout(location = N) out vec4 name[K]` (qualifiers allowed)
+_QUAL = r"(?:(?:highp|mediump|lowp|flat|smooth|noperspective|invariant|centroid|sample|precise)\s+)*"
+_OUT = re.compile(r"(?:layout\s*\((?P<args>[^)]*)\)\s*)?" + _QUAL + r"out\s+" + _QUAL + r"\w+\s+(?P<decl>.+)", re.S)
+_OUT_NAME = re.compile(r"\w+\s*(?:\[\s*(?P<count>[^\]]*?)\s*\])?")
+_LOCATION = re.compile(r"\blocation\s*=\s*(\w+)")
 
 
 def _eval_if(expr: str, defs: dict[str, str]) -> bool:
@@ -264,22 +263,44 @@ class _Conditions:
 
 def active_outputs(text: str) -> set[int] | None:
     """The output locations a fragment shader declares after the preprocessor, or None when they cannot
-    be told without the GLSL compiler (several outputs, some without ``layout(location = N)``)."""
-    cond = _Conditions()
+    be told without the GLSL compiler (an output without ``layout(location = N)`` beside others, several
+    names in one declaration, an array sized by a macro, a location that is not a number)."""
     located: set[int] = set()
     unlocated = 0
-    for line in text.splitlines():
-        if cond.feed(line) or not cond.active:
+    for statement in _global_statements(text):
+        m = _OUT.fullmatch(statement)
+        if m is None:
             continue
-        for m in _OUT.finditer(line.split("//", 1)[0]):
-            if m.group("loc") is None:
-                unlocated += 1
-                continue
-            first, count = int(m.group("loc")), int(m.group("count") or 1)
-            located.update(range(first, first + min(count, 64)))
+        name = _OUT_NAME.fullmatch(m.group("decl").strip())
+        if name is None:
+            return None  # `out vec4 a, b` and the like
+        count_text = name.group("count")
+        if count_text is not None and not count_text.isdigit():
+            return None
+        count = int(count_text) if count_text is not None else 1
+        if m.group("args") is None:
+            unlocated += count
+            continue
+        loc = _LOCATION.search(m.group("args"))
+        if loc is None or not loc.group(1).isdigit():
+            return None
+        located.update(range(int(loc.group(1)), int(loc.group(1)) + min(count, 64)))
     if unlocated == 0:
         return located
     return {0} if unlocated == 1 and not located else None
+
+
+def _global_statements(text: str) -> list[str]:
+    """The live code (inactive #if branches, comments and directives removed) cut at ``;``, ``{`` and
+    ``}``, each piece stripped: a declaration is one piece, and a function's parameters never start one."""
+    cond = _Conditions()
+    live: list[str] = []
+    for line in text.splitlines():
+        directive = cond.feed(line) or line.lstrip().startswith("#")
+        live.append(";" if directive or not cond.active else line)
+    code = re.sub(r"/\*.*?\*/", " ", "\n".join(live), flags=re.S)
+    code = re.sub(r"//[^\n]*", " ", code)
+    return [piece.strip() for piece in re.split(r"[;{}]", code)]
 
 
 def active_declarations(text: str) -> dict[str, str]:

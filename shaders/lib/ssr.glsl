@@ -15,6 +15,9 @@ uniform sampler2D u_normal;     // view-space N, w = roughness
 uniform sampler2D u_albedo;     // albedo, a = metallic
 uniform sampler2D u_reflect;    // reflectivity
 uniform sampler2D u_lit;        // the lit image to reflect
+#ifdef HAS_U_AMBIENT_SPECULAR
+uniform sampler2D u_ambient_specular;   // the composition's occluded ambient specular at each pixel
+#endif
 
 vec2 ssr_project(vec3 Q, out bool ok) {
     vec4 clip = u_proj * vec4(Q, 1.0);
@@ -102,10 +105,22 @@ vec4 ssr_at(ivec2 px) {
     float w = refl * rough_fade * toward_fade * edge_fade * dist_fade;
     vec3 result = radiance * F * w;
     if (any(isnan(result)) || any(isinf(result))) return vec4(0.0);
-#ifdef HDR_MAX
-    // what is added must fit on top of this pixel's lit value: the sum, not each term, is what is clamped
-    result = min(result, max(vec3(HDR_MAX) - texelFetch(u_lit, px, 0).rgb, vec3(0.0)));
+    // The apply pass adds result and takes out replaced x the ambient specular (the hit hides the
+    // ambient's mirror image). Bounded here, where the lit value is known: never more taken out than
+    // the pixel holds (negative lights, clamps, rounding), nothing pushed past HDR_MAX.
+    vec3 lit = max(texelFetch(u_lit, px, 0).rgb, vec3(0.0));
+    float replaced = w;
+#ifdef HAS_U_AMBIENT_SPECULAR
+    vec3 amb = max(texelFetch(u_ambient_specular, px, 0).rgb, vec3(0.0));
+    for (int c = 0; c < 3; ++c)
+        if (amb[c] > 0.0) replaced = min(replaced, (lit[c] + result[c]) / amb[c] * 0.9999);
+    replaced = max(replaced, 0.0);
+#else
+    vec3 amb = vec3(0.0);
 #endif
-    return vec4(result, w);
+#ifdef HDR_MAX
+    result = min(result, max(vec3(HDR_MAX) - lit + replaced * amb, vec3(0.0)));
+#endif
+    return vec4(result, replaced);
 }
 #endif
