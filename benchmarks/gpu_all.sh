@@ -15,8 +15,8 @@
 #     in .peers/mglw-ssao)
 #  6. the shadow-map and IBL tradeoff studies (error against GPU ms)
 #  7. the visibility, raster-stream, shadow and IBL tests on this device (64-bit atomics where it has them)
-# Files back: $OUT/check.txt (everything printed) and $OUT/results.tar.gz (bench_*.json, ab_*.json, view_*.json,
-# the study's and the tradeoffs' tables, JSON and plots, peers).
+# Files back: $OUT/check.txt (everything printed) and $OUT/results/ (bench_*.json, ab_*.json, view_*.json,
+# the study's and the tradeoffs' tables, JSON and plots, peers), each written as its step ends.
 # .whl needs only what that machine lacks (KINDS.md lists what it has: numpy, matplotlib, pillow, rich,
 # click, pyyaml, pytest, hypothesis): moderngl, glcontext, pydantic(-core), annotated-types,
 # typing-inspection, trimesh, embreex, flip-evaluator, imgui-bundle, moderngl-window, pyglm, munch.
@@ -28,7 +28,7 @@ SIZE=${SIZE:-1920x1080}
 VIS_SIZES=${VIS_SIZES:-960x540,1920x1080,3840x2160}
 STUDY_ARGS=${STUDY_ARGS:-}  # (SIZE, VIS_SIZES, STUDY_ARGS=--size 96x54: a dry run on llvmpipe)
 mkdir -p "$OUT"
-res=/tmp/gpu_results
+res="$OUT/results"   # written straight under $OUT: what a run cut short by its limit wrote still comes back
 mkdir -p "$res"
 start=$(date +%s)
 left() { echo $(( BUDGET - ($(date +%s) - start) )); }
@@ -102,5 +102,4 @@ if [ "$t" -gt 30 ]; then
     tests/test_shadows.py tests/test_ibl.py 2>&1 | tail -25 >> "$log"
 fi
 sed -i "s#$root/##g" "$log"
-tar -czf "$OUT/results.tar.gz" -C "$res" . 2>> "$log"
-ls -la "$OUT" >> "$log"
+ls -laR "$OUT" >> "$log"
