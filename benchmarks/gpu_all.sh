@@ -45,6 +45,7 @@ print(c.info['GL_RENDERER'], '|', c.info['GL_VERSION']); print('RGRAPH_ATOMIC_IN
 
 for args in "full default" "full mirror" "shadows sunlit" "ibl sky_spheres" "full sky_spheres" "full sunlit" \
             "visibility default" "full many_objects" "visibility many_objects" "full $dense" "visibility $dense"; do
+  [ "$(left)" -gt 20 ] || break
   step "bench $args $SIZE"
   name=$(echo "$args" | sed 's#benchmarks/scenes/##; s#\.yaml##; s# #_#g')
   timeout 30 python3 -m rgraph bench $args --size $SIZE --frames $FRAMES --warmup 10 --json "$res/bench_$name.json" \
@@ -53,6 +54,7 @@ done
 
 for run in "full default" "ssao corner"; do
   set -- $run
+  [ "$(left)" -gt 70 ] || break
   step "view $1 $2 --offscreen $SIZE"
   timeout 60 python3 -m rgraph view "$1" "$2" --size $SIZE --offscreen --frames 121 \
     --script docs/viewer/measure.jsonl --report "$res/view_$1.json" >> "$log" 2>&1
