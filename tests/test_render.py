@@ -112,6 +112,10 @@ def test_fifty_renders_leak_no_gl_objects() -> None:
     ("materials: {m: {model: lambert}}\nobjects:\n  - {shape: {type: box}, material: m, transform: {translate: [.nan, 0, 0]}}\n",
      "non-finite number nan"),
     ("camera: {fov: 400}\n", "less than 179"),
+    ("lights:\n  - {type: point, position: [1, 2, 3], color: [1, -0.5, 1]}\n", "scene.yaml:2:47: error: a colour or "
+     "radiance cannot be negative, got [1.0, -0.5, 1.0] [invalid-value]"),
+    ("environment: {sky: {ground: [0.2, 0.2, -1]}}\n", "scene.yaml:1:29: error: a colour or radiance cannot be negative"),
+    ("materials: {m: {model: pbr, emissive: [0, -2, 0]}}\n", "cannot be negative"),
     ("objects:\n  - {shape: {type: box}, material: nope}\n", "a shape needs" ),
 ])
 def test_bad_scenes_fail_cleanly(tmp_path, scene_text, needle) -> None:

@@ -248,10 +248,11 @@ def test_full_pipeline_compute_composition_matches_the_fragment_pipelines(tmp_pa
 
 
 EXTREME_MIRRORS = {
-    # a light of negative colour: the lit value falls below the ambient specular the reflection replaces
-    "negative_light": ("ambient: [0.6, 0.6, 0.6]\n"
-                       "lights: [{type: point, position: [-0.1, 0.3, 1.2], color: [-1, -1, -1], intensity: 30, radius: 20}]\n",
-                       "{model: lambert, albedo: [0, 0, 0]}"),
+    # a black box in a bright ambient, the only light behind it: the mirror's pixels hold little beyond
+    # the ambient specular a hit takes out (rounding must not take out more)
+    "dark_hit": ("ambient: [0.6, 0.6, 0.6]\n"
+                 "lights: [{type: point, position: [-0.1, 0.3, -1.2], intensity: 30, radius: 20}]\n",
+                 "{model: lambert, albedo: [0, 0, 0]}"),
     # the fp16 range: an ambient of 30000 and a box emitting 40000, so the sum passes HDR_MAX
     "saturated": ("ambient: [30000.0, 30000.0, 30000.0]\nlights: []\n",
                   "{model: pbr, albedo: [0.9, 0.9, 0.9], roughness: 1.0, metallic: 0.0, emissive: [40000, 40000, 40000]}"),

@@ -68,6 +68,8 @@ def _material_data(m: Any, name: str, env: dict[str, Any], where: Loc, base: Pat
         if ref:
             tex[slot] = load_texture(base / ref, where, name)
     emissive = vec(m.emissive, "emissive")
+    if any(c < 0 for c in emissive):
+        raise SceneError.at(where, f"material {name!r}: emissive must not be negative", "invalid-value")
     return MaterialData(
         "pbr", albedo, roughness=num(m.roughness, 0.0, 1.0, "roughness"), metallic=num(m.metallic, 0.0, 1.0, "metallic"),
         emissive=emissive, reflectivity=num(m.reflectivity, 0.0, 1.0, "reflectivity"), textures=tex, name=name,

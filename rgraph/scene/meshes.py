@@ -115,7 +115,7 @@ def _material_from_trimesh(mat: Any, name: str) -> MaterialData:
             if img is not None:
                 tex[slot] = _rgba8(img)
         em = mat.emissiveFactor
-        emissive = (0.0, 0.0, 0.0) if em is None else tuple(float(x) for x in np.asarray(em, dtype=np.float64)[:3])
+        emissive = (0.0, 0.0, 0.0) if em is None else tuple(max(float(x), 0.0) for x in np.asarray(em, dtype=np.float64)[:3])
         if "base_color" in tex and mat.baseColorFactor is None:
             albedo = (1.0, 1.0, 1.0)
         return MaterialData(

@@ -10,7 +10,7 @@ import math
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BeforeValidator, Field, WithJsonSchema, field_validator, model_validator
+from pydantic import AfterValidator, BeforeValidator, Field, WithJsonSchema, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from ..core.contract import MAX_LIGHTS
@@ -49,6 +49,27 @@ def _vec_schema(n: int) -> dict[str, Any]:
 
 
 Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_finite_vec(3)), WithJsonSchema(_vec_schema(3))]
+
+
+def _non_negative(v: tuple[float, ...]) -> tuple[float, ...]:
+    if any(x < 0 for x in v):
+        raise PydanticCustomError("invalid_value", f"a colour or radiance cannot be negative, got {list(v)!r}")
+    return v
+
+
+# radiometric values (colours, albedos, radiances): a negative one has no physical meaning, and the
+# passes' bounds (the HDR clamp, what SSR may take out of a pixel) assume there is none
+Colour = Annotated[Vec3, AfterValidator(_non_negative)]
+
+
+def _colour_or_expr(v: Any) -> Any:
+    """A ``${...}`` string is kept for the loader; anything else must be a colour (checked here, before
+    the union, so a bad one gets one message instead of one per branch)."""
+    return v if isinstance(v, str) else _non_negative(_finite_vec(3)(v))
+
+
+ColourOrExpr = Annotated[tuple[float, float, float] | str, BeforeValidator(_colour_or_expr),
+                         WithJsonSchema({"anyOf": [_vec_schema(3), {"type": "string"}]})]
 Vec2 = Annotated[tuple[float, float], BeforeValidator(_finite_vec(2)), WithJsonSchema(_vec_schema(2))]
 Finite = Annotated[float, Field(allow_inf_nan=False, ge=-MAX_SCENE_VALUE, le=MAX_SCENE_VALUE)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False, le=MAX_SCENE_VALUE)]
@@ -129,7 +150,7 @@ class PointLight(Strict):
     type: Literal["point"]
     name: LightName | None = Field(default=None, description="how passes name it (camera: {light: NAME}); default light<i>")
     position: Vec3
-    color: Vec3 = (1.0, 1.0, 1.0)
+    color: Colour = (1.0, 1.0, 1.0)
     intensity: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1.0
     radius: Positive = Field(default=10.0, description="influence radius; falls smoothly to 0 there")
     shadow: ShadowOption = Field(default=None, description="cast shadows (true, or the shadow map's settings)")
@@ -143,7 +164,7 @@ class DirectionalLight(Strict):
     type: Literal["directional"]
     name: LightName | None = Field(default=None, description="how passes name it (camera: {light: NAME}); default light<i>")
     direction: Vec3 = Field(description="direction the light travels")
-    color: Vec3 = (1.0, 1.0, 1.0)
+    color: Colour = (1.0, 1.0, 1.0)
     intensity: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1.0
     shadow: ShadowOption = Field(default=None, description="cast shadows (true, or the shadow map's settings)")
 
@@ -162,7 +183,7 @@ NumOrExpr = float | str
 
 class LambertMaterial(Strict):
     model: Literal["lambert"]
-    albedo: Vec3 | str = (0.8, 0.8, 0.8)
+    albedo: ColourOrExpr = (0.8, 0.8, 0.8)
 
 
 class PBRTextures(Strict):
@@ -177,10 +198,10 @@ class PBRMaterial(Strict):
     """Unreal-style metal/roughness material (see the README for the BRDF)."""
 
     model: Literal["pbr"]
-    albedo: Vec3 | str = (0.8, 0.8, 0.8)
+    albedo: ColourOrExpr = (0.8, 0.8, 0.8)
     roughness: NumOrExpr = 0.5
     metallic: NumOrExpr = 0.0
-    emissive: Vec3 | str = (0.0, 0.0, 0.0)
+    emissive: ColourOrExpr = (0.0, 0.0, 0.0)
     reflectivity: NumOrExpr = Field(default=0.0, description="> 0 makes the surface a target for SSR")
     textures: PBRTextures = Field(default_factory=PBRTextures)
 
@@ -278,11 +299,11 @@ class SceneObject(Strict):
 class Sky(Strict):
     """A procedural sky (no asset needed): a zenith-to-horizon gradient, a ground colour, an optional sun disk."""
 
-    zenith: Vec3 = (0.25, 0.45, 0.9)
-    horizon: Vec3 = (0.8, 0.85, 0.95)
-    ground: Vec3 = (0.25, 0.22, 0.2)
+    zenith: Colour = (0.25, 0.45, 0.9)
+    horizon: Colour = (0.8, 0.85, 0.95)
+    ground: Colour = (0.25, 0.22, 0.2)
     sun_direction: Vec3 | None = Field(default=None, description="direction the sunlight travels (a disk in the sky)")
-    sun_color: Vec3 = (40.0, 38.0, 34.0)
+    sun_color: Colour = (40.0, 38.0, 34.0)
     sun_size: Annotated[float, Field(gt=0, le=45)] = Field(default=1.5, description="angular radius, degrees")
     resolution: Annotated[int, Field(ge=16, le=4096)] = Field(default=256, description="equirectangular width")
 
@@ -307,8 +328,8 @@ class SceneFile(Strict):
 
     description: str = ""
     camera: Camera = Field(default_factory=Camera)
-    ambient: Vec3 = (0.03, 0.03, 0.03)
-    background: Vec3 = (0.0, 0.0, 0.0)
+    ambient: Colour = (0.03, 0.03, 0.03)
+    background: Colour = (0.0, 0.0, 0.0)
     environment: Environment | None = Field(default=None, description="image-based lighting (pipelines/ibl.yaml)")
     lights: list[Light] = Field(default_factory=list, max_length=MAX_LIGHTS)  # what the Frame block holds
     materials: dict[str, Material] = Field(default_factory=dict)
