@@ -139,6 +139,21 @@ def test_absurd_sizes_fail_before_allocating(tmp_path, size) -> None:
     assert res.stderr.strip().startswith("--size:1:1: error: size") and not out.exists()
 
 
+def test_a_render_beyond_its_memory_share_fails_before_allocating(tmp_path, monkeypatch) -> None:
+    """Host memory (the read-back's float32 copies, and llvmpipe's textures, which live in RAM) is
+    bounded per render: RGRAPH_MAX_MEMORY, default half the machine."""
+    monkeypatch.setenv("RGRAPH_MAX_MEMORY", "512M")
+    out = tmp_path / "out.exr"
+    res = run_cli("render", "full", "default", "-o", str(out), "--size", "4096x4096")
+    assert res.exit_code == 2, res.stdout + res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("--size:1:1: error: at 4096x4096 this render needs 1.0 GiB of host "
+                                                   "memory") and lines[0].endswith("[memory-limit]"), lines
+    assert not out.exists()
+    monkeypatch.setenv("RGRAPH_MAX_MEMORY", "2G")   # the same render within a larger share
+    assert run_cli("render", "full", "default", "-o", str(out), "--size", "256x144").exit_code == 0
+
+
 def test_unknown_material_is_located(tmp_path) -> None:
     scene = tmp_path / "s.yaml"
     scene.write_text("objects:\n  - {shape: {type: box}, material: nope}\n")

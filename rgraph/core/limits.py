@@ -7,13 +7,15 @@ place to change one.
 
 from __future__ import annotations
 
+import os
+
 __all__ = [
     "MAX_FILE_BYTES", "MAX_YAML_NODES", "MAX_YAML_DEPTH", "MAX_EXTENDS_DEPTH",
     "MAX_EXPR_CHARS", "MAX_EXPR_DEPTH", "MAX_EXPR_INT_BITS", "MAX_EXPR_SEQUENCE",
     "MAX_TEXTURE_SIZE", "MAX_DISPATCH_GROUPS", "MAX_DISPATCH_INVOCATIONS", "MAX_BUFFER_BYTES",
     "MAX_SHADER_BYTES", "MAX_INCLUDE_DEPTH",
     "MAX_OBJECTS", "MAX_SCENE_VALUE", "MAX_TRIANGLES", "MAX_MESH_BYTES", "MAX_TEXTURE_PIXELS", "MAX_SCENE_TEXTURE_BYTES",
-    "MAX_NAME_BYTES", "MAX_BATCH_JOBS", "MAX_BATCH_VIEWS",
+    "MAX_NAME_BYTES", "MAX_BATCH_JOBS", "MAX_BATCH_VIEWS", "max_render_bytes",
 ]
 
 # files
@@ -48,3 +50,20 @@ MAX_SCENE_TEXTURE_BYTES = 2 * 1024 * 1024 * 1024  # all material textures, decod
 # batch manifests (rgraph batch)
 MAX_BATCH_JOBS = 100_000  # jobs one manifest expands to, counted before any is built
 MAX_BATCH_VIEWS = 10_000  # cameras in one camera set
+
+
+# one render's memory: its plan's textures and buffers (aliased) plus what reading its outputs back as
+# float32 takes. Half of this machine's memory by default (llvmpipe keeps textures there; a GPU's own
+# memory is no larger on the lent machines), or RGRAPH_MAX_MEMORY bytes (suffix K, M or G allowed).
+def max_render_bytes() -> int:
+    """The memory one render may plan for: RGRAPH_MAX_MEMORY, else half the physical memory."""
+    text = os.environ.get("RGRAPH_MAX_MEMORY", "").strip().upper()
+    if text:
+        scale = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30}.get(text[-1:], 1)
+        digits = text[:-1] if text[-1:] in "KMG" else text
+        if digits.isdigit():
+            return int(digits) * scale
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")) // 2
+    except (ValueError, OSError, AttributeError):
+        return 8 << 30

@@ -11,8 +11,10 @@ import moderngl
 
 from ..compiler.plan import Plan
 from ..core.errors import ExecutionError, Loc
+from ..core.formats import FORMATS
+from ..core.limits import max_render_bytes
 
-__all__ = ["check_plan_fits", "available_memory_bytes"]
+__all__ = ["check_plan_fits", "available_memory_bytes", "readback_bytes"]
 
 GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX = 0x9049
 # llvmpipe refuses (GL_OUT_OF_MEMORY) a texture over about 1.5 GiB: 14000² rgba16f (1.46 GiB) allocates, 15000²
@@ -64,3 +66,30 @@ def check_plan_fits(ctx: moderngl.Context, gl: Any, plan: Plan) -> None:
     if free is not None and need > free:
         raise ExecutionError.at(Loc(plan.path), f"the plan needs {need / 2**30:.2f} GiB of device memory at "
                                 f"{plan.size[0]}x{plan.size[1]}; {free / 2**30:.2f} GiB is free", "device-memory")
+    _check_host_memory(plan, need if software else 0)
+
+
+def readback_bytes(plan: Plan) -> int:
+    """Host memory reading the plan's outputs back takes: each texture's bytes and its float32 copy with
+    the conversion's temporary (what ``gl/readback.py`` holds at once)."""
+    names = {plan.color_output, *(a.texture for a in plan.aovs if a.constant is None)}
+    total = 0
+    for name in names & plan.resources.keys():
+        r = plan.resources[name]
+        if r.kind == "texture" and r.size is not None:
+            info = FORMATS[r.texture_format]
+            total += r.size[0] * r.size[1] * (info.bytes_per_texel + 8 * info.components)
+    return total
+
+
+def _check_host_memory(plan: Plan, device_in_host: int) -> None:
+    """A render's host memory (its read-back, and the textures themselves for a software renderer) within
+    one render's share (RGRAPH_MAX_MEMORY, default half the machine): a size never exhausts the machine."""
+    read = readback_bytes(plan)
+    limit = max_render_bytes()
+    if read + device_in_host > limit:
+        gib = 2**30
+        raise ExecutionError.at(Loc("--size", 1, 1), f"at {plan.size[0]}x{plan.size[1]} this render needs "
+                                f"{(read + device_in_host) / gib:.1f} GiB of host memory ({read / gib:.1f} GiB to read "
+                                f"its outputs back, {device_in_host / gib:.1f} GiB of textures in RAM), beyond the "
+                                f"{limit / gib:.1f} GiB one render may take (RGRAPH_MAX_MEMORY)", "memory-limit")
