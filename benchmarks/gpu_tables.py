@@ -1,4 +1,4 @@
-"""Markdown tables from what benchmarks/gpu_all.sh brings back (the unpacked results.tar.gz).
+"""Markdown tables from what benchmarks/gpu_all.sh brings back (its $OUT/results/ folder).
 
     python benchmarks/gpu_tables.py RESULTS_DIR > tables.md
 
