@@ -51,15 +51,15 @@ def _material_data(m: Any, name: str, env: dict[str, Any], where: Loc, base: Pat
             raise SceneError.at(where, f"material {name!r}: {what} must be a finite number, got {x!r}", "invalid-value")
         return float(min(max(x, lo), hi))
 
-    def vec(v: Any, what: str) -> tuple[float, float, float]:
+    def colour(v: Any, what: str) -> tuple[float, float, float]:
         x = _eval(v, env, where)
         if not isinstance(x, (list, tuple)) or len(x) != 3 or not all(isinstance(c, (int, float)) and math.isfinite(c) for c in x):
             raise SceneError.at(where, f"material {name!r}: {what} must be 3 finite numbers, got {x!r}", "invalid-value")
+        if any(c < 0 for c in x):
+            raise SceneError.at(where, f"material {name!r}: {what} must not be negative", "invalid-value")
         return tuple(float(c) for c in x)  # type: ignore[return-value]
 
-    albedo = vec(m.albedo, "albedo")
-    if any(c < 0 for c in albedo):
-        raise SceneError.at(where, f"material {name!r}: albedo must not be negative", "invalid-value")
+    albedo = colour(m.albedo, "albedo")
     if m.model == "lambert":
         return MaterialData("lambert", albedo, name=name)
     tex: dict[str, np.ndarray] = {}
@@ -67,9 +67,7 @@ def _material_data(m: Any, name: str, env: dict[str, Any], where: Loc, base: Pat
         ref = getattr(m.textures, slot)
         if ref:
             tex[slot] = load_texture(base / ref, where, name)
-    emissive = vec(m.emissive, "emissive")
-    if any(c < 0 for c in emissive):
-        raise SceneError.at(where, f"material {name!r}: emissive must not be negative", "invalid-value")
+    emissive = colour(m.emissive, "emissive")
     return MaterialData(
         "pbr", albedo, roughness=num(m.roughness, 0.0, 1.0, "roughness"), metallic=num(m.metallic, 0.0, 1.0, "metallic"),
         emissive=emissive, reflectivity=num(m.reflectivity, 0.0, 1.0, "reflectivity"), textures=tex, name=name,

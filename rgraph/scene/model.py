@@ -48,7 +48,8 @@ def _vec_schema(n: int) -> dict[str, Any]:
     return {"type": "array", "items": {"type": "number"}, "minItems": n, "maxItems": n}
 
 
-Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_finite_vec(3)), WithJsonSchema(_vec_schema(3))]
+_finite_vec3 = _finite_vec(3)
+Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_finite_vec3), WithJsonSchema(_vec_schema(3))]
 
 
 def _non_negative(v: tuple[float, ...]) -> tuple[float, ...]:
@@ -65,7 +66,7 @@ Colour = Annotated[Vec3, AfterValidator(_non_negative)]
 def _colour_or_expr(v: Any) -> Any:
     """A ``${...}`` string is kept for the loader; anything else must be a colour (checked here, before
     the union, so a bad one gets one message instead of one per branch)."""
-    return v if isinstance(v, str) else _non_negative(_finite_vec(3)(v))
+    return v if isinstance(v, str) else _non_negative(_finite_vec3(v))
 
 
 ColourOrExpr = Annotated[tuple[float, float, float] | str, BeforeValidator(_colour_or_expr),
