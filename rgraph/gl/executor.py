@@ -189,7 +189,14 @@ class Executor:
         return read_texture(self.textures[name], self.plan.resources[name])
 
     def outputs(self) -> FrameOutputs:
-        col = self.read_texture(self.plan.color_output)
+        read: dict[str, np.ndarray] = {}  # each texture read back once, however many AOVs select from it
+
+        def texture(name: str) -> np.ndarray:
+            if name not in read:
+                read[name] = self.read_texture(name)
+            return read[name]
+
+        col = texture(self.plan.color_output)
         if col.shape[2] < 4:
             pad = np.zeros((*col.shape[:2], 4), np.float32)
             pad[..., : col.shape[2]] = col
@@ -201,7 +208,7 @@ class Executor:
             if a.constant is not None:  # the producer was culled: the AOV's declared default
                 aovs[a.name] = (a.channels, np.full((h, w, len(a.select)), a.constant, np.float32))
                 continue
-            data = self.read_texture(a.texture)[..., ["rgba".index(c) for c in a.select]]
+            data = texture(a.texture)[..., ["rgba".index(c) for c in a.select]]
             r = self.plan.resources[a.texture]
             aovs[a.name] = (a.channels, resample(data, (w, h), nearest=FORMATS[r.texture_format].is_integer))
         self._check_gl("readback")

@@ -70,8 +70,9 @@ def check_plan_fits(ctx: moderngl.Context, gl: Any, plan: Plan) -> None:
 
 
 def readback_bytes(plan: Plan) -> int:
-    """Host memory reading the plan's outputs back takes: each texture's bytes and its float32 copy with
-    the conversion's temporary (what ``gl/readback.py`` holds at once)."""
+    """Host memory reading the plan's outputs back takes (``Executor.outputs``): each texture read once,
+    its bytes with its float32 copy and the conversion's temporary, then each AOV's channels kept as
+    float32 at the output's size."""
     names = {plan.color_output, *(a.texture for a in plan.aovs if a.constant is None)}
     total = 0
     for name in names & plan.resources.keys():
@@ -79,7 +80,7 @@ def readback_bytes(plan: Plan) -> int:
         if r.kind == "texture" and r.size is not None:
             info = FORMATS[r.texture_format]
             total += r.size[0] * r.size[1] * (info.bytes_per_texel + 8 * info.components)
-    return total
+    return total + plan.size[0] * plan.size[1] * 4 * sum(len(a.select) for a in plan.aovs)
 
 
 def _check_host_memory(plan: Plan, device_in_host: int) -> None:
