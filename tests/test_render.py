@@ -154,6 +154,32 @@ def test_a_render_beyond_its_memory_share_fails_before_allocating(tmp_path, monk
     assert run_cli("render", "full", "default", "-o", str(out), "--size", "256x144").exit_code == 0
 
 
+@pytest.mark.parametrize("value", ["8GB", "0", "-1G", "1.5G"])
+def test_a_malformed_memory_limit_is_an_error_not_the_default(tmp_path, monkeypatch, value) -> None:
+    """``RGRAPH_MAX_MEMORY=8GB`` (meant: lower the limit) must not silently become half the machine:
+    one located line, exit 2, nothing written."""
+    monkeypatch.setenv("RGRAPH_MAX_MEMORY", value)
+    out = tmp_path / "out.exr"
+    res = run_cli("render", "deferred", "default", "-o", str(out), "--size", "16x16")
+    assert res.exit_code == 2, res.stdout + res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"RGRAPH_MAX_MEMORY:1:1: error: '{value}' is not") \
+        and lines[0].endswith("[environment]"), lines
+    assert not out.exists()
+
+
+def test_a_malformed_egl_device_index_is_an_error(monkeypatch) -> None:
+    """Checked where the context is opened (once per process, so called directly here)."""
+    from rgraph.core.errors import UsageError
+    from rgraph.gl.context import _device
+    monkeypatch.setenv("RGRAPH_EGL_DEVICE", "gpu0")
+    with pytest.raises(UsageError) as err:
+        _device()
+    assert str(err.value.diagnostics[0].loc) == "RGRAPH_EGL_DEVICE:1:1" and err.value.diagnostics[0].rule == "environment"
+    monkeypatch.setenv("RGRAPH_EGL_DEVICE", " 1 ")
+    assert _device() == {"device_index": 1}
+
+
 def test_unknown_material_is_located(tmp_path) -> None:
     scene = tmp_path / "s.yaml"
     scene.write_text("objects:\n  - {shape: {type: box}, material: nope}\n")

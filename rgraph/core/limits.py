@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import os
 
+from .errors import Loc, UsageError
+
 __all__ = [
     "MAX_FILE_BYTES", "MAX_YAML_NODES", "MAX_YAML_DEPTH", "MAX_EXTENDS_DEPTH",
     "MAX_EXPR_CHARS", "MAX_EXPR_DEPTH", "MAX_EXPR_INT_BITS", "MAX_EXPR_SEQUENCE",
@@ -56,13 +58,18 @@ MAX_BATCH_VIEWS = 10_000  # cameras in one camera set
 # float32 takes. Half of this machine's memory by default (llvmpipe keeps textures there; a GPU's own
 # memory is no larger on the lent machines), or RGRAPH_MAX_MEMORY bytes (suffix K, M or G allowed).
 def max_render_bytes() -> int:
-    """The memory one render may plan for: RGRAPH_MAX_MEMORY, else half the physical memory."""
-    text = os.environ.get("RGRAPH_MAX_MEMORY", "").strip().upper()
+    """The memory one render may plan for: RGRAPH_MAX_MEMORY, else half the physical memory.
+
+    A value that is not a whole number of bytes (optionally K, M or G) is an error, not the default: a
+    user who set ``8GB`` to lower the limit must not get half the machine instead."""
+    text = os.environ.get("RGRAPH_MAX_MEMORY", "").strip()
     if text:
-        scale = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30}.get(text[-1:], 1)
-        digits = text[:-1] if text[-1:] in "KMG" else text
-        if digits.isdigit():
-            return int(digits) * scale
+        scale = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30}.get(text[-1:].upper(), 1)
+        digits = text[:-1] if scale > 1 else text
+        if not (digits.isascii() and digits.isdigit()) or int(digits) == 0 or len(digits) > 15:
+            raise UsageError.at(Loc("RGRAPH_MAX_MEMORY", 1, 1), f"'{text[:40]}' is not a memory size: give a "
+                                "positive number of bytes, optionally followed by K, M or G (e.g. 8G)", "environment")
+        return int(digits) * scale
     try:
         return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")) // 2
     except (ValueError, OSError, AttributeError):

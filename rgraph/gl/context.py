@@ -14,7 +14,7 @@ from typing import Any
 
 import moderngl
 
-from ..core.errors import ExecutionError, Loc
+from ..core.errors import ExecutionError, Loc, UsageError
 
 __all__ = ["gl_context", "release_context", "raw_gl", "live_object_count", "ObjectTracker", "idle_framebuffer"]
 
@@ -28,8 +28,9 @@ def gl_context() -> moderngl.Context:
     """The process-wide headless OpenGL 4.3+ context (EGL; llvmpipe on CPU machines)."""
     global _context, _gl, _idle_fbo
     if _context is None:
+        device = _device()
         try:
-            _context = moderngl.create_standalone_context(backend="egl", require=430, **_device())  # type: ignore[arg-type]
+            _context = moderngl.create_standalone_context(backend="egl", require=430, **device)  # type: ignore[arg-type]
         except Exception as exc:
             raise ExecutionError.at(Loc("gl"), f"cannot create an OpenGL 4.3 context through EGL: {exc}", "gl-context") from None
         _context.gc_mode = None  # type: ignore[assignment]  # release explicitly, never by the GC
@@ -40,7 +41,12 @@ def gl_context() -> moderngl.Context:
 def _device() -> dict[str, int]:
     """``RGRAPH_EGL_DEVICE=N`` picks the N-th EGL device (a batch worker pinned to one GPU sets it)."""
     dev = os.environ.get("RGRAPH_EGL_DEVICE", "").strip()
-    return {"device_index": int(dev)} if dev.isdigit() else {}
+    if not dev:
+        return {}
+    if not (dev.isascii() and dev.isdigit()) or len(dev) > 4:
+        raise UsageError.at(Loc("RGRAPH_EGL_DEVICE", 1, 1), f"'{dev[:40]}' is not an EGL device index: give a "
+                            "whole number (0 for the first device)", "environment")
+    return {"device_index": int(dev)}
 
 
 def release_context() -> None:
