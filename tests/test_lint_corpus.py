@@ -102,3 +102,19 @@ def test_fragment_output_locations_for_unwritten_attachment(source, locations) -
     from rgraph.lang.shaders import active_outputs
 
     assert active_outputs("#version 430 core\n" + source) == locations
+
+
+@pytest.mark.parametrize("source,count", [
+    ("uniform writeonly image2D u_x;\nvoid main() { imageStore(u_x, ivec2(0), vec4(1)); }", 2),
+    ("uniform writeonly image2D u_x;\nvoid main() { } // imageStore(u_x, ivec2(0), vec4(1));", 1),
+    ("uniform writeonly image2D u_x;\n#if 0\nvoid main() { imageStore(u_x, ivec2(0), vec4(1)); }\n#endif", 1),
+    ("uniform writeonly image2D u_x;\n#define OUT u_x\nvoid main() { imageStore(OUT, ivec2(0), vec4(1)); }", 2),
+    ("uniform writeonly image2D u_x;\n#ifdef NOPE\n#define OUT u_x\n#endif", 1),
+    ("uniform writeonly image2D u_x; /* u_x\n u_x */ void main() { }", 1),
+    ("uniform writeonly image2D u_xy;\nvoid main() { imageStore(u_xy, ivec2(0), vec4(1)); }", 0),
+])
+def test_identifier_uses_for_unstored_images(source, count) -> None:
+    """``u_x`` counted in live code only (comments and dead branches out, macro bodies in), whole words."""
+    from rgraph.lang.shaders import active_identifier_counts
+
+    assert active_identifier_counts("#version 430 core\n" + source)["u_x"] == count

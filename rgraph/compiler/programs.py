@@ -10,6 +10,7 @@ declared samplers and images are compared with the pass's bindings (types, unbou
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import replace
 from typing import Any
 
@@ -17,7 +18,7 @@ from ..core.contract import MATERIAL_SAMPLER_PREFIX, global_defines
 from ..core.errors import ShaderError
 from ..core.formats import FORMATS
 from ..lang.loader import LoadedPipeline
-from ..lang.shaders import active_declarations, active_outputs, preprocess
+from ..lang.shaders import active_declarations, active_identifier_counts, active_outputs, preprocess
 from .context import Diagnostics
 from .plan import PlannedPass, PlannedResource
 
@@ -45,6 +46,7 @@ def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, Planne
     """The pass with its preprocessed sources; declared samplers and images checked against its bindings."""
     sources: dict[str, Any] = {}
     decls: dict[str, str] = {}
+    uses: Counter[str] = Counter()
     for stage, path in p.shaders.items():
         try:
             src = preprocess(path, lp.shader_roots(p.shader_locs[stage].file), p.defines, p.shader_locs[stage])
@@ -53,7 +55,9 @@ def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, Planne
             return replace(p, sources=sources)
         sources[stage] = src
         decls.update(active_declarations(src.text))
+        uses.update(active_identifier_counts(src.text))
     _check_bindings(p, decls, resources, diags)
+    _check_stores(p, decls, uses, diags)
     if "fragment" in sources:
         _check_outputs(p, active_outputs(sources["fragment"].text), diags)
     return replace(p, sources=sources)
@@ -71,6 +75,18 @@ def _check_outputs(p: PlannedPass, outputs: set[int] | None, diags: Diagnostics)
                         f"fragment shader ({p.shaders['fragment'].name}) declares no output there: declare "
                         f"layout(location = {a.location}) out ... (its load is dont_care: undefined otherwise), or drop "
                         "the attachment", "unwritten-attachment")
+
+
+def _check_stores(p: PlannedPass, decls: dict[str, str], uses: Counter[str], diags: Diagnostics) -> None:
+    """A write-only image its shaders declare but never name again is never stored to: its readers would
+    see undefined memory (or what an aliased texture left), as with an undeclared one. (Used only through a
+    function the shader never calls is beyond this check; the reader's output shows it.)"""
+    read_images = {b.name for b in p.images if b.access == "image_read"}
+    for b in p.images:
+        if b.access == "image_write" and b.name not in read_images and b.name in decls and uses[b.name] <= 1:
+            diags.error(b.loc, f"image {b.name!r} ({b.resource!r}, write-only) is declared in the shaders of pass "
+                        f"{p.name!r} but never used: nothing stores to {b.resource!r}, and its readers would see "
+                        "undefined memory; store to it, or drop the binding", "unwritten-attachment")
 
 
 def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, PlannedResource], diags: Diagnostics) -> None:

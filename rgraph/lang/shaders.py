@@ -9,6 +9,7 @@ message like ``0:12(5): error`` maps back to ``file:12:5``.
 from __future__ import annotations
 
 import re
+from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,7 +20,8 @@ from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
 from ..core.paths import is_file
 from .expr import parse_expr
 
-__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations", "active_outputs"]
+__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations", "active_outputs",
+           "active_identifier_counts"]
 
 # an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*(?://.*|/\*.*)?$')
@@ -314,3 +316,19 @@ def active_declarations(text: str) -> dict[str, str]:
         for d in _DECL.finditer(code):
             out[d.group("name")] = d.group("type")
     return out
+
+
+def active_identifier_counts(text: str) -> Counter[str]:
+    """How often each identifier occurs in the live code, ``#define`` bodies included (a name used only
+    through a macro still counts) and comments excluded. An image uniform counted once is declared and
+    never used: its pass cannot store to it, whatever the driver's compiler keeps."""
+    cond = _Conditions()
+    live: list[str] = []
+    for line in text.splitlines():
+        directive = cond.feed(line)
+        if not cond.active or (not directive and line.lstrip().startswith("#")):
+            continue
+        live.append(line)
+    code = re.sub(r"/\*.*?\*/", " ", "\n".join(live), flags=re.S)
+    code = re.sub(r"//[^\n]*", " ", code)
+    return Counter(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", code))
