@@ -154,6 +154,20 @@ def test_a_reader_between_two_writers_sees_the_first_and_delays_the_second() -> 
     assert order(g.compile("out")) == ["light", "reflect", "add", "show"]
 
 
+def test_a_read_resolved_early_sees_what_a_later_ambiguous_reader_depends_on() -> None:
+    """An in-place bloom: ``bright`` reads the lit image, two blurs (both writing ``blur``) follow it, and
+    ``add`` reads ``blur`` and adds into the lit image. ``bright`` must read the lit image before ``add``
+    (``add`` depends on it through either blur), though ``add``'s own read of ``blur`` is resolved after
+    ``bright``'s; resolved greedily, ``bright`` took ``add``'s version and ``add`` was a read-before-write."""
+    g = Graph().texture("lit", "bright_out", "blur", "out")
+    g.fill("light", "lit").blit("bright", "lit", "bright_out")
+    g.blit("blur_h", "bright_out", "blur").blit("blur_v", "bright_out", "blur")
+    g.passes["add"] = {"kind": "fullscreen", "fragment": "blit.frag", "samplers": {"u_src": "blur"}, "blend": "additive",
+                       "color": [{"target": "lit", "load": "load"}]}
+    g.blit("show", "lit", "out")
+    assert order(g.compile("out")) == ["light", "bright", "blur_h", "blur_v", "add", "show"]
+
+
 def test_compiling_changes_nothing_it_was_given() -> None:
     g = Graph().texture("a", "junk", "out").fill("make", "a").fill("waste", "junk").blit("show", "a", "out")
     lp = load_pipeline({"version": 1, "resources": g.resources, "passes": g.passes, "outputs": {"color": "out"}},

@@ -4,7 +4,9 @@ Writers of one resource run in declaration order, each making a new version; a r
 writer is read after it wherever its readers are declared. When a resource has several writers, a
 reader sees the newest version it can without a cycle: the last writer that does not itself depend
 on the reader (so a pass may read the lit image that a later pass adds to), and the next writer
-waits for the reader (write after read). The copies of a ``repeat:`` pass run in order, each after the
+waits for the reader (write after read). Such reads are resolved in declaration order, after every
+reader of several versions has been put behind the first of them (which it follows whatever it
+reads): a choice made early then already sees what later readers are sure to depend on. The copies of a ``repeat:`` pass run in order, each after the
 one before, so each reads what its predecessor wrote. Declaration order breaks the remaining ties.
 """
 
@@ -89,6 +91,9 @@ def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | Non
                 graph.add(ws[0], p, f"{p.name} reads {r!r} written by {ws[0].name}")
             elif ws:
                 ambiguous.append((p, r))
+                # whichever version it reads, it reads after the first writer: known before any choice,
+                # so an earlier choice never picks a version that depends on this reader through it
+                graph.add(ws[0], p, f"{p.name} reads {r!r}, first written by {ws[0].name}")
     for p, r in ambiguous:
         ws = writers[r]
         after = graph.reachable(p.name)
