@@ -258,6 +258,68 @@ def test_script_formats(tmp_path: Path) -> None:
         load_script(tmp_path / "bad.jsonl")
 
 
+@pytest.mark.parametrize("event, message", [
+    ({"zoom": "abc"}, "zoom must be a finite number"),
+    ({"orbit": [1]}, "orbit [yaw, pitch] must be a list of 2 numbers"),
+    ({"pan": [1, float("nan")]}, "pan [dx, dy] must be a finite number"),
+    ({"fly": {"x": 1}}, "fly: unknown key 'x'"),
+    ({"select": {"bogus": 1}}, "select: unknown key 'bogus'"),
+    ({"select": {"resource": "ao", "mode": "heat"}}, "select mode must be one of"),
+    ({"select": {"exposure": 1e6}}, "select exposure (stops) must be a finite number in [-64, 64]"),
+    ({"select": {"channel": 7}}, "select channel (-1: all) must be a whole number in [-1, 3]"),
+    ({"light": {"index": -1}}, "light index must be a whole number"),
+    ({"light": {"color": [-1, 0, 0]}}, "light color must be a finite number in [0,"),
+    ({"light": {"direction": [0, 0, 0]}}, "light direction must not be the zero vector"),
+    ({"sleep": 1e9}, "sleep (seconds) must be a finite number in [0, 60]"),
+    ({"ui": "yes"}, "ui must be true or false"),
+    ({"set": [1, 2]}, "set takes a mapping"),
+    ({"edit": {"file": "a.glsl"}}, "edit needs {file: PATH"),
+    ({"screenshot": 3}, "screenshot needs a file path"),
+])
+def test_a_malformed_script_value_is_located_before_the_first_frame(tmp_path: Path, event: dict, message: str) -> None:
+    """Each of these ended a run with an internal error (or slept for 30 years) when its frame came."""
+    from rgraph.core.errors import UsageError
+    from rgraph.viewer.script import load_script
+
+    (tmp_path / "s.jsonl").write_text('{"frame": 0, "orbit": [1, 0]}\n' + json.dumps({"after": 1, **event}) + "\n")
+    with pytest.raises(UsageError) as err:
+        load_script(tmp_path / "s.jsonl")
+    d = err.value.diagnostics[0]
+    assert (d.loc.line, d.rule) == (2, "bad-script") and message in d.message, d.text()
+    (tmp_path / "s.yaml").write_text("- {frame: 0, orbit: [1, 0]}\n- " + json.dumps({"after": 1, **event}) + "\n")
+    with pytest.raises(UsageError) as err:
+        load_script(tmp_path / "s.yaml")
+    assert err.value.diagnostics[0].loc.line == 2  # YAML scripts are located per event too
+
+
+def test_script_values_come_back_normalised(tmp_path: Path) -> None:
+    from rgraph.viewer.script import load_script
+
+    (tmp_path / "s.yaml").write_text("- {fly: {yaw: 10, forward: 1}}\n- {select: ao}\n- {light: {index: 0, color: [1, 0.5, 0]}}\n")
+    fly, select, light = load_script(tmp_path / "s.yaml").events
+    assert fly.value == {"dyaw_deg": 10.0, "forward": 1.0} and select.value == {"resource": "ao"}
+    assert light.value == {"index": 0, "color": (1.0, 0.5, 0.0)}
+
+
+def test_a_script_naming_what_the_plan_lacks_is_a_failed_change_not_a_crash(tmp_path: Path) -> None:
+    """Which lights and resources exist is known only while running (a reload may change them): a light
+    index or resource that is not there is logged as a failed change at the event, and the run goes on."""
+    _need_view_extra()
+    script = [{"frame": 0, "light": {"index": 9, "intensity": 2}}, {"frame": 1, "select": "gbuf_albdo"},
+              {"frame": 2, "edit": {"file": "missing/x.glsl", "append": "x"}}, {"frame": 3, "select": "ao"}]
+    (tmp_path / "script.yaml").write_text(json.dumps(script))
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", "64x36", "--offscreen", "--frames", "5",
+           "--script", "script.yaml", "--report", "report.json"]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    events = json.loads((tmp_path / "report.json").read_text())["events"]
+    assert [e["result"] for e in events] == ["failed", "failed", "failed", "selected"]
+    assert "light 9: the scene has" in events[0]["errors"][0] and "script.yaml:1:" in events[0]["errors"][0]
+    assert "(did you mean 'gbuf_albedo'?)" in events[1]["errors"][0]
+    assert "edit " in events[2]["errors"][0] and events[3]["errors"] == []
+
+
 def test_view_without_a_display_is_a_one_line_error(monkeypatch: pytest.MonkeyPatch) -> None:
     _need_view_extra()
     monkeypatch.delenv("DISPLAY", raising=False)

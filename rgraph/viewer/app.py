@@ -21,6 +21,7 @@ import yaml
 
 from ..core.errors import Loc, UsageError
 from ..gl.context import live_object_count
+from ..lang.expr import suggest
 from ..gl.window import ViewerWindow
 from .camera import camera_mapping, write_scene_with_camera
 from .inspector import OUTPUT, Inspector
@@ -146,24 +147,25 @@ class ViewerApp:
 
     def _apply(self, ev: ScriptEvent, pending: list[ScriptEvent]) -> None:
         v, cam = ev.value, self.session.camera
+        self.session.last_change = ""  # what this event did, not an earlier one's
         if ev.action in _CAMERA_ACTIONS:
             self._mark_input()
             if ev.action == "fly":
-                cam.fly(**{k: float(x) for k, x in dict(v).items()})
+                cam.fly(**v)
             elif ev.action == "zoom":
-                cam.zoom(float(v))
+                cam.zoom(v)
             else:
-                getattr(cam, ev.action)(float(v[0]), float(v[1]))
+                getattr(cam, ev.action)(*v)
         elif ev.action == "set":
             self.set_params(dict(v))
         elif ev.action == "light":
             self._mark_input()
             fields = dict(v)
-            self.session.set_light(int(fields.pop("index", 0)), **fields)
+            self.session.edit_light(int(fields.pop("index", 0)), fields, ev.loc)
         elif ev.action == "edit":
-            _edit_file(v)
+            self.session.edit_file(v, ev.loc)
         elif ev.action == "select":
-            self._select_event(v)
+            self._select_event(v, ev.loc)
         elif ev.action == "key":
             self.key(str(v), True)
             self.key(str(v), False)
@@ -175,17 +177,30 @@ class ViewerApp:
         elif ev.action == "ui":
             self.show_ui = bool(v)
         elif ev.action == "sleep":
-            time.sleep(float(v))
+            time.sleep(v)
         elif ev.action == "quit":
             self.quit = True
-        self.log.append({"frame": ev.frame, "action": ev.action, "result": self.session.last_change,
+        self.log.append({"frame": ev.frame, "action": ev.action, "result": self.session.last_change or "applied",
                          "errors": [d.text() for d in self.session.errors]})
 
-    def _select_event(self, v: Any) -> None:
-        spec = {"resource": v} if isinstance(v, str) else dict(v)
-        self.select(str(spec.pop("resource", OUTPUT)))
-        for k, x in spec.items():
-            setattr(self.inspector.display, k, type(getattr(self.inspector.display, k))(x))
+    def _select_event(self, v: dict[str, Any], loc: Loc) -> None:
+        """A script's ``select``: its values were checked when it was loaded, but which resources exist
+        depends on the plan running now: an unknown name is a failed change located at the event."""
+        spec = dict(v)
+        name = str(spec.pop("resource", OUTPUT))
+
+        def apply() -> None:
+            plan = self.session.plan
+            known = [OUTPUT, *self.inspector.textures(plan), *(a.name for a in plan.aovs if a.constant is None)]
+            if name not in known:
+                raise UsageError.at(loc, f"select: {name!r} is not a texture or AOV of this plan{suggest(name, known)}",
+                                    "bad-script")
+            self.select(name)
+            for k, x in spec.items():
+                setattr(self.inspector.display, k, x)
+            self.session.last_change = "selected"
+
+        self.session.attempt(apply)
 
     # ---------------------------------------------------------------- frames
 
@@ -215,7 +230,10 @@ class ViewerApp:
             self._apply(ev, pending)
         self._fly_step(dt)
         t1, c1 = time.perf_counter(), time.thread_time()
-        self.session.poll_files(t1)
+        reloaded = self.session.poll_files(t1)
+        if reloaded:  # a file edit's outcome (a script's or a person's), known only once the watcher saw it
+            self.log.append({"frame": i, "action": "reload", "files": sorted(reloaded), "result": self.session.last_change,
+                             "errors": [d.text() for d in self.session.errors]})
         t2, c2 = time.perf_counter(), time.thread_time()
         self.window.begin_ui(dt)
         self.ui.build(self.show_ui)
@@ -296,18 +314,6 @@ class ViewerApp:
                 "fps": round(1e3 / _stats(self.times["frame"])["median_ms"], 2) if self.times["frame"] else None,
                 "watched_files": len(s.watcher.files), "live_objects_after_close": after_close,
                 "events": self.log}
-
-
-def _edit_file(v: dict[str, Any]) -> None:
-    p = Path(v["file"])
-    if "text" in v:
-        text = str(v["text"])
-    elif "replace" in v:
-        old, new = v["replace"]
-        text = p.read_text(encoding="utf-8").replace(str(old), str(new))
-    else:
-        text = p.read_text(encoding="utf-8") + str(v.get("append", ""))
-    p.write_text(text, encoding="utf-8")
 
 
 def write_report(report: dict[str, Any], path: str) -> None:

@@ -9,7 +9,7 @@ happens at — ``frame: N`` (0-based) or ``after: N`` frames after the previous 
 ``zoom: f``                            scale the distance to the target (< 1 is closer)
 ``fly: {forward, right, up, yaw, pitch}``  fly-mode move (world units) and turn (degrees)
 ``set: {param: value, ...}``           change pipeline params, as the widgets do
-``light: {index, position, color, intensity}``  edit a scene light
+``light: {index, position, direction, color, intensity, radius}``  edit a scene light
 ``edit: {file, text | replace: [old, new] | append}``  write a file on disk (the watcher picks it up)
 ``select: name`` or ``{resource, channel, mode, lo, hi, exposure}``  inspect a resource (``color``: the output)
 ``key: name``                          a key press: capture, reset, fly, ui, quit
@@ -17,11 +17,12 @@ happens at — ``frame: N`` (0-based) or ``after: N`` frames after the previous 
 ``capture: PATH``                      write PATH.exr (colour + AOVs, as ``render``) and PATH.png
 ``write_camera: PATH``                 write the scene with the current camera (for ``rgraph render``)
 ``ui: true|false``                     show or hide the panels (the error overlay always shows)
-``sleep: seconds``                     wait (wall time) before the frame, e.g. for a file watcher
+``sleep: seconds``                     wait (wall time, at most 60 s) before the frame, e.g. for a file watcher
 ``quit: true``                         close the window
 =====================================  ====================================================================
 
-Relative paths are relative to the script's folder.
+Relative paths are relative to the script's folder. Every value is checked when the script is loaded
+(``script_values``): a malformed one is a located ``bad-script`` error before the first frame.
 """
 
 from __future__ import annotations
@@ -31,9 +32,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from ..core.errors import Loc, UsageError
+from ..core.limits import MAX_FILE_BYTES
+from ..lang.yaml_tree import YList, load_yaml
+from .script_values import check_value
 
 __all__ = ["ScriptEvent", "load_script", "ACTIONS", "Script"]
 
@@ -64,10 +66,12 @@ def _event(raw: Any, prev: int, where: Loc, base: Path) -> ScriptEvent:
     act = acts[0]
     value = raw[act]
     if act in PATH_ACTIONS:
-        value = str(base / str(value))
-    elif act == "edit":
-        if not isinstance(value, dict) or "file" not in value:
-            raise UsageError.at(where, "edit needs {file: PATH, text | replace: [old, new] | append: TEXT}", "bad-script")
+        if not isinstance(value, str) or not value:
+            raise UsageError.at(where, f"{act} needs a file path, got {value!r}", "bad-script")
+        value = str(base / value)
+    else:
+        value = check_value(act, value, where)
+    if act == "edit":
         value = {**value, "file": str(base / str(value["file"]))}
     return ScriptEvent(frame, act, value, where)
 
@@ -92,32 +96,39 @@ class Script:
 
 
 def load_script(path: str | Path) -> Script:
+    """A script file's events, every value checked: YAML through the bounded, located loader pipelines use
+    (each event located at its line), JSON Lines a line each; either at most MAX_FILE_BYTES."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise UsageError.at(Loc(str(p)), f"cannot read script: {exc.strerror}", "io") from None
-    rows: list[tuple[Any, Loc]] = []
     if p.suffix in (".jsonl", ".ndjson"):
-        for i, line in enumerate(text.splitlines(), start=1):
-            if line.strip() and not line.lstrip().startswith("#"):
-                try:
-                    rows.append((json.loads(line), Loc(str(p), i, 1)))
-                except json.JSONDecodeError as exc:
-                    raise UsageError.at(Loc(str(p), i, exc.colno), f"bad JSON: {exc.msg}", "bad-script") from None
+        rows = _json_lines(p)
     else:
-        try:
-            data = yaml.safe_load(text) or []
-        except yaml.YAMLError as exc:
-            raise UsageError.at(Loc(str(p)), f"bad YAML: {exc}".splitlines()[0], "bad-script") from None
-        if not isinstance(data, list):
-            raise UsageError.at(Loc(str(p), 1, 1), "a script is a list of events", "bad-script")
-        rows = [(ev, Loc(str(p), 1, 1)) for ev in data]
+        data = load_yaml(p)
+        if not isinstance(data, YList):
+            raise UsageError.at(getattr(data, "loc", Loc(str(p), 1, 1)), "a script is a list of events", "bad-script")
+        rows = [(ev, data.item_locs[i]) for i, ev in enumerate(data)]
     events: list[ScriptEvent] = []
-    for i, (raw, where) in enumerate(rows):
-        loc = where if where.line > 1 or p.suffix in (".jsonl", ".ndjson") else Loc(str(p), 1, 1)
+    for i, (raw, loc) in enumerate(rows):
         try:
             events.append(_event(raw, events[-1].frame if events else 0, loc, p.parent))
         except (TypeError, ValueError):
             raise UsageError.at(loc, f"event {i + 1}: malformed", "bad-script") from None
     return Script(events)
+
+
+def _json_lines(p: Path) -> list[tuple[Any, Loc]]:
+    try:
+        if p.stat().st_size > MAX_FILE_BYTES:
+            raise UsageError.at(Loc(str(p), 1, 1), f"a script is limited to {MAX_FILE_BYTES >> 20} MiB", "bad-script")
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeError) as exc:
+        raise UsageError.at(Loc(str(p)), f"cannot read script: {getattr(exc, 'strerror', None) or exc}", "io") from None
+    rows: list[tuple[Any, Loc]] = []
+    for i, line in enumerate(text.splitlines(), start=1):
+        if line.strip() and not line.lstrip().startswith("#"):
+            try:
+                rows.append((json.loads(line), Loc(str(p), i, 1)))
+            except (json.JSONDecodeError, RecursionError) as exc:
+                col = getattr(exc, "colno", 1)
+                raise UsageError.at(Loc(str(p), i, col), f"bad JSON: {getattr(exc, 'msg', 'nested too deep')}",
+                                    "bad-script") from None
+    return rows

@@ -17,7 +17,7 @@ from typing import Any
 
 from ..compiler.compile import compile_plan
 from ..compiler.plan import Plan
-from ..core.errors import Diagnostic, Loc, RGraphError
+from ..core.errors import Diagnostic, Loc, RGraphError, UsageError
 from ..gl.executor import Executor
 from ..gl.live import set_plan_uniforms
 from ..lang.builtins import BUILTIN_SCENES, find_builtin
@@ -98,7 +98,8 @@ class LiveSession:
         self.last_change = "rebuild"
         self.on_rebuild()
 
-    def _attempt(self, what: Callable[[], None]) -> bool:
+    def attempt(self, what: Callable[[], None]) -> bool:
+        """Run a change; an error is kept for the overlay and counted, and the last good graph keeps running."""
         try:
             what()
         except Exception as exc:  # the viewer never dies on a bad edit: the last good graph keeps running
@@ -126,7 +127,7 @@ class LiveSession:
                 self._swap(self.lp, self.scene, plan)
             self.overrides = wanted
 
-        return self._attempt(apply)
+        return self.attempt(apply)
 
     def param_value(self, name: str) -> Any:
         return self.plan.params.get(name, self.lp.model.params[name].default)
@@ -148,12 +149,46 @@ class LiveSession:
             self._swap(lp, sd, plan)
             self._watch_all()
 
-        return self._attempt(apply)
+        return self.attempt(apply)
 
-    def poll_files(self, now: float | None = None) -> bool:
-        """Check the watched files (bounded: at most once per poll interval); reload when one changed."""
+    def poll_files(self, now: float | None = None) -> set[str]:
+        """Check the watched files (bounded: at most once per poll interval); reload when one changed.
+        The groups reloaded (empty when nothing changed); ``last_change`` says how it went."""
         changed = self.watcher.poll(time.perf_counter() if now is None else now)
-        return self.reload(changed) if changed else False
+        if changed:
+            self.reload(changed)
+        return changed
+
+    def edit_light(self, index: int, fields: Mapping[str, Any], loc: Loc) -> bool:
+        """A script's light edit (values checked when it was loaded); an index the scene has no light for
+        is a failed change, located at the event, not an error that ends the run."""
+        def apply() -> None:
+            if index >= len(self.lights):
+                raise UsageError.at(loc, f"light {index}: the scene has {len(self.lights)} light(s)", "bad-script")
+            self.set_light(index, **fields)
+            self.last_change = "lights"
+
+        return self.attempt(apply)
+
+    def edit_file(self, spec: Mapping[str, Any], loc: Loc) -> bool:
+        """A script's file edit (``text``, ``replace: [old, new]`` or ``append``): the watcher reloads it on a
+        later poll. A file that cannot be read or written is a failed change located at the event."""
+        def apply() -> None:
+            p = Path(spec["file"])
+            try:
+                if "text" in spec:
+                    text = str(spec["text"])
+                elif "replace" in spec:
+                    old, new = spec["replace"]
+                    text = p.read_text(encoding="utf-8").replace(str(old), str(new))
+                else:
+                    text = p.read_text(encoding="utf-8") + str(spec["append"])
+                p.write_text(text, encoding="utf-8")
+            except (OSError, UnicodeError) as exc:
+                raise UsageError.at(loc, f"edit {p}: {getattr(exc, 'strerror', None) or exc}", "bad-script") from None
+            self.last_change = "written"
+
+        return self.attempt(apply)
 
     def set_light(self, index: int, **fields: Any) -> None:
         """Edit a light (position, color, intensity, radius, direction): the Frame block is rewritten."""
