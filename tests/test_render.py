@@ -168,6 +168,19 @@ def test_a_malformed_memory_limit_is_an_error_not_the_default(tmp_path, monkeypa
     assert not out.exists()
 
 
+@pytest.mark.parametrize("exposure", ["1e6", "nan", "inf", "-65"])
+def test_an_exposure_out_of_range_is_one_line_before_rendering(tmp_path, exposure) -> None:
+    """--exposure 1e6 overflowed in the preview's tonemap (an internal error after the render); nan and inf
+    wrote a black PNG with numpy warnings."""
+    out, png = tmp_path / "o.exr", tmp_path / "o.png"
+    res = run_cli("render", "deferred", "default", "-o", str(out), "--png", str(png), "--size", "16x16", "--exposure", exposure)
+    assert res.exit_code == 2, res.stdout + res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("--exposure:1:1: error: exposure must be a finite number of stops") \
+        and lines[0].endswith("[bad-option]"), lines
+    assert not out.exists() and not png.exists()
+
+
 def test_a_malformed_egl_device_index_is_an_error(monkeypatch) -> None:
     """Checked where the context is opened (once per process, so called directly here)."""
     from rgraph.core.errors import UsageError

@@ -191,7 +191,7 @@ def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: S
 @set_option
 @click.option("--aov", "aovs", multiple=True, help="add an AOV as named channels (repeat), or 'all'")
 @click.option("--png", "png", default=None, help="also write a tonemapped sRGB preview (a contact sheet with --aov all)")
-@click.option("--exposure", default=0.0, show_default=True, help="preview exposure in stops")
+@click.option("--exposure", default=0.0, show_default=True, help="preview exposure in stops (-64..64)")
 @click.option("-q", "--quiet", is_flag=True, help="print nothing on success")
 def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequence[str], aovs: Sequence[str],
            png: str | None, exposure: float, quiet: bool) -> None:
@@ -199,6 +199,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     import time
 
     from ..core.atomic import atomic_paths, check_writable
+    from ..images.display import check_exposure
     from ..renderer import Renderer
 
     if not output.lower().endswith(".exr"):
@@ -206,6 +207,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     if png is not None and not png.lower().endswith(".png"):
         raise UsageError.at(Loc("--png", 1, 1), f"preview must be a .png file, got {png!r}", "bad-output")
     wh = parse_size(size)
+    check_exposure(exposure, Loc("--exposure", 1, 1))
     t0 = time.perf_counter()
     progress = _Progress(quiet)
     targets = [check_writable(output, "-o"), *([check_writable(png, "--png")] if png is not None else [])]

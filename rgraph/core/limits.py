@@ -17,7 +17,7 @@ __all__ = [
     "MAX_TEXTURE_SIZE", "MAX_DISPATCH_GROUPS", "MAX_DISPATCH_INVOCATIONS", "MAX_BUFFER_BYTES",
     "MAX_SHADER_BYTES", "MAX_INCLUDE_DEPTH",
     "MAX_OBJECTS", "MAX_SCENE_VALUE", "MAX_TRIANGLES", "MAX_MESH_BYTES", "MAX_TEXTURE_PIXELS", "MAX_SCENE_TEXTURE_BYTES",
-    "MAX_NAME_BYTES", "MAX_BATCH_JOBS", "MAX_BATCH_VIEWS", "max_render_bytes",
+    "MAX_NAME_BYTES", "MAX_BATCH_JOBS", "MAX_BATCH_VIEWS", "MAX_EXPOSURE_STOPS", "max_render_bytes",
 ]
 
 # files
@@ -48,6 +48,9 @@ MAX_TRIANGLES = 50_000_000  # drawn triangles, instances counted
 MAX_MESH_BYTES = 512 * 1024 * 1024  # one mesh file (with its .bin buffers)
 MAX_TEXTURE_PIXELS = 16384 * 16384  # one material texture
 MAX_SCENE_TEXTURE_BYTES = 2 * 1024 * 1024 * 1024  # all material textures, decoded to RGBA8
+
+# previews: an exposure (stops) beyond this scales the largest HDR value out of float range
+MAX_EXPOSURE_STOPS = 64.0
 
 # batch manifests (rgraph batch)
 MAX_BATCH_JOBS = 100_000  # jobs one manifest expands to, counted before any is built

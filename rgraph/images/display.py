@@ -8,12 +8,24 @@ import os
 import numpy as np
 
 from ..core.atomic import atomic_path
+from ..core.errors import Loc, UsageError
+from ..core.limits import MAX_EXPOSURE_STOPS
 
-__all__ = ["tonemap", "write_png", "contact_sheet"]
+__all__ = ["tonemap", "write_png", "contact_sheet", "check_exposure"]
+
+
+def check_exposure(stops: float, loc: Loc) -> float:
+    """An exposure a preview can apply: finite, within ±MAX_EXPOSURE_STOPS (2**1e6 overflows, NaN
+    would make every pixel black), else one located error before anything is rendered."""
+    if not (isinstance(stops, (int, float)) and math.isfinite(stops) and abs(stops) <= MAX_EXPOSURE_STOPS):
+        raise UsageError.at(loc, f"exposure must be a finite number of stops in [-{MAX_EXPOSURE_STOPS:g}, "
+                            f"{MAX_EXPOSURE_STOPS:g}], got {stops!r}", "bad-option")
+    return float(stops)
 
 
 def tonemap(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     """HDR linear -> 8-bit sRGB with the ACES filmic fit (Narkowicz 2015); NaN shows as magenta."""
+    exposure = check_exposure(exposure, Loc("exposure"))
     x = np.nan_to_num(rgb.astype(np.float64), nan=0.0, posinf=1e4, neginf=0.0) * (2.0 ** exposure)
     x = np.clip(x, 0.0, None)
     a, b, c, d, e = 2.51, 0.03, 2.43, 0.59, 0.14

@@ -13,13 +13,12 @@ from collections.abc import Callable
 from typing import Any
 
 from ..core.errors import Loc, UsageError
-from ..core.limits import MAX_SCENE_VALUE
+from ..core.limits import MAX_EXPOSURE_STOPS, MAX_SCENE_VALUE
 from ..gl.present import MODES as DISPLAY_MODES
 
-__all__ = ["check_value", "MAX_SLEEP_S", "MAX_EXPOSURE_STOPS", "DISPLAY_MODES"]
+__all__ = ["check_value", "MAX_SLEEP_S", "DISPLAY_MODES"]
 
 MAX_SLEEP_S = 60.0  # one sleep event: long enough for any file watcher, short enough to bound a run
-MAX_EXPOSURE_STOPS = 64.0  # 2**64 times the largest HDR value is still finite in float32
 FLY_KEYS = {"forward": "forward", "right": "right", "up": "up", "yaw": "dyaw_deg", "pitch": "dpitch_deg"}
 LIGHT_KEYS = ("index", "position", "direction", "color", "intensity", "radius")
 SELECT_KEYS = ("resource", "channel", "mode", "lo", "hi", "exposure")
