@@ -25,6 +25,7 @@ __all__ = [
     "ImageError",
     "UsageError",
     "format_diagnostics",
+    "unique",
 ]
 
 Severity = Literal["error", "warning", "note"]
@@ -84,9 +85,15 @@ class Diagnostic:
         return d
 
 
+def unique(diags: Iterable[Diagnostic]) -> list[Diagnostic]:
+    """Each finding once, in first-seen order: the copies of a ``repeat:`` pass, two passes sharing one
+    shader, or a check run by both the compiler and the GL layer report the same line once."""
+    return list(dict.fromkeys(diags))
+
+
 def format_diagnostics(diags: Iterable[Diagnostic], fmt: str = "text") -> str:
     """Render diagnostics as ``text`` (one line each), ``json`` or ``github`` annotations."""
-    diags = list(diags)
+    diags = unique(diags)
     if fmt == "json":
         return json.dumps([d.as_dict() for d in diags], indent=2)
     if fmt == "github":
@@ -104,7 +111,7 @@ class RGraphError(Exception):
             diagnostics = [Diagnostic(Loc("rgraph"), "error", diagnostics, rule)]
         elif isinstance(diagnostics, Diagnostic):
             diagnostics = [diagnostics]
-        self.diagnostics: list[Diagnostic] = list(diagnostics)
+        self.diagnostics: list[Diagnostic] = unique(diagnostics)
         super().__init__(format_diagnostics(self.diagnostics))
 
     @classmethod

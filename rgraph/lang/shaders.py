@@ -160,28 +160,68 @@ _LOG_PATTERNS = [
 ]
 
 
+MAX_SHADER_ERRORS = 10  # lines reported for one shader's log: the first mistakes, not the cascade
+
+
 def map_compile_log(log: str, src: ShaderSource, fallback: Loc) -> list[Diagnostic]:
-    """Turn a driver's compile log into located diagnostics (errors only)."""
-    diags: list[Diagnostic] = []
-    for raw in log.splitlines():
-        raw = raw.strip()
-        for pat in _LOG_PATTERNS:
-            m = pat.match(raw)
-            if not m:
-                continue
-            n = int(m.group("src"))
-            file = src.display[n] if n < len(src.display) else fallback.file
-            col = int(m.groupdict().get("col") or 1)
-            msg = m.group("msg")
-            sev: Literal["error", "warning"] = "warning" if re.match(r"(?i)warning", msg) else "error"
-            msg = re.sub(r"(?i)^(error|warning)\s*(C\d+)?\s*:?\s*", "", msg)
-            diags.append(Diagnostic(Loc(file, int(m.group("line")), max(col, 1)), sev, msg, "shader-compile"))
-            break
-    errors = [d for d in diags if d.severity == "error"]
-    if not errors:
-        first = next((l for l in log.splitlines() if l.strip()), "shader failed to compile")
-        errors = [Diagnostic(fallback, "error", first.strip()[:300], "shader-compile")]
-    return errors
+    """Turn a driver's compile log into located diagnostics (errors only), one a source line.
+
+    A compiler's log cascades: after ``u_threshold' undeclared`` Mesa reports the operator, then
+    ``no matching function for call to max(error, float); candidates are:`` and 28 candidate lines, all
+    on the same source line. Only the first error of each source line is kept (the count of the rest is
+    appended), the candidate list with it, and at most MAX_SHADER_ERRORS lines in all."""
+    located = [d for d in (_log_line(raw, src, fallback) for raw in log.splitlines()) if d is not None]
+    errors = [d for d in located if d.severity == "error"]
+    if not errors:  # no source location: a link error ("Program\n===\nerror: fragment shader input ...")
+        lines = [l.strip() for l in log.splitlines() if l.strip()]
+        said = [re.sub(r"(?i)^error\s*(C\d+)?\s*:\s*", "", l) for l in lines if re.match(r"(?i)error\b", l)]
+        link = bool(lines) and "linker failed" in lines[0].lower()
+        text = (said[0] if said else lines[0] if lines else "shader failed to compile")[:300]
+        return [Diagnostic(fallback, "error", f"linking the program: {text}" if link and said else text, "shader-compile")]
+    by_line: dict[tuple[str, int], list[Diagnostic]] = {}
+    for d in errors:
+        by_line.setdefault((d.loc.file, d.loc.line), []).append(d)
+    out: list[Diagnostic] = []
+    for same in by_line.values():
+        first, more = same[0], _real_errors(same) - 1
+        msg = re.sub(r";?\s*candidates are:$", "", first.message)  # the list of overloads is not repeated
+        msg = msg + (f" (and {more} more error{'s' if more > 1 else ''} on this line)" if more > 0 else "")
+        out.append(Diagnostic(first.loc, "error", msg, first.rule))
+    if len(out) > MAX_SHADER_ERRORS:
+        last = out[MAX_SHADER_ERRORS - 1]
+        out[MAX_SHADER_ERRORS - 1] = Diagnostic(last.loc, "error", last.message + f" (and {len(out) - MAX_SHADER_ERRORS} "
+                                                "more lines with errors)", last.rule)
+        out = out[:MAX_SHADER_ERRORS]
+    return out
+
+
+def _real_errors(same_line: list[Diagnostic]) -> int:
+    """How many of one line's log entries are errors of their own: the overload candidates a driver lists
+    under ``... candidates are:`` (``vec3 max(vec3, float)``, one a line) are part of the error above them."""
+    n, listing = 0, False
+    for d in same_line:
+        text = d.message.strip()
+        if listing and re.fullmatch(r"[\w\s]+\([\w\s,\[\]]*\)", text):
+            continue
+        listing = text.endswith("candidates are:")
+        n += 1
+    return n
+
+
+def _log_line(raw: str, src: ShaderSource, fallback: Loc) -> Diagnostic | None:
+    raw = raw.strip()
+    for pat in _LOG_PATTERNS:
+        m = pat.match(raw)
+        if not m:
+            continue
+        n = int(m.group("src"))
+        file = src.display[n] if n < len(src.display) else fallback.file
+        col = int(m.groupdict().get("col") or 1)
+        msg = m.group("msg")
+        sev: Literal["error", "warning"] = "warning" if re.match(r"(?i)warning", msg) else "error"
+        msg = re.sub(r"(?i)^(error|warning)\s*(C\d+)?\s*:?\s*", "", msg)
+        return Diagnostic(Loc(file, int(m.group("line")), max(col, 1)), sev, msg, "shader-compile")
+    return None
 
 
 # ------------------------------------------------------------ declarations

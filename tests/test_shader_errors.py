@@ -1,0 +1,112 @@
+"""A user's own shader with a mistake gets the mistake, not the driver's cascade: one line a source line,
+overload lists folded, link errors with the driver's words, and each finding once however many passes
+(copies of a ``repeat:``) share the entry or the shader."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from conftest import run_cli
+from rgraph.core.errors import Loc
+from rgraph.lang.shaders import MAX_SHADER_ERRORS, ShaderSource, map_compile_log
+
+SRC = ShaderSource(text="", display=["tint.frag"])
+FALLBACK = Loc("p.yaml", 6, 15)
+
+# Mesa 22.3's log for `o_color = vec4(max(lit - u_threshold, 0.0), 1.0);` (candidates shortened)
+CASCADE = """0:7(27): error: `u_threshold' undeclared
+0:7(21): error: operands to arithmetic operators must be numeric
+0:7(17): error: no matching function for call to `max(error, float)'; candidates are:
+0:7(17): error:    float max(float, float)
+0:7(17): error:    vec2 max(vec2, float)
+0:7(17): error:    dvec4 max(dvec4, dvec4)
+0:7(12): error: cannot construct `vec4' from a non-numeric data type
+"""
+
+
+def test_a_cascade_on_one_line_is_its_first_error_with_a_count() -> None:
+    (d,) = map_compile_log(CASCADE, SRC, FALLBACK)
+    assert str(d.loc) == "tint.frag:7:27" and d.message == "`u_threshold' undeclared (and 3 more errors on this line)"
+
+
+def test_an_overload_list_is_folded_into_its_error() -> None:
+    log = ("0:6(13): error: no matching function for call to `texture(sampler2DShadow, vec2)'; candidates are:\n"
+           "0:6(13): error:    vec4 texture(sampler2D, vec2)\n0:6(13): error:    float texture(sampler2DShadow, vec3)\n")
+    (d,) = map_compile_log(log, SRC, FALLBACK)
+    assert d.message == "no matching function for call to `texture(sampler2DShadow, vec2)'"
+
+
+def test_errors_on_different_lines_are_kept_and_capped() -> None:
+    two = "0:3(1): error: syntax error, unexpected IDENTIFIER\n0:9(5): error: `x' undeclared\n"
+    assert [str(d.loc) for d in map_compile_log(two, SRC, FALLBACK)] == ["tint.frag:3:1", "tint.frag:9:5"]
+    many = "".join(f"0:{i}(1): error: `v{i}' undeclared\n" for i in range(1, 31))
+    out = map_compile_log(many, SRC, FALLBACK)
+    assert len(out) == MAX_SHADER_ERRORS and out[-1].message.endswith("(and 20 more lines with errors)")
+
+
+def test_a_link_error_keeps_the_drivers_message() -> None:
+    log = "GLSL Linker failed\n\nProgram\n=======\nerror: fragment shader input `v_texcoord' has no matching output\n"
+    (d,) = map_compile_log(log, SRC, FALLBACK)
+    assert d.loc == FALLBACK and d.message == "linking the program: fragment shader input `v_texcoord' has no matching output"
+
+
+PIPELINE = """version: 1
+extends: deferred
+resources:
+  out: {type: texture, format: rgba16f}
+passes:
+  tint:
+    kind: fullscreen
+    fragment: tint.frag
+    samplers: {u_src: hdr}
+    color: [{target: out}]
+outputs: {color: out}
+"""
+GOOD = """#version 430 core
+in vec2 v_uv;
+uniform sampler2D u_src;
+layout(location = 0) out vec4 o_color;
+void main() {
+    vec3 lit = texture(u_src, v_uv).rgb;
+    o_color = vec4(lit, 1.0);
+}
+"""
+
+
+def _user_pipeline(tmp_path: Path, shader: str, pipeline: str = PIPELINE) -> Path:
+    (tmp_path / "tint.frag").write_text(shader)
+    (tmp_path / "p.yaml").write_text(pipeline)
+    return tmp_path / "p.yaml"
+
+
+@pytest.mark.parametrize("command", ["render", "lint"])
+@pytest.mark.parametrize("mistake, where, words", [
+    (("vec4(lit, 1.0)", "vec4(max(lit - u_threshold, 0.0), 1.0)"), "tint.frag:7:", "u_threshold"),
+    (("in vec2 v_uv;", "in vec2 v_texcoord;"), "p.yaml:8:15", "v_texcoord"),
+])
+def test_a_users_shader_mistake_is_one_line(tmp_path: Path, command: str, mistake: tuple[str, str], where: str,
+                                              words: str) -> None:
+    shader = GOOD.replace(*mistake)
+    if "v_texcoord" in shader:
+        shader = shader.replace("texture(u_src, v_uv)", "texture(u_src, v_texcoord)")
+    path = _user_pipeline(tmp_path, shader)
+    args = ["render", str(path), "default", "-o", str(tmp_path / "o.exr"), "--size", "32x18"] if command == "render" \
+        else ["lint", str(path)]
+    res = run_cli(*args)
+    assert res.exit_code in (1, 2), res.stdout + res.stderr
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1, lines
+    assert where in lines[0] and words in lines[0] and lines[0].endswith("[shader-compile]"), lines
+    assert not (tmp_path / "o.exr").exists()
+
+
+def test_a_repeated_pass_reports_its_mistake_once(tmp_path: Path) -> None:
+    """Every copy of a ``repeat:`` pass is compiled from the same entry: its error is one line, not N."""
+    pipeline = PIPELINE.replace("    samplers: {u_src: hdr}", "    samplers: {u_src: hdrr}\n    repeat: {count: 5}")
+    path = _user_pipeline(tmp_path, GOOD, pipeline)
+    for args in (["lint", str(path)], ["render", str(path), "default", "-o", str(tmp_path / "o.exr"), "--size", "8x8"]):
+        res = run_cli(*args)
+        lines = res.stderr.strip().splitlines()
+        assert res.exit_code != 0 and len(lines) == 1 and "hdrr" in lines[0], lines
