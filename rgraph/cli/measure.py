@@ -37,17 +37,19 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
     from ..renderer import Renderer
     from ..studies.bench import bench_table, run_bench
 
+    if frames < 1 or warmup < 0 or not 0 <= warmup_seconds <= 60:
+        raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1, --warmup >= 0 and 0 <= --warmup-seconds <= 60", "bad-count")
     if scaling_dir is not None:
+        from ..core.extras import require
         from ..studies.scaling import run_scaling, write_scaling
 
+        require("matplotlib", "rgraph bench --scaling (its plot)", "plots")  # before minutes of rendering, not after
         res = run_scaling(pipeline or "full", scene or "default", frames, warmup, lambda t: click.echo(t, err=True), small,
                           warmup_seconds)
         write_scaling(res, scaling_dir)
         click.echo(f"wrote {scaling_dir}/scaling.md, scaling.json, scaling.png")
         return
 
-    if frames < 1 or warmup < 0 or not 0 <= warmup_seconds <= 60:
-        raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1, --warmup >= 0 and 0 <= --warmup-seconds <= 60", "bad-count")
     if suite_path is not None:
         from ..studies.suite import load_suite, run_suite, suite_markdown
 
