@@ -116,6 +116,9 @@ def test_fifty_renders_leak_no_gl_objects() -> None:
      "radiance cannot be negative, got [1.0, -0.5, 1.0] [invalid-value]"),
     ("environment: {sky: {ground: [0.2, 0.2, -1]}}\n", "scene.yaml:1:29: error: a colour or radiance cannot be negative"),
     ("materials: {m: {model: pbr, emissive: [0, -2, 0]}}\n", "cannot be negative"),
+    ("materials: {m: {model: pbr, roughness: 5}}\n", "scene.yaml:1:40: error: material 'm': roughness must be in [0, 1], got 5.0"),
+    ("objects:\n  - shape: {type: sphere}\n    grid: {counts: [3, 1], spacing: [1, 1]}\n    material: {model: pbr, metallic: \"${u * 2}\"}\n",
+     "scene.yaml:4:39: error: material 'inline:0': metallic must be in [0, 1], got 2.0"),  # per grid cell, not clamped
     ("objects:\n  - {shape: {type: box}, material: nope}\n", "a shape needs" ),
 ])
 def test_bad_scenes_fail_cleanly(tmp_path, scene_text, needle) -> None:

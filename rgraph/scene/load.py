@@ -9,8 +9,9 @@ occluder runs no pass for it.
 
 from __future__ import annotations
 
+import functools
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -44,14 +45,20 @@ def _eval(value: Any, env: dict[str, Any], where: Loc) -> Any:
     return value
 
 
-def _material_data(m: Any, name: str, env: dict[str, Any], where: Loc, base: Path) -> MaterialData:
+def _material_data(m: Any, name: str, env: dict[str, Any], at: Callable[..., Loc], base: Path) -> MaterialData:
+    """The material's values evaluated (per grid cell when they are expressions) and checked; each error
+    located at its field (``at(field)``)."""
     def num(v: Any, lo: float, hi: float, what: str) -> float:
+        where = at(what)
         x = _eval(v, env, where)
         if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
             raise SceneError.at(where, f"material {name!r}: {what} must be a finite number, got {x!r}", "invalid-value")
-        return float(min(max(x, lo), hi))
+        if not lo <= x <= hi:  # a mistake, not a wish to be clamped: roughness 5 is not a rougher surface
+            raise SceneError.at(where, f"material {name!r}: {what} must be in [{lo:g}, {hi:g}], got {x!r}", "invalid-value")
+        return float(x)
 
     def colour(v: Any, what: str) -> tuple[float, float, float]:
+        where = at(what)
         x = _eval(v, env, where)
         if not isinstance(x, (list, tuple)) or len(x) != 3 or not all(isinstance(c, (int, float)) and math.isfinite(c) for c in x):
             raise SceneError.at(where, f"material {name!r}: {what} must be 3 finite numbers, got {x!r}", "invalid-value")
@@ -66,7 +73,7 @@ def _material_data(m: Any, name: str, env: dict[str, Any], where: Loc, base: Pat
     for slot in TEXTURE_SLOTS:
         ref = getattr(m.textures, slot)
         if ref:
-            tex[slot] = load_texture(base / ref, where, name)
+            tex[slot] = load_texture(base / ref, at("textures", slot), name)
     emissive = colour(m.emissive, "emissive")
     return MaterialData(
         "pbr", albedo, roughness=num(m.roughness, 0.0, 1.0, "roughness"), metallic=num(m.metallic, 0.0, 1.0, "metallic"),
@@ -200,7 +207,7 @@ class _Builder:
         self._named: dict[str, MaterialData] = {}  # materials without per-cell expressions, built once
         for name, m in sf.materials.items():
             if not any(is_interpolated(v) for v in m.model_dump().values() if isinstance(v, str)):
-                self._named[name] = _material_data(m, name, {}, self.where("materials", name), base)
+                self._named[name] = _material_data(m, name, {}, functools.partial(self.where, "materials", name), base)
 
     def where(self, *keys: Any) -> Loc:
         return locate(self.tree, keys) or self.tree.loc
@@ -231,13 +238,15 @@ class _Builder:
                 raise SceneError.at(self.where("objects", oi, "material"), f"unknown material {obj.material!r}"
                                     f"{suggest(obj.material, self.sf.materials)}", "unknown-material")
             return self._named.get(obj.material) or _material_data(
-                self.sf.materials[obj.material], obj.material, env, self.where("materials", obj.material), self.base)
+                self.sf.materials[obj.material], obj.material, env, functools.partial(self.where, "materials", obj.material),
+                self.base)
         if obj.material is None:
             return None
         key = f"inline:{oi}"
         md = self._named.get(key) if not env else None
         if md is None:
-            md = _material_data(obj.material, obj.name or key, env, self.where("objects", oi, "material"), self.base)
+            md = _material_data(obj.material, obj.name or key, env, functools.partial(self.where, "objects", oi, "material"),
+                                self.base)
             if not env:
                 self._named[key] = md
         return md
