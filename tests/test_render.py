@@ -237,3 +237,16 @@ def test_bench_reports_every_pass(tmp_path) -> None:
     assert g["gpu_ms"]["min"] > 0 and g["fragments"] > 0 and g["overdraw"] >= 1.0
     assert data["frame_gpu_ms"]["median"] > 0 and "llvmpipe" in data["device"]["renderer"].lower() or data["device"]["renderer"]
     assert "gbuffer_lambert" in res.stdout and "frame CPU" in res.stdout
+
+
+def test_a_fresh_process_times_its_first_pass(tmp_path) -> None:
+    """llvmpipe's first timer query with work in a context reads all ones: absorbed when the context is
+    made, so a single `rgraph render` reports a GPU time (it printed "GPU time n/a" every time)."""
+    import subprocess
+    import sys
+
+    code = ("import math, rgraph\nwith rgraph.Renderer(size=(32, 18)) as r:\n    f = r.render('deferred', 'default')\n"
+            "print(all(math.isfinite(t.gpu_ms) and t.gpu_ms > 0 for t in f.timings), len(f.timings))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split() == ["True", "2"], done.stdout

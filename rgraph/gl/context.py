@@ -35,7 +35,18 @@ def gl_context() -> moderngl.Context:
             raise ExecutionError.at(Loc("gl"), f"cannot create an OpenGL 4.3 context through EGL: {exc}", "gl-context") from None
         _context.gc_mode = None  # type: ignore[assignment]  # release explicitly, never by the GC
         _idle_fbo = _context.simple_framebuffer((1, 1))
+        _absorb_first_timer_result(_context, _idle_fbo)
     return _context
+
+
+def _absorb_first_timer_result(ctx: moderngl.Context, fbo: Any) -> None:
+    """The first time-elapsed query that encloses work in a context reads all ones on llvmpipe (Mesa
+    22-25): time one clear of the 1x1 idle framebuffer here, so that a render's first pass (and so a single
+    ``rgraph render``'s GPU time) is measured instead of reading NaN."""
+    warm = ctx.query(time=True)
+    with warm:
+        fbo.clear()
+    _ = warm.elapsed
 
 
 def _device() -> dict[str, int]:
