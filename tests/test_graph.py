@@ -168,6 +168,17 @@ def test_a_read_resolved_early_sees_what_a_later_ambiguous_reader_depends_on() -
     assert order(g.compile("out")) == ["light", "bright", "blur_h", "blur_v", "add", "show"]
 
 
+def test_an_unrequested_aov_naming_no_resource_fails_render_as_it_fails_lint() -> None:
+    """``render`` (no --aov) compiled a pipeline whose AOV names a missing texture, which lint rejects."""
+    g = Graph().texture("a", "out").fill("make", "a").blit("show", "a", "out")
+    with pytest.raises(PipelineError) as err:
+        g.compile("out", aovs={"bloom": "bloomA"})
+    (d,) = err.value.diagnostics
+    assert d.rule == "unknown-resource" and "'bloomA'" in d.message
+    assert [a.name for a in g.compile("out", aovs={"mid": "a"}).aovs] == []  # a valid one is only read when asked
+    assert [a.name for a in g.compile("out", aovs={"mid": "a", "two": "out"}, request=["two", "mid"]).aovs] == ["two", "mid"]
+
+
 def test_compiling_changes_nothing_it_was_given() -> None:
     g = Graph().texture("a", "junk", "out").fill("make", "a").fill("waste", "junk").blit("show", "a", "out")
     lp = load_pipeline({"version": 1, "resources": g.resources, "passes": g.passes, "outputs": {"color": "out"}},

@@ -33,14 +33,14 @@ def declare_outputs(ev: Evaluator, resources: dict[str, PlannedResource], aovs: 
                                     f"{suggest(a, model.outputs.aovs)}; it has: {', '.join(model.outputs.aovs) or 'none'}",
                                     "unknown-aov")
     out: list[AOVOutput] = []
-    for a in requested:
-        spec = model.outputs.aovs[a]
+    for a, spec in model.outputs.aovs.items():  # every AOV checked, requested or not: render agrees with lint
         if not check_ref(ev, resources, spec.texture, ev.loc("outputs", "aovs", a, "texture"), "texture"):
             continue
         comps = FORMATS[resources[spec.texture].texture_format].components
         if any("rgba".index(ch) >= comps for ch in spec.select):
             ev.diags.error(ev.loc("outputs", "aovs", a, "select"),
                            f"AOV {a!r} selects {spec.select!r} but {spec.texture!r} has {comps} component(s)", "aov-components")
-        chans = spec.channels or (["R", "G", "B", "A"][: len(spec.select)] if len(spec.select) > 1 else [""])
-        out.append(AOVOutput(a, spec.texture, spec.select, chans))
-    return out
+        elif a in requested:
+            chans = spec.channels or (["R", "G", "B", "A"][: len(spec.select)] if len(spec.select) > 1 else [""])
+            out.append(AOVOutput(a, spec.texture, spec.select, chans))
+    return sorted(out, key=lambda o: requested.index(o.name))
