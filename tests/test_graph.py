@@ -179,6 +179,24 @@ def test_an_unrequested_aov_naming_no_resource_fails_render_as_it_fails_lint() -
     assert [a.name for a in g.compile("out", aovs={"mid": "a", "two": "out"}, request=["two", "mid"]).aovs] == ["two", "mid"]
 
 
+@pytest.mark.parametrize("when, ok", [("bloom.threshold", False), ("bloom.name", False), ("bloom.threshold > 0", True),
+                                      ("bloom.count", True)])
+def test_a_when_must_be_a_condition_not_any_truthy_value(when: str, ok: bool) -> None:
+    """``when: bloom.threshold`` (a float) was taken as true: a float or a string is reported, a comparison
+    or a count (none: false) is a condition."""
+    g = Graph().texture("a", "extra", "out").fill("make", "a").fill("glow", "extra", when=when)
+    g.blit("show", "a", "out")
+    g.params = {"bloom.threshold": {"type": "float", "default": 0.8}, "bloom.name": {"type": "str", "default": "x"},
+                "bloom.count": {"type": "int", "default": 0}}
+    if ok:
+        g.compile("out")
+        return
+    with pytest.raises(PipelineError) as err:
+        g.compile("out")
+    (d,) = err.value.diagnostics
+    assert d.rule == "when-type" and "not true or false" in d.message, d.text()
+
+
 def test_compiling_changes_nothing_it_was_given() -> None:
     g = Graph().texture("a", "junk", "out").fill("make", "a").fill("waste", "junk").blit("show", "a", "out")
     lp = load_pipeline({"version": 1, "resources": g.resources, "passes": g.passes, "outputs": {"color": "out"}},

@@ -43,6 +43,9 @@ def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mappin
         except RGraphError as exc:
             diags.absorb(exc)
             continue
+        if not _is_condition(val):
+            diags.error(e.loc, _not_a_condition(p.when, val), "when-type")
+            continue
         if val:
             live.append(p)
         else:
@@ -50,6 +53,18 @@ def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mappin
             culled.append(CulledPass(p.name, f"when `{p.when}` is false ({vals})" if vals else f"when `{p.when}` is false",
                                      p.loc))
     return live, culled
+
+
+def _is_condition(val: Any) -> bool:
+    """A ``when:`` is true or false, or a count (``scene.occluders``: none is false); a float, a string
+    or a set is a mistake (``when: bloom.threshold`` meant ``bloom.threshold > 0``), never truthiness."""
+    return isinstance(val, (bool, int))
+
+
+def _not_a_condition(text: str | None, val: Any) -> str:
+    return (f"when `{text}` is {type(val).__name__} {val!r}, not true or false: compare it "
+            f"(e.g. `{text} > 0`)" if isinstance(val, float) else
+            f"when `{text}` is {type(val).__name__} {val!r}, not true or false")
 
 
 def unbind_conditional(live: list[PlannedPass], ev: Evaluator) -> list[PlannedPass]:
@@ -65,6 +80,9 @@ def _unbind_conditional(p: PlannedPass, ev: Evaluator) -> PlannedPass:
                 e = parse_expr(b.when, ev.loc("passes", p.key, "samplers", b.name, "when"))
                 e.check_names(ev.env.known)
                 bind = e.evaluate(ev.env.scene)
+                if not _is_condition(bind):
+                    ev.diags.error(e.loc, _not_a_condition(b.when, bind), "when-type")
+                    bind = True
             except Deferred:
                 bind = True
             except RGraphError as exc:
