@@ -18,7 +18,7 @@ from ..core.contract import MATERIAL_SAMPLER_PREFIX, global_defines
 from ..core.errors import ShaderError
 from ..core.formats import FORMATS
 from ..lang.loader import LoadedPipeline
-from ..lang.shaders import active_declarations, active_identifier_counts, active_outputs, preprocess
+from ..lang.shaders import active_declarations, active_identifier_counts, active_output_types, preprocess
 from .context import Diagnostics
 from .plan import PlannedPass, PlannedResource
 
@@ -59,22 +59,35 @@ def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, Planne
     _check_bindings(p, decls, resources, diags)
     _check_stores(p, decls, uses, diags)
     if "fragment" in sources:
-        _check_outputs(p, active_outputs(sources["fragment"].text), diags)
+        _check_outputs(p, active_output_types(sources["fragment"].text), resources, diags)
     return replace(p, sources=sources)
 
 
-def _check_outputs(p: PlannedPass, outputs: set[int] | None, diags: Diagnostics) -> None:
+def _check_outputs(p: PlannedPass, outputs: dict[int, str] | None, resources: dict[str, PlannedResource],
+                   diags: Diagnostics) -> None:
     """A ``load: dont_care`` colour attachment must receive a fragment output: one that gets none holds
     undefined memory (whatever an aliased texture left there), which its readers would take for this
-    pass's result. (A cleared or loaded attachment without an output keeps its clear or its contents.)"""
+    pass's result. (A cleared or loaded attachment without an output keeps its clear or its contents.)
+    An output's base type must be the attachment's (``uvec4`` into ``r8ui``, ``vec4`` into ``rgba16f``):
+    GL leaves the values written through a mismatched one undefined."""
     if outputs is None:
         return
     for a in p.color:
-        if a.load == "dont_care" and a.location not in outputs:
-            diags.error(a.loc, f"attachment {a.resource!r} of pass {p.name!r} is at location {a.location}, but its "
-                        f"fragment shader ({p.shaders['fragment'].name}) declares no output there: declare "
-                        f"layout(location = {a.location}) out ... (its load is dont_care: undefined otherwise), or drop "
-                        "the attachment", "unwritten-attachment")
+        if a.location not in outputs:
+            if a.load == "dont_care":
+                diags.error(a.loc, f"attachment {a.resource!r} of pass {p.name!r} is at location {a.location}, but its "
+                            f"fragment shader ({p.shaders['fragment'].name}) declares no output there: declare "
+                            f"layout(location = {a.location}) out ... (its load is dont_care: undefined otherwise), or drop "
+                            "the attachment", "unwritten-attachment")
+            continue
+        info = FORMATS[resources[a.resource].texture_format]
+        glsl = outputs[a.location]
+        have = glsl[0] if glsl[0] in "iu" else ""
+        if have != info.glsl_sampler_prefix:
+            want = {"u": "uint/uvec", "i": "int/ivec"}.get(info.glsl_sampler_prefix, "float/vec")
+            diags.error(a.loc, f"attachment {a.resource!r} is {info.name} ({info.kind}) but the fragment output at "
+                        f"location {a.location} of pass {p.name!r} is {glsl}: write a {want} output "
+                        "(GL leaves a mismatched one undefined)", "output-type")
 
 
 def _check_stores(p: PlannedPass, decls: dict[str, str], uses: Counter[str], diags: Diagnostics) -> None:

@@ -20,7 +20,7 @@ from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
 from ..core.paths import is_file
 from .expr import parse_expr
 
-__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations", "active_outputs",
+__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations", "active_outputs", "active_output_types",
            "active_identifier_counts"]
 
 # an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
@@ -233,7 +233,7 @@ _DECL = re.compile(
 _COND = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|else|endif|define|undef)\b(.*)$")
 # a global output declaration, one statement: `layout(location = N) out vec4 name[K]` (qualifiers allowed)
 _QUAL = r"(?:(?:highp|mediump|lowp|flat|smooth|noperspective|invariant|centroid|sample|precise)\s+)*"
-_OUT = re.compile(r"(?:layout\s*\((?P<args>[^)]*)\)\s*)?" + _QUAL + r"out\s+" + _QUAL + r"\w+\s+(?P<decl>.+)", re.S)
+_OUT = re.compile(r"(?:layout\s*\((?P<args>[^)]*)\)\s*)?" + _QUAL + r"out\s+" + _QUAL + r"(?P<type>\w+)\s+(?P<decl>.+)", re.S)
 _OUT_NAME = re.compile(r"\w+\s*(?:\[\s*(?P<count>[^\]]*?)\s*\])?")
 _LOCATION = re.compile(r"\blocation\s*=\s*(\w+)")
 
@@ -307,8 +307,15 @@ def active_outputs(text: str) -> set[int] | None:
     """The output locations a fragment shader declares after the preprocessor, or None when they cannot
     be told without the GLSL compiler (an output without ``layout(location = N)`` beside others, several
     names in one declaration, an array sized by a macro, a location that is not a number)."""
-    located: set[int] = set()
-    unlocated = 0
+    types = active_output_types(text)
+    return None if types is None else set(types)
+
+
+def active_output_types(text: str) -> dict[int, str] | None:
+    """Each declared output location's GLSL type (``vec4``, ``uvec4``, ...), or None as for
+    :func:`active_outputs`."""
+    located: dict[int, str] = {}
+    unlocated: list[str] = []
     for statement in _global_statements(text):
         m = _OUT.fullmatch(statement)
         if m is None:
@@ -321,15 +328,16 @@ def active_outputs(text: str) -> set[int] | None:
             return None
         count = int(count_text) if count_text is not None else 1
         if m.group("args") is None:
-            unlocated += count
+            unlocated += [m.group("type")] * count
             continue
         loc = _LOCATION.search(m.group("args"))
         if loc is None or not loc.group(1).isdigit():
             return None
-        located.update(range(int(loc.group(1)), int(loc.group(1)) + min(count, 64)))
-    if unlocated == 0:
+        first = int(loc.group(1))
+        located.update({i: m.group("type") for i in range(first, first + min(count, 64))})
+    if not unlocated:
         return located
-    return {0} if unlocated == 1 and not located else None
+    return {0: unlocated[0]} if len(unlocated) == 1 and not located else None
 
 
 def _global_statements(text: str) -> list[str]:

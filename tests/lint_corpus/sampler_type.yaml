@@ -4,7 +4,7 @@ resources:
   ids: {type: texture, format: r8ui}
   out: {type: texture, format: rgba8}
 passes:
-  ids: {kind: fullscreen, fragment: fill.frag, color: [{target: ids}]}
+  ids: {kind: fullscreen, fragment: uint_out.frag, color: [{target: ids}]}
   show:
     kind: fullscreen
     fragment: blit.frag
