@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # What users install: build the wheel, install it with no extras in a fresh venv outside the checkout,
 # and from an empty folder plan and render every built-in pipeline x scene, lint, print a schema, run the
-# Python API, and check that a command needing a missing extra says so in one line. No traceback anywhere.
+# Python API, copy the docs' examples out and run them, and check that a command needing a missing extra
+# says so in one line. No traceback anywhere.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 work="$(mktemp -d)"
@@ -42,6 +43,15 @@ with rgraph.Renderer(size=(64, 36)) as r:
 print("api ok", rgraph.__version__)
 PY
 
+# the examples the docs walk through, copied out of the wheel and run from the copy
+"$rg" examples >/dev/null 2>>"$errors"
+for ex in fog bloom shadow_map tutorial_ssao; do
+  "$rg" examples "$ex" >/dev/null 2>>"$errors"
+  "$rg" lint "$ex/$ex.yaml" >/dev/null 2>>"$errors"
+done
+"$rg" render fog/fog.yaml default -o fog.exr --size 32x18 -q 2>>"$errors"
+"$rg" render shadow_map/shadow_map.yaml sunlit -o shadow.exr --size 32x18 -q 2>>"$errors"
+
 set +e
 out=$("$rg" tradeoff --study ssao_scale --out tradeoff 2>&1); code=$?
 set -e
@@ -62,4 +72,4 @@ if grep -q "Traceback\|internal error" "$errors"; then
   echo "tracebacks or internal errors from the installed wheel:"; cat "$errors"; exit 1
 fi
 if [ -s "$errors" ]; then echo "unexpected stderr from the installed wheel:"; cat "$errors"; exit 1; fi
-echo "wheel check: $n renders of $(echo $pipelines | wc -w) pipelines x $(echo $scenes | wc -w) scenes, plans, lint, schema, API, missing extra: ok"
+echo "wheel check: $n renders of $(echo $pipelines | wc -w) pipelines x $(echo $scenes | wc -w) scenes, plans, lint, schema, API, examples, missing extra: ok"

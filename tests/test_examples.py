@@ -165,3 +165,31 @@ def test_tutorial_shows_the_files_as_they_are() -> None:
     assert [lang for lang, _ in blocks] == ["yaml", "glsl"]
     assert blocks[0][1] == (ROOT / FOG).read_text()
     assert blocks[1][1] == (ROOT / "examples" / "fog" / "fog.comp").read_text()
+
+
+def test_every_example_is_listed_and_copies_out_to_run_from_the_copy(tmp_path, monkeypatch) -> None:
+    """A user of the wheel has no examples/ folder: `rgraph examples NAME` copies one out; the copy renders
+    what the shipped one does, and a second copy never overwrites the first (which the user may have edited)."""
+    listed = run_cli("examples")
+    assert listed.exit_code == 0
+    names = [line.split()[0] for line in listed.stdout.splitlines()]
+    assert names == sorted(p.stem for p in (ROOT / "examples").iterdir() if p.is_dir() or p.suffix == ".yaml")
+    shipped = read_exr(_render_to(tmp_path / "shipped.exr", str(ROOT / FOG)))
+    monkeypatch.chdir(tmp_path)
+    res = run_cli("examples", "fog")
+    assert res.exit_code == 0 and (tmp_path / "fog" / "fog.yaml").is_file() and (tmp_path / "fog" / "fog.comp").is_file()
+    copied = read_exr(_render_to(tmp_path / "copied.exr", "fog/fog.yaml"))
+    np.testing.assert_array_equal(copied.pixels, shipped.pixels)
+    (tmp_path / "fog" / "fog.yaml").write_text("# my edits\n")
+    again = run_cli("examples", "fog")
+    assert again.exit_code == 2 and again.stderr.strip().endswith("[exists]")
+    assert (tmp_path / "fog" / "fog.yaml").read_text() == "# my edits\n"
+    assert run_cli("examples", "batch", "--to", "b/manifest.yaml").exit_code == 0 and (tmp_path / "b/manifest.yaml").is_file()
+    typo = run_cli("examples", "fgo")
+    assert typo.exit_code == 2 and "(did you mean 'fog'?)" in typo.stderr and len(typo.stderr.strip().splitlines()) == 1
+
+
+def _render_to(out, pipeline: str):
+    res = run_cli("render", pipeline, "default", "-o", str(out), "--size", "48x27", "-q")
+    assert res.exit_code == 0, res.stderr
+    return out

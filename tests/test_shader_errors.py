@@ -7,8 +7,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
 from conftest import run_cli
+
 from rgraph.core.errors import Loc
 from rgraph.lang.shaders import MAX_SHADER_ERRORS, ShaderSource, map_compile_log
 

@@ -127,6 +127,22 @@ def schema(kind: str) -> None:
     click.echo(json.dumps(json_schema(Pipeline if kind == "pipeline" else SceneFile, f"rgraph {kind} file"), indent=2))
 
 
+@cli.command()
+@click.argument("name", required=False)
+@click.option("--to", "dest", default=None, help="where to copy it (default: ./NAME)")
+def examples(name: str | None, dest: str | None) -> None:
+    """List the examples the docs walk through, or copy example NAME here to run and edit it
+    (`rgraph examples fog`, then `rgraph render fog/fog.yaml default -o fog.exr`)."""
+    from ..lang.examples import copy_example, list_examples
+
+    if name is None:
+        for ex in list_examples():
+            click.echo(f"{ex.name:14} {ex.description}")
+        return
+    target = copy_example(name, dest)
+    click.echo(f"wrote {target}" + (f"/ ({', '.join(p.name for p in sorted(target.iterdir()))})" if target.is_dir() else ""))
+
+
 class _Progress:
     """A status line on stderr while a long step runs (only on a terminal)."""
 

@@ -49,7 +49,7 @@ def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mappin
         if val:
             live.append(p)
         else:
-            vals = ", ".join(f"{n} = {_show(env, n)}" for n, _ in dict.fromkeys(e.names) if n in env)
+            vals = ", ".join(f"{n} = {_show(env, n)}" for n in dict.fromkeys(n for n, _ in e.names) if n in env)
             culled.append(CulledPass(p.name, f"when `{p.when}` is false ({vals})" if vals else f"when `{p.when}` is false",
                                      p.loc))
     return live, culled

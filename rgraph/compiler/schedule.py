@@ -6,8 +6,9 @@ reader sees the newest version it can without a cycle: the last writer that does
 on the reader (so a pass may read the lit image that a later pass adds to), and the next writer
 waits for the reader (write after read). Such reads are resolved in declaration order, after every
 reader of several versions has been put behind the first of them (which it follows whatever it
-reads): a choice made early then already sees what later readers are sure to depend on. The copies of a ``repeat:`` pass run in order, each after the
-one before, so each reads what its predecessor wrote. Declaration order breaks the remaining ties.
+reads): a choice made early then already sees what later readers are sure to depend on. The
+copies of a ``repeat:`` pass run in order, each after the one before, so each reads what its
+predecessor wrote. Declaration order breaks the remaining ties.
 """
 
 from __future__ import annotations

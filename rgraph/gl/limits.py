@@ -89,8 +89,15 @@ def _check_host_memory(plan: Plan, device_in_host: int) -> None:
     read = readback_bytes(plan)
     limit = max_render_bytes()
     if read + device_in_host > limit:
-        gib = 2**30
         raise ExecutionError.at(Loc("--size", 1, 1), f"at {plan.size[0]}x{plan.size[1]} this render needs "
-                                f"{(read + device_in_host) / gib:.1f} GiB of host memory ({read / gib:.1f} GiB to read "
-                                f"its outputs back, {device_in_host / gib:.1f} GiB of textures in RAM), beyond the "
-                                f"{limit / gib:.1f} GiB one render may take (RGRAPH_MAX_MEMORY)", "memory-limit")
+                                f"{_bytes(read + device_in_host)} of host memory ({_bytes(read)} to read its outputs "
+                                f"back, {_bytes(device_in_host)} of textures in RAM), beyond the {_bytes(limit)} one "
+                                "render may take (RGRAPH_MAX_MEMORY)", "memory-limit")
+
+
+def _bytes(n: int) -> str:
+    """A size a person reads: 1.0 GiB, 512.0 MiB, 3.0 KiB (0.0 GiB said nothing for RGRAPH_MAX_MEMORY=1K)."""
+    for unit, scale in (("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
+        if n >= scale:
+            return f"{n / scale:.1f} {unit}"
+    return f"{n} bytes"

@@ -1,7 +1,7 @@
-"""Where the built-in pipelines, shaders, scenes and studies live, and how paths are shown in messages.
+"""Where the built-in pipelines, shaders, scenes, studies and examples live, and how paths are shown in messages.
 
 In a source checkout they are the repository's top-level ``pipelines/``, ``shaders/``, ``scenes/`` and
-``benchmarks/studies/``; an installed wheel carries the same files as package data under
+``benchmarks/studies/`` (and ``examples/``); an installed wheel carries the same files as package data under
 ``rgraph/builtin/`` (see ``pyproject.toml``). Either way the names resolve the same.
 """
 
@@ -11,21 +11,22 @@ from pathlib import Path
 
 from ..core.paths import is_dir, is_file
 
-__all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "find_builtin",
-           "display_path"]
+__all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "BUILTIN_EXAMPLES",
+           "find_builtin", "display_path"]
 
 _PACKAGE = Path(__file__).resolve().parents[1]
 
 
-def _builtin_dirs() -> tuple[Path, Path, Path, Path]:
+def _builtin_dirs() -> tuple[Path, Path, Path, Path, Path]:
     packaged = _PACKAGE / "builtin"
     if is_dir(packaged / "pipelines"):  # an installed wheel
-        return packaged / "pipelines", packaged / "shaders", packaged / "scenes", packaged / "studies"
+        return (packaged / "pipelines", packaged / "shaders", packaged / "scenes", packaged / "studies",
+                packaged / "examples")
     root = _PACKAGE.parent  # a source checkout (or an editable install of one)
-    return root / "pipelines", root / "shaders", root / "scenes", root / "benchmarks" / "studies"
+    return root / "pipelines", root / "shaders", root / "scenes", root / "benchmarks" / "studies", root / "examples"
 
 
-BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES = _builtin_dirs()
+BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES, BUILTIN_EXAMPLES = _builtin_dirs()
 BUILTIN_ROOT = BUILTIN_PIPELINES.parent
 
 

@@ -117,10 +117,36 @@ def _pydantic_diag(err: Any, tree: Any, root: type[BaseModel], file: str) -> Dia
         return Diagnostic(where, "error", f"expected one of {expected}, got {inp!r}", "bad-enum")
     if typ == "string_pattern_mismatch":
         return Diagnostic(where, "error", f"invalid value {inp!r}: must match {ctx.get('pattern')}", "bad-name")
+    field = next((str(p) for p in reversed(loc) if isinstance(p, str)), "")
+    if typ in ("dict_type", "list_type", "tuple_type"):
+        want = {"dict_type": "a mapping", "list_type": "a list", "tuple_type": "a list"}[typ]
+        return Diagnostic(where, "error", f"{field!r} must be {want}, got {_yaml_value(inp)}", "wrong-type")
     if typ == "wrong_type" or typ.endswith("_type") or typ.endswith("_parsing") or typ.startswith("int_from"):
         msg = err["msg"] if typ == "wrong_type" else f"{_clean_msg(err['msg'])}, got {type(inp).__name__} {inp!r}"
         return Diagnostic(where, "error", msg[0].lower() + msg[1:] if msg else msg, "wrong-type")
+    bound = _BOUNDS.get(typ)
+    if bound is not None and field:
+        op, key = bound
+        return Diagnostic(where, "error", f"{field!r} must be {op} {ctx.get(key)}, got {_yaml_value(inp)}", "invalid-value")
+    if typ == "too_long" and field:
+        where = locate(tree, loc, key=True) or where
+        return Diagnostic(where, "error", f"{field!r} holds at most {ctx.get('max_length')} items, got "
+                          f"{ctx.get('actual_length')}", "invalid-value")
     return Diagnostic(where, "error", _lower(_clean_msg(err["msg"])), "invalid-value")
+
+
+# pydantic's bound errors: the comparison and the ctx key holding the bound
+_BOUNDS = {"greater_than": (">", "gt"), "greater_than_equal": (">=", "ge"), "less_than": ("<", "lt"),
+           "less_than_equal": ("<=", "le")}
+
+
+def _yaml_value(v: Any) -> str:
+    """A value as the file spells it: null, true, 0.5."""
+    if v is None:
+        return "null"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(v)
 
 
 def _union_diag(typ: str, loc: list[Any], ctx: dict[str, Any], tree: Any, fallback: Loc) -> Diagnostic:
@@ -146,6 +172,10 @@ def _union_diag(typ: str, loc: list[Any], ctx: dict[str, Any], tree: Any, fallba
         where = locate(tree, [*loc, key]) or fallback
         return Diagnostic(where, "error", msg, rule)
     if typ == "union_tag_not_found":
+        near = [k for k in node if isinstance(k, str) and suggest(k, [disc])] if isinstance(node, dict) else []
+        if near:  # `knid: fullscreen`: the misspelt key, not a missing one
+            where = locate(tree, [*loc, near[0]], key=True) or fallback
+            return Diagnostic(where, "error", f"unknown key {near[0]!r}{suggest(near[0], [disc])}", "unknown-key")
         where = locate(tree, loc) or fallback
         return Diagnostic(where, "error", f"missing required key {disc!r}", "missing-key")
     expected = ctx.get("expected_tags", "")

@@ -93,6 +93,8 @@ class Camera(Strict):
         d = np.subtract(self.target, self.position)
         if np.linalg.norm(d) < 1e-9:
             raise PydanticCustomError("invalid_value", "camera position and target coincide")
+        if np.linalg.norm(self.up) < 1e-12:
+            raise PydanticCustomError("invalid_value", "camera 'up' must not be the zero vector")
         if np.linalg.norm(np.cross(d, self.up)) < 1e-9 * np.linalg.norm(d):
             raise PydanticCustomError("invalid_value", "camera 'up' is parallel to the view direction")
         return self

@@ -21,8 +21,8 @@ import yaml
 
 from ..core.errors import Loc, UsageError
 from ..gl.context import live_object_count
-from ..lang.expr import suggest
 from ..gl.window import ViewerWindow
+from ..lang.expr import suggest
 from .camera import camera_mapping, write_scene_with_camera
 from .inspector import OUTPUT, Inspector
 from .script import Script, ScriptEvent, load_script
