@@ -198,20 +198,21 @@ class Renderer:
         return self._scenes[key]
 
     def prepare(self, pipeline: PipelineSource, scene: SceneSource, *, size: tuple[int, int] | None = None,
-                set: Settings = None, aovs: AOVs = ()) -> RenderJob:
-        """Load and compile: the job a render runs (its ``plan`` says what will run and why)."""
-        lp, sd = self.pipeline(pipeline), self.scene(scene)
+                set: Settings = None, aovs: AOVs = (), base_dir: str | Path | None = None) -> RenderJob:
+        """Load and compile: the job a render runs (its ``plan`` says what will run and why). ``base_dir``
+        is where a pipeline or scene given as a mapping finds its shaders, meshes and textures."""
+        lp, sd = self.pipeline(pipeline, base_dir=base_dir), self.scene(scene, base_dir=base_dir)
         plan = compile_plan(lp, overrides=overrides_of(set), scene=sd, size=_check_size(size or self.size),
                             aovs=aovs)
         return RenderJob(lp, sd, plan)
 
     def plan(self, pipeline: PipelineSource, scene: SceneSource | None = None, *, size: tuple[int, int] | None = None,
-             set: Settings = None, aovs: AOVs = ()) -> Plan:
+             set: Settings = None, aovs: AOVs = (), base_dir: str | Path | None = None) -> Plan:
         """The compiled plan, for a scene or (``scene=None``) for any scene."""
         if scene is not None:
-            return self.prepare(pipeline, scene, size=size, set=set, aovs=aovs).plan
-        return compile_plan(self.pipeline(pipeline), overrides=overrides_of(set), size=_check_size(size or self.size),
-                            aovs=aovs)
+            return self.prepare(pipeline, scene, size=size, set=set, aovs=aovs, base_dir=base_dir).plan
+        return compile_plan(self.pipeline(pipeline, base_dir=base_dir), overrides=overrides_of(set),
+                            size=_check_size(size or self.size), aovs=aovs)
 
     # -------------------------------------------------------------- running
 
@@ -242,10 +243,12 @@ class Renderer:
         return Frame(ex.outputs(), job, timings)
 
     def render(self, pipeline: PipelineSource, scene: SceneSource, *, size: tuple[int, int] | None = None,
-               set: Settings = None, aovs: AOVs = (), frames: int = 1, camera: Camera | None = None) -> Frame:
+               set: Settings = None, aovs: AOVs = (), frames: int = 1, camera: Camera | None = None,
+               base_dir: str | Path | None = None) -> Frame:
         """Render ``scene`` with ``pipeline``: the final image as ``frame["color"]`` plus each requested AOV
-        (seen from ``camera`` when given, else from the scene's own)."""
-        return self.run(self.prepare(pipeline, scene, size=size, set=set, aovs=aovs), frames=frames, camera=camera)
+        (seen from ``camera`` when given, else from the scene's own; ``base_dir`` as for :meth:`prepare`)."""
+        job = self.prepare(pipeline, scene, size=size, set=set, aovs=aovs, base_dir=base_dir)
+        return self.run(job, frames=frames, camera=camera)
 
     def close(self) -> None:
         """Release every executor (and so every GL object) this renderer made."""

@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -143,3 +144,42 @@ def test_compare_channels_both_have(images) -> None:
     assert run_cli("compare", a, plain, "--max-abs", "0").exit_code == 0  # the common channels are equal
     nan = run_cli("compare", a, str(images / "nan.exr"), "--max-abs", "1")
     assert nan.exit_code == 1 and "non-finite" in nan.stderr
+
+
+TINT = """#version 430 core
+in vec2 v_uv;
+uniform sampler2D u_src;
+uniform float u_gain;
+layout(location = 0) out vec4 o_color;
+void main() { o_color = vec4(texture(u_src, v_uv).rgb * u_gain, 1.0); }
+"""
+
+
+def _tint_pipeline(**tint: object) -> dict:
+    return {"version": 1, "extends": "deferred", "resources": {"out": {"type": "texture", "format": "rgba16f"}},
+            "passes": {"tint": {"kind": "fullscreen", "fragment": "tint.frag", "samplers": {"u_src": "hdr"},
+                                "uniforms": {"u_gain": 2.0}, "color": [{"target": "out"}], **tint}},
+            "outputs": {"color": "out"}}
+
+
+def test_a_pipeline_as_data_finds_its_shaders_in_base_dir_and_errors_name_key_paths(tmp_path, monkeypatch) -> None:
+    """A mapping has no file: its shaders resolve against ``base_dir`` (not wherever the process happens to
+    be), and a mistake is located by key path (``<pipeline>:passes.tint.uniforms.u_gian``), not by a line of
+    YAML text the user never saw."""
+    (tmp_path / "tint.frag").write_text(TINT)
+    monkeypatch.chdir(Path(rgraph.__file__).parent)  # somewhere without tint.frag
+    with rgraph.Renderer(size=(16, 9)) as r:
+        base = r.render("deferred", "default")["color"]
+        tinted = r.render(_tint_pipeline(), "default", base_dir=tmp_path)["color"]
+        np.testing.assert_allclose(tinted[..., :3], np.minimum(base[..., :3] * 2, 65504), rtol=2e-3, atol=1e-3)
+        with pytest.raises(rgraph.RGraphError) as e:
+            r.render(_tint_pipeline(uniforms={"u_gian": 2.0}), "default", base_dir=tmp_path)
+        (d,) = e.value.diagnostics
+        assert str(d.loc) == "<pipeline>:passes.tint.uniforms.u_gian" and "did you mean 'u_gain'" in d.message
+        with pytest.raises(rgraph.RGraphError) as e:
+            r.render(_tint_pipeline(kind="fullscren"), "default", base_dir=tmp_path)
+        assert [str(d.loc) for d in e.value.diagnostics] == ["<pipeline>:passes.tint.kind"]
+        with pytest.raises(rgraph.SceneError) as e:
+            r.scene({"objects": [{"shape": {"type": "sphere"}, "material": {"model": "pbr", "roughness": 3}}]})
+        assert e.value.diagnostics[0].text().startswith("<scene>:objects[0].material.roughness: error: the material "
+                                                        "of object 0: roughness must be in [0, 1], got 3")

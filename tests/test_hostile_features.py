@@ -58,3 +58,20 @@ def test_hostile_scene_values(tmp_path, scene: dict, rule: str) -> None:
     lines = [l for l in res.stderr.splitlines() if l.strip()]
     assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith(f"[{rule}]"), res.stderr
     assert "internal error" not in res.stderr
+
+
+def test_an_invalid_count_in_a_repeat_group_is_one_error(tmp_path) -> None:
+    """``blur_h`` repeated ``bloom.passes * 100`` times was two errors: the bad count, and the group's
+    members repeating different numbers of times ([0, 2]) because of it."""
+    bloom = ROOT / "examples" / "bloom"
+    for f in bloom.iterdir():
+        (tmp_path / f.name).write_text(f.read_text())
+    text = (tmp_path / "bloom.yaml").read_text()
+    first = 'repeat: {count: "${bloom.passes}", group: blur}'
+    assert text.count(first) == 2
+    (tmp_path / "bloom.yaml").write_text(text.replace(first, 'repeat: {count: "${bloom.passes * 100}", group: blur}', 1))
+    res = run_cli("lint", str(tmp_path / "bloom.yaml"))
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    assert res.exit_code != 0 and len(lines) == 1, lines
+    assert re.match(r"^.*bloom\.yaml:\d+:\d+: error: repeat count must be an integer in 0\.\.64, got 400 \[bad-size\]$",
+                    lines[0]), lines

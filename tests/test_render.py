@@ -111,14 +111,14 @@ def test_fifty_renders_leak_no_gl_objects() -> None:
     ("objects:\n  - {mesh: broken.gltf}\n", "cannot load mesh broken.gltf"),
     ("materials: {m: {model: lambert}}\nobjects:\n  - {shape: {type: box}, material: m, transform: {translate: [.nan, 0, 0]}}\n",
      "non-finite number nan"),
-    ("camera: {fov: 400}\n", "less than 179"),
+    ("camera: {fov: 400}\n", "scene.yaml:1:15: error: 'fov' must be < 179, got 400 [invalid-value]"),
     ("lights:\n  - {type: point, position: [1, 2, 3], color: [1, -0.5, 1]}\n", "scene.yaml:2:47: error: a colour or "
      "radiance cannot be negative, got [1.0, -0.5, 1.0] [invalid-value]"),
     ("environment: {sky: {ground: [0.2, 0.2, -1]}}\n", "scene.yaml:1:29: error: a colour or radiance cannot be negative"),
     ("materials: {m: {model: pbr, emissive: [0, -2, 0]}}\n", "cannot be negative"),
     ("materials: {m: {model: pbr, roughness: 5}}\n", "scene.yaml:1:40: error: material 'm': roughness must be in [0, 1], got 5.0"),
     ("objects:\n  - shape: {type: sphere}\n    grid: {counts: [3, 1], spacing: [1, 1]}\n    material: {model: pbr, metallic: \"${u * 2}\"}\n",
-     "scene.yaml:4:39: error: material 'inline:0': metallic must be in [0, 1], got 2.0"),  # per grid cell, not clamped
+     "scene.yaml:4:39: error: the material of object 0: metallic must be in [0, 1], got 2.0"),  # per grid cell, not clamped
     ("objects:\n  - {shape: {type: box}, material: nope}\n", "a shape needs" ),
 ])
 def test_bad_scenes_fail_cleanly(tmp_path, scene_text, needle) -> None:
@@ -150,7 +150,7 @@ def test_a_render_beyond_its_memory_share_fails_before_allocating(tmp_path, monk
     res = run_cli("render", "full", "default", "-o", str(out), "--size", "4096x4096")
     assert res.exit_code == 2, res.stdout + res.stderr
     lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("--size:1:1: error: at 4096x4096 this render needs 1.0 GiB of host "
+    assert len(lines) == 1 and lines[0].startswith("--size:1:1: error: at 4096x4096 this render needs 976.0 MiB of host "
                                                    "memory") and lines[0].endswith("[memory-limit]"), lines
     assert not out.exists()
     monkeypatch.setenv("RGRAPH_MAX_MEMORY", "2G")   # the same render within a larger share
@@ -250,3 +250,15 @@ def test_a_fresh_process_times_its_first_pass(tmp_path) -> None:
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split() == ["True", "2"], done.stdout
+
+
+@pytest.mark.parametrize("args, start, kind", [
+    (["scenes/default.yaml", "deferred"], "scenes/default.yaml:2:1: error: this is a scene file", "SCENE"),
+    (["deferred", "pipelines/ssao.yaml"], "pipelines/ssao.yaml:5:1: error: this is a pipeline file", "PIPELINE"),
+])
+def test_swapped_pipeline_and_scene_is_one_line_naming_the_mix_up(tmp_path, args, start, kind) -> None:
+    """They gave one unknown-key line per top-level key (7 and 8)."""
+    res = run_cli("render", *args, "-o", str(tmp_path / "o.exr"), "--size", "8x8")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith(start) and f"give it as the {kind} argument" in lines[0] and lines[0].endswith("[wrong-file-kind]")

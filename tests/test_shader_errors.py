@@ -110,3 +110,28 @@ def test_a_repeated_pass_reports_its_mistake_once(tmp_path: Path) -> None:
         res = run_cli(*args)
         lines = res.stderr.strip().splitlines()
         assert res.exit_code != 0 and len(lines) == 1 and "hdrr" in lines[0], lines
+
+
+@pytest.mark.parametrize("command", ["render", "lint"])
+@pytest.mark.parametrize("key, typo, where, words", [
+    ("samplers: {u_src: hdr}", "samplers: {u_srcc: hdr}", "p.yaml:9:24", "sampler 'u_srcc' is not declared in the shaders "
+     "of pass 'tint' (did you mean 'u_src'?"),
+    ("samplers: {u_src: hdr}", "samplers: {u_src: hdr}\n    uniforms: {u_gian: 2.0}", "p.yaml:10:24",
+     "declare no uniform 'u_gian' (did you mean 'u_gain'?"),
+])
+def test_a_misspelt_binding_is_one_finding_with_the_name_it_meant(tmp_path: Path, command: str, key: str, typo: str,
+                                                                    where: str, words: str) -> None:
+    """A typo in a binding's key was two findings: the binding unused (or undeclared) and the declaration
+    unbound (or unset)."""
+    shader = GOOD.replace("uniform sampler2D u_src;", "uniform sampler2D u_src;\nuniform float u_gain;")
+    shader = shader.replace("vec4(lit, 1.0)", "vec4(lit * u_gain, 1.0)")
+    pipeline = PIPELINE.replace(key, typo)
+    if "uniforms" not in typo:
+        pipeline = pipeline.replace(typo, typo + "\n    uniforms: {u_gain: 2.0}")
+    path = _user_pipeline(tmp_path, shader, pipeline)
+    args = ["render", str(path), "default", "-o", str(tmp_path / "o.exr"), "--size", "16x9"] if command == "render" \
+        else ["lint", str(path)]
+    res = run_cli(*args)
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code in (1, 2) and len(lines) == 1, lines
+    assert where in lines[0] and words in lines[0], lines

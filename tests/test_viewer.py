@@ -353,3 +353,20 @@ def test_offscreen_viewer_needs_a_frame_count() -> None:
     _need_view_extra()
     r = run_cli("view", "ssao", "corner", "--offscreen")
     assert r.exit_code == 2 and "--frames" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_a_small_window_starts_with_its_panels_hidden(tmp_path: Path) -> None:
+    """At 320x180 the two side panels (up to 250 px each, full height) covered the whole image: there they
+    start hidden, so what shows is the image itself, as ``render`` writes it."""
+    _need_view_extra()
+    script = [{"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}]
+    (tmp_path / "script.yaml").write_text(json.dumps(script))
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", "320x180", "--offscreen", "--frames", "3",
+           "--script", "script.yaml"]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    out = tmp_path / "render.exr"
+    assert run_cli("render", "ssao", "corner", "-o", str(out), "--size", "320x180", "--aov", "ao", "-q").exit_code == 0
+    shown = _png(tmp_path / "ao.png")
+    assert np.abs(shown[..., 0] - np.clip(_exr_channel(out, "ao"), 0, 1)).max() < 1.5 / 255

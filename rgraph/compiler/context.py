@@ -25,7 +25,7 @@ __all__ = ["Diagnostics", "SceneUnknown", "Environment", "Evaluator", "environme
 
 def diag_key(d: Diagnostic) -> tuple[Any, ...]:
     """Findings sort by file, line, column and rule: the order ``lint`` prints them in."""
-    return (d.loc.file, d.loc.line, d.loc.col, d.rule)
+    return (d.loc.file, d.loc.line, d.loc.col, d.loc.path, d.rule)
 
 
 class Diagnostics:

@@ -77,8 +77,10 @@ def _units(ev: Evaluator) -> list[list[_Copy]]:
         if not group:
             members = [(name, p)]
         done |= {n for n, _ in members}
-        copies = [[(c, n, q, e, (group or n) if q.repeat is not None else "") for c, e in _copies(ev, n, q)]
-                  for n, q in members]
+        made = [(n, q, _copies(ev, n, q)) for n, q in members]
+        if any(m is None for _, _, m in made):
+            continue  # a member's count is invalid: reported once, at that count, not again as a mismatch
+        copies = [[(c, n, q, e, (group or n) if q.repeat is not None else "") for c, e in m or []] for n, q, m in made]
         counts = {len(c) for c in copies}
         if len(counts) > 1:
             ev.diags.error(ev.loc("passes", members[0][0], "repeat", "count"), f"the passes of repeat group {group!r} "
@@ -105,17 +107,18 @@ def zero_repeat_passes(ev: Evaluator) -> dict[str, set[str]]:
     return out
 
 
-def _copies(ev: Evaluator, name: str, p: Any) -> list[tuple[str, Evaluator]]:
-    """``[(name, ev)]``, or for ``repeat:`` one ``(name.i, ev with repeat.* names)`` per copy."""
+def _copies(ev: Evaluator, name: str, p: Any) -> list[tuple[str, Evaluator]] | None:
+    """``[(name, ev)]``, or for ``repeat:`` one ``(name.i, ev with repeat.* names)`` per copy; None (and
+    reported) when the count is invalid."""
     if p.repeat is None:
         return [(name, ev)]
     n = ev.value(p.repeat.count, "passes", name, "repeat", "count", scene=True)
     if n is None:
-        return []
+        return None
     if isinstance(n, bool) or not isinstance(n, int) or not 0 <= n <= MAX_REPEAT:
         ev.diags.error(ev.loc("passes", name, "repeat", "count"), f"repeat count must be an integer in 0..{MAX_REPEAT}, "
                                                                   f"got {n!r}", "bad-size")
-        return []
+        return None
     out = []
     for i in range(n):
         names: dict[str, Any] = {"repeat.index": i, "repeat.count": n, "repeat.first": i == 0, "repeat.last": i == n - 1}

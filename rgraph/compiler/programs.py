@@ -10,6 +10,7 @@ declared samplers and images are compared with the pass's bindings (types, unbou
 
 from __future__ import annotations
 
+import difflib
 from collections import Counter
 from dataclasses import replace
 from typing import Any
@@ -103,10 +104,40 @@ def _check_stores(p: PlannedPass, decls: dict[str, str], uses: Counter[str], dia
 
 
 def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, PlannedResource], diags: Diagnostics) -> None:
+    """Each bound sampler/image against its declaration (types), and declarations no binding feeds. A
+    misspelt binding (``u_srcc`` bound, ``u_src`` declared and unbound) is one error at the binding with the
+    name it meant, not a warning for one name and an error for the other."""
+    bound = {b.name for b in p.samplers + p.images} | set(p.unbound)
+    unbound = [n for n in decls if n not in bound and not (p.kind == "raster" and n.startswith(MATERIAL_SAMPLER_PREFIX))]
+    meant: dict[str, str] = {}  # binding name -> the unbound declaration it misspells
+    for b in p.samplers + p.images:
+        if b.name not in decls:
+            close = difflib.get_close_matches(b.name, [n for n in unbound if n not in meant.values()], n=1, cutoff=0.6)
+            if close:
+                meant[b.name] = close[0]
+    for b in p.samplers + p.images:
+        if b.name in meant:
+            kind = "image" if b in p.images else "sampler"
+            diags.error(b.loc, f"{kind} {b.name!r} is not declared in the shaders of pass {p.name!r} (did you mean "
+                        f"{meant[b.name]!r}? it is declared {decls[meant[b.name]]} and bound to nothing)", "unbound-sampler")
+    _check_sampler_types(p, decls, resources, meant, diags)
+    _check_image_declarations(p, decls, meant, diags)
+    for name in unbound:
+        if name in meant.values():
+            continue
+        t = decls[name]
+        kind = "image" if "image" in t else "sampler"
+        diags.error(p.loc, f"{kind} {name!r} ({t}) in the shaders of pass {p.name!r} is not bound to any resource",
+                    "unbound-sampler")
+
+
+def _check_sampler_types(p: PlannedPass, decls: dict[str, str], resources: dict[str, PlannedResource],
+                         meant: dict[str, str], diags: Diagnostics) -> None:
     for b in p.samplers:
         t = decls.get(b.name)
         if t is None:
-            diags.warn(b.loc, f"sampler {b.name!r} is not declared in the shaders of pass {p.name!r}", "unused-binding")
+            if b.name not in meant:
+                diags.warn(b.loc, f"sampler {b.name!r} is not declared in the shaders of pass {p.name!r}", "unused-binding")
             continue
         info = FORMATS[resources[b.resource].texture_format]
         prefix = t[0] if t[0] in "iu" else ""
@@ -114,9 +145,12 @@ def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, 
             want = f"{info.glsl_sampler_prefix}sampler2D"
             diags.error(b.loc, f"{b.resource!r} is {info.name} ({info.kind}) but {b.name!r} is declared {t}; use {want}",
                         "sampler-type")
+
+
+def _check_image_declarations(p: PlannedPass, decls: dict[str, str], meant: dict[str, str], diags: Diagnostics) -> None:
     read_images = {b.name for b in p.images if b.access == "image_read"}
     for b in p.images:
-        if b.name in decls:
+        if b.name in decls or b.name in meant:
             continue
         if b.access == "image_write" and b.name not in read_images:
             diags.error(b.loc, f"image {b.name!r} ({b.resource!r}, write-only) is not declared in the shaders of pass "
@@ -124,10 +158,3 @@ def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, 
                         "unwritten-attachment")
         elif b.access == "image_read":
             diags.warn(b.loc, f"image {b.name!r} is not declared in the shaders of pass {p.name!r}", "unused-binding")
-    bound = {b.name for b in p.samplers + p.images} | set(p.unbound)
-    for name, t in decls.items():
-        if name in bound or (p.kind == "raster" and name.startswith(MATERIAL_SAMPLER_PREFIX)):
-            continue  # u_tex_* are the material textures the executor binds for scene draws
-        kind = "image" if "image" in t else "sampler"
-        diags.error(p.loc, f"{kind} {name!r} ({t}) in the shaders of pass {p.name!r} is not bound to any resource",
-                    "unbound-sampler")

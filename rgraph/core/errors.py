@@ -39,15 +39,18 @@ class Loc:
     file: str
     line: int = 0
     col: int = 0
+    path: str = ""  # where there is no text to point into (a pipeline given as a mapping): "passes.blur.repeat"
 
     def __str__(self) -> str:
+        if self.path:
+            return f"{self.file}:{self.path}"
         if self.line <= 0:
             return self.file
         return f"{self.file}:{self.line}:{self.col}"
 
     def shifted(self, cols: int) -> Loc:
         """The same line, ``cols`` characters further right (for sub-expressions)."""
-        return Loc(self.file, self.line, self.col + cols)
+        return Loc(self.file, self.line, self.col + cols, self.path)
 
 
 @dataclass(frozen=True)
@@ -80,7 +83,10 @@ class Diagnostic:
 
     def as_dict(self) -> dict[str, object]:
         d = asdict(self)
-        d["loc"] = {"file": self.loc.file, "line": self.loc.line, "col": self.loc.col}
+        loc: dict[str, object] = {"file": self.loc.file, "line": self.loc.line, "col": self.loc.col}
+        if self.loc.path:
+            loc["path"] = self.loc.path
+        d["loc"] = loc
         d["notes"] = list(self.notes)
         return d
 

@@ -82,7 +82,7 @@ class Executor:
             self._interface: list[Diagnostic] = []
             self._steps = [self._prepare(p, gpu) for p in plan.passes]
             if self._interface:  # every pass checked, every mismatch reported at once
-                raise ShaderError(sorted(self._interface, key=lambda d: (d.loc.file, d.loc.line, d.loc.col)))
+                raise ShaderError(sorted(self._interface, key=lambda d: (d.loc.file, d.loc.line, d.loc.col, d.loc.path)))
             self._final_bits = barrier_bits(plan.final_barriers)
             self._check_gl("setup")
         except BaseException:

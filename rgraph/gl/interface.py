@@ -11,6 +11,7 @@ pass left bound.
 
 from __future__ import annotations
 
+import difflib
 import re
 from typing import Any
 
@@ -42,6 +43,7 @@ SAMPLER_KINDS: dict[int, tuple[str, bool]] = {
 }
 IMAGE_TYPES = {0x904D, 0x9058, 0x9063}  # image2D, iimage2D, uimage2D
 _OTHER_SAMPLERS = range(0x8B5D, 0x8B65)  # the remaining sampler1D/3D/Cube/... types
+_ALL_SAMPLER_TYPES = {*SAMPLER_KINDS, *_OTHER_SAMPLERS, *IMAGE_TYPES}  # opaque uniforms: bound, never "set"
 _SYSTEM_RASTER_UNIFORMS = {TEXTURE_FLAGS_UNIFORM}
 _SYSTEM_STORAGE_BLOCKS = {OBJECTS_BLOCK, *SCENE_BLOCKS}  # provided by the system to any pass that uses them
 
@@ -184,25 +186,26 @@ def _blocks(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diag
 
 
 def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diagnostic]:
-    out = []
+    """Uniforms the shaders use and the pass never sets, and uniforms the pass sets that no shader
+    declares. A misspelt key is both (``u_thresold`` set, ``u_threshold`` unset): one finding, at the key,
+    with the name it meant."""
     set_by_pass = set(p.uniforms) | set(p.draw_uniforms)
     system = _SYSTEM_RASTER_UNIFORMS if p.kind == "raster" else set()
-    for name, m in members.items():
-        if not isinstance(m, moderngl.Uniform) or name in set_by_pass or name in system:
-            continue
-        gl_type = getattr(m, "gl_type", None)
-        if gl_type in SAMPLER_KINDS or gl_type in _OTHER_SAMPLERS or gl_type in IMAGE_TYPES:
-            continue
-        if _has_initializer(where, name):
-            continue  # `uniform float k = 1.0;`: the shader's own default
-        out.append(where.error(p.loc, f"pass {p.name!r}: uniform {name!r} is used by the shaders but never set "
-                                      "(give it under uniforms:)", "unset-uniform", name))
+    unset = [name for name, m in members.items() if isinstance(m, moderngl.Uniform) and name not in set_by_pass
+             and name not in system and getattr(m, "gl_type", None) not in _ALL_SAMPLER_TYPES
+             and not _has_initializer(where, name)]  # `uniform float k = 1.0;`: the shader's own default
+    out = []
     for path, names in ((("uniforms",), p.uniforms), (("draw", "uniforms"), p.draw_uniforms)):
         for name in names:
-            if name not in members and not _declared_anywhere(where, name):
-                out.append(Diagnostic(where.yaml(*path, name), "error", f"the shaders of pass {p.name!r} declare no "
-                                      f"uniform {name!r}", "unknown-binding"))
-    return out
+            if name in members or _declared_anywhere(where, name):
+                continue
+            meant = difflib.get_close_matches(name, unset, n=1, cutoff=0.6)
+            hint = f" (did you mean {meant[0]!r}? the shaders use it and nothing sets it)" if meant else ""
+            unset = [u for u in unset if u not in meant]
+            out.append(Diagnostic(where.yaml(*path, name), "error", f"the shaders of pass {p.name!r} declare no "
+                                  f"uniform {name!r}{hint}", "unknown-binding"))
+    return [where.error(p.loc, f"pass {p.name!r}: uniform {name!r} is used by the shaders but never set (give it under "
+                        "uniforms:)", "unset-uniform", name) for name in unset] + out
 
 
 def _attributes(members: dict[str, Any], where: _Where) -> list[Diagnostic]:

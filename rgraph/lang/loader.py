@@ -15,7 +15,7 @@ from ..core.paths import is_dir, is_file, why_not_a_file
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SHADERS, display_path, find_builtin
 from .model import Pipeline
 from .validate import validate_tree
-from .yaml_tree import YList, YMap, load_yaml, locate, parse_yaml
+from .yaml_tree import YList, YMap, load_yaml, locate, located_by_path, parse_yaml
 
 __all__ = ["LoadedPipeline", "load_pipeline", "merge_trees", "strip_nulls"]
 
@@ -76,11 +76,27 @@ def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None, roots: Sequ
     return _resolve_chain(load_yaml(path, display_path(path)), path, seen, roots)
 
 
+# top-level keys only a scene file has, and those of a pipeline (its fragments included)
+_SCENE_KEYS = {"camera", "lights", "materials", "objects", "ambient", "background", "environment"}
+_PIPELINE_KEYS = {"version", "name", "extends", "include", "strict_barriers", "params", "resources", "passes", "outputs"}
+
+
+def _not_a_scene(tree: YMap) -> None:
+    """A scene given where a pipeline goes (``rgraph render scene.yaml pipeline``) is one line saying so,
+    not an unknown-key error for each of its keys."""
+    keys = {str(k) for k in tree}
+    if keys & _SCENE_KEYS and not keys & _PIPELINE_KEYS:
+        found = ", ".join(sorted(keys & _SCENE_KEYS))
+        raise PipelineError.at(tree.loc, f"this is a scene file ({found}), not a pipeline: give it as the SCENE "
+                               "argument (rgraph render PIPELINE SCENE)", "wrong-file-kind")
+
+
 def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...], roots: Sequence[Path]) -> tuple[YMap, list[Path]]:
     """Merge what ``tree`` (read from ``path``) extends and includes under it; ``path`` anchors relative names."""
     if not isinstance(tree, YMap):
         raise PipelineError.at(getattr(tree, "loc", Loc(display_path(path), 1, 1)) or Loc(display_path(path), 1, 1),
                                "a pipeline file must be a mapping at the top level", "wrong-type")
+    _not_a_scene(tree)
     real = path.resolve()
     files = [real]
     merged: Any = YMap(tree.loc)
@@ -161,7 +177,8 @@ def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir
 
     ``source`` is a file, a built-in pipeline's name, or the pipeline itself as a mapping or a
     :class:`~rgraph.lang.model.Pipeline`; then ``extends``, ``include`` and shaders resolve against
-    ``base_dir`` (the working directory by default) and messages locate values in its YAML form, named ``name``.
+    ``base_dir`` (the working directory by default) and messages locate values by key path, named ``name``
+    (``<pipeline>:passes.blur.repeat.count``).
 
     ``extends`` and ``include`` may name files in the pipeline's folder tree, built-in pipelines, and files
     under ``allow_paths``: nothing else on the machine is read (nor quoted in an error).
@@ -171,7 +188,8 @@ def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir
         data = source.model_dump(mode="json", exclude_unset=True) if isinstance(source, Pipeline) else dict(source)
         anchor = Path(base_dir or Path.cwd()) / name
         roots = [anchor.parent.resolve(), BUILTIN_PIPELINES.resolve(), *allowed]
-        tree, files = _resolve_chain(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), anchor, (), roots)
+        given = located_by_path(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), name)
+        tree, files = _resolve_chain(given, anchor, (), roots)
         return LoadedPipeline(model=validate_tree(Pipeline, tree, name), tree=tree, path=Path(name), files=files)
     p = Path(source)
     if not is_file(p):

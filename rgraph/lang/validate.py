@@ -127,7 +127,9 @@ def _pydantic_diag(err: Any, tree: Any, root: type[BaseModel], file: str) -> Dia
     bound = _BOUNDS.get(typ)
     if bound is not None and field:
         op, key = bound
-        return Diagnostic(where, "error", f"{field!r} must be {op} {ctx.get(key)}, got {_yaml_value(inp)}", "invalid-value")
+        limit = ctx.get(key)
+        shown = f"{limit:g}" if isinstance(limit, float) else limit
+        return Diagnostic(where, "error", f"{field!r} must be {op} {shown}, got {_yaml_value(inp)}", "invalid-value")
     if typ == "too_long" and field:
         where = locate(tree, loc, key=True) or where
         return Diagnostic(where, "error", f"{field!r} holds at most {ctx.get('max_length')} items, got "
@@ -216,5 +218,5 @@ def validate_tree(model: type[M], tree: Any, file: str, error: type[RGraphError]
         return model.model_validate(tree)
     except pydantic.ValidationError as exc:
         diags = [_pydantic_diag(e, tree, model, file) for e in _dedupe(exc.errors())]
-        diags.sort(key=lambda d: (d.loc.file, d.loc.line, d.loc.col))
+        diags.sort(key=lambda d: (d.loc.file, d.loc.line, d.loc.col, d.loc.path))
         raise error(diags) from None

@@ -22,7 +22,8 @@ from ..core.errors import Loc, YAMLError
 from ..core.limits import MAX_FILE_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES
 from ..core.paths import is_file
 
-__all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "parse_scalar", "locate", "MAX_FILE_BYTES", "MAX_NODES"]
+__all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "parse_scalar", "locate", "located_by_path", "MAX_FILE_BYTES",
+           "MAX_NODES"]
 
 MAX_NODES = MAX_YAML_NODES
 
@@ -219,3 +220,24 @@ def locate(tree: Any, path: Sequence[Any], *, key: bool = False) -> Loc | None:
             continue
         break
     return best
+
+
+def located_by_path(tree: Any, file: str) -> Any:
+    """``tree`` with every location a key path (``<pipeline>:passes.blur.repeat.count``) instead of a line
+    and column: for data given as a Python mapping, whose YAML text the user never saw."""
+
+    def walk(node: Any, path: str) -> None:
+        if isinstance(node, YMap):
+            node.loc = Loc(file, 0, 0, path)
+            for k in node:
+                sub = f"{path}.{k}" if path else str(k)
+                node.key_locs[k] = node.value_locs[k] = Loc(file, 0, 0, sub)
+                walk(node[k], sub)
+        elif isinstance(node, YList):
+            node.loc = Loc(file, 0, 0, path)
+            node.item_locs = [Loc(file, 0, 0, f"{path}[{i}]") for i in range(len(node))]
+            for i, item in enumerate(node):
+                walk(item, f"{path}[{i}]")
+
+    walk(tree, "")
+    return tree

@@ -33,7 +33,8 @@ class EnvironmentData:
 
     def radiance(self, d_world: np.ndarray) -> np.ndarray:
         """Radiance arriving from world directions (n, 3), bilinear, intensity applied (float64)."""
-        return self.intensity * sample_environment(self.image, rotate_y(d_world, -self.rotation))
+        out: np.ndarray = self.intensity * sample_environment(self.image, rotate_y(d_world, -self.rotation))
+        return out
 
 
 def rotate_y(d: np.ndarray, degrees: float) -> np.ndarray:

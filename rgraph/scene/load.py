@@ -26,7 +26,7 @@ from ..core.paths import why_not_a_file
 from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
 from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
-from ..lang.yaml_tree import YMap, load_yaml, locate, parse_yaml
+from ..lang.yaml_tree import YMap, load_yaml, locate, located_by_path, parse_yaml
 from .data import LightData, MaterialData, MeshData, ObjectData, SceneData
 from .environment import EnvironmentData, read_environment, sky_image
 from .meshes import check_mesh, load_mesh_file, load_texture
@@ -45,25 +45,28 @@ def _eval(value: Any, env: dict[str, Any], where: Loc) -> Any:
     return value
 
 
-def _material_data(m: Any, name: str, env: dict[str, Any], at: Callable[..., Loc], base: Path) -> MaterialData:
+def _material_data(m: Any, name: str, env: dict[str, Any], at: Callable[..., Loc], base: Path,
+                   title: str | None = None) -> MaterialData:
     """The material's values evaluated (per grid cell when they are expressions) and checked; each error
-    located at its field (``at(field)``)."""
+    located at its field (``at(field)``) and named by ``title`` (an inline material has no name of its own:
+    "the material of object 3")."""
+    title = title or f"material {name!r}"
     def num(v: Any, lo: float, hi: float, what: str) -> float:
         where = at(what)
         x = _eval(v, env, where)
         if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-            raise SceneError.at(where, f"material {name!r}: {what} must be a finite number, got {x!r}", "invalid-value")
+            raise SceneError.at(where, f"{title}: {what} must be a finite number, got {x!r}", "invalid-value")
         if not lo <= x <= hi:  # a mistake, not a wish to be clamped: roughness 5 is not a rougher surface
-            raise SceneError.at(where, f"material {name!r}: {what} must be in [{lo:g}, {hi:g}], got {x!r}", "invalid-value")
+            raise SceneError.at(where, f"{title}: {what} must be in [{lo:g}, {hi:g}], got {x!r}", "invalid-value")
         return float(x)
 
     def colour(v: Any, what: str) -> tuple[float, float, float]:
         where = at(what)
         x = _eval(v, env, where)
         if not isinstance(x, (list, tuple)) or len(x) != 3 or not all(isinstance(c, (int, float)) and math.isfinite(c) for c in x):
-            raise SceneError.at(where, f"material {name!r}: {what} must be 3 finite numbers, got {x!r}", "invalid-value")
+            raise SceneError.at(where, f"{title}: {what} must be 3 finite numbers, got {x!r}", "invalid-value")
         if any(c < 0 for c in x):
-            raise SceneError.at(where, f"material {name!r}: {what} must not be negative", "invalid-value")
+            raise SceneError.at(where, f"{title}: {what} must not be negative", "invalid-value")
         return tuple(float(c) for c in x)  # type: ignore[return-value]
 
     albedo = colour(m.albedo, "albedo")
@@ -73,7 +76,7 @@ def _material_data(m: Any, name: str, env: dict[str, Any], at: Callable[..., Loc
     for slot in TEXTURE_SLOTS:
         ref = getattr(m.textures, slot)
         if ref:
-            tex[slot] = load_texture(base / ref, at("textures", slot), name)
+            tex[slot] = load_texture(base / ref, at("textures", slot), title)
     emissive = colour(m.emissive, "emissive")
     return MaterialData(
         "pbr", albedo, roughness=num(m.roughness, 0.0, 1.0, "roughness"), metallic=num(m.metallic, 0.0, 1.0, "metallic"),
@@ -101,10 +104,12 @@ def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: 
                name: str = "<scene>") -> SceneData:
     """Read, validate and build a scene: a file, a built-in scene's name, or the scene itself as a mapping
     or a :class:`~rgraph.scene.model.SceneFile` (mesh and texture paths then resolve against ``base_dir``,
-    the working directory by default, and messages locate values in its YAML form, named ``name``)."""
+    the working directory by default, and messages locate values by key path, named ``name``:
+    ``<scene>:objects[2].material.roughness``)."""
     if isinstance(source, (Mapping, BaseModel)):
         data = source.model_dump(mode="json", exclude_unset=True) if isinstance(source, BaseModel) else dict(source)
-        return _build(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), name, Path(base_dir or Path.cwd()))
+        tree = located_by_path(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), name)
+        return _build(tree, name, Path(base_dir or Path.cwd()))
     p = find_builtin(str(source), BUILTIN_SCENES)
     if p is None:
         why = why_not_a_file(str(source), "scene file")
@@ -117,6 +122,10 @@ def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: 
 def _build(tree: Any, disp: str, base: Path) -> SceneData:
     if not isinstance(tree, YMap):
         raise SceneError.at(getattr(tree, "loc", Loc(disp, 1, 1)), "a scene file must be a mapping", "wrong-type")
+    pipeline_keys = {str(k) for k in tree} & {"version", "extends", "include", "params", "resources", "passes", "outputs"}
+    if pipeline_keys and not set(map(str, tree)) & set(SceneFile.model_fields) - {"description"}:
+        raise SceneError.at(tree.loc, f"this is a pipeline file ({', '.join(sorted(pipeline_keys))}), not a scene: give it "
+                            "as the PIPELINE argument (rgraph render PIPELINE SCENE)", "wrong-file-kind")
     sf: SceneFile = validate_tree(SceneFile, tree, disp, SceneError)
     b = _Builder(sf, tree, base)
     _check_object_count(sf, b)
@@ -245,8 +254,9 @@ class _Builder:
         key = f"inline:{oi}"
         md = self._named.get(key) if not env else None
         if md is None:
-            md = _material_data(obj.material, obj.name or key, env, functools.partial(self.where, "objects", oi, "material"),
-                                self.base)
+            owner = repr(obj.name) if obj.name else f"object {oi}"
+            md = _material_data(obj.material, obj.name or f"object {oi}", env,
+                                functools.partial(self.where, "objects", oi, "material"), self.base, f"the material of {owner}")
             if not env:
                 self._named[key] = md
         return md

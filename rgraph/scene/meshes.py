@@ -130,11 +130,11 @@ def _material_from_trimesh(mat: Any, name: str) -> MaterialData:
     return MaterialData("lambert", albedo, name=name)  # type: ignore[arg-type]
 
 
-def load_texture(path: Path, where: Loc, name: str) -> np.ndarray:
+def load_texture(path: Path, where: Loc, owner: str) -> np.ndarray:
     from PIL import Image
 
     if not is_file(path):
-        raise SceneError.at(where, f"material {name!r}: texture not found: {path}", "missing-texture")
+        raise SceneError.at(where, f"{owner}: texture not found: {path}", "missing-texture")
     try:
         with Image.open(path) as img:
             if img.width * img.height > MAX_TEXTURE_PIXELS:

@@ -222,7 +222,8 @@ def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
     for ref, aov in (("oracle-ao", "ao"), ("oracle-shadow", "shadow")):  # one-channel truths: shown grey
         if ref in study.references and aov in out.aovs:
             v = np.clip(out.aovs[aov][1][..., 0], 0, 1)
-            return (np.repeat(v[..., None], 3, axis=2) * 255 + 0.5).astype(np.uint8)
+            grey: np.ndarray = (np.repeat(v[..., None], 3, axis=2) * 255 + 0.5).astype(np.uint8)
+            return grey
     if "oracle-reflection" in study.references and "reflection" in out.aovs and not reference:
         return tonemap(out.aovs["reflection"][1].astype(np.float64) * 4.0)
     return tonemap(out.color[..., :3])

@@ -42,6 +42,9 @@ def _stats(values: Sequence[float]) -> dict[str, float]:
             "max_ms": round(float(a.max()), 4), "n": len(a)}
 
 
+PANELS_MIN_SIZE = (640, 360)
+
+
 class ViewerApp:
     """``rgraph view``: a window running a :class:`LiveSession`, driven by a person or a script."""
 
@@ -61,7 +64,10 @@ class ViewerApp:
         self.session.on_rebuild = lambda: self.inspector.reset(self.session.plan)
         self.ui = ViewerUI(self)
         self.script, self.frames, self.screenshot = script or Script([]), frames, screenshot
-        self.show_ui, self.fly, self.quit = True, False, False
+        # the panels are up to 250 px a side and the whole height: on a window smaller than this they would
+        # cover the image, so they start hidden there (Tab shows them)
+        self.show_ui = size[0] >= PANELS_MIN_SIZE[0] and size[1] >= PANELS_MIN_SIZE[1]
+        self.fly, self.quit = False, False
         self.fps = 0.0
         self.held: set[str] = set()
         self.captures = 0

@@ -46,7 +46,9 @@ class CameraController:
     def _offset(self) -> np.ndarray:
         """From the target to the eye."""
         cp = math.cos(self.pitch)
-        return self.distance * (cp * (math.sin(self.yaw) * self.e1 + math.cos(self.yaw) * self.e2) + math.sin(self.pitch) * self.up)
+        offset: np.ndarray = self.distance * (cp * (math.sin(self.yaw) * self.e1 + math.cos(self.yaw) * self.e2)
+                                              + math.sin(self.pitch) * self.up)
+        return offset
 
     @property
     def position(self) -> np.ndarray:
