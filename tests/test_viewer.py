@@ -301,19 +301,33 @@ def test_script_values_come_back_normalised(tmp_path: Path) -> None:
     assert light.value == {"index": 0, "color": (1.0, 0.5, 0.0)}
 
 
+def _offscreen(tmp_path: Path, script: list[dict], size: str, frames: int) -> dict:
+    """Run ``rgraph view --offscreen`` (no display) with ``script`` in ``tmp_path``; its report."""
+    (tmp_path / "script.yaml").write_text(json.dumps(script))
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", size, "--offscreen", "--frames",
+           str(frames), "--script", "script.yaml", "--report", "report.json"]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return dict(json.loads((tmp_path / "report.json").read_text()))
+
+
+def _assert_shows_the_rendered_ao(tmp_path: Path, png: str) -> None:
+    out = tmp_path / "render.exr"
+    r = run_cli("render", "ssao", "corner", "-o", str(out), "--size", "320x180", "--aov", "ao", "-q")
+    assert r.exit_code == 0, r.stderr
+    shown = _png(tmp_path / png)
+    assert shown.shape == (180, 320, 3)
+    assert np.abs(shown[..., 0] - np.clip(_exr_channel(out, "ao"), 0, 1)).max() < 1.5 / 255
+
+
 def test_a_script_naming_what_the_plan_lacks_is_a_failed_change_not_a_crash(tmp_path: Path) -> None:
     """Which lights and resources exist is known only while running (a reload may change them): a light
     index or resource that is not there is logged as a failed change at the event, and the run goes on."""
     _need_view_extra()
     script = [{"frame": 0, "light": {"index": 9, "intensity": 2}}, {"frame": 1, "select": "gbuf_albdo"},
               {"frame": 2, "edit": {"file": "missing/x.glsl", "append": "x"}}, {"frame": 3, "select": "ao"}]
-    (tmp_path / "script.yaml").write_text(json.dumps(script))
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", "64x36", "--offscreen", "--frames", "5",
-           "--script", "script.yaml", "--report", "report.json"]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
-    assert done.returncode == 0, done.stderr[-3000:]
-    events = json.loads((tmp_path / "report.json").read_text())["events"]
+    events = _offscreen(tmp_path, script, "64x36", 5)["events"]
     assert [e["result"] for e in events] == ["failed", "failed", "failed", "selected"]
     assert "light 9: the scene has" in events[0]["errors"][0] and "script.yaml:1:" in events[0]["errors"][0]
     assert "(did you mean 'gbuf_albedo'?)" in events[1]["errors"][0]
@@ -333,20 +347,9 @@ def test_offscreen_viewer_shows_what_render_writes(tmp_path: Path) -> None:
     AO is the AO ``render`` writes, and it closes with nothing alive."""
     _need_view_extra()
     script = [{"frame": 0, "ui": False}, {"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}]
-    (tmp_path / "script.yaml").write_text(json.dumps(script))
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", "320x180", "--offscreen", "--frames", "4",
-           "--script", "script.yaml", "--report", "report.json"]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
-    assert done.returncode == 0, done.stderr[-3000:]
-    report = json.loads((tmp_path / "report.json").read_text())
+    report = _offscreen(tmp_path, script, "320x180", 4)
     assert report["frames"] == 4 and report["live_objects_after_close"] == 0
-    out = tmp_path / "render.exr"
-    r = run_cli("render", "ssao", "corner", "-o", str(out), "--size", "320x180", "--aov", "ao", "-q")
-    assert r.exit_code == 0, r.stderr
-    shown = _png(tmp_path / "ao.png")
-    assert shown.shape == (180, 320, 3)
-    assert np.abs(shown[..., 0] - np.clip(_exr_channel(out, "ao"), 0, 1)).max() < 1.5 / 255
+    _assert_shows_the_rendered_ao(tmp_path, "ao.png")
 
 
 def test_offscreen_viewer_needs_a_frame_count() -> None:
@@ -359,14 +362,5 @@ def test_a_small_window_starts_with_its_panels_hidden(tmp_path: Path) -> None:
     """At 320x180 the two side panels (up to 250 px each, full height) covered the whole image: there they
     start hidden, so what shows is the image itself, as ``render`` writes it."""
     _need_view_extra()
-    script = [{"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}]
-    (tmp_path / "script.yaml").write_text(json.dumps(script))
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", "320x180", "--offscreen", "--frames", "3",
-           "--script", "script.yaml"]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
-    assert done.returncode == 0, done.stderr[-3000:]
-    out = tmp_path / "render.exr"
-    assert run_cli("render", "ssao", "corner", "-o", str(out), "--size", "320x180", "--aov", "ao", "-q").exit_code == 0
-    shown = _png(tmp_path / "ao.png")
-    assert np.abs(shown[..., 0] - np.clip(_exr_channel(out, "ao"), 0, 1)).max() < 1.5 / 255
+    _offscreen(tmp_path, [{"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}], "320x180", 3)
+    _assert_shows_the_rendered_ao(tmp_path, "ao.png")
