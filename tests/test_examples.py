@@ -193,3 +193,16 @@ def _render_to(out, pipeline: str):
     res = run_cli("render", pipeline, "default", "-o", str(out), "--size", "48x27", "-q")
     assert res.exit_code == 0, res.stderr
     return out
+
+
+def test_every_example_folder_is_a_package_of_the_wheel() -> None:
+    """The wheel carries an example folder only where pyproject.toml lists it (with its file types): one
+    added to examples/ and not there would be missing from `rgraph examples` for everyone who installed."""
+    import tomllib
+
+    tool = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    for folder in sorted(p for p in (ROOT / "examples").iterdir() if p.is_dir()):
+        package = f"rgraph.builtin.examples.{folder.name}"
+        assert package in tool["packages"], package
+        kinds = {f"*{f.suffix}" for f in folder.iterdir() if f.is_file()}
+        assert kinds <= set(tool["package-data"][package]), (package, kinds)
