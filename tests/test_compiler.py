@@ -211,3 +211,17 @@ def test_the_floor_pairs_outputs_with_hosts_as_well_as_can_be() -> None:
     assert _max_matching({"a": ["x", "y"], "b": ["x"]}) == {"a": "y", "b": "x"}
     assert _max_matching({"a": ["x"], "b": ["x"]}) in ({"a": "x"}, {"b": "x"})
     assert _max_matching({"a": []}) == {}
+
+
+@pytest.mark.parametrize("pipeline, param", [("ssao", "ssao.enabled"), ("ssao_compute", "ssao.enabled"),
+                                             ("full", "ssao.enabled"), ("dssao", "dssao.enabled")])
+def test_a_when_false_by_its_param_is_culled_without_a_scene(pipeline: str, param: str) -> None:
+    """``ssao.enabled and scene.occluders > 0`` with ssao.enabled=false is false without reading the scene;
+    showing the reason read ``scene.occluders`` too, which has no value without a scene: an internal error
+    in ``plan`` and ``lint``."""
+    plan = compile_plan(load_pipeline(pipeline), overrides=[f"{param}=false"])
+    reasons = {c.name: c.reason for c in plan.culled}
+    name = param.split(".")[0]
+    assert reasons[name].endswith(f"is false ({param} = False)"), reasons
+    res = run_cli("plan", pipeline, "--set", f"{param}=false")
+    assert res.exit_code == 0 and "internal error" not in res.stderr, res.stderr

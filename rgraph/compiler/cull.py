@@ -49,7 +49,8 @@ def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mappin
         if val:
             live.append(p)
         else:
-            vals = ", ".join(f"{n} = {_show(env, n)}" for n in dict.fromkeys(n for n, _ in e.names) if n in env)
+            vals = ", ".join(f"{n} = {shown}" for n in dict.fromkeys(n for n, _ in e.names)
+                             if n in env and (shown := _show(env, n)) is not None)
             culled.append(CulledPass(p.name, f"when `{p.when}` is false ({vals})" if vals else f"when `{p.when}` is false",
                                      p.loc))
     return live, culled
@@ -150,8 +151,13 @@ def _without_unread(p: PlannedPass, gone: list[Attachment], gone_images: list[Bi
                    unbound=[*p.unbound, *(b.name for b in gone_images)], notes=[*p.notes, *notes])
 
 
-def _show(env: Mapping[str, Any], n: str) -> str:
-    v = env[n]
+def _show(env: Mapping[str, Any], n: str) -> str | None:
+    """``n``'s value as the reason shows it; None for a scene value without a scene (``ssao.enabled and
+    scene.occluders`` is false by its first name alone: the second was never read)."""
+    try:
+        v = env[n]
+    except Deferred:
+        return None
     if isinstance(v, list):
         return "{" + ", ".join(map(str, v)) + "}"
     return repr(v) if isinstance(v, str) else str(v)
