@@ -132,9 +132,38 @@ def test_tolerances_loosen_it_and_name_what_failed(images) -> None:
     assert res.exit_code == 1 and "--max-fail-ratio" in res.stderr
 
 
-def test_compare_refuses_meaningless_tolerances(images) -> None:
-    res = run_cli("compare", str(images / "a.exr"), str(images / "red.exr"), "--max-mean", "nan")
-    assert res.exit_code == 2 and "--max-mean must be a finite number" in res.stderr
+@pytest.mark.parametrize("flags, words", [(["--max-mean", "nan"], "--max-mean must be a finite number"),
+                                          (["--max-fail-ratio", "5"], "--max-fail-ratio is a fraction of the pixels")])
+def test_compare_refuses_meaningless_tolerances(images, flags, words) -> None:
+    res = run_cli("compare", str(images / "a.exr"), str(images / "red.exr"), *flags)
+    assert res.exit_code == 2 and words in res.stderr
+
+
+@pytest.mark.parametrize("diff, words", [("a.exr", "is image A: writing the difference there would destroy it"),
+                                         ("red.exr", "is image B"), ("d.txt", "written as .exr or .png")])
+def test_compare_never_writes_its_difference_over_an_input(images, tmp_path, diff, words) -> None:
+    """``--diff A.exr`` replaced A with the difference image."""
+    a, b = tmp_path / "a.exr", tmp_path / "red.exr"
+    a.write_bytes((images / "a.exr").read_bytes())
+    b.write_bytes((images / "red.exr").read_bytes())
+    before = a.read_bytes(), b.read_bytes()
+    res = run_cli("compare", str(a), str(b), "--diff", str(tmp_path / diff))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and words in lines[0] and lines[0].endswith("[bad-output]"), lines
+    assert (a.read_bytes(), b.read_bytes()) == before and not (tmp_path / "d.txt").exists()
+
+
+def test_frames_write_only_what_their_names_say(tmp_path) -> None:
+    """OpenImageIO picks a format by extension: ``save_exr("x.txt")`` failed naming the temporary file,
+    and ``png("x.jpg")`` wrote PNG bytes under a JPEG name."""
+    with rgraph.Renderer(size=(8, 8)) as r:
+        f = r.render("deferred", "default")
+    for write, name, words in ((f.save_exr, "x.txt", "an EXR is written to a .exr file"),
+                               (f.png, "y.jpg", "a PNG is written to a .png file")):
+        with pytest.raises(rgraph.RGraphError) as e:
+            write(str(tmp_path / name))
+        assert words in str(e.value) and e.value.diagnostics[0].rule == "bad-output"
+        assert list(tmp_path.iterdir()) == []
 
 
 def test_compare_channels_both_have(images) -> None:

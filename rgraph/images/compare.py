@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -32,6 +33,9 @@ class Tolerance:
             if v is not None and not (isinstance(v, (int, float)) and np.isfinite(v) and v >= 0):
                 flag = "--" + name.replace("_", "-")
                 raise ImageError.at(Loc(flag, 1, 1), f"{flag} must be a finite number >= 0, got {v!r}", "bad-tolerance")
+        if self.max_fail_ratio is not None and self.max_fail_ratio > 1:  # a fraction: above 1 allows everything
+            raise ImageError.at(Loc("--max-fail-ratio", 1, 1), "--max-fail-ratio is a fraction of the pixels, 0..1, got "
+                                f"{self.max_fail_ratio!r}", "bad-tolerance")
 
     @property
     def strict(self) -> bool:
@@ -90,6 +94,8 @@ def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = No
     """Compare two images value by value (as OpenImageIO's ``idiff``): mean, RMS and largest absolute
     difference, and the fraction of pixels with a value off by more than ``fail_threshold``. Without
     ``channels``, the channels both images have (those only one has are listed in the result)."""
+    if diff_path:
+        _check_diff_path(diff_path, a_path, b_path)
     a, b = read_exr(a_path), read_exr(b_path)
     (ha, wa), (hb, wb) = a.pixels.shape[:2], b.pixels.shape[:2]
     if (wa, ha) != (wb, hb):
@@ -118,6 +124,17 @@ def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = No
     if diff_path:
         _write_diff(diff_path, diff, chans)
     return out
+
+
+def _check_diff_path(diff_path: str, a_path: str, b_path: str) -> None:
+    """Before anything is read: a diff written over A or B would destroy the image it describes."""
+    if Path(diff_path).suffix.lower() not in (".exr", ".png"):
+        raise ImageError.at(Loc("--diff", 1, 1), f"the difference is written as .exr or .png, got {diff_path!r}",
+                            "bad-output")
+    for name, p in (("A", a_path), ("B", b_path)):
+        if Path(diff_path).resolve() == Path(p).resolve():
+            raise ImageError.at(Loc("--diff", 1, 1), f"{diff_path} is image {name}: writing the difference there "
+                                "would destroy it", "bad-output")
 
 
 def _write_diff(path: str, diff: np.ndarray, chans: list[str]) -> None:

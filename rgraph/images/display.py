@@ -40,6 +40,9 @@ def tonemap(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:
 def write_png(path: str | os.PathLike[str], rgb8: np.ndarray) -> None:
     from PIL import Image
 
+    from .exr import require_suffix
+
+    require_suffix(path, ".png", "a PNG")
     with atomic_path(path) as tmp:
         Image.fromarray(rgb8).save(tmp, format="PNG")
 

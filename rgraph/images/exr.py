@@ -17,7 +17,7 @@ from ..core.atomic import atomic_path
 from ..core.errors import ImageError, Loc
 from ..core.paths import is_file
 
-__all__ = ["write_exr", "write_channels", "read_exr", "EXRImage", "channel_names", "atomic_path"]
+__all__ = ["write_exr", "write_channels", "read_exr", "EXRImage", "channel_names", "atomic_path", "require_suffix"]
 
 
 def channel_names(aovs: dict[str, tuple[list[str], np.ndarray]]) -> list[str]:
@@ -36,11 +36,19 @@ def write_exr(path: str | os.PathLike[str], color: np.ndarray, aovs: dict[str, t
     return names
 
 
+def require_suffix(path: str | os.PathLike[str], suffix: str, what: str) -> None:
+    """A writer's output named for what it writes: OpenImageIO picks the format by the extension, so
+    ``x.txt`` would fail with the temporary file's name, and PNG bytes in ``x.jpg`` would mislead."""
+    if Path(path).suffix.lower() != suffix:
+        raise ImageError.at(Loc(str(path)), f"{what} is written to a {suffix} file, got {str(path)!r}", "bad-output")
+
+
 def write_channels(path: str | os.PathLike[str], pixels: np.ndarray, names: Sequence[str],
                    metadata: dict[str, str] | None = None) -> None:
-    """Write (h, w, c) float32 pixels with the given channel names, atomically."""
+    """Write (h, w, c) float32 pixels with the given channel names, atomically, as an EXR."""
     import OpenImageIO as oiio
 
+    require_suffix(path, ".exr", "an EXR")
     h, w, c = pixels.shape
     pixels = np.ascontiguousarray(pixels.astype(np.float32))
     spec = oiio.ImageSpec(w, h, c, oiio.FLOAT)
