@@ -16,6 +16,7 @@ import re
 from typing import Any
 
 import moderngl
+import numpy as np
 
 from ..compiler.plan import PlannedPass, PlannedResource
 from ..core.contract import (
@@ -31,6 +32,7 @@ from ..core.errors import Diagnostic, Loc
 from ..core.formats import FORMATS
 from ..lang.loader import LoadedPipeline
 from ..lang.shaders import ShaderSource
+from .programs import INT_TYPES
 
 __all__ = ["interface_diagnostics", "SAMPLER_KINDS"]
 
@@ -58,6 +60,7 @@ def interface_diagnostics(lp: LoadedPipeline, p: PlannedPass, prog: Any, sources
     out += _image_formats(p, resources, where)
     out += _blocks(p, members, where)
     out += _uniforms(p, members, where)
+    out += _uniform_values(p, members, where)
     if p.kind == "raster":
         out += _attributes(members, where)
     return out
@@ -206,6 +209,51 @@ def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Di
                                   f"uniform {name!r}{hint}", "unknown-binding"))
     return [where.error(p.loc, f"pass {p.name!r}: uniform {name!r} is used by the shaders but never set (give it under "
                         "uniforms:)", "unset-uniform", name) for name in unset] + out
+
+
+# names of the plain uniform types, for messages
+_UNIFORM_TYPE_NAMES = {
+    0x1406: "float", 0x8B50: "vec2", 0x8B51: "vec3", 0x8B52: "vec4", 0x1404: "int", 0x8B53: "ivec2", 0x8B54: "ivec3",
+    0x8B55: "ivec4", 0x1405: "uint", 0x8DC6: "uvec2", 0x8DC7: "uvec3", 0x8DC8: "uvec4", 0x8B56: "bool", 0x8B57: "bvec2",
+    0x8B58: "bvec3", 0x8B59: "bvec4", 0x8B5A: "mat2", 0x8B5B: "mat3", 0x8B5C: "mat4",
+}
+
+
+def _uniform_values(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Diagnostic]:
+    """Each ``uniforms:`` value against its GLSL type: a float given ``[1, 2, 3]`` took the first number
+    silently, and a vec3 given ``0.5`` failed only when set, with moderngl's words."""
+    out = []
+    for name, value in p.uniforms.items():
+        m = members.get(name)
+        if not isinstance(m, moderngl.Uniform) or m.gl_type in _ALL_SAMPLER_TYPES or value is None:
+            continue
+        why = _uniform_mismatch(m, value)
+        if why:
+            out.append(where.error(where.yaml("uniforms", name), f"uniform {name!r} of pass {p.name!r} is "
+                                   f"{_type_name(m)}: {why}", "uniform-type", name))
+    return out
+
+
+def _type_name(m: Any) -> str:
+    base = _UNIFORM_TYPE_NAMES.get(m.gl_type, f"{m.dimension} numbers")
+    # the driver reports an array only up to the last element used, not its declared length
+    return f"a {base} array whose first {m.array_length} elements the shaders use" if m.array_length > 1 else base
+
+
+def _uniform_mismatch(m: Any, value: Any) -> str:
+    """Why ``value`` cannot be uniform ``m`` ('' when it can)."""
+    try:
+        flat = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        return f"got {value!r}, which is not a number or a list of numbers of one shape"
+    dim, count = m.dimension, m.array_length
+    if count == 1 and flat.size != dim:  # arrays: the driver reports only up to the last element used
+        return f"it takes {dim} number{'s' if dim > 1 else ''}, got {flat.size} ({value!r})"
+    if count > 1 and (flat.size % dim or flat.size < dim * count):
+        return f"it takes {dim} number{'s' if dim > 1 else ''} an element, at least {dim * count} in all, got {flat.size}"
+    if m.gl_type in INT_TYPES and not np.all(np.isfinite(flat) & (flat == np.round(flat))):
+        return f"it takes whole numbers, got {value!r}"
+    return ""
 
 
 def _attributes(members: dict[str, Any], where: _Where) -> list[Diagnostic]:
