@@ -191,20 +191,20 @@ def _scene_draw(value: Any) -> Any:
     return value
 
 
+_LocalSize = Annotated[int, Field(ge=1, le=1024)]  # each work-group side (their product: at most 1024, checked later)
+
+
 class Dispatch(Strict):
     """Compute work size: one invocation per texel of ``over``, or explicit ``groups``."""
 
     over: str | None = None
     groups: tuple[IntOrExpr, IntOrExpr, IntOrExpr] | None = None
-    local_size: tuple[int, int] = (8, 8)
+    local_size: tuple[_LocalSize, _LocalSize] = (8, 8)
 
     @model_validator(mode="after")
     def _one(self) -> Dispatch:
         if (self.over is None) == (self.groups is None):
             raise PydanticCustomError("invalid_value", "give exactly one of 'over' and 'groups'")
-        for n in self.local_size:
-            if not 1 <= n <= 1024:
-                raise PydanticCustomError("invalid_value", "local_size entries must be in 1..1024")
         return self
 
 

@@ -45,6 +45,10 @@ def _model_for_tag(candidates: list[Any], tag: Any) -> Any | None:
     return None
 
 
+def _is_container(t: Any) -> bool:
+    return (isinstance(t, type) and issubclass(t, BaseModel)) or typing.get_origin(t) in (dict, list, tuple)
+
+
 def _fields_at(root: type[BaseModel], loc: Sequence[Any]) -> list[str]:
     """Field names of the model that ``loc`` (minus its last part) points into."""
     types: list[Any] = [root]
@@ -62,8 +66,9 @@ def _fields_at(root: type[BaseModel], loc: Sequence[Any]) -> list[str]:
                     args = typing.get_args(t)
                     if args:
                         nxt.append(args[0])
-        if not nxt:
-            # maybe a union tag: choose the member it names
+        if not any(_is_container(t) for tp in nxt for t in _unwrap(tp)):
+            # maybe a union tag: choose the member it names (`compute` in passes.x.compute.dispatch is the
+            # compute-pass branch, not the pass's `compute:` file name, a string with nothing inside)
             cands = [t for tp in types for t in _unwrap(tp)]
             m = _model_for_tag(cands, part)
             if m is None:
@@ -103,13 +108,18 @@ def _pydantic_diag(err: Any, tree: Any, root: type[BaseModel], file: str) -> Dia
         return Diagnostic(where, "error", f"unknown key {key!r}{hint}{allowed}", "unknown-key")
     if typ == "missing":
         where = locate(tree, loc[:-1]) or fallback
+        if isinstance(loc[-1], int):  # a fixed-length list (groups: [x, y, z]) given too few items
+            field = next((str(p) for p in reversed(loc) if isinstance(p, str)), "the list")
+            return Diagnostic(where, "error", f"{field!r} has {loc[-1]} item{'s' if loc[-1] != 1 else ''}, too few: "
+                              f"item {loc[-1] + 1} is missing", "missing-key")
         return Diagnostic(where, "error", f"missing required key {loc[-1]!r}", "missing-key")
     if typ in ("union_tag_invalid", "union_tag_not_found"):
         return _union_diag(typ, loc, ctx, tree, fallback)
     where = locate(tree, loc) or fallback
     if typ == "bad_enum":
         return Diagnostic(where, "error", err["msg"], "bad-enum")
-    if typ in ("float_parsing", "int_parsing", "bool_parsing", "float_type", "int_type", "bool_type", "string_type"):
+    if typ in ("float_parsing", "int_parsing", "bool_parsing", "float_type", "int_type", "bool_type", "string_type",
+               "int_from_float"):
         want = {"float": "a number", "int": "an integer", "bool": "a boolean", "string": "a string"}[typ.split("_")[0]]
         return Diagnostic(where, "error", f"expected {want}, got {inp!r}", "wrong-type")
     if typ in ("literal_error", "enum"):
@@ -118,8 +128,8 @@ def _pydantic_diag(err: Any, tree: Any, root: type[BaseModel], file: str) -> Dia
     if typ == "string_pattern_mismatch":
         return Diagnostic(where, "error", f"invalid value {inp!r}: must match {ctx.get('pattern')}", "bad-name")
     field = next((str(p) for p in reversed(loc) if isinstance(p, str)), "")
-    if typ in ("dict_type", "list_type", "tuple_type"):
-        want = {"dict_type": "a mapping", "list_type": "a list", "tuple_type": "a list"}[typ]
+    if typ in ("dict_type", "list_type", "tuple_type", "model_type", "model_attributes_type"):
+        want = "a list" if typ in ("list_type", "tuple_type") else "a mapping"
         return Diagnostic(where, "error", f"{field!r} must be {want}, got {_yaml_value(inp)}", "wrong-type")
     if typ == "wrong_type" or typ.endswith("_type") or typ.endswith("_parsing") or typ.startswith("int_from"):
         msg = err["msg"] if typ == "wrong_type" else f"{_clean_msg(err['msg'])}, got {type(inp).__name__} {inp!r}"
@@ -212,11 +222,23 @@ def _dedupe(errors: list[Any]) -> list[Any]:
     return out
 
 
+def _misspelt_not_missing(errors: list[Any]) -> list[Any]:
+    """``fragmnet: x.frag`` is one mistake: an unknown key (with did-you-mean 'fragment'), not also the
+    required ``fragment`` missing beside it."""
+    unknown = {(tuple(e["loc"][:-1]), str(e["loc"][-1])) for e in errors if e["type"] == "extra_forbidden"}
+
+    def misspelt(e: Any) -> bool:
+        parent, key = tuple(e["loc"][:-1]), e["loc"][-1]
+        return isinstance(key, str) and any(p == parent and suggest(k, [key]) for p, k in unknown)
+
+    return [e for e in errors if not (e["type"] == "missing" and misspelt(e))]
+
+
 def validate_tree(model: type[M], tree: Any, file: str, error: type[RGraphError] = PipelineError) -> M:
     """Validate a located tree; every pydantic error becomes a located diagnostic."""
     try:
         return model.model_validate(tree)
     except pydantic.ValidationError as exc:
-        diags = [_pydantic_diag(e, tree, model, file) for e in _dedupe(exc.errors())]
+        diags = [_pydantic_diag(e, tree, model, file) for e in _misspelt_not_missing(_dedupe(exc.errors()))]
         diags.sort(key=lambda d: (d.loc.file, d.loc.line, d.loc.col, d.loc.path))
         raise error(diags) from None

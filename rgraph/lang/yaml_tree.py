@@ -207,7 +207,9 @@ def locate(tree: Any, path: Sequence[Any], *, key: bool = False) -> Loc | None:
     for i, part in enumerate(path):
         last = i == len(path) - 1
         if isinstance(node, YMap):
-            if part in node:
+            # a scalar with parts still to come is not where they are: `compute` in pydantic's
+            # passes.x.compute.dispatch is the union branch, not the pass's `compute:` file name
+            if part in node and (last or isinstance(node[part], (YMap, YList))):
                 best = node.key_locs[part] if (last and key) else node.value_locs[part]
                 node = node[part]
                 continue
