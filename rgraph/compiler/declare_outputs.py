@@ -11,9 +11,9 @@ from typing import Literal
 from ..core.errors import Loc, UsageError
 from ..core.formats import FORMATS
 from ..lang.expr import suggest
+from ..lang.model import AOV
 from .context import Evaluator
 from .declare_passes import check_ref
-from ..lang.model import AOV
 from .plan import AOVOutput, PlannedResource
 
 __all__ = ["declare_outputs"]

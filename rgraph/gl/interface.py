@@ -225,7 +225,7 @@ def _uniform_values(p: PlannedPass, members: dict[str, Any], where: _Where) -> l
     out = []
     for name, value in p.uniforms.items():
         m = members.get(name)
-        if not isinstance(m, moderngl.Uniform) or m.gl_type in _ALL_SAMPLER_TYPES or value is None:
+        if not isinstance(m, moderngl.Uniform) or getattr(m, "gl_type", None) in _ALL_SAMPLER_TYPES or value is None:
             continue
         why = _uniform_mismatch(m, value)
         if why:
