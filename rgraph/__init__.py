@@ -32,12 +32,13 @@ if TYPE_CHECKING:
     from .renderer import Frame, Renderer, RenderJob
     from .scene.data import Features, SceneData
     from .scene.load import load_scene
+    from .scene.model import Camera
 
 # public name -> the module that defines it
 _EXPORTS: dict[str, str] = {
     "compile_plan": "compiler.compile", "lint_file": "compiler.lint_file", "Plan": "compiler.plan",
     "load_pipeline": "lang.loader", "LoadedPipeline": "lang.loader",
-    "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data",
+    "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data", "Camera": "scene.model",
     "Renderer": "renderer", "Frame": "renderer", "RenderJob": "renderer",
     "compare_images": "images.compare", "Tolerance": "images.compare", "CompareResult": "images.compare",
     "read_exr": "images.exr",

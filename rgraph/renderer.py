@@ -72,9 +72,13 @@ def overrides_of(settings: Settings) -> list[str]:
     if settings is None:
         return []
     if isinstance(settings, Mapping):
+        if not all(isinstance(k, str) for k in settings):
+            raise _bad_argument("set", "a mapping from param names", settings)
         return [f"{k}={_set_value(v)}" for k, v in settings.items()]
     if isinstance(settings, str):
         return [settings]
+    if not isinstance(settings, (list, tuple)) or not all(isinstance(s, str) for s in settings):
+        raise _bad_argument("set", 'a mapping {"name": value} or a list of "name=value"', settings)
     return list(settings)
 
 
@@ -177,6 +181,8 @@ class Renderer:
 
     def pipeline(self, source: PipelineSource, *, base_dir: str | Path | None = None) -> LoadedPipeline:
         """A pipeline from a file, a built-in name, a mapping or a model (files and names are cached)."""
+        _check_source(source, "pipeline", LoadedPipeline)
+        _check_base_dir(base_dir)
         if isinstance(source, LoadedPipeline):
             return source
         if isinstance(source, (Mapping, BaseModel)):
@@ -188,6 +194,8 @@ class Renderer:
 
     def scene(self, source: SceneSource, *, base_dir: str | Path | None = None) -> SceneData:
         """A scene from a file, a built-in name, a mapping or a model (files and names are cached)."""
+        _check_source(source, "scene", SceneData)
+        _check_base_dir(base_dir)
         if isinstance(source, SceneData):
             return source
         if isinstance(source, (Mapping, BaseModel)):
@@ -203,7 +211,7 @@ class Renderer:
         is where a pipeline or scene given as a mapping finds its shaders, meshes and textures."""
         lp, sd = self.pipeline(pipeline, base_dir=base_dir), self.scene(scene, base_dir=base_dir)
         plan = compile_plan(lp, overrides=overrides_of(set), scene=sd, size=_check_size(size or self.size),
-                            aovs=aovs)
+                            aovs=_check_aovs(aovs))
         return RenderJob(lp, sd, plan)
 
     def plan(self, pipeline: PipelineSource, scene: SceneSource | None = None, *, size: tuple[int, int] | None = None,
@@ -212,7 +220,7 @@ class Renderer:
         if scene is not None:
             return self.prepare(pipeline, scene, size=size, set=set, aovs=aovs, base_dir=base_dir).plan
         return compile_plan(self.pipeline(pipeline, base_dir=base_dir), overrides=overrides_of(set),
-                            size=_check_size(size or self.size), aovs=aovs)
+                            size=_check_size(size or self.size), aovs=_check_aovs(aovs))
 
     # -------------------------------------------------------------- running
 
@@ -229,13 +237,18 @@ class Renderer:
             old.close()
         return ex
 
-    def run(self, job: RenderJob, *, frames: int = 1, camera: Camera | None = None) -> Frame:
+    def run(self, job: RenderJob, *, frames: int = 1, camera: Camera | Mapping[str, Any] | None = None) -> Frame:
         """Run ``frames`` frames of a prepared job and read the last one back; ``camera`` (default: the
         scene's) views it from elsewhere without rebuilding anything (a batch of views costs frames)."""
+        if not _is_int(frames):
+            raise _bad_argument("frames", "a whole number", frames)
         if frames < 1:
             raise UsageError.at(Loc("frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
+        if not isinstance(job, RenderJob):
+            raise _bad_argument("job", "a RenderJob (from Renderer.prepare)", job)
+        view = _check_camera(camera)
         ex = self.executor(job)
-        ex.set_camera(camera or job.scene.camera)
+        ex.set_camera(view or job.scene.camera)
         for _ in range(frames):
             ex.run_frame()
         timings = ex.timings()
@@ -243,7 +256,7 @@ class Renderer:
         return Frame(ex.outputs(), job, timings)
 
     def render(self, pipeline: PipelineSource, scene: SceneSource, *, size: tuple[int, int] | None = None,
-               set: Settings = None, aovs: AOVs = (), frames: int = 1, camera: Camera | None = None,
+               set: Settings = None, aovs: AOVs = (), frames: int = 1, camera: Camera | Mapping[str, Any] | None = None,
                base_dir: str | Path | None = None) -> Frame:
         """Render ``scene`` with ``pipeline``: the final image as ``frame["color"]`` plus each requested AOV
         (seen from ``camera`` when given, else from the scene's own; ``base_dir`` as for :meth:`prepare`)."""
@@ -264,13 +277,58 @@ class Renderer:
 
 
 def _check_size(size: tuple[int, int]) -> tuple[int, int]:
-    try:
-        w, h = (int(v) for v in size)
-    except (TypeError, ValueError):
-        raise UsageError.at(Loc("size", 1, 1), f"size must be (width, height), got {size!r}", "bad-size") from None
+    ok = isinstance(size, (tuple, list)) and len(size) == 2 and all(_is_int(v) for v in size)
+    if not ok:  # 64.5 is no width (it was cut to 64; the command line refuses 64.5x32 too)
+        raise UsageError.at(Loc("size", 1, 1), f"size must be (width, height) in whole pixels, got {size!r}", "bad-size")
+    w, h = int(size[0]), int(size[1])
     if not (1 <= w <= MAX_TEXTURE_SIZE and 1 <= h <= MAX_TEXTURE_SIZE):
         raise UsageError.at(Loc("size", 1, 1), f"size {w}x{h} is outside 1..{MAX_TEXTURE_SIZE} per side", "bad-size")
     return w, h
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
+
+
+def _bad_argument(name: str, want: str, got: Any) -> UsageError:
+    shown = repr(got) if len(repr(got)) <= 60 else repr(got)[:57] + "..."
+    return UsageError.at(Loc(name, 1, 1), f"{name} must be {want}, got {type(got).__name__} {shown}",  # type: ignore[return-value]
+                         "bad-argument")
+
+
+def _check_source(value: Any, name: str, loaded: type) -> None:
+    """A pipeline or scene: a file, a built-in name, a mapping, a model, or one already loaded."""
+    if not isinstance(value, (str, Path, Mapping, BaseModel, loaded)) or isinstance(value, bool):
+        raise _bad_argument(name, "a file, a built-in name, a mapping or a model", value)
+
+
+def _check_aovs(aovs: Any) -> AOVs:
+    """The AOVs to write: names, or "all"; one name alone is that AOV (not its letters)."""
+    if isinstance(aovs, str):
+        return aovs if aovs == "all" else [aovs]
+    if not isinstance(aovs, (list, tuple)) or not all(isinstance(a, str) for a in aovs):
+        raise _bad_argument("aovs", 'a list of AOV names or "all"', aovs)
+    return aovs
+
+
+def _check_camera(camera: Any) -> Camera | None:
+    """A :class:`~rgraph.scene.model.Camera`, or the same as a mapping (as a scene file spells it)."""
+    if camera is None or isinstance(camera, Camera):
+        return camera
+    if not isinstance(camera, Mapping):
+        raise _bad_argument("camera", "a Camera or a mapping (as a scene's camera: is written)", camera)
+    import yaml
+
+    from .lang.validate import validate_tree
+    from .lang.yaml_tree import located_by_path, parse_yaml
+
+    tree = located_by_path(parse_yaml(yaml.safe_dump(dict(camera), sort_keys=False), "camera"), "camera")
+    return validate_tree(Camera, tree, "camera", UsageError)
+
+
+def _check_base_dir(base_dir: Any) -> None:
+    if base_dir is not None and not isinstance(base_dir, (str, Path)):
+        raise _bad_argument("base_dir", "a folder (str or Path)", base_dir)
 
 
 def _job_key(job: RenderJob) -> tuple[Any, ...]:

@@ -212,3 +212,37 @@ def test_a_pipeline_as_data_finds_its_shaders_in_base_dir_and_errors_name_key_pa
             r.scene({"objects": [{"shape": {"type": "sphere"}, "material": {"model": "pbr", "roughness": 3}}]})
         assert e.value.diagnostics[0].text().startswith("<scene>:objects[0].material.roughness: error: the material "
                                                         "of object 0: roughness must be in [0, 1], got 3")
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"camera": "front"}, "camera must be a Camera or a mapping"),
+    ({"camera": {"position": [0, 0, 0], "target": [0, 0, 0]}}, "camera position and target coincide"),
+    ({"aovs": [1]}, 'aovs must be a list of AOV names or "all"'),
+    ({"frames": "2"}, "frames must be a whole number, got str '2'"),
+    ({"size": (64.5, 32)}, "size must be (width, height) in whole pixels"),
+    ({"base_dir": 5}, "base_dir must be a folder"),
+    ({"set": [1]}, "set must be a mapping"),
+    ({"pipeline": 42}, "pipeline must be a file, a built-in name, a mapping or a model, got int 42"),
+    ({"scene": [1, 2, 3]}, "scene must be a file, a built-in name, a mapping or a model, got list"),
+])
+def test_api_arguments_of_the_wrong_kind_are_usage_errors(kwargs: dict, words: str) -> None:
+    """They were AttributeError and TypeError from deep inside (a camera as a dict, frames="2"), or
+    silently something else (size 64.5 cut to 64)."""
+    args = {"pipeline": "deferred", "scene": "default", **kwargs}
+    with rgraph.Renderer(size=(8, 8)) as r:
+        with pytest.raises(rgraph.RGraphError) as e:
+            r.render(args.pop("pipeline"), args.pop("scene"), **args)
+    assert words in str(e.value) and "Traceback" not in str(e.value)
+
+
+def test_api_takes_a_camera_as_a_mapping_and_one_aov_by_name() -> None:
+    """``camera={...}`` is the scene file's camera: (rgraph.Camera is public); ``aovs="albedo"`` is that
+    AOV, not its letters."""
+    view = {"position": [0.0, 3.0, 4.0], "target": [0.0, 0.0, 0.0], "fov": 50.0}
+    with rgraph.Renderer(size=(16, 9)) as r:
+        as_dict = r.render("deferred", "default", camera=view, aovs="albedo")
+        as_model = r.render("deferred", "default", camera=rgraph.Camera(**view))
+        scene_own = r.render("deferred", "default")
+    assert list(as_dict) == ["color", "albedo"]
+    np.testing.assert_array_equal(as_dict["color"], as_model["color"])
+    assert not np.array_equal(as_dict["color"], scene_own["color"])
