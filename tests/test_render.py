@@ -255,10 +255,20 @@ def test_a_fresh_process_times_its_first_pass(tmp_path) -> None:
 @pytest.mark.parametrize("args, start, kind", [
     (["scenes/default.yaml", "deferred"], "scenes/default.yaml:2:1: error: this is a scene file", "SCENE"),
     (["deferred", "pipelines/ssao.yaml"], "pipelines/ssao.yaml:5:1: error: this is a pipeline file", "PIPELINE"),
+    (["default", "deferred"], "default: error: no such pipeline file ('default' is a built-in scene", "SCENE"),
+    (["deferred", "ssao"], "ssao: error: no such scene file ('ssao' is a built-in pipeline", "PIPELINE"),
 ])
 def test_swapped_pipeline_and_scene_is_one_line_naming_the_mix_up(tmp_path, args, start, kind) -> None:
     """They gave one unknown-key line per top-level key (7 and 8)."""
     res = run_cli("render", *args, "-o", str(tmp_path / "o.exr"), "--size", "8x8")
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1, lines
-    assert lines[0].startswith(start) and f"give it as the {kind} argument" in lines[0] and lines[0].endswith("[wrong-file-kind]")
+    assert lines[0].startswith(start) and f"give it as the {kind} argument" in lines[0]
+    assert lines[0].endswith("[wrong-file-kind]" if ".yaml" in args[0] + args[1] else "[io]")
+
+
+@pytest.mark.parametrize("args, words", [(["ssoa", "default"], "did you mean 'ssao'?"),
+                                         (["deferred", "defualt"], "did you mean 'default'?")])
+def test_a_misspelt_builtin_name_is_suggested(tmp_path, args, words) -> None:
+    res = run_cli("render", *args, "-o", str(tmp_path / "o.exr"), "--size", "8x8")
+    assert res.exit_code == 2 and words in res.stderr and len(res.stderr.strip().splitlines()) == 1

@@ -7,11 +7,13 @@ In a source checkout they are the repository's top-level ``pipelines/``, ``shade
 
 from __future__ import annotations
 
+import difflib
 from pathlib import Path
 
 from ..core.paths import is_dir, is_file
 
 __all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "BUILTIN_EXAMPLES",
+           "builtin_names", "not_found_hint",
            "find_builtin", "display_path"]
 
 _PACKAGE = Path(__file__).resolve().parents[1]
@@ -47,3 +49,19 @@ def display_path(p: Path) -> str:
         return str(p.resolve().relative_to(Path.cwd().resolve()))
     except ValueError:
         return str(p)
+
+
+def builtin_names(folder: Path) -> list[str]:
+    """The built-ins of a folder, by the names the command line takes (``ssao``, ``default``)."""
+    return sorted(p.stem for p in folder.glob("*.yaml")) if is_dir(folder) else []
+
+
+def not_found_hint(name: str, kind: str, folder: Path, other_kind: str, other_folder: Path) -> str:
+    """What to add to "no such pipeline file": that ``name`` is a built-in of the other kind (the two
+    arguments swapped: ``rgraph render default deferred``), or the built-in it misspells."""
+    if "/" not in name and name in builtin_names(other_folder):
+        return (f" ({name!r} is a built-in {other_kind}, not a {kind}: give it as the {other_kind.upper()} argument, "
+                f"rgraph render PIPELINE SCENE)")
+    close = difflib.get_close_matches(name, builtin_names(folder), n=1, cutoff=0.6)
+    return f" (nor a built-in {kind} of that name; did you mean {close[0]!r}?)" if close else \
+        f" (nor a built-in {kind} of that name)"

@@ -12,7 +12,7 @@ import yaml
 from ..core.errors import Loc, PipelineError, YAMLError
 from ..core.limits import MAX_EXTENDS_DEPTH
 from ..core.paths import is_dir, is_file, why_not_a_file
-from .builtins import BUILTIN_PIPELINES, BUILTIN_SHADERS, display_path, find_builtin
+from .builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, BUILTIN_SHADERS, display_path, find_builtin, not_found_hint
 from .model import Pipeline
 from .validate import validate_tree
 from .yaml_tree import YList, YMap, load_yaml, locate, located_by_path, parse_yaml
@@ -196,7 +196,8 @@ def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir
         found = find_builtin(str(source), BUILTIN_PIPELINES)
         if found is None:
             why = why_not_a_file(str(source), "pipeline file")
-            hint = " (nor a built-in pipeline of that name)" if why.startswith("no such") else ""
+            hint = not_found_hint(str(source), "pipeline", BUILTIN_PIPELINES, "scene", BUILTIN_SCENES) \
+                if why.startswith("no such") else ""
             raise YAMLError.at(Loc(str(source) or "''"), why + hint, "io")
         p = found
     tree, files = _load_chain(p, (), None, [p.resolve().parent, BUILTIN_PIPELINES.resolve(), *allowed])

@@ -23,7 +23,7 @@ from ..core.contract import TEXTURE_SLOTS
 from ..core.errors import Loc, PipelineError, SceneError
 from ..core.limits import MAX_OBJECTS, MAX_SCENE_TEXTURE_BYTES, MAX_TRIANGLES
 from ..core.paths import why_not_a_file
-from ..lang.builtins import BUILTIN_SCENES, display_path, find_builtin
+from ..lang.builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, display_path, find_builtin, not_found_hint
 from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml, locate, located_by_path, parse_yaml
@@ -113,7 +113,8 @@ def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: 
     p = find_builtin(str(source), BUILTIN_SCENES)
     if p is None:
         why = why_not_a_file(str(source), "scene file")
-        hint = " (nor a built-in scene of that name)" if why.startswith("no such") else ""
+        hint = not_found_hint(str(source), "scene", BUILTIN_SCENES, "pipeline", BUILTIN_PIPELINES) \
+            if why.startswith("no such") else ""
         raise SceneError.at(Loc(str(source) or "''"), why + hint, "io")
     disp = display_path(p)
     return _build(load_yaml(p, disp), disp, p.parent)
