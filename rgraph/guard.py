@@ -94,6 +94,9 @@ def _internal(argv: Sequence[str], exc: BaseException, what: str | None = None) 
     sys.exit(3)
 
 
+_NO_ARGS_IS_HELP: Any = getattr(click.exceptions, "NoArgsIsHelpError", ())  # click >= 8.2
+
+
 class GuardedGroup(click.Group):
     """A command group whose every subcommand runs under :func:`run_guarded`."""
 
@@ -103,3 +106,27 @@ class GuardedGroup(click.Group):
 
     def invoke(self, ctx: click.Context) -> Any:
         return run_guarded(lambda: super(GuardedGroup, self).invoke(ctx), ctx.meta.get("rgraph.argv", []))
+
+    def main(self, args: Sequence[str] | None = None, prog_name: str | None = None, complete_var: str | None = None,
+             standalone_mode: bool = True, **extra: Any) -> Any:
+        """Click's usage errors as one line too (``rgraph render: error: Missing option '-o' ... [usage]``),
+        not its four-line usage block."""
+        if not standalone_mode:
+            return super().main(args, prog_name, complete_var, standalone_mode, **extra)
+        try:
+            code = super().main(args, prog_name, complete_var, False, **extra)
+        except _NO_ARGS_IS_HELP as exc:  # `rgraph` alone: its help, as click shows it
+            click.echo(exc.format_message())
+            sys.exit(0)
+        except click.UsageError as exc:
+            cmd = exc.ctx.command_path if exc.ctx is not None else (prog_name or "rgraph")
+            message = " ".join(exc.format_message().split())
+            click.echo(f"{cmd}: error: {message} (see {cmd} --help) [usage]", err=True)
+            sys.exit(exc.exit_code)
+        except click.ClickException as exc:
+            click.echo(f"{prog_name or 'rgraph'}: error: {' '.join(exc.format_message().split())} [usage]", err=True)
+            sys.exit(exc.exit_code)
+        except click.Abort:
+            click.echo("rgraph: aborted", err=True)
+            sys.exit(1)
+        sys.exit(code if isinstance(code, int) else 0)

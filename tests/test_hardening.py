@@ -306,7 +306,7 @@ def test_16_lint_knows_scenes_and_fragments(tmp_path: Path) -> None:
 
 def test_16_io_errors_say_what_the_path_is(tmp_path: Path) -> None:
     (tmp_path / "folder").mkdir()
-    assert "a folder, not pipeline file" in one_error(run_cli("plan", str(tmp_path / "folder")), "io")
+    assert "a folder, not a pipeline file" in one_error(run_cli("plan", str(tmp_path / "folder")), "io")
     os.mkfifo(tmp_path / "pipe.yaml")
     assert "not a regular file" in one_error(run_cli("plan", str(tmp_path / "pipe.yaml")), "io")
     (tmp_path / "s.frag").write_text("")

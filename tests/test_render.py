@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 import reference as ref
@@ -272,3 +275,26 @@ def test_swapped_pipeline_and_scene_is_one_line_naming_the_mix_up(tmp_path, args
 def test_a_misspelt_builtin_name_is_suggested(tmp_path, args, words) -> None:
     res = run_cli("render", *args, "-o", str(tmp_path / "o.exr"), "--size", "8x8")
     assert res.exit_code == 2 and words in res.stderr and len(res.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("args, line", [
+    (["render", "deferred", "default"], "rgraph render: error: Missing option '-o' / '--output'. (see rgraph render --help) [usage]"),
+    (["rendr"], "rgraph: error: No such command 'rendr'. Did you mean 'render'? (see rgraph --help) [usage]"),
+    (["plan", "deferred", "--format", "yaml"], "rgraph plan: error: Invalid value for '--format': 'yaml' is not one of "
+     "'text', 'json', 'dot'. (see rgraph plan --help) [usage]"),
+])
+def test_a_usage_mistake_is_one_line(args, line) -> None:
+    """Click's own errors were a four-line usage block; every rgraph error is one line."""
+    done = subprocess.run([sys.executable, "-m", "rgraph", *args], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and done.stderr.strip() == line, done.stderr
+
+
+@pytest.mark.parametrize("effect, pipeline, words", [
+    ("ao", "deferred", "oracle ao needs a pipeline with the AOVs P, N, material, ao_raw, ao; this one lacks ao_raw, ao"),
+    ("reflection", "ssao", "this one lacks reflection (built-in ones that have them: full, ssr, ssr_compute"),
+])
+def test_oracle_on_a_pipeline_without_the_effect_says_what_it_needs(effect, pipeline, words) -> None:
+    """It was an error about an --aov that nobody gave."""
+    res = run_cli("oracle", effect, pipeline, "default", "--size", "16x9")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and words in lines[0] and "--aov" not in lines[0], lines

@@ -75,6 +75,14 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
             tmp.write_text(json.dumps(result, indent=2))
 
 
+def _builtins_with(aovs: Sequence[str]) -> list[str]:
+    """The built-in pipelines that output every one of ``aovs`` (for a message: only on the error path)."""
+    from ..lang.builtins import BUILTIN_PIPELINES, builtin_names
+    from ..lang.loader import load_pipeline
+
+    return [n for n in builtin_names(BUILTIN_PIPELINES) if all(a in load_pipeline(n).model.outputs.aovs for a in aovs)]
+
+
 @cli.command()
 @click.argument("effect", type=click.Choice(["ao", "reflection"]))
 @click.argument("pipeline")
@@ -95,7 +103,14 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
 
     wh = parse_size(size)
     with Renderer(wh, allow_paths=_allowed()) as r:
-        job = r.prepare(pipeline, scene, set=list(overrides), aovs=AO_AOVS if effect == "ao" else REFLECTION_AOVS)
+        needed = AO_AOVS if effect == "ao" else REFLECTION_AOVS
+        has = r.pipeline(pipeline).model.outputs.aovs
+        lacking = [a for a in needed if a not in has]
+        if lacking:  # else an --aov error for an --aov nobody gave
+            fits = ", ".join(_builtins_with(needed))
+            raise UsageError.at(Loc(pipeline), f"oracle {effect} needs a pipeline with the AOVs {', '.join(needed)}; this "
+                                f"one lacks {', '.join(lacking)} (built-in ones that have them: {fits})", "unknown-aov")
+        job = r.prepare(pipeline, scene, set=list(overrides), aovs=needed)
         out = r.run(job)
     if effect == "ao":
         res = ao_oracle(job, out)

@@ -46,7 +46,12 @@ def why_not_a_file(p: str | os.PathLike[str], what: str) -> str:
     except OSError as exc:
         return f"cannot read it: {exc.strerror}"
     if stat.S_ISDIR(mode):
-        return f"a folder, not {what}"
+        return f"a folder, not {_a(what)}"
     if not stat.S_ISREG(mode):
-        return f"not a regular file (a pipe or a device), not {what}"
-    return f"cannot read it as {what}"
+        return f"not a regular file (a pipe or a device), not {_a(what)}"
+    return f"cannot read it as {_a(what)}"
+
+
+def _a(what: str) -> str:
+    """``pipeline file`` -> ``a pipeline file`` (callers name kinds bare: "no such pipeline file")."""
+    return what if what.split(" ")[0] in ("a", "an", "the") else f"{'an' if what[:1] in 'aeiou' else 'a'} {what}"

@@ -120,7 +120,8 @@ def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...], roots: Sequenc
             target = found
         if not _inside(target, roots):
             raise PipelineError.at(loc, f"{ref!r} is outside the pipeline's folder and the built-in pipelines; "
-                                        "allow its folder with --allow-path DIR", "include-escape")
+                                        "allow its folder with `rgraph --allow-path DIR COMMAND ...` (before the command)",
+                                   "include-escape")
         sub, sub_files = _load_chain(target, (*seen, real), loc, roots)
         merged = merge_trees(merged, sub)
         files.extend(sub_files)

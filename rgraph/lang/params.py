@@ -117,8 +117,9 @@ def resolve_params(
 ) -> dict[str, Any]:
     """Defaults overlaid with ``--set`` overrides, every value checked.
 
-    ``locate_param(name)`` gives the location of a param's declaration so a bad
-    override is reported where the param is defined.
+    A bad override is reported at ``--set`` (the mistake is on the command line, and a built-in
+    pipeline's declaration may be deep in site-packages), naming where the param is declared
+    (``locate_param(name)``) and, for an unknown one, the pipeline (``pipeline_loc``).
     """
     values = {name: p.default for name, p in params.items()}
     for name, p in params.items():
@@ -131,19 +132,13 @@ def resolve_params(
             diags.append(Diagnostic(Loc("--set", 1, 1), "error", str(exc), "bad-set"))
             continue
         if name not in params:
-            diags.append(
-                Diagnostic(
-                    pipeline_loc,
-                    "error",
-                    f"--set {name}: the pipeline has no param {name!r}{suggest(name, params)}",
-                    "bad-set",
-                )
-            )
+            diags.append(Diagnostic(Loc("--set", 1, 1), "error", f"--set {name}: the pipeline {pipeline_loc.file} has no "
+                                    f"param {name!r}{suggest(name, params)}", "bad-set"))
             continue
         try:
             values[name] = coerce_param(params[name], raw, f"--set {name}")
         except ValueError as exc:
-            diags.append(Diagnostic(locate_param(name), "error", str(exc), "bad-set"))
+            diags.append(Diagnostic(Loc("--set", 1, 1), "error", f"{exc} (declared at {locate_param(name)})", "bad-set"))
     if diags:
         raise PipelineError(diags)
     return values

@@ -53,7 +53,8 @@ def find_shader(ref: str, roots: Sequence[Path], loc: Loc) -> Path:
             if not _inside(cand, roots):
                 raise ShaderError.at(loc, f"shader {ref!r} resolves outside the shader roots", "shader-path")
             return cand.resolve()
-    where = ", ".join(str(r) for r in roots[:3])
+    shown = [str(r) for r in roots[:6]]  # every root a pipeline has is few; the bound keeps a message one line
+    where = ", ".join(shown) + (f" and {len(roots) - len(shown)} more" if len(roots) > len(shown) else "")
     raise ShaderError.at(loc, f"shader file {ref!r} not found (searched {where})", "missing-shader")
 
 

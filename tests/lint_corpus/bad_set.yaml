@@ -1,4 +1,4 @@
-# expect: 5:3 bad-set
+# expect: --set:1:1 bad-set
 # args: --set blur.size=abc
 version: 1
 params:
