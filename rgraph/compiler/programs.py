@@ -19,7 +19,13 @@ from ..core.contract import MATERIAL_SAMPLER_PREFIX, global_defines
 from ..core.errors import ShaderError
 from ..core.formats import FORMATS
 from ..lang.loader import LoadedPipeline
-from ..lang.shaders import active_declarations, active_identifier_counts, active_output_types, preprocess
+from ..lang.shaders import (
+    active_declarations,
+    active_identifier_counts,
+    active_image_calls,
+    active_output_types,
+    preprocess,
+)
 from .context import Diagnostics
 from .plan import PlannedPass, PlannedResource
 
@@ -48,6 +54,7 @@ def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, Planne
     sources: dict[str, Any] = {}
     decls: dict[str, str] = {}
     uses: Counter[str] = Counter()
+    calls: dict[str, set[str]] = {}
     for stage, path in p.shaders.items():
         try:
             src = preprocess(path, lp.shader_roots(p.shader_locs[stage].file), p.defines, p.shader_locs[stage])
@@ -57,8 +64,11 @@ def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, Planne
         sources[stage] = src
         decls.update(active_declarations(src.text))
         uses.update(active_identifier_counts(src.text))
+        for name, kinds in active_image_calls(src.text).items():
+            calls.setdefault(name, set()).update(kinds)
     _check_bindings(p, decls, resources, diags)
     _check_stores(p, decls, uses, diags)
+    _check_image_access(p, calls, diags)
     if "fragment" in sources:
         _check_outputs(p, active_output_types(sources["fragment"].text), resources, diags)
     return replace(p, sources=sources)
@@ -89,6 +99,27 @@ def _check_outputs(p: PlannedPass, outputs: dict[int, str] | None, resources: di
             diags.error(a.loc, f"attachment {a.resource!r} is {info.name} ({info.kind}) but the fragment output at "
                         f"location {a.location} of pass {p.name!r} is {glsl}: write a {want} output "
                         "(GL leaves a mismatched one undefined)", "output-type")
+
+
+def _check_image_access(p: PlannedPass, calls: dict[str, set[str]], diags: Diagnostics) -> None:
+    """An image's ``access:`` is what the plan knows of the pass: one bound ``read`` that the shader stores
+    to is a write the scheduler never sees (order, barriers, lifetimes and culling all wrong), and one
+    bound ``write`` that the shader loads from reads what GL leaves undefined."""
+    access: dict[str, set[str]] = {}
+    for b in p.images:
+        access.setdefault(b.name, set()).add("load" if b.access == "image_read" else "store")
+    for b in p.images:
+        missing = calls.get(b.name, set()) - access[b.name]
+        if not missing:  # (read_write is two bindings of one name: nothing missing)
+            continue
+        shader = next(iter(p.shaders.values())).name
+        does = "stores to it (imageStore)" if missing == {"store"} else "reads it (imageLoad)"
+        diags.error(b.loc, f"image {b.name!r} ({b.resource!r}) is bound access: {_access_word(access[b.name])} but "
+                    f"{shader} {does}: bind it access: {_access_word(calls[b.name])}", "image-access")
+
+
+def _access_word(kinds: set[str]) -> str:
+    return "read_write" if kinds == {"load", "store"} else "read" if kinds == {"load"} else "write"
 
 
 def _check_stores(p: PlannedPass, decls: dict[str, str], uses: Counter[str], diags: Diagnostics) -> None:

@@ -367,10 +367,8 @@ def active_declarations(text: str) -> dict[str, str]:
     return out
 
 
-def active_identifier_counts(text: str) -> Counter[str]:
-    """How often each identifier occurs in the live code, ``#define`` bodies included (a name used only
-    through a macro still counts) and comments excluded. An image uniform counted once is declared and
-    never used: its pass cannot store to it, whatever the driver's compiler keeps."""
+def _live_code(text: str) -> str:
+    """The code the preprocessor keeps, ``#define`` bodies included, comments removed."""
     cond = _Conditions()
     live: list[str] = []
     for line in text.splitlines():
@@ -379,5 +377,25 @@ def active_identifier_counts(text: str) -> Counter[str]:
             continue
         live.append(line)
     code = re.sub(r"/\*.*?\*/", " ", "\n".join(live), flags=re.S)
-    code = re.sub(r"//[^\n]*", " ", code)
-    return Counter(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", code))
+    return re.sub(r"//[^\n]*", " ", code)
+
+
+def active_identifier_counts(text: str) -> Counter[str]:
+    """How often each identifier occurs in the live code, ``#define`` bodies included (a name used only
+    through a macro still counts) and comments excluded. An image uniform counted once is declared and
+    never used: its pass cannot store to it, whatever the driver's compiler keeps."""
+    return Counter(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", _live_code(text)))
+
+
+_IMAGE_CALL = re.compile(r"\b(imageLoad|imageStore|imageAtomic[A-Za-z]*)\s*\(\s*([A-Za-z_][A-Za-z0-9_]*)\b")
+
+
+def active_image_calls(text: str) -> dict[str, set[str]]:
+    """Image uniforms the live code reads or writes by name: name -> {"load", "store"} (an atomic does
+    both). Through a function parameter is beyond it: only what the shader says outright."""
+    out: dict[str, set[str]] = {}
+    for m in _IMAGE_CALL.finditer(_live_code(text)):
+        fn = m.group(1)
+        kinds = {"load"} if fn == "imageLoad" else {"store"} if fn == "imageStore" else {"load", "store"}
+        out.setdefault(m.group(2), set()).update(kinds)
+    return out
