@@ -82,6 +82,17 @@ def _fields_at(root: type[BaseModel], loc: Sequence[Any]) -> list[str]:
     return []
 
 
+def _kinds_with_field(loc: Sequence[Any], key: str) -> str:
+    """For a pass key another kind of pass has (``fragment:`` under ``kind: compute``): which kinds."""
+    tag = next((p for p in loc if isinstance(p, str) and p in _PASS_KINDS), None)
+    if tag is None:
+        return ""
+    have = [k for k in _PASS_KINDS if k != tag and key in _pass_model(k).model_fields]
+    if not have:
+        return ""
+    return f" for a {tag} pass: {key!r} belongs to {' and '.join(have)} passes (is its kind: right?)"
+
+
 def _clean_msg(msg: str) -> str:
     for prefix in ("Value error, ", "Assertion failed, "):
         if msg.startswith(prefix):
@@ -104,8 +115,9 @@ def _pydantic_diag(err: Any, tree: Any, root: type[BaseModel], file: str) -> Dia
         where = locate(tree, loc, key=True) or fallback
         fields = _fields_at(root, loc)
         hint = suggest(str(key), fields) if fields else ""
-        allowed = f"; allowed: {', '.join(fields)}" if fields and not hint else ""
-        return Diagnostic(where, "error", f"unknown key {key!r}{hint}{allowed}", "unknown-key")
+        other = _kinds_with_field(loc, str(key)) if not hint else ""
+        allowed = f"; allowed: {', '.join(fields)}" if fields and not hint and not other else ""
+        return Diagnostic(where, "error", f"unknown key {key!r}{hint}{other}{allowed}", "unknown-key")
     if typ == "missing":
         where = locate(tree, loc[:-1]) or fallback
         if isinstance(loc[-1], int):  # a fixed-length list (groups: [x, y, z]) given too few items
@@ -222,6 +234,41 @@ def _dedupe(errors: list[Any]) -> list[Any]:
     return out
 
 
+_PASS_KINDS = ("raster", "fullscreen", "compute")
+
+
+def _wrong_kind(errors: list[Any], tree: Any) -> tuple[list[Any], list[Diagnostic]]:
+    """A pass whose ``kind:`` was changed (fullscreen to compute) but not its keys: one finding at the kind,
+    naming the keys of other kinds it has and those of its own it lacks, not a line for each."""
+    groups: dict[tuple[Any, ...], list[Any]] = {}
+    for e in errors:
+        loc = tuple(e["loc"])
+        if len(loc) == 4 and loc[0] == "passes" and loc[2] in _PASS_KINDS and e["type"] in ("missing", "extra_forbidden"):
+            groups.setdefault(loc[:3], []).append(e)
+    out: list[Diagnostic] = []
+    dropped: set[int] = set()
+    for (_, name, tag), group in groups.items():
+        foreign = [str(e["loc"][3]) for e in group
+                   if e["type"] == "extra_forbidden" and _kinds_with_field(e["loc"], str(e["loc"][3]))]
+        if not foreign:
+            continue
+        lacking = [str(e["loc"][3]) for e in group if e["type"] == "missing"]
+        where = locate(tree, ["passes", name, "kind"]) or locate(tree, ["passes", name]) or Loc("?", 1, 1)
+        others = [k for k in _PASS_KINDS if k != tag and any(f in _pass_model(k).model_fields for f in foreign)]
+        lacks = f" and lacks {', '.join(lacking)}" if lacking else ""
+        out.append(Diagnostic(where, "error", f"pass {name!r} is kind {tag} but has {', '.join(foreign)} (keys of "
+                              f"{' and '.join(others)} passes){lacks}: is its kind right?", "wrong-kind"))
+        dropped |= {id(e) for e in group if e["type"] == "missing" or str(e["loc"][3]) in foreign}
+    return [e for e in errors if id(e) not in dropped], out
+
+
+def _pass_model(kind: str) -> type[BaseModel]:
+    from .model import ComputePass, FullscreenPass, RasterPass
+
+    models: dict[str, type[BaseModel]] = {"raster": RasterPass, "fullscreen": FullscreenPass, "compute": ComputePass}
+    return models[kind]
+
+
 def _misspelt_not_missing(errors: list[Any]) -> list[Any]:
     """``fragmnet: x.frag`` is one mistake: an unknown key (with did-you-mean 'fragment'), not also the
     required ``fragment`` missing beside it."""
@@ -239,6 +286,7 @@ def validate_tree(model: type[M], tree: Any, file: str, error: type[RGraphError]
     try:
         return model.model_validate(tree)
     except pydantic.ValidationError as exc:
-        diags = [_pydantic_diag(e, tree, model, file) for e in _misspelt_not_missing(_dedupe(exc.errors()))]
+        errors, diags = _wrong_kind(_misspelt_not_missing(_dedupe(exc.errors())), tree)
+        diags += [_pydantic_diag(e, tree, model, file) for e in errors]
         diags.sort(key=lambda d: (d.loc.file, d.loc.line, d.loc.col, d.loc.path))
         raise error(diags) from None
