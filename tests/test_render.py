@@ -123,6 +123,7 @@ def test_fifty_renders_leak_no_gl_objects() -> None:
     ("objects:\n  - shape: {type: sphere}\n    grid: {counts: [3, 1], spacing: [1, 1]}\n    material: {model: pbr, metallic: \"${u * 2}\"}\n",
      "scene.yaml:4:39: error: the material of object 0: metallic must be in [0, 1], got 2.0"),  # per grid cell, not clamped
     ("objects:\n  - {shape: {type: box}, material: nope}\n", "a shape needs" ),
+    ("", "scene.yaml:1:1: error: the scene file is empty"),  # rendered the background with exit 0
 ])
 def test_bad_scenes_fail_cleanly(tmp_path, scene_text, needle) -> None:
     (tmp_path / "broken.gltf").write_text('{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 7}}]}]')

@@ -123,6 +123,9 @@ def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: 
 def _build(tree: Any, disp: str, base: Path) -> SceneData:
     if not isinstance(tree, YMap):
         raise SceneError.at(getattr(tree, "loc", Loc(disp, 1, 1)), "a scene file must be a mapping", "wrong-type")
+    if not tree and not disp.startswith("<"):  # an empty file is a mistake (a save that failed), not a scene
+        raise SceneError.at(Loc(disp, 1, 1), "the scene file is empty: give it objects: (and lights:, a camera:)",
+                            "empty-scene")
     pipeline_keys = {str(k) for k in tree} & {"version", "extends", "include", "params", "resources", "passes", "outputs"}
     if pipeline_keys and not set(map(str, tree)) & set(SceneFile.model_fields) - {"description"}:
         raise SceneError.at(tree.loc, f"this is a pipeline file ({', '.join(sorted(pipeline_keys))}), not a scene: give it "
