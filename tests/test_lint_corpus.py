@@ -118,3 +118,9 @@ def test_identifier_uses_for_unstored_images(source, count) -> None:
     from rgraph.lang.shaders import active_identifier_counts
 
     assert active_identifier_counts("#version 430 core\n" + source)["u_x"] == count
+
+
+def test_lint_takes_built_in_scenes_by_name() -> None:
+    """`rgraph lint default` said no such pipeline file (and to give it as the SCENE argument of render)."""
+    res = run_cli("lint", "default", "cornell")
+    assert res.exit_code == 0 and res.stderr == "", res.stderr

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Literal
 
 from ..core.errors import Diagnostic, RGraphError, YAMLError
-from ..lang.builtins import BUILTIN_PIPELINES, display_path, find_builtin
+from ..lang.builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, display_path, find_builtin
 from ..lang.loader import LoadedPipeline, load_pipeline, strip_nulls
 from ..lang.model import Fragment
 from ..lang.validate import validate_tree
@@ -86,7 +86,7 @@ def _lint_fragment(path: str) -> list[Diagnostic]:
 
 def _kind_of(path: str) -> FileKind:
     found = find_builtin(path, BUILTIN_PIPELINES)
-    if found is None:
-        return "pipeline"  # let the pipeline loader say what is wrong with the name
+    if found is None:  # `rgraph lint default`: a built-in scene by name is linted as the scene it is
+        return "scene" if find_builtin(path, BUILTIN_SCENES) is not None else "pipeline"
     tree = load_yaml(found, display_path(found))
     return file_kind(tree) if isinstance(tree, YMap) else "pipeline"
