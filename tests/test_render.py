@@ -124,6 +124,7 @@ def test_fifty_renders_leak_no_gl_objects() -> None:
      "scene.yaml:4:39: error: the material of object 0: metallic must be in [0, 1], got 2.0"),  # per grid cell, not clamped
     ("objects:\n  - {shape: {type: box}, material: nope}\n", "a shape needs" ),
     ("", "scene.yaml:1:1: error: the scene file is empty"),  # rendered the background with exit 0
+    ("camera: {near: 0.0001, far: 100000}\n", "far / near is 1e+09, more than float32 depth resolves"),  # a plane vanished
 ])
 def test_bad_scenes_fail_cleanly(tmp_path, scene_text, needle) -> None:
     (tmp_path / "broken.gltf").write_text('{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 7}}]}]')

@@ -66,6 +66,13 @@ CASES = {
         "  - shape: {type: box, size: [50, 50, 1]}\n    transform: {translate: [120, 0, -999]}\n"
         "    material: {model: lambert, albedo: [0.5, 0.5, 0.5]}\n"
     ),
+    "far_over_near_1e8": (  # the largest ratio a camera may have (MAX_FAR_OVER_NEAR)
+        "camera: {position: [0, 1.5, 5], target: [0, 0.5, 0], near: 0.001, far: 100000}\n"
+        "lights: [{type: point, position: [1, 2, 1], intensity: 20, radius: 10}]\n"
+        "objects:\n  - shape: {type: plane, size: [10, 10]}\n    material: {model: pbr, albedo: [0.7, 0.3, 0.3], roughness: 0.4}\n"
+        "  - shape: {type: sphere, radius: 0.5}\n    transform: {translate: [0, 0.5, 0]}\n"
+        "    material: {model: lambert, albedo: [0.5, 0.5, 0.5]}\n"
+    ),
     "degenerate_normals": (
         "camera: {position: [0, 2, 2], target: [0, 0, 0]}\n"
         "lights: [{type: point, position: [0, 1, 0.5], intensity: 10}]\n"
@@ -132,3 +139,15 @@ def test_reference_agrees_on_hard_cases(tmp_path, name) -> None:
         err = np.abs(got - want)
         worst = np.unravel_index((err - 1e-4 * np.abs(want)).argmax(), err.shape)
         assert np.all(err <= 1e-4 * np.abs(want) + 1e-7), (name, mid, got[worst[0]], want[worst[0]])
+
+
+@pytest.mark.parametrize("fmt", ["r32f", "rgba32f"])
+def test_positions_from_every_target_format_at_the_largest_far_over_near(tmp_path, fmt) -> None:
+    """With r32f (linear depth) P was rebuilt along the ray through the far plane, whose w = 1/far is 0 in
+    float32 at far/near = 1e8: P was NaN on every pixel and the lights were lost."""
+    job, base = _render(tmp_path, "far_over_near_1e8", PRECISE)
+    job, out = _render(tmp_path, "far_over_near_1e8", [*PRECISE, f"gbuffer.position_format={fmt}"])
+    geo = out.aovs["material"][1][..., 0] > 0
+    P, P0 = out.aovs["P"][1][geo], base.aovs["P"][1][geo]
+    assert np.isfinite(P).all() and np.abs(P - P0).max() < 0.02  # the depth buffer's own resolution there
+    np.testing.assert_allclose(out.color[..., :3].mean(), base.color[..., :3].mean(), rtol=2e-3)

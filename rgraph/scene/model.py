@@ -76,6 +76,9 @@ Finite = Annotated[float, Field(allow_inf_nan=False, ge=-MAX_SCENE_VALUE, le=MAX
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False, le=MAX_SCENE_VALUE)]
 
 
+MAX_FAR_OVER_NEAR = 1e8
+
+
 class Camera(Strict):
     """A perspective camera looking from ``position`` at ``target``."""
 
@@ -90,6 +93,10 @@ class Camera(Strict):
     def _check(self) -> Camera:
         if self.far <= self.near:
             raise PydanticCustomError("invalid_value", f"far ({self.far}) must be greater than near ({self.near})")
+        if self.far > MAX_FAR_OVER_NEAR * self.near:  # float32 depth: (f+n)/(f-n) rounds to 1, depth to the far plane
+            raise PydanticCustomError("invalid_value", f"far / near is {self.far / self.near:.3g}, more than float32 depth "
+                                      f"resolves ({MAX_FAR_OVER_NEAR:.0e}: beyond it distant triangles land on the far "
+                                      "plane and vanish); raise near or lower far")
         d = np.subtract(self.target, self.position)
         if np.linalg.norm(d) < 1e-9:
             raise PydanticCustomError("invalid_value", "camera position and target coincide")

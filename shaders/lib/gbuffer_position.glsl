@@ -51,8 +51,10 @@ vec4 load_position(sampler2D positions, ivec2 px) {
     return vec4(P, max(-P.z, 0.0));
 #elif U_POSITION_COMPONENTS == 1
     float d = texelFetch(positions, px, 0).r;
-    vec4 far_point = u_inv_proj * vec4(pixel_ndc(px, textureSize(positions, 0)), 1.0, 1.0);
-    vec3 dir = far_point.xyz / far_point.w;
+    // the pixel's ray through its point on the NEAR plane: on the far plane w = 1/far cancels to 0 in
+    // float32 once far/near reaches ~1e8 (P became Inf * 0 = NaN)
+    vec4 near_point = u_inv_proj * vec4(pixel_ndc(px, textureSize(positions, 0)), -1.0, 1.0);
+    vec3 dir = near_point.xyz / near_point.w;
     return d > 0.0 ? vec4(dir * (d / -dir.z), d) : vec4(0.0);
 #else
     return texelFetch(positions, px, 0);
