@@ -300,3 +300,27 @@ def test_oracle_on_a_pipeline_without_the_effect_says_what_it_needs(effect, pipe
     res = run_cli("oracle", effect, pipeline, "default", "--size", "16x9")
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1 and words in lines[0] and "--aov" not in lines[0], lines
+
+
+def test_a_mirroring_transform_draws_the_outside(tmp_path) -> None:
+    """scale: [-1, 1, 1] reverses a mesh's winding: back-face culling kept the sphere's inside (view-space
+    normals facing away, lit from the wrong side). Mirrored, a sphere is the same sphere."""
+    text = ("camera: {position: [0, 1, 4], target: [0, 0.3, 0]}\n"
+            "lights: [{type: directional, direction: [-0.3, -1, -0.5], intensity: 3}]\n"
+            "materials: {g: {model: pbr, albedo: [0.7, 0.7, 0.7], roughness: 0.5}}\n"
+            "objects:\n  - {shape: {type: sphere, radius: 0.5}, material: g, transform: {translate: [-0.7, 0.5, 0], "
+            "scale: [SX, 1, 1]}}\n")
+    frames = {}
+    for sx in ("-1", "1"):
+        (tmp_path / f"s{sx}.yaml").write_text(text.replace("SX", sx))
+        job = prepare("pbr", str(tmp_path / f"s{sx}.yaml"), (160, 90), ["hdr_format=rgba32f"], ["N", "material"])
+        with job.executor() as ex:
+            ex.run_frame()
+            frames[sx] = ex.outputs()
+    geo = frames["1"].aovs["material"][1][..., 0] > 0
+    mirrored_geo = frames["-1"].aovs["material"][1][..., 0] > 0
+    assert geo.sum() > 500 and (geo != mirrored_geo).sum() < 0.02 * geo.sum()
+    both = geo & mirrored_geo
+    assert frames["-1"].aovs["N"][1][both][:, 2].min() > -0.05  # faces the camera, as the outside does
+    diff = np.abs(frames["-1"].color[..., :3][both] - frames["1"].color[..., :3][both])
+    assert diff.mean() < 0.01 * frames["1"].color[..., :3][both].mean(), diff.mean()

@@ -9,6 +9,7 @@ occluder runs no pass for it.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from collections.abc import Callable, Mapping
@@ -216,6 +217,7 @@ class _Builder:
         self.objects: list[ObjectData] = []
         self._material_index: dict[int, int] = {}
         self._shapes: dict[str, int] = {}
+        self._mirror: dict[int, int] = {}  # mesh -> its copy wound the other way (for mirroring transforms)
         self._files: dict[str, list[tuple[int, int, np.ndarray]]] = {}
         self._named: dict[str, MaterialData] = {}  # materials without per-cell expressions, built once
         for name, m in sf.materials.items():
@@ -238,12 +240,25 @@ class _Builder:
             m[:3, 3] += off
             if obj.shape is not None:
                 assert md is not None
-                self.objects.append(ObjectData(self._shape(obj, oi, label), self._add_material(md), m, label,
-                                               tuple(obj.tags), dict(obj.properties)))
+                self._place(self._shape(obj, oi, label), self._add_material(md), m, label, obj)
             else:
                 for mesh_i, mat_i, node_m in self._mesh_file(obj, oi, md):
-                    self.objects.append(ObjectData(mesh_i, mat_i, m @ node_m, label, tuple(obj.tags),
-                                                   dict(obj.properties)))
+                    self._place(mesh_i, mat_i, m @ node_m, label, obj)
+
+    def _place(self, mesh_i: int, mat_i: int, m: np.ndarray, label: str, obj: Any) -> None:
+        """One object. A mirroring transform (negative determinant: ``scale: [-1, 1, 1]``) turns its
+        triangles' winding around, so back-face culling would keep the inside: it draws a copy of the mesh
+        wound the other way."""
+        if np.linalg.det(m[:3, :3]) < 0:
+            mesh_i = self._mirrored(mesh_i)
+        self.objects.append(ObjectData(mesh_i, mat_i, m, label, tuple(obj.tags), dict(obj.properties)))
+
+    def _mirrored(self, mesh_i: int) -> int:
+        if mesh_i not in self._mirror:
+            src = self.meshes[mesh_i]
+            self._mirror[mesh_i] = len(self.meshes)
+            self.meshes.append(dataclasses.replace(src, indices=np.ascontiguousarray(src.indices[:, ::-1])))
+        return self._mirror[mesh_i]
 
     def _material(self, oi: int, obj: Any, env: dict[str, Any]) -> MaterialData | None:
         if isinstance(obj.material, str):
