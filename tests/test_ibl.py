@@ -146,3 +146,36 @@ def test_bad_environments_are_one_line_errors(tmp_path, bad, message) -> None:
     res = run_cli("render", "ibl", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "16x16")
     assert res.exit_code == 2 and message in res.stderr and "Traceback" not in res.stderr
     assert len(res.stderr.strip().splitlines()) == 1
+
+
+def _sun_environment(path, peak: float) -> None:
+    """512x256, black but for a sun of radius 2 texels (40 degrees from the zenith) of radiance ``peak``."""
+    from rgraph.images.exr import write_channels
+
+    img = np.zeros((256, 512, 3), np.float32)
+    v, u = np.mgrid[0:256, 0:512]
+    img[(v - 57) ** 2 + (u - 300) ** 2 <= 4] = peak
+    write_channels(path, img, ["R", "G", "B"])
+
+
+def test_the_environment_keeps_its_light_at_any_size_and_beyond_fp16(tmp_path) -> None:
+    """Resampled by bilinear point samples, a small sun's irradiance depended on ibl.environment_size
+    (1.18, 2.03, 1.57 for one sun at 512, 1000, 2048); uploaded as fp16 a 1e6 sun was clipped to 65000
+    and lost 94 % of its light. Area-averaged by solid angle into a float32 texture, the irradiance is
+    the same at every size and linear in the sun's radiance."""
+    scene = {"camera": {"position": [0, 3, 3], "target": [0, 0, 0]}, "lights": [],
+             "materials": {"m": {"model": "pbr", "albedo": [0.8, 0.8, 0.8], "roughness": 1.0}},
+             "objects": [{"shape": {"type": "plane", "size": [4, 4]}, "material": "m"}]}
+    irradiance = {}
+    for peak in (1e4, 1e6):
+        _sun_environment(tmp_path / f"sun{peak:g}.exr", peak)
+        scene["environment"] = {"file": f"sun{peak:g}.exr"}
+        with Renderer(size=(64, 36)) as r:
+            sd = r.scene(scene, base_dir=tmp_path)
+            for size in (96, 200, 512):
+                f = r.render("ibl", sd, aovs=["irradiance", "material"], set={"ibl.environment_size": size})
+                floor = f["material"][..., 0] > 0
+                irradiance[peak, size] = float(f["irradiance"][floor].mean())
+    for size in (96, 200):
+        assert irradiance[1e4, size] == pytest.approx(irradiance[1e4, 512], rel=0.02), irradiance
+    assert irradiance[1e6, 512] == pytest.approx(100 * irradiance[1e4, 512], rel=0.01), irradiance

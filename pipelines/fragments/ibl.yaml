@@ -16,7 +16,8 @@ params:
   ibl.lut_samples: {type: int, default: 512, min: 16, max: 8192, description: "GGX samples per LUT texel"}
 resources:
   environment: {type: texture, generator: environment, size: ["${ibl.environment_size}", "${ibl.environment_size // 2}"],
-                format: rgba16f, description: "the scene's environment, resampled, with its mip chain"}
+                format: rgba32f, description: "the scene's environment, resampled, with its mip chain (float32: a sun
+                of 1e6 would clip at fp16's 65504 and lose most of its light)"}
   irradiance_sh: {type: buffer, usage: storage, size: 144, description: "9 RGB SH coefficients of the irradiance (vec4 each)"}
   prefiltered: {type: texture, format: rgba16f, filter: linear,
                 size: ["${ibl.prefilter_size}", "${ibl.prefilter_size // 2 * ibl.levels}"]}

@@ -21,7 +21,6 @@ from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
 from ..scene.data import SceneData
-from ..scene.environment import uv_to_direction
 from ..scene.gpu_blocks import frame_block, light_frame_block, objects_block
 
 __all__ = ["make_texture", "allocate_resources", "SceneGeometry"]
@@ -88,15 +87,13 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
 
 
 def _environment_texture(ctx: moderngl.Context, own: Own, gl: Any, r: Any, scene: SceneData) -> Any:
-    """The scene's environment resampled (bilinear, float64) to the resource's size, rotation and intensity
-    applied, with its mip chain; black without one."""
+    """The scene's environment resampled to the resource's size (area-averaged when smaller, so it holds
+    the source's light), rotation and intensity applied, with its mip chain; black without one."""
     w, h = r.texture_size
     img = np.zeros((h, w, 4), np.float32)
     img[..., 3] = 1.0
     if scene.environment is not None:
-        v, u = np.mgrid[0:h, 0:w]
-        d = uv_to_direction(np.stack([(u + 0.5) / w, (v + 0.5) / h], axis=-1).reshape(-1, 2))
-        img[..., :3] = scene.environment.radiance(d).reshape(h, w, 3)
+        img[..., :3] = scene.environment.resampled(w, h)
     data = img[::-1]  # OpenGL's row 0 is the bottom: v = 1 (down) first
     if r.format == "rgba16f":
         data = np.minimum(data, 65000.0).astype(np.float16)

@@ -36,6 +36,45 @@ class EnvironmentData:
         out: np.ndarray = self.intensity * sample_environment(self.image, rotate_y(d_world, -self.rotation))
         return out
 
+    def resampled(self, w: int, h: int) -> np.ndarray:
+        """The environment as a (h, w, 3) equirectangular image, rotation and intensity applied (float64).
+        Smaller than the source it is an area average weighted by solid angle, so the light it holds is the
+        source's (bilinear point samples of a small sun gave 1.18 or 2.03 for the 1.57 the full image
+        gives, by the size); not smaller, bilinear."""
+        sh, sw = self.image.shape[:2]
+        if w >= sw and h >= sh:
+            v, u = np.mgrid[0:h, 0:w]
+            d = uv_to_direction(np.stack([(u + 0.5) / w, (v + 0.5) / h], axis=-1).reshape(-1, 2))
+            return self.radiance(d).reshape(h, w, 3)
+        rows = np.cos(np.linspace(0.0, np.pi, sh + 1))
+        omega = (rows[:-1] - rows[1:])[:, None, None]  # each source row's solid angle (over 2 pi)
+        img = self.image.astype(np.float64)
+        banded = _area_average(img * omega, h, 0, 0.0) / np.maximum(_area_average(np.broadcast_to(omega, img.shape),
+                                                                                 h, 0, 0.0), 1e-300)
+        out: np.ndarray = self.intensity * _area_average(banded, w, 1, self.rotation / 360.0, wrap=True)
+        return out
+
+
+def _area_average(f: np.ndarray, n: int, axis: int, shift: float, wrap: bool = False) -> np.ndarray:
+    """``f`` (piecewise constant along ``axis``) averaged over ``n`` equal cells of that axis, the cells
+    moved by ``shift`` (a fraction of the axis; with ``wrap`` they run round, as azimuth does)."""
+    m = f.shape[axis]
+    f = np.moveaxis(f, axis, 0)
+    prefix = np.concatenate([np.zeros((1, *f.shape[1:])), np.cumsum(f, axis=0)], axis=0)
+
+    def integral(x: np.ndarray) -> np.ndarray:  # of f from 0 to x (source texels), x may wrap
+        turns = np.floor(x / m) if wrap else np.zeros_like(x)
+        xr = np.clip(x - turns * m, 0.0, m)
+        k = np.minimum(np.floor(xr).astype(int), m - 1)
+        extra = (xr - k)[:, *([None] * (f.ndim - 1))]
+        total: np.ndarray = turns[:, *([None] * (f.ndim - 1))] * prefix[m] + prefix[k] + extra * f[k]
+        return total
+
+    edges = (np.arange(n + 1) / n + shift) * m
+    avg = (integral(edges[1:]) - integral(edges[:-1])) / (m / n)
+    out: np.ndarray = np.moveaxis(avg, 0, axis)
+    return out
+
 
 def rotate_y(d: np.ndarray, degrees: float) -> np.ndarray:
     a = math.radians(degrees)
