@@ -57,6 +57,28 @@ def test_corner_is_darker_than_open_floor_and_matches_ray_tracing() -> None:
     assert res["reference"][corner].mean() < res["reference"][open_floor].mean() - 0.2
 
 
+@pytest.mark.parametrize("scale", [1.0, 1000.0])
+@pytest.mark.parametrize("pipeline", ["ssao", "ssao_compute"])
+def test_an_open_floor_stays_unoccluded_into_the_distance(tmp_path, pipeline, scale) -> None:
+    """A floor seen at a grazing angle spans many units of depth within one pixel: compared with the depth
+    at the pixel's centre, samples just above it looked buried, and AO fell from 0.98 near the camera to
+    0.67 at 100-200 units (MAE 0.067 against ray tracing; 0.31 with the scene 1000x larger). The
+    receiver's own plane never occludes."""
+    s = scale
+    (tmp_path / "floor.yaml").write_text(
+        f"camera: {{position: [0, {3 * s}, {5 * s}], target: [0, 0, {-20 * s}], near: {0.1 * s}, far: {1000 * s}}}\n"
+        "lights: [{type: directional, direction: [-0.3, -1, -0.4], intensity: 3}]\n"
+        "materials: {g: {model: lambert, albedo: [0.7, 0.7, 0.7]}}\n"
+        f"objects:\n  - {{shape: {{type: plane, size: [{800 * s}, {800 * s}]}}, material: g}}\n"
+        f"  - {{shape: {{type: box, size: [{s}, {s}, {s}]}}, material: g, transform: {{translate: [0, {0.5 * s}, {-2 * s}]}}}}\n")
+    job, out = render(pipeline, str(tmp_path / "floor.yaml"), (160, 90), PRECISE)
+    res = ao_oracle(job, out)
+    assert res["ao_raw"].mae < 0.01, res["ao_raw"].line("ao_raw vs ray-traced")
+    z = out.aovs["P"][1][..., 2]
+    far = (out.aovs["material"][1][..., 0] > 0) & (-z > 50 * s)
+    assert far.sum() > 200 and out.aovs["ao"][1][..., 0][far].mean() > 0.97
+
+
 def _period4_energy(img: np.ndarray) -> float:
     """Energy of the 4-pixel-periodic component: the spectrum at multiples of 1/4 cycle per pixel.
 
