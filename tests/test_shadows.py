@@ -149,3 +149,16 @@ def test_cascades_are_for_directional_lights_only(tmp_path) -> None:
                                                                   "shadow": {"cascades": 2}}]}))
     res = run_cli("plan", "shadows", "--scene", str(tmp_path / "s.yaml"))
     assert res.exit_code == 2 and "cascades are for directional lights" in res.stderr
+
+
+def test_too_many_shadow_views_names_the_scene_lights_that_ask_for_them(tmp_path) -> None:
+    """Five shadowed point lights are 30 shadow views, more than the Frame block's 24: the error is at
+    the shadow pass, and it said nothing of the scene's lights, which are the mistake."""
+    lights = ",".join(f"{{type: point, position: [{i}, 2, 0], intensity: 5, shadow: true}}" for i in range(5))
+    (tmp_path / "s.yaml").write_text(f"lights: [{lights}]\nmaterials: {{m: {{model: lambert}}}}\n"
+                                     "objects:\n  - {shape: {type: plane, size: [8, 8]}, material: m}\n"
+                                     "  - {shape: {type: box}, material: m, transform: {translate: [0, 0.5, 0]}}\n")
+    res = run_cli("render", "shadows", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "16x9")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[light-views]"), lines
+    assert "5 shadow-casting light(s) (30 shadow views; a point light takes 6)" in lines[0]

@@ -115,8 +115,14 @@ def assign_light_views(passes: list[PlannedPass], ev: Evaluator) -> tuple[list[P
     views = sorted(used, key=lambda v: (0, shadow_rank[v], 0) if v in shadow_rank else (1, *v))
     if len(views) > MAX_LIGHT_VIEWS:
         first = next(p for p in passes if p.camera is not None and (p.camera.light, p.camera.face) == views[MAX_LIGHT_VIEWS])
+        scene = ev.env.scene_data
+        why = ""
+        if scene is not None and shadow_rank:  # the scene's shadowed lights are what asks for them
+            lights = sorted({light for light, _ in shadow_rank})
+            why = (f": the scene {scene.path} has {len(lights)} shadow-casting light(s) ({len(shadow_rank)} shadow views; "
+                   "a point light takes 6): cast shadows from fewer lights (shadow: false), or use fewer cascades")
         ev.diags.error(first.loc, f"the passes render from {len(views)} light views; the Frame block holds "
-                                  f"{MAX_LIGHT_VIEWS}", "light-views")
+                                  f"{MAX_LIGHT_VIEWS}{why}", "light-views")
         return passes, []
     index = {v: i for i, v in enumerate(views)}
     out = [replace(p, camera=replace(p.camera, view=index[(p.camera.light, p.camera.face)]))
