@@ -176,3 +176,24 @@ def test_oracle_command_prints_the_error() -> None:
 
 def test_golden_ssao_corner(tmp_path) -> None:
     assert_matches_golden("ssao_corner", tmp_path, ["ssao", "corner", "--size", "320x240", "--aov", "ao"], "R,G,B,A,ao")
+
+
+def test_lengths_out_of_scale_with_the_scene_are_warned_about(tmp_path) -> None:
+    """ssao.radius (0.5 scene units) around a scene 0.009 across covers it 58 times over: render says so
+    (and it can be set that small); on the built-in scenes it says nothing."""
+    (tmp_path / "tiny.yaml").write_text(
+        "camera: {position: [0, 0.0015, 0.005], target: [0, 0.0005, 0], near: 0.0001, far: 0.05}\n"
+        "lights: [{type: directional, direction: [-0.3, -1, -0.4], intensity: 3}]\n"
+        "materials: {g: {model: lambert}}\n"
+        "objects:\n  - {shape: {type: plane, size: [0.006, 0.006]}, material: g}\n"
+        "  - {shape: {type: sphere, radius: 0.0005}, material: g, transform: {translate: [0, 0.0005, 0]}}\n")
+    res = run_cli("render", "ssao", str(tmp_path / "tiny.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "32x18")
+    warned = [line for line in res.stderr.splitlines() if line.endswith("[length-scale]")]
+    assert res.exit_code == 0 and len(warned) == 2, res.stderr
+    assert "warning: ssao.radius = 0.5 (a length, in scene units) is" in warned[0]
+    res = run_cli("render", "ssao", str(tmp_path / "tiny.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "32x18",
+                  "--set", "ssao.radius=0.0004", "--set", "ssao.bias=0.00002")
+    assert res.exit_code == 0 and "length-scale" not in res.stderr, res.stderr
+    for scene in ("corner", "default", "cornell", "mirror"):
+        res = run_cli("render", "full", scene, "-o", str(tmp_path / "o.exr"), "--size", "16x9")
+        assert "length-scale" not in res.stderr, (scene, res.stderr)

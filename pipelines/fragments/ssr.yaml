@@ -7,8 +7,9 @@
 params:
   ssr.steps: {type: int, default: 48, min: 4, max: 512, description: linear march steps}
   ssr.refine: {type: int, default: 6, min: 0, max: 16, description: binary-search refinement steps}
-  ssr.max_distance: {type: float, default: 6.0, min: 0.1, max: 1000.0, description: longest ray (view units)}
-  ssr.thickness: {type: float, default: 0.15, min: 0.001, max: 10.0, description: how far behind a surface still counts as a hit}
+  # lengths in scene units: bounded only to stay finite, since a scene may be millimetres or kilometres across
+  ssr.max_distance: {type: float, default: 6.0, min: 1.0e-6, max: 1.0e7, description: longest ray (scene units)}
+  ssr.thickness: {type: float, unit: length, default: 0.15, min: 1.0e-7, max: 1.0e6, description: how far behind a surface still counts as a hit (scene units)}
   ssr.edge_fade: {type: float, default: 0.08, min: 0.001, max: 0.5, description: screen-edge fade width (uv)}
   ssr.toward_camera_fade: {type: float, default: 0.6, min: 0.01, max: 1.0, description: "fade rays whose view-space z reaches this towards the camera"}
   ssr.roughness_cutoff: {type: float, default: 0.4, min: 0.0, max: 1.0, description: no reflection above this roughness}

@@ -241,6 +241,9 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     finally:
         progress.done()
     if not quiet:
+        for w in job.plan.warnings:  # what a scene's author must hear: lengths out of scale with the scene
+            if w.rule == "length-scale":
+                click.echo(w.text(), err=True)
         gpu = frame.gpu_ms
         gpu_text = "GPU time n/a" if math.isnan(gpu) else f"GPU {gpu:.2f} ms (one cold frame: use `rgraph bench` to measure)"
         click.echo(f"wrote {output} ({wh[0]}x{wh[1]}, {len(names)} channels: {','.join(names)})"

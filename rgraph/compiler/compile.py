@@ -22,6 +22,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Literal
 
+import numpy as np
+
 from ..core.contract import MAX_LIGHT_VIEWS
 from ..core.errors import Diagnostic, Loc, UsageError
 from ..core.sizes import DEFAULT_SIZE, MAX_TEXTURE_SIZE
@@ -97,6 +99,7 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
         diags.raise_errors()
     passes = [with_sources(lp, p, declared.resources, diags) for p in passes]
     diags.raise_errors()
+    check_length_scale(ev, diags)
     return with_memory_bounds(Plan(
         name=lp.model.name or lp.path.stem, path=lp.display, size=size, params=ev.env.params, passes=passes,
         culled=culled.culled, resources=resources, unallocated=unallocated, slots=slots, color_output=color_out,
@@ -165,6 +168,29 @@ def _cull(ev: Evaluator, d: _Declared) -> _Culled:
     diags.raise_errors()
     kept, dropped = drop_unread_attachments(kept, {color_out, *(a.texture for a in aovs)})
     return _Culled(order, kept, never + by_scene + by_outputs, aovs, dropped)
+
+
+# a length param beyond these fractions of the scene's size is out of scale with it
+LENGTH_SCALE = (1e-4, 1.0)
+
+
+def check_length_scale(ev: Evaluator, diags: Diagnostics) -> None:
+    """Lengths in scene units (``unit: length``: SSAO's radius, SSR's ray length) set for a unit-sized
+    scene do nothing on a scene 1000x larger and swamp one 1000x smaller (a 0.5 radius around a 0.26
+    bottle): with one scene, a warning for each that is out of scale with its bounding box."""
+    scene = ev.env.scene_data
+    if scene is None or not scene.objects:
+        return
+    lo, hi = scene.bounds()
+    size = float(np.linalg.norm(hi - lo))
+    for name, spec in ev.lp.model.params.items():
+        v = ev.env.params.get(name)
+        if spec.unit != "length" or isinstance(v, bool) or not isinstance(v, (int, float)) or v <= 0 or size <= 0:
+            continue
+        if not LENGTH_SCALE[0] * size <= v <= LENGTH_SCALE[1] * size:
+            diags.warn(Loc(scene.path), f"{name} = {v:g} (a length, in scene units) is {v / size:.3g}x the size of this "
+                       f"scene ({size:.3g} across): scale it with the scene (--set {name}=...; declared at "
+                       f"{ev.lp.loc('params', name, key=True)})", "length-scale")
 
 
 def _warnings(diags: Diagnostics) -> list[Diagnostic]:

@@ -56,6 +56,8 @@ class Param(Strict):
     min: float | None = None
     max: float | None = None
     choices: list[str] | None = None
+    unit: Literal["length"] | None = Field(default=None, description="'length': a distance in scene units; with a "
+                                           "scene, plan and lint --scene warn when it is out of scale with it")
     description: str = ""
 
     @model_validator(mode="after")
