@@ -36,7 +36,7 @@ from .declare_outputs import declare_outputs
 from .declare_passes import declare_passes, parse_whens, zero_repeat_passes
 from .declare_resources import declare_resources
 from .hazards import assign_barriers, check_stores
-from .lint import lint_checks
+from .lint import all_strings, lint_checks
 from .memory import allocate, assign_slots, lifetimes, with_memory_bounds
 from .once import check_once_inputs, persist_once_outputs
 from .plan import AOVOutput, CulledPass, Plan, PlannedPass, PlannedResource
@@ -99,7 +99,7 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
         diags.raise_errors()
     passes = [with_sources(lp, p, declared.resources, diags) for p in passes]
     diags.raise_errors()
-    check_length_scale(ev, diags)
+    check_length_scale(ev, passes, diags)
     return with_memory_bounds(Plan(
         name=lp.model.name or lp.path.stem, path=lp.display, size=size, params=ev.env.params, passes=passes,
         culled=culled.culled, resources=resources, unallocated=unallocated, slots=slots, color_output=color_out,
@@ -174,18 +174,21 @@ def _cull(ev: Evaluator, d: _Declared) -> _Culled:
 LENGTH_SCALE = (1e-4, 1.0)
 
 
-def check_length_scale(ev: Evaluator, diags: Diagnostics) -> None:
-    """Lengths in scene units (``unit: length``: SSAO's radius, SSR's ray length) set for a unit-sized
+def check_length_scale(ev: Evaluator, passes: list[PlannedPass], diags: Diagnostics) -> None:
+    """Lengths in scene units (``unit: length``: SSAO's radius, SSR's thickness) set for a unit-sized
     scene do nothing on a scene 1000x larger and swamp one 1000x smaller (a 0.5 radius around a 0.26
-    bottle): with one scene, a warning for each that is out of scale with its bounding box."""
+    bottle): with one scene, a warning for each that a pass that runs reads and that is out of scale with
+    the scene's bounding box."""
     scene = ev.env.scene_data
-    if scene is None or not scene.objects:
+    lengths = [n for n, spec in ev.lp.model.params.items() if spec.unit == "length"]
+    if scene is None or not scene.objects or not lengths:
         return
+    read = " ".join(s for p in passes for s in all_strings(ev.lp.tree.get("passes", {}).get(p.key, {})))
     lo, hi = scene.bounds()
     size = float(np.linalg.norm(hi - lo))
-    for name, spec in ev.lp.model.params.items():
+    for name in lengths:
         v = ev.env.params.get(name)
-        if spec.unit != "length" or isinstance(v, bool) or not isinstance(v, (int, float)) or v <= 0 or size <= 0:
+        if name not in read or isinstance(v, bool) or not isinstance(v, (int, float)) or v <= 0 or size <= 0:
             continue
         if not LENGTH_SCALE[0] * size <= v <= LENGTH_SCALE[1] * size:
             diags.warn(Loc(scene.path), f"{name} = {v:g} (a length, in scene units) is {v / size:.3g}x the size of this "

@@ -14,7 +14,7 @@ from .context import Diagnostics
 from .hazards import incoherent_writer
 from .plan import PlannedPass, PlannedResource
 
-__all__ = ["lint_checks"]
+__all__ = ["lint_checks", "all_strings"]
 
 
 def lint_checks(lp: LoadedPipeline, final: list[PlannedPass], declared: list[PlannedPass],
@@ -58,20 +58,21 @@ def _check_unused(lp: LoadedPipeline, declared: list[PlannedPass], resources: di
     for n in resources:
         if n not in used:
             diags.warn(lp.loc("resources", n, key=True), f"resource {n!r} is declared but never used", "unused-resource")
-    text = " ".join(_all_strings(lp.tree))
+    text = " ".join(all_strings(lp.tree))
     for n in params:
         if n not in text:
             diags.warn(lp.loc("params", n, key=True), f"param {n!r} is never used", "unused-param")
 
 
-def _all_strings(tree: Any) -> Iterator[str]:
+def all_strings(tree: Any) -> Iterator[str]:
+    """Every string in a YAML tree but its params and descriptions: what names a param where it is used."""
     if isinstance(tree, dict):
         for k, v in tree.items():
             if k in ("params", "description"):  # a param named in prose is not a param used
                 continue
-            yield from _all_strings(v)
+            yield from all_strings(v)
     elif isinstance(tree, list):
         for v in tree:
-            yield from _all_strings(v)
+            yield from all_strings(v)
     elif isinstance(tree, str):
         yield tree
