@@ -302,10 +302,14 @@ def test_script_values_come_back_normalised(tmp_path: Path) -> None:
 
 
 def _offscreen(tmp_path: Path, script: list[dict], size: str, frames: int) -> dict:
-    """Run ``rgraph view --offscreen`` (no display) with ``script`` in ``tmp_path``; its report."""
+    """Run ``rgraph view --offscreen ssao corner`` (no display) with ``script`` in ``tmp_path``; its report."""
+    return _offscreen_run(tmp_path, "ssao", "corner", script, size, frames)
+
+
+def _offscreen_run(tmp_path: Path, pipeline: str, scene: str, script: list[dict], size: str, frames: int) -> dict:
     (tmp_path / "script.yaml").write_text(json.dumps(script))
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    cmd = [sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", size, "--offscreen", "--frames",
+    cmd = [sys.executable, "-m", "rgraph", "view", pipeline, scene, "--size", size, "--offscreen", "--frames",
            str(frames), "--script", "script.yaml", "--report", "report.json"]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=300, cwd=tmp_path, env=env)
     assert done.returncode == 0, done.stderr[-3000:]
@@ -364,3 +368,15 @@ def test_a_small_window_starts_with_its_panels_hidden(tmp_path: Path) -> None:
     _need_view_extra()
     _offscreen(tmp_path, [{"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}], "320x180", 3)
     _assert_shows_the_rendered_ao(tmp_path, "ao.png")
+
+
+def test_the_viewer_shows_the_shadows_render_writes(tmp_path: Path) -> None:
+    """The viewer compiled its plan from the scene's features alone: the shadow passes had no light views
+    and rendered from the main camera, and the image was exactly pbr's, without shadows."""
+    _need_view_extra()
+    report = _offscreen_run(tmp_path, "shadows", "sunlit", [{"frame": 2, "capture": "shown"}], "160x90", 3)
+    assert report["live_objects_after_close"] == 0
+    out = tmp_path / "render.exr"
+    assert run_cli("render", "shadows", "sunlit", "-o", str(out), "--size", "160x90", "-q").exit_code == 0
+    cmp = run_cli("compare", str(out), str(tmp_path / "shown.exr"), "--max-abs", "1e-3")
+    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr

@@ -70,8 +70,11 @@ class LiveSession:
     # ------------------------------------------------------------- building
 
     def _compile(self, lp: LoadedPipeline, sd: SceneData, overrides: Mapping[str, str]) -> Plan:
-        return compile_plan(lp, overrides=[f"{k}={v}" for k, v in overrides.items()], features=sd.features(),
-                            size=self.size, aovs=self.aovs)
+        """The plan for this scene itself, as ``render`` compiles it: its features alone left the light
+        views unassigned (a scene's shadow views are its values), and the shadow passes rendered from the
+        main camera: the viewer showed no shadows."""
+        return compile_plan(lp, overrides=[f"{k}={v}" for k, v in overrides.items()], scene=sd, size=self.size,
+                            aovs=self.aovs)
 
     def _executor(self, plan: Plan, sd: SceneData, lp: LoadedPipeline) -> Executor:
         return Executor(plan, sd, lp, ctx=self.ctx)
