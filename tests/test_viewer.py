@@ -275,6 +275,10 @@ def test_script_formats(tmp_path: Path) -> None:
     ({"set": [1, 2]}, "set takes a mapping"),
     ({"edit": {"file": "a.glsl"}}, "edit needs {file: PATH"),
     ({"screenshot": 3}, "screenshot needs a file path"),
+    ({"key": "bogus"}, "key must be one of capture, reset, fly, ui, quit"),  # it was 'applied', and did nothing
+    ({"quit": False}, "quit takes true"),  # it quit
+    ({"frame": 3, "zoom": 2}, "an event has frame: N or after: N, not both"),  # after was ignored
+    ({"after": True, "zoom": 2}, "after must be a whole number >= 0, got True"),
 ])
 def test_a_malformed_script_value_is_located_before_the_first_frame(tmp_path: Path, event: dict, message: str) -> None:
     """Each of these ended a run with an internal error (or slept for 30 years) when its frame came."""
@@ -295,10 +299,33 @@ def test_a_malformed_script_value_is_located_before_the_first_frame(tmp_path: Pa
 def test_script_values_come_back_normalised(tmp_path: Path) -> None:
     from rgraph.viewer.script import load_script
 
-    (tmp_path / "s.yaml").write_text("- {fly: {yaw: 10, forward: 1}}\n- {select: ao}\n- {light: {index: 0, color: [1, 0.5, 0]}}\n")
-    fly, select, light = load_script(tmp_path / "s.yaml").events
+    (tmp_path / "s.yaml").write_text("- {fly: {yaw: 10, forward: 1}}\n- {select: ao}\n- {light: {index: 0, color: [1, 0.5, 0]}}\n"
+                                     "- {key: capture}\n- {key: tab}\n- {select: {resource: depth, mode: false}}\n")
+    fly, select, light, capture, tab, false_colour = load_script(tmp_path / "s.yaml").events
     assert fly.value == {"dyaw_deg": 10.0, "forward": 1.0} and select.value == {"resource": "ao"}
     assert light.value == {"index": 0, "color": (1.0, 0.5, 0.0)}
+    assert (capture.value, tab.value) == ("c", "tab")  # docs/viewer.md's names, as the window's keys
+    assert false_colour.value == {"resource": "depth", "mode": "false"}  # YAML's false: the false-colour mode
+
+
+def test_script_outputs_that_cannot_be_written_are_failed_changes_and_late_events_are_errors(tmp_path: Path) -> None:
+    """A write_camera, screenshot or capture into a file's 'folder' was an internal error (or ended the run);
+    --report there failed only after the whole run; an event past --frames was dropped without a word."""
+    _need_view_extra()
+    (tmp_path / "afile").write_text("")
+    script = [{"frame": 1, "write_camera": "afile/c.yaml"}, {"frame": 1, "screenshot": "afile/x.png"},
+              {"frame": 2, "capture": "afile/y"}, {"frame": 3, "key": "capture"}]
+    report = _offscreen(tmp_path, script, "64x36", 4)
+    results = [(e["action"], e["result"]) for e in report["events"]]
+    assert results == [("write_camera", "failed"), ("screenshot", "failed"), ("capture", "failed"), ("key", "applied")]
+    assert all("afile" in e["errors"][0] and "script.yaml:" in e["errors"][0] for e in report["events"][:3])
+    assert report["counts"]["failures"] == 3 and list(tmp_path.glob("rgraph-view-*.exr"))  # key: capture captured
+    for args, words in ((["--frames", "4", "--report", "afile/r.json"], "--report:1:1: error: cannot write afile/r.json"),
+                        (["--frames", "3", "--script", "late.yaml"], "this event is at frame 5, but the run has 3 frames")):
+        (tmp_path / "late.yaml").write_text("- {frame: 5, zoom: 2}\n")
+        done = subprocess.run([sys.executable, "-m", "rgraph", "view", "ssao", "corner", "--size", "64x36", "--offscreen",
+                               *args], capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        assert done.returncode == 2 and words in done.stderr and len(done.stderr.strip().splitlines()) == 1, done.stderr
 
 
 def _offscreen(tmp_path: Path, script: list[dict], size: str, frames: int) -> dict:

@@ -19,7 +19,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ..core.errors import Loc, UsageError
+from ..core.atomic import atomic_path, check_writable
+from ..core.errors import Diagnostic, Loc, RGraphError, UsageError
 from ..gl.context import live_object_count
 from ..gl.window import ViewerWindow
 from ..lang.expr import suggest
@@ -179,7 +180,10 @@ class ViewerApp:
             pending.append(ev)
             return  # logged when written
         elif ev.action == "write_camera":
-            write_scene_with_camera(self.session.scene_src, cam.camera(), v)
+            failed = self._write_at_event(ev, lambda: write_scene_with_camera(self.session.scene_src, cam.camera(), v))
+            self.log.append({"frame": ev.frame, "action": ev.action, "result": "failed" if failed else "written",
+                             "errors": [d.text() for d in [*self.session.errors, *failed]]})
+            return
         elif ev.action == "ui":
             self.show_ui = bool(v)
         elif ev.action == "sleep":
@@ -295,16 +299,37 @@ class ViewerApp:
         ins.probe, ins.probe_value = (px, py), [float(v) for v in data[py, px]]
 
     def _output(self, ev: ScriptEvent) -> None:
+        """A screenshot or capture; one that cannot be written is a failed change at its event (the run goes
+        on), as a failed edit is."""
         s = self.session
-        if ev.action == "capture":
-            paths = [str(p) for p in self.capture(str(ev.value))]
-        else:
-            from ..images.display import write_png
+        paths: list[str] = []
 
-            write_png(str(ev.value), self.window.presenter.read_screen(self.size))
-            paths = [str(ev.value)]
-        self.log.append({"frame": ev.frame, "action": ev.action, "paths": paths, "errors": [d.text() for d in s.errors],
+        def write() -> None:
+            if ev.action == "capture":
+                paths.extend(str(p) for p in self.capture(str(ev.value)))
+            else:
+                from ..images.display import write_png
+
+                write_png(str(ev.value), self.window.presenter.read_screen(self.size))
+                paths.append(str(ev.value))
+
+        failed = self._write_at_event(ev, write)
+        self.log.append({"frame": ev.frame, "action": ev.action, "result": "failed" if failed else "written",
+                         "paths": paths, "errors": [d.text() for d in [*s.errors, *failed]],
                          "selected": self.inspector.selected, "rebuilds": s.counts["rebuilds"]})
+
+    def _write_at_event(self, ev: ScriptEvent, fn: Callable[[], Any]) -> list[Diagnostic]:
+        """Run an output of the script (``fn``); what it could not write, located at its event and counted
+        as a failed change (the run goes on). The overlay's errors (a broken shader's) are left as they are."""
+        try:
+            fn()
+            return []
+        except RGraphError as exc:
+            why = exc.diagnostics[0].message if exc.diagnostics else str(exc)
+        except OSError as exc:
+            why = exc.strerror or str(exc)
+        self.session.counts["failures"] += 1
+        return [Diagnostic(ev.loc, "error", f"{ev.action} {ev.value}: {why}", "bad-script")]
 
     def _finish(self, frames: int) -> dict[str, Any]:
         s = self.session
@@ -323,7 +348,8 @@ class ViewerApp:
 
 
 def write_report(report: dict[str, Any], path: str) -> None:
-    Path(path).write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(report, indent=2) + "\n", encoding="utf-8")
 
 
 def view_command(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str], aovs: Sequence[str] | str,
@@ -336,9 +362,15 @@ def view_command(pipeline: str, scene: str, size: tuple[int, int], overrides: Se
     if not offscreen and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise UsageError.at(Loc("view", 1, 1), "rgraph view needs a display: none is set (DISPLAY); "
                             "`xvfb-run -a rgraph view ...` gives a virtual one", "no-display")
+    if report:
+        check_writable(report, "--report")  # before the run, not after it
+    events = load_script(script) if script else None
+    late = [e for e in (events.events if events else []) if frames is not None and e.frame >= frames]
+    if late and frames is not None:  # it would never happen: said before the run, not dropped without a word
+        raise UsageError.at(late[0].loc, f"this event is at frame {late[0].frame}, but the run has {frames} frames "
+                            f"(0..{frames - 1}): raise --frames or move the event", "bad-script")
     app = ViewerApp(pipeline, scene, size, overrides=overrides, aovs=aovs, allow_paths=allow_paths,
-                    script=load_script(script) if script else None, frames=frames, screenshot=screenshot, vsync=vsync,
-                    offscreen=offscreen)
+                    script=events, frames=frames, screenshot=screenshot, vsync=vsync, offscreen=offscreen)
     result = app.run()
     if report:
         write_report(result, report)

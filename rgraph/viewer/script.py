@@ -55,9 +55,12 @@ class ScriptEvent:
 def _event(raw: Any, prev: int, where: Loc, base: Path) -> ScriptEvent:
     if not isinstance(raw, dict):
         raise UsageError.at(where, f"a script event must be a mapping, got {type(raw).__name__}", "bad-script")
-    frame = raw.get("frame")
-    if frame is None:
-        frame = prev + int(raw.get("after", 1))
+    if "frame" in raw and "after" in raw:
+        raise UsageError.at(where, "an event has frame: N or after: N, not both", "bad-script")
+    for key in ("frame", "after"):
+        if key in raw and (isinstance(raw[key], bool) or not isinstance(raw[key], int) or raw[key] < 0):
+            raise UsageError.at(where, f"{key} must be a whole number >= 0, got {raw[key]!r}", "bad-script")
+    frame = raw["frame"] if "frame" in raw else prev + raw.get("after", 1)
     acts = [k for k in raw if k not in ("frame", "after")]
     if len(acts) != 1 or acts[0] not in ACTIONS:
         raise UsageError.at(where, f"a script event needs exactly one action of {', '.join(ACTIONS)}; got {acts}", "bad-script")

@@ -15,6 +15,7 @@ from typing import Any
 from ..core.errors import Loc, UsageError
 from ..core.limits import MAX_EXPOSURE_STOPS, MAX_SCENE_VALUE
 from ..gl.present import MODES as DISPLAY_MODES
+from ..lang.expr import suggest
 
 __all__ = ["check_value", "MAX_SLEEP_S", "DISPLAY_MODES"]
 
@@ -91,6 +92,7 @@ def _select(v: Any) -> dict[str, Any]:
     out: dict[str, Any] = {"resource": str(spec.pop("resource", "color"))}
     for k, x in spec.items():
         if k == "mode":
+            x = "false" if x is False else x  # YAML reads the false-colour mode's name as a boolean
             if x not in DISPLAY_MODES:
                 raise _Bad(f"select mode must be one of {', '.join(DISPLAY_MODES)}, got {x!r}")
             out[k] = x
@@ -117,6 +119,25 @@ def _edit(v: Any) -> dict[str, Any]:
     return spec
 
 
+# a script's key names: the long ones the docs use, and the keys themselves (what the window sends)
+KEY_NAMES = {"capture": "c", "reset": "r", "fly": "f", "ui": "tab", "quit": "escape", "print": "p"}
+KEYS = {*KEY_NAMES.values(), *"wasdqe"}
+
+
+def _key(v: Any) -> str:
+    """A key press, as the key the window would send (``capture`` is ``c``)."""
+    if isinstance(v, str) and (v in KEYS or v in KEY_NAMES):
+        return KEY_NAMES.get(v, v)
+    names = ", ".join([*KEY_NAMES, *sorted(KEYS)])
+    raise _Bad(f"key must be one of {names}, got {v!r}{suggest(str(v), [*KEY_NAMES, *KEYS])}")
+
+
+def _quit(v: Any) -> bool:
+    if v is not True:  # `quit: false` quit all the same
+        raise _Bad(f"quit takes true (leave the event out not to quit), got {v!r}")
+    return True
+
+
 _CHECKS: dict[str, Callable[[Any], Any]] = {
     "orbit": _pair("orbit [yaw, pitch]"),
     "pan": _pair("pan [dx, dy]"),
@@ -126,10 +147,10 @@ _CHECKS: dict[str, Callable[[Any], Any]] = {
     "light": _light,
     "edit": _edit,
     "select": _select,
-    "key": _typed(str, "key must be a key name (capture, reset, fly, ui, quit, c, r, f, tab, escape)"),
+    "key": lambda v: _key(v),
     "ui": _typed(bool, "ui must be true or false"),
     "sleep": lambda v: _number(v, "sleep (seconds)", 0.0, MAX_SLEEP_S),
-    "quit": lambda v: True,
+    "quit": lambda v: _quit(v),
 }
 
 
