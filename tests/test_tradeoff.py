@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import json
 
+import pytest
 from conftest import run_cli
 
 from rgraph.studies.tradeoff import load_study, pareto_front, run_tradeoff
@@ -64,3 +65,17 @@ def test_cli_with_explicit_sweep(tmp_path) -> None:
 def test_cli_usage_errors() -> None:
     res = run_cli("tradeoff", "ssao", "corner")
     assert res.exit_code == 2 and "give PIPELINE SCENE --sweep" in res.stderr
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--reference", "oracle-reflection"], "pipeline ssao lacks reflection (built-in ones that have them: full, ssr"),  # KeyError
+    (["--reference", "oracle-ao", "--passes", "nosuch"], "pipeline ssao has no pass 'nosuch'"),  # timed as 0 ms
+    (["--reference", "oracle-ao", "--frames", "0"], "frames must be at least 1, got 0"),
+    (["--reference", "oracle-ao", "--out", "README.md"], "README.md is a file, not a folder"),  # FileExistsError
+    (["--reference", "oracle-ao", "--sweep", "ssao.samples=16"], "ssao.samples is swept twice"),
+    (["--reference", "oracle-ao", "--sweep", "ssao.blur_size=2,2"], "sweep ssao.blur_size repeats a value: 2, 2"),
+])
+def test_a_study_that_would_fail_or_mean_nothing_is_refused_before_rendering(args, words) -> None:
+    res = run_cli("tradeoff", "ssao", "corner", "--sweep", "ssao.samples=8", "--size", "32x18", *args)
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and words in lines[0] and "internal error" not in lines[0], lines

@@ -75,14 +75,6 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
             tmp.write_text(json.dumps(result, indent=2))
 
 
-def _builtins_with(aovs: Sequence[str]) -> list[str]:
-    """The built-in pipelines that output every one of ``aovs`` (for a message: only on the error path)."""
-    from ..lang.builtins import BUILTIN_PIPELINES, builtin_names
-    from ..lang.loader import load_pipeline
-
-    return [n for n in builtin_names(BUILTIN_PIPELINES) if all(a in load_pipeline(n).model.outputs.aovs for a in aovs)]
-
-
 @cli.command()
 @click.argument("effect", type=click.Choice(["ao", "reflection"]))
 @click.argument("pipeline")
@@ -99,7 +91,7 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     from ..core.atomic import atomic_path
     from ..images.exr import write_channels
     from ..renderer import Renderer
-    from ..studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle
+    from ..studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, builtins_with_aovs, reflection_oracle
 
     wh = parse_size(size)
     with Renderer(wh, allow_paths=_allowed()) as r:
@@ -107,7 +99,7 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
         has = r.pipeline(pipeline).model.outputs.aovs
         lacking = [a for a in needed if a not in has]
         if lacking:  # else an --aov error for an --aov nobody gave
-            fits = ", ".join(_builtins_with(needed))
+            fits = ", ".join(builtins_with_aovs(needed))
             raise UsageError.at(Loc(pipeline), f"oracle {effect} needs a pipeline with the AOVs {', '.join(needed)}; this "
                                 f"one lacks {', '.join(lacking)} (built-in ones that have them: {fits})", "unknown-aov")
         job = r.prepare(pipeline, scene, set=list(overrides), aovs=needed)
@@ -173,6 +165,9 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
             name, _, values = text.partition("=")
             if not name or not values:
                 raise UsageError.at(Loc("--sweep", 1, 1), f"expected NAME=V1,V2,..., got {text!r}", "bad-sweep")
+            if name.strip() in parsed:  # the second replaced the first without a word
+                raise UsageError.at(Loc("--sweep", 1, 1), f"{name.strip()} is swept twice: give its values once, "
+                                    f"--sweep {name.strip()}=V1,V2,...", "bad-sweep")
             parsed[name.strip()] = [_yaml.safe_load(v) for v in values.split(",")]
         st = Study(pipeline=pipeline, scene=scene, size=size or "1280x720", sweeps=parsed, references=list(references),
                    reference_set=list(reference_set), set=list(overrides),

@@ -7,6 +7,7 @@ same rotations, ``ao`` with the reference blurred by the same box filter.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -18,7 +19,7 @@ from ..gl.executor import FrameOutputs
 from ..renderer import Frame, RenderJob
 from .raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
 
-__all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats"]
+__all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats", "builtins_with_aovs"]
 
 AO_AOVS = ["P", "N", "material", "ao_raw", "ao"]
 REFLECTION_AOVS = ["P", "N", "material", "albedo", "metallic", "roughness", "reflectivity", "reflection"]
@@ -125,3 +126,11 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, An
             "hit_fraction": float(hit.mean()) if len(hit) else 0.0,
             "mean_reference": float(ref[mask].mean()) if mask.any() else 0.0,
             "mean_ssr": float(ssr[mask].mean()) if mask.any() else 0.0}
+
+
+def builtins_with_aovs(aovs: Sequence[str]) -> list[str]:
+    """The built-in pipelines that output every one of ``aovs`` (for a message: only on an error path)."""
+    from ..lang.builtins import BUILTIN_PIPELINES, builtin_names
+    from ..lang.loader import load_pipeline
+
+    return [n for n in builtin_names(BUILTIN_PIPELINES) if all(a in load_pipeline(n).model.outputs.aovs for a in aovs)]

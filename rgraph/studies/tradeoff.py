@@ -37,6 +37,7 @@ from pydantic import Field
 from ..core.errors import Loc, RGraphError, UsageError
 from ..core.extras import require
 from ..lang.builtins import display_path
+from ..lang.expr import suggest
 from ..lang.model import Strict
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import load_yaml
@@ -112,9 +113,10 @@ def run_tradeoff(study: Study, out_dir: str, progress: Callable[[str, int, int],
                                 "bad-reference")
     _require_extras(study)
     wh = size or parse_size(study.size)
-    frames = frames or study.frames
+    frames = study.frames if frames is None else frames  # 0 is a mistake, not "the study's"
     with Renderer(wh) as r:
         r.scene(study.scene)  # a bad scene fails here, before any render
+        _check_study(r, study, out_dir, frames)
         return _sweep(r, study, out_dir, progress, wh, frames, render_many or local_many(r))
 
 
@@ -193,7 +195,13 @@ def _aovs_for(study: Study, pipeline: str) -> list[str]:
     """The AOVs the study's references need that ``pipeline`` has."""
     from ..lang.loader import load_pipeline
 
-    need = {"P", "N", "material", *([study.metric_aov] if study.metric_aov else [])}
+    need = {"P", "N", "material", *([study.metric_aov] if study.metric_aov else []), *_reference_aovs(study)}
+    return sorted(need & set(load_pipeline(pipeline).model.outputs.aovs))
+
+
+def _reference_aovs(study: Study) -> set[str]:
+    """The AOVs the study's references compare or shade with, beyond the G-buffer's P, N and material."""
+    need: set[str] = set()
     if "oracle-ao" in study.references:
         need |= {"ao"}
     if "oracle-reflection" in study.references:
@@ -204,7 +212,35 @@ def _aovs_for(study: Study, pipeline: str) -> list[str]:
         need |= {"albedo", "shadow"}
     if "oracle-ibl" in study.references:
         need |= {"albedo", "roughness", "metallic"}
-    return sorted(need & set(load_pipeline(pipeline).model.outputs.aovs))
+    return need
+
+
+def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
+    """What would fail (or mean nothing) only after the renders, said before them: each pipeline has what
+    the references need (an oracle-reflection study of ssao was a KeyError), --passes names its passes
+    (an unknown one timed as 0 ms), a sweep repeats no value, --frames is at least 1, --out is a folder."""
+    from .oracle import builtins_with_aovs
+
+    if frames < 1:
+        raise UsageError.at(Loc("--frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
+    if Path(out_dir).exists() and not Path(out_dir).is_dir():
+        raise UsageError.at(Loc("--out", 1, 1), f"{out_dir} is a file, not a folder", "bad-output")
+    for name, values in study.sweeps.items():
+        shown = [_fmt(v) for v in values]
+        if len(set(shown)) != len(shown):
+            raise UsageError.at(Loc("--sweep", 1, 1), f"sweep {name} repeats a value: {', '.join(shown)}", "bad-sweep")
+    need = sorted(_reference_aovs(study) - ({study.metric_aov} if study.metric_aov else set()))
+    for pipe in dict.fromkeys([study.pipeline, *map(str, study.sweeps.get("pipeline", []))]):
+        model = r.pipeline(pipe).model
+        lacking = [a for a in need if a not in model.outputs.aovs]
+        if lacking:
+            raise UsageError.at(Loc(pipe), f"the references {', '.join(study.references)} need the AOVs {', '.join(need)}; "
+                                f"pipeline {pipe} lacks {', '.join(lacking)} (built-in ones that have them: "
+                                f"{', '.join(builtins_with_aovs(need)) or 'none'})", "unknown-aov")
+        unknown = [n for n in study.passes if n not in model.passes and n.rsplit(".", 1)[0] not in model.passes]
+        if unknown:
+            raise UsageError.at(Loc("--passes", 1, 1), f"pipeline {pipe} has no pass {unknown[0]!r}"
+                                f"{suggest(unknown[0], model.passes)}", "unknown-pass")
 
 
 def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str, Any], refs: dict[str, Any]) -> dict[str, Any]:
