@@ -185,6 +185,8 @@ def test_every_example_is_listed_and_copies_out_to_run_from_the_copy(tmp_path, m
     assert again.exit_code == 2 and again.stderr.strip().endswith("[exists]")
     assert (tmp_path / "fog" / "fog.yaml").read_text() == "# my edits\n"
     assert run_cli("examples", "batch", "--to", "b/manifest.yaml").exit_code == 0 and (tmp_path / "b/manifest.yaml").is_file()
+    assert run_cli("examples", "batch", "--to", "ex").exit_code == 0 and (tmp_path / "ex/batch.yaml").is_file()  # was a file 'ex'
+    assert run_cli("examples", "bloom", "--to", "ex").exit_code == 0 and (tmp_path / "ex/bloom/bloom.yaml").is_file()  # into it
     typo = run_cli("examples", "fgo")
     assert typo.exit_code == 2 and "(did you mean 'fog'?)" in typo.stderr and len(typo.stderr.strip().splitlines()) == 1
 

@@ -129,7 +129,7 @@ def schema(kind: str) -> None:
 
 @cli.command()
 @click.argument("name", required=False)
-@click.option("--to", "dest", default=None, help="where to copy it (default: ./NAME)")
+@click.option("--to", "dest", default=None, help="where to copy it (default: ./NAME; into DIR when it exists)")
 def examples(name: str | None, dest: str | None) -> None:
     """List the examples the docs walk through, or copy example NAME here to run and edit it
     (`rgraph examples fog`, then `rgraph render fog/fog.yaml default -o fog.exr`)."""

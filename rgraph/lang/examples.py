@@ -56,7 +56,7 @@ def copy_example(name: str, dest: str | Path | None = None) -> Path:
     if ex is None:
         raise UsageError.at(Loc("examples", 1, 1), f"no example {name!r}{suggest(name, known)}; there are: "
                             f"{', '.join(known) or 'none'}", "unknown-example")
-    target = Path(dest) if dest is not None else Path(ex.path.name)
+    target = _destination(ex.path, dest)
     if target.exists():
         raise UsageError.at(Loc(str(target)), "exists already: rgraph never overwrites a copy you may have edited; "
                             "give another destination with --to", "exists")
@@ -71,6 +71,18 @@ def copy_example(name: str, dest: str | Path | None = None) -> Path:
     except OSError as exc:
         raise UsageError.at(Loc(str(target)), f"cannot write: {exc.strerror}", "io") from None
     return target
+
+
+def _destination(example: Path, dest: str | Path | None) -> Path:
+    """Where a copy goes: ``./NAME`` by default; into ``dest`` when it is a folder that exists (as ``cp``
+    does), and for a one-file example also when ``dest`` is not named like a YAML file (``--to ex`` wrote a
+    file called ``ex``); else ``dest`` itself."""
+    if dest is None:
+        return Path(example.name)
+    d = Path(dest)
+    if is_dir(d) or (not is_dir(example) and d.suffix.lower() not in (".yaml", ".yml")):
+        return d / example.name
+    return d
 
 
 def _description(path: Path) -> str:
