@@ -357,9 +357,11 @@ def test_a_script_naming_what_the_plan_lacks_is_a_failed_change_not_a_crash(tmp_
     index or resource that is not there is logged as a failed change at the event, and the run goes on."""
     _need_view_extra()
     script = [{"frame": 0, "light": {"index": 9, "intensity": 2}}, {"frame": 1, "select": "gbuf_albdo"},
-              {"frame": 2, "edit": {"file": "missing/x.glsl", "append": "x"}}, {"frame": 3, "select": "ao"}]
+              {"frame": 2, "edit": {"file": "missing/x.glsl", "append": "x"}}, {"frame": 3, "select": "ao"},
+              {"frame": 4, "set": {"nosuch.param": 1}}]
     events = _offscreen(tmp_path, script, "64x36", 5)["events"]
-    assert [e["result"] for e in events] == ["failed", "failed", "failed", "selected"]
+    assert [e["result"] for e in events] == ["failed", "failed", "failed", "selected", "failed"]
+    assert events[4]["errors"][0].startswith("script.yaml:1:") and "has no param 'nosuch.param'" in events[4]["errors"][0]
     assert "light 9: the scene has" in events[0]["errors"][0] and "script.yaml:1:" in events[0]["errors"][0]
     assert "(did you mean 'gbuf_albedo'?)" in events[1]["errors"][0]
     assert "edit " in events[2]["errors"][0] and events[3]["errors"] == []

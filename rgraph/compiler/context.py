@@ -136,7 +136,7 @@ def environment(lp: LoadedPipeline, overrides: Sequence[str], features: Features
                 size: tuple[int, int], scene: SceneData | None = None) -> Environment:
     """The names of one compile; with ``scene``, its features and values (``features`` is then ignored)."""
     params = resolve_params(lp.model.params, list(overrides), lambda n: lp.loc("params", n, key=True),
-                            lp.loc("params", key=True) if "params" in lp.tree else lp.tree.loc)
+                            Loc(lp.display))  # the pipeline named (its params: may be a fragment's)
     base: dict[str, Any] = dict(params)
     base["output.width"], base["output.height"] = size
     if scene is not None:

@@ -8,6 +8,7 @@ swap, and any recompile a change set off) is measured each frame; ``--report`` w
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import sys
@@ -164,7 +165,9 @@ class ViewerApp:
             else:
                 getattr(cam, ev.action)(*v)
         elif ev.action == "set":
-            self.set_params(dict(v))
+            if not self.set_params(dict(v)):  # a param error is the script's: at its event, not at --set
+                self.session.errors = [dataclasses.replace(d, loc=ev.loc) if d.loc.file == "--set" else d
+                                       for d in self.session.errors]
         elif ev.action == "light":
             self._mark_input()
             fields = dict(v)
