@@ -142,6 +142,10 @@ def test_a_broken_pipeline_is_reported_once_and_the_rest_finish(tmp_path) -> Non
     ("pipelines: [deferred\nscenes: x\n", "2:7", "yaml-syntax"),
     ("pipelines: [deferred]\nscenes: [default]\ncameras: [{explicit: [{position: [0, 1, 2], fov: 500}]}]\n", "3:50", "invalid-value"),
     ("pipelines: [deferred]\nscenes: [default]\ngroups:\n  - {scenes: [default, gone.yaml]}\n", "4:24", "io"),
+    # values the manifest gives a param, checked before anything runs (one became a failed job among rendered ones)
+    ("pipelines: [ssao]\nscenes: [corner]\nsweep: {ssao.samples: [8, abc]}\n", "3:27", "bad-set"),
+    ("pipelines: [ssao, deferred]\nscenes: [corner]\nsweep: {ssao.samples: [8, 16]}\n", "3:24", "bad-set"),
+    ("pipelines: [ssao]\nscenes: [corner]\nset: {ssao.samples: 8}\nsweep: {ssao.samples: [16, 32]}\n", "4:9", "bad-set"),
 ])
 def test_manifest_errors_are_one_located_line(tmp_path, text, where, rule) -> None:
     (tmp_path / "m.yaml").write_text(text)

@@ -21,6 +21,9 @@ import numpy as np
 from ..core.errors import Loc
 from ..core.sizes import parse_size
 from ..lang.builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, display_path
+from ..lang.expr import suggest
+from ..lang.loader import load_pipeline
+from ..lang.params import coerce_param, parse_set
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml, locate
 from ..renderer import overrides_of
@@ -151,8 +154,31 @@ def _triple(loc: Loc) -> tuple[str, int, int]:
     return (loc.file, loc.line, loc.col)
 
 
+def _check_params(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, pipelines: list[tuple[str, str]]) -> None:
+    """Every value the manifest gives a param (``set`` and each ``sweep`` value) checked against each
+    pipeline's declaration before anything runs, at the value: one bad sweep value became a failed job
+    among rendered ones. A param both set and swept is a mistake (the sweep replaced the set)."""
+    for name in set(keys["set"]) & set(keys["sweep"]):
+        where = locate(tree, [*_key_path(tree, at, "sweep"), name], key=True) or tree.loc
+        raise ManifestError.at(where, f"{name} is both set and swept: the sweep would replace the set", "bad-set")
+    given = [(k, v, ["set", k]) for k, v in keys["set"].items()]
+    given += [(k, v, ["sweep", k, i]) for k, vs in keys["sweep"].items() for i, v in enumerate(vs)]
+    for pname, psrc in pipelines:
+        params = load_pipeline(psrc).model.params
+        for name, value, path in given:
+            at_value = locate(tree, [*_key_path(tree, at, path[0]), *path[1:]], key=len(path) == 2 and name not in params)
+            if name not in params:
+                raise ManifestError.at(at_value or tree.loc, f"pipeline {pname} has no param {name!r}"
+                                       f"{suggest(name, params)}", "bad-set")
+            try:
+                coerce_param(params[name], parse_set(overrides_of({name: value})[0])[1], name)
+            except ValueError as exc:
+                raise ManifestError.at(at_value or tree.loc, f"{exc} (pipeline {pname})", "bad-set") from None
+
+
 def _product_jobs(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, base: Path) -> list[Job]:
     pipelines, scenes = _sources(keys, at, tree, base)
+    _check_params(keys, at, tree, pipelines)
     sweep_names = list(keys["sweep"])
     combos = [dict(zip(sweep_names, c)) for c in itertools.product(*(keys["sweep"][n] for n in sweep_names))]
     cams_at = _key_path(tree, at, "cameras")
