@@ -7,6 +7,8 @@ import gc
 import tracemalloc
 
 import numpy as np
+import pytest
+from conftest import run_cli
 
 from rgraph.gl.context import live_object_count
 from rgraph.renderer import prepare
@@ -102,3 +104,14 @@ def test_a_timer_query_without_a_result_reads_nan_not_four_seconds() -> None:
     assert _elapsed_ms(SimpleNamespace(elapsed=1_500_000)) == 1.5
     r = run_bench("deferred", "default", (32, 18), frames=1, warmup=0)  # warm-up is at least one frame
     assert all(0 <= p["gpu_ms"]["median"] < 1000 for p in r["passes"])
+
+
+@pytest.mark.parametrize("args, line", [
+    (["--warmup-seconds", "-1"], "--warmup-seconds:1:1: error: --warmup-seconds must be in 0..60, got -1 [bad-count]"),
+    (["--frames", "0"], "--frames:1:1: error: --frames must be >= 1, got 0 [bad-count]"),
+    (["--markdown", "m.md"], "--markdown:1:1: error: --markdown writes a --suite's table: give --suite FILE too [bad-option]"),
+])
+def test_bench_usage_errors_are_at_their_flag(args, line) -> None:
+    """A bad --warmup-seconds was reported at --frames; --markdown without --suite was ignored."""
+    res = run_cli("bench", "deferred", "default", "--size", "16x9", *args)
+    assert res.exit_code == 2 and res.stderr.strip() == line, res.stderr

@@ -37,8 +37,14 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
     from ..renderer import Renderer
     from ..studies.bench import bench_table, run_bench
 
-    if frames < 1 or warmup < 0 or not 0 <= warmup_seconds <= 60:
-        raise UsageError.at(Loc("--frames", 1, 1), "need --frames >= 1, --warmup >= 0 and 0 <= --warmup-seconds <= 60", "bad-count")
+    for flag, ok, want in (("--frames", frames >= 1, ">= 1"), ("--warmup", warmup >= 0, ">= 0"),
+                           ("--warmup-seconds", 0 <= warmup_seconds <= 60, "in 0..60")):
+        if not ok:  # each at its own flag (a bad --warmup-seconds was reported at --frames)
+            value = {"--frames": frames, "--warmup": warmup, "--warmup-seconds": warmup_seconds}[flag]
+            raise UsageError.at(Loc(flag, 1, 1), f"{flag} must be {want}, got {value:g}", "bad-count")
+    if md_path is not None and suite_path is None:  # it was ignored without a word
+        raise UsageError.at(Loc("--markdown", 1, 1), "--markdown writes a --suite's table: give --suite FILE too",
+                            "bad-option")
     if scaling_dir is not None:
         from ..core.extras import require
         from ..studies.scaling import run_scaling, write_scaling

@@ -64,9 +64,10 @@ def run_scaling(pipeline: str = "full", scene: str = "default", frames: int = 30
         out["samples"].append(row(r, samples=s))
     with tempfile.TemporaryDirectory() as tmp:
         for n in objects:
-            if progress:
-                progress(f"{n} objects")
-            r = run_bench(pipeline, _objects_scene(n, Path(tmp)), base, [], frames, warmup, warmup_seconds=warmup_seconds)
+            scene_file = _objects_scene(n, Path(tmp))
+            r = run_bench(pipeline, scene_file, base, [], frames, warmup, warmup_seconds=warmup_seconds)
+            if progress:  # the count the scene has (a grid of about n), as scaling.md lists it
+                progress(f"{r['objects']} objects")
             out["objects"].append(row(r, objects=r["objects"]))
     return out
 

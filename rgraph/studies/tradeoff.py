@@ -158,7 +158,7 @@ def _sweep(r: Renderer, study: Study, out_dir: str, progress: Callable[[str, int
     rows = [_row(study, cfg, label, spec.pipeline, run, refs)
             for cfg, label, spec, run in zip(configs, labels[1:], specs[1:], runs[1:])]
     images = [(label, _preview(study, run["outputs"])) for label, run in zip(labels[1:], runs[1:])]
-    result = {"study": study.model_dump(), "size": list(wh), "frames": frames, "rows": rows,
+    result = {"study": {**study.model_dump(), "frames": frames}, "size": list(wh), "frames": frames, "rows": rows,
               "device": ref_run["device"], "date": ref_run["date"]}
     _one_device(rows, out_dir, result)
     for kind in refs:
@@ -189,6 +189,13 @@ def _require_extras(study: Study) -> None:
     require("flip_evaluator", "rgraph tradeoff", "tradeoff")
     if any(r.startswith("oracle") for r in study.references):
         require("embreex", "rgraph tradeoff's ray-traced references", "tradeoff")
+
+
+def _cell(v: Any) -> str:
+    """A table value: counts as counts (20000, not 20000.00000), errors to five places."""
+    if v is None:
+        return ""
+    return str(int(v)) if float(v).is_integer() and abs(v) >= 1 else f"{v:.5f}"
 
 
 def _aovs_for(study: Study, pipeline: str) -> list[str]:
@@ -293,7 +300,8 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
     # Markdown
     study = result["study"]
     dev = result["device"]
-    lines = [f"# {Path(out_dir).name}: {study['description']}", "",
+    title = f"{Path(out_dir).name}: {study['description']}" if study["description"] else Path(out_dir).name
+    lines = [f"# {title}", "",
              f"`{study['pipeline']}` on `{study['scene']}` at {result['size'][0]}x{result['size'][1]}, "
              f"median of {result['frames']} frames, {dev.get('renderer')} ({result['date']}).", "",
              "| " + " | ".join([*keys, "effect GPU ms", "frame GPU ms", *(f"{k} MAE" for k in kinds),
@@ -304,7 +312,7 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
         flips = [("" if r["errors"][k]["flip"] is None else f"{r['errors'][k]['flip']:.4f}") for k in kinds]
         lines.append("| " + " | ".join([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.3f}", f"{r['frame_gpu_ms']:.3f}",
                                          *(f"{r['errors'][k]['mae']:.5f}" for k in kinds), *flips,
-                                         *(f"{r['errors'][k][m]:.5f}" for k, m in extra), "★" if on else ""]) + " |")
+                                         *(_cell(r["errors"][k][m]) for k, m in extra), "★" if on else ""]) + " |")
     lines += ["", "![error against time](plot.png)", "", "![configurations beside the reference](strip.png)", ""]
     with atomic_path(d / "table.md") as tmp:
         tmp.write_text("\n".join(lines))
