@@ -136,9 +136,9 @@ def test_dot_renders_with_graphviz(tmp_path) -> None:
     (["--size", "0x10"], "--size:1:1: error: size 0x10 is outside 1..16384 per side [bad-size]"),
     (["--size", "big"], "--size:1:1: error: expected WIDTHxHEIGHT (e.g. 1280x720), got 'big' [bad-size]"),
     (["--aov", "nope"], "--aov:1:1: error: pipeline tests/pipelines/chain.yaml has no AOV 'nope'; it has: scratch [unknown-aov]"),
-    (["--set", "blur.enabld=1"], "--set:1:1: error: --set blur.enabld: the pipeline tests/pipelines/chain.yaml has no param 'blur.enabld' (did you mean 'blur.enabled'?) [bad-set]"),
+    (["--set", "blur.enabld=1"], "--set:1:1: error: the pipeline tests/pipelines/chain.yaml has no param 'blur.enabld' (did you mean 'blur.enabled'?) [bad-set]"),
     (["--set", "noequals"], "--set:1:1: error: --set 'noequals': expected name=value [bad-set]"),
-    (["--set", "blur.enabled=maybe"], "--set:1:1: error: --set blur.enabled must be a boolean, got 'maybe' (declared at tests/pipelines/chain.yaml:4:3) [bad-set]"),
+    (["--set", "blur.enabled=maybe"], "--set:1:1: error: blur.enabled must be a boolean, got 'maybe' (declared at tests/pipelines/chain.yaml:4:3) [bad-set]"),
 ])
 def test_plan_usage_errors(args, message) -> None:
     res = run_cli("plan", "tests/pipelines/chain.yaml", *args)

@@ -132,11 +132,11 @@ def resolve_params(
             diags.append(Diagnostic(Loc("--set", 1, 1), "error", str(exc), "bad-set"))
             continue
         if name not in params:
-            diags.append(Diagnostic(Loc("--set", 1, 1), "error", f"--set {name}: the pipeline {pipeline_loc.file} has no "
+            diags.append(Diagnostic(Loc("--set", 1, 1), "error", f"the pipeline {pipeline_loc.file} has no "
                                     f"param {name!r}{suggest(name, params)}", "bad-set"))
             continue
         try:
-            values[name] = coerce_param(params[name], raw, f"--set {name}")
+            values[name] = coerce_param(params[name], raw, name)  # the location says --set (or the script event)
         except ValueError as exc:
             diags.append(Diagnostic(Loc("--set", 1, 1), "error", f"{exc} (declared at {locate_param(name)})", "bad-set"))
     if diags:
