@@ -317,13 +317,10 @@ def _check_camera(camera: Any) -> Camera | None:
         return camera
     if not isinstance(camera, Mapping):
         raise _bad_argument("camera", "a Camera or a mapping (as a scene's camera: is written)", camera)
-    import yaml
-
     from .lang.validate import validate_tree
-    from .lang.yaml_tree import located_by_path, parse_yaml
+    from .lang.yaml_tree import data_tree
 
-    tree = located_by_path(parse_yaml(yaml.safe_dump(dict(camera), sort_keys=False), "camera"), "camera")
-    return validate_tree(Camera, tree, "camera", UsageError)
+    return validate_tree(Camera, data_tree(dict(camera), "camera"), "camera", UsageError)
 
 
 def _check_base_dir(base_dir: Any) -> None:

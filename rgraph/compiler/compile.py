@@ -22,8 +22,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Literal
 
-import numpy as np
-
 from ..core.contract import MAX_LIGHT_VIEWS
 from ..core.errors import Diagnostic, Loc, UsageError
 from ..core.sizes import DEFAULT_SIZE, MAX_TEXTURE_SIZE
@@ -179,13 +177,12 @@ def check_length_scale(ev: Evaluator, passes: list[PlannedPass], diags: Diagnost
     scene do nothing on a scene 1000x larger and swamp one 1000x smaller (a 0.5 radius around a 0.26
     bottle): with one scene, a warning for each that a pass that runs reads and that is out of scale with
     the scene's bounding box."""
-    scene = ev.env.scene_data
+    scene, values = ev.env.scene_data, ev.env.values
     lengths = [n for n, spec in ev.lp.model.params.items() if spec.unit == "length"]
-    if scene is None or not scene.objects or not lengths:
+    if scene is None or values is None or not lengths:
         return
     read = " ".join(s for p in passes for s in all_strings(ev.lp.tree.get("passes", {}).get(p.key, {})))
-    lo, hi = scene.bounds()
-    size = float(np.linalg.norm(hi - lo))
+    size = 2.0 * float(values["scene.bounds.radius"])  # the bounding box's diagonal, as expressions read it (0: empty)
     for name in lengths:
         v = ev.env.params.get(name)
         if name not in read or isinstance(v, bool) or not isinstance(v, (int, float)) or v <= 0 or size <= 0:

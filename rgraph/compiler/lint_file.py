@@ -15,7 +15,7 @@ from typing import Literal
 from ..core.errors import Diagnostic, RGraphError, YAMLError
 from ..lang.builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, display_path, find_builtin
 from ..lang.loader import LoadedPipeline, load_pipeline, strip_nulls
-from ..lang.model import Fragment
+from ..lang.model import PIPELINE_KEYS, Fragment
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, load_yaml
 from ..scene.load import load_scene
@@ -27,7 +27,7 @@ __all__ = ["lint_file", "FileKind", "file_kind"]
 
 FileKind = Literal["pipeline", "scene", "fragment"]
 _SCENE_ONLY = set(SceneFile.model_fields) - {"description"}
-_PIPELINE_ONLY = {"version", "name", "extends", "include", "strict_barriers", "params", "resources", "passes", "outputs"}
+_PIPELINE_ONLY = PIPELINE_KEYS
 
 
 def file_kind(tree: object) -> FileKind:

@@ -10,6 +10,7 @@ import numpy as np
 from ..core.atomic import atomic_path
 from ..core.errors import Loc, UsageError
 from ..core.limits import MAX_EXPOSURE_STOPS
+from .exr import require_suffix
 
 __all__ = ["tonemap", "write_png", "contact_sheet", "check_exposure"]
 
@@ -39,8 +40,6 @@ def tonemap(rgb: np.ndarray, exposure: float = 0.0) -> np.ndarray:
 
 def write_png(path: str | os.PathLike[str], rgb8: np.ndarray) -> None:
     from PIL import Image
-
-    from .exr import require_suffix
 
     require_suffix(path, ".png", "a PNG")
     with atomic_path(path) as tmp:

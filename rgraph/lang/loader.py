@@ -7,15 +7,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from ..core.errors import Loc, PipelineError, YAMLError
 from ..core.limits import MAX_EXTENDS_DEPTH
 from ..core.paths import is_dir, is_file, why_not_a_file
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, BUILTIN_SHADERS, display_path, find_builtin, not_found_hint
-from .model import Pipeline
+from .model import PIPELINE_KEYS, Pipeline
 from .validate import validate_tree
-from .yaml_tree import YList, YMap, load_yaml, locate, located_by_path, parse_yaml
+from .yaml_tree import YList, YMap, data_tree, load_yaml, locate
 
 __all__ = ["LoadedPipeline", "load_pipeline", "merge_trees", "strip_nulls"]
 
@@ -76,16 +74,15 @@ def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None, roots: Sequ
     return _resolve_chain(load_yaml(path, display_path(path)), path, seen, roots)
 
 
-# top-level keys only a scene file has, and those of a pipeline (its fragments included)
+# top-level keys only a scene file has (the scene layer's SceneFile is above this one: named here)
 _SCENE_KEYS = {"camera", "lights", "materials", "objects", "ambient", "background", "environment"}
-_PIPELINE_KEYS = {"version", "name", "extends", "include", "strict_barriers", "params", "resources", "passes", "outputs"}
 
 
 def _not_a_scene(tree: YMap) -> None:
     """A scene given where a pipeline goes (``rgraph render scene.yaml pipeline``) is one line saying so,
     not an unknown-key error for each of its keys."""
     keys = {str(k) for k in tree}
-    if keys & _SCENE_KEYS and not keys & _PIPELINE_KEYS:
+    if keys & _SCENE_KEYS and not keys & PIPELINE_KEYS:
         found = ", ".join(sorted(keys & _SCENE_KEYS))
         raise PipelineError.at(tree.loc, f"this is a scene file ({found}), not a pipeline: give it as the SCENE "
                                "argument (rgraph render PIPELINE SCENE)", "wrong-file-kind")
@@ -189,8 +186,7 @@ def load_pipeline(source: str | Path | Mapping[str, Any] | Pipeline, *, base_dir
         data = source.model_dump(mode="json", exclude_unset=True) if isinstance(source, Pipeline) else dict(source)
         anchor = Path(base_dir or Path.cwd()) / name
         roots = [anchor.parent.resolve(), BUILTIN_PIPELINES.resolve(), *allowed]
-        given = located_by_path(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), name)
-        tree, files = _resolve_chain(given, anchor, (), roots)
+        tree, files = _resolve_chain(data_tree(data, name), anchor, (), roots)
         return LoadedPipeline(model=validate_tree(Pipeline, tree, name), tree=tree, path=Path(name), files=files)
     p = Path(source)
     if not is_file(p):

@@ -40,7 +40,7 @@ __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
     "Resource", "ColorTarget", "DepthTarget", "SamplerBinding", "ImageBinding", "BufferBinding",
     "SceneDraw", "Dispatch", "RasterPass", "FullscreenPass", "ComputePass", "Pass", "AOV", "Outputs",
-    "Pipeline", "BarrierName", "IDENT", "PARAM_NAME",
+    "Pipeline", "PIPELINE_KEYS", "BarrierName", "IDENT", "PARAM_NAME",
 ]
 
 PARAM_NAME = r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$"
@@ -320,3 +320,7 @@ class Fragment(Pipeline):
     """A file meant for another pipeline's ``include:``: pipeline keys without the outputs of a whole one."""
 
     outputs: Outputs | None = None  # type: ignore[assignment]
+
+
+# the top-level keys only a pipeline (or a fragment) has: what tells one from a scene file
+PIPELINE_KEYS = frozenset(Pipeline.model_fields) - {"description"}

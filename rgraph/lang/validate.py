@@ -34,6 +34,9 @@ def _unwrap(tp: Any) -> list[Any]:
     return [tp]
 
 
+_PASS_KINDS = ("raster", "fullscreen", "compute")  # the pass union's tags (pydantic puts them in error locations)
+
+
 def _model_for_tag(candidates: list[Any], tag: Any) -> Any | None:
     if tag in RESOURCE_TAGS:
         return RESOURCE_TAGS[tag]
@@ -226,15 +229,12 @@ def _dedupe(errors: list[Any]) -> list[Any]:
     seen: set[tuple[Any, ...]] = set()
     out = []
     for e in errors:
-        key = tuple(p for p in e["loc"] if not (isinstance(p, str) and (":" in p or p in ("raster", "fullscreen", "compute"))))
+        key = tuple(p for p in e["loc"] if not (isinstance(p, str) and (":" in p or p in _PASS_KINDS)))
         if key in seen:
             continue
         seen.add(key)
         out.append(e)
     return out
-
-
-_PASS_KINDS = ("raster", "fullscreen", "compute")
 
 
 def _wrong_kind(errors: list[Any], tree: Any) -> tuple[list[Any], list[Diagnostic]]:
@@ -253,7 +253,7 @@ def _wrong_kind(errors: list[Any], tree: Any) -> tuple[list[Any], list[Diagnosti
         if not foreign:
             continue
         lacking = [str(e["loc"][3]) for e in group if e["type"] == "missing"]
-        where = locate(tree, ["passes", name, "kind"]) or locate(tree, ["passes", name]) or Loc("?", 1, 1)
+        where = locate(tree, ["passes", name, "kind"]) or tree.loc  # (locate gives at least the tree's own)
         others = [k for k in _PASS_KINDS if k != tag and any(f in _pass_model(k).model_fields for f in foreign)]
         lacks = f" and lacks {', '.join(lacking)}" if lacking else ""
         out.append(Diagnostic(where, "error", f"pass {name!r} is kind {tag} but has {', '.join(foreign)} (keys of "

@@ -22,7 +22,7 @@ from ..core.errors import Loc, YAMLError
 from ..core.limits import MAX_FILE_BYTES, MAX_YAML_DEPTH, MAX_YAML_NODES
 from ..core.paths import is_file
 
-__all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "parse_scalar", "locate", "located_by_path", "MAX_FILE_BYTES",
+__all__ = ["YMap", "YList", "load_yaml", "parse_yaml", "parse_scalar", "locate", "data_tree", "MAX_FILE_BYTES",
            "MAX_NODES"]
 
 MAX_NODES = MAX_YAML_NODES
@@ -224,9 +224,15 @@ def locate(tree: Any, path: Sequence[Any], *, key: bool = False) -> Loc | None:
     return best
 
 
-def located_by_path(tree: Any, file: str) -> Any:
-    """``tree`` with every location a key path (``<pipeline>:passes.blur.repeat.count``) instead of a line
-    and column: for data given as a Python mapping, whose YAML text the user never saw."""
+def data_tree(data: Any, file: str) -> Any:
+    """Data given as a Python mapping (a pipeline, a scene, a camera) as a located tree: read through the
+    same loader as a file (its limits and number rules), every location a key path
+    (``<pipeline>:passes.blur.repeat.count``), since the user never saw a YAML text to point into."""
+    return _located_by_path(parse_yaml(yaml.safe_dump(data, sort_keys=False), file), file)
+
+
+def _located_by_path(tree: Any, file: str) -> Any:
+    """``tree`` with every location a key path instead of a line and column."""
 
     def walk(node: Any, path: str) -> None:
         if isinstance(node, YMap):

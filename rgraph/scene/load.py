@@ -17,7 +17,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 from pydantic import BaseModel
 
 from ..core.contract import TEXTURE_SLOTS
@@ -26,8 +25,9 @@ from ..core.limits import MAX_OBJECTS, MAX_SCENE_TEXTURE_BYTES, MAX_TRIANGLES
 from ..core.paths import why_not_a_file
 from ..lang.builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, display_path, find_builtin, not_found_hint
 from ..lang.expr import interpolation, is_interpolated, suggest
+from ..lang.model import PIPELINE_KEYS
 from ..lang.validate import validate_tree
-from ..lang.yaml_tree import YMap, load_yaml, locate, located_by_path, parse_yaml
+from ..lang.yaml_tree import YMap, data_tree, load_yaml, locate
 from .data import LightData, MaterialData, MeshData, ObjectData, SceneData
 from .environment import EnvironmentData, read_environment, sky_image
 from .meshes import check_mesh, load_mesh_file, load_texture
@@ -109,8 +109,7 @@ def load_scene(source: str | Path | Mapping[str, Any] | BaseModel, *, base_dir: 
     ``<scene>:objects[2].material.roughness``)."""
     if isinstance(source, (Mapping, BaseModel)):
         data = source.model_dump(mode="json", exclude_unset=True) if isinstance(source, BaseModel) else dict(source)
-        tree = located_by_path(parse_yaml(yaml.safe_dump(data, sort_keys=False), name), name)
-        return _build(tree, name, Path(base_dir or Path.cwd()))
+        return _build(data_tree(data, name), name, Path(base_dir or Path.cwd()))
     p = find_builtin(str(source), BUILTIN_SCENES)
     if p is None:
         why = why_not_a_file(str(source), "scene file")
@@ -127,7 +126,7 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
     if not tree and not disp.startswith("<"):  # an empty file is a mistake (a save that failed), not a scene
         raise SceneError.at(Loc(disp, 1, 1), "the scene file is empty: give it objects: (and lights:, a camera:)",
                             "empty-scene")
-    pipeline_keys = {str(k) for k in tree} & {"version", "extends", "include", "params", "resources", "passes", "outputs"}
+    pipeline_keys = {str(k) for k in tree} & PIPELINE_KEYS
     if pipeline_keys and not set(map(str, tree)) & set(SceneFile.model_fields) - {"description"}:
         raise SceneError.at(tree.loc, f"this is a pipeline file ({', '.join(sorted(pipeline_keys))}), not a scene: give it "
                             "as the PIPELINE argument (rgraph render PIPELINE SCENE)", "wrong-file-kind")
