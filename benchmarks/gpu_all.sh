@@ -26,6 +26,7 @@ BUDGET=${BUDGET:-540}
 FRAMES=${FRAMES:-50}
 SIZE=${SIZE:-1920x1080}
 VIS_SIZES=${VIS_SIZES:-960x540,1920x1080,3840x2160}
+STEPS=${STEPS:-bench,view,ab,vis,peers,tradeoff,tests}  # a second call can run what the first had no time for
 STUDY_ARGS=${STUDY_ARGS:-}  # (SIZE, VIS_SIZES, STUDY_ARGS=--size 96x54: a dry run on llvmpipe)
 mkdir -p "$OUT"
 res="$OUT/results"   # written straight under $OUT: what a run cut short by its limit wrote still comes back
@@ -36,14 +37,15 @@ log="$OUT/check.txt"
 root=$PWD
 dense=benchmarks/scenes/dense_1m.yaml
 step() { echo "== $* ($(left)s left)" >> "$log"; }
+want() { case ",$STEPS," in *",$1,"*) return 0 ;; *) return 1 ;; esac; }
 
 {
   python3 -c "from rgraph.gl.context import gl_context; from rgraph.gl.scene_blocks import atomic_int64; c = gl_context(); \
 print(c.info['GL_RENDERER'], '|', c.info['GL_VERSION']); print('RGRAPH_ATOMIC_INT64 =', int(atomic_int64(c)))"
   nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm --format=csv,noheader
-} > "$log" 2>&1
+} >> "$log" 2>&1
 
-for args in "full default" "full mirror" "shadows sunlit" "ibl sky_spheres" "full sky_spheres" "full sunlit" \
+want bench && for args in "full default" "full mirror" "shadows sunlit" "ibl sky_spheres" "full sky_spheres" "full sunlit" \
             "visibility default" "full many_objects" "visibility many_objects" "full $dense" "visibility $dense"; do
   [ "$(left)" -gt 20 ] || break
   step "bench $args $SIZE"
@@ -52,7 +54,7 @@ for args in "full default" "full mirror" "shadows sunlit" "ibl sky_spheres" "ful
     >> "$log" 2>&1
 done
 
-for run in "full default" "ssao corner"; do
+want view && for run in "full default" "ssao corner"; do
   set -- $run
   [ "$(left)" -gt 70 ] || break
   step "view $1 $2 --offscreen $SIZE"
@@ -60,7 +62,7 @@ for run in "full default" "ssao corner"; do
     --script docs/viewer/measure.jsonl --report "$res/view_$1.json" >> "$log" 2>&1
 done
 
-if [ -d .ab/base ] && [ "$(left)" -gt 90 ]; then
+if want ab && [ -d .ab/base ] && [ "$(left)" -gt 90 ]; then
   step "raster floor"
   timeout 30 python3 benchmarks/raster_floor.py --size $SIZE --frames 100 >> "$log" 2>&1
   for tree in base positions; do  # the files each step changed, over a copy of this tree
@@ -78,27 +80,27 @@ if [ -d .ab/base ] && [ "$(left)" -gt 90 ]; then
 fi
 
 t=$(left)
-if [ "$t" -gt 120 ]; then
+if want vis && [ "$t" -gt 120 ]; then
   step "vis_study $VIS_SIZES"
   timeout 120 python3 benchmarks/vis_study.py --scenes default,many_objects,$dense --sizes $VIS_SIZES \
     --frames 30 --warmup 5 --markdown "$res/vis_study.md" --plot "$res/vis_scaling.png" --json "$res/vis_study.json" >> "$log" 2>&1
 fi
 
 t=$(left)
-if [ "$t" -gt 70 ]; then
+if want peers && [ "$t" -gt 70 ]; then
   step "peers $SIZE"
   timeout 70 python3 benchmarks/peers.py --mglw-programs .peers/mglw-ssao --skip open3d,pyrender,pyvista --timeout 30 \
     --size $SIZE --frames 30 --warmup 5 --markdown "$res/peers_gpu.md" --json "$res/peers_gpu.json" >> "$log" 2>&1
 fi
 
-for s in shadow_map ibl; do
+want tradeoff && for s in shadow_map ibl; do
   t=$(left); [ "$t" -gt 80 ] || break
   step "tradeoff $s"
   timeout 80 python3 -m rgraph tradeoff --study benchmarks/studies/$s.yaml --out "$res/study_$s" --frames 20 $STUDY_ARGS >> "$log" 2>&1
 done
 
 t=$(left)
-if [ "$t" -gt 30 ]; then
+if want tests && [ "$t" -gt 30 ]; then
   step "tests"
   timeout $(( t - 10 )) python3 -m pytest -q -p no:cacheprovider tests/test_visibility.py tests/test_raster_streams.py \
     tests/test_shadows.py tests/test_ibl.py 2>&1 | tail -25 >> "$log"
