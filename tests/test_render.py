@@ -292,8 +292,8 @@ def test_a_usage_mistake_is_one_line(args, line) -> None:
 
 
 @pytest.mark.parametrize("effect, pipeline, words", [
-    ("ao", "deferred", "oracle ao needs a pipeline with the AOVs P, N, material, ao_raw, ao; this one lacks ao_raw, ao"),
-    ("reflection", "ssao", "this one lacks reflection (built-in ones that have them: full, ssr, ssr_compute"),
+    ("ao", "deferred", "oracle ao needs the AOVs P, N, material, ao_raw, ao; pipeline deferred lacks ao_raw, ao"),
+    ("reflection", "ssao", "pipeline ssao lacks reflection (built-in ones that have them: full, ssr, ssr_compute"),
 ])
 def test_oracle_on_a_pipeline_without_the_effect_says_what_it_needs(effect, pipeline, words) -> None:
     """It was an error about an --aov that nobody gave."""

@@ -79,3 +79,26 @@ def test_a_study_that_would_fail_or_mean_nothing_is_refused_before_rendering(arg
     res = run_cli("tradeoff", "ssao", "corner", "--sweep", "ssao.samples=8", "--size", "32x18", *args)
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1 and words in lines[0] and "internal error" not in lines[0], lines
+
+
+@pytest.mark.parametrize("sweep, words", [
+    ("ssao.samples=8,abc", "ssao.samples must be an integer, got 'abc' (declared at pipelines/fragments/ao_common.yaml:3:3)"),
+    ("ssao.nope=8,16", "has no param 'ssao.nope' (did you mean 'ssao.seed'?)"),
+])
+def test_a_bad_swept_value_is_refused_up_front_at_the_sweep(sweep, words) -> None:
+    """Not at a --set nobody gave, and not only once its configuration renders (after the reference)."""
+    res = run_cli("tradeoff", "ssao", "corner", "--sweep", sweep, "--reference", "oracle-ao", "--size", "32x18")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith("--sweep:1:1: error: ") and words in lines[0] and lines[0].endswith("[bad-sweep]"), lines
+
+
+def test_a_bad_swept_value_in_a_study_file_is_reported_at_its_line(tmp_path: Path) -> None:
+    study = tmp_path / "s.yaml"
+    study.write_text("pipeline: ssao\nscene: corner\nsize: 32x18\nsweeps:\n  ssao.samples: [8,\n    1000]\n"
+                     "references: [oracle-ao]\n")
+    res = run_cli("tradeoff", "--study", str(study), "--out", str(tmp_path / "out"))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith(f"{study}:6:5: error: ssao.samples 1000 is above the maximum 128"), lines
+    assert not (tmp_path / "out").exists()  # nothing rendered, nothing half-written

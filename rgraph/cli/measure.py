@@ -97,17 +97,12 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     from ..core.atomic import atomic_path
     from ..images.exr import write_channels
     from ..renderer import Renderer
-    from ..studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, builtins_with_aovs, reflection_oracle
+    from ..studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle, require_aovs
 
     wh = parse_size(size)
     with Renderer(wh, allow_paths=_allowed()) as r:
         needed = AO_AOVS if effect == "ao" else REFLECTION_AOVS
-        has = r.pipeline(pipeline).model.outputs.aovs
-        lacking = [a for a in needed if a not in has]
-        if lacking:  # else an --aov error for an --aov nobody gave
-            fits = ", ".join(builtins_with_aovs(needed))
-            raise UsageError.at(Loc(pipeline), f"oracle {effect} needs a pipeline with the AOVs {', '.join(needed)}; this "
-                                f"one lacks {', '.join(lacking)} (built-in ones that have them: {fits})", "unknown-aov")
+        require_aovs(pipeline, r.pipeline(pipeline).model.outputs.aovs, needed, f"oracle {effect}")
         job = r.prepare(pipeline, scene, set=list(overrides), aovs=needed)
         out = r.run(job)
     if effect == "ao":

@@ -19,7 +19,8 @@ from ..gl.executor import FrameOutputs
 from ..renderer import Frame, RenderJob
 from .raytrace import RayScene, box_blur, noise_at_pixels, ssao_reference
 
-__all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats", "builtins_with_aovs"]
+__all__ = ["ErrorStats", "ao_oracle", "reflection_oracle", "AO_AOVS", "REFLECTION_AOVS", "error_stats", "builtins_with_aovs",
+           "require_aovs"]
 
 AO_AOVS = ["P", "N", "material", "ao_raw", "ao"]
 REFLECTION_AOVS = ["P", "N", "material", "albedo", "metallic", "roughness", "reflectivity", "reflection"]
@@ -126,6 +127,17 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, An
             "hit_fraction": float(hit.mean()) if len(hit) else 0.0,
             "mean_reference": float(ref[mask].mean()) if mask.any() else 0.0,
             "mean_ssr": float(ssr[mask].mean()) if mask.any() else 0.0}
+
+
+def require_aovs(pipeline: str, has: Sequence[str], needed: Sequence[str], why: str) -> None:
+    """Say before any render that ``pipeline`` lacks AOVs a reference needs (the oracle command and the
+    tradeoff studies both ask): else the failure is a KeyError after the frames, or an --aov error about an
+    --aov nobody gave. ``why`` names who needs them ("oracle ao", "the references ssao")."""
+    lacking = [a for a in needed if a not in has]
+    if lacking:
+        fits = ", ".join(builtins_with_aovs(needed)) or "none"
+        raise UsageError.at(Loc(pipeline), f"{why} needs the AOVs {', '.join(needed)}; pipeline {pipeline} lacks "
+                            f"{', '.join(lacking)} (built-in ones that have them: {fits})", "unknown-aov")
 
 
 def builtins_with_aovs(aovs: Sequence[str]) -> list[str]:

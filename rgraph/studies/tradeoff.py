@@ -28,19 +28,21 @@ import io
 import itertools
 import json
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, PrivateAttr
 
-from ..core.errors import Loc, RGraphError, UsageError
+from ..core.errors import Loc, PipelineError, RGraphError, UsageError
 from ..core.extras import require
 from ..lang.builtins import display_path
 from ..lang.expr import suggest
+from ..lang.loader import LoadedPipeline
 from ..lang.model import Strict
 from ..lang.validate import validate_tree
-from ..lang.yaml_tree import load_yaml
+from ..lang.yaml_tree import load_yaml, locate
 from ..renderer import Renderer
 from .configs import Captured, ConfigRender, RenderMany, local_many, render_config
 from .references import errors as reference_errors
@@ -69,6 +71,11 @@ class Study(Strict):
     frames: int = Field(default=30, ge=1)
     warmup: int = Field(default=5, ge=0)
     warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per row")
+    _sweep_locs: dict[tuple[str, int], Loc] = PrivateAttr(default_factory=dict)  # a study file's values, where they are
+
+    def sweep_loc(self, name: str, index: int) -> Loc:
+        """Where a swept value was given: its line in the study file, else the command line's --sweep."""
+        return self._sweep_locs.get((name, index), Loc("--sweep", 1, 1))
 
 
 def load_study(path: str) -> Study:
@@ -76,9 +83,14 @@ def load_study(path: str) -> Study:
     from ..lang.builtins import BUILTIN_STUDIES, find_builtin
 
     p = find_builtin(path, BUILTIN_STUDIES) or Path(path)
-    study: Study = validate_tree(Study, load_yaml(p, display_path(p)), display_path(p))
+    tree = load_yaml(p, display_path(p))
+    study: Study = validate_tree(Study, tree, display_path(p))
+    study._sweep_locs = {(n, i): loc for n, vs in study.sweeps.items() for i in range(len(vs))
+                         if (loc := locate(tree, ["sweeps", n, i])) is not None}
     beside = p.parent / study.scene  # a scene file next to the study (scenes/sky_only.yaml), in a wheel too
-    return study.model_copy(update={"scene": str(beside)}) if beside.suffix in (".yaml", ".yml") and beside.is_file() else study
+    if beside.suffix in (".yaml", ".yml") and beside.is_file():
+        study.scene = str(beside)  # (model_copy would drop the values' locations)
+    return study
 
 
 def pareto_front(times: Sequence[float], errors: Sequence[float]) -> list[int]:
@@ -226,7 +238,7 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
     """What would fail (or mean nothing) only after the renders, said before them: each pipeline has what
     the references need (an oracle-reflection study of ssao was a KeyError), --passes names its passes
     (an unknown one timed as 0 ms), a sweep repeats no value, --frames is at least 1, --out is a folder."""
-    from .oracle import builtins_with_aovs
+    from .oracle import require_aovs
 
     if frames < 1:
         raise UsageError.at(Loc("--frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
@@ -239,15 +251,33 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
     need = sorted(_reference_aovs(study) - ({study.metric_aov} if study.metric_aov else set()))
     for pipe in dict.fromkeys([study.pipeline, *map(str, study.sweeps.get("pipeline", []))]):
         model = r.pipeline(pipe).model
-        lacking = [a for a in need if a not in model.outputs.aovs]
-        if lacking:
-            raise UsageError.at(Loc(pipe), f"the references {', '.join(study.references)} need the AOVs {', '.join(need)}; "
-                                f"pipeline {pipe} lacks {', '.join(lacking)} (built-in ones that have them: "
-                                f"{', '.join(builtins_with_aovs(need)) or 'none'})", "unknown-aov")
+        require_aovs(pipe, model.outputs.aovs, need, f"the references {', '.join(study.references)}")
+        _check_sweep_values(r.pipeline(pipe), study)
         unknown = [n for n in study.passes if n not in model.passes and n.rsplit(".", 1)[0] not in model.passes]
         if unknown:
             raise UsageError.at(Loc("--passes", 1, 1), f"pipeline {pipe} has no pass {unknown[0]!r}"
                                 f"{suggest(unknown[0], model.passes)}", "unknown-pass")
+
+
+def _check_sweep_values(lp: LoadedPipeline, study: Study) -> None:
+    """Each swept value is one the pipeline's param takes, said where the value was given: else the first bad
+    one fails only when its configuration renders (after the reference), reported at a --set nobody gave."""
+    from ..lang.params import resolve_params
+
+    def check(overrides: list[str], at: Loc | None) -> None:
+        try:
+            resolve_params(lp.model.params, overrides, lambda n: lp.loc("params", n, key=True), Loc(lp.display))
+        except PipelineError as exc:
+            if at is None:
+                raise
+            raise PipelineError([replace(d, loc=at, rule="bad-sweep") if d.loc.file == "--set" else d
+                                 for d in exc.diagnostics]) from None
+
+    check(list(study.set), None)  # the fixed overrides' own mistakes stay at --set
+    for name, values in study.sweeps.items():
+        if name != "pipeline":
+            for i, v in enumerate(values):
+                check([f"{name}={_fmt(v)}"], study.sweep_loc(name, i))
 
 
 def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str, Any], refs: dict[str, Any]) -> dict[str, Any]:
