@@ -409,3 +409,17 @@ def test_the_viewer_shows_the_shadows_render_writes(tmp_path: Path) -> None:
     assert run_cli("render", "shadows", "sunlit", "-o", str(out), "--size", "160x90", "-q").exit_code == 0
     cmp = run_cli("compare", str(out), str(tmp_path / "shown.exr"), "--max-abs", "1e-3")
     assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+
+
+def test_write_camera_writes_the_lights_as_edited(tmp_path: Path) -> None:
+    """write_camera copied the scene's lights as the file had them: after a light edit, the written scene
+    rendered another picture than the one on screen. Now it renders what the viewer showed."""
+    _need_view_extra()
+    script = [{"frame": 0, "orbit": [25, 10]}, {"frame": 0, "light": {"index": 0, "intensity": 0.3, "color": [1, 0.5, 0.2]}},
+              {"frame": 2, "capture": "shown"}, {"frame": 2, "write_camera": "seen.yaml"}]
+    report = _offscreen_run(tmp_path, "deferred", "corner", script, "160x90", 3)
+    assert [e["result"] for e in report["events"]][-1] == "written"
+    out = tmp_path / "render.exr"
+    assert run_cli("render", "deferred", str(tmp_path / "seen.yaml"), "-o", str(out), "--size", "160x90", "-q").exit_code == 0
+    cmp = run_cli("compare", str(out), str(tmp_path / "shown.exr"), "--max-abs", "1e-3")
+    assert cmp.exit_code == 0, cmp.stdout + cmp.stderr

@@ -4,6 +4,7 @@ starting at the scene's camera; as a scene ``camera:`` again for ``rgraph render
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -11,9 +12,10 @@ import numpy as np
 import yaml
 
 from ..lang.builtins import BUILTIN_SCENES, find_builtin
+from ..scene.data import LightData
 from ..scene.model import Camera
 
-__all__ = ["CameraController", "camera_mapping", "write_scene_with_camera"]
+__all__ = ["CameraController", "camera_mapping", "light_mapping", "write_scene_with_camera"]
 
 _MAX_PITCH = math.radians(89.0)
 
@@ -104,14 +106,30 @@ def camera_mapping(cam: Camera) -> dict[str, Any]:
             "near": cam.near, "far": cam.far}
 
 
-def write_scene_with_camera(scene_source: str, cam: Camera, out: str | Path) -> Path:
-    """Copy the scene file (a path or a built-in name) to ``out`` with its camera replaced; mesh and texture
-    paths are relative to the original, so ``out`` belongs in the same folder when the scene has any."""
+_LIGHT_FIELDS = {"point": ("position", "color", "intensity", "radius"), "directional": ("direction", "color", "intensity")}
+
+
+def light_mapping(light: LightData) -> dict[str, Any]:
+    """The fields of a scene's ``lights:`` entry the viewer edits, as the file writes them."""
+    def r(v: Any) -> Any:
+        return [round(float(x), 6) for x in v] if isinstance(v, (tuple, list)) else round(float(v), 6)
+
+    return {k: r(getattr(light, k)) for k in _LIGHT_FIELDS[light.kind]}
+
+
+def write_scene_with_camera(scene_source: str, cam: Camera, out: str | Path,
+                            edited_lights: Mapping[int, LightData] | None = None) -> Path:
+    """Copy the scene file (a path or a built-in name) to ``out`` with its camera replaced, and the lights
+    the session edited (``{index: light}``) written as they are now, so the file renders what was on screen;
+    mesh and texture paths are relative to the original, so ``out`` belongs in the same folder when the
+    scene has any."""
     path = find_builtin(scene_source, BUILTIN_SCENES)
     if path is None:
         raise FileNotFoundError(scene_source)
     data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
     data["camera"] = camera_mapping(cam)
+    for i, light in (edited_lights or {}).items():
+        data["lights"][i].update(light_mapping(light))  # the session's lights are the file's, in its order
     out = Path(out)
     out.write_text(f"# written by rgraph view from {path.name}\n" + yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     return out

@@ -200,6 +200,10 @@ class LiveSession:
             setattr(light, k, tuple(float(x) for x in v) if isinstance(v, (list, tuple)) else float(v))
         self._lights_version += 1
 
+    def edited_lights(self) -> dict[int, LightData]:
+        """The lights changed since the scene file was (re)loaded, by index: what ``write_camera`` writes."""
+        return {i: light for i, (light, loaded) in enumerate(zip(self.lights, self.scene.lights)) if light != loaded}
+
     def touch_lights(self) -> None:
         self._lights_version += 1
 
