@@ -152,8 +152,9 @@ def test_cascades_are_for_directional_lights_only(tmp_path) -> None:
 
 
 def test_too_many_shadow_views_names_the_scene_lights_that_ask_for_them(tmp_path) -> None:
-    """Five shadowed point lights are 30 shadow views, more than the Frame block's 24: the error is at
-    the shadow pass, and it said nothing of the scene's lights, which are the mistake."""
+    """Five shadowed point lights are 30 shadow views, more than the Frame block's 24: the error was at
+    the shadow pass, and said nothing of the scene's lights, which are the mistake; now it is at the
+    shadow: of the first light past the limit (the fifth), and says why."""
     lights = ",".join(f"{{type: point, position: [{i}, 2, 0], intensity: 5, shadow: true}}" for i in range(5))
     (tmp_path / "s.yaml").write_text(f"lights: [{lights}]\nmaterials: {{m: {{model: lambert}}}}\n"
                                      "objects:\n  - {shape: {type: plane, size: [8, 8]}, material: m}\n"
@@ -162,3 +163,6 @@ def test_too_many_shadow_views_names_the_scene_lights_that_ask_for_them(tmp_path
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[light-views]"), lines
     assert "5 shadow-casting light(s) (30 shadow views; a point light takes 6)" in lines[0]
+    text = (tmp_path / "s.yaml").read_text()
+    col = [i for i in range(len(text)) if text.startswith("shadow: true", i)][4] + len("shadow: ") + 1
+    assert lines[0].startswith(f"{tmp_path / 's.yaml'}:1:{col}: error: "), lines

@@ -122,8 +122,11 @@ def assign_light_views(passes: list[PlannedPass], ev: Evaluator) -> tuple[list[P
             lights = sorted({light for light, _ in shadow_rank})
             why = (f": the scene {scene.path} has {len(lights)} shadow-casting light(s) ({len(shadow_rank)} shadow views; "
                    "a point light takes 6): cast shadows from fewer lights (shadow: false), or use fewer cascades")
-        ev.diags.error(first.loc, f"the passes render from {len(views)} light views; the Frame block holds "
-                                  f"{MAX_LIGHT_VIEWS}{why}", "light-views")
+        light = scene.lights[views[MAX_LIGHT_VIEWS][0]] if scene is not None and why else None
+        at = light.where if light is not None and light.where is not None else first.loc  # the light is the mistake
+        ev.diags.error(at, f"the passes render from {len(views)} light views; the Frame block holds "
+                           f"{MAX_LIGHT_VIEWS}{why}" + (f" (this light's are the first past it, for pass {first.name})"
+                                                        if at is not first.loc else ""), "light-views")
         return passes, []
     index = {v: i for i, v in enumerate(views)}
     out = [replace(p, camera=replace(p.camera, view=index[(p.camera.light, p.camera.face)]))

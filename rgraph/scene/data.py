@@ -13,6 +13,7 @@ from typing import Any, Literal
 import numpy as np
 
 from ..core.contract import MATERIAL_IDS, TEXTURE_SLOTS
+from ..core.errors import Loc
 from .environment import EnvironmentData
 from .model import Camera, Shadow
 
@@ -73,6 +74,7 @@ class LightData:
     radius: float
     name: str = ""
     shadow: Shadow | None = None  # set when the light casts shadows
+    where: Loc | None = field(default=None, compare=False)  # its shadow: key (else the light), for errors it causes
 
 
 @dataclass(frozen=True)

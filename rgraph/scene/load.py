@@ -192,7 +192,7 @@ def _lights(sf: SceneFile, b: _Builder) -> list[LightData]:
         if any(l.name == name for l in out):
             raise SceneError.at(b.where("lights", i, *(["name"] if light.name else [])),
                                 f"two lights are named {name!r}", "duplicate-name")
-        out.append(_light(light, name))
+        out.append(dataclasses.replace(_light(light, name), where=b.where("lights", i, *(["shadow"] if light.shadow else []))))
     return out
 
 

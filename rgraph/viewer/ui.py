@@ -192,7 +192,9 @@ class ViewerUI:
         imgui.set_next_window_bg_alpha(0.85)
         flags = imgui.WindowFlags_.no_decoration | imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_saved_settings
         imgui.begin("errors", None, flags)
-        imgui.text_colored(_RED, "error: the last good graph keeps running; save a fix to reload")
+        imgui.push_style_color(imgui.Col_.text, _RED)  # wrapped, as the errors are: a 320 px window cut it
+        imgui.text_wrapped("error: the last good graph keeps running; save a fix to reload")
+        imgui.pop_style_color()
         for d in self.app.session.errors[:8]:
             imgui.text_wrapped(d.text())
         imgui.end()
