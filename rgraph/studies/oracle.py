@@ -7,7 +7,7 @@ same rotations, ``ao`` with the reference blurred by the same box filter.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -129,7 +129,7 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, An
             "mean_ssr": float(ssr[mask].mean()) if mask.any() else 0.0}
 
 
-def require_aovs(pipeline: str, has: Sequence[str], needed: Sequence[str], why: str) -> None:
+def require_aovs(pipeline: str, has: Collection[str], needed: Sequence[str], why: str) -> None:
     """Say before any render that ``pipeline`` lacks AOVs a reference needs (the oracle command and the
     tradeoff studies both ask): else the failure is a KeyError after the frames, or an --aov error about an
     --aov nobody gave. ``why`` names who needs them ("oracle ao", "the references ssao")."""
