@@ -302,6 +302,21 @@ def test_oracle_on_a_pipeline_without_the_effect_says_what_it_needs(effect, pipe
     assert res.exit_code == 2 and len(lines) == 1 and words in lines[0] and "--aov" not in lines[0], lines
 
 
+@pytest.mark.parametrize("args, start, words, rule", [
+    # a matte scene: SSR is culled, no pixel is reflective (numpy's empty-slice warnings, then an internal error)
+    (["reflection", "ssr", "default"], "scenes/default.yaml: error: no pixel in view is reflective",
+     "the plan culled ssr (when `scene.reflective > 0` is false (scene.reflective = 0))", "nothing-to-compare"),
+    # SSAO turned off: it said 'an SSAO pipeline' of the ssao pipeline
+    (["ao", "ssao", "corner", "--set", "ssao.enabled=false"], "pipelines/ssao.yaml: error: the AO oracle needs ssao_kernel",
+     "the plan culled ssao (when `ssao.enabled and scene.occluders > 0` is false (ssao.enabled = False", "no-ssao"),
+])
+def test_oracle_where_the_plan_culled_the_effect_says_why(args, start, words, rule) -> None:
+    res = run_cli("oracle", *args, "--size", "32x18")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith(start) and words in lines[0] and lines[0].endswith(f"[{rule}]"), lines
+
+
 def test_a_mirroring_transform_draws_the_outside(tmp_path) -> None:
     """scale: [-1, 1, 1] reverses a mesh's winding: back-face culling kept the sphere's inside (view-space
     normals facing away, lit from the wrong side). Mirrored, a sphere is the same sphere."""

@@ -103,3 +103,20 @@ def test_a_bad_swept_value_in_a_study_file_is_reported_at_its_line(tmp_path: Pat
     assert res.exit_code == 2 and len(lines) == 1, lines
     assert lines[0].startswith(f"{study}:6:5: error: ssao.samples 1000 is above the maximum 128"), lines
     assert not (tmp_path / "out").exists()  # nothing rendered, nothing half-written
+
+
+@pytest.mark.parametrize("pipeline, scene, sweep, ref, needs", [
+    ("full", "default", "ssr.steps=8,16", "oracle-reflection", "a reflective material"),  # after every render: internal error
+    ("ssao", "one_sphere", "ssao.samples=8,16", "oracle-ao", "an occluder"),  # one convex object: SSAO culled
+])
+def test_a_reference_with_nothing_to_compare_in_the_scene_is_refused_before_rendering(tmp_path: Path, pipeline, scene,
+                                                                                      sweep, ref, needs) -> None:
+    if scene == "one_sphere":
+        scene = str(tmp_path / "one_sphere.yaml")
+        Path(scene).write_text("lights: [{type: point, position: [0, 2, 2]}]\nmaterials: {m: {model: lambert}}\n"
+                               "objects: [{shape: {type: sphere}, material: m}]\n")
+    res = run_cli("tradeoff", pipeline, scene, "--sweep", sweep, "--reference", ref, "--size", "32x18",
+                  "--out", str(tmp_path / "out"))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[nothing-to-compare]"), lines
+    assert f"the reference {ref} needs a scene with {needs}" in lines[0] and not (tmp_path / "out").exists()

@@ -46,10 +46,26 @@ def error_stats(a: np.ndarray, b: np.ndarray, channels: int = 1) -> ErrorStats:
     return ErrorStats(float(d.mean()), float(np.sqrt((d * d).mean())), float(d.max()), int(d.size) // max(channels, 1))
 
 
+def _culled_producers(job: RenderJob, resources: Sequence[str]) -> str:
+    """Why the plan has none of ``resources``: the culled passes that would have used them, with their
+    reasons, for a message ("; the plan culled ssr (when `scene.reflective > 0` is false (...))")."""
+    import re
+
+    used_by = {w for r in resources for w in re.findall(r"[\w.]+", job.plan.unallocated.get(r, ""))}
+    culled = [f"{c.name} ({c.reason})" for c in job.plan.culled if c.name in used_by]
+    return f"; the plan culled {'; '.join(culled[:2])}{' …' if len(culled) > 2 else ''}" if culled else ""
+
+
+def _aov_textures(job: RenderJob, aov: str) -> list[str]:
+    return [a.texture for a in job.plan.aovs if a.name == aov] or [aov]
+
+
 def _need(job: RenderJob, names: list[str]) -> None:
     missing = [n for n in names if n not in job.plan.resources and n not in job.plan.params]
     if missing:
-        raise UsageError.at(Loc(job.plan.path), f"the AO oracle needs {', '.join(missing)} (an SSAO pipeline)", "not-ssao")
+        culled = _culled_producers(job, missing)
+        raise UsageError.at(Loc(job.plan.path), f"the AO oracle needs {', '.join(missing)}"
+                            f"{culled or ' (an SSAO pipeline)'}", "no-ssao" if culled else "not-ssao")
 
 
 def ao_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, Any]:
@@ -93,6 +109,9 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, An
     a = {k: v[1].astype(np.float64) for k, v in out.aovs.items()}
     refl = a["reflectivity"][..., 0]
     mask = (refl > 0) & (a["material"][..., 0] > 0)
+    if not mask.any():  # else numpy's empty-slice warnings, then an internal error
+        raise UsageError.at(Loc(job.scene.path), "no pixel in view is reflective (a material with reflectivity > 0): "
+                            f"the reflection oracle has nothing to compare{_culled_producers(job, _aov_textures(job, 'reflection'))}", "nothing-to-compare")
     h, w = mask.shape
     P, N = a["P"][mask], a["N"][mask]
     N = N / np.linalg.norm(N, axis=1, keepdims=True)

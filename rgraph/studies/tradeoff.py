@@ -248,6 +248,7 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
         shown = [_fmt(v) for v in values]
         if len(set(shown)) != len(shown):
             raise UsageError.at(Loc("--sweep", 1, 1), f"sweep {name} repeats a value: {', '.join(shown)}", "bad-sweep")
+    _check_scene_has_what_references_compare(r, study)
     need = sorted(_reference_aovs(study) - ({study.metric_aov} if study.metric_aov else set()))
     for pipe in dict.fromkeys([study.pipeline, *map(str, study.sweeps.get("pipeline", []))]):
         model = r.pipeline(pipe).model
@@ -257,6 +258,22 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
         if unknown:
             raise UsageError.at(Loc("--passes", 1, 1), f"pipeline {pipe} has no pass {unknown[0]!r}"
                                 f"{suggest(unknown[0], model.passes)}", "unknown-pass")
+
+
+# what each oracle compares, as the scene's feature that must be there: else every row's error is over no
+# pixel (an internal error, after every render), or a plan with the effect culled measured against nothing
+_REFERENCE_NEEDS = {"oracle-ao": ("occluders", "an occluder (SSAO is culled without one)"),
+                    "oracle-reflection": ("reflective", "a reflective material (reflectivity > 0)"),
+                    "oracle-shadow": ("shadowed_lights", "a light with shadow:"),
+                    "oracle-ibl": ("environment", "an environment:")}
+
+
+def _check_scene_has_what_references_compare(r: Renderer, study: Study) -> None:
+    features = r.scene(study.scene).features()
+    for ref in study.references:
+        if ref in _REFERENCE_NEEDS and not getattr(features, _REFERENCE_NEEDS[ref][0]):
+            raise UsageError.at(Loc(r.scene(study.scene).path), f"the reference {ref} needs a scene with "
+                                f"{_REFERENCE_NEEDS[ref][1]}; this one has none: nothing to compare", "nothing-to-compare")
 
 
 def _check_sweep_values(lp: LoadedPipeline, study: Study) -> None:
