@@ -1,4 +1,4 @@
-# rgraph batch examples/batch.yaml --out out/batch [--workers N | --ray ADDRESS]
+# rgraph batch batch.yaml --out out/batch [--workers N | --ray ADDRESS]   (rgraph examples batch copies this file out)
 # 3 pipelines x 2 built-in scenes x an orbit of 4 views = 24 EXRs, each with G-buffer AOVs and (where the
 # pipeline makes one) ambient occlusion; one line per job in out/batch/results.jsonl. See docs/distributed.md.
 description: G-buffer and AO views around the default and corner scenes

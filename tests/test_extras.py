@@ -15,6 +15,7 @@ from conftest import run_cli
     ("matplotlib", ["tradeoff", "--study", "benchmarks/studies/shadow_map.yaml", "--out", "{tmp}/tr"], "tradeoff"),
     ("flip_evaluator", ["tradeoff", "--study", "benchmarks/studies/ibl.yaml", "--out", "{tmp}/tr"], "tradeoff"),
     ("moderngl_window", ["view", "ssao", "corner", "--offscreen", "--frames", "2"], "view"),
+    ("ray", ["tradeoff", "--study", "fresnel", "--workers", "2", "--out", "{tmp}/tr"], "batch"),
 ])
 def test_a_missing_extra_is_one_line_before_any_work(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, hidden: str,
                                                        args: list[str], extra: str) -> None:
@@ -24,3 +25,4 @@ def test_a_missing_extra_is_one_line_before_any_work(tmp_path: Path, monkeypatch
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and f"pip install 'rgraph[{extra}]'" in lines[0] and lines[0].endswith("[missing-extra]"), lines
     assert not any(tmp_path.iterdir())  # nothing measured, nothing written
+    assert hidden != "ray" or "error: rgraph tradeoff on Ray workers" in lines[0], lines  # it said "rgraph batch"

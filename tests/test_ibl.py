@@ -132,6 +132,18 @@ def test_once_passes_run_on_the_first_frame_only() -> None:
     del first
 
 
+def test_bench_shows_once_passes_as_once_not_as_free_per_frame_rows() -> None:
+    """bench listed the precomputation passes as 0.000 ms rows of the frame, beside its line saying they
+    ran once: a reader took them for free per-frame passes."""
+    res = run_cli("bench", "ibl", "sky_spheres", "--size", "32x18", "--frames", "2", "--warmup", "1")
+    assert res.exit_code == 0, res.stderr
+    rows = {line.split("│")[1].strip(): line.split("│")[3].strip() for line in res.stdout.splitlines()
+            if line.startswith("│") and len(line.split("│")) > 3}
+    assert all(rows[n] == "once" for n in ("ibl_irradiance", "ibl_prefilter", "ibl_brdf_lut")), rows
+    assert rows["composition"] != "once" and float(rows["composition"]) >= 0
+    assert "once, on the first frame only (not in the frame time): ibl_irradiance" in res.stdout
+
+
 def test_a_once_pass_reading_a_per_frame_target_is_an_error() -> None:
     res = run_cli("lint", "tests/lint_corpus/once_reads_frame.yaml")
     assert res.exit_code == 1 and "[once-reads-frame]" in res.stderr

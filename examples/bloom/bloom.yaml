@@ -1,7 +1,7 @@
 # Bloom on top of the built-in PBR pipeline, as data: a bright pass at half resolution, a separable
 # Gaussian blur repeated as a group (blur_h then blur_v, `bloom.passes` times: repeat: {group: blur}),
 # and a composite that adds the blurred light back. The blur's weights are a plain uniform array.
-#   rgraph render examples/bloom/bloom.yaml pbr_spheres -o bloom.exr --png bloom.png
+#   rgraph render bloom/bloom.yaml pbr_spheres -o bloom.exr --png bloom.png   (after rgraph examples bloom)
 version: 1
 extends: pbr
 name: bloom

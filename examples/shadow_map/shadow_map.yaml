@@ -2,7 +2,7 @@
 # (camera: {light: sun} — an orthographic view fitted to the scene's bounds), then a forward pass from
 # the scene camera that looks each pixel up in it through a comparison sampler (sampler2DShadow) and
 # filters the result over pcf x pcf texels. Runs on any scene with a directional light named `sun`
-# (the built-in `sunlit`): rgraph render examples/shadow_map/shadow_map.yaml sunlit -o sun.exr
+# (the built-in `sunlit`): rgraph render shadow_map/shadow_map.yaml sunlit -o sun.exr (after rgraph examples shadow_map)
 version: 1
 name: shadow_map
 description: directional shadow map (depth from the sun, comparison sampler, PCF) and a forward Lambert pass.

@@ -3,7 +3,7 @@
 # kernel given as a plain `uniform vec3 u_samples[64]` array; 4x4 rotation noise in the tangent plane
 # (z = 0); a 4x4 box blur; a lighting pass with the light's world position as a uniform. Every value the
 # shaders need comes from the YAML: per-draw uniforms from the objects, the camera and the light from the
-# scene.   rgraph render examples/tutorial_ssao/tutorial_ssao.yaml corner -o ssao.exr --aov ao
+# scene.   rgraph render tutorial_ssao/tutorial_ssao.yaml corner -o ssao.exr --aov ao (after rgraph examples tutorial_ssao)
 version: 1
 name: tutorial_ssao
 description: classic tutorial-style SSAO (position G-buffer, uniform-array kernel, 4x4 noise, box blur).

@@ -27,7 +27,7 @@ class RayConfigs:
                  echo: Callable[[str], None] | None = None) -> None:
         if workers is not None and not 1 <= workers <= MAX_WORKERS:
             raise UsageError.at(Loc("--workers", 1, 1), f"--workers must be 1..{MAX_WORKERS}, got {workers}", "bad-count")
-        self.pool = RayPool(workers, address, allow_paths)
+        self.pool = RayPool(workers, address, allow_paths, "rgraph tradeoff on Ray workers (--workers, --ray)")
         try:
             infos = self.pool.infos()
             counts = collections.Counter(i.device for i in infos)

@@ -132,8 +132,9 @@ class _Queue:
 class RayPool:
     """Ray actors over a local Ray instance (started here, with ``workers`` CPU slots) or a cluster (``address``)."""
 
-    def __init__(self, workers: int | None, address: str | None, allow_paths: Sequence[str] = ()) -> None:
-        self.ray = ray = require("ray", "rgraph batch on Ray workers (all but --workers 1)", "batch")
+    def __init__(self, workers: int | None, address: str | None, allow_paths: Sequence[str] = (),
+                 purpose: str = "rgraph batch on Ray workers (all but --workers 1)") -> None:
+        self.ray = ray = require("ray", purpose, "batch")  # the missing-extra line names the command that needs it
         if address:
             _probe(address)
         self._owns_ray = not ray.is_initialized()

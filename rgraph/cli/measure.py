@@ -25,7 +25,8 @@ from . import _allowed, cli, set_option, size_option
 @click.option("--warmup-seconds", default=0.5, show_default=True, type=float,
               help="and warm up for at least this long (an idle GPU clocks down)")
 @click.option("--json", "json_path", default=None, help="also write the results as JSON")
-@click.option("--suite", "suite_path", default=None, help="run every benchmark of a suite file instead")
+@click.option("--suite", "suite_path", default=None,
+              help="run every benchmark of a suite file, or of a built-in suite (gpu: every GPU number of the docs; ci; experiments)")
 @click.option("--markdown", "md_path", default=None, help="with --suite: also write a Markdown table")
 @click.option("--scaling", "scaling_dir", default=None, help="measure scaling (resolution, SSAO samples, objects) into DIR")
 @click.option("--small", is_flag=True, help="with --scaling: fewer, smaller steps (CI)")

@@ -10,25 +10,28 @@ from __future__ import annotations
 import difflib
 from pathlib import Path
 
-from ..core.paths import is_dir, is_file
+from ..core.errors import Loc, YAMLError
+from ..core.paths import is_dir, is_file, why_not_a_file
 
-__all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "BUILTIN_EXAMPLES",
-           "builtin_names", "not_found_hint",
+__all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "BUILTIN_SUITES",
+           "BUILTIN_EXAMPLES",
+           "builtin_names", "not_found_hint", "builtin_or_file",
            "find_builtin", "display_path"]
 
 _PACKAGE = Path(__file__).resolve().parents[1]
 
 
-def _builtin_dirs() -> tuple[Path, Path, Path, Path, Path]:
+def _builtin_dirs() -> tuple[Path, Path, Path, Path, Path, Path]:
     packaged = _PACKAGE / "builtin"
     if is_dir(packaged / "pipelines"):  # an installed wheel
         return (packaged / "pipelines", packaged / "shaders", packaged / "scenes", packaged / "studies",
-                packaged / "examples")
+                packaged / "suites", packaged / "examples")
     root = _PACKAGE.parent  # a source checkout (or an editable install of one)
-    return root / "pipelines", root / "shaders", root / "scenes", root / "benchmarks" / "studies", root / "examples"
+    return (root / "pipelines", root / "shaders", root / "scenes", root / "benchmarks" / "studies",
+            root / "benchmarks" / "suites", root / "examples")
 
 
-BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES, BUILTIN_EXAMPLES = _builtin_dirs()
+BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES, BUILTIN_SUITES, BUILTIN_EXAMPLES = _builtin_dirs()
 BUILTIN_ROOT = BUILTIN_PIPELINES.parent
 
 
@@ -65,3 +68,18 @@ def not_found_hint(name: str, kind: str, folder: Path, other_kind: str, other_fo
     close = difflib.get_close_matches(name, builtin_names(folder), n=1, cutoff=0.6)
     return f" (nor a built-in {kind} of that name; did you mean {close[0]!r}?)" if close else \
         f" (nor a built-in {kind} of that name)"
+
+
+def builtin_or_file(name: str, folder: Path, kind: str) -> Path:
+    """The file ``name``, or the built-in ``kind`` ("study", "suite") of that name; else one line naming
+    the built-in ones (a wheel has no benchmarks/ folder: the name is what works everywhere)."""
+    found = find_builtin(name, folder)
+    if found is not None:
+        return found
+    why = why_not_a_file(name, f"{kind} file")
+    if why.startswith("no such"):
+        names = builtin_names(folder)
+        close = difflib.get_close_matches(name, names, n=1, cutoff=0.6)
+        why += (f" (nor a built-in {kind} of that name; did you mean {close[0]!r}?)" if close else
+                f" (nor a built-in {kind} of that name; built-in: {', '.join(names)})")
+    raise YAMLError.at(Loc(name or "''"), why, "io")

@@ -103,7 +103,7 @@ def _pass_entries(plan: Any, names: list[str], gpu: np.ndarray, samples: np.ndar
     passes = []
     for i, name in enumerate(names):
         p = plan.passes[i]
-        entry: dict[str, Any] = {"name": name, "kind": p.kind, "gpu_ms": stats(gpu[:, i])}
+        entry: dict[str, Any] = {"name": name, "kind": p.kind, "gpu_ms": stats(gpu[:, i]), "once": p.once}
         if p.kind == "raster":
             frag = float(np.median(samples[:, i]))
             cov = covered.get(name)
@@ -137,6 +137,9 @@ def bench_table(result: dict[str, Any]) -> str:
     for col in ("pass", "kind", "GPU ms median", "min", "max", "fragments", "overdraw"):
         t.add_column(col, justify="left" if col in ("pass", "kind") else "right")
     for p in result["passes"]:
+        if p.get("once"):  # it ran on the first frame only: its time is on the line below, not a 0.000 row
+            t.add_row(p["name"], p["kind"], "once", "", "", "", "")
+            continue
         g = p["gpu_ms"]
         frag = f"{p['fragments']:.0f}" if "fragments" in p else ""
         od = f"{p['overdraw']:.3f}" if p.get("overdraw") else ""
@@ -153,4 +156,7 @@ def bench_table(result: dict[str, Any]) -> str:
         text += f"once, on the first frame only (not in the frame time): {once}\n"
     if result["culled"]:
         text += f"culled: {', '.join(result['culled'])}\n"
+    if "llvmpipe" in str(result["device"]["renderer"]) and any(p["kind"] == "compute" for p in result["passes"]):
+        text += ("llvmpipe: its timer queries read ~0 for most compute passes; "
+                 "compare frame wall times there, GPU times on a GPU\n")
     return text.rstrip()

@@ -2,7 +2,7 @@
 
 A user with a GPU reproduces every number in docs/performance.md with one command::
 
-    rgraph bench --suite benchmarks/gpu.yaml --json results.json --markdown results.md
+    rgraph bench --suite gpu --json results.json --markdown results.md
 """
 
 from __future__ import annotations
@@ -39,9 +39,11 @@ class Suite(Strict):
 
 
 def load_suite(path: str) -> Suite:
-    from pathlib import Path
+    """A suite file, or a built-in suite by name (``gpu``: every GPU number of the docs)."""
+    from ..lang.builtins import BUILTIN_SUITES, builtin_or_file
 
-    return validate_tree(Suite, load_yaml(Path(path), display_path(Path(path))), path)
+    p = builtin_or_file(path, BUILTIN_SUITES, "suite")
+    return validate_tree(Suite, load_yaml(p, display_path(p)), display_path(p))
 
 
 def run_suite(suite: Suite, progress: Any = None) -> list[dict[str, Any]]:

@@ -80,9 +80,9 @@ class Study(Strict):
 
 def load_study(path: str) -> Study:
     """A study file, or a built-in study by name (``ssr_steps``)."""
-    from ..lang.builtins import BUILTIN_STUDIES, find_builtin
+    from ..lang.builtins import BUILTIN_STUDIES, builtin_or_file
 
-    p = find_builtin(path, BUILTIN_STUDIES) or Path(path)
+    p = builtin_or_file(path, BUILTIN_STUDIES, "study")
     tree = load_yaml(p, display_path(p))
     study: Study = validate_tree(Study, tree, display_path(p))
     study._sweep_locs = {(n, i): loc for n, vs in study.sweeps.items() for i in range(len(vs))

@@ -1,4 +1,4 @@
-# A small suite CI runs on llvmpipe to catch relative regressions (tests/test_bench_regressions.py).
+# A small llvmpipe suite, for relative regressions between two commits on one machine: rgraph bench --suite ci
 description: small llvmpipe suite
 frames: 3
 warmup: 1

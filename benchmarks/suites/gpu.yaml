@@ -1,5 +1,5 @@
 # Every GPU number in the README and docs/performance.md, in one command on a machine with a GPU:
-#   rgraph bench --suite benchmarks/gpu.yaml --json results.json --markdown results.md
+#   rgraph bench --suite gpu --json results.json --markdown results.md
 description: rgraph GPU benchmarks
 frames: 100
 warmup: 10
