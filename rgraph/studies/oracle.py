@@ -111,7 +111,8 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, An
     mask = (refl > 0) & (a["material"][..., 0] > 0)
     if not mask.any():  # else numpy's empty-slice warnings, then an internal error
         raise UsageError.at(Loc(job.scene.path), "no pixel in view is reflective (a material with reflectivity > 0): "
-                            f"the reflection oracle has nothing to compare{_culled_producers(job, _aov_textures(job, 'reflection'))}", "nothing-to-compare")
+                            f"the reflection oracle has nothing to compare"
+                            f"{_culled_producers(job, _aov_textures(job, 'reflection'))}", "nothing-to-compare")
     h, w = mask.shape
     P, N = a["P"][mask], a["N"][mask]
     N = N / np.linalg.norm(N, axis=1, keepdims=True)
