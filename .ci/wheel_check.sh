@@ -51,6 +51,10 @@ for ex in fog bloom shadow_map tutorial_ssao; do
 done
 "$rg" render fog/fog.yaml default -o fog.exr --size 32x18 -q 2>>"$errors"
 "$rg" render shadow_map/shadow_map.yaml sunlit -o shadow.exr --size 32x18 -q 2>>"$errors"
+# the built-in benchmark suites and studies load by name (a wheel has no benchmarks/ folder); one runs
+"$py" -c "from rgraph.studies.suite import load_suite; from rgraph.studies.tradeoff import load_study; \
+[load_suite(n) for n in ('gpu', 'ci', 'experiments')]; [load_study(n) for n in ('shadow_map', 'ibl', 'ssr_steps')]" 2>>"$errors"
+"$rg" bench --suite ci --json suite.json >/dev/null 2>>"$errors"
 
 set +e
 out=$("$rg" tradeoff --study ssao_scale --out tradeoff 2>&1); code=$?
