@@ -248,7 +248,6 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
         shown = [_fmt(v) for v in values]
         if len(set(shown)) != len(shown):
             raise UsageError.at(Loc("--sweep", 1, 1), f"sweep {name} repeats a value: {', '.join(shown)}", "bad-sweep")
-    _check_scene_has_what_references_compare(r, study)
     need = sorted(_reference_aovs(study) - ({study.metric_aov} if study.metric_aov else set()))
     for pipe in dict.fromkeys([study.pipeline, *map(str, study.sweeps.get("pipeline", []))]):
         model = r.pipeline(pipe).model
@@ -258,6 +257,7 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
         if unknown:
             raise UsageError.at(Loc("--passes", 1, 1), f"pipeline {pipe} has no pass {unknown[0]!r}"
                                 f"{suggest(unknown[0], model.passes)}", "unknown-pass")
+    _check_scene_has_what_references_compare(r, study)  # after the pipelines: lacking an AOV is the bigger mistake
 
 
 # what each oracle compares, as the scene's feature that must be there: else every row's error is over no
