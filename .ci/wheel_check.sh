@@ -54,7 +54,7 @@ done
 # the built-in benchmark suites and studies load by name (a wheel has no benchmarks/ folder); one runs
 "$py" -c "from rgraph.studies.suite import load_suite; from rgraph.studies.tradeoff import load_study; \
 [load_suite(n) for n in ('gpu', 'ci', 'experiments')]; [load_study(n) for n in ('shadow_map', 'ibl', 'ssr_steps')]" 2>>"$errors"
-"$rg" bench --suite ci --json suite.json >/dev/null 2>>"$errors"
+"$rg" bench --suite ci --json suite.json >/dev/null 2>"$work/suite.err" || { cat "$work/suite.err"; exit 1; }  # (progress on stderr)
 
 set +e
 out=$("$rg" tradeoff --study ssao_scale --out tradeoff 2>&1); code=$?
