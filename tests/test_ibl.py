@@ -191,3 +191,27 @@ def test_the_environment_keeps_its_light_at_any_size_and_beyond_fp16(tmp_path) -
     for size in (96, 200):
         assert irradiance[1e4, size] == pytest.approx(irradiance[1e4, 512], rel=0.02), irradiance
     assert irradiance[1e6, 512] == pytest.approx(100 * irradiance[1e4, 512], rel=0.01), irradiance
+
+
+def test_the_brightest_environment_stays_finite_and_a_brighter_one_is_an_error(tmp_path) -> None:
+    """Texels of 1e30 (finite, accepted) times intensity 1e12 overflowed float32 on upload: NaN in the
+    prefiltered map and the final colour, exit 0. Texels are scene numbers (at most 1e12); at the limit,
+    times the largest intensity, everything stays finite."""
+    from rgraph.images.exr import read_exr
+
+    scene = ("camera: {position: [0, 1.5, 4], target: [0, 0.3, 0]}\nenvironment: {file: env.exr, intensity: 1e12}\n"
+             "materials: {m: {model: pbr, roughness: 0.0, metallic: 1.0}, d: {model: pbr, roughness: 1.0}}\n"
+             "objects:\n  - {shape: {type: plane, size: [10, 10]}, material: d}\n"
+             "  - {shape: {type: sphere, radius: 0.5}, material: m, transform: {translate: [0, 0.5, 0]}}\n")
+    (tmp_path / "s.yaml").write_text(scene)
+    _sun_environment(tmp_path / "env.exr", 1e12)
+    out = tmp_path / "o.exr"
+    res = run_cli("render", "full", str(tmp_path / "s.yaml"), "-o", str(out), "--size", "48x27", "--aov", "prefiltered",
+                  "--set", "hdr_format=rgba32f", "-q")
+    assert res.exit_code == 0 and res.stderr == "", res.stderr  # no overflow warning either
+    assert np.all(np.isfinite(read_exr(out).pixels))
+    _sun_environment(tmp_path / "env.exr", 1e30)
+    res = run_cli("render", "full", str(tmp_path / "s.yaml"), "-o", str(out), "--size", "48x27", "-q")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[bad-environment]"), lines
+    assert lines[0].startswith(f"{tmp_path / 's.yaml'}:2:21: error: environment image env.exr has pixels up to 1e+30"), lines

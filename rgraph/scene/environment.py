@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.errors import Loc, SceneError
+from ..core.limits import MAX_SCENE_VALUE
 from ..core.paths import is_file
 
 __all__ = ["EnvironmentData", "sky_image", "read_environment", "direction_to_uv", "uv_to_direction",
@@ -162,4 +163,7 @@ def read_environment(path: Path, where: Loc) -> np.ndarray:
                                    "map is twice as wide as high", "bad-environment")
     if not np.all(np.isfinite(img)) or img.min() < 0:
         raise SceneError.at(where, f"environment image {path.name} has negative or non-finite pixels", "bad-environment")
+    if img.max() > MAX_SCENE_VALUE:  # times an intensity of up to as much, it stays finite through the prefilter's sums
+        raise SceneError.at(where, f"environment image {path.name} has pixels up to {float(img.max()):.3g}, beyond "
+                                   f"{MAX_SCENE_VALUE:g}, the range a scene's numbers may take", "bad-environment")
     return img
