@@ -166,3 +166,19 @@ def test_too_many_shadow_views_names_the_scene_lights_that_ask_for_them(tmp_path
     text = (tmp_path / "s.yaml").read_text()
     col = [i for i in range(len(text)) if text.startswith("shadow: true", i)][4] + len("shadow: ") + 1
     assert lines[0].startswith(f"{tmp_path / 's.yaml'}:1:{col}: error: "), lines
+
+
+def test_an_atlas_too_large_is_one_line_naming_the_scene_numbers_that_made_it(tmp_path) -> None:
+    """Ten 8192-texel shadow maps (a 4-cascade sun and a point light's 6 faces) need a 32768x24576 atlas:
+    that was one bad-size line and then one bad-viewport line per shadow map (27 lines in all), none of
+    them saying which scene numbers had made the size."""
+    (tmp_path / "s.yaml").write_text(
+        "lights:\n  - {type: directional, direction: [0, -1, 0.3], shadow: {resolution: 8192, cascades: 4}}\n"
+        "  - {type: point, position: [0, 2.5, 0], shadow: {resolution: 8192}}\n"
+        "objects: [{shape: {type: plane, size: [10, 10]}, material: {model: lambert}}]\n")
+    res = run_cli("render", "shadows", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "16x9")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[bad-size]"), lines
+    assert "texture size 32768x24576 is outside 1..16384 (shadow.resolution = 0, scene.shadow_resolution = 8192, " \
+           "scene.shadow_views = 10, shadow.columns = 4)" in lines[0]
+    assert not (tmp_path / "o.exr").exists()

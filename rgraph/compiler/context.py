@@ -152,6 +152,18 @@ def environment(lp: LoadedPipeline, overrides: Sequence[str], features: Features
     return Environment(params, base, names, names, known, features, vals if scene is not None else None, scene)
 
 
+def show_value(env: Mapping[str, Any], n: str) -> str | None:
+    """``n``'s value as a message shows it; None for a scene value without a scene (``ssao.enabled and
+    scene.occluders`` is false by its first name alone: the second was never read)."""
+    try:
+        v = env[n]
+    except Deferred:
+        return None
+    if isinstance(v, list):
+        return "{" + ", ".join(map(str, v)) + "}"
+    return repr(v) if isinstance(v, str) else str(v)
+
+
 class Evaluator:
     """Evaluates ``${...}`` values of one pipeline, recording what fails instead of stopping."""
 
@@ -162,6 +174,18 @@ class Evaluator:
 
     def loc(self, *path: Any, key: bool = False) -> Loc:
         return self.lp.loc(*path, key=key)
+
+    def inputs(self, raws: Sequence[Any], *path: Any, scene: bool = False) -> str:
+        """The names ``raws``' expressions read, with their values ("shadow.resolution = 0,
+        scene.shadow_views = 10"): for an error about what they computed, so a scene-made value says
+        which scene numbers made it."""
+        env = self.env.assumed if scene else self.env.base
+        try:
+            names = dict.fromkeys(n for raw in raws if is_interpolated(raw)
+                                  for e in expressions_in(raw, self.loc(*path)) for n, _ in e.names)
+        except RGraphError:
+            return ""
+        return ", ".join(f"{n} = {shown}" for n in names if n in env and (shown := show_value(env, n)) is not None)
 
     def value(self, raw: Any, *path: Any, scene: bool = False) -> Any:
         """Evaluate ``${...}`` in a value (recursively in lists); errors are recorded, None returned.

@@ -19,7 +19,7 @@ from typing import Any
 
 from ..core.errors import RGraphError
 from ..lang.expr import Deferred, Expr, parse_expr
-from .context import Diagnostics, Evaluator
+from .context import Diagnostics, Evaluator, show_value
 from .plan import Attachment, Binding, CulledPass, PlannedPass
 
 __all__ = ["cull_by_scene", "unbind_conditional", "cull_by_outputs", "drop_unread_attachments"]
@@ -50,7 +50,7 @@ def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mappin
             live.append(p)
         else:
             vals = ", ".join(f"{n} = {shown}" for n in dict.fromkeys(n for n, _ in e.names)
-                             if n in env and (shown := _show(env, n)) is not None)
+                             if n in env and (shown := show_value(env, n)) is not None)
             culled.append(CulledPass(p.name, f"when `{p.when}` is false ({vals})" if vals else f"when `{p.when}` is false",
                                      p.loc))
     return live, culled
@@ -149,15 +149,3 @@ def _without_unread(p: PlannedPass, gone: list[Attachment], gone_images: list[Bi
               for b in gone_images]
     return replace(p, color=[a for a in p.color if a not in gone], images=[b for b in p.images if b not in gone_images],
                    unbound=[*p.unbound, *(b.name for b in gone_images)], notes=[*p.notes, *notes])
-
-
-def _show(env: Mapping[str, Any], n: str) -> str | None:
-    """``n``'s value as the reason shows it; None for a scene value without a scene (``ssao.enabled and
-    scene.occluders`` is false by its first name alone: the second was never read)."""
-    try:
-        v = env[n]
-    except Deferred:
-        return None
-    if isinstance(v, list):
-        return "{" + ", ".join(map(str, v)) + "}"
-    return repr(v) if isinstance(v, str) else str(v)

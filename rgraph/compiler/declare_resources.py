@@ -148,7 +148,9 @@ def _resolve_size(ev: Evaluator, name: str, res: Any, out: tuple[int, int]) -> t
             return None
     w, h = int(w), int(h)
     if not (1 <= w <= MAX_TEXTURE_SIZE and 1 <= h <= MAX_TEXTURE_SIZE):
-        ev.diags.error(where, f"texture size {w}x{h} is outside 1..{MAX_TEXTURE_SIZE}", "bad-size")
+        made_of = ev.inputs(res.size or [], "resources", name, "size", scene=True)  # a scene-made size: from what
+        ev.diags.error(where, f"texture size {w}x{h} is outside 1..{MAX_TEXTURE_SIZE}" + (f" ({made_of})" if made_of else ""),
+                       "bad-size")
         return None
     return (w, h)
 
