@@ -359,3 +359,30 @@ def test_an_internal_error_is_one_line_with_a_report(monkeypatch: pytest.MonkeyP
     assert res.exit_code == 3 and len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
     report = Path(res.stderr.split("a report with its inputs is in ")[1].split(";")[0])
     assert "KeyError: 'boom'" in (report / "report.txt").read_text()
+
+
+@pytest.mark.parametrize("obj_text, mesh, at, words", [
+    # vertices of 3e38 rendered with exit 0: the GPU blocks' float32 overflowed into Inf shadow cameras
+    ("{mesh: m.obj}", "v 0 0 0\nv 1 0 0\nv 0 3e38 0\nf 1 2 3\n", "m.obj", "vertex coordinates reach 3e+38, beyond ±1e+12"),
+    ("{mesh: m.obj, transform: {scale: 1e12}}", "v 0 0 0\nv 1 0 0\nv 0 1e6 0\nf 1 2 3\n", "{scale",
+     "reaches 1e+18 in the world, beyond ±1e+12"),
+    # a tiny scale was reported at 1:1
+    ("{shape: {type: sphere}, material: {model: lambert}, transform: {scale: 1e-12}}", "", "{scale",
+     "degenerate or non-finite transform"),
+    # NaN vertices: "contains no triangle meshes"; a bad face index: numpy's 0-based words
+    ("{mesh: m.obj}", "v nan 0 0\nv 1 nan 0\nv 0 1 nan\nf 1 2 3\n", "m.obj", "no triangle with finite vertex positions"),
+    ("{mesh: m.obj}", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "m.obj", "a face refers to a vertex the file does not have"),
+])
+def test_meshes_and_transforms_beyond_the_scene_range_are_located(tmp_path: Path, obj_text: str, mesh: str, at: str,
+                                                                  words: str) -> None:
+    if mesh:
+        (tmp_path / "m.obj").write_text(mesh)
+    scene = tmp_path / "s.yaml"
+    scene.write_text("lights: [{type: directional, direction: [0, -1, 0.3], shadow: true}]\nobjects:\n"
+                     "  - {shape: {type: plane, size: [4, 4]}, material: {model: lambert}}\n"
+                     f"  - {obj_text}\n")
+    res = run_cli("render", "shadows", str(scene), "-o", str(tmp_path / "o.exr"), "--size", "16x9")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and "Warning" not in res.stderr, lines
+    col = len("  - ") + obj_text.index(at) + 1  # the value of the key at fault
+    assert lines[0].startswith(f"{scene}:4:{col}: error: ") and words in lines[0], (lines, col)

@@ -21,7 +21,7 @@ from pydantic import BaseModel
 
 from ..core.contract import TEXTURE_SLOTS
 from ..core.errors import Loc, PipelineError, SceneError
-from ..core.limits import MAX_OBJECTS, MAX_SCENE_TEXTURE_BYTES, MAX_TRIANGLES
+from ..core.limits import MAX_OBJECTS, MAX_SCENE_TEXTURE_BYTES, MAX_SCENE_VALUE, MAX_TRIANGLES
 from ..core.paths import why_not_a_file
 from ..lang.builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, display_path, find_builtin, not_found_hint
 from ..lang.expr import interpolation, is_interpolated, suggest
@@ -136,11 +136,6 @@ def _build(tree: Any, disp: str, base: Path) -> SceneData:
     for oi, obj in enumerate(sf.objects):
         b.add_object(oi, obj)
     _check_scene_size(b, disp)
-    with np.errstate(all="ignore"):  # a bad transform is reported, not warned about
-        for o in b.objects:
-            det = np.linalg.det(o.model[:3, :3]) if np.all(np.isfinite(o.model)) else np.nan
-            if not np.isfinite(det) or abs(det) < 1e-18 or not np.all(np.abs(o.model) < 3e38):
-                raise SceneError.at(Loc(disp, 1, 1), f"{o.name}: degenerate or non-finite transform", "invalid-value")
     return SceneData(disp, sf.camera, sf.ambient, sf.background, _lights(sf, b), b.meshes, b.materials, b.objects,
                      _environment(sf, b, base))
 
@@ -216,6 +211,7 @@ class _Builder:
         self.objects: list[ObjectData] = []
         self._material_index: dict[int, int] = {}
         self._shapes: dict[str, int] = {}
+        self._box: dict[int, np.ndarray] = {}  # mesh -> its bounding box's corners (_corners)
         self._mirror: dict[int, int] = {}  # mesh -> its copy wound the other way (for mirroring transforms)
         self._files: dict[str, list[tuple[int, int, np.ndarray]]] = {}
         self._named: dict[str, MaterialData] = {}  # materials without per-cell expressions, built once
@@ -239,18 +235,44 @@ class _Builder:
             m[:3, 3] += off
             if obj.shape is not None:
                 assert md is not None
-                self._place(self._shape(obj, oi, label), self._add_material(md), m, label, obj)
+                self._place(self._shape(obj, oi, label), self._add_material(md), m, label, obj, oi)
             else:
                 for mesh_i, mat_i, node_m in self._mesh_file(obj, oi, md):
-                    self._place(mesh_i, mat_i, m @ node_m, label, obj)
+                    self._place(mesh_i, mat_i, m @ node_m, label, obj, oi)
 
-    def _place(self, mesh_i: int, mat_i: int, m: np.ndarray, label: str, obj: Any) -> None:
+    def _place(self, mesh_i: int, mat_i: int, m: np.ndarray, label: str, obj: Any, oi: int) -> None:
         """One object. A mirroring transform (negative determinant: ``scale: [-1, 1, 1]``) turns its
         triangles' winding around, so back-face culling would keep the inside: it draws a copy of the mesh
         wound the other way."""
+        self._check_placement(m, self._corners(mesh_i), label, obj, oi)
         if np.linalg.det(m[:3, :3]) < 0:
             mesh_i = self._mirrored(mesh_i)
         self.objects.append(ObjectData(mesh_i, mat_i, m, label, tuple(obj.tags), dict(obj.properties)))
+
+    def _corners(self, mesh_i: int) -> np.ndarray:
+        """The mesh's bounding-box corners, homogeneous (8, 4): once per mesh, not per grid copy."""
+        if mesh_i not in self._box:
+            pos = self.meshes[mesh_i].positions
+            lo, hi = pos.min(0).astype(np.float64), pos.max(0).astype(np.float64)
+            self._box[mesh_i] = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                                          for z in (lo[2], hi[2])])
+        return self._box[mesh_i]
+
+    def _check_placement(self, m: np.ndarray, corners: np.ndarray, label: str, obj: Any, oi: int) -> None:
+        """The transform is invertible and finite, and what it places stays inside the range of a scene's
+        numbers (vertices of 3e38, or 1e30 times a scale of 1e12, overflowed the GPU blocks' float32 into
+        Inf cameras and lights, exit 0): reported at the object's transform (else its mesh or shape)."""
+        where = self.where("objects", oi, *(["transform"] if "transform" in obj.model_fields_set else
+                                            ["mesh" if obj.mesh is not None else "shape"]))
+        with np.errstate(all="ignore"):  # a bad transform is reported, not warned about
+            det = np.linalg.det(m[:3, :3]) if np.all(np.isfinite(m)) else np.nan
+            if not np.isfinite(det) or abs(det) < 1e-18 or not np.all(np.abs(m) < 3e38):
+                raise SceneError.at(where, f"{label}: degenerate or non-finite transform (its scale's determinant is "
+                                           f"{det:.3g}; at least 1e-18)", "invalid-value")
+            reach = float(np.abs(corners @ m.T)[:, :3].max())
+        if not reach <= MAX_SCENE_VALUE:
+            raise SceneError.at(where, f"{label}: reaches {reach:.3g} in the world, beyond ±{MAX_SCENE_VALUE:g}, the range a "
+                                       "scene's numbers may take", "invalid-value")
 
     def _mirrored(self, mesh_i: int) -> int:
         if mesh_i not in self._mirror:

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import Loc, SceneError
-from ..core.limits import MAX_MESH_BYTES, MAX_TEXTURE_PIXELS
+from ..core.limits import MAX_MESH_BYTES, MAX_SCENE_VALUE, MAX_TEXTURE_PIXELS
 from ..core.paths import is_file
 from .data import MaterialData, MeshData
 
@@ -29,6 +29,9 @@ def check_mesh(m: MeshData, where: Loc, label: str) -> MeshData:
         raise SceneError.at(where, f"{label}: mesh has no triangles", "bad-mesh")
     if not np.all(np.isfinite(m.positions)):
         raise SceneError.at(where, f"{label}: mesh has non-finite vertex positions", "bad-mesh")
+    if np.abs(m.positions).max() > MAX_SCENE_VALUE:
+        raise SceneError.at(where, f"{label}: vertex coordinates reach {float(np.abs(m.positions).max()):.3g}, beyond "
+                                   f"±{MAX_SCENE_VALUE:g}, the range a scene's numbers may take", "bad-mesh")
     if m.indices.max() >= n:
         raise SceneError.at(where, f"{label}: triangle index {int(m.indices.max())} out of range ({n} vertices)", "bad-mesh")
     # a missing (zero or non-finite) vertex normal stays zero: the G-buffer shaders then use the
@@ -59,6 +62,8 @@ def load_mesh_file(path: Path, where: Loc, override: MaterialData | None) -> lis
             scene: Any = trimesh.load(str(path), force="scene")
     except Exception as exc:  # trimesh raises many kinds
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        if isinstance(exc, IndexError):  # numpy's words, 0-based, for a file that counts from 1
+            msg = "a face refers to a vertex the file does not have"
         raise SceneError.at(where, f"cannot load mesh {path.name}: {msg[:200]}", "bad-mesh") from None
     out: list[tuple[MeshData, MaterialData, np.ndarray]] = []
     cache: dict[int, MaterialData] = {}
@@ -96,7 +101,7 @@ def load_mesh_file(path: Path, where: Loc, override: MaterialData | None) -> lis
             mat = cache[key]
         out.append((mesh, mat, np.asarray(matrix, dtype=np.float64)))
     if not out:
-        raise SceneError.at(where, f"{path.name} contains no triangle meshes", "bad-mesh")
+        raise SceneError.at(where, f"{path.name} contains no triangle with finite vertex positions", "bad-mesh")
     return out
 
 
