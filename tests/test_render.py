@@ -339,3 +339,20 @@ def test_a_mirroring_transform_draws_the_outside(tmp_path) -> None:
     assert frames["-1"].aovs["N"][1][both][:, 2].min() > -0.05  # faces the camera, as the outside does
     diff = np.abs(frames["-1"].color[..., :3][both] - frames["1"].color[..., :3][both])
     assert diff.mean() < 0.01 * frames["1"].color[..., :3][both].mean(), diff.mean()
+
+
+@pytest.mark.parametrize("near, warned", [(1e-6, True), (1e-4, True), (0.1, False)])
+def test_a_near_plane_too_small_for_the_scene_is_warned_of(tmp_path, near: float, warned: bool) -> None:
+    """far/near = 1e8 is allowed, but depth is hyperbolic: near 1e-6 with geometry at 4-11 units resolved
+    depth steps of units there (Z off by up to 3, a false highlight, a flipped shadow), silently."""
+    scene = tmp_path / "s.yaml"
+    scene.write_text(f"camera: {{position: [0, 1.5, 4], target: [0, 0.3, 0], near: {near}, far: 100}}\n"
+                     "lights: [{type: point, position: [0, 3, 2]}]\n"
+                     "objects: [{shape: {type: plane, size: [10, 10]}, material: {model: lambert}}]\n")
+    res = run_cli("render", "deferred", str(scene), "-o", str(tmp_path / "o.exr"), "--size", "16x9")
+    assert res.exit_code == 0, res.stderr
+    warning = [line for line in res.stderr.splitlines() if line.endswith("[depth-precision]")]
+    assert bool(warning) == warned, res.stderr
+    if warned:
+        assert warning[0].startswith(f"{scene}: warning: camera near = {near:g} with geometry out to 11.3")
+        assert "near = 0.000676 or more keeps them within 0.1%" in warning[0]

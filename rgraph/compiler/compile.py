@@ -18,6 +18,7 @@ here: the compiler is pure and runs on any machine.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import Literal
@@ -98,6 +99,7 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
     passes = [with_sources(lp, p, declared.resources, diags) for p in passes]
     diags.raise_errors()
     check_length_scale(ev, passes, diags)
+    check_depth_precision(ev, diags)
     return with_memory_bounds(Plan(
         name=lp.model.name or lp.path.stem, path=lp.display, size=size, params=ev.env.params, passes=passes,
         culled=culled.culled, resources=resources, unallocated=unallocated, slots=slots, color_output=color_out,
@@ -194,6 +196,30 @@ def check_length_scale(ev: Evaluator, passes: list[PlannedPass], diags: Diagnost
             diags.warn(Loc(scene.path), f"{name} = {v:g} (a length, in scene units) is {v / size:.3g}x the size of this "
                        f"scene ({size:.3g} across): scale it with the scene (--set {name}=...; declared at "
                        f"{ev.lp.loc('params', name, key=True)})", "length-scale")
+
+
+# float32 depth in [0, 1] resolves 2**-24 near 1, so a distance z resolves to about 2**-24 * z**2 / near:
+# beyond this fraction of z at the scene's far side, positions, lighting and shadows rebuilt from depth wander
+DEPTH_PRECISION = 1e-3
+
+
+def check_depth_precision(ev: Evaluator, diags: Diagnostics) -> None:
+    """A camera whose near plane is tiny for the distances its scene spans: far/near is within the limit
+    (1e8), but depth is hyperbolic, so near 1e-6 with geometry at 4 units resolves steps of a unit there
+    (Z off by up to 3, a false highlight, a flipped shadow). With one scene, a warning saying which near
+    would do."""
+    scene, values = ev.env.scene_data, ev.env.values
+    if scene is None or values is None or not scene.objects:
+        return
+    cam = scene.camera
+    reach = math.dist(values["scene.bounds.center"], cam.position) + float(values["scene.bounds.radius"])
+    z = min(reach, cam.far)
+    step = 2.0 ** -24 * z * z / cam.near
+    if step > DEPTH_PRECISION * z:
+        diags.warn(Loc(scene.path), f"camera near = {cam.near:g} with geometry out to {z:.3g}: depth steps there are "
+                   f"{step:.3g} ({step / z:.2%} of the distance), so positions, lighting and shadows read from depth "
+                   f"wander; near = {2.0 ** -24 * z / DEPTH_PRECISION:.3g} or more keeps them within "
+                   f"{DEPTH_PRECISION:.1%}", "depth-precision")
 
 
 def _warnings(diags: Diagnostics) -> list[Diagnostic]:
