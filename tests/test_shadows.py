@@ -134,7 +134,7 @@ def _long_view(cascades: int) -> dict:
 
 def test_cascades_fit_the_view_and_beat_one_map() -> None:
     """2-4 cascades (practical split scheme) against one scene-wide map of the same resolution, on a long
-    view: the pixels whose state differs from the ray-traced truth fall from 1.79% to 0.34 / 0.28 / 0.20%
+    view: the pixels whose state differs from the ray-traced truth fall from 1.79% to 0.32 / 0.22 / 0.20%
     (measured, 320x180, 512 texels a map)."""
     with Renderer(size=(64, 36)) as r:
         plan = r.prepare("shadows", r.scene(_long_view(3))).plan
@@ -142,6 +142,16 @@ def test_cascades_fit_the_view_and_beat_one_map() -> None:
     one = _measure("shadows", _long_view(1))[1]["mismatch"]
     three = _measure("shadows", _long_view(3))[1]["mismatch"]
     assert one > 0.01 and three < 0.005 and three < one / 3, (one, three)
+
+
+def test_one_far_tall_object_leaves_the_cascades_fitted_to_the_view() -> None:
+    """A 1e5-tall box 100 units off screen made each cascade's margin 1 % of the scene's size (hundreds of
+    units): every cascade as coarse as one scene-wide map, every shadow gone (mismatch 2.78 %, as one map).
+    The margin is 1 % of the slice's own size now: 0.32 % (measured, 3 cascades)."""
+    spiked = _long_view(3)
+    spiked["objects"].append({"shape": {"type": "box", "size": [1, 100000, 1]}, "material": "m",
+                              "transform": {"translate": [100, 0, 0]}})
+    assert _measure("shadows", spiked)[1]["mismatch"] < 0.005
 
 
 def test_cascades_are_for_directional_lights_only(tmp_path) -> None:

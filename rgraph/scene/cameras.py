@@ -91,15 +91,16 @@ def _light_view(lo: np.ndarray, hi: np.ndarray, direction: np.ndarray) -> tuple[
 
 
 def _ortho_around(view: np.ndarray, points: np.ndarray, casters: np.ndarray, margin: float,
-                  split: float = 0.0) -> CameraView:
+                  split: float = 0.0, depth_margin: float | None = None) -> CameraView:
     """An orthographic camera of ``view`` whose x/y hold both ``points`` and ``casters`` projected (their
-    rectangles' intersection: what is outside the scene casts and receives nothing) and whose depth holds
-    ``casters``."""
+    rectangles' intersection: what is outside the scene casts and receives nothing), ``margin`` around
+    them, and whose depth holds ``casters`` (``depth_margin`` beyond them; default ``margin``)."""
     v, c = points @ view.T, casters @ view.T
     x0, x1 = max(float(v[:, 0].min()), float(c[:, 0].min())), min(float(v[:, 0].max()), float(c[:, 0].max()))
     y0, y1 = max(float(v[:, 1].min()), float(c[:, 1].min())), min(float(v[:, 1].max()), float(c[:, 1].max()))
     x0, x1, y0, y1 = x0 - margin, max(x1, x0) + margin, y0 - margin, max(y1, y0) + margin
-    near, far = max(float(-c[:, 2].max()) - margin, 0.0), float(-c[:, 2].min()) + margin
+    dm = margin if depth_margin is None else depth_margin
+    near, far = max(float(-c[:, 2].max()) - dm, 0.0), float(-c[:, 2].min()) + dm
     return CameraView(view, orthographic(x0, x1, y0, y1, near, far), near, far, 0.0, (x1 - x0, y1 - y0), split)
 
 
@@ -132,4 +133,7 @@ def _cascade(scene: SceneData, direction: np.ndarray, index: int, cascades: int,
     aspect = size[0] / size[1]
     inv = np.linalg.inv(view_matrix(scene))
     slice_view = np.array([[sx * d * t * aspect, sy * d * t, -d, 1.0] for d in (d0, d1) for sx in (-1, 1) for sy in (-1, 1)])
-    return _ortho_around(view, slice_view @ inv.T, corners, 0.01 * radius * (d1 - d0) / max(d1, 1e-6), d1)
+    # the margin is 1 % of the slice's own size: of the scene's, one far tall object (a 1e5 spike off
+    # screen) made every cascade hundreds of units wide and every shadow vanish
+    extent = float(np.linalg.norm(slice_view[7, :3] - slice_view[0, :3]))
+    return _ortho_around(view, slice_view @ inv.T, corners, 0.01 * extent, d1, depth_margin=0.01 * radius)
