@@ -386,3 +386,15 @@ def test_meshes_and_transforms_beyond_the_scene_range_are_located(tmp_path: Path
     assert res.exit_code == 2 and len(lines) == 1 and "Warning" not in res.stderr, lines
     col = len("  - ") + obj_text.index(at) + 1  # the value of the key at fault
     assert lines[0].startswith(f"{scene}:4:{col}: error: ") and words in lines[0], (lines, col)
+
+
+def test_a_space_around_an_expression_is_named_as_the_cause(tmp_path: Path) -> None:
+    """roughness: '${u} ' is the string '0.0 ': the error said so, but not why."""
+    scene = tmp_path / "s.yaml"
+    scene.write_text("objects:\n  - shape: {type: sphere}\n    grid: {counts: [2, 1], spacing: [1, 1]}\n"
+                     "    material: {model: pbr, roughness: '${u} '}\n")
+    res = run_cli("render", "pbr", str(scene), "-o", str(tmp_path / "o.exr"), "--size", "16x9")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1, lines
+    assert lines[0] == (f"{scene}:4:40: error: the material of object 0: roughness must be a finite number, got '0.0 ' "
+                        "(a space around ${...} makes the value a string: drop it) [invalid-value]"), lines

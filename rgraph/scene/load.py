@@ -56,7 +56,9 @@ def _material_data(m: Any, name: str, env: dict[str, Any], at: Callable[..., Loc
         where = at(what)
         x = _eval(v, env, where)
         if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-            raise SceneError.at(where, f"{title}: {what} must be a finite number, got {x!r}", "invalid-value")
+            hint = (" (a space around ${...} makes the value a string: drop it)"
+                    if isinstance(v, str) and isinstance(x, str) and "${" in v and v.strip() != v else "")
+            raise SceneError.at(where, f"{title}: {what} must be a finite number, got {x!r}{hint}", "invalid-value")
         if not lo <= x <= hi:  # a mistake, not a wish to be clamped: roughness 5 is not a rougher surface
             raise SceneError.at(where, f"{title}: {what} must be in [{lo:g}, {hi:g}], got {x!r}", "invalid-value")
         return float(x)
