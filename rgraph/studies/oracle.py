@@ -7,6 +7,7 @@ same rotations, ``ao`` with the reference blurred by the same box filter.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -49,8 +50,6 @@ def error_stats(a: np.ndarray, b: np.ndarray, channels: int = 1) -> ErrorStats:
 def _culled_producers(job: RenderJob, resources: Sequence[str]) -> str:
     """Why the plan has none of ``resources``: the culled passes that would have used them, with their
     reasons, for a message ("; the plan culled ssr (when `scene.reflective > 0` is false (...))")."""
-    import re
-
     used_by = {w for r in resources for w in re.findall(r"[\w.]+", job.plan.unallocated.get(r, ""))}
     culled = [f"{c.name} ({c.reason})" for c in job.plan.culled if c.name in used_by]
     return f"; the plan culled {'; '.join(culled[:2])}{' …' if len(culled) > 2 else ''}" if culled else ""
@@ -144,9 +143,9 @@ def reflection_oracle(job: RenderJob, out: FrameOutputs | Frame) -> dict[str, An
     hits[mask] = hit
     return {"reference": ref, "mask": mask, "reflection": error_stats(ssr[mask], ref[mask], 3),
             "reflection_on_hits": error_stats(ssr[hits], ref[hits], 3) if hits.any() else error_stats(np.zeros(3), np.zeros(3), 3),
-            "hit_fraction": float(hit.mean()) if len(hit) else 0.0,
-            "mean_reference": float(ref[mask].mean()) if mask.any() else 0.0,
-            "mean_ssr": float(ssr[mask].mean()) if mask.any() else 0.0}
+            "hit_fraction": float(hit.mean()),
+            "mean_reference": float(ref[mask].mean()),
+            "mean_ssr": float(ssr[mask].mean())}
 
 
 def require_aovs(pipeline: str, has: Collection[str], needed: Sequence[str], why: str) -> None:
