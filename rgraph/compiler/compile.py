@@ -124,11 +124,10 @@ def assign_light_views(passes: list[PlannedPass], ev: Evaluator) -> tuple[list[P
             lights = sorted({light for light, _ in shadow_rank})
             why = (f": the scene {scene.path} has {len(lights)} shadow-casting light(s) ({len(shadow_rank)} shadow views; "
                    "a point light takes 6): cast shadows from fewer lights (shadow: false), or use fewer cascades")
-        light = scene.lights[views[MAX_LIGHT_VIEWS][0]] if scene is not None and why else None
-        at = light.where if light is not None and light.where is not None else first.loc  # the light is the mistake
-        ev.diags.error(at, f"the passes render from {len(views)} light views; the Frame block holds "
-                           f"{MAX_LIGHT_VIEWS}{why}" + (f" (this light's are the first past it, for pass {first.name})"
-                                                        if at is not first.loc else ""), "light-views")
+        light_at = scene.lights[views[MAX_LIGHT_VIEWS][0]].where if scene is not None and why else None
+        at_light = f" (this light's are the first past it, for pass {first.name})" if light_at is not None else ""
+        ev.diags.error(light_at or first.loc, f"the passes render from {len(views)} light views; the Frame block holds "
+                                              f"{MAX_LIGHT_VIEWS}{why}{at_light}", "light-views")  # the light is the mistake
         return passes, []
     index = {v: i for i, v in enumerate(views)}
     out = [replace(p, camera=replace(p.camera, view=index[(p.camera.light, p.camera.face)]))

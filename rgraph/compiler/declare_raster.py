@@ -113,8 +113,7 @@ def pass_viewport(ev: Evaluator, P: tuple[str, str], p: Any, attached: list[Atta
     x, y, w, h = vals
     if not attached or any(a.resource not in resources for a in attached):
         return None  # a target that failed to resolve is reported already: not once more per pass that draws into it
-    sizes = [resources[a.resource].texture_size for a in attached if a.resource in resources]
-    tw, th = sizes[0] if sizes else (0, 0)
+    tw, th = resources[attached[0].resource].texture_size
     if x < 0 or y < 0 or w < 1 or h < 1 or x + w > tw or y + h > th:
         ev.diags.error(loc, f"viewport [{x}, {y}, {w}, {h}] is not inside the {tw}x{th} target", "bad-viewport")
         return None

@@ -65,8 +65,16 @@ def not_found_hint(name: str, kind: str, folder: Path, other_kind: str, other_fo
     if "/" not in name and name in builtin_names(other_folder):
         return (f" ({name!r} is a built-in {other_kind}, not a {kind}: give it as the {other_kind.upper()} argument, "
                 f"rgraph render PIPELINE SCENE)")
-    close = difflib.get_close_matches(name, builtin_names(folder), n=1, cutoff=0.6)
-    return f" (nor a built-in {kind} of that name; did you mean {close[0]!r}?)" if close else \
+    return _nor_a_builtin(name, kind, folder)
+
+
+def _nor_a_builtin(name: str, kind: str, folder: Path, list_them: bool = False) -> str:
+    """" (nor a built-in KIND of that name; did you mean 'x'?)", else with ``list_them`` the built-ins."""
+    names = builtin_names(folder)
+    close = difflib.get_close_matches(name, names, n=1, cutoff=0.6)
+    if close:
+        return f" (nor a built-in {kind} of that name; did you mean {close[0]!r}?)"
+    return f" (nor a built-in {kind} of that name; built-in: {', '.join(names)})" if list_them else \
         f" (nor a built-in {kind} of that name)"
 
 
@@ -78,8 +86,5 @@ def builtin_or_file(name: str, folder: Path, kind: str) -> Path:
         return found
     why = why_not_a_file(name, f"{kind} file")
     if why.startswith("no such"):
-        names = builtin_names(folder)
-        close = difflib.get_close_matches(name, names, n=1, cutoff=0.6)
-        why += (f" (nor a built-in {kind} of that name; did you mean {close[0]!r}?)" if close else
-                f" (nor a built-in {kind} of that name; built-in: {', '.join(names)})")
+        why += _nor_a_builtin(name, kind, folder, list_them=True)
     raise YAMLError.at(Loc(name or "''"), why, "io")

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .data import SceneData, look_at, perspective, projection_matrix, view_matrix
+from .data import SceneData, box_corners, look_at, perspective, projection_matrix, view_matrix
 
 __all__ = ["CameraView", "scene_camera", "light_camera", "CUBE_FACES", "orthographic", "cascade_splits"]
 
@@ -80,8 +80,7 @@ def _scene_box(scene: SceneData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     lo, hi = scene.bounds()
     if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
         lo, hi = np.full(3, -1.0), np.full(3, 1.0)
-    corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    return lo, hi, corners
+    return lo, hi, box_corners(lo, hi)
 
 
 def _light_view(lo: np.ndarray, hi: np.ndarray, direction: np.ndarray) -> tuple[np.ndarray, float]:

@@ -18,7 +18,14 @@ from .environment import EnvironmentData
 from .model import Camera, Shadow
 
 __all__ = ["SceneData", "Features", "MeshData", "MaterialData", "ObjectData", "LightData", "FEATURE_NAMES",
-           "look_at", "perspective", "view_matrix", "projection_matrix"]
+           "look_at", "perspective", "view_matrix", "projection_matrix", "box_corners"]
+
+
+def box_corners(lo: Any, hi: Any) -> np.ndarray:
+    """The 8 corners of the box ``lo``..``hi`` as homogeneous rows (8, 4), float64: what a transform
+    carries to see where a box lands."""
+    return np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])],
+                    np.float64)
 
 
 @dataclass

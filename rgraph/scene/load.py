@@ -28,7 +28,7 @@ from ..lang.expr import interpolation, is_interpolated, suggest
 from ..lang.model import PIPELINE_KEYS
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import YMap, data_tree, load_yaml, locate
-from .data import LightData, MaterialData, MeshData, ObjectData, SceneData
+from .data import LightData, MaterialData, MeshData, ObjectData, SceneData, box_corners
 from .environment import EnvironmentData, read_environment, sky_image
 from .meshes import check_mesh, load_mesh_file, load_texture
 from .model import Grid, SceneFile
@@ -255,9 +255,7 @@ class _Builder:
         """The mesh's bounding-box corners, homogeneous (8, 4): once per mesh, not per grid copy."""
         if mesh_i not in self._box:
             pos = self.meshes[mesh_i].positions
-            lo, hi = pos.min(0).astype(np.float64), pos.max(0).astype(np.float64)
-            self._box[mesh_i] = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                                          for z in (lo[2], hi[2])])
+            self._box[mesh_i] = box_corners(pos.min(0), pos.max(0))
         return self._box[mesh_i]
 
     def _check_placement(self, m: np.ndarray, corners: np.ndarray, label: str, obj: Any, oi: int) -> None:

@@ -29,8 +29,9 @@ def check_mesh(m: MeshData, where: Loc, label: str) -> MeshData:
         raise SceneError.at(where, f"{label}: mesh has no triangles", "bad-mesh")
     if not np.all(np.isfinite(m.positions)):
         raise SceneError.at(where, f"{label}: mesh has non-finite vertex positions", "bad-mesh")
-    if np.abs(m.positions).max() > MAX_SCENE_VALUE:
-        raise SceneError.at(where, f"{label}: vertex coordinates reach {float(np.abs(m.positions).max()):.3g}, beyond "
+    largest = float(np.abs(m.positions).max())
+    if largest > MAX_SCENE_VALUE:
+        raise SceneError.at(where, f"{label}: vertex coordinates reach {largest:.3g}, beyond "
                                    f"±{MAX_SCENE_VALUE:g}, the range a scene's numbers may take", "bad-mesh")
     if m.indices.max() >= n:
         raise SceneError.at(where, f"{label}: triangle index {int(m.indices.max())} out of range ({n} vertices)", "bad-mesh")

@@ -250,9 +250,9 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
             raise UsageError.at(Loc("--sweep", 1, 1), f"sweep {name} repeats a value: {', '.join(shown)}", "bad-sweep")
     need = sorted(_reference_aovs(study) - ({study.metric_aov} if study.metric_aov else set()))
     for pipe in dict.fromkeys([study.pipeline, *map(str, study.sweeps.get("pipeline", []))]):
-        model = r.pipeline(pipe).model
+        model = (lp := r.pipeline(pipe)).model
         require_aovs(pipe, model.outputs.aovs, need, f"the references {', '.join(study.references)}")
-        _check_sweep_values(r.pipeline(pipe), study)
+        _check_sweep_values(lp, study)
         unknown = [n for n in study.passes if n not in model.passes and n.rsplit(".", 1)[0] not in model.passes]
         if unknown:
             raise UsageError.at(Loc("--passes", 1, 1), f"pipeline {pipe} has no pass {unknown[0]!r}"
@@ -269,10 +269,10 @@ _REFERENCE_NEEDS = {"oracle-ao": ("occluders", "an occluder (SSAO is culled with
 
 
 def _check_scene_has_what_references_compare(r: Renderer, study: Study) -> None:
-    features = r.scene(study.scene).features()
+    features = (scene := r.scene(study.scene)).features()
     for ref in study.references:
         if ref in _REFERENCE_NEEDS and not getattr(features, _REFERENCE_NEEDS[ref][0]):
-            raise UsageError.at(Loc(r.scene(study.scene).path), f"the reference {ref} needs a scene with "
+            raise UsageError.at(Loc(scene.path), f"the reference {ref} needs a scene with "
                                 f"{_REFERENCE_NEEDS[ref][1]}; this one has none: nothing to compare", "nothing-to-compare")
 
 
