@@ -14,10 +14,10 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from ..core.contract import FULLSCREEN_VERTEX
 from ..core.errors import Loc, RGraphError, ShaderError
 from ..core.formats import FORMATS
 from ..core.limits import MAX_DISPATCH_GROUPS, MAX_DISPATCH_INVOCATIONS
+from ..core.pass_kinds import pass_kind
 from ..lang.expr import Expr, parse_expr, suggest
 from ..lang.model import ComputePass, RasterPass
 from ..lang.shaders import find_shader
@@ -26,9 +26,6 @@ from .declare_raster import draw_uniforms, pass_camera, pass_viewport
 from .plan import Attachment, Binding, PlannedPass, PlannedResource
 
 __all__ = ["declare_passes", "parse_whens", "check_ref", "zero_repeat_passes"]
-
-_STAGES = {"raster": ("vertex", "fragment"), "fullscreen": ("vertex", "fragment"), "compute": ("compute",)}
-
 
 def parse_whens(ev: Evaluator) -> dict[str, Expr]:
     """Every pass's ``when:`` parsed and its names checked (evaluated later, by culling)."""
@@ -154,11 +151,12 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
     buffers = _buffers(ev, P, p, resources)
     color: list[Attachment] = []
     depth: Attachment | None = None
-    if p.kind in ("raster", "fullscreen"):
+    spec = pass_kind(p.kind)
+    if spec.attachments:
         color, depth = _attachments(ev, P, p, resources)
         _check_attachments(ev, P, p, color, depth, samplers + images, resources)
     groups, local = None, (8, 8)
-    if p.kind == "compute":
+    if spec.dispatch:
         groups, local = _dispatch(ev, P, p, resources)
         if not images and not [b for b in buffers if b.access == "storage_write"]:
             ev.diags.error(ev.loc(*P, key=True), f"compute pass {name!r} writes nothing (no image or storage buffer "
@@ -187,10 +185,11 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
 def _shaders(ev: Evaluator, P: tuple[str, str], p: Any) -> tuple[dict[str, Path], dict[str, Loc]]:
     shaders: dict[str, Path] = {}
     locs: dict[str, Loc] = {}
-    for stage in _STAGES[p.kind]:
+    spec = pass_kind(p.kind)
+    for stage in spec.stages:
         ref = getattr(p, stage)
-        if ref is None and p.kind == "fullscreen" and stage == "vertex":
-            ref, sloc = FULLSCREEN_VERTEX, ev.loc(*P, "fragment")
+        if ref is None and stage in spec.default_shaders:  # the built-in one, located at the stage the pass names
+            ref, sloc = spec.default_shaders[stage], ev.loc(*P, *sorted(spec.required_stages)[:1])
         elif ref is None:
             continue
         else:

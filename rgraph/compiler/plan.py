@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from ..core.errors import Diagnostic, Loc
+from ..core.pass_kinds import PassKindSpec, pass_kind
 from ..scene.data import Features
 
 __all__ = [
@@ -168,6 +169,11 @@ class PlannedPass:
     camera: CameraRef | None = None  # render from a light instead of the scene camera
     viewport: tuple[int, int, int, int] | None = None  # x, y, w, h inside the targets (None: all of them)
     draw_uniforms: dict[str, tuple[Any, ...]] = field(default_factory=dict)  # uniform -> value per scene object
+
+    @property
+    def spec(self) -> PassKindSpec:
+        """What this pass's kind is (the registry's traits: stages, attachments, scene draws, dispatch)."""
+        return pass_kind(self.kind)
 
     @property
     def key(self) -> str:

@@ -139,7 +139,7 @@ def _check_bindings(p: PlannedPass, decls: dict[str, str], resources: dict[str, 
     misspelt binding (``u_srcc`` bound, ``u_src`` declared and unbound) is one error at the binding with the
     name it meant, not a warning for one name and an error for the other."""
     bound = {b.name for b in p.samplers + p.images} | set(p.unbound)
-    unbound = [n for n in decls if n not in bound and not (p.kind == "raster" and n.startswith(MATERIAL_SAMPLER_PREFIX))]
+    unbound = [n for n in decls if n not in bound and not (p.spec.draws_scene and n.startswith(MATERIAL_SAMPLER_PREFIX))]
     meant: dict[str, str] = {}  # binding name -> the unbound declaration it misspells
     for b in p.samplers + p.images:
         if b.name not in decls:

@@ -126,10 +126,11 @@ def check_output_producers(final: list[PlannedPass], color_out: str, aovs: list[
 
 
 def clear_readback(final: list[PlannedPass], readback: set[str]) -> list[PlannedPass]:
-    """A raster pass leaves pixels it does not cover as they were: what is read back is cleared first."""
+    """A pass that does not cover its targets (a scene draw) leaves the pixels it misses as they were: what is
+    read back is cleared first."""
     out = []
     for p in final:
-        if p.kind == "raster" and any(a.load == "dont_care" and a.resource in readback for a in p.color):
+        if not p.spec.covers_targets and any(a.load == "dont_care" and a.resource in readback for a in p.color):
             color = [replace(a, load="clear") if a.load == "dont_care" and a.resource in readback else a for a in p.color]
             p = replace(p, color=color, notes=[*p.notes, *(f"{a.resource!r} is read back: its dont_care load becomes a clear"
                                                            for a in p.color if a.load == "dont_care" and a.resource in readback)])

@@ -46,7 +46,6 @@ SAMPLER_KINDS: dict[int, tuple[str, bool]] = {
 IMAGE_TYPES = {0x904D, 0x9058, 0x9063}  # image2D, iimage2D, uimage2D
 _OTHER_SAMPLERS = range(0x8B5D, 0x8B65)  # the remaining sampler1D/3D/Cube/... types
 _ALL_SAMPLER_TYPES = {*SAMPLER_KINDS, *_OTHER_SAMPLERS, *IMAGE_TYPES}  # opaque uniforms: bound, never "set"
-_SYSTEM_RASTER_UNIFORMS = {TEXTURE_FLAGS_UNIFORM}
 _SYSTEM_STORAGE_BLOCKS = {OBJECTS_BLOCK, *SCENE_BLOCKS}  # provided by the system to any pass that uses them
 
 
@@ -61,7 +60,7 @@ def interface_diagnostics(lp: LoadedPipeline, p: PlannedPass, prog: Any, sources
     out += _blocks(p, members, where)
     out += _uniforms(p, members, where)
     out += _uniform_values(p, members, where)
-    if p.kind == "raster":
+    if p.spec.draws_scene:
         out += _attributes(members, where)
     return out
 
@@ -98,7 +97,7 @@ def _samplers_and_images(p: PlannedPass, members: dict[str, Any], resources: dic
         if gl_type in SAMPLER_KINDS or gl_type in _OTHER_SAMPLERS:
             if name in bound:
                 out += _sampler_type(p, name, gl_type, resources[bound[name].resource], where)
-            elif not (p.kind == "raster" and name.startswith(MATERIAL_SAMPLER_PREFIX)):
+            elif not (p.spec.draws_scene and name.startswith(MATERIAL_SAMPLER_PREFIX)):
                 why = (f"its binding was left unbound ({_why_unbound(p, name)}): use it only under #ifdef HAS_{name.upper()}"
                        if name in p.unbound else "bind it under samplers:")
                 out.append(where.error(p.loc, f"pass {p.name!r}: sampler {name!r} is used by the shaders but {why}",
@@ -193,7 +192,7 @@ def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Di
     declares. A misspelt key is both (``u_thresold`` set, ``u_threshold`` unset): one finding, at the key,
     with the name it meant."""
     set_by_pass = set(p.uniforms) | set(p.draw_uniforms)
-    system = _SYSTEM_RASTER_UNIFORMS if p.kind == "raster" else set()
+    system = p.spec.system_uniforms
     unset = [name for name, m in members.items() if isinstance(m, moderngl.Uniform) and name not in set_by_pass
              and name not in system and getattr(m, "gl_type", None) not in _ALL_SAMPLER_TYPES
              and not _has_initializer(where, name)]  # `uniform float k = 1.0;`: the shader's own default

@@ -59,15 +59,16 @@ class GPUResources:
 class PassKind:
     """One prepared pass: :meth:`run` issues it (descriptors bound, state set, work submitted)."""
 
+    kind = ""  # the registered pass kind it executes (rgraph/core/pass_kinds.py)
     draw_calls = 1  # GL draw/dispatch calls per frame
     counts_samples = False  # whether its timer query also counts samples (fragments)
 
     def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
-        self.name, self.kind, self.prog = p.name, p.kind, prog
+        self.name, self.prog = p.name, prog
         frame = gpu.geometry.frame
         if p.camera is not None and p.camera.light >= 0:  # a light's camera: its own view of the Frame block
             frame = gpu.geometry.camera_frame(p.camera, _viewport_size(p, gpu))
-        blocks = gpu.scene_blocks if p.kind != "raster" else None  # raster passes bind Objects per draw
+        blocks = None if p.spec.draws_scene else gpu.scene_blocks  # scene draws bind Objects per draw
         self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources, frame, blocks)
 
     def run(self) -> None:
@@ -75,6 +76,8 @@ class PassKind:
 
 
 class ComputeKind(PassKind):
+    kind = "compute"
+
     def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
         super().__init__(p, prog, gpu)
         assert p.groups is not None
@@ -106,6 +109,8 @@ def _render_target(p: PlannedPass, gpu: GPUResources) -> RenderTarget:
 class FullscreenKind(PassKind):
     """One triangle over the target (``lib/fullscreen.vert`` makes it from ``gl_VertexID``)."""
 
+    kind = "fullscreen"
+
     def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
         super().__init__(p, prog, gpu)
         self.target = _render_target(p, gpu)
@@ -130,6 +135,7 @@ class _Draw:
 class RasterKind(PassKind):
     """Scene geometry into the pass's attachments; a depth-only pass has no fragment shader."""
 
+    kind = "raster"
     counts_samples = True
 
     def __init__(self, p: PlannedPass, prog: Any, gpu: GPUResources) -> None:
@@ -220,4 +226,5 @@ def _draw_uniform_bytes(prog: Any, p: PlannedPass, obj: int) -> list[tuple[Any, 
     return out
 
 
-KINDS: dict[str, type[PassKind]] = {"compute": ComputeKind, "fullscreen": FullscreenKind, "raster": RasterKind}
+# the GL executor of each registered pass kind
+KINDS: dict[str, type[PassKind]] = {k.kind: k for k in (ComputeKind, FullscreenKind, RasterKind)}

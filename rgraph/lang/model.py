@@ -12,7 +12,9 @@ strings here and evaluated by the compiler, which knows the params.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from collections.abc import Mapping
+from types import MappingProxyType
+from typing import Annotated, Any, Literal, get_args
 
 from pydantic import (
     BeforeValidator,
@@ -39,7 +41,7 @@ from .values import FloatOrExpr, IntOrExpr, Scalar, UniformValue
 __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
     "Resource", "ColorTarget", "DepthTarget", "SamplerBinding", "ImageBinding", "BufferBinding",
-    "SceneDraw", "Dispatch", "RasterPass", "FullscreenPass", "ComputePass", "Pass", "AOV", "Outputs",
+    "SceneDraw", "Dispatch", "RasterPass", "FullscreenPass", "ComputePass", "Pass", "PASS_MODELS", "AOV", "Outputs",
     "Pipeline", "PIPELINE_KEYS", "BarrierName", "IDENT", "PARAM_NAME",
 ]
 
@@ -272,6 +274,10 @@ class ComputePass(_PassBase):
 
 
 Pass = Annotated[RasterPass | FullscreenPass | ComputePass, Field(discriminator="kind")]
+
+# each registered pass kind's YAML model (the registry, rgraph/core/pass_kinds.py, says what the kind is)
+PASS_MODELS: Mapping[str, type[_PassBase]] = MappingProxyType({
+    get_args(m.model_fields["kind"].annotation)[0]: m for m in get_args(get_args(Pass)[0])})
 
 # ------------------------------------------------------------------ outputs
 

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from ..core.pass_kinds import pass_kind
 from ..renderer import Frame, Renderer, RenderJob
 
 __all__ = ["run_bench", "bench_table", "stats"]
@@ -99,12 +100,12 @@ def _time_frames(ex: Any, n: int, frames: int, warmup: int, warmup_seconds: floa
 
 def _pass_entries(plan: Any, names: list[str], gpu: np.ndarray, samples: np.ndarray,
                   covered: dict[str, int]) -> list[dict[str, Any]]:
-    """Per pass: GPU ms statistics; for raster passes fragments, covered pixels and overdraw too."""
+    """Per pass: GPU ms statistics; for scene draws fragments, covered pixels and overdraw too."""
     passes = []
     for i, name in enumerate(names):
         p = plan.passes[i]
         entry: dict[str, Any] = {"name": name, "kind": p.kind, "gpu_ms": stats(gpu[:, i]), "once": p.once}
-        if p.kind == "raster":
+        if p.spec.draws_scene:
             frag = float(np.median(samples[:, i]))
             cov = covered.get(name)
             entry.update(fragments=frag, covered_pixels=cov, overdraw=(frag / cov) if cov else None)
@@ -113,11 +114,11 @@ def _pass_entries(plan: Any, names: list[str], gpu: np.ndarray, samples: np.ndar
 
 
 def _covered_pixels(ex: Any) -> dict[str, int]:
-    """Pixels where a raster pass's depth target holds geometry (depth below its clear value)."""
+    """Pixels where a scene draw's depth target holds geometry (depth below its clear value)."""
     out: dict[str, int] = {}
     cache: dict[str, int] = {}
     for p in ex.plan.passes:
-        if p.kind != "raster" or p.depth is None:
+        if not p.spec.draws_scene or p.depth is None:
             continue
         r = p.depth.resource
         if r not in cache:
@@ -156,7 +157,7 @@ def bench_table(result: dict[str, Any]) -> str:
         text += f"once, on the first frame only (not in the frame time): {once}\n"
     if result["culled"]:
         text += f"culled: {', '.join(result['culled'])}\n"
-    if "llvmpipe" in str(result["device"]["renderer"]) and any(p["kind"] == "compute" for p in result["passes"]):
+    if "llvmpipe" in str(result["device"]["renderer"]) and any(pass_kind(p["kind"]).dispatch for p in result["passes"]):
         text += ("llvmpipe: its timer queries read ~0 for most compute passes; "
                  "compare frame wall times there, GPU times on a GPU\n")
     return text.rstrip()
