@@ -25,7 +25,6 @@ from ..core.contract import (
     MATERIAL_SAMPLER_PREFIX,
     OBJECTS_BLOCK,
     SCENE_BLOCKS,
-    TEXTURE_FLAGS_UNIFORM,
     VERTEX_ATTRIBUTES,
 )
 from ..core.errors import Diagnostic, Loc
