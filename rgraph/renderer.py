@@ -56,7 +56,7 @@ class RenderJob:
         """A GL executor for this job (GL is imported only here, so planning never loads it)."""
         from .gl.executor import Executor
 
-        return Executor(self.plan, self.scene, self.pipeline)
+        return Executor(self.plan, self.scene)
 
 
 def prepare(pipeline: str | LoadedPipeline, scene: str | SceneData, size: tuple[int, int],

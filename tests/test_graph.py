@@ -151,7 +151,28 @@ def test_a_reader_between_two_writers_sees_the_first_and_delays_the_second() -> 
     g.passes["add"] = {"kind": "fullscreen", "fragment": "blit.frag", "samplers": {"u_src": "copy"}, "blend": "additive",
                        "color": [{"target": "lit", "load": "load"}]}
     g.blit("show", "lit", "out")
-    assert order(g.compile("out")) == ["light", "reflect", "add", "show"]
+    plan = g.compile("out")
+    assert order(plan) == ["light", "reflect", "add", "show"]
+    # the versions the schedule decided, recorded once in the plan: who each read sees
+    seen = {name: {str(v) for v in pv.reads} for name, pv in plan.versions.items()}
+    assert "lit@light" in seen["reflect"] and {"copy@reflect", "lit@light"} <= seen["add"]
+    assert "lit@add" in seen["show"] and "lit@light" not in seen["show"]
+    assert [str(v) for v in plan.versions["add"].writes] == ["lit@add"]
+
+
+def test_output_culling_walks_back_over_versions_and_keeps_what_a_write_may_leave() -> None:
+    """``show`` reads the second version of ``lit``; the first writer's version is kept too (a write keeps
+    what it does not overwrite), while a pass whose version nothing needs is culled."""
+    g = Graph().texture("lit", "side", "out")
+    g.fill("first", "lit").fill("second", "lit").fill("unused", "side").blit("show", "lit", "out")
+    plan = g.compile("out")
+    assert order(plan) == ["first", "second", "show"]
+    assert [c.name for c in plan.culled] == ["unused"]
+    assert [str(v) for v in plan.versions["show"].reads if v.of.resource == "lit"] == ["lit@second"]
+    from rgraph.compiler.explain import plan_dict, plan_dot
+
+    assert plan_dict(plan)["passes"][2]["reads_from"]["lit"] == "second"
+    assert '"res:lit" -> "pass:show" [label="from second"]' in plan_dot(plan)
 
 
 def test_a_read_resolved_early_sees_what_a_later_ambiguous_reader_depends_on() -> None:

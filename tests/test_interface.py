@@ -141,7 +141,7 @@ def test_every_binding_of_every_builtin_pipeline_is_needed(pipeline: str) -> Non
             continue  # culled without it: reported as culled by plan
         own = ObjectTracker()
         try:
-            diags = interface_diagnostics(lp, p, build_program(ctx, own, lp, p), p.sources, plan.resources)
+            diags = interface_diagnostics(p, build_program(ctx, own, p), p.sources, plan.resources)
         except rgraph.ShaderError:
             diags = ["compile error"]  # type: ignore[list-item]
         finally:

@@ -81,7 +81,7 @@ def _gl_findings(path: str, lp: Any, plan: Any) -> list[Diagnostic]:
     try:
         from ..gl.interface import lint_interfaces
 
-        return lint_interfaces(lp, plan)
+        return lint_interfaces(plan)
     except ExecutionError as exc:
         click.echo(f"{path}: note: shader interfaces not checked: {exc.diagnostics[0].message}", err=True)
         return []

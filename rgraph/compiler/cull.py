@@ -1,4 +1,4 @@
-"""Phase 3, cull: simulate only what the scene and the requested outputs call for.
+"""Phases 2 and 4, cull by scene and by outputs: simulate only what the scene and the requested outputs call for.
 
 Four ways something stops existing, each with the reason ``plan`` prints:
 - :func:`cull_by_scene` — a pass whose ``when:`` is false for the scene;
@@ -20,9 +20,10 @@ from typing import Any
 from ..core.errors import RGraphError
 from ..lang.expr import Deferred, Expr, parse_expr
 from .context import Diagnostics, Evaluator, show_value
-from .plan import Attachment, Binding, CulledPass, PlannedPass
+from .declare_passes import zero_repeat_passes
+from .plan import Attachment, Binding, CulledPass, PassVersions, PlannedPass, Subresource, Version
 
-__all__ = ["cull_by_scene", "unbind_conditional", "cull_by_outputs", "drop_unread_attachments"]
+__all__ = ["cull_by_scene", "unbind_conditional", "cull_by_outputs", "cull_zero_repeats", "drop_unread_attachments"]
 
 
 def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mapping[str, Any],
@@ -99,14 +100,23 @@ def _unbind_conditional(p: PlannedPass, ev: Evaluator) -> PlannedPass:
     return replace(p, samplers=kept, unbound=unbound, notes=notes)
 
 
-def cull_by_outputs(order: list[PlannedPass], outputs: set[str]) -> tuple[list[PlannedPass], list[CulledPass]]:
-    """(kept, culled): walking back from ``outputs``, the passes that write something still needed."""
-    needed = set(outputs)
+def cull_by_outputs(order: list[PlannedPass], versions: dict[str, PassVersions],
+                    outputs: set[str]) -> tuple[list[PlannedPass], list[CulledPass]]:
+    """(kept, culled): walking back from the final versions of ``outputs``, the passes that make a version
+    still needed. A kept pass needs the versions it reads and the one before each it makes: a write keeps
+    what it does not overwrite (a viewport, an image store), so an earlier writer's work can still show."""
+    final: dict[Subresource, Version] = {}
+    before: dict[Version, Version] = {}  # each version -> the one it was written over
+    for p in order:
+        for v in versions[p.name].writes:
+            before[v], final[v.of] = final.get(v.of, Version(v.of)), v
+    needed = {final[Subresource(o)] for o in outputs if Subresource(o) in final}
     keep: set[str] = set()
     for p in reversed(order):
-        if p.writes() & needed:
+        made = versions[p.name].writes
+        if any(v in needed for v in made):
             keep.add(p.name)
-            needed |= p.reads()
+            needed |= {*versions[p.name].reads, *(before[v] for v in made)}
     kept = [p for p in order if p.name in keep]
     culled = [CulledPass(p.name, "contributes to no requested output", p.loc) for p in order if p.name not in keep]
     return kept, culled
@@ -149,3 +159,12 @@ def _without_unread(p: PlannedPass, gone: list[Attachment], gone_images: list[Bi
               for b in gone_images]
     return replace(p, color=[a for a in p.color if a not in gone], images=[b for b in p.images if b not in gone_images],
                    unbound=[*p.unbound, *(b.name for b in gone_images)], notes=[*p.notes, *notes])
+
+
+def cull_zero_repeats(ev: Evaluator) -> tuple[list[CulledPass], set[str]]:
+    """Passes repeated 0 times for this scene (no light casts shadows, say), culled with the reason, and
+    what they would have written (an optional input of it is then left unbound, as for a culled producer)."""
+    zero = zero_repeat_passes(ev)
+    culled = [CulledPass(n, f"repeat count {ev.lp.model.passes[n].repeat.count!r} is 0 for this scene",  # type: ignore[union-attr]
+                         ev.loc("passes", n, key=True)) for n in zero]
+    return culled, set().union(*zero.values())

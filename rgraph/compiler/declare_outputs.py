@@ -1,4 +1,4 @@
-"""Phase 1c, declare outputs: the final image and the AOVs asked for, checked against their textures.
+"""Phase 1, declare (outputs): the final image and the AOVs asked for, checked against their textures.
 
 What is requested here is what output culling walks back from: a pass that feeds none of it is culled.
 """

@@ -1,4 +1,4 @@
-"""Phase 1b, declare passes (pass reflection): what each pass reads and writes, and how.
+"""Phase 1, declare (passes, pass reflection): what each pass reads and writes, and how.
 
 Each pass's shaders are found, its defines and uniforms evaluated, and every descriptor and
 attachment checked against the declared resources (kind, format, size) and turned into
@@ -167,12 +167,14 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
     if isinstance(p, RasterPass):
         raster = dict(camera=pass_camera(ev, P, p), viewport=pass_viewport(ev, P, p, [*color, *([depth] if depth else [])],
                                                                             resources),
-                      draw_uniforms=draw_uniforms(ev, P, p))
+                      draw_uniforms=draw_uniforms(ev, P, p),
+                      draw_uniform_locs={n: ev.loc(*P, "draw", "uniforms", n) for n in p.draw.uniforms})
     if len(ev.diags.errors) > before:
         return None
     return PlannedPass(
         name=name, kind=p.kind, decl_index=index, loc=ev.loc(*P, key=True), shaders=shaders, shader_locs=shader_locs,
-        defines=defines, uniforms=uniforms, samplers=samplers, images=images, buffers=buffers, color=color, depth=depth,
+        defines=defines, uniforms=uniforms, uniform_locs={k: ev.loc(*P, "uniforms", k) for k in p.uniforms},
+        samplers=samplers, images=images, buffers=buffers, color=color, depth=depth,
         draw_materials=(p.draw.materials if isinstance(p, RasterPass) else None),
         draw_tags=(p.draw.tags if isinstance(p, RasterPass) else None),
         cull=(p.cull if isinstance(p, RasterPass) else "none"),

@@ -1,4 +1,4 @@
-"""Phase 1b, declare passes — what only raster passes have: the camera they render from, the viewport
+"""Phase 1, declare (passes) — what only raster passes have: the camera they render from, the viewport
 they draw into, and the uniforms set before each object's draw.
 
 A ``camera: {light: ...}`` names a light of the scene (by name or index, with a cube ``face`` for a point

@@ -1,4 +1,4 @@
-"""Phase 1a, declare resources: every declared texture and buffer with its format, size and bytes.
+"""Phase 1, declare (resources): every declared texture and buffer with its format, size and bytes.
 
 Sizes and formats are evaluated here: formats of params and the output size, texture sizes of those and
 of the scene too (a shadow atlas holds ``scene.shadow_views`` maps of ``scene.shadow_resolution`` texels:

@@ -34,6 +34,8 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
                 "kind": p.kind,
                 "reads": sorted(p.reads()),
                 "writes": sorted(p.writes()),
+                # the writer of the version each read sees (null: what the resource held before the frame wrote it)
+                "reads_from": {str(v.of): v.writer for v in plan.versions[p.name].reads} if p.name in plan.versions else {},
                 "barriers": p.barriers,
                 "shaders": {k: str(v) for k, v in p.shaders.items()},
                 "notes": p.notes,
@@ -177,9 +179,16 @@ def plan_dot(plan: Plan) -> str:
         shape = "ellipse" if r.kind == "texture" else "cylinder"
         extra = ", peripheries=2" if r.output else ""
         lines.append(f"  {_q('res:' + name)} [shape={shape}{extra}, label={_q(name + chr(92) + 'n' + r.describe())}];")
+    writers: dict[str, int] = {}
     for p in plan.passes:
+        for w in p.writes():
+            writers[w] = writers.get(w, 0) + 1
+    for p in plan.passes:
+        seen = {v.of.resource: v.writer for v in plan.versions[p.name].reads} if p.name in plan.versions else {}
         for read in sorted(p.reads()):
-            lines.append(f"  {_q('res:' + read)} -> {_q('pass:' + p.name)};")
+            # a resource written more than once: say which writer's version this read sees
+            label = f" [label={_q('from ' + (seen.get(read) or 'start'))}]" if writers.get(read, 0) > 1 else ""
+            lines.append(f"  {_q('res:' + read)} -> {_q('pass:' + p.name)}{label};")
         for written in sorted(p.writes()):
             lines.append(f"  {_q('pass:' + p.name)} -> {_q('res:' + written)} [color=\"#3060c0\"];")
     lines.append("}")

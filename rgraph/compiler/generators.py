@@ -7,11 +7,14 @@ per plan and the executor upload it once.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
-__all__ = ["ssao_kernel", "noise_texture", "generate"]
+from .plan import PlannedResource
+
+__all__ = ["ssao_kernel", "noise_texture", "generate", "GENERATED", "with_generated_data"]
 
 
 def ssao_kernel(count: int, seed: int, min_scale: float = 0.1, falloff: str = "quadratic") -> np.ndarray:
@@ -62,3 +65,19 @@ def generate(kind: str, args: dict[str, Any]) -> np.ndarray:
     if kind == "noise":
         return noise_texture(int(args["size"]), int(args["seed"]), str(args.get("mode", "rotation")))
     raise KeyError(kind)
+
+
+# the generators whose data the compiler computes for the executor (the others are the scene's: the Frame
+# block, the environment map); a pipeline's own constants (``data``) are carried as they are
+GENERATED = frozenset({"ssao_kernel", "noise"})
+
+
+def with_generated_data(resources: dict[str, PlannedResource]) -> dict[str, PlannedResource]:
+    """Each allocated generated resource with its contents, computed once per plan: the executor uploads
+    them as they are and needs no generator of its own."""
+    out = dict(resources)
+    for name, r in resources.items():
+        if r.generator in GENERATED or r.generator == "data":
+            data = r.generator_args["values"] if r.generator == "data" else generate(r.generator, r.generator_args)
+            out[name] = replace(r, data=data)
+    return out

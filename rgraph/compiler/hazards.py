@@ -1,4 +1,4 @@
-"""Phase 4, hazards: the memory barriers the order needs, and results the order would lose.
+"""Phases 7 and 9, stores and barriers: the memory barriers the order needs, and results the order would lose.
 
 OpenGL keeps rendering, sampling and framebuffer reads coherent by itself; only incoherent writes
 (image stores and storage-buffer writes) need ``glMemoryBarrier`` before a later access, with the

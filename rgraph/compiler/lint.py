@@ -1,4 +1,4 @@
-"""The lint-only checks of ``rgraph lint`` (``compile_plan(..., lint=True)``).
+"""Phase 11, lint: the lint-only checks of ``rgraph lint`` (``compile_plan(..., lint=True)``).
 
 They judge what is legal but probably wrong: declared barriers against the derived ones, depth setups
 that do nothing, declarations nothing uses.

@@ -1,4 +1,4 @@
-"""Phase 5, memory: what is allocated, how long it lives, and which textures share one allocation.
+"""Phase 10, memory: what is allocated, how long it lives, and which textures share one allocation.
 
 - :func:`allocate` keeps the resources a live pass or an output uses, and says of every other one
   why it is not allocated (culled users, a dropped attachment, unused).
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from .plan import Plan, PlannedPass, PlannedResource, Slot
+from .plan import PlannedPass, PlannedResource, Slot
 
 __all__ = ["allocate", "lifetimes", "assign_slots", "in_place", "most_live", "max_matching"]
 
@@ -142,9 +142,3 @@ def max_matching(candidates: dict[str, list[str]]) -> dict[str, str]:
     for key in candidates:
         place(key, set())
     return {key: c for c, key in owner.items()}
-
-
-def with_memory_bounds(plan: Plan) -> Plan:
-    """The plan with its peak and floor filled in (they need the final passes and lifetimes)."""
-    return replace(plan, attachment_peak=most_live(plan.passes, plan.resources, in_place_reuse=False),
-                   attachment_floor=most_live(plan.passes, plan.resources, in_place_reuse=True))

@@ -18,6 +18,7 @@ from ..scene.data import Features
 
 __all__ = [
     "Plan", "PlannedPass", "PlannedResource", "Binding", "Attachment", "CulledPass", "Slot", "AOVOutput",
+    "Subresource", "Version", "PassVersions",
     "READ_ACCESS", "WRITE_ACCESS", "INCOHERENT", "BARRIER_FOR",
 ]
 
@@ -60,6 +61,7 @@ class PlannedResource:
     last: int = -1
     slot: int | None = None
     output: bool = False
+    data: Any = field(default=None, compare=False, repr=False)  # generated contents (numpy), uploaded as they are
 
     @property
     def is_attachment(self) -> bool:
@@ -169,6 +171,9 @@ class PlannedPass:
     camera: CameraRef | None = None  # render from a light instead of the scene camera
     viewport: tuple[int, int, int, int] | None = None  # x, y, w, h inside the targets (None: all of them)
     draw_uniforms: dict[str, tuple[Any, ...]] = field(default_factory=dict)  # uniform -> value per scene object
+    # where each uniform is given in the YAML: what the executor's and the interface check's messages point at
+    uniform_locs: dict[str, Loc] = field(default_factory=dict)
+    draw_uniform_locs: dict[str, Loc] = field(default_factory=dict)
 
     @property
     def spec(self) -> PassKindSpec:
@@ -209,6 +214,47 @@ class PlannedPass:
     def noted(self, *notes: str) -> PlannedPass:
         """This pass with more notes (what ``plan`` prints about it)."""
         return replace(self, notes=[*self.notes, *notes])
+
+
+@dataclass(frozen=True, order=True)
+class Subresource:
+    """What a version is a version of: a whole resource today (``mip``/``layer`` None); one mip level, array
+    layer or cube face of a texture once views exist, each then ordered, versioned and checked on its own."""
+
+    resource: str
+    mip: int | None = None
+    layer: int | None = None
+
+    def __str__(self) -> str:
+        view = "".join(f"[{k} {v}]" for k, v in (("mip", self.mip), ("layer", self.layer)) if v is not None)
+        return self.resource + view
+
+
+@dataclass(frozen=True, order=True)
+class Version:
+    """One state of a (sub)resource in the frame: what ``writer`` made, or (writer None) what it held before
+    the frame's first write to it (cleared, generated, kept from an earlier frame, or undefined)."""
+
+    of: Subresource
+    writer: str | None = None
+
+    def __str__(self) -> str:
+        return f"{self.of}@{self.writer or 'start'}"
+
+
+@dataclass(frozen=True)
+class PassVersions:
+    """The versions a pass reads and the ones it makes, decided once by the schedule and read by culling,
+    hazards and ``plan``: a reader between two writers sees the one the order gives it, nobody recomputes it."""
+
+    reads: tuple[Version, ...] = ()
+    writes: tuple[Version, ...] = ()
+
+    def restricted(self, p: PlannedPass) -> PassVersions:
+        """Only what ``p`` still reads and writes (repair unbinds inputs, promotes loads, drops attachments)."""
+        reads, writes = p.reads(), p.writes()
+        return PassVersions(tuple(v for v in self.reads if v.of.resource in reads),
+                            tuple(v for v in self.writes if v.of.resource in writes))
 
 
 @dataclass(frozen=True)
@@ -258,6 +304,7 @@ class Plan:
     features: Features | None
     notes: list[str] = field(default_factory=list)
     light_views: list[tuple[int, int]] = field(default_factory=list)  # (light, face) of each light camera, in order
+    versions: dict[str, PassVersions] = field(default_factory=dict)  # by pass name: what it reads and makes
     # every declared attachment at its size, as an executor without culling or dropping would allocate
     declared_attachment_bytes: int = 0
     # (bytes, pass index) of the most attachment memory live at once, a pass's inputs and outputs counted

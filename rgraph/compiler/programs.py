@@ -1,4 +1,4 @@
-"""Phase 6, compile passes: each live pass's defines and preprocessed shader sources, checked against
+"""Phases 6 and 12, defines and sources: each live pass's defines and preprocessed shader sources, checked against
 its bindings.
 
 Shaders adapt to what the plan bound: ``HAS_<BINDING>`` for every bound sampler, image and block, ``<SAMPLER>_COMPONENTS``

@@ -1,4 +1,4 @@
-"""Phase 3b, repair: what culling took away from the passes that remain.
+"""Phase 5, repair: what culling took away from the passes that remain.
 
 An input whose every producer was culled is unbound when it is ``optional`` (its ``HAS_`` define
 vanishes) and an error otherwise, naming why each producer went. An attachment that loads what a

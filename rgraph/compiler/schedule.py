@@ -1,4 +1,4 @@
-"""Phase 2, schedule: a stable topological order over resource versions, or the cycle that prevents one.
+"""Phase 3, schedule: a stable topological order over resource versions, or the cycle that prevents one.
 
 Writers of one resource run in declaration order, each making a new version; a resource with one
 writer is read after it wherever its readers are declared. When a resource has several writers, a
@@ -16,9 +16,9 @@ from __future__ import annotations
 import heapq
 
 from .context import Diagnostics
-from .plan import PlannedPass
+from .plan import PassVersions, PlannedPass, Subresource, Version
 
-__all__ = ["schedule"]
+__all__ = ["schedule", "resource_versions"]
 
 
 class _Graph:
@@ -132,3 +132,18 @@ def _find_cycle(left: set[str], edges: dict[str, set[str]], by_name: dict[str, P
     k = min(range(len(cycle)), key=lambda i: decl(cycle[i]))
     cycle = cycle[k:] + cycle[:k]
     return [*cycle, cycle[0]]
+
+
+def resource_versions(order: list[PlannedPass]) -> dict[str, PassVersions]:
+    """Which version of each resource every pass of ``order`` reads and which it makes. The order was built
+    so that each reader comes after the writer it must see and before the one that overwrites it, so the
+    version a read sees is the newest one written before it in the order (the frame's starting contents
+    when none is). A pass that reads and writes one resource reads the version before its own."""
+    newest: dict[Subresource, Version] = {}
+    out: dict[str, PassVersions] = {}
+    for p in order:
+        reads = tuple(newest.get(Subresource(r), Version(Subresource(r))) for r in sorted(p.reads()))
+        writes = tuple(Version(Subresource(r), p.name) for r in sorted(p.writes()))
+        newest.update({v.of: v for v in writes})
+        out[p.name] = PassVersions(reads, writes)
+    return out

@@ -20,7 +20,6 @@ import numpy as np
 from ..compiler.plan import Plan, PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ..core.formats import FORMATS
-from ..lang.loader import LoadedPipeline
 from ..scene.data import SceneData
 from ..scene.gpu_blocks import frame_block
 from ..scene.model import Camera
@@ -58,8 +57,9 @@ class _Step:
 class Executor:
     """Runs one plan for one scene; build once, run many frames, then :meth:`close`."""
 
-    def __init__(self, plan: Plan, scene: SceneData, pipeline: LoadedPipeline, ctx: moderngl.Context | None = None) -> None:
-        self.plan, self.scene, self.lp = plan, scene, pipeline
+    def __init__(self, plan: Plan, scene: SceneData, ctx: moderngl.Context | None = None) -> None:
+        """``plan`` is all the executor reads of the pipeline (sources, locations, generated data)."""
+        self.plan, self.scene = plan, scene
         self.ctx = ctx or gl_context()
         self._own = ObjectTracker()
         self.textures: dict[str, Any] = {}
@@ -90,11 +90,11 @@ class Executor:
             raise
 
     def _prepare(self, p: PlannedPass, gpu: GPUResources) -> _Step:
-        prog = build_program(self.ctx, self._own, self.lp, p)
-        self._interface += interface_diagnostics(self.lp, p, prog, p.sources, self.plan.resources)
+        prog = build_program(self.ctx, self._own, p)
+        self._interface += interface_diagnostics(p, prog, p.sources, self.plan.resources)
         kind = KINDS[p.kind](p, prog, gpu)
         for name, value in p.uniforms.items():
-            set_uniform(prog, name, value, self.lp, p)
+            set_uniform(prog, name, value, p)
         self.draw_calls[p.name] = kind.draw_calls
         bits = barrier_bits(p.barriers) | barrier_bits(p.declared_barriers)
         return _Step(kind, bits, self._own(self.ctx.query(time=True, samples=kind.counts_samples)), p.once)

@@ -29,7 +29,6 @@ from ..core.contract import (
 )
 from ..core.errors import Diagnostic, Loc
 from ..core.formats import FORMATS
-from ..lang.loader import LoadedPipeline
 from ..lang.shaders import ShaderSource
 from .programs import INT_TYPES
 
@@ -48,11 +47,11 @@ _ALL_SAMPLER_TYPES = {*SAMPLER_KINDS, *_OTHER_SAMPLERS, *IMAGE_TYPES}  # opaque 
 _SYSTEM_STORAGE_BLOCKS = {OBJECTS_BLOCK, *SCENE_BLOCKS}  # provided by the system to any pass that uses them
 
 
-def interface_diagnostics(lp: LoadedPipeline, p: PlannedPass, prog: Any, sources: dict[str, ShaderSource],
+def interface_diagnostics(p: PlannedPass, prog: Any, sources: dict[str, ShaderSource],
                           resources: dict[str, PlannedResource]) -> list[Diagnostic]:
     """Every way ``prog`` and pass ``p`` disagree (empty when they agree)."""
     members = {name: prog[name] for name in prog}
-    where = _Where(lp, p, sources)
+    where = _Where(p, sources)
     out: list[Diagnostic] = []
     out += _samplers_and_images(p, members, resources, where)
     out += _image_formats(p, resources, where)
@@ -65,13 +64,20 @@ def interface_diagnostics(lp: LoadedPipeline, p: PlannedPass, prog: Any, sources
 
 
 class _Where:
-    """Locations: of a pass's YAML keys, and of a name's declaration in its GLSL."""
+    """Locations: of a pass's YAML keys (carried in the plan), and of a name's declaration in its GLSL."""
 
-    def __init__(self, lp: LoadedPipeline, p: PlannedPass, sources: dict[str, ShaderSource]) -> None:
-        self.lp, self.p, self.sources = lp, p, sources
+    def __init__(self, p: PlannedPass, sources: dict[str, ShaderSource]) -> None:
+        self.p, self.sources = p, sources
+        self._bindings = {(kind, b.name): b.loc for kind, bs in (("samplers", p.samplers), ("images", p.images),
+                                                                  ("buffers", p.buffers)) for b in bs}
 
-    def yaml(self, *path: Any) -> Loc:
-        return self.lp.loc("passes", self.p.key, *path)
+    def yaml(self, kind: str, name: str) -> Loc:
+        """Where ``passes.<pass>.<kind>.<name>`` is (a binding, a uniform or a per-draw uniform)."""
+        if kind == "uniforms":
+            return self.p.uniform_locs.get(name, self.p.loc)
+        if kind == "draw.uniforms":
+            return self.p.draw_uniform_locs.get(name, self.p.loc)
+        return self._bindings.get((kind, name), self.p.loc)
 
     def glsl(self, name: str) -> str:
         for src in self.sources.values():
@@ -196,14 +202,14 @@ def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Di
              and name not in system and getattr(m, "gl_type", None) not in _ALL_SAMPLER_TYPES
              and not _has_initializer(where, name)]  # `uniform float k = 1.0;`: the shader's own default
     out = []
-    for path, names in ((("uniforms",), p.uniforms), (("draw", "uniforms"), p.draw_uniforms)):
+    for path, names in (("uniforms", p.uniforms), ("draw.uniforms", p.draw_uniforms)):
         for name in names:
             if name in members or _declared_anywhere(where, name):
                 continue
             meant = difflib.get_close_matches(name, unset, n=1, cutoff=0.6)
             hint = f" (did you mean {meant[0]!r}? the shaders use it and nothing sets it)" if meant else ""
             unset = [u for u in unset if u not in meant]
-            out.append(Diagnostic(where.yaml(*path, name), "error", f"the shaders of pass {p.name!r} declare no "
+            out.append(Diagnostic(where.yaml(path, name), "error", f"the shaders of pass {p.name!r} declare no "
                                   f"uniform {name!r}{hint}", "unknown-binding"))
     return [where.error(p.loc, f"pass {p.name!r}: uniform {name!r} is used by the shaders but never set (give it under "
                         "uniforms:)", "unset-uniform", name) for name in unset] + out
@@ -290,7 +296,7 @@ def declaration(src: ShaderSource, name: str) -> Loc | None:
     return None
 
 
-def lint_interfaces(lp: LoadedPipeline, plan: Any) -> list[Diagnostic]:
+def lint_interfaces(plan: Any) -> list[Diagnostic]:
     """``rgraph lint``'s GL checks: every pass's program compiled, linked and held against its pass.
     Nothing is allocated but the programs, each released before the next is made."""
     from ..core.errors import ShaderError
@@ -302,8 +308,8 @@ def lint_interfaces(lp: LoadedPipeline, plan: Any) -> list[Diagnostic]:
     for p in plan.passes:
         own = ObjectTracker()
         try:
-            prog = build_program(ctx, own, lp, p)
-            out += interface_diagnostics(lp, p, prog, p.sources, plan.resources)
+            prog = build_program(ctx, own, p)
+            out += interface_diagnostics(p, prog, p.sources, plan.resources)
         except ShaderError as exc:
             out += exc.diagnostics
         finally:

@@ -15,5 +15,5 @@ def set_plan_uniforms(ex: Executor, plan: Plan) -> None:
     only in uniform values (same passes in the same order), which the caller checks."""
     for step, p in zip(ex._steps, plan.passes):
         for name, value in p.uniforms.items():
-            set_uniform(step.pass_.prog, name, value, ex.lp, p)
+            set_uniform(step.pass_.prog, name, value, p)
     ex.plan = plan

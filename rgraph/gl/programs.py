@@ -11,23 +11,19 @@ import numpy as np
 
 from ..compiler.plan import PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
-from ..lang.loader import LoadedPipeline
-from ..lang.shaders import ShaderSource, map_compile_log, preprocess
+from ..lang.shaders import ShaderSource, map_compile_log
 from .scene_blocks import system_defines
 
 __all__ = ["build_program", "set_uniform", "INT_TYPES"]
 
 
-def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], lp: LoadedPipeline, p: PlannedPass) -> Any:
-    """The pass's linked program (a compute shader for a compute pass)."""
-    sources: dict[str, ShaderSource] = dict(p.sources)  # preprocessed by the compiler
-    for stage, path in p.shaders.items():
-        if stage not in sources:
-            loc = p.shader_locs[stage]
-            sources[stage] = preprocess(path, lp.shader_roots(loc.file), p.defines, loc)
+def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], p: PlannedPass) -> Any:
+    """The pass's linked program (a compute shader for a dispatching kind) from the sources the compiler
+    preprocessed into the plan."""
+    sources: dict[str, ShaderSource] = dict(p.sources)
     text = {stage: with_system_defines(ctx, src.text) for stage, src in sources.items()}
     try:
-        if p.kind == "compute":
+        if p.spec.dispatch:
             return own(ctx.compute_shader(text["compute"]))
         return own(ctx.program(
             vertex_shader=text["vertex"],
@@ -47,7 +43,7 @@ def with_system_defines(ctx: moderngl.Context, text: str) -> str:
     return "\n".join([head, *(f"#define {k} {v}" for k, v in wanted.items()), rest])
 
 
-def set_uniform(prog: Any, name: str, value: Any, lp: LoadedPipeline, p: PlannedPass) -> None:
+def set_uniform(prog: Any, name: str, value: Any, p: PlannedPass) -> None:
     try:
         member = prog[name]
     except KeyError:
@@ -60,7 +56,7 @@ def set_uniform(prog: Any, name: str, value: Any, lp: LoadedPipeline, p: Planned
         else:
             member.value = value
     except Exception as exc:
-        raise ExecutionError.at(lp.loc("passes", p.key, "uniforms", name),
+        raise ExecutionError.at(p.uniform_locs.get(name, p.loc),
                                 f"cannot set uniform {name!r} to {value!r}: {exc}", "bad-uniform") from None
 
 

@@ -77,7 +77,7 @@ class LiveSession:
                             aovs=self.aovs)
 
     def _executor(self, plan: Plan, sd: SceneData, lp: LoadedPipeline) -> Executor:
-        return Executor(plan, sd, lp, ctx=self.ctx)
+        return Executor(plan, sd, ctx=self.ctx)
 
     def scene_path(self) -> Path | None:
         p = find_builtin(self.scene_src, BUILTIN_SCENES)
