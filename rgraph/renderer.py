@@ -29,6 +29,7 @@ from .core.errors import Loc, UsageError
 from .core.sizes import MAX_TEXTURE_SIZE
 from .lang.loader import LoadedPipeline, load_pipeline
 from .scene.data import SceneData
+from .scene.gpu_view import SceneGPUView
 from .scene.load import load_scene
 from .scene.model import Camera
 
@@ -56,7 +57,7 @@ class RenderJob:
         """A GL executor for this job (GL is imported only here, so planning never loads it)."""
         from .gl.executor import Executor
 
-        return Executor(self.plan, self.scene)
+        return Executor(self.plan, SceneGPUView(self.scene))
 
 
 def prepare(pipeline: str | LoadedPipeline, scene: str | SceneData, size: tuple[int, int],

@@ -10,7 +10,6 @@ prepared passes, issues the plan's barriers, and wraps each pass in a GL timer q
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -20,9 +19,7 @@ import numpy as np
 from ..compiler.plan import Plan, PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ..core.formats import FORMATS
-from ..scene.data import SceneData
-from ..scene.gpu_blocks import frame_block
-from ..scene.model import Camera
+from ..core.gpu_scene import GPUScene
 from .context import ObjectTracker, gl_context, idle_framebuffer, raw_gl
 from .interface import interface_diagnostics
 from .limits import check_plan_fits
@@ -57,8 +54,9 @@ class _Step:
 class Executor:
     """Runs one plan for one scene; build once, run many frames, then :meth:`close`."""
 
-    def __init__(self, plan: Plan, scene: SceneData, ctx: moderngl.Context | None = None) -> None:
-        """``plan`` is all the executor reads of the pipeline (sources, locations, generated data)."""
+    def __init__(self, plan: Plan, scene: GPUScene, ctx: moderngl.Context | None = None) -> None:
+        """``plan`` is all the executor reads of the pipeline (sources, locations, generated data), ``scene``
+        all it reads of the scene (arrays and packed blocks: :class:`rgraph.scene.gpu_view.SceneGPUView`)."""
         self.plan, self.scene = plan, scene
         self.ctx = ctx or gl_context()
         self._own = ObjectTracker()
@@ -120,18 +118,18 @@ class Executor:
         if err != "GL_NO_ERROR":
             raise ExecutionError.at(Loc(self.plan.path), f"OpenGL error {err} during {where}", "gl-error")
 
-    def set_camera(self, camera: Camera) -> None:
+    def set_camera(self, camera: Any) -> None:
         """View the scene from ``camera`` from the next frame on: only the Frame blocks are rewritten (the
         bytes a scene with that camera would upload), nothing is rebuilt."""
         if camera == self._camera:
             return
-        self.set_scene_view(dataclasses.replace(self.scene, camera=camera))
+        self.set_scene_view(self.scene.with_camera(camera))
 
-    def set_scene_view(self, scene: SceneData) -> None:
+    def set_scene_view(self, scene: GPUScene) -> None:
         """``scene`` (this executor's scene with another camera or other lights) from the next frame on:
         every Frame block — the system's, ``generator: frame`` buffers, each light camera's — rewritten in
         place; geometry, programs and targets stay."""
-        data = frame_block(scene, self.plan.size, views=self.plan.light_views).tobytes()
+        data = scene.frame_block(self.plan.size, self.plan.light_views)
         for buf in self._frame_buffers:
             buf.write(data)
         self._gpu.geometry.rewrite_camera_frames(scene)

@@ -29,7 +29,6 @@ from ..core.contract import (
     VERTEX_LAYOUT,
 )
 from ..core.errors import ExecutionError
-from ..scene.gpu_blocks import texture_flags
 from .bindings import Descriptors
 from .programs import INT_TYPES
 from .resources import SceneGeometry
@@ -188,7 +187,7 @@ class RasterKind(PassKind):
                 if uname in members:
                     prog[uname].value = MATERIAL_TEXTURE_UNIT + k
                     textures.append((geo.material_texture(mat_index, slot), MATERIAL_TEXTURE_UNIT + k))
-            draws.append(_Draw(len(objs), first, textures, texture_flags(sc.materials[mat_index].textures),
+            draws.append(_Draw(len(objs), first, textures, sc.texture_flags(mat_index),
                                _draw_uniform_bytes(prog, p, objs[0])))
         cmds = gpu.own(gpu.ctx.buffer(np.asarray(commands, dtype=np.uint32).tobytes()))
         return draws, vao, cmds

@@ -19,8 +19,7 @@ from ..compiler.plan import CameraRef, Plan
 from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
-from ..scene.data import SceneData
-from ..scene.gpu_blocks import frame_block, light_frame_block, objects_block
+from ..core.gpu_scene import GPUScene
 
 __all__ = ["make_texture", "allocate_resources", "SceneGeometry"]
 
@@ -55,7 +54,7 @@ def make_texture(ctx: moderngl.Context, own: Own, gl: Any, fmt: str, size: tuple
 
 
 def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
-                       scene: SceneData) -> tuple[dict[str, Any], dict[str, Any]]:
+                       scene: GPUScene) -> tuple[dict[str, Any], dict[str, Any]]:
     """(textures, buffers) by resource name; aliased resources share their slot's texture."""
     slot_tex = {s.index: make_texture(ctx, own, gl, s.format, s.size, what=" and ".join(s.resources),
                                       loc=plan.resources[s.resources[0]].loc) for s in plan.slots}
@@ -75,7 +74,7 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
         elif r.kind == "texture":
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
         elif r.generator == "frame":
-            buffers[name] = own(ctx.buffer(frame_block(scene, plan.size, views=plan.light_views).tobytes()))
+            buffers[name] = own(ctx.buffer(scene.frame_block(plan.size, plan.light_views)))
         elif r.data is not None:  # the compiler's contents (the SSAO kernel, a pipeline's constants): uploaded once
             buffers[name] = own(ctx.buffer(np.ascontiguousarray(r.data).tobytes()))
         else:
@@ -83,14 +82,15 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
     return textures, buffers
 
 
-def _environment_texture(ctx: moderngl.Context, own: Own, gl: Any, r: Any, scene: SceneData) -> Any:
+def _environment_texture(ctx: moderngl.Context, own: Own, gl: Any, r: Any, scene: GPUScene) -> Any:
     """The scene's environment resampled to the resource's size (area-averaged when smaller, so it holds
     the source's light), rotation and intensity applied, with its mip chain; black without one."""
     w, h = r.texture_size
     img = np.zeros((h, w, 4), np.float32)
     img[..., 3] = 1.0
-    if scene.environment is not None:
-        img[..., :3] = scene.environment.resampled(w, h)
+    env = scene.environment_image(w, h)
+    if env is not None:
+        img[..., :3] = env
     data = img[::-1]  # OpenGL's row 0 is the bottom: v = 1 (down) first
     if r.format == "rgba16f":
         data = np.minimum(data, 65000.0).astype(np.float16)
@@ -102,10 +102,10 @@ def _environment_texture(ctx: moderngl.Context, own: Own, gl: Any, r: Any, scene
 class SceneGeometry:
     """The scene's buffers and material textures, uploaded once and shared by every raster pass."""
 
-    def __init__(self, ctx: moderngl.Context, own: Own, scene: SceneData, size: tuple[int, int],
+    def __init__(self, ctx: moderngl.Context, own: Own, scene: GPUScene, size: tuple[int, int],
                  views: Sequence[tuple[int, int]] = ()) -> None:
         self.ctx, self.own, self.scene, self.views, self.size = ctx, own, scene, list(views), size
-        self.frame = own(ctx.buffer(frame_block(scene, size, views=self.views).tobytes()))  # the system's Frame block
+        self.frame = own(ctx.buffer(scene.frame_block(size, self.views)))  # the system's Frame block
         self._camera_frames: dict[tuple[int, int, tuple[int, int]], Any] = {}
         first, base, verts, idx = [], [], [], []
         nv = ni = 0
@@ -124,7 +124,7 @@ class SceneGeometry:
             self.vbo = own(ctx.buffer(np.concatenate(verts).tobytes()))
             self.ibo = own(ctx.buffer(np.concatenate(idx).tobytes()))  # 32-bit: the SceneIndices block reads it too
             self.instance = own(ctx.buffer(np.arange(len(scene.objects), dtype=np.uint32).tobytes()))
-            self.objects = own(ctx.buffer(objects_block(scene).tobytes()))
+            self.objects = own(ctx.buffer(scene.objects_block()))
         else:
             self.objects = own(ctx.buffer(reserve=OBJECT_BYTES))
         self._uploaded: dict[int, Any] = {}  # one GL texture per material image, shared
@@ -157,14 +157,14 @@ class SceneGeometry:
         """The ``Frame`` block as seen from a light's camera (one buffer per light view and size, made once)."""
         key = (camera.light, camera.face, size)
         if key not in self._camera_frames:
-            block = light_frame_block(self.scene, camera.light, camera.face, size, self.size, self.views)
-            self._camera_frames[key] = self.own(self.ctx.buffer(block.tobytes()))
+            block = self.scene.light_frame_block(camera.light, camera.face, size, self.size, self.views)
+            self._camera_frames[key] = self.own(self.ctx.buffer(block))
         return self._camera_frames[key]
 
-    def rewrite_camera_frames(self, scene: SceneData) -> None:
+    def rewrite_camera_frames(self, scene: GPUScene) -> None:
         """The light cameras' Frame blocks for ``scene`` (moved camera or edited lights), in place."""
         for (light, face, size), buf in self._camera_frames.items():
-            buf.write(light_frame_block(scene, light, face, size, self.size, self.views).tobytes())
+            buf.write(scene.light_frame_block(light, face, size, self.size, self.views))
 
     def _upload(self, img: np.ndarray, srgb: bool) -> Any:
         h, w = img.shape[:2]

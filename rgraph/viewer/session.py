@@ -24,6 +24,7 @@ from ..lang.builtins import BUILTIN_SCENES, find_builtin
 from ..lang.loader import LoadedPipeline, load_pipeline
 from ..renderer import Frame, RenderJob, overrides_of
 from ..scene.data import LightData, SceneData
+from ..scene.gpu_view import SceneGPUView
 from ..scene.load import load_scene
 from .camera import CameraController
 from .plans import only_uniforms_differ
@@ -77,7 +78,7 @@ class LiveSession:
                             aovs=self.aovs)
 
     def _executor(self, plan: Plan, sd: SceneData, lp: LoadedPipeline) -> Executor:
-        return Executor(plan, sd, ctx=self.ctx)
+        return Executor(plan, SceneGPUView(sd), ctx=self.ctx)
 
     def scene_path(self) -> Path | None:
         p = find_builtin(self.scene_src, BUILTIN_SCENES)
@@ -218,7 +219,7 @@ class LiveSession:
         if key == self._frame_key:
             return False
         # every Frame block: the camera's (light views included) and each light camera's
-        self.ex.set_scene_view(self.view_scene())
+        self.ex.set_scene_view(SceneGPUView(self.view_scene()))
         self._frame_key = key
         return True
 

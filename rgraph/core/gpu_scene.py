@@ -1,0 +1,81 @@
+"""What the GL layer reads of a scene: the interface a scene offers the executor, declared below both.
+
+The executor uploads a scene's geometry, material images and environment once, and rewrites its
+``Frame`` blocks when the camera or the lights change. It needs arrays and packed bytes, not the scene's
+models, so it is typed against these protocols; the scene layer's :class:`rgraph.scene.gpu_view.SceneGPUView`
+implements them over a loaded scene (packing the blocks by the contract), and ``rgraph/gl/`` imports no
+scene module.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable, Mapping, Sequence
+from typing import Any, Protocol
+
+__all__ = ["GPUMesh", "GPUObject", "GPUMaterial", "GPUScene"]
+
+
+class GPUMesh(Protocol):
+    """One mesh's vertex streams and triangles (numpy arrays: (n, 3), (n, 3), (n, 2) float32; (m, 3) uint32)."""
+
+    @property
+    def positions(self) -> Any: ...
+    @property
+    def normals(self) -> Any: ...
+    @property
+    def uvs(self) -> Any: ...
+    @property
+    def indices(self) -> Any: ...
+
+
+class GPUObject(Protocol):
+    """One drawn object: the mesh and material it uses, the tags a pass's ``draw: tags`` selects by."""
+
+    @property
+    def mesh(self) -> int: ...
+    @property
+    def material(self) -> int: ...
+    @property
+    def tags(self) -> tuple[str, ...]: ...
+
+
+class GPUMaterial(Protocol):
+    """A material's model (what ``draw: materials`` selects by) and its images ((h, w, 4) uint8 by slot)."""
+
+    @property
+    def model(self) -> str: ...
+    @property
+    def textures(self) -> Mapping[str, Any]: ...
+    def texture_key(self) -> Hashable: ...
+
+
+class GPUScene(Protocol):
+    """A scene as the executor uploads it and repacks its ``Frame`` blocks."""
+
+    @property
+    def meshes(self) -> Sequence[GPUMesh]: ...
+    @property
+    def objects(self) -> Sequence[GPUObject]: ...
+    @property
+    def materials(self) -> Sequence[GPUMaterial]: ...
+    @property
+    def camera(self) -> Any: ...
+
+    def environment_image(self, width: int, height: int) -> Any | None:
+        """The environment as a (height, width, 3) equirectangular image, or None without one."""
+
+    def frame_block(self, size: tuple[int, int], views: Sequence[tuple[int, int]]) -> bytes:
+        """The ``Frame`` block seen from the scene camera at output ``size``, listing light ``views``."""
+
+    def light_frame_block(self, light: int, face: int, viewport: tuple[int, int], size: tuple[int, int],
+                          views: Sequence[tuple[int, int]]) -> bytes:
+        """The ``Frame`` block seen from light ``light``'s camera (cube face ``face``) in a ``viewport``."""
+
+    def objects_block(self) -> bytes:
+        """The per-object table (the ``Objects`` storage block)."""
+
+    def texture_flags(self, material: int) -> int:
+        """The ``TEX_*`` bits of material ``material``'s images."""
+
+    def with_camera(self, camera: Any) -> GPUScene:
+        """This scene seen from another camera (same geometry, lights and materials)."""

@@ -1,0 +1,60 @@
+"""A loaded scene as the GL layer reads it (:class:`rgraph.core.gpu_scene.GPUScene`): its arrays as they
+are, its blocks packed here, by the contract, so the executor needs no scene module."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .data import MaterialData, MeshData, ObjectData, SceneData
+from .gpu_blocks import frame_block, light_frame_block, objects_block, texture_flags
+from .model import Camera
+
+__all__ = ["SceneGPUView"]
+
+
+@dataclass(frozen=True)
+class SceneGPUView:
+    """``scene`` for the executor (see :class:`rgraph.core.gpu_scene.GPUScene`)."""
+
+    scene: SceneData
+
+    @property
+    def meshes(self) -> Sequence[MeshData]:
+        return self.scene.meshes
+
+    @property
+    def objects(self) -> Sequence[ObjectData]:
+        return self.scene.objects
+
+    @property
+    def materials(self) -> Sequence[MaterialData]:
+        return self.scene.materials
+
+    @property
+    def camera(self) -> Camera:
+        return self.scene.camera
+
+    def environment_image(self, width: int, height: int) -> np.ndarray | None:
+        env = self.scene.environment
+        return None if env is None else env.resampled(width, height)
+
+    def frame_block(self, size: tuple[int, int], views: Sequence[tuple[int, int]]) -> bytes:
+        return frame_block(self.scene, size, views=views).tobytes()
+
+    def light_frame_block(self, light: int, face: int, viewport: tuple[int, int], size: tuple[int, int],
+                          views: Sequence[tuple[int, int]]) -> bytes:
+        return light_frame_block(self.scene, light, face, viewport, size, views).tobytes()
+
+    def objects_block(self) -> bytes:
+        return objects_block(self.scene).tobytes()
+
+    def texture_flags(self, material: int) -> int:
+        return texture_flags(self.scene.materials[material].textures)
+
+    def with_camera(self, camera: Any) -> SceneGPUView:
+        return SceneGPUView(dataclasses.replace(self.scene, camera=camera))
