@@ -101,7 +101,7 @@ def _unbind_conditional(p: PlannedPass, ev: Evaluator) -> PlannedPass:
 
 
 def cull_by_outputs(order: list[PlannedPass], versions: dict[str, PassVersions],
-                    outputs: set[str]) -> tuple[list[PlannedPass], list[CulledPass]]:
+                    outputs: set[Subresource]) -> tuple[list[PlannedPass], list[CulledPass]]:
     """(kept, culled): walking back from the final versions of ``outputs``, the passes that make a version
     still needed. A kept pass needs the versions it reads and the one before each it makes: a write keeps
     what it does not overwrite (a viewport, an image store), so an earlier writer's work can still show."""
@@ -110,7 +110,7 @@ def cull_by_outputs(order: list[PlannedPass], versions: dict[str, PassVersions],
     for p in order:
         for v in versions[p.name].writes:
             before[v], final[v.of] = final.get(v.of, Version(v.of)), v
-    needed = {final[Subresource(o)] for o in outputs if Subresource(o) in final}
+    needed = {final[o] for o in outputs if o in final}
     keep: set[str] = set()
     for p in reversed(order):
         made = versions[p.name].writes

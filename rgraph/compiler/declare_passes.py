@@ -24,6 +24,7 @@ from ..lang.shaders import find_shader
 from .context import Diagnostics, Evaluator
 from .declare_raster import draw_uniforms, pass_camera, pass_viewport
 from .plan import Attachment, Binding, PlannedPass, PlannedResource
+from .texture_shape import mip_size, resolve_view
 
 __all__ = ["declare_passes", "parse_whens", "check_ref", "zero_repeat_passes"]
 
@@ -151,6 +152,7 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
     buffers = _buffers(ev, P, p, resources)
     color: list[Attachment] = []
     depth: Attachment | None = None
+    _check_sampled_stores(ev, name, samplers, images, resources)
     spec = pass_kind(p.kind)
     if spec.attachments:
         color, depth = _attachments(ev, P, p, resources)
@@ -216,7 +218,10 @@ def _samplers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Pl
         if texture is None or not check_ref(ev, resources, texture, loc, "texture"):
             continue
         r = resources[texture]
-        filt = b.filter or r.filter
+        view = resolve_view(ev, (*P, "samplers", sname), b, r, "sampler")
+        if view is None:
+            continue
+        filt = "mipmap" if (b.filter or r.filter) == "trilinear" else (b.filter or r.filter)
         if FORMATS[r.texture_format].is_integer and filt != "nearest":
             ev.diags.error(loc, f"integer texture {texture!r} ({r.format}) cannot be sampled with a linear filter",
                            "integer-filter")
@@ -225,7 +230,7 @@ def _samplers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Pl
                            "sampler-compare")
         border = tuple(b.border) if b.border is not None else None
         out.append(Binding(sname, texture, "sample", loc, b.optional, filt, b.wrap or r.wrap, b.when, b.local,
-                           b.compare, border))
+                           b.compare, border, mip=view[0]))
     return out
 
 
@@ -243,10 +248,14 @@ def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Plan
         if b.optional and b.access != "write":
             ev.diags.error(ev.loc(*P, "images", iname, "optional"), f"image {iname!r} is read by its pass: only a "
                            "write-only image can be optional (dropped when nothing reads it)", "optional-image")
+        view = resolve_view(ev, (*P, "images", iname), b, r, "image")
+        if view is None:
+            continue
+        mip, layer = view
         if b.access in ("read", "read_write"):
-            out.append(Binding(iname, b.image, "image_read", loc))
+            out.append(Binding(iname, b.image, "image_read", loc, mip=mip, layer=layer))
         if b.access in ("write", "read_write"):
-            out.append(Binding(iname, b.image, "image_write", loc, b.optional and b.access == "write"))
+            out.append(Binding(iname, b.image, "image_write", loc, b.optional and b.access == "write", mip=mip, layer=layer))
     return out
 
 
@@ -286,7 +295,10 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
             ev.diags.error(loc, f"depth texture {t.target!r} ({r.format}) used as a colour attachment", "depth-as-color")
         elif r.generator is not None:
             ev.diags.error(loc, f"generated texture {t.target!r} cannot be rendered to", "kind-mismatch")
-        color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc, location=i))
+        view = resolve_view(ev, (*P, "color", i), t, r, "attachment")
+        if view is not None:
+            color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc, location=i, mip=view[0] or 0,
+                                    layer=view[1]))
     depth: Attachment | None = None
     if p.depth is not None:
         d = p.depth
@@ -299,8 +311,10 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
             if not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in bias):
                 ev.diags.error(ev.loc(*P, "depth", "bias"), f"depth bias must be two finite numbers, got {bias}", "bad-value")
                 bias = [0.0, 0.0]
-            depth = Attachment(d.target, d.load, d.store, (d.clear,), loc, d.test, d.compare, d.write,
-                               bias=(float(bias[0]), float(bias[1])))
+            view = resolve_view(ev, (*P, "depth"), d, r, "attachment")
+            if view is not None:
+                depth = Attachment(d.target, d.load, d.store, (d.clear,), loc, d.test, d.compare, d.write,
+                                   bias=(float(bias[0]), float(bias[1])), mip=view[0] or 0, layer=view[1])
     return color, depth
 
 
@@ -309,12 +323,12 @@ def _check_attachments(ev: Evaluator, P: tuple[str, str], p: Any, color: list[At
     """One resource attached once, every attachment the same size, none also sampled (a feedback loop)."""
     name = P[1]
     attached = [*color, *([depth] if depth else [])]
-    seen: set[str] = set()
+    seen: set[tuple[str, int, int | None]] = set()
     for a in attached:
-        if a.resource in seen:
+        if (a.resource, a.mip, a.layer) in seen:
             ev.diags.error(a.loc, f"{a.resource!r} is attached twice to pass {name!r}", "duplicate-attachment")
-        seen.add(a.resource)
-    sizes = [(a, resources[a.resource].texture_size) for a in attached if a.resource in resources]
+        seen.add((a.resource, a.mip, a.layer))
+    sizes = [(a, mip_size(resources[a.resource].texture_size, a.mip)) for a in attached if a.resource in resources]
     for a, s in sizes[1:]:
         first, fs = sizes[0]
         if s != fs:
@@ -322,11 +336,27 @@ def _check_attachments(ev: Evaluator, P: tuple[str, str], p: Any, color: list[At
                                   f"{fs[0]}x{fs[1]}; attachments of one pass must match", "size-mismatch")
     if not p.color and p.depth is None:
         ev.diags.error(ev.loc(*P, key=True), f"pass {name!r} has no colour or depth attachment", "no-attachments")
-    written = {a.resource for a in color} | ({depth.resource} if depth and (depth.write or depth.load == "clear") else set())
+    writing = [*color, *([depth] if depth and (depth.write or depth.load == "clear") else [])]
+    written = {s for a in writing if a.resource in resources for s in resources[a.resource].view(a.mip, a.layer)}
     for b in inputs:
-        if b.access in ("sample", "image_read") and b.resource in written:
+        if b.access in ("sample", "image_read") and written & set(resources[b.resource].view(b.mip, b.layer)):
             ev.diags.error(b.loc, f"pass {name!r} samples {b.resource!r} while rendering to it (feedback loop)",
                            "feedback-loop")
+
+
+def _check_sampled_stores(ev: Evaluator, name: str, samplers: list[Binding], images: list[Binding],
+                          resources: dict[str, PlannedResource]) -> None:
+    """A pass may sample one mip (or layer) of a texture while it stores to another (a downsample chain),
+    never the sub-resource it stores to: the store races the reads of its neighbours."""
+    for b in samplers:
+        for i in images:
+            if i.access == "image_write" and i.resource == b.resource:
+                r = resources[b.resource]
+                both = set(r.view(b.mip, b.layer)) & set(r.view(i.mip, i.layer))
+                if both:
+                    where = ", ".join(str(s) for s in sorted(both)[:3])
+                    ev.diags.error(b.loc, f"pass {name!r} samples {where} of {b.resource!r} while image {i.name!r} "
+                                   "stores to it: read one mip or layer and write another", "subresource-hazard")
 
 
 def _dispatch(ev: Evaluator, P: tuple[str, str], p: Any,
@@ -340,7 +370,10 @@ def _dispatch(ev: Evaluator, P: tuple[str, str], p: Any,
         loc = ev.loc(*P, "dispatch", "over")
         if not check_ref(ev, resources, p.dispatch.over, loc, "texture"):
             return None, local
-        w, h = resources[p.dispatch.over].texture_size
+        view = resolve_view(ev, (*P, "dispatch"), p.dispatch, resources[p.dispatch.over], "dispatch")
+        if view is None:
+            return None, local
+        w, h = mip_size(resources[p.dispatch.over].texture_size, view[0] or 0)
         return (math.ceil(w / local[0]), math.ceil(h / local[1]), 1), local
     g = [ev.value(v, *P, "dispatch", "groups", i) for i, v in enumerate(p.dispatch.groups)]
     where = ev.loc(*P, "dispatch", "groups")

@@ -23,6 +23,7 @@ from ..core.sizes import MAX_TEXTURE_SIZE
 from ..lang.expr import suggest
 from .context import Evaluator
 from .plan import PlannedResource
+from .texture_shape import shaped_bytes, texture_shape
 
 __all__ = ["declare_resources", "texture_bytes"]
 
@@ -73,8 +74,12 @@ def _texture(ev: Evaluator, name: str, r: Any, out: tuple[int, int]) -> dict[str
     size = _resolve_size(ev, name, r, out)
     if size is None:
         return None
+    shape = texture_shape(ev, name, r, size)
+    if shape is None:
+        return None
     info = FORMATS[fmt]
-    return dict(format=fmt, size=size, wrap=r.wrap, persistent=r.persistent, nbytes=texture_bytes(fmt, size),
+    return dict(format=fmt, size=size, wrap=r.wrap, persistent=r.persistent, dimension=shape.dimension,
+                layers=shape.layers, mips=shape.mips, nbytes=shaped_bytes(fmt, size, shape.dimension, shape.layers, shape.mips),
                 filter=r.filter or ("linear" if info.kind in ("float", "unorm") else "nearest"))
 
 

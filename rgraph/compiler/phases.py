@@ -102,14 +102,15 @@ def _cull_scene(s: CompileState) -> CompileState:
 
 
 def _schedule(s: CompileState) -> CompileState:
-    order = schedule(s.live, s.ev.diags)
+    order = schedule(s.live, s.resources, s.ev.diags)
     s.ev.diags.raise_errors()
     assert order is not None
-    return replace(s, live=order, passes=order, versions=resource_versions(order))
+    return replace(s, live=order, passes=order, versions=resource_versions(order, s.resources))
 
 
 def _cull_outputs(s: CompileState) -> CompileState:
-    kept, by_outputs = cull_by_outputs(s.passes, s.versions, s.outputs)
+    outputs = {v for o in s.outputs if o in s.resources for v in s.resources[o].subresources}
+    kept, by_outputs = cull_by_outputs(s.passes, s.versions, outputs)
     never, never_written = cull_zero_repeats(s.ev)
     return replace(s, passes=kept, culled=never + s.culled + by_outputs, never_written=frozenset(never_written))
 
@@ -121,7 +122,7 @@ def _repair(s: CompileState) -> CompileState:
     s = replace(s, aovs=aovs)
     kept, dropped = drop_unread_attachments(kept, s.outputs)
     kept = clear_readback(kept, s.readback)
-    return replace(s, passes=kept, dropped=dropped, versions={p.name: s.versions[p.name].restricted(p) for p in kept})
+    return replace(s, passes=kept, dropped=dropped, versions={p.name: s.versions[p.name].restricted(p, s.resources) for p in kept})
 
 
 def _defines(s: CompileState) -> CompileState:

@@ -7,7 +7,7 @@ changed after construction. So any intermediate result can be kept, printed or t
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
@@ -49,7 +49,10 @@ class PlannedResource:
     kind: Literal["texture", "buffer"]
     loc: Loc
     format: str | None = None
-    size: tuple[int, int] | None = None
+    size: tuple[int, int] | None = None  # a texture's level 0
+    dimension: str = "2d"  # 2d, cube, 2d_array, 3d
+    layers: int = 1  # array layers (six for a cube; a 3D texture's depth)
+    mips: int = 1
     filter: str | None = None
     wrap: str | None = None
     usage: str | None = None
@@ -69,9 +72,15 @@ class PlannedResource:
         return self.kind == "texture" and self.generator is None
 
     @property
+    def plain(self) -> bool:
+        """One 2D level: what OpenGL textures can share (a cube, an array, a 3D texture or a mip chain is
+        allocated alone)."""
+        return self.kind == "texture" and self.dimension == "2d" and self.layers == 1 and self.mips == 1
+
+    @property
     def transient(self) -> bool:
         """May share memory: an output too (it lives to the read-back, so only earlier textures precede it)."""
-        return self.is_attachment and not self.persistent
+        return self.is_attachment and not self.persistent and self.plain
 
     @property
     def texture_format(self) -> str:
@@ -84,9 +93,27 @@ class PlannedResource:
         assert self.size is not None, f"{self.name} is not a texture"
         return self.size
 
+    @property
+    def subresources(self) -> list[Subresource]:
+        """Its (mip, layer) pairs, each ordered and versioned on its own (a dimension of one is None: a plain
+        2D texture is one whole sub-resource; a 3D texture's slices are one layer)."""
+        if self.kind != "texture" or (self.mips == 1 and self.layers == 1) or self.generator is not None:
+            return [Subresource(self.name)]
+        layers = [None] if self.layers == 1 or self.dimension == "3d" else list(range(self.layers))
+        mips = [None] if self.mips == 1 else list(range(self.mips))
+        return [Subresource(self.name, m, l) for m in mips for l in layers]
+
+    def view(self, mip: int | None, layer: int | None) -> list[Subresource]:
+        """The sub-resources a view takes (None: every mip, every layer)."""
+        return [s for s in self.subresources if (mip is None or s.mip in (None, mip)) and
+                (layer is None or s.layer in (None, layer))]
+
     def describe(self) -> str:
         if self.kind == "texture":
-            return f"{self.format} {self.texture_size[0]}x{self.texture_size[1]}"
+            w, h = self.texture_size
+            shape = {"cube": f"cube {w}x{h}", "2d_array": f"{w}x{h}x{self.layers} array",
+                     "3d": f"{w}x{h}x{self.layers} 3d"}.get(self.dimension, f"{w}x{h}")
+            return f"{self.format} {shape}" + (f", {self.mips} mips" if self.mips > 1 else "")
         return f"{self.usage} buffer {self.nbytes} B"
 
 
@@ -105,6 +132,8 @@ class Binding:
     local: bool = False  # a sampler read only at the invocation's own pixel
     compare: str | None = None  # depth comparison: a shadow sampler
     border: tuple[float, ...] | None = None
+    mip: int | None = None  # the one mip level it reads or binds (None: a sampler's whole chain)
+    layer: int | None = None  # the one layer or cube face an image binds (None: every layer)
 
 
 @dataclass(frozen=True)
@@ -122,6 +151,8 @@ class Attachment:
     promoted: bool = False
     location: int = 0  # the fragment output it receives (kept when earlier attachments are dropped)
     bias: tuple[float, float] = (0.0, 0.0)  # depth bias (slope factor, constant units)
+    mip: int = 0  # the mip level it renders to
+    layer: int | None = None  # the layer or cube face it renders to (a cube or an array texture)
 
 
 @dataclass(frozen=True)
@@ -190,26 +221,44 @@ class PlannedPass:
         """Colour attachments, then the depth attachment if any."""
         return [*self.color, *([self.depth] if self.depth is not None else [])]
 
-    def accesses(self) -> Iterator[tuple[str, str]]:
-        """(resource, access kind) for every use, attachments included."""
+    def viewed_accesses(self) -> Iterator[tuple[str, int | None, int | None, str]]:
+        """(resource, mip, layer, access kind) for every use, attachments included (mip/layer None: all)."""
         for b in self.samplers + self.images + self.buffers:
-            yield b.resource, b.access
+            yield b.resource, b.mip, b.layer, b.access
         for a in self.color:
             if a.load == "load":
-                yield a.resource, "color_load"
-            yield a.resource, "color_write"
+                yield a.resource, a.mip, a.layer, "color_load"
+            yield a.resource, a.mip, a.layer, "color_write"
         if self.depth is not None:
             d = self.depth
             if d.load == "load" or (d.test and d.load != "clear"):
-                yield d.resource, "depth_load"
+                yield d.resource, d.mip, d.layer, "depth_load"
             if d.write or d.load == "clear":
-                yield d.resource, "depth_write"
+                yield d.resource, d.mip, d.layer, "depth_write"
+
+    def accesses(self) -> Iterator[tuple[str, str]]:
+        """(resource, access kind) for every use, attachments included."""
+        for r, _, _, acc in self.viewed_accesses():
+            yield r, acc
 
     def reads(self) -> set[str]:
         return {r for r, a in self.accesses() if a in READ_ACCESS}
 
     def writes(self) -> set[str]:
         return {r for r, a in self.accesses() if a in WRITE_ACCESS}
+
+    def sub_accesses(self, resources: Mapping[str, PlannedResource]) -> Iterator[tuple[Subresource, str]]:
+        """(sub-resource, access kind) for every use: what a view takes of its texture, each (mip, layer)."""
+        for r, mip, layer, acc in self.viewed_accesses():
+            res = resources.get(r)
+            for s in (res.view(mip, layer) if res is not None else [Subresource(r)]):
+                yield s, acc
+
+    def sub_reads(self, resources: Mapping[str, PlannedResource]) -> set[Subresource]:
+        return {s for s, a in self.sub_accesses(resources) if a in READ_ACCESS}
+
+    def sub_writes(self, resources: Mapping[str, PlannedResource]) -> set[Subresource]:
+        return {s for s, a in self.sub_accesses(resources) if a in WRITE_ACCESS}
 
     def noted(self, *notes: str) -> PlannedPass:
         """This pass with more notes (what ``plan`` prints about it)."""
@@ -250,11 +299,10 @@ class PassVersions:
     reads: tuple[Version, ...] = ()
     writes: tuple[Version, ...] = ()
 
-    def restricted(self, p: PlannedPass) -> PassVersions:
+    def restricted(self, p: PlannedPass, resources: Mapping[str, PlannedResource]) -> PassVersions:
         """Only what ``p`` still reads and writes (repair unbinds inputs, promotes loads, drops attachments)."""
-        reads, writes = p.reads(), p.writes()
-        return PassVersions(tuple(v for v in self.reads if v.of.resource in reads),
-                            tuple(v for v in self.writes if v.of.resource in writes))
+        reads, writes = p.sub_reads(resources), p.sub_writes(resources)
+        return PassVersions(tuple(v for v in self.reads if v.of in reads), tuple(v for v in self.writes if v.of in writes))
 
 
 @dataclass(frozen=True)

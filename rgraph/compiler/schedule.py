@@ -14,9 +14,10 @@ predecessor wrote. Declaration order breaks the remaining ties.
 from __future__ import annotations
 
 import heapq
+from collections.abc import Mapping
 
 from .context import Diagnostics
-from .plan import PassVersions, PlannedPass, Subresource, Version
+from .plan import PassVersions, PlannedPass, PlannedResource, Subresource, Version
 
 __all__ = ["schedule", "resource_versions"]
 
@@ -44,9 +45,12 @@ class _Graph:
         return seen
 
 
-def schedule(passes: list[PlannedPass], diags: Diagnostics) -> list[PlannedPass] | None:
-    """The passes in execution order; None (and a diagnostic) for a cycle or an unreadable input."""
-    graph = _dependencies(passes, diags)
+def schedule(passes: list[PlannedPass], resources: Mapping[str, PlannedResource],
+             diags: Diagnostics) -> list[PlannedPass] | None:
+    """The passes in execution order; None (and a diagnostic) for a cycle or an unreadable input. Each
+    (mip, layer) of a texture is ordered on its own: a pass reading mip m-1 and writing mip m follows the
+    writer of m-1 only."""
+    graph = _dependencies(passes, resources, diags)
     if graph is None:
         return None
     by_name = {p.name: p for p in passes}
@@ -72,10 +76,10 @@ def schedule(passes: list[PlannedPass], diags: Diagnostics) -> list[PlannedPass]
     return None
 
 
-def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | None:
-    writers: dict[str, list[PlannedPass]] = {}
+def _dependencies(passes: list[PlannedPass], resources: Mapping[str, PlannedResource], diags: Diagnostics) -> _Graph | None:
+    writers: dict[Subresource, list[PlannedPass]] = {}
     for p in passes:
-        for r in sorted(p.writes()):
+        for r in sorted(p.sub_writes(resources)):
             writers.setdefault(r, []).append(p)
     graph = _Graph(passes)
     for a, b in zip(passes, passes[1:]):  # the copies of a repeat (or repeat group) run one after the other
@@ -83,18 +87,18 @@ def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | Non
             graph.add(a, b, f"{b.name} repeats after {a.name}")
     for r, ws in writers.items():
         for a, b in zip(ws, ws[1:]):
-            graph.add(a, b, f"{b.name} writes {r!r} after {a.name}")
-    ambiguous: list[tuple[PlannedPass, str]] = []
+            graph.add(a, b, f"{b.name} writes {str(r)!r} after {a.name}")
+    ambiguous: list[tuple[PlannedPass, Subresource]] = []
     for p in passes:
-        for r in sorted(p.reads() - p.writes()):
+        for r in sorted(p.sub_reads(resources) - p.sub_writes(resources)):
             ws = [w for w in writers.get(r, []) if w.name != p.name]
             if len(ws) == 1:
-                graph.add(ws[0], p, f"{p.name} reads {r!r} written by {ws[0].name}")
+                graph.add(ws[0], p, f"{p.name} reads {str(r)!r} written by {ws[0].name}")
             elif ws:
                 ambiguous.append((p, r))
                 # whichever version it reads, it reads after the first writer: known before any choice,
                 # so an earlier choice never picks a version that depends on this reader through it
-                graph.add(ws[0], p, f"{p.name} reads {r!r}, first written by {ws[0].name}")
+                graph.add(ws[0], p, f"{p.name} reads {str(r)!r}, first written by {ws[0].name}")
     for p, r in ambiguous:
         ws = writers[r]
         after = graph.reachable(p.name)
@@ -102,11 +106,12 @@ def _dependencies(passes: list[PlannedPass], diags: Diagnostics) -> _Graph | Non
         while k < len(ws) and ws[k].name not in after:
             k += 1
         if k == 0:
-            diags.error(p.loc, f"pass {p.name!r} reads {r!r} but every writer of it depends on {p.name!r}", "read-before-write")
+            diags.error(p.loc, f"pass {p.name!r} reads {str(r)!r} but every writer of it depends on {p.name!r}",
+                        "read-before-write")
             continue
-        graph.add(ws[k - 1], p, f"{p.name} reads {r!r} written by {ws[k - 1].name}")
+        graph.add(ws[k - 1], p, f"{p.name} reads {str(r)!r} written by {ws[k - 1].name}")
         if k < len(ws):
-            graph.add(p, ws[k], f"{ws[k].name} overwrites {r!r} after {p.name} reads it")
+            graph.add(p, ws[k], f"{ws[k].name} overwrites {str(r)!r} after {p.name} reads it")
     return None if diags.errors else graph
 
 
@@ -134,7 +139,7 @@ def _find_cycle(left: set[str], edges: dict[str, set[str]], by_name: dict[str, P
     return [*cycle, cycle[0]]
 
 
-def resource_versions(order: list[PlannedPass]) -> dict[str, PassVersions]:
+def resource_versions(order: list[PlannedPass], resources: Mapping[str, PlannedResource]) -> dict[str, PassVersions]:
     """Which version of each resource every pass of ``order`` reads and which it makes. The order was built
     so that each reader comes after the writer it must see and before the one that overwrites it, so the
     version a read sees is the newest one written before it in the order (the frame's starting contents
@@ -142,8 +147,8 @@ def resource_versions(order: list[PlannedPass]) -> dict[str, PassVersions]:
     newest: dict[Subresource, Version] = {}
     out: dict[str, PassVersions] = {}
     for p in order:
-        reads = tuple(newest.get(Subresource(r), Version(Subresource(r))) for r in sorted(p.reads()))
-        writes = tuple(Version(Subresource(r), p.name) for r in sorted(p.writes()))
+        reads = tuple(newest.get(s, Version(s)) for s in sorted(p.sub_reads(resources)))
+        writes = tuple(Version(s, p.name) for s in sorted(p.sub_writes(resources)))
         newest.update({v.of: v for v in writes})
         out[p.name] = PassVersions(reads, writes)
     return out

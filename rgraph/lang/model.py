@@ -90,6 +90,9 @@ class ColorTarget(Strict):
     """A colour attachment with its load/store ops (OGRE-next style)."""
 
     target: str
+    mip: IntOrExpr | None = Field(default=None, description="the mip level it renders to (default: 0)")
+    layer: IntOrExpr | None = Field(default=None, description="the array layer it renders to (a 2d_array texture)")
+    face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
     load: LoadOp = "clear"
     store: StoreOp = "store"
     clear: list[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0, 0.0], min_length=1, max_length=4)
@@ -99,6 +102,9 @@ class DepthTarget(Strict):
     """The depth attachment: load/store, test, compare op and write mask."""
 
     target: str
+    mip: IntOrExpr | None = Field(default=None, description="the mip level it renders to (default: 0)")
+    layer: IntOrExpr | None = Field(default=None, description="the array layer it renders to (a 2d_array texture)")
+    face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
     load: LoadOp = "clear"
     store: StoreOp = "store"
     clear: float = Field(default=1.0, ge=0.0, le=1.0)
@@ -114,6 +120,8 @@ class SamplerBinding(Strict):
     """A texture sampled through a named sampler uniform."""
 
     texture: str
+    mip: IntOrExpr | None = Field(default=None, description="read only this mip level (default: the whole chain); "
+                                  "its lookups are clamped to it and <NAME>_MIP names it for texelFetch/textureSize")
     filter: Filter | None = None
     wrap: Wrap | None = None
     optional: bool = Field(default=False, description="if the producer is culled, leave unbound and undefine HAS_<NAME>")
@@ -131,6 +139,11 @@ class ImageBinding(Strict):
 
     image: str
     access: Literal["read", "write", "read_write"]
+    mip: IntOrExpr | None = Field(default=None, description="the mip level it binds (default: 0: an image binds one level)")
+    layer: IntOrExpr | None = Field(default=None, description="the array layer it binds (default: every layer, "
+                                    "an image2DArray)")
+    face: IntOrExpr | None = Field(default=None, description="the cube face it binds (0..5 = +x, -x, +y, -y, +z, -z; "
+                                   "default: all six, an imageCube)")
     optional: bool = Field(default=False, description="write-only: when no later pass or output reads the image, "
                            "leave it unbound (HAS_<NAME> undefined: guard the store) and never allocate it")
 
@@ -202,6 +215,7 @@ class Dispatch(Strict):
     """Compute work size: one invocation per texel of ``over``, or explicit ``groups``."""
 
     over: str | None = None
+    mip: IntOrExpr | None = Field(default=None, description="with over: one invocation per texel of this mip level")
     groups: tuple[IntOrExpr, IntOrExpr, IntOrExpr] | None = None
     local_size: tuple[_LocalSize, _LocalSize] = (8, 8)
 

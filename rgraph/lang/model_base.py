@@ -11,7 +11,7 @@ __all__ = ["Strict", "IDENT", "Ident", "Filter", "Wrap"]
 
 IDENT = r"^[A-Za-z_][A-Za-z0-9_]*$"
 Ident = Annotated[str, StringConstraints(pattern=IDENT)]
-Filter = Literal["linear", "nearest", "mipmap"]  # mipmap: trilinear over the texture's mip chain
+Filter = Literal["linear", "nearest", "mipmap", "trilinear"]  # mipmap = trilinear: over the texture's mip chain
 Wrap = Literal["clamp", "repeat", "mirror", "border"]
 
 

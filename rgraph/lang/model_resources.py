@@ -17,10 +17,18 @@ __all__ = ["TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResou
 
 
 class TextureResource(Strict):
-    """A 2D texture; transient unless ``persistent``, so it may share memory with others."""
+    """A texture: 2D (the default), a cube map, a 2D array or a 3D texture, with one mip level or a chain;
+    transient unless ``persistent``, so it may share memory with others."""
 
     type: Literal["texture"]
     format: FormatOrExpr = Field(description="texel format, or '${param}'")
+    dimension: Literal["2d", "cube", "2d_array", "3d"] = Field(
+        default="2d", description="2d; cube (six square faces, layers 0..5 = +x, -x, +y, -y, +z, -z); "
+        "2d_array (layers:); 3d (depth:)")
+    layers: IntOrExpr | None = Field(default=None, description="array layers of a 2d_array texture")
+    depth: IntOrExpr | None = Field(default=None, description="depth (slices) of a 3d texture")
+    mips: IntOrExpr | Literal["full"] = Field(
+        default=1, description="mip levels: a number, or full (down to 1x1); each level halves the size")
     scale: FloatOrExpr | None = Field(default=None, description="size relative to the output")
     size: tuple[IntOrExpr, IntOrExpr] | None = Field(default=None, description="absolute size [w, h]")
     filter: Filter | None = Field(default=None, description="default: linear for float formats, nearest otherwise")
@@ -32,7 +40,7 @@ class TextureResource(Strict):
     def _one_size(self) -> TextureResource:
         if self.scale is not None and self.size is not None:
             raise PydanticCustomError("invalid_value", "give either 'scale' or 'size', not both")
-        return self
+        return self  # layers/depth against the dimension: checked where they are, by the compiler
 
 
 class NoiseTexture(Strict):

@@ -1,0 +1,145 @@
+"""Phase 1, declare (texture shapes): a texture's dimension, array layers, depth and mip chain, and the
+views passes take of it — each checked where it is written.
+
+A texture is ``2d``, ``cube`` (six square faces: layers 0..5 = +x, -x, +y, -y, +z, -z), ``2d_array``
+(``layers:``) or ``3d`` (``depth:``), with ``mips:`` levels (``full``: down to 1x1). Its sub-resources
+are its (mip, layer) pairs (a 3D texture's slices are one layer): each is ordered, versioned and checked
+on its own, while memory is counted for the whole texture.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from ..core.formats import FORMATS
+from ..core.limits import MAX_TEXTURE_LAYERS
+from .context import Evaluator
+
+__all__ = ["TextureShape", "texture_shape", "mip_size", "full_mips", "shaped_bytes", "resolve_view"]
+
+CUBE_FACES = 6
+
+
+def full_mips(size: tuple[int, int], depth: int = 1) -> int:
+    """Levels down to 1x1 (x1): 1 + floor(log2(the largest side))."""
+    return 1 + int(math.floor(math.log2(max(size[0], size[1], depth))))
+
+
+def mip_size(size: tuple[int, int], mip: int) -> tuple[int, int]:
+    """The size of level ``mip`` (each halves, rounding down, never below 1)."""
+    return max(1, size[0] >> mip), max(1, size[1] >> mip)
+
+
+def shaped_bytes(fmt: str, size: tuple[int, int], dimension: str = "2d", layers: int = 1, mips: int = 1) -> int:
+    """The bytes of every level of every layer (a 3D texture's depth halves with its levels, as its sides do)."""
+    bpt = FORMATS[fmt].bytes_per_texel
+    total = 0
+    for m in range(mips):
+        w, h = mip_size(size, m)
+        total += w * h * (max(1, layers >> m) if dimension == "3d" else layers)
+    return bpt * total
+
+
+class TextureShape:
+    """What :func:`texture_shape` decided: the dimension, layers (six for a cube, the depth of a 3D texture)
+    and mip levels."""
+
+    def __init__(self, dimension: str, layers: int, mips: int) -> None:
+        self.dimension, self.layers, self.mips = dimension, layers, mips
+
+
+def texture_shape(ev: Evaluator, name: str, r: Any, size: tuple[int, int]) -> TextureShape | None:
+    """The texture's dimension, layers and mips, each error at its key; None when any is wrong."""
+    dim = r.dimension
+    before = len(ev.diags.errors)
+    for key, owner in (("layers", "2d_array"), ("depth", "3d")):
+        given = getattr(r, key) is not None
+        if given != (dim == owner):
+            where = ev.loc("resources", name, key) if given else ev.loc("resources", name, "dimension")
+            ev.diags.error(where, f"'{key}' is for a {owner} texture; {name!r} is {dim}" if given
+                           else f"a {owner} texture needs '{key}'", "texture-shape")
+    if dim == "cube" and size[0] != size[1]:
+        ev.diags.error(ev.loc("resources", name, "size" if r.size is not None else "dimension"),
+                       f"a cube map's faces are square; {name!r} is {size[0]}x{size[1]}", "texture-shape")
+    if len(ev.diags.errors) > before:
+        return None
+    layers = CUBE_FACES if dim == "cube" else 1
+    if dim in ("2d_array", "3d"):
+        key = "layers" if dim == "2d_array" else "depth"
+        n = ev.value(getattr(r, key), "resources", name, key)
+        if n is None:
+            return None
+        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_TEXTURE_LAYERS:
+            ev.diags.error(ev.loc("resources", name, key), f"{key} must be an integer in 1..{MAX_TEXTURE_LAYERS}, "
+                                                           f"got {n!r}", "bad-size")
+            return None
+        layers = n
+    mips = _mips(ev, name, r, size, layers if dim == "3d" else 1)
+    return None if mips is None else TextureShape(dim, layers, mips)
+
+
+def _mips(ev: Evaluator, name: str, r: Any, size: tuple[int, int], depth: int) -> int | None:
+    most = full_mips(size, depth)
+    if r.mips == "full":
+        return most
+    n = ev.value(r.mips, "resources", name, "mips", scene=True)
+    if n is None:
+        return None
+    if n == "full":
+        return most
+    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= most:
+        ev.diags.error(ev.loc("resources", name, "mips"), f"mips must be an integer in 1..{most} (a "
+                       f"{size[0]}x{size[1]} texture has {most} levels down to 1x1) or full, got {n!r}", "bad-size")
+        return None
+    return n
+
+
+def resolve_view(ev: Evaluator, path: tuple[Any, ...], given: Any, r: Any, what: str) -> tuple[int | None, int | None] | None:
+    """(mip, layer) of the view ``given`` (a binding, attachment or dispatch with ``mip``/``layer``/``face``)
+    takes of texture ``r``; None (and a diagnostic at the key) when it names what ``r`` does not have.
+
+    ``what`` says how the view is used: a ``sampler`` reads the whole chain by default and every layer
+    always (the shader picks one); an ``image`` binds one level (0 by default) and one layer or all of
+    them; an ``attachment`` renders to one level and, of a cube or an array, one face or layer; a
+    ``dispatch`` runs over one level."""
+    before = len(ev.diags.errors)
+    mip = _view_index(ev, path, given, "mip", r.mips, "mip level", r.name)
+    if mip is None and what != "sampler":
+        mip = 0
+    layer = None
+    face, lay = getattr(given, "face", None), getattr(given, "layer", None)
+    if face is not None and lay is not None:
+        ev.diags.error(ev.loc(*path, "face"), "give 'face' or 'layer', not both", "bad-view")
+    elif face is not None or lay is not None:
+        key = "face" if face is not None else "layer"
+        wants = "cube" if key == "face" else "2d_array"
+        if what in ("sampler", "dispatch"):
+            ev.diags.error(ev.loc(*path, key), f"a {what} takes every {key} of {r.name!r}; the shader picks one "
+                           "(texture(u, vec3(uv, layer)), or a direction for a cube)", "bad-view")
+        elif r.dimension != wants and not (key == "layer" and r.dimension == "cube"):
+            ev.diags.error(ev.loc(*path, key), f"a {key} of {r.name!r}, which is a {r.dimension} texture "
+                           f"(a {key} is for a {wants} one)", "bad-view")
+        else:
+            layer = _view_index(ev, path, given, key, r.layers, key, r.name)
+    elif what == "attachment" and r.dimension in ("cube", "2d_array"):
+        ev.diags.error(ev.loc(*path, "target"), f"{r.name!r} is a {r.dimension} texture: name the "
+                       f"{'face' if r.dimension == 'cube' else 'layer'} this pass renders to", "bad-view")
+    elif what == "attachment" and r.dimension == "3d":
+        ev.diags.error(ev.loc(*path, "target"), f"{r.name!r} is a 3d texture: a pass writes it through an image "
+                       "(imageStore), not as an attachment", "bad-view")
+    return None if len(ev.diags.errors) > before else (mip, layer)
+
+
+def _view_index(ev: Evaluator, path: tuple[Any, ...], given: Any, key: str, count: int, noun: str, name: str) -> int | None:
+    raw = getattr(given, key, None)
+    if raw is None:
+        return None
+    n = ev.value(raw, *path, key, scene=True)
+    if n is None:
+        return None
+    if isinstance(n, bool) or not isinstance(n, int) or not 0 <= n < count:
+        ev.diags.error(ev.loc(*path, key), f"{noun} {n!r} of {name!r}, which has {count} ({noun} 0..{count - 1})",
+                       "bad-view")
+        return None
+    return n
