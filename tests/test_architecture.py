@@ -27,8 +27,13 @@ def _modules() -> dict[str, Path]:
 
 
 def _imports(mod: str, path: Path) -> set[str]:
-    """Every rgraph module ``mod`` imports, at module level or inside functions."""
+    """Every rgraph module ``mod`` imports, at module level, inside functions or for type checkers only.
+
+    ``from P import N`` is an edge to ``P.N`` when that is a module, else to ``P`` itself (its ``__init__`` when P is
+    a package): ``from . import measure`` reaches only the submodule, ``from . import cli`` runs the package's code
+    and needs its names. The parent packages Python imports on the way to a submodule are no edge of their own."""
     package = mod if path.name == "__init__.py" else mod.rsplit(".", 1)[0]
+    modules = _modules()
     found: set[str] = set()
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom):
@@ -38,7 +43,9 @@ def _imports(mod: str, path: Path) -> set[str]:
             else:
                 target = node.module or ""
             names = [f"{target}.{a.name}" for a in node.names]
-            found |= {target} | {n for n in names if n in _modules()}
+            found |= {n for n in names if n in modules}
+            if any(n not in modules for n in names):
+                found.add(target)
         elif isinstance(node, ast.Import):
             found |= {a.name for a in node.names}
     return {f for f in found if f == "rgraph" or f.startswith("rgraph.")}
@@ -58,12 +65,13 @@ def test_layers_import_only_downwards() -> None:
     assert upward == []
 
 
-def test_no_import_cycle() -> None:
+def _import_graph() -> dict[str, set[str]]:
     mods = _modules()
-    graph = {m: {d for d in _imports(m, p) if d in mods and d != m} for m, p in mods.items()}
-    # packages' __init__ modules only document their layer: an import of rgraph.x.y does not run rgraph.x's code
-    # that matters here, so edges to a package (not a module) are left out
-    graph = {m: {d for d in ds if mods[d].name != "__init__.py"} for m, ds in graph.items()}
+    return {m: {d for d in _imports(m, p) if d in mods and d != m} for m, p in mods.items()}
+
+
+def _find_cycle(graph: dict[str, set[str]]) -> list[str]:
+    """One import cycle of ``graph`` as the modules along it (the first repeated at the end), or [] when none."""
     state: dict[str, int] = {}
     cycle: list[str] = []
 
@@ -81,7 +89,36 @@ def test_no_import_cycle() -> None:
     for m in sorted(graph):
         if m not in state and visit(m, [m]):
             break
-    assert cycle == []
+    return cycle
+
+
+def test_no_import_cycle() -> None:
+    """No cycle among the edges of :func:`_imports`, those from and to packages' ``__init__`` modules included:
+    ``rgraph.cli`` importing ``rgraph.cli.measure`` while that took ``cli`` and its options back from ``rgraph.cli``
+    went unseen while edges to an ``__init__`` were skipped.
+
+    The rule for ``__init__`` modules: a package's ``__init__`` may import its own submodules (to register or
+    re-export what they define), and a submodule may import its siblings; a submodule must not import a name from
+    its package's ``__init__`` once that ``__init__`` imports it back, since one of the two then runs half
+    initialised. The top package's lazy re-exports (``rgraph/__init__.py``: ``TYPE_CHECKING`` imports for the type
+    checker, ``importlib`` on first attribute use) count like any import; they stay acyclic because no module of
+    the package imports the public façade ``rgraph`` (:func:`test_no_module_imports_the_public_facade`)."""
+    assert _find_cycle(_import_graph()) == []
+
+
+def test_no_module_imports_the_public_facade() -> None:
+    """Inside the package names come from the module that defines them, never through ``rgraph/__init__.py``:
+    its lazy ``__getattr__`` imports every layer on first use, which ``_imports`` cannot see (an ``importlib`` call,
+    not an import statement), so an import of ``rgraph`` from below would be a cycle this test could not follow."""
+    assert sorted(m for m, p in _modules().items() if m != "rgraph" and "rgraph" in _imports(m, p)) == []
+
+
+def test_cycle_finder_sees_an_edge_to_a_package() -> None:
+    """The cycle that went unseen, rebuilt from the import graph: the test catches it when it comes back."""
+    graph = _import_graph()
+    graph["rgraph.cli.measure"] = {*graph["rgraph.cli.measure"], "rgraph.cli"}
+    graph["rgraph.cli"] = {*graph["rgraph.cli"], "rgraph.cli.measure"}
+    assert _find_cycle(graph) == ["rgraph.cli", "rgraph.cli.measure", "rgraph.cli"]
 
 
 def test_only_the_gl_layer_imports_moderngl() -> None:

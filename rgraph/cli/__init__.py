@@ -1,7 +1,8 @@
 """The ``rgraph`` command line: thin wrappers over the library, one-line errors, no tracebacks.
 
 This module holds the group and the everyday commands (lint, plan, schema, view, render, compare);
-:mod:`rgraph.cli.measure` the measuring ones (bench, oracle, tradeoff, batch)."""
+:mod:`rgraph.cli.measure` the measuring ones (bench, oracle, tradeoff, batch), added to the group here;
+:mod:`rgraph.cli.common` what both use (the --allow-path folders, the --set and --size options)."""
 
 from __future__ import annotations
 
@@ -17,6 +18,8 @@ import click
 from ..core.errors import Diagnostic, Loc, UsageError, format_diagnostics
 from ..core.sizes import parse_size
 from ..guard import GuardedGroup
+from . import measure
+from .common import allowed_paths, set_option, size_option
 
 __all__ = ["main", "cli"]
 
@@ -30,14 +33,9 @@ def cli(ctx: click.Context, allow_paths: Sequence[str]) -> None:
     ctx.obj = {"allow_paths": list(allow_paths)}
 
 
-def _allowed() -> list[str]:
-    """The --allow-path folders given before the command."""
-    obj = click.get_current_context().find_root().obj or {}
-    return list(obj.get("allow_paths", []))
-
-
-set_option = click.option("--set", "overrides", multiple=True, metavar="NAME=VALUE", help="override a pipeline param")
-size_option = click.option("--size", default="1280x720", show_default=True, help="output size WxH")
+# the measuring commands: defined in measure.py, which must not import this module back (see its docstring)
+for _command in (measure.bench, measure.oracle, measure.tradeoff, measure.batch):
+    cli.add_command(_command)
 
 
 @cli.command()
@@ -58,7 +56,7 @@ def lint(files: Sequence[str], fmt: str, overrides: Sequence[str], kind: str, no
     diags: list[Diagnostic] = []
     code = 0
     for f in files:
-        found, fatal = lint_file(f, overrides, _allowed(), None if kind == "auto" else kind,  # type: ignore[arg-type]
+        found, fatal = lint_file(f, overrides, allowed_paths(), None if kind == "auto" else kind,  # type: ignore[arg-type]
                                  None if no_gl else functools.partial(_gl_findings, f), scene)
         diags.extend(found)
         if fatal:
@@ -101,7 +99,7 @@ def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], 
     from ..lang.loader import load_pipeline
 
     wh = parse_size(size)
-    lp = load_pipeline(pipeline, allow_paths=_allowed())
+    lp = load_pipeline(pipeline, allow_paths=allowed_paths())
     sd = None
     if scene is not None:
         from ..scene.load import load_scene
@@ -195,7 +193,7 @@ def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: S
     require("imgui_bundle", "rgraph view", "view")
     from ..viewer.app import view_command
 
-    click.echo(view_command(pipeline, scene, parse_size(size), overrides, _aov_arg(aovs), _allowed(), frames, script,
+    click.echo(view_command(pipeline, scene, parse_size(size), overrides, _aov_arg(aovs), allowed_paths(), frames, script,
                             screenshot, report, vsync, offscreen), err=True)
 
 
@@ -228,7 +226,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     progress = _Progress(quiet)
     targets = [check_writable(output, "-o"), *([check_writable(png, "--png")] if png is not None else [])]
     try:
-        with Renderer(wh, allow_paths=_allowed()) as r:
+        with Renderer(wh, allow_paths=allowed_paths()) as r:
             progress.step("loading pipeline and scene")
             job = r.prepare(pipeline, scene, set=list(overrides), aovs=_aov_arg(aovs))
             progress.step(f"compiling shaders, allocating and rendering {wh[0]}x{wh[1]}")
@@ -285,6 +283,3 @@ def main(argv: Sequence[str] | None = None) -> None:
     except SystemExit:
         raise
 
-
-# the measuring commands (bench, oracle, tradeoff, batch) register themselves on `cli`
-from . import measure  # noqa: E402,F401

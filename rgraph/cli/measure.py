@@ -1,4 +1,7 @@
-"""The measuring commands: ``bench``, ``oracle``, ``tradeoff`` and ``batch`` (registered on :data:`rgraph.cli.cli`)."""
+"""The measuring commands: ``bench``, ``oracle``, ``tradeoff`` and ``batch``.
+
+Plain click commands that :mod:`rgraph.cli` adds to its group: this module imports only :mod:`rgraph.cli.common`,
+never the package that imports it (that was an import cycle)."""
 
 from __future__ import annotations
 
@@ -12,10 +15,10 @@ import click
 
 from ..core.errors import Loc, UsageError
 from ..core.sizes import parse_size
-from . import _allowed, cli, set_option, size_option
+from .common import allowed_paths, set_option, size_option
 
 
-@cli.command()
+@click.command()
 @click.argument("pipeline", required=False)
 @click.argument("scene", required=False)
 @size_option
@@ -73,7 +76,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
         return
     if pipeline is None or scene is None:
         raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
-    with Renderer(parse_size(size), allow_paths=_allowed()) as renderer:
+    with Renderer(parse_size(size), allow_paths=allowed_paths()) as renderer:
         result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds,
                            renderer=renderer)
     click.echo(bench_table(result))
@@ -82,7 +85,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
             tmp.write_text(json.dumps(result, indent=2))
 
 
-@cli.command()
+@click.command()
 @click.argument("effect", type=click.Choice(["ao", "reflection"]))
 @click.argument("pipeline")
 @click.argument("scene")
@@ -101,7 +104,7 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     from ..studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle, require_aovs
 
     wh = parse_size(size)
-    with Renderer(wh, allow_paths=_allowed()) as r:
+    with Renderer(wh, allow_paths=allowed_paths()) as r:
         needed = AO_AOVS if effect == "ao" else REFLECTION_AOVS
         require_aovs(pipeline, r.pipeline(pipeline).model.outputs.aovs, needed, f"oracle {effect}")
         job = r.prepare(pipeline, scene, set=list(overrides), aovs=needed)
@@ -132,7 +135,7 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
         write_channels(exr_path, np.stack(list(planes.values()), axis=2), list(planes), {"scene": job.scene.path})
 
 
-@cli.command()
+@click.command()
 @click.argument("pipeline", required=False)
 @click.argument("scene", required=False)
 @click.option("--study", default=None, help="a study file, or a built-in study name (benchmarks/studies/)")
@@ -184,7 +187,7 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
 
         from ..batch.fanout import fan_out
 
-        with fan_out(workers, ray_address, _allowed(), lambda t: click.echo(t, err=True)) as many:  # None: renders here
+        with fan_out(workers, ray_address, allowed_paths(), lambda t: click.echo(t, err=True)) as many:  # None: renders here
             res = run_tradeoff(st, out_dir, step, parse_size(size) if size else None, frames, many)
     kinds = list(res["pareto"])
     for r in res["rows"]:
@@ -193,7 +196,7 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
     click.echo(f"wrote {out_dir}/table.md, table.csv, results.json, plot.png, strip.png")
 
 
-@cli.command()
+@click.command()
 @click.argument("manifest")
 @click.option("--out", "out_dir", required=True, help="folder for the EXRs and results.jsonl (a rerun skips what is done)")
 @click.option("--workers", type=int, default=None,
@@ -206,7 +209,7 @@ def batch(manifest: str, out_dir: str, workers: int | None, ray_address: str | N
     2 on a bad manifest."""
     from ..batch.run import run_batch
 
-    summary = run_batch(manifest, out_dir, workers=workers, ray_address=ray_address, allow_paths=_allowed(),
+    summary = run_batch(manifest, out_dir, workers=workers, ray_address=ray_address, allow_paths=allowed_paths(),
                         progress=not quiet and sys.stderr.isatty(), echo=lambda t: click.echo(t, err=True))
     if not quiet:
         click.echo(summary.text())
