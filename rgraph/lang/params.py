@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
-from typing import Any, Protocol
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any, Protocol, TypeVar
 
 import yaml
 
@@ -29,63 +29,112 @@ class ParamSpec(Protocol):
     default: Any
 
 
+_Coerce = Callable[[ParamSpec, Any, str], Any]  # a checker: (param, value, what) -> the typed value
+
+
 def coerce_param(param: ParamSpec, value: Any, what: str = "value") -> Any:
     """Check ``value`` against the param's type, range and choices; return it typed.
 
-    Raises ``ValueError`` with a message fit for a one-line error.
+    Raises ``ValueError`` with a message fit for a one-line error. One checker per type (:data:`_COERCE`), so
+    each type's rules read on their own; a type outside the table is checked as a float, as it always was.
     """
-    t = param.type
-    if t == "bool":
-        if isinstance(value, bool):
-            return value
-        raise ValueError(f"{what} must be a boolean, got {value!r}")
-    if t == "str":
-        if isinstance(value, str):
-            return value
-        raise ValueError(f"{what} must be a string, got {value!r}")
-    if t == "enum":
-        if isinstance(value, str) and param.choices and value in param.choices:
-            return value
-        raise ValueError(f"{what} must be one of {', '.join(param.choices or [])}; got {value!r}")
-    if t in _VEC:
-        n = _VEC[t]
-        if isinstance(value, str):
-            value = [v for v in value.replace("[", "").replace("]", "").split(",") if v.strip()]
-            try:
-                value = [float(v) for v in value]
-            except ValueError:
-                raise ValueError(f"{what} must be {n} numbers") from None
-        if not isinstance(value, (list, tuple)) or len(value) != n:
-            raise ValueError(f"{what} must be a list of {n} numbers, got {value!r}")
-        out = []
-        for v in value:
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or (isinstance(v, int) and v.bit_length() > 63) \
-                    or not math.isfinite(v):
-                raise ValueError(f"{what} must be {n} finite numbers, got {value!r}")
-            if (param.min is not None and v < param.min) or (param.max is not None and v > param.max):
-                raise ValueError(f"{what} {_num(v)} is outside {_num(param.min) if param.min is not None else '-inf'}.."
-                                 f"{_num(param.max) if param.max is not None else 'inf'}")
-            out.append(float(v))
-        return out
-    # numbers
+    coerce: _Coerce = _COERCE.get(param.type, _coerce_float)
+    return coerce(param, value, what)
+
+
+def _coerce_bool(param: ParamSpec, value: Any, what: str) -> bool:
+    if isinstance(value, bool):
+        return value
+    raise ValueError(f"{what} must be a boolean, got {value!r}")
+
+
+def _coerce_str(param: ParamSpec, value: Any, what: str) -> str:
+    if isinstance(value, str):
+        return value
+    raise ValueError(f"{what} must be a string, got {value!r}")
+
+
+def _coerce_enum(param: ParamSpec, value: Any, what: str) -> str:
+    if isinstance(value, str) and param.choices and value in param.choices:
+        return value
+    raise ValueError(f"{what} must be one of {', '.join(param.choices or [])}; got {value!r}")
+
+
+def _coerce_vec(param: ParamSpec, value: Any, what: str) -> list[float]:
+    """A vecN: a list of N finite numbers in the param's range, or ``--set``'s text ``1,2,3`` (or ``[1,2,3]``)."""
+    n = _VEC[param.type]
+    if isinstance(value, str):
+        value = _vec_from_text(value, n, what)
+    if not isinstance(value, (list, tuple)) or len(value) != n:
+        raise ValueError(f"{what} must be a list of {n} numbers, got {value!r}")
+    for v in value:
+        if not _is_finite_number(v):
+            raise ValueError(f"{what} must be {n} finite numbers, got {value!r}")
+        _component_in_range(param, v, what)
+    return [float(v) for v in value]
+
+
+def _component_in_range(param: ParamSpec, v: float, what: str) -> None:
+    """One vector component within the param's min..max (a vector's range bounds every component)."""
+    if (param.min is not None and v < param.min) or (param.max is not None and v > param.max):
+        raise ValueError(f"{what} {_num(v)} is outside {_num(param.min) if param.min is not None else '-inf'}.."
+                         f"{_num(param.max) if param.max is not None else 'inf'}")
+
+
+def _vec_from_text(text: str, n: int, what: str) -> list[float]:
+    """``1,2,3`` or ``[1, 2, 3]`` as numbers (empty items dropped); their count is checked by the caller."""
+    items = [v for v in text.replace("[", "").replace("]", "").split(",") if v.strip()]
+    try:
+        return [float(v) for v in items]
+    except ValueError:
+        raise ValueError(f"{what} must be {n} numbers") from None
+
+
+def _is_finite_number(v: Any) -> bool:
+    """An int or float (not a bool) that fits in 64 bits and is finite."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    return not (isinstance(v, int) and v.bit_length() > 63) and math.isfinite(v)
+
+
+def _coerce_int(param: ParamSpec, value: Any, what: str) -> int:
+    _check_number(value, what, "an integer")
+    if isinstance(value, float) and not value.is_integer():
+        raise ValueError(f"{what} must be an integer, got {value!r}")
+    return _in_range(param, int(value), what)
+
+
+def _coerce_float(param: ParamSpec, value: Any, what: str) -> float:
+    _check_number(value, what, "a number")
+    number = float(value)
+    if not math.isfinite(number):
+        raise ValueError(f"{what} must be finite, got {number!r}")
+    return _in_range(param, number, what)
+
+
+def _check_number(value: Any, what: str, want: str) -> None:
+    """A number param's value must be an int or float (a bool is neither here) of at most 64 bits."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{what} must be {'an integer' if t == 'int' else 'a number'}, got {value!r}")
+        raise ValueError(f"{what} must be {want}, got {value!r}")
     if isinstance(value, int) and value.bit_length() > 63:
         raise ValueError(f"{what} must fit in 64 bits, got an integer of {len(str(abs(value)))} digits")
-    if t == "int":
-        if isinstance(value, float):
-            if not value.is_integer():
-                raise ValueError(f"{what} must be an integer, got {value!r}")
-            value = int(value)
-    else:
-        value = float(value)
-        if not math.isfinite(value):
-            raise ValueError(f"{what} must be finite, got {value!r}")
+
+
+_N = TypeVar("_N", int, float)
+
+
+def _in_range(param: ParamSpec, value: _N, what: str) -> _N:
     if param.min is not None and value < param.min:
         raise ValueError(f"{what} {value} is below the minimum {_num(param.min)}")
     if param.max is not None and value > param.max:
         raise ValueError(f"{what} {value} is above the maximum {_num(param.max)}")
     return value
+
+
+_COERCE: dict[str, _Coerce] = {
+    "bool": _coerce_bool, "str": _coerce_str, "enum": _coerce_enum, "int": _coerce_int, "float": _coerce_float,
+    **{t: _coerce_vec for t in _VEC},
+}
 
 
 def _num(x: float) -> str:
