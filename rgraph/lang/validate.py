@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import types
 import typing
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any, TypeVar
 
 import pydantic
@@ -103,63 +104,156 @@ def _clean_msg(msg: str) -> str:
     return msg
 
 
+@dataclass(frozen=True)
+class _Err:
+    """One pydantic error with what its message is made of: the located tree (where things are), the root model
+    (which keys a place allows) and where to point when the error's place is not in the tree."""
+
+    err: Any
+    tree: Any
+    root: type[BaseModel]
+    fallback: Loc
+
+    @property
+    def loc(self) -> list[Any]:
+        return list(self.err["loc"])
+
+    @property
+    def type(self) -> str:
+        return str(self.err["type"])
+
+    @property
+    def ctx(self) -> dict[str, Any]:
+        return dict(self.err.get("ctx") or {})
+
+    @property
+    def input(self) -> Any:
+        return self.err.get("input")
+
+    @property
+    def where(self) -> Loc:
+        """The value's location in the file."""
+        return locate(self.tree, self.loc) or self.fallback
+
+    def field(self, default: str = "") -> str:
+        """The innermost key of the error's place (not a list index): the name the message gives."""
+        return next((str(p) for p in reversed(self.loc) if isinstance(p, str)), default)
+
+
 def _pydantic_diag(err: Any, tree: Any, root: type[BaseModel], file: str) -> Diagnostic:
-    loc = list(err["loc"])
-    typ = err["type"]
-    ctx = err.get("ctx") or {}
-    inp = err.get("input")
-    fallback = getattr(tree, "loc", None) or Loc(file, 1, 1)
-    if "[key]" in loc:
-        i = loc.index("[key]")
-        where = locate(tree, loc[:i], key=True) or fallback
-        return Diagnostic(where, "error", f"invalid name {loc[i - 1]!r}: {_clean_msg(err['msg'])}", "bad-name")
-    if typ == "extra_forbidden":
-        key = loc[-1]
-        where = locate(tree, loc, key=True) or fallback
-        fields = _fields_at(root, loc)
-        hint = suggest(str(key), fields) if fields else ""
-        other = _kinds_with_field(loc, str(key)) if not hint else ""
-        allowed = f"; allowed: {', '.join(fields)}" if fields and not hint and not other else ""
-        return Diagnostic(where, "error", f"unknown key {key!r}{hint}{other}{allowed}", "unknown-key")
-    if typ == "missing":
-        where = locate(tree, loc[:-1]) or fallback
-        if isinstance(loc[-1], int):  # a fixed-length list (groups: [x, y, z]) given too few items
-            field = next((str(p) for p in reversed(loc) if isinstance(p, str)), "the list")
-            return Diagnostic(where, "error", f"{field!r} has {loc[-1]} item{'s' if loc[-1] != 1 else ''}, too few: "
-                              f"item {loc[-1] + 1} is missing", "missing-key")
-        return Diagnostic(where, "error", f"missing required key {loc[-1]!r}", "missing-key")
-    if typ in ("union_tag_invalid", "union_tag_not_found"):
-        return _union_diag(typ, loc, ctx, tree, fallback)
-    where = locate(tree, loc) or fallback
-    if typ == "bad_enum":
-        return Diagnostic(where, "error", err["msg"], "bad-enum")
-    if typ in ("float_parsing", "int_parsing", "bool_parsing", "float_type", "int_type", "bool_type", "string_type",
-               "int_from_float"):
-        want = {"float": "a number", "int": "an integer", "bool": "a boolean", "string": "a string"}[typ.split("_")[0]]
-        return Diagnostic(where, "error", f"expected {want}, got {inp!r}", "wrong-type")
-    if typ in ("literal_error", "enum"):
-        expected = ctx.get("expected", "")
-        return Diagnostic(where, "error", f"expected one of {expected}, got {inp!r}", "bad-enum")
-    if typ == "string_pattern_mismatch":
-        return Diagnostic(where, "error", f"invalid value {inp!r}: must match {ctx.get('pattern')}", "bad-name")
-    field = next((str(p) for p in reversed(loc) if isinstance(p, str)), "")
-    if typ in ("dict_type", "list_type", "tuple_type", "model_type", "model_attributes_type"):
-        want = "a list" if typ in ("list_type", "tuple_type") else "a mapping"
-        return Diagnostic(where, "error", f"{field!r} must be {want}, got {_yaml_value(inp)}", "wrong-type")
+    """One pydantic error as one located diagnostic: an invalid mapping key first (its place holds ``[key]``,
+    whatever the type), then the handler of its type (:data:`_BY_TYPE`), else those of families of types."""
+    e = _Err(err, tree, root, getattr(tree, "loc", None) or Loc(file, 1, 1))
+    if "[key]" in e.loc:
+        return _bad_key_diag(e)
+    return _BY_TYPE.get(e.type, _other_diag)(e)
+
+
+def _bad_key_diag(e: _Err) -> Diagnostic:
+    """A mapping key that is no valid name (a pass or resource called ``1x``): at the key."""
+    loc = e.loc
+    i = loc.index("[key]")
+    where = locate(e.tree, loc[:i], key=True) or e.fallback
+    return Diagnostic(where, "error", f"invalid name {loc[i - 1]!r}: {_clean_msg(e.err['msg'])}", "bad-name")
+
+
+def _unknown_key_diag(e: _Err) -> Diagnostic:
+    """At the key: did you mean, or the kinds of pass that have it, or else every key allowed there."""
+    key = e.loc[-1]
+    where = locate(e.tree, e.loc, key=True) or e.fallback
+    fields = _fields_at(e.root, e.loc)
+    hint = suggest(str(key), fields) if fields else ""
+    other = _kinds_with_field(e.loc, str(key)) if not hint else ""
+    allowed = f"; allowed: {', '.join(fields)}" if fields and not hint and not other else ""
+    return Diagnostic(where, "error", f"unknown key {key!r}{hint}{other}{allowed}", "unknown-key")
+
+
+def _missing_diag(e: _Err) -> Diagnostic:
+    """At the mapping that lacks the key; a fixed-length list (groups: [x, y, z]) given too few items says so."""
+    loc = e.loc
+    where = locate(e.tree, loc[:-1]) or e.fallback
+    if isinstance(loc[-1], int):
+        n = loc[-1]
+        return Diagnostic(where, "error", f"{e.field('the list')!r} has {n} item{'s' if n != 1 else ''}, too few: "
+                          f"item {n + 1} is missing", "missing-key")
+    return Diagnostic(where, "error", f"missing required key {loc[-1]!r}", "missing-key")
+
+
+def _union_tag_diag(e: _Err) -> Diagnostic:
+    return _union_diag(e.type, e.loc, e.ctx, e.tree, e.fallback)
+
+
+def _bad_enum_diag(e: _Err) -> Diagnostic:
+    return Diagnostic(e.where, "error", e.err["msg"], "bad-enum")
+
+
+def _scalar_type_diag(e: _Err) -> Diagnostic:
+    """A number, integer, boolean or string expected: said in those words, not pydantic's."""
+    want = {"float": "a number", "int": "an integer", "bool": "a boolean", "string": "a string"}[e.type.split("_")[0]]
+    return Diagnostic(e.where, "error", f"expected {want}, got {e.input!r}", "wrong-type")
+
+
+def _choice_diag(e: _Err) -> Diagnostic:
+    return Diagnostic(e.where, "error", f"expected one of {e.ctx.get('expected', '')}, got {e.input!r}", "bad-enum")
+
+
+def _pattern_diag(e: _Err) -> Diagnostic:
+    return Diagnostic(e.where, "error", f"invalid value {e.input!r}: must match {e.ctx.get('pattern')}", "bad-name")
+
+
+def _container_diag(e: _Err) -> Diagnostic:
+    """A list or a mapping expected, the value shown as the file spells it (null, true)."""
+    want = "a list" if e.type in ("list_type", "tuple_type") else "a mapping"
+    return Diagnostic(e.where, "error", f"{e.field()!r} must be {want}, got {_yaml_value(e.input)}", "wrong-type")
+
+
+def _other_diag(e: _Err) -> Diagnostic:
+    """The types no handler names: other wrong types, bounds, too long a list, and pydantic's own message."""
+    typ = e.type
     if typ == "wrong_type" or typ.endswith("_type") or typ.endswith("_parsing") or typ.startswith("int_from"):
-        msg = err["msg"] if typ == "wrong_type" else f"{_clean_msg(err['msg'])}, got {type(inp).__name__} {inp!r}"
-        return Diagnostic(where, "error", msg[0].lower() + msg[1:] if msg else msg, "wrong-type")
-    bound = _BOUNDS.get(typ)
-    if bound is not None and field:
-        op, key = bound
-        limit = ctx.get(key)
-        shown = f"{limit:g}" if isinstance(limit, float) else limit
-        return Diagnostic(where, "error", f"{field!r} must be {op} {shown}, got {_yaml_value(inp)}", "invalid-value")
-    if typ == "too_long" and field:
-        where = locate(tree, loc, key=True) or where
-        return Diagnostic(where, "error", f"{field!r} holds at most {ctx.get('max_length')} items, got "
-                          f"{ctx.get('actual_length')}", "invalid-value")
-    return Diagnostic(where, "error", _lower(_clean_msg(err["msg"])), "invalid-value")
+        return _wrong_type_diag(e)
+    if typ in _BOUNDS and e.field():
+        return _bound_diag(e)
+    if typ == "too_long" and e.field():
+        return _too_long_diag(e)
+    return Diagnostic(e.where, "error", _lower(_clean_msg(e.err["msg"])), "invalid-value")
+
+
+def _wrong_type_diag(e: _Err) -> Diagnostic:
+    """Pydantic's message, lower-cased, with the type and value given (ours, ``wrong_type``, says them already)."""
+    if e.type == "wrong_type":
+        msg = e.err["msg"]
+    else:
+        msg = f"{_clean_msg(e.err['msg'])}, got {type(e.input).__name__} {e.input!r}"
+    return Diagnostic(e.where, "error", _lower(msg), "wrong-type")
+
+
+def _too_long_diag(e: _Err) -> Diagnostic:
+    """At the list's key: how many items it may hold and how many it has."""
+    where = locate(e.tree, e.loc, key=True) or e.where
+    return Diagnostic(where, "error", f"{e.field()!r} holds at most {e.ctx.get('max_length')} items, got "
+                      f"{e.ctx.get('actual_length')}", "invalid-value")
+
+
+def _bound_diag(e: _Err) -> Diagnostic:
+    """A number out of its field's bound (``ge``, ``lt``, ...): the comparison, the bound and the value."""
+    op, key = _BOUNDS[e.type]
+    limit = e.ctx.get(key)
+    shown = f"{limit:g}" if isinstance(limit, float) else limit
+    return Diagnostic(e.where, "error", f"{e.field()!r} must be {op} {shown}, got {_yaml_value(e.input)}",
+                      "invalid-value")
+
+
+# the handler of each pydantic error type that has one of its own
+_BY_TYPE: dict[str, Callable[[_Err], Diagnostic]] = {
+    "extra_forbidden": _unknown_key_diag, "missing": _missing_diag,
+    "union_tag_invalid": _union_tag_diag, "union_tag_not_found": _union_tag_diag,
+    "bad_enum": _bad_enum_diag, "literal_error": _choice_diag, "enum": _choice_diag,
+    "string_pattern_mismatch": _pattern_diag,
+    **dict.fromkeys(("float_parsing", "int_parsing", "bool_parsing", "float_type", "int_type", "bool_type",
+                     "string_type", "int_from_float"), _scalar_type_diag),
+    **dict.fromkeys(("dict_type", "list_type", "tuple_type", "model_type", "model_attributes_type"), _container_diag),
+}
 
 
 # pydantic's bound errors: the comparison and the ctx key holding the bound
