@@ -117,19 +117,26 @@ def test_without_an_environment_nothing_runs_and_the_image_is_pbr(tmp_path) -> N
 
 
 def test_once_passes_run_on_the_first_frame_only() -> None:
+    """The executor's timings contract for once-passes (precomputation): every frame's rows list every pass;
+    on the first frame a once-pass's row holds its measured time (NaN where the timer has none, never the
+    0.0 of a pass that did not run), on later frames 0.0 and no samples (it did not run), while the per-frame
+    passes keep being timed."""
     with Renderer(size=(64, 36)) as r:
         job = r.prepare("ibl", "sky_spheres")
         ex = r.executor(job)
         ex.run_frame()
         first = {t.name: t.gpu_ms for t in ex.timings()}
         ex.run_frame()
-        second = {t.name: t.gpu_ms for t in ex.timings()}
+        second = {t.name: (t.gpu_ms, t.samples) for t in ex.timings()}
         f1 = r.run(job, frames=1)
     once = {p.name for p in job.plan.passes if p.once}
     assert once == {"ibl_irradiance", "ibl_prefilter", "ibl_brdf_lut"}
-    assert all(second[n] == 0.0 for n in once) and all(job.plan.resources[n].persistent for n in ("prefiltered", "brdf_lut"))
+    assert list(first) == list(second) == [p.name for p in job.plan.passes]
+    assert all(first[n] > 0 or np.isnan(first[n]) for n in once), first  # ran, and was timed
+    assert all(second[n] == (0.0, 0) for n in once), second  # did not run
+    assert all(second[n][0] > 0 for n in second if n not in once), second  # the frame itself still timed
+    assert all(job.plan.resources[n].persistent for n in ("prefiltered", "brdf_lut"))
     assert np.all(np.isfinite(f1["color"]))
-    del first
 
 
 def test_bench_shows_once_passes_as_once_not_as_free_per_frame_rows() -> None:
