@@ -87,25 +87,28 @@ def test_scene_culling_unbinds_optional_inputs_and_promotes_loads() -> None:
 
 
 def test_load_promoted_to_clear_when_earlier_writer_is_culled(tmp_path) -> None:
+    """``second`` loads ``out``, whose only earlier writer ``first`` is culled (its ``when`` is false for this
+    scene): the load is promoted to a clear, marked as promoted. Both passes draw a sampler-free fill, so the
+    plan compiles: the test used composition.frag, whose unbound samplers failed the compile every time, and
+    an except clause returned before the promotion was ever looked at."""
+    (tmp_path / "fill.frag").write_text((ROOT / "tests" / "pipelines" / "shaders" / "fill.frag").read_text())
     src = (tmp_path / "p.yaml")
     src.write_text(
         "version: 1\n"
         "resources: {out: {type: texture, format: rgba8}}\n"
         "passes:\n"
-        "  first: {kind: fullscreen, when: scene.objects > 100, fragment: lib/fullscreen.vert, color: [{target: out}]}\n"
-        "  second: {kind: fullscreen, fragment: composition.frag, color: [{target: out, load: load}]}\n"
+        "  first: {kind: fullscreen, when: scene.objects > 100, fragment: fill.frag, color: [{target: out}]}\n"
+        "  second: {kind: fullscreen, fragment: fill.frag, color: [{target: out, load: load}]}\n"
         "outputs: {color: out}\n"
     )
     lp = load_pipeline(src)
-    from rgraph.compiler.compile import compile_plan as cp
-
-    try:
-        plan = cp(lp, features=features(objects=3), size=(8, 8))
-    except PipelineError as exc:  # composition.frag needs samplers we did not bind: only the promotion matters here
-        assert all(d.rule == "unbound-sampler" for d in exc.diagnostics)
-        return
+    plan = compile_plan(lp, features=features(objects=3), size=(8, 8))
+    assert [c.name for c in plan.culled] == ["first"] and [p.name for p in plan.passes] == ["second"]
     second = plan.pass_named("second")
     assert second.color[0].load == "clear" and second.color[0].promoted
+    # with the writer kept (enough objects) the load stays a load
+    kept = compile_plan(lp, features=features(objects=101), size=(8, 8)).pass_named("second")
+    assert kept.color[0].load == "load" and not kept.color[0].promoted
 
 
 def test_plan_cli_formats() -> None:
