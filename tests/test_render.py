@@ -240,7 +240,10 @@ def test_bench_reports_every_pass(tmp_path) -> None:
     assert [p["name"] for p in data["passes"]] == ["gbuffer_lambert", "composition"]
     g = data["passes"][0]
     assert g["gpu_ms"]["min"] > 0 and g["fragments"] > 0 and g["overdraw"] >= 1.0
-    assert data["frame_gpu_ms"]["median"] > 0 and "llvmpipe" in data["device"]["renderer"].lower() or data["device"]["renderer"]
+    # the frame's GPU time is its passes' (the mean of sums is the sum of means), and the device is named
+    frame = data["frame_gpu_ms"]
+    assert frame["median"] > 0 and frame["mean"] == pytest.approx(sum(p["gpu_ms"]["mean"] for p in data["passes"]))
+    assert isinstance(data["device"]["renderer"], str) and data["device"]["renderer"], data["device"]
     assert "gbuffer_lambert" in res.stdout and "frame CPU" in res.stdout
 
 
