@@ -1,10 +1,14 @@
 """Performance in relative terms (CI never asserts absolute timings): no per-frame allocation, draw calls
-that do not grow with the object count, cheaper options being cheaper on the same device."""
+that do not grow with the object count, cheaper options doing less work (counted: which is faster is
+benchmarks/cheaper_options.py's to time)."""
 
 from __future__ import annotations
 
 import gc
+import math
 import tracemalloc
+from types import SimpleNamespace
+from typing import Any
 
 import numpy as np
 import pytest
@@ -12,6 +16,7 @@ from conftest import run_cli
 
 from rgraph.gl.context import live_object_count
 from rgraph.renderer import prepare
+from rgraph.studies import bench
 from rgraph.studies.bench import run_bench
 
 
@@ -46,21 +51,23 @@ def test_draw_calls_do_not_grow_with_objects() -> None:
             assert ex.draw_calls["depth_prepass"] == 1  # untextured materials share one texture set
 
 
-def test_cheaper_options_are_cheaper_on_the_same_device() -> None:
-    full = run_bench("ssao_compute", "corner", (320, 240), frames=3, warmup=1)
-    size = (320, 240)
-    if "llvmpipe" not in (full["device"]["renderer"] or ""):  # a GPU: at 320x240 both are a few microseconds
-        size = (1920, 1080)
-        full = run_bench("ssao_compute", "corner", size, frames=20, warmup=5)
-    half = run_bench("ssao_compute", "corner", size, ["ssao.scale=0.5"], frames=20 if size[0] > 320 else 3, warmup=1)
-    def cost(r):
-        # llvmpipe runs compute synchronously at dispatch: its timer reads ~0, the wall clock has the cost;
-        # a real GPU's timer is the measure (its wall clock at this size is mostly noise)
-        if "llvmpipe" in (r["device"]["renderer"] or ""):
-            return r["frame_wall_ms"]["median"]
-        return sum(p["gpu_ms"]["median"] for p in r["passes"] if p["name"] in ("ssao", "ssao_blur"))
+def test_cheaper_options_do_less_work() -> None:
+    """Half-scale SSAO dispatches a quarter of the invocations of full scale, into quarter-size targets, and a
+    depth prepass shades a fifth of the fragments: the work counted, not timed. (Which one is faster, by the
+    timer or on llvmpipe by the wall clock, is benchmarks/cheaper_options.py's to measure: a test comparing
+    wall-clock times fails when the machine is busy.)"""
+    full = prepare("ssao_compute", "corner", (320, 240)).plan
+    half = prepare("ssao_compute", "corner", (320, 240), ["ssao.scale=0.5"]).plan
 
-    assert cost(half) < cost(full)
+    def invocations(plan: Any, name: str) -> int:
+        p = plan.pass_named(name)
+        assert p.groups is not None, name
+        return math.prod(p.groups) * math.prod(p.local_size)
+
+    for name in ("ssao", "ssao_blur"):
+        assert 4 * invocations(half, name) == invocations(full, name) >= 320 * 240, name
+    assert [half.resources[n].size for n in ("ao_raw", "ao")] == [(160, 120)] * 2
+    assert [full.resources[n].size for n in ("ao_raw", "ao")] == [(320, 240)] * 2
     pre = run_bench("deferred_prepass", "overdraw", (160, 90), frames=1, warmup=0)
     plain = run_bench("deferred", "overdraw", (160, 90), frames=1, warmup=0)
     g = lambda r: next(p for p in r["passes"] if p["name"] == "gbuffer_lambert")["fragments"]
@@ -87,11 +94,29 @@ def test_gbuffer_clears_no_colour_target_and_writes_only_what_is_read() -> None:
     assert [a.location for a in g.color] == [0, 1, 2, 5] and g.defines["OUT5_COMPONENTS"] == 1
 
 
-def test_warm_up_lasts_its_frames_and_at_least_its_seconds() -> None:
-    # an idle GPU clocks down; a fixed frame count of millisecond frames would not bring it back
+def test_warm_up_lasts_its_frames_and_at_least_its_seconds(monkeypatch: pytest.MonkeyPatch) -> None:
+    """An idle GPU clocks down; a fixed frame count of millisecond frames would not bring it back. The seconds
+    are checked on a clock that each frame moves by 0.25 s (a real run's ``>= 1`` held with them ignored)."""
     assert run_bench("deferred", "default", (32, 18), frames=1, warmup=3)["warmup_frames"] == 3
-    timed = run_bench("deferred", "default", (32, 18), frames=1, warmup=0, warmup_seconds=0.3)
-    assert timed["warmup_frames"] >= 1
+    clock = SimpleNamespace(now=0.0)
+
+    class Frames:  # an executor whose every frame takes a quarter second
+        def run_frame(self) -> None:
+            clock.now += 0.25
+
+        def timings_into(self, row: np.ndarray, samples: np.ndarray | None = None) -> None:
+            row[:] = 1.0
+
+        def check(self) -> None:
+            pass
+
+    monkeypatch.setattr(bench, "time", SimpleNamespace(perf_counter=lambda: clock.now))
+
+    def warmup_frames(warmup: int, seconds: float) -> int:
+        return bench._time_frames(Frames(), 1, 1, warmup, seconds)[4]
+
+    assert [warmup_frames(0, 0.6), warmup_frames(2, 0.6), warmup_frames(5, 0.6)] == [3, 3, 5]
+    assert warmup_frames(0, 0.0) == 1  # at least one: a context's first frame compiles
 
 
 def test_a_timer_query_without_a_result_reads_nan_not_four_seconds() -> None:
