@@ -150,9 +150,11 @@ def test_light_cameras_hold_what_they_must() -> None:
         p = np.array([*(np.asarray(fill.position) + 2.0 * np.asarray(axis)), 1.0]) @ cam.view_proj.T
         ndc = p[:3] / p[3]
         assert np.allclose(ndc[:2], 0.0, atol=1e-9)
-        z_view = -2.0  # 2 units along the face's axis
-        expected = (cam.far + cam.near) / (cam.near - cam.far) + 2 * cam.far * cam.near / (cam.near - cam.far) / z_view
-        assert ndc[2] == pytest.approx(-expected, rel=1e-9) or ndc[2] == pytest.approx(expected, rel=1e-9)
+        z_view = -2.0  # 2 units along the face's axis, in front of the camera (clip w = -z_view)
+        n, f = cam.near, cam.far
+        assert p[3] == pytest.approx(-z_view, rel=1e-9)
+        # OpenGL's depth of a view-space z: -1 at the near plane, +1 at the far one (the sign was left open)
+        assert ndc[2] == pytest.approx((f + n) / (f - n) + 2 * f * n / ((f - n) * z_view), rel=1e-9)
 
 
 def test_point_light_faces_into_an_atlas_with_viewports() -> None:
