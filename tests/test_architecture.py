@@ -113,11 +113,18 @@ def test_no_module_imports_the_public_facade() -> None:
     assert sorted(m for m, p in _modules().items() if m != "rgraph" and "rgraph" in _imports(m, p)) == []
 
 
-def test_cycle_finder_sees_an_edge_to_a_package() -> None:
-    """The cycle that went unseen, rebuilt from the import graph: the test catches it when it comes back."""
+def test_the_cycle_that_went_unseen_is_seen(tmp_path: Path) -> None:
+    """measure.py as it was (``from . import _allowed, cli, ...``) is an edge to the package ``rgraph.cli``,
+    whose ``__init__`` imports measure: a cycle. Importing a sibling, even as ``from . import common``, is not."""
+    old = tmp_path / "measure.py"
+    old.write_text("from . import _allowed, cli, set_option, size_option\n")
+    assert _imports("rgraph.cli.measure", old) == {"rgraph.cli"}
+    new = tmp_path / "measure_now.py"
+    new.write_text("from . import common\nfrom .common import allowed_paths\n")
+    assert _imports("rgraph.cli.measure", new) == {"rgraph.cli.common"}
     graph = _import_graph()
-    graph["rgraph.cli.measure"] = {*graph["rgraph.cli.measure"], "rgraph.cli"}
-    graph["rgraph.cli"] = {*graph["rgraph.cli"], "rgraph.cli.measure"}
+    graph["rgraph.cli.measure"] = _imports("rgraph.cli.measure", old)
+    assert "rgraph.cli.measure" in graph["rgraph.cli"]
     assert _find_cycle(graph) == ["rgraph.cli", "rgraph.cli.measure", "rgraph.cli"]
 
 
