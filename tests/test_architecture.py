@@ -65,6 +65,19 @@ def test_layers_import_only_downwards() -> None:
     assert upward == []
 
 
+# what the GL layer may read: the floor, the compiler's output and images; nothing of lang/, scene/ or the
+# compiler's phases (the plan carries the sources, locations and generated data; core.gpu_scene says what of
+# a scene the executor reads)
+GL_MAY_IMPORT = ("rgraph.core", "rgraph.compiler.plan", "rgraph.images", "rgraph.gl")
+
+
+def test_the_gl_layer_reads_only_core_the_plan_and_images() -> None:
+    wrong = [f"{mod} imports {dep}" for mod, path in _modules().items() if _layer(mod) == "gl"
+             for dep in sorted(_imports(mod, path))
+             if not any(dep == ok or dep.startswith(ok + ".") for ok in GL_MAY_IMPORT)]
+    assert wrong == []
+
+
 def _import_graph() -> dict[str, set[str]]:
     mods = _modules()
     return {m: {d for d in _imports(m, p) if d in mods and d != m} for m, p in mods.items()}

@@ -3,7 +3,9 @@ its bindings.
 
 Shaders adapt to what the plan bound: ``HAS_<BINDING>`` for every bound sampler, image and block, ``<SAMPLER>_COMPONENTS``
 from each sampled texture's format (and ``<SAMPLER>_IS_DEPTH`` for a depth texture),
-``OUT<i>_COMPONENTS`` for each colour attachment, and the shader contract's global defines. The
+``<SAMPLER>_MIP``/``<SAMPLER>_MIPS`` for a texture with a mip chain (the level its view reads, for
+``texelFetch``/``textureSize``, and the chain's length), ``OUT<i>_COMPONENTS`` for each colour attachment,
+and the shader contract's global defines. The
 sources are preprocessed once here (``#include``, ``#line``) and handed to the executor; their
 declared samplers and images are compared with the pass's bindings (types, unbound and unused names).
 """
@@ -42,6 +44,9 @@ def with_defines(p: PlannedPass, index: int, resources: dict[str, PlannedResourc
         d.setdefault(f"{b.name.upper()}_COMPONENTS", fmt.components)
         if fmt.is_depth:
             d.setdefault(f"{b.name.upper()}_IS_DEPTH", 1)
+        if resources[b.resource].mips > 1:  # a mip chain: the level a view reads (0: the whole chain) and how many
+            d.setdefault(f"{b.name.upper()}_MIP", b.mip or 0)
+            d.setdefault(f"{b.name.upper()}_MIPS", resources[b.resource].mips)
     for a in p.color:
         d.setdefault(f"OUT{a.location}_COMPONENTS", FORMATS[resources[a.resource].texture_format].components)
     for k, v in global_defines().items():

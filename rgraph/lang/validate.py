@@ -13,6 +13,7 @@ import pydantic
 from pydantic import BaseModel
 
 from ..core.errors import Diagnostic, Loc, PipelineError, RGraphError
+from ..core.pass_kinds import PASS_KINDS
 from .expr import suggest
 from .model_resources import RESOURCE_TAGS
 from .yaml_tree import locate
@@ -35,7 +36,7 @@ def _unwrap(tp: Any) -> list[Any]:
     return [tp]
 
 
-_PASS_KINDS = ("raster", "fullscreen", "compute")  # the pass union's tags (pydantic puts them in error locations)
+_PASS_KINDS = tuple(PASS_KINDS)  # the pass union's tags (pydantic puts them in error locations)
 
 
 def _model_for_tag(candidates: list[Any], tag: Any) -> Any | None:
@@ -357,10 +358,9 @@ def _wrong_kind(errors: list[Any], tree: Any) -> tuple[list[Any], list[Diagnosti
 
 
 def _pass_model(kind: str) -> type[BaseModel]:
-    from .model import ComputePass, FullscreenPass, RasterPass
+    from .model import PASS_MODELS
 
-    models: dict[str, type[BaseModel]] = {"raster": RasterPass, "fullscreen": FullscreenPass, "compute": ComputePass}
-    return models[kind]
+    return PASS_MODELS[kind]
 
 
 def _misspelt_not_missing(errors: list[Any]) -> list[Any]:
