@@ -24,6 +24,7 @@ from ..core.contract import (
 )
 from ..core.formats import FORMATS
 from .context import raw_gl
+from .shaped import ImageView
 from .state import COMPARE_FUNCS
 
 __all__ = ["Descriptors", "WRAP_MODES"]
@@ -98,7 +99,11 @@ class Descriptors:
             info = FORMATS[resources[b.resource].texture_format]
             filt = moderngl.LINEAR if (b.filter in ("linear", "mipmap") and not info.is_integer) else moderngl.NEAREST
             minf = moderngl.LINEAR_MIPMAP_LINEAR if (b.filter == "mipmap" and not info.is_integer) else filt
+            if b.mip is not None:  # one level: lookups clamped to it (a mipmap filter, so the clamp selects it)
+                minf = moderngl.LINEAR_MIPMAP_NEAREST if filt == moderngl.LINEAR else moderngl.NEAREST_MIPMAP_NEAREST
             smp = own(ctx.sampler(filter=(minf, filt), texture=textures[b.resource]))
+            if b.mip is not None:
+                smp.min_lod = smp.max_lod = float(b.mip)
             if info.is_depth:
                 # a shadow sampler compares (hardware PCF with a linear filter); else the depth values themselves
                 smp.compare_func = COMPARE_FUNCS[b.compare] if b.compare else ""
@@ -110,24 +115,25 @@ class Descriptors:
 
     @staticmethod
     def _images(prog: Any, members: set[str], p: PlannedPass, textures: dict[str, Any],
-                resources: dict[str, PlannedResource]) -> list[tuple[Any, int, bool, bool, int]]:
+                resources: dict[str, PlannedResource]) -> list[ImageView]:
         access: dict[str, tuple[bool, bool]] = {}
         for b in p.images:
             r, w = access.get(b.name, (False, False))
             access[b.name] = (r or b.access == "image_read", w or b.access == "image_write")
         out = []
+        gl = raw_gl()
         for unit, (name, (rd, wr)) in enumerate(access.items()):
-            res = next(b.resource for b in p.images if b.name == name)
+            b = next(b for b in p.images if b.name == name)
             if name in members:
                 prog[name].value = unit
-            out.append((textures[res], unit, rd, wr, FORMATS[resources[res].texture_format].gl_internal))
+            out.append(ImageView(gl, textures[b.resource], unit, rd, wr, b, resources[b.resource]))
         return out
 
     def bind(self) -> None:
         for smp, unit in self.samplers:
             smp.use(unit)
-        for tex, unit, rd, wr, fmt in self.images:
-            tex.bind_to_image(unit, read=rd, write=wr, format=fmt)
+        for image in self.images:
+            image.bind()
         for buf, point in self.ubos:
             buf.bind_to_uniform_block(point)
         for buf, point in self.ssbos:

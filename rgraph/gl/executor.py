@@ -182,9 +182,10 @@ class Executor:
 
     # ------------------------------------------------------------- readback
 
-    def read_texture(self, name: str) -> np.ndarray:
-        """A resource as float32 (h, w, c), row 0 at the top."""
-        return read_texture(self.textures[name], self.plan.resources[name])
+    def read_texture(self, name: str, mip: int = 0, layer: int = 0) -> np.ndarray:
+        """A resource as float32 (h, w, c), row 0 at the top: level ``mip`` (of a 2D texture), or layer or
+        face ``layer`` (of a cube, an array, a 3D texture)."""
+        return read_texture(self.textures[name], self.plan.resources[name], mip, layer)
 
     def outputs(self) -> FrameOutputs:
         read: dict[str, np.ndarray] = {}  # each texture read back once, however many AOVs select from it

@@ -35,14 +35,23 @@ from .programs import INT_TYPES
 __all__ = ["interface_diagnostics", "SAMPLER_KINDS"]
 
 # GL sampler types -> (texture kind they read, shadow comparison)
-SAMPLER_KINDS: dict[int, tuple[str, bool]] = {
-    0x8B5E: ("float", False),  # sampler2D
-    0x8B62: ("float", True),  # sampler2DShadow
-    0x8DCA: ("int", False),  # isampler2D
-    0x8DD2: ("uint", False),  # usampler2D
+# GL sampler types rgraph binds: (component kind, shadow comparison, texture dimension)
+SAMPLER_KINDS: dict[int, tuple[str, bool, str]] = {
+    0x8B5E: ("float", False, "2d"), 0x8B62: ("float", True, "2d"),  # sampler2D, sampler2DShadow
+    0x8DCA: ("int", False, "2d"), 0x8DD2: ("uint", False, "2d"),  # isampler2D, usampler2D
+    0x8B60: ("float", False, "cube"), 0x8DC5: ("float", True, "cube"),  # samplerCube, samplerCubeShadow
+    0x8DCC: ("int", False, "cube"), 0x8DD4: ("uint", False, "cube"),
+    0x8DC1: ("float", False, "2d_array"), 0x8DC4: ("float", True, "2d_array"),  # sampler2DArray(Shadow)
+    0x8DCF: ("int", False, "2d_array"), 0x8DD7: ("uint", False, "2d_array"),
+    0x8B5F: ("float", False, "3d"), 0x8DCB: ("int", False, "3d"), 0x8DD3: ("uint", False, "3d"),  # sampler3D
 }
-IMAGE_TYPES = {0x904D, 0x9058, 0x9063}  # image2D, iimage2D, uimage2D
-_OTHER_SAMPLERS = range(0x8B5D, 0x8B65)  # the remaining sampler1D/3D/Cube/... types
+# image types: the dimension of what they bind (a single layer or face of a cube or an array binds as 2D)
+IMAGE_TYPES: dict[int, str] = {
+    0x904D: "2d", 0x9058: "2d", 0x9063: "2d", 0x9050: "cube", 0x905B: "cube", 0x9066: "cube",
+    0x9053: "2d_array", 0x905E: "2d_array", 0x9069: "2d_array", 0x904E: "3d", 0x9059: "3d", 0x9064: "3d",
+}
+_OTHER_SAMPLERS = range(0x8B5D, 0x8B65)  # the remaining sampler1D/... types
+_GLSL_DIM = {"2d": "2D", "cube": "Cube", "2d_array": "2DArray", "3d": "3D"}
 _ALL_SAMPLER_TYPES = {*SAMPLER_KINDS, *_OTHER_SAMPLERS, *IMAGE_TYPES}  # opaque uniforms: bound, never "set"
 _SYSTEM_STORAGE_BLOCKS = {OBJECTS_BLOCK, *SCENE_BLOCKS}  # provided by the system to any pass that uses them
 
@@ -55,6 +64,7 @@ def interface_diagnostics(p: PlannedPass, prog: Any, sources: dict[str, ShaderSo
     out: list[Diagnostic] = []
     out += _samplers_and_images(p, members, resources, where)
     out += _image_formats(p, resources, where)
+    out += _image_dimensions(p, members, resources, where)
     out += _blocks(p, members, where)
     out += _uniforms(p, members, where)
     out += _uniform_values(p, members, where)
@@ -139,6 +149,22 @@ def _image_formats(p: PlannedPass, resources: dict[str, PlannedResource], where:
     return out
 
 
+def _image_dimensions(p: PlannedPass, members: dict[str, Any], resources: dict[str, PlannedResource],
+                      where: _Where) -> list[Diagnostic]:
+    """An image binding of every layer wants an imageCube, image2DArray or image3D; one layer or face of
+    such a texture, or a 2D texture, an image2D."""
+    out = []
+    for b in {b.name: b for b in p.images}.values():
+        got = IMAGE_TYPES.get(getattr(members.get(b.name), "gl_type", None) or 0)
+        r = resources[b.resource]
+        want = r.dimension if b.layer is None else "2d"
+        if got is not None and got != want:
+            view = "every layer of " if want != "2d" else f"one layer of {r.dimension} " if r.dimension != "2d" else ""
+            out.append(where.error(where.yaml("images", b.name), f"image {b.name!r} binds {view}{r.name!r}: declare it "
+                                   f"image{_GLSL_DIM[want]} (it is image{_GLSL_DIM[got]})", "image-type", b.name))
+    return out
+
+
 def _why_unbound(p: PlannedPass, name: str) -> str:
     note = next((n for n in p.notes if n.startswith(f"{name}:")), "")
     return note.split(": ", 1)[1].split(", left unbound")[0] if note else "culled"
@@ -146,14 +172,19 @@ def _why_unbound(p: PlannedPass, name: str) -> str:
 
 def _sampler_type(p: PlannedPass, name: str, gl_type: int, r: PlannedResource, where: _Where) -> list[Diagnostic]:
     info = FORMATS[r.texture_format]
-    kind, shadow = SAMPLER_KINDS.get(gl_type, ("other", False))
+    kind, shadow, dim = SAMPLER_KINDS.get(gl_type, ("other", False, "other"))
     want = "uint" if info.kind == "uint" else "int" if info.kind == "int" else "float"
     loc = where.yaml("samplers", name)
+    prefix = {"uint": "u", "int": "i"}.get(want, "")
+    glsl = f"{prefix}sampler{_GLSL_DIM[r.dimension]}"
     if kind == "other":
-        return [where.error(loc, f"sampler {name!r} is not a 2D sampler; rgraph binds 2D textures", "sampler-type", name)]
+        return [where.error(loc, f"sampler {name!r} is of a kind rgraph does not bind; {r.name!r} wants a {glsl}",
+                            "sampler-type", name)]
+    if dim != r.dimension:
+        return [where.error(loc, f"{r.name!r} is a {r.dimension} texture but {name!r} is a {dim} sampler; use {glsl}",
+                            "sampler-type", name)]
     if kind != want:
-        prefix = {"uint": "u", "int": "i"}.get(want, "")
-        return [where.error(loc, f"{r.name!r} is {r.format} but {name!r} is a {kind} sampler; use {prefix}sampler2D",
+        return [where.error(loc, f"{r.name!r} is {r.format} but {name!r} is a {kind} sampler; use {glsl}",
                             "sampler-type", name)]
     if shadow and not info.is_depth:
         return [where.error(loc, f"{name!r} is a sampler2DShadow but {r.name!r} ({r.format}) is not a depth texture",

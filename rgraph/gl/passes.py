@@ -33,6 +33,7 @@ from .bindings import Descriptors
 from .programs import INT_TYPES
 from .resources import SceneGeometry
 from .scene_blocks import scene_block_buffers
+from .shaped import mip_extent, view_framebuffer
 from .state import RenderTarget
 
 __all__ = ["PassKind", "ComputeKind", "FullscreenKind", "RasterKind", "GPUResources", "KINDS"]
@@ -90,12 +91,14 @@ class ComputeKind(PassKind):
 def _viewport_size(p: PlannedPass, gpu: GPUResources) -> tuple[int, int]:
     if p.viewport is not None:
         return p.viewport[2], p.viewport[3]
-    first = p.attachments[0].resource
-    w, h = gpu.resources[first].texture_size
-    return w, h
+    first = p.attachments[0]
+    return mip_extent(gpu.resources[first.resource].texture_size, first.mip)
 
 
 def _render_target(p: PlannedPass, gpu: GPUResources) -> RenderTarget:
+    if any(a.mip or a.layer is not None or not gpu.resources[a.resource].plain for a in p.attachments):
+        views = [(a, gpu.textures[a.resource], gpu.resources[a.resource]) for a in p.attachments]
+        return RenderTarget(gpu.ctx, gpu.gl, view_framebuffer(gpu.gl, gpu.own, views, p.loc), p, gpu.resources)
     color = [gpu.textures[a.resource] for a in p.color]
     depth = gpu.textures[p.depth.resource] if p.depth else None
     try:

@@ -15,14 +15,19 @@ _DTYPES = {"f1": np.uint8, "f2": np.float16, "f4": np.float32, "u1": np.uint8, "
            "i4": np.int32}
 
 
-def read_texture(tex: Any, r: PlannedResource) -> np.ndarray:
+def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0) -> np.ndarray:
+    """Level ``mip`` of a 2D texture, or layer (face) ``layer`` of level 0 of a cube, an array or a 3D one."""
     info = FORMATS[r.texture_format]
-    w, h = r.texture_size
-    if info.is_depth:
-        arr = np.frombuffer(tex.read(), dtype=np.float32).reshape(h, w, 1)
+    w, h = max(1, r.texture_size[0] >> mip), max(1, r.texture_size[1] >> mip)
+    dtype, comps = (np.float32, 1) if info.is_depth else (_DTYPES[info.dtype], info.components)
+    if r.dimension == "cube":
+        raw = np.frombuffer(tex.read(layer), dtype=dtype)
+    elif r.dimension in ("2d_array", "3d"):
+        raw = np.frombuffer(tex.read(), dtype=dtype).reshape(r.layers, -1)[layer]
     else:
-        arr = np.frombuffer(tex.read(), dtype=_DTYPES[info.dtype]).reshape(h, w, info.components)
-        arr = arr.astype(np.float32) / 255.0 if info.kind == "unorm" else arr.astype(np.float32)
+        raw = np.frombuffer(tex.read(level=mip), dtype=dtype)
+    arr = raw.reshape(h, w, comps)
+    arr = arr.astype(np.float32) / 255.0 if info.kind == "unorm" and not info.is_depth else arr.astype(np.float32)
     return np.ascontiguousarray(arr[::-1])
 
 

@@ -20,6 +20,7 @@ from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
 from ..core.gpu_scene import GPUScene
+from .shaped import make_shaped_texture
 
 __all__ = ["make_texture", "allocate_resources", "SceneGeometry"]
 
@@ -71,6 +72,8 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
                                           what=name, loc=r.loc)
         elif r.kind == "texture" and r.generator == "environment":
             textures[name] = _environment_texture(ctx, own, gl, r, scene)
+        elif r.kind == "texture" and not r.plain:
+            textures[name] = make_shaped_texture(ctx, own, r)
         elif r.kind == "texture":
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
         elif r.generator == "frame":

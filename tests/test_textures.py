@@ -1,0 +1,195 @@
+"""Textures with a shape — mip chains, cube maps, 2D arrays — and the views passes take of them: each
+(mip, layer) ordered and versioned on its own, written and read on llvmpipe, checked against numpy."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from rgraph import PipelineError, compile_plan, load_pipeline
+from rgraph.compiler.plan import Plan
+from rgraph.gl.executor import Executor
+from rgraph.scene.gpu_view import SceneGPUView
+from rgraph.scene.load import load_scene
+
+SHADERS = Path(__file__).parent / "pipelines" / "shaders"
+CHAIN = 7  # a 64x32 texture's levels down to 1x1
+
+
+def _pipeline(resources: dict[str, Any], passes: dict[str, Any], output: str = "out") -> dict[str, Any]:
+    return {"version": 1, "resources": {"out": {"type": "texture", "format": "rgba16f", "size": [12, 2]}, **resources},
+            "passes": passes, "outputs": {"color": output}}
+
+
+def _chain_pipeline(sampled_mip: str = "${repeat.index}", shown: int | None = None) -> dict[str, Any]:
+    """Level 0 filled by a compute pass, each next level averaged from the one before by a repeated pass,
+    the chain (or one level of it) shown: the downsample chain of a bloom or a Hi-Z pyramid."""
+    return _pipeline(
+        {"chain": {"type": "texture", "format": "rgba16f", "size": [64, 32], "mips": "full"}},
+        {
+            "fill": {"kind": "compute", "compute": "pattern.comp", "images": {"u_out": {"image": "chain", "access": "write"}},
+                     "dispatch": {"over": "chain"}},
+            "down": {"kind": "compute", "compute": "downsample.comp", "repeat": {"count": CHAIN - 1},
+                     "samplers": {"u_src": {"texture": "chain", "mip": sampled_mip}},
+                     "images": {"u_dst": {"image": "chain", "access": "write", "mip": "${repeat.index + 1}"}},
+                     "dispatch": {"over": "chain", "mip": "${repeat.index + 1}"}},
+            "show": {"kind": "fullscreen", "fragment": "blit.frag", "color": [{"target": "out"}],
+                     "samplers": {"u_src": {"texture": "chain", **({"mip": shown} if shown is not None else {})}}},
+        })
+
+
+def _compile(data: dict[str, Any]) -> Plan:
+    return compile_plan(load_pipeline(data, base_dir=SHADERS), size=(64, 32))
+
+
+def _run(plan: Plan) -> Executor:
+    ex = Executor(plan, SceneGPUView(load_scene("default")))
+    ex.run_frame()
+    return ex
+
+
+def _box_chain(level0: np.ndarray) -> list[np.ndarray]:
+    out = [level0.astype(np.float64)]
+    while out[-1].shape[0] > 1 or out[-1].shape[1] > 1:
+        a = out[-1]
+        h, w = max(1, a.shape[0] // 2), max(1, a.shape[1] // 2)
+        a = a[: h * 2 if a.shape[0] > 1 else 1, : w * 2 if a.shape[1] > 1 else 1]
+        a = a.reshape(h, a.shape[0] // h, w, a.shape[1] // w, -1).mean(axis=(1, 3))
+        out.append(a)
+    return out
+
+
+def test_a_mip_chain_written_level_by_level_equals_the_box_average() -> None:
+    plan = _compile(_chain_pipeline())
+    assert plan.resources["chain"].mips == CHAIN
+    assert plan.resources["chain"].nbytes == 8 * sum(max(1, 64 >> m) * max(1, 32 >> m) for m in range(CHAIN))
+    ex = _run(plan)
+    try:
+        levels = [ex.read_texture("chain", mip=m) for m in range(CHAIN)]
+        shown = ex.read_texture("out")
+    finally:
+        ex.close()
+    # each level from the GPU's level above it (fp16 storage rounds each step): every level of the chain
+    for m in range(1, CHAIN):
+        want = _box_chain(levels[m - 1])[1]
+        assert levels[m].shape == want.shape
+        np.testing.assert_allclose(levels[m], want, atol=2e-3)
+    # and the whole chain against level 0 in float64
+    np.testing.assert_allclose(levels[-1], _box_chain(levels[0])[-1], atol=5e-3)
+    assert shown.shape == (2, 12, 4)
+
+
+def test_a_view_of_one_level_reads_that_level_and_culls_the_levels_after_it() -> None:
+    """``show`` reads mip 3 alone: the passes making mips 4.. feed nothing, and are culled."""
+    plan = _compile(_chain_pipeline(shown=3))
+    assert [p.name for p in plan.passes] == ["fill", "down.0", "down.1", "down.2", "show"]
+    assert {c.name for c in plan.culled} == {"down.3", "down.4", "down.5"}
+    ex = _run(plan)
+    try:
+        level3, shown = ex.read_texture("chain", mip=3), ex.read_texture("out")
+    finally:
+        ex.close()
+    assert shown.shape == (2, 12, 4)
+    # an 8x4 level drawn over 12x2: bilinear between its texel centres, from level 3 alone
+    u = (np.arange(12) + 0.5) / 12 * 8 - 0.5
+    v = (np.arange(2) + 0.5) / 2 * 4 - 0.5
+    x0, y0 = np.clip(np.floor(u).astype(int), 0, 7), np.clip(np.floor(v).astype(int), 0, 3)
+    x1, y1 = np.minimum(x0 + 1, 7), np.minimum(y0 + 1, 3)
+    fx, fy = np.clip(u - x0, 0, 1)[None, :, None], np.clip(v - y0, 0, 1)[:, None, None]
+    img = level3[::-1]  # bottom row first, as the texture coordinates run
+    want = ((img[y0][:, x0] * (1 - fx) + img[y0][:, x1] * fx) * (1 - fy) + (img[y1][:, x0] * (1 - fx) + img[y1][:, x1] * fx) * fy)
+    np.testing.assert_allclose(shown[::-1], want, atol=2e-3)
+
+
+def test_each_mip_is_its_own_sub_resource_in_the_order_and_the_versions() -> None:
+    plan = _compile(_chain_pipeline())
+    assert [p.name for p in plan.passes] == ["fill", *(f"down.{i}" for i in range(CHAIN - 1)), "show"]
+    reads = {p: {str(v) for v in pv.reads} for p, pv in plan.versions.items()}
+    assert "chain[mip 0]@fill" in reads["down.0"] and "chain[mip 2]@down.1" in reads["down.2"]
+    assert reads["show"] == {f"chain[mip {m}]@{'fill' if m == 0 else f'down.{m - 1}'}" for m in range(CHAIN)}
+    assert [str(v) for v in plan.versions["down.4"].writes] == ["chain[mip 5]@down.4"]
+
+
+def test_sampling_the_mip_a_pass_stores_to_is_an_error_at_the_sampler() -> None:
+    with pytest.raises(PipelineError) as exc:
+        _compile(_chain_pipeline(sampled_mip="${repeat.index + 1}"))
+    d = exc.value.diagnostics[0]
+    assert d.rule == "subresource-hazard" and d.loc.path == "passes.down.samplers.u_src"
+    assert "chain[mip 1]" in d.message
+
+
+def _faces_pipeline() -> dict[str, Any]:
+    return _pipeline(
+        {"cube": {"type": "texture", "dimension": "cube", "format": "rgba16f", "size": [8, 8]}},
+        {
+            "face": {"kind": "fullscreen", "fragment": "face_fill.frag", "repeat": {"count": 6},
+                     "uniforms": {"u_value": "${repeat.index}"},
+                     "color": [{"target": "cube", "face": "${repeat.index}"}]},
+            "show": {"kind": "fullscreen", "fragment": "sample_cube.frag", "color": [{"target": "out"}],
+                     "samplers": {"u_cube": "cube"}},
+        })
+
+
+def test_each_face_of_a_cube_map_is_rendered_and_sampled_along_its_axis() -> None:
+    plan = _compile(_faces_pipeline())
+    assert plan.resources["cube"].describe() == "rgba16f cube 8x8"
+    assert plan.resources["cube"].nbytes == 6 * 8 * 8 * 8
+    assert {str(v) for v in plan.versions["show"].reads} == {f"cube[layer {f}]@face.{f}" for f in range(6)}
+    ex = _run(plan)
+    try:
+        faces = [ex.read_texture("cube", layer=f)[..., 0] for f in range(6)]
+        shown = ex.read_texture("out")[..., 0]
+    finally:
+        ex.close()
+    for f in range(6):
+        assert np.all(faces[f] == f)
+    assert np.array_equal(shown[0], np.repeat(np.arange(6.0), 2))  # column pairs: faces +x, -x, +y, -y, +z, -z
+
+
+def test_each_layer_of_an_array_is_rendered_and_read() -> None:
+    data = _pipeline(
+        {"layers": {"type": "texture", "dimension": "2d_array", "layers": 4, "format": "rgba16f", "size": [8, 8]}},
+        {
+            "layer": {"kind": "fullscreen", "fragment": "face_fill.frag", "repeat": {"count": 4},
+                      "uniforms": {"u_value": "${repeat.index}"},
+                      "color": [{"target": "layers", "layer": "${repeat.index}"}]},
+            "show": {"kind": "fullscreen", "fragment": "sample_layers.frag", "color": [{"target": "out"}],
+                     "samplers": {"u_layers": "layers"}, "defines": {"LAYERS": 4}},
+        })
+    ex = _run(_compile(data))
+    try:
+        layers = [ex.read_texture("layers", layer=i)[..., 0] for i in range(4)]
+        shown = ex.read_texture("out")[..., 0]
+    finally:
+        ex.close()
+    assert [float(np.unique(a)[0]) for a in layers] == [0.0, 1.0, 2.0, 3.0]
+    assert np.array_equal(shown[0], np.repeat(np.arange(4.0), 3))
+
+
+@pytest.mark.parametrize(("resource", "binding", "path", "rule", "words"), [
+    ({"type": "texture", "format": "rgba16f", "size": [8, 8]}, {"face": 2}, "passes.p.color[0].face", "bad-view",
+     "a face of 'tex', which is a 2d texture"),
+    ({"type": "texture", "format": "rgba16f", "size": [8, 8], "mips": 2}, {"mip": 2}, "passes.p.color[0].mip", "bad-view",
+     "mip level 2 of 'tex', which has 2"),
+    ({"type": "texture", "dimension": "cube", "format": "rgba16f", "size": [8, 8]}, {}, "passes.p.color[0].target",
+     "bad-view", "name the face"),
+    ({"type": "texture", "dimension": "cube", "format": "rgba16f", "size": [8, 4]}, {"face": 0}, "resources.tex.size",
+     "texture-shape", "faces are square"),
+    ({"type": "texture", "format": "rgba16f", "size": [8, 8], "layers": 3}, {}, "resources.tex.layers",
+     "texture-shape", "'layers' is for a 2d_array texture"),
+    ({"type": "texture", "format": "rgba16f", "size": [8, 8], "mips": 5}, {}, "resources.tex.mips", "bad-size",
+     "1..4"),
+])
+def test_a_view_or_shape_a_texture_does_not_have_is_one_located_error(
+        resource: dict[str, Any], binding: dict[str, Any], path: str, rule: str, words: str) -> None:
+    data = _pipeline({"tex": resource}, {
+        "p": {"kind": "fullscreen", "fragment": "fill.frag", "color": [{"target": "tex", **binding}]},
+        "show": {"kind": "fullscreen", "fragment": "blit.frag", "color": [{"target": "out"}], "samplers": {"u_src": "tex"}},
+    })
+    with pytest.raises(PipelineError) as exc:
+        _compile(data)
+    [d] = exc.value.diagnostics
+    assert (d.loc.path, d.rule) == (path, rule) and words in d.message, d.text
