@@ -2,15 +2,18 @@
 
 The compiler emits these as ``#define``s into every shader (:func:`global_defines`), the executor
 binds by them, the scene packs its per-object table by them and the shader-interface checks read
-them. ``shaders/lib/frame.glsl`` and ``shaders/lib/objects.glsl`` declare the matching blocks;
-``docs/architecture.md`` lists what a shader may rely on.
+them. The system blocks (``Frame``, ``Objects``) are described once here as typed fields
+(:mod:`rgraph.core.blocks` lays them out); ``shaders/lib/frame.glsl`` and ``shaders/lib/objects.glsl``
+are generated from them (docs/shader-contract.md). ``docs/architecture.md`` lists what a shader may rely on.
 
-Imports nothing from rgraph: it is the floor every layer stands on.
+Imports nothing from rgraph outside core: it is the floor every layer stands on.
 """
 
 from __future__ import annotations
 
 from typing import Any
+
+from .blocks import IVEC4, MAT3, MAT4, VEC4, Block, Field, Struct, glsl_include, layout
 
 __all__ = [
     "MATERIAL_IDS", "MAX_LIGHTS", "TEXTURE_SLOTS", "TEXTURE_FLAGS", "MATERIAL_TEXTURE_UNIT", "OBJECTS_SSBO_BINDING",
@@ -18,7 +21,8 @@ __all__ = [
     "MAX_LIGHT_VIEWS", "FRAME_VIEW_VEC4S",
     "OBJECT_BYTES", "VERTEX_LAYOUT", "VERTEX_ATTRIBUTES", "INSTANCE_ATTRIBUTE", "TEXTURE_FLAGS_UNIFORM",
     "MATERIAL_SAMPLER_PREFIX", "FULLSCREEN_VERTEX", "OBJECTS_BLOCK", "FRAME_BLOCK", "global_defines",
-    "SCENE_BLOCKS", "VERTEX_FLOATS", "ATOMIC_INT64_DEFINE",
+    "SCENE_BLOCKS", "VERTEX_FLOATS", "ATOMIC_INT64_DEFINE", "FRAME", "OBJECTS", "LIGHT", "LIGHT_VIEW", "OBJECT_DATA",
+    "FRAME_LAYOUT", "OBJECTS_LAYOUT", "OBJECT_LAYOUT", "generated_includes", "BINDING_DEFINES",
 ]
 
 # Material models as the G-buffer's material-id target stores them (0 is the background).
@@ -49,15 +53,69 @@ FIRST_UBO_BINDING = 0
 # passes: a directional light's orthographic view, or one cube face of a point light.
 MAX_LIGHT_VIEWS = 24
 
-# std140 ``Frame``: five mat4 (view, proj, inv_proj, inv_view, view_proj), then viewport, clip,
-# ambient, background and counts (one vec4 each), then MAX_LIGHT_VIEWS light views (mat4 + vec4),
-# then MAX_LIGHTS lights of five vec4.
-FRAME_HEADER_VEC4S = 5 * 4 + 5
-FRAME_VIEW_VEC4S = 6
-FRAME_LIGHT_VEC4S = 5
-FRAME_BYTES = (FRAME_HEADER_VEC4S + MAX_LIGHT_VIEWS * FRAME_VIEW_VEC4S + MAX_LIGHTS * FRAME_LIGHT_VEC4S) * 16
-# std430 per-object row: mat4 model, mat3 normal (3 x vec4), albedo+id, roughness/metallic/reflectivity/flags, emissive
-OBJECT_BYTES = 16 * 4 + 12 * 4 + 3 * 16
+# The system's two blocks, described once (see rgraph.core.blocks and docs/shader-contract.md): the GLSL of
+# lib/frame.glsl and lib/objects.glsl is generated from these, the packers of scene/gpu_blocks.py write by
+# their field names and the GL layer compares the linked program's Frame block with FRAME_LAYOUT.
+LIGHT = Struct("Light", (
+    Field("position_type", VEC4, doc="xyz view-space position (point), w: 0 = point, 1 = directional"),
+    Field("color_intensity", VEC4, doc="rgb colour, w intensity"),
+    Field("direction_radius", VEC4, doc="xyz view-space direction the light travels (directional), w radius (point)"),
+    Field("views", IVEC4, doc="x first light view (u_light_views index) or -1, y view count, z casts shadows (1/0)"),
+    Field("shadow", VEC4, doc="the scene's shadow settings: resolution, bias (texels), normal bias (texels), pcf width"),
+), doc="A light of the scene, in the view space of the pass's camera.")
+LIGHT_VIEW = Struct("LightView", (
+    Field("view_proj", MAT4, doc="camera VIEW space -> the light's clip space (the pass's u_proj * u_view * u_inv_view)"),
+    Field("params", VEC4, doc="x, y: world size of the view's extent (orthographic) or 2 tan(fov/2) (perspective);\n"
+          "z near, w far (positive distances along the light's view axis)"),
+    Field("cascade", VEC4, doc="x: a directional light's cascade ends at this camera view depth (0: not a cascade)"),
+), doc="A light view: what a raster pass with `camera: {light: ...}` rendered from.")
+FRAME = Block("Frame", "uniform", "std140", (
+    Field("u_view", MAT4), Field("u_proj", MAT4), Field("u_inv_proj", MAT4), Field("u_inv_view", MAT4),
+    Field("u_view_proj", MAT4),
+    Field("u_viewport", VEC4, doc="width, height, 1/width, 1/height"),
+    Field("u_clip", VEC4, doc="near, far, vertical fov (radians; 0 for an orthographic camera), aspect"),
+    Field("u_ambient", VEC4, doc="rgb"),
+    Field("u_background", VEC4, doc="rgb"),
+    Field("u_counts", IVEC4, doc="light count, frame index, light view count"),
+    Field("u_light_views", LIGHT_VIEW, MAX_LIGHT_VIEWS, "MAX_LIGHT_VIEWS"),
+    Field("u_lights", LIGHT, MAX_LIGHTS, "MAX_LIGHTS"),
+))
+OBJECT_DATA = Struct("ObjectData", (
+    Field("model", MAT4),
+    Field("normal_matrix", MAT3, doc="inverse-transpose of the model's 3x3 (world space)"),
+    Field("albedo_id", VEC4, doc="rgb albedo, w material id"),
+    Field("params", VEC4, doc="roughness, metallic, reflectivity, texture flags"),
+    Field("emissive", VEC4, doc="rgb emissive"),
+), doc="One row of the per-object table (std430): an object's transforms and material.")
+OBJECTS = Block("Objects", "buffer", "std430", (Field("objects", OBJECT_DATA, 0),),
+                qualifiers="binding = OBJECTS_SSBO_BINDING", access="readonly")
+
+FRAME_LAYOUT = layout(FRAME)
+OBJECTS_LAYOUT = layout(OBJECTS)
+OBJECT_LAYOUT = layout(OBJECT_DATA, OBJECTS.std)  # one row of the table
+FRAME_BYTES = FRAME_LAYOUT.size
+# Derived counts of vec4s, for readers that think in them: the header before the light views, one light
+# view, one light.
+FRAME_HEADER_VEC4S = FRAME_LAYOUT.offset("u_light_views") // 16
+FRAME_VIEW_VEC4S = FRAME_LAYOUT.members["u_light_views"].stride // 16
+FRAME_LIGHT_VEC4S = FRAME_LAYOUT.members["u_lights"].stride // 16
+OBJECT_BYTES = OBJECTS_LAYOUT.members["objects"].stride
+
+_FRAME_HEADER = """Per-frame globals (the system "Frame" block), GENERATED from rgraph/core/contract.py (FRAME): edit
+the description there, not this file (the preprocessor serves the generated text; docs/shader-contract.md).
+Everything screen-space in rgraph works in VIEW space: positions, normals, light positions and directions
+are all view-space (camera at the origin, looking down -Z). In a raster pass with `camera: {light: ...}`
+the block describes that light's camera instead (u_view, u_proj, ... are the light's; lights are in the
+light's view space)."""
+_OBJECTS_HEADER = """Per-object table bound by the executor for scene draws, GENERATED from rgraph/core/contract.py
+(OBJECTS): edit the description there, not this file (docs/shader-contract.md). Packed by
+rgraph/scene/gpu_blocks.py:objects_block; bound at OBJECTS_SSBO_BINDING (a define of every shader)."""
+
+
+def generated_includes() -> dict[str, str]:
+    """The built-in includes whose text is generated from the block descriptions, by include name."""
+    return {"lib/frame.glsl": glsl_include(_FRAME_HEADER, FRAME), "lib/objects.glsl": glsl_include(_OBJECTS_HEADER, OBJECTS)}
+
 
 # Vertex attributes the scene provides to raster passes (one interleaved buffer) and per draw.
 VERTEX_LAYOUT = "3f 3f 2f"
@@ -73,6 +131,13 @@ FRAME_BLOCK = "Frame"  # the camera/viewport/lights block (lib/frame.glsl): the 
 # storage buffers (GL_NV_shader_atomic_int64 with GL_ARB_gpu_shader_int64), else 0. Probed per context.
 ATOMIC_INT64_DEFINE = "RGRAPH_ATOMIC_INT64"
 
+# Binding points and texture units every shader gets as defines of the same names (lib/objects.glsl
+# declares ``binding = OBJECTS_SSBO_BINDING``), so a number changed here moves the GLSL with it.
+BINDING_DEFINES: dict[str, int] = {
+    "OBJECTS_SSBO_BINDING": OBJECTS_SSBO_BINDING, "FIRST_PASS_SSBO_BINDING": FIRST_PASS_SSBO_BINDING,
+    "FIRST_UBO_BINDING": FIRST_UBO_BINDING, "MATERIAL_TEXTURE_UNIT": MATERIAL_TEXTURE_UNIT,
+}
+
 FULLSCREEN_VERTEX = "lib/fullscreen.vert"  # a fullscreen pass's vertex shader unless it names one
 
 
@@ -83,6 +148,7 @@ def global_defines() -> dict[str, Any]:
     out.update({f"TEX_{k.upper()}": v for k, v in TEXTURE_FLAGS.items()})
     out.update({f"{_snake(k).upper()}_BINDING": v for k, v in SCENE_BLOCKS.items()})
     out["VERTEX_FLOATS"] = VERTEX_FLOATS
+    out.update(BINDING_DEFINES)
     return out
 
 

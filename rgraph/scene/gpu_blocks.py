@@ -9,20 +9,48 @@ from typing import Any
 
 import numpy as np
 
-from ..core.contract import (
-    FRAME_BYTES,
-    FRAME_HEADER_VEC4S,
-    FRAME_LIGHT_VEC4S,
-    FRAME_VIEW_VEC4S,
-    MAX_LIGHT_VIEWS,
-    MAX_LIGHTS,
-    OBJECT_BYTES,
-    TEXTURE_FLAGS,
-)
+from ..core import contract
+from ..core.blocks import Layout, Struct, layout
+from ..core.contract import MAX_LIGHT_VIEWS, MAX_LIGHTS, TEXTURE_FLAGS
 from .cameras import CameraView, light_camera, scene_camera
 from .data import LightData, SceneData, view_matrix
 
-__all__ = ["frame_block", "light_frame_block", "objects_block", "texture_flags"]
+__all__ = ["frame_block", "light_frame_block", "objects_block", "texture_flags", "BlockWriter"]
+
+
+class BlockWriter:
+    """Writes a block's members by name at the offsets its description gives (rgraph.core.contract):
+    the packers hold no offsets of their own, so a field changed in the description moves them too.
+
+    A matrix is given as the math-order numpy matrix and written column by column at the layout's column
+    stride (a std430 mat3 is three vec4 columns); a vector takes up to its component count (the rest stay
+    zero); an ``int``/``uint`` member is written as 32-bit integers into the float32 buffer in place."""
+
+    def __init__(self, lay: Layout, buf: np.ndarray, base: int = 0) -> None:
+        self.lay, self.buf, self.base = lay, buf, base
+        self.ints = buf.view(np.int32)
+
+    def row(self, index: int) -> BlockWriter:
+        """A writer for row ``index`` of a table whose rows this layout describes (the per-object table)."""
+        return BlockWriter(self.lay, self.buf, self.base + index * self.lay.size)
+
+    def put(self, path: str, value: Any) -> None:
+        offset, member = self.lay.member(path)
+        j = (self.base + offset) // 4
+        t = member.field.type
+        if isinstance(t, Struct) or member.field.count is not None:
+            raise KeyError(f"{path!r} is a struct or an array: write its members")
+        if t.cols > 1:
+            m = np.asarray(value, dtype=np.float64)
+            step = member.column_stride // 4
+            for c in range(t.cols):
+                self.buf[j + c * step : j + c * step + t.rows] = m[: t.rows, c]
+            return
+        vals = np.atleast_1d(np.asarray(value, dtype=np.float64))
+        if vals.size > t.rows:
+            raise ValueError(f"{path!r} holds {t.rows} components, got {vals.size}")
+        target = self.buf if t.base == "float" else self.ints
+        target[j : j + vals.size] = vals
 
 
 def texture_flags(textures: dict[str, Any]) -> int:
@@ -48,22 +76,21 @@ def frame_block(scene: SceneData, size: tuple[int, int], frame: int = 0, views: 
     """
     cam = camera or scene_camera(scene, size)
     view, proj = cam.view, cam.proj
-    buf = np.zeros(FRAME_BYTES // 4, dtype=np.float32)
-    for i, m in enumerate([view, proj, np.linalg.inv(proj), np.linalg.inv(view), proj @ view]):
-        buf[i * 16 : (i + 1) * 16] = m.T.reshape(-1)  # column-major
-    o = 80
+    lay = layout(contract.FRAME)
+    buf = np.zeros(lay.size // 4, dtype=np.float32)
+    out = BlockWriter(lay, buf)
+    for name, m in (("u_view", view), ("u_proj", proj), ("u_inv_proj", np.linalg.inv(proj)),
+                    ("u_inv_view", np.linalg.inv(view)), ("u_view_proj", proj @ view)):
+        out.put(name, m)
     w, h = size
-    buf[o : o + 4] = (w, h, 1.0 / w, 1.0 / h)
-    buf[o + 4 : o + 8] = (cam.near, cam.far, cam.fov, w / h)
-    buf[o + 8 : o + 11] = scene.ambient
-    buf[o + 12 : o + 15] = scene.background
-    ints = buf.view(np.int32)
-    n = min(len(scene.lights), MAX_LIGHTS)
-    ints[o + 16 : o + 20] = (n, frame, min(len(views), MAX_LIGHT_VIEWS), 0)
-    _write_views(buf, np.linalg.inv(view_matrix(scene)), scene, views, output or size)
-    base = (FRAME_HEADER_VEC4S + MAX_LIGHT_VIEWS * FRAME_VIEW_VEC4S) * 4
+    out.put("u_viewport", (w, h, 1.0 / w, 1.0 / h))
+    out.put("u_clip", (cam.near, cam.far, cam.fov, w / h))
+    out.put("u_ambient", scene.ambient)
+    out.put("u_background", scene.background)
+    out.put("u_counts", (min(len(scene.lights), MAX_LIGHTS), frame, min(len(views), MAX_LIGHT_VIEWS), 0))
+    _write_views(out, np.linalg.inv(view_matrix(scene)), scene, views, output or size)
     for i, light in enumerate(scene.lights[:MAX_LIGHTS]):
-        _write_light(buf, base + i * FRAME_LIGHT_VEC4S * 4, view, light, _view_range(views, i))
+        _write_light(out, f"u_lights[{i}]", view, light, _view_range(views, i))
     return buf
 
 
@@ -72,50 +99,46 @@ def _view_range(views: Sequence[tuple[int, int]], light: int) -> tuple[int, int]
     return (idx[0], len(idx)) if idx else (-1, 0)
 
 
-def _write_views(buf: np.ndarray, inv_view: np.ndarray, scene: SceneData, views: Sequence[tuple[int, int]],
+def _write_views(out: BlockWriter, inv_view: np.ndarray, scene: SceneData, views: Sequence[tuple[int, int]],
                  size: tuple[int, int]) -> None:
-    base = FRAME_HEADER_VEC4S * 4
     for k, (light, face) in enumerate(views[:MAX_LIGHT_VIEWS]):
         cam = light_camera(scene, light, face, size)
-        j = base + k * FRAME_VIEW_VEC4S * 4
-        buf[j : j + 16] = (cam.view_proj @ inv_view).T.reshape(-1)
-        buf[j + 16 : j + 20] = (*cam.extent, cam.near, cam.far)
-        buf[j + 20] = cam.split
+        out.put(f"u_light_views[{k}].view_proj", cam.view_proj @ inv_view)
+        out.put(f"u_light_views[{k}].params", (*cam.extent, cam.near, cam.far))
+        out.put(f"u_light_views[{k}].cascade", cam.split)
 
 
-def _write_light(buf: np.ndarray, j: int, view: np.ndarray, light: LightData, views: tuple[int, int]) -> None:
+def _write_light(out: BlockWriter, at: str, view: np.ndarray, light: LightData, views: tuple[int, int]) -> None:
     if light.kind == "point":
         p = view @ np.array([*light.position, 1.0])
-        buf[j : j + 4] = (p[0], p[1], p[2], 0.0)
-        buf[j + 8 : j + 12] = (0.0, 0.0, 0.0, light.radius)
+        out.put(f"{at}.position_type", (p[0], p[1], p[2], 0.0))
+        out.put(f"{at}.direction_radius", (0.0, 0.0, 0.0, light.radius))
     else:
         d = view[:3, :3] @ np.asarray(light.direction)
         d /= max(float(np.linalg.norm(d)), 1e-12)
-        buf[j : j + 4] = (0.0, 0.0, 0.0, 1.0)
-        buf[j + 8 : j + 12] = (d[0], d[1], d[2], 0.0)
-    buf[j + 4 : j + 8] = (*light.color, light.intensity)
-    buf.view(np.int32)[j + 12 : j + 16] = (*views, int(light.shadow is not None), 0)
+        out.put(f"{at}.position_type", (0.0, 0.0, 0.0, 1.0))
+        out.put(f"{at}.direction_radius", (d[0], d[1], d[2], 0.0))
+    out.put(f"{at}.color_intensity", (*light.color, light.intensity))
+    out.put(f"{at}.views", (*views, int(light.shadow is not None), 0))
     s = light.shadow
     if s is not None:
-        buf[j + 16 : j + 20] = (s.resolution, s.bias, s.normal_bias, s.pcf)
+        out.put(f"{at}.shadow", (s.resolution, s.bias, s.normal_bias, s.pcf))
 
 
 def objects_block(scene: SceneData, order: list[int] | None = None) -> np.ndarray:
-    """The std430 per-object table: model matrix, normal matrix, material parameters."""
+    """The std430 per-object table: model matrix, normal matrix, material parameters, one row an object
+    at the stride of ``ObjectData`` (the ``objects[]`` array of the description)."""
     idx = list(range(len(scene.objects))) if order is None else order
-    stride = OBJECT_BYTES // 4
-    buf = np.zeros(len(idx) * stride, dtype=np.float32)
-    for row, oi in enumerate(idx):
+    row = layout(contract.OBJECT_DATA, contract.OBJECTS.std)
+    buf = np.zeros(len(idx) * row.size // 4, dtype=np.float32)
+    table = BlockWriter(row, buf)
+    for r, oi in enumerate(idx):
         o = scene.objects[oi]
         m = scene.materials[o.material]
-        j = row * stride
-        buf[j : j + 16] = o.model.T.reshape(-1)
-        nm = np.linalg.inv(o.model[:3, :3]).T
-        n4 = np.zeros((3, 4))
-        n4[:, :3] = nm.T  # columns
-        buf[j + 16 : j + 28] = n4.reshape(-1)
-        flags = texture_flags(m.textures)
-        buf[j + 28 : j + 32] = (*m.albedo, float(m.material_id))
-        buf[j + 32 : j + 36] = (m.roughness, m.metallic, m.reflectivity, float(flags))
-        buf[j + 36 : j + 40] = (*m.emissive, 0.0)
+        out = table.row(r)
+        out.put("model", o.model)
+        out.put("normal_matrix", np.linalg.inv(o.model[:3, :3]).T)
+        out.put("albedo_id", (*m.albedo, float(m.material_id)))
+        out.put("params", (m.roughness, m.metallic, m.reflectivity, float(texture_flags(m.textures))))
+        out.put("emissive", (*m.emissive, 0.0))
     return buf
