@@ -161,7 +161,8 @@ _PATH = re.compile(r"(\w+)(?:\[(\d+)\])?")
 @lru_cache(maxsize=4096)
 def _resolve(lay: Layout, path: str) -> tuple[int, Member]:
     """Walk ``a[i].b``: each step adds the member's offset (and ``i`` array strides)."""
-    offset, cur, member = 0, lay, None
+    offset, member = 0, None
+    cur: Layout | None = lay
     for step in path.split("."):
         m = _PATH.fullmatch(step)
         if m is None or cur is None or m.group(1) not in cur.members:

@@ -13,13 +13,15 @@ from ..compiler.plan import PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
 from ..lang.loader import LoadedPipeline
 from ..lang.shaders import ShaderSource, map_compile_log, preprocess
+from .block_check import check_blocks
 from .scene_blocks import system_defines
 
 __all__ = ["build_program", "set_uniform", "INT_TYPES"]
 
 
 def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], lp: LoadedPipeline, p: PlannedPass) -> Any:
-    """The pass's linked program (a compute shader for a compute pass)."""
+    """The pass's linked program (a compute shader for a compute pass), its ``Frame`` block checked
+    against the contract (:mod:`rgraph.gl.block_check`)."""
     sources: dict[str, ShaderSource] = dict(p.sources)  # preprocessed by the compiler
     for stage, path in p.shaders.items():
         if stage not in sources:
@@ -28,13 +30,16 @@ def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], lp: LoadedPi
     text = {stage: with_system_defines(ctx, src.text) for stage, src in sources.items()}
     try:
         if p.kind == "compute":
-            return own(ctx.compute_shader(text["compute"]))
-        return own(ctx.program(
-            vertex_shader=text["vertex"],
-            fragment_shader=text["fragment"] if "fragment" in text else None,
-        ))
+            prog = own(ctx.compute_shader(text["compute"]))
+        else:
+            prog = own(ctx.program(
+                vertex_shader=text["vertex"],
+                fragment_shader=text["fragment"] if "fragment" in text else None,
+            ))
     except moderngl.Error as exc:
         raise _shader_error(exc, sources, p.shader_locs) from None
+    check_blocks(prog, sources, p.shader_locs)  # the system blocks as linked against the contract's description
+    return prog
 
 
 def with_system_defines(ctx: moderngl.Context, text: str) -> str:

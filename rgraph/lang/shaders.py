@@ -12,15 +12,19 @@ import re
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Literal
 
+from ..core.contract import generated_includes
 from ..core.errors import Diagnostic, Loc, ShaderError
 from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
 from ..core.paths import is_file
-from .expr import parse_expr
+from .builtins import BUILTIN_SHADERS
+from .glsl_cond import Conditions, define_value
 
-__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations", "active_outputs", "active_output_types",
+__all__ = ["ShaderSource", "find_shader", "preprocess", "write_generated_includes",
+           "map_compile_log", "active_declarations", "active_outputs", "active_output_types",
            "active_identifier_counts"]
 
 # an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
@@ -70,7 +74,7 @@ def preprocess(path: Path, roots: Sequence[Path], defines: Mapping[str, Any], lo
     pp = _Preprocessor(roots, defines)
     pp.emit(path, loc, 0)
     head = pp.version or "#version 430 core"
-    defs = [f"#define {k} {_define_value(v)}" for k, v in defines.items()]
+    defs = [f"#define {k} {define_value(v)}" for k, v in defines.items()]
     pp.out.text = "\n".join([head, *defs, *pp.lines]) + "\n"
     return pp.out
 
@@ -84,7 +88,7 @@ class _Preprocessor:
         self.lines: list[str] = []
         self.seen: set[Path] = set()
         self.version: str | None = None
-        self.cond = _Conditions(defines)
+        self.cond = Conditions(defines)
 
     @staticmethod
     def read(p: Path, where: Loc) -> list[str]:
@@ -109,7 +113,8 @@ class _Preprocessor:
         self.out.display.append(_display(rp))
         disp = self.out.display[-1]
         self.lines.append(f"#line 1 {num}")
-        source = self.read(rp, where)
+        source = _generated(rp)
+        source = self.read(rp, where) if source is None else source
         if depth == 0 and not any(line.strip() for line in source):
             raise ShaderError.at(where, f"shader {rp.name} is empty", "empty-shader")
         for i, line in enumerate(source, start=1):
@@ -119,7 +124,7 @@ class _Preprocessor:
                     self.lines.append(f"#line {i + 1} {num}")
                     continue
                 raise ShaderError.at(Loc(disp, i, 1), "#version only in the top-level shader", "shader-version")
-            if self.cond.feed(line):
+            if self.cond.feed(line, Loc(disp, i, line.index("#") + 1) if "#" in line else None):
                 self.lines.append(line)
                 continue
             m = _INCLUDE.match(line)
@@ -145,13 +150,28 @@ class _Preprocessor:
         self.emit(target, here, depth + 1)
 
 
-def _define_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "1" if v else "0"
-    if isinstance(v, float):
-        r = repr(v)
-        return r if ("." in r or "e" in r) else r + ".0"
-    return str(v)
+@lru_cache(maxsize=1)
+def _generated_paths() -> dict[Path, str]:
+    return {(BUILTIN_SHADERS / name).resolve(): name for name in generated_includes()}
+
+
+def _generated(p: Path) -> list[str] | None:
+    """The lines of a built-in include generated from the block descriptions (``lib/frame.glsl``,
+    ``lib/objects.glsl``; rgraph.core.contract), served in place of the file on disk: a changed
+    description takes effect with no regeneration step. (The file on disk is the same text, for readers
+    and editors; tests/test_contract.py keeps the two equal.) A user's own ``lib/frame.glsl`` in a
+    shader root before the built-ins is theirs, and is read from disk."""
+    name = _generated_paths().get(p)
+    return None if name is None else generated_includes()[name].splitlines()
+
+
+def write_generated_includes(root: Path = BUILTIN_SHADERS) -> list[Path]:
+    """Rewrite the generated includes on disk under ``root`` (after a change to the descriptions)."""
+    written = []
+    for name, text in generated_includes().items():
+        (root / name).write_text(text, encoding="utf-8")
+        written.append(root / name)
+    return written
 
 
 _LOG_PATTERNS = [
@@ -231,77 +251,11 @@ _DECL = re.compile(
     r"\buniform\s+(?:(?:highp|mediump|lowp|readonly|writeonly|restrict|coherent|volatile)\s+)*"
     r"(?P<type>[iu]?(?:sampler|image)\w+)\s+(?P<name>\w+)"
 )
-_COND = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|else|endif|define|undef)\b(.*)$")
 # a global output declaration, one statement: `layout(location = N) out vec4 name[K]` (qualifiers allowed)
 _QUAL = r"(?:(?:highp|mediump|lowp|flat|smooth|noperspective|invariant|centroid|sample|precise)\s+)*"
 _OUT = re.compile(r"(?:layout\s*\((?P<args>[^)]*)\)\s*)?" + _QUAL + r"out\s+" + _QUAL + r"(?P<type>\w+)\s+(?P<decl>.+)", re.S)
 _OUT_NAME = re.compile(r"\w+\s*(?:\[\s*(?P<count>[^\]]*?)\s*\])?")
 _LOCATION = re.compile(r"\blocation\s*=\s*(\w+)")
-
-
-def _eval_if(expr: str, defs: dict[str, str]) -> bool:
-    e = re.sub(r"defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)",
-               lambda m: "1" if (m.group(1) or m.group(2)) in defs else "0", expr)
-
-    def sub(m: re.Match[str]) -> str:
-        name = m.group(0)
-        if name in ("and", "or", "not"):
-            return name
-        v = defs.get(name)
-        if v is None:
-            return "0"
-        return v if re.fullmatch(r"-?\d+(\.\d+)?", v.strip()) else "1"
-
-    e = e.replace("&&", " and ").replace("||", " or ")
-    e = re.sub(r"!(?!=)", " not ", e)
-    e = re.sub(r"\b[A-Za-z_]\w*\b", sub, e)
-    try:
-        return bool(parse_expr(e, Loc("<glsl>", 1, 1)).evaluate({}))
-    except Exception:
-        return True  # unknown: assume active (never hide a declaration)
-
-
-class _Conditions:
-    """Tracks #if/#ifdef/#else/#endif and #define well enough to know which lines are live."""
-
-    def __init__(self, defines: Mapping[str, Any] | None = None) -> None:
-        self.defs: dict[str, str] = {k: _define_value(v) for k, v in (defines or {}).items()}
-        self.stack: list[tuple[bool, bool]] = []  # (parent active, branch taken)
-        self.active = True
-
-    def feed(self, line: str) -> bool:
-        """Consume a line; True when it was a preprocessor conditional/define line."""
-        m = _COND.match(line)
-        if not m:
-            return False
-        kw, rest = m.group(1), m.group(2).strip()
-        if kw in ("ifdef", "ifndef"):
-            cond = (rest.split()[0] in self.defs) if rest else False
-            cond = cond if kw == "ifdef" else not cond
-            self.stack.append((self.active, cond))
-            self.active = self.active and cond
-        elif kw == "if":
-            cond = _eval_if(rest, self.defs)
-            self.stack.append((self.active, cond))
-            self.active = self.active and cond
-        elif kw == "elif" and self.stack:
-            parent, taken = self.stack[-1]
-            cond = (not taken) and _eval_if(rest, self.defs)
-            self.stack[-1] = (parent, taken or cond)
-            self.active = parent and cond
-        elif kw == "else" and self.stack:
-            parent, taken = self.stack[-1]
-            self.active = parent and not taken
-            self.stack[-1] = (parent, True)
-        elif kw == "endif" and self.stack:
-            self.active = self.stack.pop()[0]
-        elif kw == "define" and self.active and rest:
-            parts = rest.split(None, 1)
-            if "(" not in parts[0]:
-                self.defs[parts[0]] = parts[1] if len(parts) > 1 else "1"
-        elif kw == "undef" and self.active and rest:
-            self.defs.pop(rest.split()[0], None)
-        return True
 
 
 def active_outputs(text: str) -> set[int] | None:
@@ -344,7 +298,7 @@ def active_output_types(text: str) -> dict[int, str] | None:
 def _global_statements(text: str) -> list[str]:
     """The live code (inactive #if branches, comments and directives removed) cut at ``;``, ``{`` and
     ``}``, each piece stripped: a declaration is one piece, and a function's parameters never start one."""
-    cond = _Conditions()
+    cond = Conditions()
     live: list[str] = []
     for line in text.splitlines():
         directive = cond.feed(line) or line.lstrip().startswith("#")
@@ -356,7 +310,7 @@ def _global_statements(text: str) -> list[str]:
 
 def active_declarations(text: str) -> dict[str, str]:
     """Sampler and image uniforms that survive the preprocessor: name -> GLSL type."""
-    cond = _Conditions()
+    cond = Conditions()
     out: dict[str, str] = {}
     for line in text.splitlines():
         if cond.feed(line) or not cond.active:
@@ -369,7 +323,7 @@ def active_declarations(text: str) -> dict[str, str]:
 
 def _live_code(text: str) -> str:
     """The code the preprocessor keeps, ``#define`` bodies included, comments removed."""
-    cond = _Conditions()
+    cond = Conditions()
     live: list[str] = []
     for line in text.splitlines():
         directive = cond.feed(line)
