@@ -9,12 +9,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import run_cli
 
 from rgraph.core import contract
 from rgraph.core.blocks import (
     FLOAT,
     INT,
-    IVEC4,
     MAT2,
     MAT3,
     MAT4,
@@ -34,8 +34,6 @@ from rgraph.core.errors import Loc, ShaderError
 from rgraph.lang.builtins import BUILTIN_SHADERS
 from rgraph.lang.glsl_cond import Conditions, eval_if
 from rgraph.lang.shaders import preprocess
-
-from conftest import run_cli
 
 # ------------------------------------------------------------ the layout rules
 
