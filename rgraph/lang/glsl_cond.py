@@ -82,6 +82,8 @@ def _expand(tokens: list[str], defs: Mapping[str, str], hidden: frozenset[str], 
         body = defs.get(t) if t not in hidden and (t[0].isalpha() or t[0] == "_") else None
         if body == _FUNCTION_LIKE:
             raise _Bad(f"function-like macro {t!r} in #if (the scan does not expand those)")
+        if body is not None and len(body) > MAX_IF_CHARS:
+            raise _Bad(f"macro {t!r} is longer than {MAX_IF_CHARS} characters")
         out += _expand(_tokens(body), defs, hidden | {t}, depth + 1) if body is not None else [t]
         if len(out) > MAX_IF_TOKENS:
             raise _Bad(f"the expression expands to more than {MAX_IF_TOKENS} tokens")
