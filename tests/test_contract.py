@@ -45,23 +45,20 @@ MIXED = (
 )
 
 
-def test_std140_offsets_by_hand() -> None:
-    """Worked by hand from GLSL 4.30 section 7.6.2.2."""
-    lay = layout(Block("T", "buffer", "std140", MIXED))
-    got = {n: (m.offset, m.size, m.stride) for n, m in lay.members.items()}
-    assert got == {"f": (0, 4, 0), "v2": (8, 8, 0), "v3": (16, 12, 0), "i": (28, 4, 0), "m3": (32, 48, 0),
-                   "m2": (80, 32, 0), "fa": (112, 48, 16), "v3a": (160, 32, 16), "s": (192, 32, 0), "tail": (224, 4, 0),
-                   "sa": (240, 64, 32), "u": (304, 16, 0), "last": (320, 8, 0)}
-    assert lay.size == 336 and lay.members["m2"].column_stride == 16
-
-
-def test_std430_offsets_by_hand() -> None:
-    lay = layout(Block("T", "buffer", "std430", MIXED))
-    got = {n: (m.offset, m.size, m.stride) for n, m in lay.members.items()}
-    assert got == {"f": (0, 4, 0), "v2": (8, 8, 0), "v3": (16, 12, 0), "i": (28, 4, 0), "m3": (32, 48, 0),
-                   "m2": (80, 16, 0), "fa": (96, 12, 4), "v3a": (112, 32, 16), "s": (144, 32, 0), "tail": (176, 4, 0),
-                   "sa": (192, 64, 32), "u": (256, 16, 0), "last": (272, 8, 0)}
-    assert lay.size == 288 and lay.members["m2"].column_stride == 8
+@pytest.mark.parametrize(("std", "offsets", "size", "mat2_columns"), [
+    ("std140", {"f": (0, 4, 0), "v2": (8, 8, 0), "v3": (16, 12, 0), "i": (28, 4, 0), "m3": (32, 48, 0), "m2": (80, 32, 0),
+                "fa": (112, 48, 16), "v3a": (160, 32, 16), "s": (192, 32, 0), "tail": (224, 4, 0), "sa": (240, 64, 32),
+                "u": (304, 16, 0), "last": (320, 8, 0)}, 336, 16),
+    ("std430", {"f": (0, 4, 0), "v2": (8, 8, 0), "v3": (16, 12, 0), "i": (28, 4, 0), "m3": (32, 48, 0), "m2": (80, 16, 0),
+                "fa": (96, 12, 4), "v3a": (112, 32, 16), "s": (144, 32, 0), "tail": (176, 4, 0), "sa": (192, 64, 32),
+                "u": (256, 16, 0), "last": (272, 8, 0)}, 288, 8),
+])
+def test_offsets_worked_by_hand(std: str, offsets: dict[str, tuple[int, int, int]], size: int, mat2_columns: int) -> None:
+    """(offset, size, array stride) of each member, worked by hand from GLSL 4.30 section 7.6.2.2: std140
+    rounds arrays', structs' and matrix columns' alignment up to a vec4's, std430 does not."""
+    lay = layout(Block("T", "buffer", std, MIXED))
+    assert {n: (m.offset, m.size, m.stride) for n, m in lay.members.items()} == offsets
+    assert lay.size == size and lay.members["m2"].column_stride == mat2_columns
 
 
 def test_the_system_blocks_keep_their_bytes() -> None:
