@@ -299,3 +299,14 @@ def test_an_unreadable_if_in_a_pipeline_is_located(tmp_path: Path) -> None:
     res = run_cli("plan", str(tmp_path / "p.yaml"))
     assert res.exit_code != 0
     assert f"{tmp_path / 't.comp'}:3:3: error: cannot evaluate #if MAX_LIGHTS > 0.5" in res.stdout + res.stderr
+
+
+def test_the_block_declaration_is_found_in_live_code(tmp_path: Path) -> None:
+    from rgraph.lang.shaders import block_declaration
+
+    (tmp_path / "inc.glsl").write_text("// uniform Frame in a comment\n#if MAX_LIGHTS < 0\nuniform Frame { vec4 a; };\n"
+                                       "#endif\n  layout(std140) uniform   Frame { vec4 b; };\n")
+    (tmp_path / "t.comp").write_text('#version 430 core\n#include "inc.glsl"\nvoid main() {}\n')
+    src = preprocess(tmp_path / "t.comp", [tmp_path], contract.global_defines(), Loc("p.yaml"))
+    assert str(block_declaration(src, "Frame")) == f"{tmp_path / 'inc.glsl'}:5:28"
+    assert block_declaration(src, "Objects") is None

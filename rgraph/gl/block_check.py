@@ -20,7 +20,7 @@ import moderngl
 from ..core import contract
 from ..core.blocks import layout
 from ..core.errors import Loc, ShaderError
-from ..lang.shaders import ShaderSource
+from ..lang.shaders import ShaderSource, block_declaration
 
 __all__ = ["check_blocks"]
 
@@ -34,9 +34,7 @@ def check_blocks(prog: Any, sources: dict[str, ShaderSource], locs: dict[str, Lo
     have = int(block.size)
     if have == want:
         return
-    from .interface import declaration  # (interface imports programs, which imports this module)
-
-    where = next((d for d in (declaration(src, contract.FRAME_BLOCK) for src in sources.values()) if d), None)
+    where = next((d for d in (block_declaration(src, contract.FRAME_BLOCK) for src in sources.values()) if d), None)
     raise ShaderError.at(
         where or next(iter(locs.values())),
         f"uniform block {contract.FRAME_BLOCK!r} is {have} bytes as the shaders declare it, but the system's Frame "

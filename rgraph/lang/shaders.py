@@ -25,7 +25,7 @@ from .glsl_cond import Conditions, define_value
 
 __all__ = ["ShaderSource", "find_shader", "preprocess", "write_generated_includes",
            "map_compile_log", "active_declarations", "active_outputs", "active_output_types",
-           "active_identifier_counts"]
+           "active_identifier_counts", "block_declaration"]
 
 # an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*(?://.*|/\*.*)?$')
@@ -332,6 +332,27 @@ def _live_code(text: str) -> str:
         live.append(line)
     code = re.sub(r"/\*.*?\*/", " ", "\n".join(live), flags=re.S)
     return re.sub(r"//[^\n]*", " ", code)
+
+
+_LINE_MARK = re.compile(r"^\s*#\s*line\s+(\d+)\s+(\d+)")
+
+
+def block_declaration(src: ShaderSource, name: str) -> Loc | None:
+    """Where the live code declares the interface block ``name`` (``uniform Frame {``, ``buffer Objects``):
+    the block name's ``file:line:col`` in the file it came from, through the ``#line`` markers."""
+    decl = re.compile(rf"\b(?:uniform|buffer)\s+({re.escape(name)})\b")
+    cond = Conditions()
+    number, file = 0, -1  # the header (#version, the defines) comes before the first marker
+    for text in src.text.splitlines():
+        mark = _LINE_MARK.match(text)
+        number, file = (int(mark.group(1)) - 1, int(mark.group(2))) if mark else (number, file)
+        number += not mark
+        if mark or cond.feed(text) or not cond.active or not 0 <= file < len(src.display):
+            continue
+        found = decl.search(text.split("//", 1)[0])
+        if found:
+            return Loc(src.display[file], number, found.start(1) + 1)
+    return None
 
 
 def active_identifier_counts(text: str) -> Counter[str]:
