@@ -310,3 +310,10 @@ def test_the_block_declaration_is_found_in_live_code(tmp_path: Path) -> None:
     src = preprocess(tmp_path / "t.comp", [tmp_path], contract.global_defines(), Loc("p.yaml"))
     assert str(block_declaration(src, "Frame")) == f"{tmp_path / 'inc.glsl'}:5:28"
     assert block_declaration(src, "Objects") is None
+
+
+def test_the_arrays_sized_by_a_define_have_its_value() -> None:
+    """``u_lights[MAX_LIGHTS]`` in the generated GLSL is as long as the description's count."""
+    defines = contract.global_defines()
+    sized = [f for block in (contract.FRAME, contract.OBJECTS) for f in block.fields if f.count_name]
+    assert sized and all(defines[f.count_name] == f.count for f in sized)

@@ -41,16 +41,15 @@ class BlockWriter:
         if isinstance(t, Struct) or member.field.count is not None:
             raise KeyError(f"{path!r} is a struct or an array: write its members")
         if t.cols > 1:
-            m = np.asarray(value, dtype=np.float64)
-            step = member.column_stride // 4
-            for c in range(t.cols):
-                self.buf[j + c * step : j + c * step + t.rows] = m[: t.rows, c]
+            step = member.column_stride // 4  # each column at its stride: one row of this view a column
+            columns = self.buf[j : j + t.cols * step].reshape(t.cols, step)
+            columns[:, : t.rows] = np.asarray(value, dtype=np.float64)[: t.rows, : t.cols].T
             return
-        vals = np.atleast_1d(np.asarray(value, dtype=np.float64))
-        if vals.size > t.rows:
-            raise ValueError(f"{path!r} holds {t.rows} components, got {vals.size}")
+        vals: Sequence[Any] = (value,) if np.isscalar(value) else value
+        if len(vals) > t.rows:
+            raise ValueError(f"{path!r} holds {t.rows} components, got {len(vals)}")
         target = self.buf if t.base == "float" else self.ints
-        target[j : j + vals.size] = vals
+        target[j : j + len(vals)] = vals
 
 
 def texture_flags(textures: dict[str, Any]) -> int:
