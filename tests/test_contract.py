@@ -247,10 +247,30 @@ def test_a_hand_edited_frame_block_is_one_located_line(tmp_path: Path, command: 
     assert lines[0].endswith("[block-layout]")
 
 
+_HAND_OBJECTS = """#version 430 core
+layout(local_size_x = 8, local_size_y = 8) in;
+struct Row { mat4 model; vec4 albedo_id; };
+layout(std430, binding = 0) readonly buffer Objects { Row objects[]; };
+layout(rgba8) uniform writeonly image2D u_out;
+void main() { imageStore(u_out, ivec2(gl_GlobalInvocationID.xy), objects[0].albedo_id); }
+"""
+
+
+@pytest.mark.gl
+def test_a_hand_edited_objects_block_is_one_located_line(tmp_path: Path) -> None:
+    res = run_cli("render", str(_hand_edited(tmp_path, _HAND_OBJECTS)), "default", "-o", str(tmp_path / "x.exr"),
+                  "--size", "8x8")
+    lines = [l for l in (res.stdout + res.stderr).splitlines() if "[block-layout]" in l]
+    assert res.exit_code != 0 and len(lines) == 1
+    assert lines[0].startswith(f"{tmp_path / 't.comp'}:4:45: error: storage block 'Objects' is 80 bytes as the shaders "
+                               "declare it, but the system's Objects block is 160 bytes")
+
+
 @pytest.mark.gl
 def test_the_included_frame_block_passes_the_check(tmp_path: Path) -> None:
     shader = _HAND_FRAME.replace(_HAND_FRAME[_HAND_FRAME.index("layout(std140)"):_HAND_FRAME.index("layout(rgba8)")],
-                                 '#include "lib/frame.glsl"\n')
+                                 '#include "lib/frame.glsl"\n#include "lib/objects.glsl"\n')
+    shader = shader.replace("u_viewport * u_view[0]", "u_viewport * u_view[0] + objects[0].albedo_id")
     p = _hand_edited(tmp_path, shader)
     res = run_cli("render", str(p), "default", "-o", str(tmp_path / "x.exr"), "--size", "8x8")
     assert res.exit_code == 0, res.stdout + res.stderr

@@ -23,6 +23,7 @@ __all__ = [
     "MATERIAL_SAMPLER_PREFIX", "FULLSCREEN_VERTEX", "OBJECTS_BLOCK", "FRAME_BLOCK", "global_defines",
     "SCENE_BLOCKS", "VERTEX_FLOATS", "ATOMIC_INT64_DEFINE", "FRAME", "OBJECTS", "LIGHT", "LIGHT_VIEW", "OBJECT_DATA",
     "FRAME_LAYOUT", "OBJECTS_LAYOUT", "OBJECT_LAYOUT", "generated_includes", "BINDING_DEFINES",
+    "system_blocks",
 ]
 
 # Material models as the G-buffer's material-id target stores them (0 is the background).
@@ -112,9 +113,16 @@ _OBJECTS_HEADER = """Per-object table bound by the executor for scene draws, GEN
 rgraph/scene/gpu_blocks.py:objects_block; bound at OBJECTS_SSBO_BINDING (a define of every shader)."""
 
 
+def system_blocks() -> dict[str, Block]:
+    """The system blocks by the built-in include that declares each (read at call time, so that what
+    uses it follows the descriptions as they are now)."""
+    return {"lib/frame.glsl": FRAME, "lib/objects.glsl": OBJECTS}
+
+
 def generated_includes() -> dict[str, str]:
     """The built-in includes whose text is generated from the block descriptions, by include name."""
-    return {"lib/frame.glsl": glsl_include(_FRAME_HEADER, FRAME), "lib/objects.glsl": glsl_include(_OBJECTS_HEADER, OBJECTS)}
+    headers = {"lib/frame.glsl": _FRAME_HEADER, "lib/objects.glsl": _OBJECTS_HEADER}
+    return {name: glsl_include(headers[name], block) for name, block in system_blocks().items()}
 
 
 # Vertex attributes the scene provides to raster passes (one interleaved buffer) and per draw.
