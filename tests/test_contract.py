@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -89,7 +90,7 @@ def _leaves(lay: Layout, prefix: str = "") -> Iterator[tuple[str, Member]]:
                 yield path, m
 
 
-def _driver_layout(ctx, block: Block, defines: str = "") -> tuple[bytes, bytes]:  # type: ignore[no-untyped-def]
+def _driver_layout(ctx: Any, block: Block, defines: str = "") -> tuple[bytes, bytes]:
     """Each scalar component of the block written by a compute shader (GLSL generated from the
     description) and read back, beside the bytes the Python layout predicts."""
     lay = layout(block)
@@ -124,13 +125,13 @@ def _driver_layout(ctx, block: Block, defines: str = "") -> tuple[bytes, bytes]:
 
 @pytest.mark.gl
 @pytest.mark.parametrize("std", ["std140", "std430"])
-def test_the_layout_rules_match_the_driver(gl_ctx, std: str) -> None:  # type: ignore[no-untyped-def]
+def test_the_layout_rules_match_the_driver(gl_ctx: Any, std: str) -> None:
     got, want = _driver_layout(gl_ctx, Block("T", "buffer", std, MIXED, qualifiers="binding = 0"))
     assert got == want
 
 
 @pytest.mark.gl
-def test_the_system_blocks_match_the_driver(gl_ctx) -> None:  # type: ignore[no-untyped-def]
+def test_the_system_blocks_match_the_driver(gl_ctx: Any) -> None:
     defines = f"#define MAX_LIGHTS {contract.MAX_LIGHTS}\n#define MAX_LIGHT_VIEWS {contract.MAX_LIGHT_VIEWS}"
     for block in (contract.FRAME, contract.OBJECTS):
         got, want = _driver_layout(gl_ctx, dataclasses.replace(block, kind="buffer", qualifiers="binding = 0",
@@ -141,12 +142,12 @@ def test_the_system_blocks_match_the_driver(gl_ctx) -> None:  # type: ignore[no-
     assert prog["Frame"].size == contract.FRAME_BYTES
 
 
-@pytest.fixture(scope="module")
-def gl_ctx():  # type: ignore[no-untyped-def]
-    moderngl = pytest.importorskip("moderngl")
-    ctx = moderngl.create_standalone_context(backend="egl", require=430)
-    yield ctx
-    ctx.release()
+@pytest.fixture()
+def gl_ctx() -> Any:
+    """rgraph's own headless context (another one made current would be under the executors' feet)."""
+    from rgraph.gl.context import gl_context
+
+    return gl_context()
 
 
 # ------------------------------------------------------------ GLSL and packers from one description
@@ -337,3 +338,16 @@ def test_the_arrays_sized_by_a_define_have_its_value() -> None:
     defines = contract.global_defines()
     sized = [f for block in (contract.FRAME, contract.OBJECTS) for f in block.fields if f.count_name]
     assert sized and all(defines[f.count_name] == f.count for f in sized)
+
+
+@pytest.mark.parametrize(("body", "where", "message"), [
+    ("#if 1\nint a;\n", "t.comp:2:1", "#if without #endif"),
+    ("#endif\n", "t.comp:2:1", "#endif without #if"),
+    ("#ifdef A\n#else\n#endif\n  #else\n", "t.comp:5:3", "#else without #if"),
+])
+def test_unbalanced_conditionals_are_located(tmp_path: Path, body: str, where: str, message: str) -> None:
+    (tmp_path / "t.comp").write_text("#version 430 core\n" + body + "void main() {}\n")
+    with pytest.raises(ShaderError) as err:
+        preprocess(tmp_path / "t.comp", [tmp_path], {}, Loc("p.yaml"))
+    (d,) = err.value.diagnostics
+    assert str(d.loc) == f"{tmp_path}/{where}" and d.message == message and d.rule == "shader-if"

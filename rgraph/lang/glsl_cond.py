@@ -203,40 +203,47 @@ class Conditions:
 
     def __init__(self, defines: Mapping[str, Any] | None = None) -> None:
         self.defs: dict[str, str] = {k: define_value(v) for k, v in (defines or {}).items()}
-        self.stack: list[tuple[bool, bool]] = []  # (parent active, branch taken)
+        self.stack: list[tuple[bool, bool, Loc | None]] = []  # (parent active, branch taken, where it opened)
         self.active = True
 
     def feed(self, line: str, where: Loc | None = None) -> bool:
         """Consume a line; True when it was a preprocessor conditional/define line. An ``#if`` inside an
-        inactive branch is not evaluated (as in C), only counted."""
+        inactive branch is not evaluated (as in C), only counted. With ``where`` (the expander's own
+        reading of a file), an unreadable ``#if`` and an ``#else``/``#elif``/``#endif`` that closes
+        nothing are errors there; the scans of already-expanded text pass none."""
         m = _COND.match(line)
         if not m:
             return False
         kw, rest = m.group(1), m.group(2).strip()
         here = where or Loc("<glsl>")
-        if kw in ("ifdef", "ifndef"):
-            cond = (rest.split()[0] in self.defs) if rest else False
-            cond = cond if kw == "ifdef" else not cond
-            self.stack.append((self.active, cond))
-            self.active = self.active and cond
-        elif kw == "if":
-            cond = self.active and eval_if(rest, self.defs, here)
-            self.stack.append((self.active, cond))
+        if kw in ("elif", "else", "endif") and not self.stack:
+            if where is not None:
+                raise ShaderError.at(where, f"#{kw} without #if", "shader-if")
+        elif kw in ("ifdef", "ifndef", "if"):
+            if kw == "if":
+                cond = self.active and eval_if(rest, self.defs, here)
+            else:
+                cond = self.active and ((rest.split()[0] in self.defs) if rest else False) == (kw == "ifdef")
+            self.stack.append((self.active, cond, where))
             self.active = cond
-        elif kw == "elif" and self.stack:
-            parent, taken = self.stack[-1]
+        elif kw == "elif":
+            parent, taken, opened = self.stack[-1]
             cond = parent and not taken and eval_if(rest, self.defs, here)
-            self.stack[-1] = (parent, taken or cond)
+            self.stack[-1] = (parent, taken or cond, opened)
             self.active = cond
-        elif kw == "else" and self.stack:
-            parent, taken = self.stack[-1]
+        elif kw == "else":
+            parent, taken, opened = self.stack[-1]
             self.active = parent and not taken
-            self.stack[-1] = (parent, True)
-        elif kw == "endif" and self.stack:
+            self.stack[-1] = (parent, True, opened)
+        elif kw == "endif":
             self.active = self.stack.pop()[0]
-        elif kw in ("define", "undef") and self.active and rest:
+        elif self.active and rest:
             self._define(kw, rest)
         return True
+
+    def unterminated(self) -> Loc | None:
+        """Where the innermost ``#if`` still open was written (None: every one is closed)."""
+        return self.stack[-1][2] if self.stack else None
 
     def _define(self, kw: str, rest: str) -> None:
         name = re.match(r"\w+", rest)

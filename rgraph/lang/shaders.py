@@ -73,6 +73,9 @@ def preprocess(path: Path, roots: Sequence[Path], defines: Mapping[str, Any], lo
     """Expand includes (each file once), put ``defines`` after ``#version``, add ``#line`` markers."""
     pp = _Preprocessor(roots, defines)
     pp.emit(path, loc, 0)
+    opened = pp.cond.unterminated()
+    if opened is not None:
+        raise ShaderError.at(opened, "#if without #endif", "shader-if")
     head = pp.version or "#version 430 core"
     defs = [f"#define {k} {define_value(v)}" for k, v in defines.items()]
     pp.out.text = "\n".join([head, *defs, *pp.lines]) + "\n"
