@@ -29,7 +29,7 @@ from ..core.contract import (
 )
 from ..core.errors import Diagnostic, Loc
 from ..core.formats import FORMATS
-from ..lang.shaders import ShaderSource
+from ..core.shader_source import ShaderSource
 from .programs import INT_TYPES
 
 __all__ = ["interface_diagnostics", "SAMPLER_KINDS"]

@@ -11,7 +11,8 @@ import numpy as np
 
 from ..compiler.plan import PlannedPass
 from ..core.errors import Diagnostic, ExecutionError, Loc, ShaderError
-from ..lang.shaders import ShaderSource, map_compile_log
+from ..core.shader_source import ShaderSource, map_compile_log
+from .block_check import check_blocks
 from .scene_blocks import system_defines
 
 __all__ = ["build_program", "set_uniform", "INT_TYPES"]
@@ -19,18 +20,21 @@ __all__ = ["build_program", "set_uniform", "INT_TYPES"]
 
 def build_program(ctx: moderngl.Context, own: Callable[[Any], Any], p: PlannedPass) -> Any:
     """The pass's linked program (a compute shader for a dispatching kind) from the sources the compiler
-    preprocessed into the plan."""
+    preprocessed into the plan, its system blocks checked against the contract (:mod:`rgraph.gl.block_check`)."""
     sources: dict[str, ShaderSource] = dict(p.sources)
     text = {stage: with_system_defines(ctx, src.text) for stage, src in sources.items()}
     try:
         if p.spec.dispatch:
-            return own(ctx.compute_shader(text["compute"]))
-        return own(ctx.program(
-            vertex_shader=text["vertex"],
-            fragment_shader=text["fragment"] if "fragment" in text else None,
-        ))
+            prog = own(ctx.compute_shader(text["compute"]))
+        else:
+            prog = own(ctx.program(
+                vertex_shader=text["vertex"],
+                fragment_shader=text["fragment"] if "fragment" in text else None,
+            ))
     except moderngl.Error as exc:
         raise _shader_error(exc, sources, p.shader_locs) from None
+    check_blocks(prog, sources, p.shader_locs)  # the system blocks as linked against the contract's description
+    return prog
 
 
 def with_system_defines(ctx: moderngl.Context, text: str) -> str:

@@ -11,31 +11,26 @@ from __future__ import annotations
 import re
 from collections import Counter
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
-from ..core.errors import Diagnostic, Loc, ShaderError
+from ..core.contract import generated_includes
+from ..core.errors import Loc, ShaderError
+from ..core.glsl_cond import Conditions, define_value
 from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
 from ..core.paths import is_file
-from .expr import parse_expr
+from ..core.shader_source import MAX_SHADER_ERRORS, ShaderSource, block_declaration, map_compile_log
+from .builtins import BUILTIN_SHADERS
 
-__all__ = ["ShaderSource", "find_shader", "preprocess", "map_compile_log", "active_declarations", "active_outputs", "active_output_types",
-           "active_identifier_counts"]
+__all__ = ["ShaderSource", "find_shader", "preprocess", "write_generated_includes",
+           "map_compile_log", "active_declarations", "active_outputs", "active_output_types",
+           "active_identifier_counts", "block_declaration", "MAX_SHADER_ERRORS"]
 
 # an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*(?://.*|/\*.*)?$')
 _ANY_INCLUDE = re.compile(r"^\s*#\s*include\b")
 _VERSION = re.compile(r"^\s*#\s*version\b")
-
-
-@dataclass
-class ShaderSource:
-    """Preprocessed GLSL: the text, and the files its source-string numbers refer to."""
-
-    text: str
-    files: list[Path] = field(default_factory=list)
-    display: list[str] = field(default_factory=list)
 
 
 def _inside(path: Path, roots: Sequence[Path]) -> bool:
@@ -69,8 +64,11 @@ def preprocess(path: Path, roots: Sequence[Path], defines: Mapping[str, Any], lo
     """Expand includes (each file once), put ``defines`` after ``#version``, add ``#line`` markers."""
     pp = _Preprocessor(roots, defines)
     pp.emit(path, loc, 0)
+    opened = pp.cond.unterminated()
+    if opened is not None:
+        raise ShaderError.at(opened, "#if without #endif", "shader-if")
     head = pp.version or "#version 430 core"
-    defs = [f"#define {k} {_define_value(v)}" for k, v in defines.items()]
+    defs = [f"#define {k} {define_value(v)}" for k, v in defines.items()]
     pp.out.text = "\n".join([head, *defs, *pp.lines]) + "\n"
     return pp.out
 
@@ -84,7 +82,7 @@ class _Preprocessor:
         self.lines: list[str] = []
         self.seen: set[Path] = set()
         self.version: str | None = None
-        self.cond = _Conditions(defines)
+        self.cond = Conditions(defines)
 
     @staticmethod
     def read(p: Path, where: Loc) -> list[str]:
@@ -109,7 +107,8 @@ class _Preprocessor:
         self.out.display.append(_display(rp))
         disp = self.out.display[-1]
         self.lines.append(f"#line 1 {num}")
-        source = self.read(rp, where)
+        source = _generated(rp)
+        source = self.read(rp, where) if source is None else source
         if depth == 0 and not any(line.strip() for line in source):
             raise ShaderError.at(where, f"shader {rp.name} is empty", "empty-shader")
         for i, line in enumerate(source, start=1):
@@ -119,7 +118,7 @@ class _Preprocessor:
                     self.lines.append(f"#line {i + 1} {num}")
                     continue
                 raise ShaderError.at(Loc(disp, i, 1), "#version only in the top-level shader", "shader-version")
-            if self.cond.feed(line):
+            if self.cond.feed(line, Loc(disp, i, line.index("#") + 1) if "#" in line else None):
                 self.lines.append(line)
                 continue
             m = _INCLUDE.match(line)
@@ -145,84 +144,28 @@ class _Preprocessor:
         self.emit(target, here, depth + 1)
 
 
-def _define_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "1" if v else "0"
-    if isinstance(v, float):
-        r = repr(v)
-        return r if ("." in r or "e" in r) else r + ".0"
-    return str(v)
+@lru_cache(maxsize=1)
+def _generated_paths() -> dict[Path, str]:
+    return {(BUILTIN_SHADERS / name).resolve(): name for name in generated_includes()}
 
 
-_LOG_PATTERNS = [
-    re.compile(r"^(?P<src>\d+):(?P<line>\d+)\((?P<col>\d+)\):\s*(?P<msg>.*)$"),  # Mesa
-    re.compile(r"^(?P<src>\d+)\((?P<line>\d+)\)\s*:\s*(?P<msg>.*)$"),  # NVIDIA
-    re.compile(r"^ERROR:\s*(?P<src>\d+):(?P<line>\d+):\s*(?P<msg>.*)$"),  # AMD / others
-]
+def _generated(p: Path) -> list[str] | None:
+    """The lines of a built-in include generated from the block descriptions (``lib/frame.glsl``,
+    ``lib/objects.glsl``; rgraph.core.contract), served in place of the file on disk: a changed
+    description takes effect with no regeneration step. (The file on disk is the same text, for readers
+    and editors; tests/test_contract.py keeps the two equal.) A user's own ``lib/frame.glsl`` in a
+    shader root before the built-ins is theirs, and is read from disk."""
+    name = _generated_paths().get(p)
+    return None if name is None else generated_includes()[name].splitlines()
 
 
-MAX_SHADER_ERRORS = 10  # lines reported for one shader's log: the first mistakes, not the cascade
-
-
-def map_compile_log(log: str, src: ShaderSource, fallback: Loc) -> list[Diagnostic]:
-    """Turn a driver's compile log into located diagnostics (errors only), one a source line.
-
-    A compiler's log cascades: after ``u_threshold' undeclared`` Mesa reports the operator, then
-    ``no matching function for call to max(error, float); candidates are:`` and 28 candidate lines, all
-    on the same source line. Only the first error of each source line is kept (the count of the rest is
-    appended), the candidate list with it, and at most MAX_SHADER_ERRORS lines in all."""
-    located = [d for d in (_log_line(raw, src, fallback) for raw in log.splitlines()) if d is not None]
-    errors = [d for d in located if d.severity == "error"]
-    if not errors:  # no source location: a link error ("Program\n===\nerror: fragment shader input ...")
-        lines = [l.strip() for l in log.splitlines() if l.strip()]
-        said = [re.sub(r"(?i)^error\s*(C\d+)?\s*:\s*", "", l) for l in lines if re.match(r"(?i)error\b", l)]
-        link = bool(lines) and "linker failed" in lines[0].lower()
-        text = (said[0] if said else lines[0] if lines else "shader failed to compile")[:300]
-        return [Diagnostic(fallback, "error", f"linking the program: {text}" if link and said else text, "shader-compile")]
-    by_line: dict[tuple[str, int], list[Diagnostic]] = {}
-    for d in errors:
-        by_line.setdefault((d.loc.file, d.loc.line), []).append(d)
-    out: list[Diagnostic] = []
-    for same in by_line.values():
-        first, more = same[0], _real_errors(same) - 1
-        msg = re.sub(r";?\s*candidates are:$", "", first.message)  # the list of overloads is not repeated
-        msg = msg + (f" (and {more} more error{'s' if more > 1 else ''} on this line)" if more > 0 else "")
-        out.append(Diagnostic(first.loc, "error", msg, first.rule))
-    if len(out) > MAX_SHADER_ERRORS:
-        last = out[MAX_SHADER_ERRORS - 1]
-        out[MAX_SHADER_ERRORS - 1] = Diagnostic(last.loc, "error", last.message + f" (and {len(out) - MAX_SHADER_ERRORS} "
-                                                "more lines with errors)", last.rule)
-        out = out[:MAX_SHADER_ERRORS]
-    return out
-
-
-def _real_errors(same_line: list[Diagnostic]) -> int:
-    """How many of one line's log entries are errors of their own: the overload candidates a driver lists
-    under ``... candidates are:`` (``vec3 max(vec3, float)``, one a line) are part of the error above them."""
-    n, listing = 0, False
-    for d in same_line:
-        text = d.message.strip()
-        if listing and re.fullmatch(r"[\w\s]+\([\w\s,\[\]]*\)", text):
-            continue
-        listing = text.endswith("candidates are:")
-        n += 1
-    return n
-
-
-def _log_line(raw: str, src: ShaderSource, fallback: Loc) -> Diagnostic | None:
-    raw = raw.strip()
-    for pat in _LOG_PATTERNS:
-        m = pat.match(raw)
-        if not m:
-            continue
-        n = int(m.group("src"))
-        file = src.display[n] if n < len(src.display) else fallback.file
-        col = int(m.groupdict().get("col") or 1)
-        msg = m.group("msg")
-        sev: Literal["error", "warning"] = "warning" if re.match(r"(?i)warning", msg) else "error"
-        msg = re.sub(r"(?i)^(error|warning)\s*(C\d+)?\s*:?\s*", "", msg)
-        return Diagnostic(Loc(file, int(m.group("line")), max(col, 1)), sev, msg, "shader-compile")
-    return None
+def write_generated_includes(root: Path = BUILTIN_SHADERS) -> list[Path]:
+    """Rewrite the generated includes on disk under ``root`` (after a change to the descriptions)."""
+    written = []
+    for name, text in generated_includes().items():
+        (root / name).write_text(text, encoding="utf-8")
+        written.append(root / name)
+    return written
 
 
 # ------------------------------------------------------------ declarations
@@ -231,77 +174,11 @@ _DECL = re.compile(
     r"\buniform\s+(?:(?:highp|mediump|lowp|readonly|writeonly|restrict|coherent|volatile)\s+)*"
     r"(?P<type>[iu]?(?:sampler|image)\w+)\s+(?P<name>\w+)"
 )
-_COND = re.compile(r"^\s*#\s*(ifdef|ifndef|if|elif|else|endif|define|undef)\b(.*)$")
 # a global output declaration, one statement: `layout(location = N) out vec4 name[K]` (qualifiers allowed)
 _QUAL = r"(?:(?:highp|mediump|lowp|flat|smooth|noperspective|invariant|centroid|sample|precise)\s+)*"
 _OUT = re.compile(r"(?:layout\s*\((?P<args>[^)]*)\)\s*)?" + _QUAL + r"out\s+" + _QUAL + r"(?P<type>\w+)\s+(?P<decl>.+)", re.S)
 _OUT_NAME = re.compile(r"\w+\s*(?:\[\s*(?P<count>[^\]]*?)\s*\])?")
 _LOCATION = re.compile(r"\blocation\s*=\s*(\w+)")
-
-
-def _eval_if(expr: str, defs: dict[str, str]) -> bool:
-    e = re.sub(r"defined\s*\(\s*(\w+)\s*\)|defined\s+(\w+)",
-               lambda m: "1" if (m.group(1) or m.group(2)) in defs else "0", expr)
-
-    def sub(m: re.Match[str]) -> str:
-        name = m.group(0)
-        if name in ("and", "or", "not"):
-            return name
-        v = defs.get(name)
-        if v is None:
-            return "0"
-        return v if re.fullmatch(r"-?\d+(\.\d+)?", v.strip()) else "1"
-
-    e = e.replace("&&", " and ").replace("||", " or ")
-    e = re.sub(r"!(?!=)", " not ", e)
-    e = re.sub(r"\b[A-Za-z_]\w*\b", sub, e)
-    try:
-        return bool(parse_expr(e, Loc("<glsl>", 1, 1)).evaluate({}))
-    except Exception:
-        return True  # unknown: assume active (never hide a declaration)
-
-
-class _Conditions:
-    """Tracks #if/#ifdef/#else/#endif and #define well enough to know which lines are live."""
-
-    def __init__(self, defines: Mapping[str, Any] | None = None) -> None:
-        self.defs: dict[str, str] = {k: _define_value(v) for k, v in (defines or {}).items()}
-        self.stack: list[tuple[bool, bool]] = []  # (parent active, branch taken)
-        self.active = True
-
-    def feed(self, line: str) -> bool:
-        """Consume a line; True when it was a preprocessor conditional/define line."""
-        m = _COND.match(line)
-        if not m:
-            return False
-        kw, rest = m.group(1), m.group(2).strip()
-        if kw in ("ifdef", "ifndef"):
-            cond = (rest.split()[0] in self.defs) if rest else False
-            cond = cond if kw == "ifdef" else not cond
-            self.stack.append((self.active, cond))
-            self.active = self.active and cond
-        elif kw == "if":
-            cond = _eval_if(rest, self.defs)
-            self.stack.append((self.active, cond))
-            self.active = self.active and cond
-        elif kw == "elif" and self.stack:
-            parent, taken = self.stack[-1]
-            cond = (not taken) and _eval_if(rest, self.defs)
-            self.stack[-1] = (parent, taken or cond)
-            self.active = parent and cond
-        elif kw == "else" and self.stack:
-            parent, taken = self.stack[-1]
-            self.active = parent and not taken
-            self.stack[-1] = (parent, True)
-        elif kw == "endif" and self.stack:
-            self.active = self.stack.pop()[0]
-        elif kw == "define" and self.active and rest:
-            parts = rest.split(None, 1)
-            if "(" not in parts[0]:
-                self.defs[parts[0]] = parts[1] if len(parts) > 1 else "1"
-        elif kw == "undef" and self.active and rest:
-            self.defs.pop(rest.split()[0], None)
-        return True
 
 
 def active_outputs(text: str) -> set[int] | None:
@@ -344,7 +221,7 @@ def active_output_types(text: str) -> dict[int, str] | None:
 def _global_statements(text: str) -> list[str]:
     """The live code (inactive #if branches, comments and directives removed) cut at ``;``, ``{`` and
     ``}``, each piece stripped: a declaration is one piece, and a function's parameters never start one."""
-    cond = _Conditions()
+    cond = Conditions()
     live: list[str] = []
     for line in text.splitlines():
         directive = cond.feed(line) or line.lstrip().startswith("#")
@@ -356,7 +233,7 @@ def _global_statements(text: str) -> list[str]:
 
 def active_declarations(text: str) -> dict[str, str]:
     """Sampler and image uniforms that survive the preprocessor: name -> GLSL type."""
-    cond = _Conditions()
+    cond = Conditions()
     out: dict[str, str] = {}
     for line in text.splitlines():
         if cond.feed(line) or not cond.active:
@@ -369,7 +246,7 @@ def active_declarations(text: str) -> dict[str, str]:
 
 def _live_code(text: str) -> str:
     """The code the preprocessor keeps, ``#define`` bodies included, comments removed."""
-    cond = _Conditions()
+    cond = Conditions()
     live: list[str] = []
     for line in text.splitlines():
         directive = cond.feed(line)
