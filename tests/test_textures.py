@@ -193,3 +193,37 @@ def test_a_view_or_shape_a_texture_does_not_have_is_one_located_error(
         _compile(data)
     [d] = exc.value.diagnostics
     assert (d.loc.path, d.rule) == (path, rule) and words in d.message, d.text
+
+
+@pytest.mark.parametrize("how", ["image", "attachment"])
+def test_generate_mips_builds_the_chain_after_the_pass_that_writes_level_0(how: str) -> None:
+    chain = {"chain": {"type": "texture", "format": "rgba16f", "size": [64, 32], "mips": "full"}}
+    writer = ({"kind": "compute", "compute": "pattern.comp", "dispatch": {"over": "chain"},
+               "images": {"u_out": {"image": "chain", "access": "write", "generate_mips": True}}} if how == "image" else
+              {"kind": "fullscreen", "fragment": "pattern.frag", "color": [{"target": "chain", "generate_mips": True}]})
+    plan = _compile(_pipeline(chain, {
+        "fill": writer,
+        "show": {"kind": "fullscreen", "fragment": "blit.frag", "color": [{"target": "out"}],
+                 "samplers": {"u_src": {"texture": "chain", "mip": 4}}},
+    }))
+    assert "chain[mip 4]@fill" in {str(v) for v in plan.versions["show"].reads}
+    ex = _run(plan)
+    try:
+        levels = [ex.read_texture("chain", mip=m) for m in range(CHAIN)]
+    finally:
+        ex.close()
+    want = _box_chain(levels[0])
+    for m in range(1, CHAIN):  # the driver's chain is a box filter of a power-of-two level
+        np.testing.assert_allclose(levels[m], want[m], atol=3e-3)
+    assert float(np.ptp(levels[0])) > 0.5  # a pattern, not a flat colour: the average is not trivially right
+
+
+def test_generate_mips_needs_a_chain() -> None:
+    data = _pipeline({"tex": {"type": "texture", "format": "rgba16f", "size": [8, 8]}}, {
+        "p": {"kind": "fullscreen", "fragment": "fill.frag", "color": [{"target": "tex", "generate_mips": True}]},
+        "show": {"kind": "fullscreen", "fragment": "blit.frag", "color": [{"target": "out"}], "samplers": {"u_src": "tex"}},
+    })
+    with pytest.raises(PipelineError) as exc:
+        _compile(data)
+    [d] = exc.value.diagnostics
+    assert (d.loc.path, d.rule) == ("passes.p.color[0].generate_mips", "bad-view") and "one mip level" in d.message

@@ -24,7 +24,7 @@ from ..lang.shaders import find_shader
 from .context import Diagnostics, Evaluator
 from .declare_raster import draw_uniforms, pass_camera, pass_viewport
 from .plan import Attachment, Binding, PlannedPass, PlannedResource
-from .texture_shape import mip_size, resolve_view
+from .texture_shape import check_generate_mips, mip_size, resolve_view
 
 __all__ = ["declare_passes", "parse_whens", "check_ref", "zero_repeat_passes"]
 
@@ -254,8 +254,10 @@ def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Plan
         mip, layer = view
         if b.access in ("read", "read_write"):
             out.append(Binding(iname, b.image, "image_read", loc, mip=mip, layer=layer))
+        gen = b.generate_mips and check_generate_mips(ev, (*P, "images", iname), r, mip or 0)
         if b.access in ("write", "read_write"):
-            out.append(Binding(iname, b.image, "image_write", loc, b.optional and b.access == "write", mip=mip, layer=layer))
+            out.append(Binding(iname, b.image, "image_write", loc, b.optional and b.access == "write", mip=mip, layer=layer,
+                               generate_mips=gen))
     return out
 
 
@@ -297,8 +299,9 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
             ev.diags.error(loc, f"generated texture {t.target!r} cannot be rendered to", "kind-mismatch")
         view = resolve_view(ev, (*P, "color", i), t, r, "attachment")
         if view is not None:
+            gen = t.generate_mips and check_generate_mips(ev, (*P, "color", i), r, view[0] or 0)
             color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc, location=i, mip=view[0] or 0,
-                                    layer=view[1]))
+                                    layer=view[1], generate_mips=gen))
     depth: Attachment | None = None
     if p.depth is not None:
         d = p.depth

@@ -74,7 +74,7 @@ def _texture(ev: Evaluator, name: str, r: Any, out: tuple[int, int]) -> dict[str
     size = _resolve_size(ev, name, r, out)
     if size is None:
         return None
-    shape = texture_shape(ev, name, r, size)
+    shape = texture_shape(ev, name, r, fmt, size)
     if shape is None:
         return None
     info = FORMATS[fmt]

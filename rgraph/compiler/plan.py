@@ -134,6 +134,7 @@ class Binding:
     border: tuple[float, ...] | None = None
     mip: int | None = None  # the one mip level it reads or binds (None: a sampler's whole chain)
     layer: int | None = None  # the one layer or cube face an image binds (None: every layer)
+    generate_mips: bool = False  # an image: the mip chain is built from the level stored, after the pass
 
 
 @dataclass(frozen=True)
@@ -153,6 +154,7 @@ class Attachment:
     bias: tuple[float, float] = (0.0, 0.0)  # depth bias (slope factor, constant units)
     mip: int = 0  # the mip level it renders to
     layer: int | None = None  # the layer or cube face it renders to (a cube or an array texture)
+    generate_mips: bool = False  # the mip chain is built from level 0, after the pass
 
 
 @dataclass(frozen=True)
@@ -225,10 +227,14 @@ class PlannedPass:
         """(resource, mip, layer, access kind) for every use, attachments included (mip/layer None: all)."""
         for b in self.samplers + self.images + self.buffers:
             yield b.resource, b.mip, b.layer, b.access
+            if b.generate_mips and b.access == "image_write":  # the whole chain, built after the pass
+                yield b.resource, None, b.layer, b.access
         for a in self.color:
             if a.load == "load":
                 yield a.resource, a.mip, a.layer, "color_load"
             yield a.resource, a.mip, a.layer, "color_write"
+            if a.generate_mips:
+                yield a.resource, None, a.layer, "color_write"
         if self.depth is not None:
             d = self.depth
             if d.load == "load" or (d.test and d.load != "clear"):

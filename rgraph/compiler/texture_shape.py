@@ -16,7 +16,7 @@ from ..core.formats import FORMATS
 from ..core.limits import MAX_TEXTURE_LAYERS
 from .context import Evaluator
 
-__all__ = ["TextureShape", "texture_shape", "mip_size", "full_mips", "shaped_bytes", "resolve_view"]
+__all__ = ["TextureShape", "texture_shape", "mip_size", "full_mips", "shaped_bytes", "resolve_view", "check_generate_mips"]
 
 CUBE_FACES = 6
 
@@ -49,7 +49,7 @@ class TextureShape:
         self.dimension, self.layers, self.mips = dimension, layers, mips
 
 
-def texture_shape(ev: Evaluator, name: str, r: Any, size: tuple[int, int]) -> TextureShape | None:
+def texture_shape(ev: Evaluator, name: str, r: Any, fmt: str, size: tuple[int, int]) -> TextureShape | None:
     """The texture's dimension, layers and mips, each error at its key; None when any is wrong."""
     dim = r.dimension
     before = len(ev.diags.errors)
@@ -76,6 +76,10 @@ def texture_shape(ev: Evaluator, name: str, r: Any, size: tuple[int, int]) -> Te
             return None
         layers = n
     mips = _mips(ev, name, r, size, layers if dim == "3d" else 1)
+    if mips is not None and mips > 1 and FORMATS[fmt].is_depth:
+        ev.diags.error(ev.loc("resources", name, "mips"), f"{name!r} is a depth texture ({fmt}): it has one level; "
+                       "build a depth pyramid (Hi-Z) in an r32f texture", "texture-shape")
+        return None
     return None if mips is None else TextureShape(dim, layers, mips)
 
 
@@ -143,3 +147,14 @@ def _view_index(ev: Evaluator, path: tuple[Any, ...], given: Any, key: str, coun
                        "bad-view")
         return None
     return n
+
+
+def check_generate_mips(ev: Evaluator, path: tuple[Any, ...], r: Any, mip: int) -> bool:
+    """``generate_mips`` builds the chain from level 0: the texture needs a chain and the view level 0."""
+    if r.mips < 2 or mip != 0 or FORMATS[r.texture_format].is_depth:
+        why = (f"{r.name!r} has one mip level (give it mips:)" if r.mips < 2 else
+               f"the chain is built from level 0; this view is level {mip}" if mip != 0 else
+               f"{r.name!r} is a depth texture (build a depth pyramid in an r32f texture)")
+        ev.diags.error(ev.loc(*path, "generate_mips"), f"generate_mips: {why}", "bad-view")
+        return False
+    return True

@@ -149,6 +149,8 @@ class Executor:
                 ctx.memory_barrier(step.barrier_bits)
             with step.query:
                 step.pass_.run()
+                if step.pass_.mip_chains:
+                    step.pass_.build_chains()
         if self._final_bits:
             ctx.memory_barrier(self._final_bits)
         self.frames_run += 1

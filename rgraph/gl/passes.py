@@ -70,9 +70,27 @@ class PassKind:
             frame = gpu.geometry.camera_frame(p.camera, _viewport_size(p, gpu))
         blocks = None if p.spec.draws_scene else gpu.scene_blocks  # scene draws bind Objects per draw
         self.descriptors = Descriptors(gpu.ctx, gpu.own, prog, p, gpu.textures, gpu.buffers, gpu.resources, frame, blocks)
+        # textures whose mip chain this pass builds after it runs: (texture, levels), and whether an image store
+        # wrote the level it starts from (which glGenerateMipmap then needs a barrier to see)
+        self.ctx = gpu.ctx
+        self.mip_chains = [(gpu.textures[a.resource], gpu.resources[a.resource].mips) for a in p.color if a.generate_mips]
+        stored = [b for b in p.images if b.generate_mips and b.access == "image_write"]
+        self.mip_chains += [(gpu.textures[b.resource], gpu.resources[b.resource].mips) for b in stored]
+        self.chain_barrier = GL_CHAIN_BARRIER if stored else 0
 
     def run(self) -> None:
         raise NotImplementedError
+
+    def build_chains(self) -> None:
+        """The mip chains this pass's outputs ask for, each built from its level 0."""
+        if self.chain_barrier:
+            self.ctx.memory_barrier(self.chain_barrier)
+        for tex, mips in self.mip_chains:
+            tex.build_mipmaps(0, mips - 1)
+
+
+# image stores seen by glGenerateMipmap (a texture update) and by the fetches of later passes
+GL_CHAIN_BARRIER = 0x100 | 0x8
 
 
 class ComputeKind(PassKind):

@@ -93,6 +93,8 @@ class ColorTarget(Strict):
     mip: IntOrExpr | None = Field(default=None, description="the mip level it renders to (default: 0)")
     layer: IntOrExpr | None = Field(default=None, description="the array layer it renders to (a 2d_array texture)")
     face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
+    generate_mips: bool = Field(default=False, description="after the pass, build the texture's mip chain from the "
+                                "level it renders (level 0 of a texture with mips)")
     load: LoadOp = "clear"
     store: StoreOp = "store"
     clear: list[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0, 0.0], min_length=1, max_length=4)
@@ -144,6 +146,8 @@ class ImageBinding(Strict):
                                     "an image2DArray)")
     face: IntOrExpr | None = Field(default=None, description="the cube face it binds (0..5 = +x, -x, +y, -y, +z, -z; "
                                    "default: all six, an imageCube)")
+    generate_mips: bool = Field(default=False, description="after the pass, build the texture's mip chain from the "
+                                "level it stores (level 0 of a texture with mips)")
     optional: bool = Field(default=False, description="write-only: when no later pass or output reads the image, "
                            "leave it unbound (HAS_<NAME> undefined: guard the store) and never allocate it")
 
