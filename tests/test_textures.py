@@ -227,3 +227,45 @@ def test_generate_mips_needs_a_chain() -> None:
         _compile(data)
     [d] = exc.value.diagnostics
     assert (d.loc.path, d.rule) == ("passes.p.color[0].generate_mips", "bad-view") and "one mip level" in d.message
+
+
+def _history_pipeline(show: str = "acc", **acc: Any) -> dict[str, Any]:
+    return _pipeline({"acc": {"type": "texture", "format": "rgba32f", "size": [12, 2], "history": True, "clear": [10.0], **acc}}, {
+        "add": {"kind": "fullscreen", "fragment": "accumulate.frag", "samplers": {"u_prev": "acc@prev"},
+                "color": [{"target": "acc"}]},
+        "show": {"kind": "fullscreen", "fragment": "blit.frag", "color": [{"target": "out"}], "samplers": {"u_src": show}},
+    })
+
+
+@pytest.mark.parametrize("frames", [1, 2, 5])
+def test_a_history_holds_last_frames_contents_and_its_clear_before_the_first(frames: int) -> None:
+    plan = _compile(_history_pipeline())
+    prev = plan.resources["acc@prev"]
+    assert prev.history_of == "acc" and prev.persistent and plan.resources["acc"].persistent
+    ex = Executor(plan, SceneGPUView(load_scene("default")))
+    try:
+        for _ in range(frames):
+            ex.run_frame()
+        acc = ex.read_texture("acc")
+    finally:
+        ex.close()
+    assert np.all(acc == 10.0 + frames)  # the clear, plus one a frame
+
+
+def test_a_history_read_only_as_prev_keeps_its_writer() -> None:
+    """``show`` reads last frame's ``acc``: this frame's ``add`` feeds the next frame, and is not culled."""
+    plan = _compile(_history_pipeline(show="acc@prev"))
+    assert [p.name for p in plan.passes] == ["add", "show"]
+
+
+@pytest.mark.parametrize(("change", "path", "rule"), [
+    ({"history": False}, "passes.add.samplers.u_prev", "no-history"),
+    ("write_prev", "passes.add.color[0].target", "history-write"),
+])
+def test_prev_of_a_texture_without_history_or_written_is_a_located_error(change: Any, path: str, rule: str) -> None:
+    data = _history_pipeline(**(change if isinstance(change, dict) else {}))
+    if change == "write_prev":
+        data["passes"]["add"]["color"] = [{"target": "acc@prev"}]
+    with pytest.raises(PipelineError) as exc:
+        _compile(data)
+    assert (exc.value.diagnostics[0].loc.path, exc.value.diagnostics[0].rule) == (path, rule)

@@ -129,8 +129,12 @@ def _copies(ev: Evaluator, name: str, p: Any) -> list[tuple[str, Evaluator]] | N
 def check_ref(ev: Evaluator, resources: dict[str, PlannedResource], name: str, loc: Loc, want: str) -> bool:
     """Is ``name`` a valid declared resource of kind ``want``? Reports why not."""
     if name not in resources:
-        if name in ev.lp.model.resources:
-            return False  # declared but invalid: already reported
+        base = name.removesuffix("@prev")
+        if base in ev.lp.model.resources:
+            if base != name and base in resources:
+                ev.diags.error(loc, f"{base!r} keeps no history: declare it with history: true to read {name!r}",
+                               "no-history")
+            return False  # else declared but invalid: already reported
         ev.diags.error(loc, f"unknown resource {name!r}{suggest(name, ev.lp.model.resources)}", "unknown-resource")
         return False
     r = resources[name]
@@ -249,7 +253,7 @@ def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Plan
             ev.diags.error(ev.loc(*P, "images", iname, "optional"), f"image {iname!r} is read by its pass: only a "
                            "write-only image can be optional (dropped when nothing reads it)", "optional-image")
         view = resolve_view(ev, (*P, "images", iname), b, r, "image")
-        if view is None:
+        if view is None or (b.access != "read" and not _writable(ev, r, loc)):
             continue
         mip, layer = view
         if b.access in ("read", "read_write"):
@@ -297,6 +301,8 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
             ev.diags.error(loc, f"depth texture {t.target!r} ({r.format}) used as a colour attachment", "depth-as-color")
         elif r.generator is not None:
             ev.diags.error(loc, f"generated texture {t.target!r} cannot be rendered to", "kind-mismatch")
+        if not _writable(ev, r, loc):
+            continue
         view = resolve_view(ev, (*P, "color", i), t, r, "attachment")
         if view is not None:
             gen = t.generate_mips and check_generate_mips(ev, (*P, "color", i), r, view[0] or 0)
@@ -306,7 +312,7 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
     if p.depth is not None:
         d = p.depth
         loc = ev.loc(*P, "depth", "target")
-        if check_ref(ev, resources, d.target, loc, "texture"):
+        if check_ref(ev, resources, d.target, loc, "texture") and _writable(ev, resources[d.target], loc):
             r = resources[d.target]
             if not FORMATS[r.texture_format].is_depth:
                 ev.diags.error(loc, f"colour texture {d.target!r} ({r.format}) used as the depth attachment", "color-as-depth")
@@ -345,6 +351,15 @@ def _check_attachments(ev: Evaluator, P: tuple[str, str], p: Any, color: list[At
         if b.access in ("sample", "image_read") and written & set(resources[b.resource].view(b.mip, b.layer)):
             ev.diags.error(b.loc, f"pass {name!r} samples {b.resource!r} while rendering to it (feedback loop)",
                            "feedback-loop")
+
+
+def _writable(ev: Evaluator, r: PlannedResource, loc: Loc) -> bool:
+    """Last frame's contents (``<name>@prev``) are read-only: the frame's own writes go to ``<name>``."""
+    if r.history_of is not None:
+        ev.diags.error(loc, f"{r.name!r} is last frame's {r.history_of!r}: passes read it; write {r.history_of!r} "
+                            "(it becomes next frame's @prev)", "history-write")
+        return False
+    return True
 
 
 def _check_sampled_stores(ev: Evaluator, name: str, samplers: list[Binding], images: list[Binding],

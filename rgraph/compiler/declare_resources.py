@@ -10,6 +10,7 @@ Which of them are allocated is decided later, by culling and the memory phase.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -44,7 +45,19 @@ def declare_resources(ev: Evaluator, out: tuple[int, int]) -> dict[str, PlannedR
             pr = _buffer(ev, name, r, gen)
         if pr is not None:
             res[name] = PlannedResource(name=name, kind=r.type, loc=loc, **{"generator": gen, **pr})
+            if getattr(r, "history", False):
+                res.update(_history(ev, res[name], r))
     return res
+
+
+def _history(ev: Evaluator, current: PlannedResource, r: Any) -> dict[str, PlannedResource]:
+    """A texture with ``history: true`` and its ``<name>@prev``: both kept across frames (never aliased),
+    the previous frame's a copy of the current one's at the end of each frame, ``clear`` on the first."""
+    values = [float(v) for v in (r.clear or [0.0])]
+    clear = tuple(values * 4 if len(values) == 1 else (values + [0.0, 0.0, 0.0, 1.0][len(values):])[:4])
+    prev = replace(current, name=f"{current.name}@prev", persistent=True, history_of=current.name, clear=clear,
+                   loc=ev.loc("resources", current.name, "history"))
+    return {current.name: replace(current, persistent=True), prev.name: prev}
 
 
 def _environment(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:

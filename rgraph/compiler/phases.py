@@ -109,7 +109,10 @@ def _schedule(s: CompileState) -> CompileState:
 
 
 def _cull_outputs(s: CompileState) -> CompileState:
-    outputs = {v for o in s.outputs if o in s.resources for v in s.resources[o].subresources}
+    # what the frame hands on: the outputs, and each history a live pass reads as @prev (next frame reads this one's)
+    handed_on = s.outputs | {r.history_of for r in s.resources.values() if r.history_of is not None
+                             and any(r.name in p.reads() for p in s.passes)}
+    outputs = {v for o in handed_on if o in s.resources for v in s.resources[o].subresources}
     kept, by_outputs = cull_by_outputs(s.passes, s.versions, outputs)
     never, never_written = cull_zero_repeats(s.ev)
     return replace(s, passes=kept, culled=never + s.culled + by_outputs, never_written=frozenset(never_written))

@@ -65,6 +65,8 @@ class PlannedResource:
     slot: int | None = None
     output: bool = False
     data: Any = field(default=None, compare=False, repr=False)  # generated contents (numpy), uploaded as they are
+    history_of: str | None = None  # '<name>@prev': last frame's contents of ``name`` (read-only, kept across frames)
+    clear: tuple[float, ...] = (0.0, 0.0, 0.0, 0.0)  # of a history: what it holds on the first frame
 
     @property
     def is_attachment(self) -> bool:

@@ -27,8 +27,11 @@ from .passes import KINDS, GPUResources, PassKind
 from .programs import build_program, set_uniform
 from .readback import read_texture, resample
 from .resources import SceneGeometry, allocate_resources
+from .shaped import HistoryCopy
 from .state import barrier_bits
 from .timers import PassTiming, elapsed_ms
+
+GL_TEXTURE_UPDATE_BARRIER_BIT = 0x100  # image stores seen by glCopyImageSubData (a history's end-of-frame copy)
 
 __all__ = ["Executor", "FrameOutputs"]
 
@@ -82,6 +85,8 @@ class Executor:
             if self._interface:  # every pass checked, every mismatch reported at once
                 raise ShaderError(sorted(self._interface, key=lambda d: (d.loc.file, d.loc.line, d.loc.col, d.loc.path)))
             self._final_bits = barrier_bits(plan.final_barriers)
+            self._history = [HistoryCopy(gl, self.textures[r.history_of], self.textures[n], r)
+                             for n, r in plan.resources.items() if r.history_of is not None and n in self.textures]
             self._check_gl("setup")
         except BaseException:
             self.close()
@@ -153,6 +158,10 @@ class Executor:
                     step.pass_.build_chains()
         if self._final_bits:
             ctx.memory_barrier(self._final_bits)
+        if self._history:  # this frame's contents become the next one's @prev (after any image store is visible)
+            ctx.memory_barrier(GL_TEXTURE_UPDATE_BARRIER_BIT)
+            for h in self._history:
+                h.copy()
         self.frames_run += 1
 
     def _ran_last(self, s: _Step) -> bool:

@@ -20,7 +20,7 @@ from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
 from ..core.gpu_scene import GPUScene
-from .shaped import make_shaped_texture
+from .shaped import clear_texture, make_shaped_texture
 
 __all__ = ["make_texture", "allocate_resources", "SceneGeometry"]
 
@@ -76,6 +76,8 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
             textures[name] = make_shaped_texture(ctx, own, r)
         elif r.kind == "texture":
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
+        if r.history_of is not None:  # last frame's contents: the declared clear until a frame has run
+            clear_texture(gl, textures[name], r)
         elif r.generator == "frame":
             buffers[name] = own(ctx.buffer(scene.frame_block(plan.size, plan.light_views)))
         elif r.data is not None:  # the compiler's contents (the SSAO kernel, a pipeline's constants): uploaded once

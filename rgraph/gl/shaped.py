@@ -19,7 +19,8 @@ from ..compiler.plan import Attachment, Binding, PlannedResource
 from ..core.errors import ExecutionError
 from ..core.formats import FORMATS
 
-__all__ = ["make_shaped_texture", "ImageView", "ViewFramebuffer", "view_framebuffer", "mip_extent"]
+__all__ = ["make_shaped_texture", "ImageView", "ViewFramebuffer", "view_framebuffer", "mip_extent", "clear_texture",
+           "HistoryCopy"]
 
 GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT = 0x8D40, 0x8CE0, 0x8D00
 GL_FRAMEBUFFER_COMPLETE = 0x8CD5
@@ -143,3 +144,44 @@ def view_framebuffer(gl: Any, own: Callable[[Any], Any], attachments: list[tuple
         raise ExecutionError.at(where, f"the framebuffer of views {[f'{r.name} mip {a.mip}' for a, _, r in attachments]} "
                                 f"is incomplete (status 0x{status:04X})", "gl-error")
     return fbo
+
+
+GL_TARGETS = {"2d": 0x0DE1, "cube": 0x8513, "2d_array": 0x8C1A, "3d": 0x806F}
+GL_RGBA, GL_RGBA_INTEGER, GL_DEPTH_COMPONENT, GL_FLOAT, GL_INT, GL_UNSIGNED_INT = 0x1908, 0x8D99, 0x1902, 0x1406, 0x1404, 0x1405
+
+
+def clear_texture(gl: Any, tex: Any, r: PlannedResource) -> None:
+    """Every level of ``tex`` set to ``r.clear`` (what a history holds before its first frame)."""
+    info = FORMATS[r.texture_format]
+    gl.glClearTexImage.argtypes = [ctypes.c_uint, ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p]
+    data: Any
+    if info.is_depth:
+        fmt, kind, data = GL_DEPTH_COMPONENT, GL_FLOAT, (ctypes.c_float * 1)(r.clear[0])
+    elif info.is_integer:
+        fmt = GL_RGBA_INTEGER
+        kind = GL_UNSIGNED_INT if info.kind == "uint" else GL_INT
+        data = ((ctypes.c_uint if info.kind == "uint" else ctypes.c_int) * 4)(*(int(v) for v in r.clear))
+    else:
+        fmt, kind, data = GL_RGBA, GL_FLOAT, (ctypes.c_float * 4)(*r.clear)
+    for level in range(r.mips):
+        gl.glClearTexImage(tex.glo, level, fmt, kind, ctypes.cast(data, ctypes.c_void_p))
+
+
+class HistoryCopy:
+    """At the end of a frame, ``current``'s contents become ``previous``'s (every level and layer), for the
+    next frame's ``<name>@prev`` readers: one GPU copy, nothing allocated."""
+
+    def __init__(self, gl: Any, current: Any, previous: Any, r: PlannedResource) -> None:
+        self.gl = gl
+        u, i = ctypes.c_uint, ctypes.c_int
+        gl.glCopyImageSubData.argtypes = [u, u, i, i, i, i, u, u, i, i, i, i, i, i, i]
+        target = GL_TARGETS[r.dimension]
+        self.copies = []
+        for level in range(r.mips):
+            w, h = mip_extent(r.texture_size, level)
+            depth = max(1, r.layers >> level) if r.dimension == "3d" else r.layers
+            self.copies.append((current.glo, target, level, previous.glo, target, level, w, h, depth))
+
+    def copy(self) -> None:
+        for src, target, level, dst, dtarget, dlevel, w, h, depth in self.copies:
+            self.gl.glCopyImageSubData(src, target, level, 0, 0, 0, dst, dtarget, dlevel, 0, 0, 0, w, h, depth)

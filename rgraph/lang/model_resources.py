@@ -34,6 +34,10 @@ class TextureResource(Strict):
     filter: Filter | None = Field(default=None, description="default: linear for float formats, nearest otherwise")
     wrap: Wrap = "clamp"
     persistent: bool = Field(default=False, description="never aliased with another texture")
+    history: bool = Field(default=False, description="keep last frame's contents: passes read them (read-only) as "
+                          "'<name>@prev'; the first frame sees 'clear'")
+    clear: list[float] | None = Field(default=None, min_length=1, max_length=4,
+                                      description="what '<name>@prev' holds on the first frame (default 0)")
     description: str = ""
 
     @model_validator(mode="after")
