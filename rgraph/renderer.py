@@ -26,6 +26,7 @@ from pydantic import BaseModel
 from .compiler.compile import compile_plan
 from .compiler.plan import Plan
 from .core.errors import Loc, UsageError
+from .core.limits import MAX_RENDER_FRAMES
 from .core.sizes import MAX_TEXTURE_SIZE
 from .lang.loader import LoadedPipeline, load_pipeline
 from .scene.data import SceneData
@@ -243,8 +244,8 @@ class Renderer:
         scene's) views it from elsewhere without rebuilding anything (a batch of views costs frames)."""
         if not _is_int(frames):
             raise _bad_argument("frames", "a whole number", frames)
-        if frames < 1:
-            raise UsageError.at(Loc("frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
+        if not 1 <= frames <= MAX_RENDER_FRAMES:
+            raise UsageError.at(Loc("frames", 1, 1), f"frames must be in 1..{MAX_RENDER_FRAMES}, got {frames}", "bad-count")
         if not isinstance(job, RenderJob):
             raise _bad_argument("job", "a RenderJob (from Renderer.prepare)", job)
         view = _check_camera(camera)

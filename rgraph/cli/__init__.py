@@ -16,6 +16,7 @@ from typing import Any
 import click
 
 from ..core.errors import Diagnostic, Loc, UsageError, format_diagnostics
+from ..core.limits import MAX_RENDER_FRAMES
 from ..core.sizes import parse_size
 from ..guard import GuardedGroup
 from . import measure
@@ -206,9 +207,11 @@ def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: S
 @click.option("--aov", "aovs", multiple=True, help="add an AOV as named channels (repeat), or 'all'")
 @click.option("--png", "png", default=None, help="also write a tonemapped sRGB preview (a contact sheet with --aov all)")
 @click.option("--exposure", default=0.0, show_default=True, help="preview exposure in stops (-64..64)")
+@click.option("--frames", default=1, show_default=True, type=click.IntRange(1, MAX_RENDER_FRAMES),
+              help="frames of the same camera (temporal effects converge over them); the last is written")
 @click.option("-q", "--quiet", is_flag=True, help="print nothing on success")
 def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequence[str], aovs: Sequence[str],
-           png: str | None, exposure: float, quiet: bool) -> None:
+           png: str | None, exposure: float, frames: int, quiet: bool) -> None:
     """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
     import time
 
@@ -229,8 +232,9 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
         with Renderer(wh, allow_paths=allowed_paths()) as r:
             progress.step("loading pipeline and scene")
             job = r.prepare(pipeline, scene, set=list(overrides), aovs=_aov_arg(aovs))
-            progress.step(f"compiling shaders, allocating and rendering {wh[0]}x{wh[1]}")
-            frame = r.run(job)
+            progress.step(f"compiling shaders, allocating and rendering {wh[0]}x{wh[1]}"
+                          + (f", {frames} frames" if frames > 1 else ""))
+            frame = r.run(job, frames=frames)
         progress.step("writing images")
         with atomic_paths(targets) as temps:  # both files, or neither
             names = frame.save_exr(temps[0])

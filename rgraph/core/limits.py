@@ -14,7 +14,7 @@ from .errors import Loc, UsageError
 __all__ = [
     "MAX_FILE_BYTES", "MAX_YAML_NODES", "MAX_YAML_DEPTH", "MAX_EXTENDS_DEPTH",
     "MAX_EXPR_CHARS", "MAX_EXPR_DEPTH", "MAX_EXPR_INT_BITS", "MAX_EXPR_SEQUENCE",
-    "MAX_TEXTURE_SIZE", "MAX_TEXTURE_LAYERS", "MAX_DISPATCH_GROUPS", "MAX_DISPATCH_INVOCATIONS", "MAX_BUFFER_BYTES",
+    "MAX_TEXTURE_SIZE", "MAX_TEXTURE_LAYERS", "MAX_RENDER_FRAMES", "MAX_DISPATCH_GROUPS", "MAX_DISPATCH_INVOCATIONS", "MAX_BUFFER_BYTES",
     "MAX_SHADER_BYTES", "MAX_INCLUDE_DEPTH",
     "MAX_OBJECTS", "MAX_SCENE_VALUE", "MAX_TRIANGLES", "MAX_MESH_BYTES", "MAX_TEXTURE_PIXELS", "MAX_SCENE_TEXTURE_BYTES",
     "MAX_NAME_BYTES", "MAX_BATCH_JOBS", "MAX_BATCH_VIEWS", "MAX_EXPOSURE_STOPS", "max_render_bytes",
@@ -36,6 +36,7 @@ MAX_EXPR_SEQUENCE = 10_000  # any string or list an expression makes
 # the graph
 MAX_TEXTURE_SIZE = 16384  # per side, the output included
 MAX_TEXTURE_LAYERS = 2048  # array layers or 3D depth (OpenGL 4.5 guarantees 2048 of both)
+MAX_RENDER_FRAMES = 10_000  # frames one render runs (temporal effects converge in tens)
 MAX_DISPATCH_GROUPS = 65535  # per dimension (OpenGL's guaranteed minimum)
 MAX_DISPATCH_INVOCATIONS = MAX_TEXTURE_SIZE * MAX_TEXTURE_SIZE  # one dispatch: groups x local size
 MAX_BUFFER_BYTES = 1 << 30
