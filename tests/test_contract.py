@@ -63,12 +63,14 @@ def test_offsets_worked_by_hand(std: str, offsets: dict[str, tuple[int, int, int
 
 
 def test_the_system_blocks_keep_their_bytes() -> None:
-    """The layout every existing image was rendered with: 7824-byte Frame, 160-byte object rows."""
-    assert (contract.FRAME_BYTES, contract.OBJECT_BYTES) == (7824, 160)
-    assert (contract.FRAME_HEADER_VEC4S, contract.FRAME_VIEW_VEC4S, contract.FRAME_LIGHT_VEC4S) == (25, 6, 5)
+    """The layout as std140 lays it out: a 7904-byte Frame (the header of 30 vec4s: five matrices, four vec4s,
+    the counts, last frame's view_proj and the jitter), 160-byte object rows."""
+    assert (contract.FRAME_BYTES, contract.OBJECT_BYTES) == (7904, 160)
+    assert (contract.FRAME_HEADER_VEC4S, contract.FRAME_VIEW_VEC4S, contract.FRAME_LIGHT_VEC4S) == (30, 6, 5)
     f = contract.FRAME_LAYOUT
-    assert [f.offset(p) for p in ("u_view", "u_viewport", "u_counts", "u_light_views[1].params", "u_lights[2].shadow")] \
-        == [0, 320, 384, 400 + 96 + 64, 400 + 24 * 96 + 2 * 80 + 64]
+    names = ("u_view", "u_viewport", "u_counts", "u_prev_view_proj", "u_jitter", "u_light_views[1].params",
+             "u_lights[2].shadow")
+    assert [f.offset(p) for p in names] == [0, 320, 384, 400, 464, 480 + 96 + 64, 480 + 24 * 96 + 2 * 80 + 64]
     o = contract.OBJECT_LAYOUT
     assert [o.offset(n) for n in ("model", "normal_matrix", "albedo_id", "params", "emissive")] == [0, 64, 112, 128, 144]
 
@@ -172,8 +174,8 @@ def test_a_changed_field_moves_the_glsl_and_the_packer_together(tmp_path: Path, 
     scene = load_scene("sunlit")
     before, rows_before = frame_block(scene, (64, 32)), objects_block(scene)
     fields = list(contract.FRAME.fields)
-    at = next(i for i, f in enumerate(fields) if f.name == "u_counts") + 1
-    fields.insert(at, Field("u_jitter", VEC4, doc="a new field"))
+    at = next(i for i, f in enumerate(fields) if f.name == "u_jitter") + 1  # the header's last field
+    fields.insert(at, Field("u_exposure", VEC4, doc="a new field"))
     monkeypatch.setattr(contract, "FRAME", dataclasses.replace(contract.FRAME, fields=tuple(fields)))
     rows = list(contract.OBJECT_DATA.fields)
     rows.insert(1, Field("prev_model", MAT4))
@@ -182,7 +184,7 @@ def test_a_changed_field_moves_the_glsl_and_the_packer_together(tmp_path: Path, 
         Field("objects", contract.OBJECT_DATA, 0),)))
 
     text = _expanded(tmp_path, "lib/frame.glsl")
-    assert "vec4 u_jitter;" in text and text.index("u_counts;") < text.index("u_jitter;") < text.index("u_light_views[")
+    assert "vec4 u_exposure;" in text and text.index("u_jitter;") < text.index("u_exposure;") < text.index("u_light_views[")
     assert "mat4 prev_model;" in _expanded(tmp_path, "lib/objects.glsl")
     after = frame_block(scene, (64, 32)).view(np.int32)  # (ints in place: -1 reads as a NaN float)
     before = before.view(np.int32)

@@ -16,6 +16,7 @@ from typing import Literal
 from ..lang.expr import Expr
 from .context import Evaluator
 from .cull import cull_by_outputs, cull_by_scene, cull_zero_repeats, drop_unread_attachments, unbind_conditional
+from .declare_frame import declare_jitter
 from .declare_outputs import declare_outputs
 from .declare_passes import declare_passes, parse_whens
 from .declare_resources import declare_resources
@@ -59,6 +60,7 @@ class CompileState:
     declared_resources: dict[str, PlannedResource] = field(default_factory=dict)
     attachment_peak: tuple[int, int] = (0, 0)
     attachment_floor: tuple[int, int] = (0, 0)
+    jitter: list[tuple[float, float]] = field(default_factory=list)
 
     @property
     def outputs(self) -> set[str]:
@@ -90,10 +92,12 @@ def _declare(s: CompileState) -> CompileState:
     whens = parse_whens(s.ev)
     passes = declare_passes(s.ev, resources)
     aovs = declare_outputs(s.ev, resources, s.requested, s.lint)
+    jitter = declare_jitter(s.ev)
     s.ev.diags.raise_errors()
     resources = persist_once_outputs(passes, resources)
     check_once_inputs(passes, resources, s.ev.diags)
-    return replace(s, resources=resources, declared_resources=resources, whens=whens, declared=passes, aovs=aovs)
+    return replace(s, resources=resources, declared_resources=resources, whens=whens, declared=passes, aovs=aovs,
+                   jitter=jitter)
 
 
 def _cull_scene(s: CompileState) -> CompileState:

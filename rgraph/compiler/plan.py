@@ -361,6 +361,13 @@ class Plan:
     notes: list[str] = field(default_factory=list)
     light_views: list[tuple[int, int]] = field(default_factory=list)  # (light, face) of each light camera, in order
     versions: dict[str, PassVersions] = field(default_factory=dict)  # by pass name: what it reads and makes
+    jitter: list[tuple[float, float]] = field(default_factory=list)  # the sub-pixel offsets frames cycle through
+
+    @property
+    def temporal(self) -> bool:
+        """Frames differ (a jittered projection, or last frame's contents read): the executor rewrites the
+        Frame block's per-frame fields each frame and copies histories; otherwise every frame is the same."""
+        return bool(self.jitter) or any(r.history_of is not None for r in self.resources.values())
     # every declared attachment at its size, as an executor without culling or dropping would allocate
     declared_attachment_bytes: int = 0
     # (bytes, pass index) of the most attachment memory live at once, a pass's inputs and outputs counted

@@ -78,6 +78,8 @@ FRAME = Block("Frame", "uniform", "std140", (
     Field("u_ambient", VEC4, doc="rgb"),
     Field("u_background", VEC4, doc="rgb"),
     Field("u_counts", IVEC4, doc="light count, frame index, light view count"),
+    Field("u_prev_view_proj", MAT4, doc="last frame's view_proj without its jitter (this frame's on the first)"),
+    Field("u_jitter", VEC4, doc="this frame's sub-pixel offset of u_proj: xy in pixels, zw in NDC (0 unjittered)"),
     Field("u_light_views", LIGHT_VIEW, MAX_LIGHT_VIEWS, "MAX_LIGHT_VIEWS"),
     Field("u_lights", LIGHT, MAX_LIGHTS, "MAX_LIGHTS"),
 ))

@@ -64,8 +64,14 @@ class GPUScene(Protocol):
     def environment_image(self, width: int, height: int) -> Any | None:
         """The environment as a (height, width, 3) equirectangular image, or None without one."""
 
-    def frame_block(self, size: tuple[int, int], views: Sequence[tuple[int, int]]) -> bytes:
-        """The ``Frame`` block seen from the scene camera at output ``size``, listing light ``views``."""
+    def frame_block(self, size: tuple[int, int], views: Sequence[tuple[int, int]], jitter: tuple[float, float] = (0.0, 0.0),
+                    prev_view_proj: Any = None) -> bytes:
+        """The ``Frame`` block seen from the scene camera at output ``size``, listing light ``views``, its
+        projection moved by ``jitter`` pixels, ``prev_view_proj`` last frame's (default: this one's)."""
+
+    def view_proj(self, size: tuple[int, int]) -> Any:
+        """The scene camera's unjittered view-projection matrix at ``size`` (what a next frame's
+        ``u_prev_view_proj`` is)."""
 
     def light_frame_block(self, light: int, face: int, viewport: tuple[int, int], size: tuple[int, int],
                           views: Sequence[tuple[int, int]]) -> bytes:

@@ -29,9 +29,8 @@ from .readback import read_texture, resample
 from .resources import SceneGeometry, allocate_resources
 from .shaped import HistoryCopy
 from .state import barrier_bits
+from .temporal import TemporalFrames
 from .timers import PassTiming, elapsed_ms
-
-GL_TEXTURE_UPDATE_BARRIER_BIT = 0x100  # image stores seen by glCopyImageSubData (a history's end-of-frame copy)
 
 __all__ = ["Executor", "FrameOutputs"]
 
@@ -85,8 +84,10 @@ class Executor:
             if self._interface:  # every pass checked, every mismatch reported at once
                 raise ShaderError(sorted(self._interface, key=lambda d: (d.loc.file, d.loc.line, d.loc.col, d.loc.path)))
             self._final_bits = barrier_bits(plan.final_barriers)
-            self._history = [HistoryCopy(gl, self.textures[r.history_of], self.textures[n], r)
-                             for n, r in plan.resources.items() if r.history_of is not None and n in self.textures]
+            history = [HistoryCopy(gl, self.textures[r.history_of], self.textures[n], r)
+                       for n, r in plan.resources.items() if r.history_of is not None and n in self.textures]
+            self._temporal = TemporalFrames(self.ctx, plan, scene, self._frame_buffers, history) if plan.temporal else None
+            self._view = scene
             self._check_gl("setup")
         except BaseException:
             self.close()
@@ -134,11 +135,14 @@ class Executor:
         """``scene`` (this executor's scene with another camera or other lights) from the next frame on:
         every Frame block — the system's, ``generator: frame`` buffers, each light camera's — rewritten in
         place; geometry, programs and targets stay."""
-        data = scene.frame_block(self.plan.size, self.plan.light_views)
-        for buf in self._frame_buffers:
-            buf.write(data)
+        if self._temporal is not None:  # written each frame: last frame's matrix the old view's, once
+            self._temporal.view_changed(self._view, scene)
+        else:
+            data = scene.frame_block(self.plan.size, self.plan.light_views)
+            for buf in self._frame_buffers:
+                buf.write(data)
         self._gpu.geometry.rewrite_camera_frames(scene)
-        self._camera = scene.camera
+        self._camera, self._view = scene.camera, scene
 
     # -------------------------------------------------------------- frames
 
@@ -147,6 +151,8 @@ class Executor:
         read with :meth:`timings`."""
         ctx = self.ctx
         first = self.frames_run == 0
+        if self._temporal is not None:
+            self._temporal.begin(self.frames_run)
         for step in self._steps:
             if step.once and not first:
                 continue
@@ -158,10 +164,8 @@ class Executor:
                     step.pass_.build_chains()
         if self._final_bits:
             ctx.memory_barrier(self._final_bits)
-        if self._history:  # this frame's contents become the next one's @prev (after any image store is visible)
-            ctx.memory_barrier(GL_TEXTURE_UPDATE_BARRIER_BIT)
-            for h in self._history:
-                h.copy()
+        if self._temporal is not None:
+            self._temporal.end()
         self.frames_run += 1
 
     def _ran_last(self, s: _Step) -> bool:

@@ -325,6 +325,15 @@ class Outputs(Strict):
     aovs: dict[Ident, AOV] = Field(default_factory=dict)
 
 
+class FrameSettings(Strict):
+    """What changes in the ``Frame`` block from one frame to the next."""
+
+    jitter: Literal["none", "halton"] = Field(
+        default="none", description="halton: the projection moves by a sub-pixel Halton(2, 3) offset each frame "
+        "(u_jitter says which), for temporal anti-aliasing")
+    samples: IntOrExpr = Field(default=16, description="offsets before the jitter sequence repeats (1..256)")
+
+
 class Pipeline(Strict):
     """A whole pipeline file (after ``extends``/``include`` are merged)."""
 
@@ -334,6 +343,7 @@ class Pipeline(Strict):
     extends: str | None = Field(default=None, description="base pipeline file this one overrides")
     include: list[str] = Field(default_factory=list, description="fragments merged before this file")
     strict_barriers: bool = Field(default=False, description="every pass must declare the barriers it needs")
+    frame: FrameSettings = Field(default_factory=FrameSettings, description="per-frame changes of the Frame block")
     params: dict[ParamName, Param] = Field(default_factory=dict)
     resources: dict[Ident, Resource] = Field(default_factory=dict)
     passes: dict[Ident, Pass] = Field(default_factory=dict)

@@ -15,7 +15,7 @@ from ..core.contract import MAX_LIGHT_VIEWS, MAX_LIGHTS, TEXTURE_FLAGS
 from .cameras import CameraView, light_camera, scene_camera
 from .data import LightData, SceneData, view_matrix
 
-__all__ = ["frame_block", "light_frame_block", "objects_block", "texture_flags", "BlockWriter"]
+__all__ = ["frame_block", "light_frame_block", "objects_block", "texture_flags", "BlockWriter", "jittered"]
 
 
 class BlockWriter:
@@ -65,16 +65,19 @@ def light_frame_block(scene: SceneData, light: int, face: int, viewport: tuple[i
 
 
 def frame_block(scene: SceneData, size: tuple[int, int], frame: int = 0, views: Sequence[tuple[int, int]] = (),
-                camera: CameraView | None = None, output: tuple[int, int] | None = None) -> np.ndarray:
+                camera: CameraView | None = None, output: tuple[int, int] | None = None,
+                jitter: tuple[float, float] = (0.0, 0.0), prev_view_proj: np.ndarray | None = None) -> np.ndarray:
     """The std140 ``Frame`` uniform block as float32 (ints reinterpreted in place).
 
     Lights are given in view space, the space every screen pass works in. ``views`` are the plan's
     light views, (light, face) in order: each gets the matrix from camera view space to its clip space.
     ``camera`` replaces the scene's camera (a raster pass rendering from a light; ``size`` is then its
-    viewport and ``output`` the size the light views' cascades are fitted to).
+    viewport and ``output`` the size the light views' cascades are fitted to). ``jitter`` (pixels) moves
+    the projection by a sub-pixel offset (a temporal anti-aliasing sample); ``prev_view_proj`` is last
+    frame's unjittered view_proj (default: this frame's).
     """
     cam = camera or scene_camera(scene, size)
-    view, proj = cam.view, cam.proj
+    view, proj = cam.view, jittered(cam.proj, jitter, size)
     lay = layout(contract.FRAME)
     buf = np.zeros(lay.size // 4, dtype=np.float32)
     out = BlockWriter(lay, buf)
@@ -87,10 +90,24 @@ def frame_block(scene: SceneData, size: tuple[int, int], frame: int = 0, views: 
     out.put("u_ambient", scene.ambient)
     out.put("u_background", scene.background)
     out.put("u_counts", (min(len(scene.lights), MAX_LIGHTS), frame, min(len(views), MAX_LIGHT_VIEWS), 0))
+    out.put("u_prev_view_proj", prev_view_proj if prev_view_proj is not None else cam.proj @ view)
+    ndc = (2.0 * jitter[0] / size[0], 2.0 * jitter[1] / size[1])
+    out.put("u_jitter", (jitter[0], jitter[1], *ndc))
     _write_views(out, np.linalg.inv(view_matrix(scene)), scene, views, output or size)
     for i, light in enumerate(scene.lights[:MAX_LIGHTS]):
         _write_light(out, f"u_lights[{i}]", view, light, _view_range(views, i))
     return buf
+
+
+def jittered(proj: np.ndarray, jitter: tuple[float, float], size: tuple[int, int]) -> np.ndarray:
+    """``proj`` moving every point by ``jitter`` pixels on screen: NDC x' = x + 2 jx / width (so clip x' =
+    x + that times w: the w row added to the x and y rows), perspective or orthographic alike."""
+    if jitter == (0.0, 0.0):
+        return proj
+    out = proj.copy()
+    out[0] += (2.0 * jitter[0] / size[0]) * proj[3]
+    out[1] += (2.0 * jitter[1] / size[1]) * proj[3]
+    return out
 
 
 def _view_range(views: Sequence[tuple[int, int]], light: int) -> tuple[int, int]:

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from .cameras import scene_camera
 from .data import MaterialData, MeshData, ObjectData, SceneData
 from .gpu_blocks import frame_block, light_frame_block, objects_block, texture_flags
 from .model import Camera
@@ -43,8 +44,14 @@ class SceneGPUView:
         env = self.scene.environment
         return None if env is None else env.resampled(width, height)
 
-    def frame_block(self, size: tuple[int, int], views: Sequence[tuple[int, int]]) -> bytes:
-        return frame_block(self.scene, size, views=views).tobytes()
+    def frame_block(self, size: tuple[int, int], views: Sequence[tuple[int, int]], jitter: tuple[float, float] = (0.0, 0.0),
+                    prev_view_proj: Any = None) -> bytes:
+        return frame_block(self.scene, size, views=views, jitter=jitter, prev_view_proj=prev_view_proj).tobytes()
+
+    def view_proj(self, size: tuple[int, int]) -> np.ndarray:
+        cam = scene_camera(self.scene, size)
+        vp: np.ndarray = cam.proj @ cam.view
+        return vp
 
     def light_frame_block(self, light: int, face: int, viewport: tuple[int, int], size: tuple[int, int],
                           views: Sequence[tuple[int, int]]) -> bytes:

@@ -33,6 +33,8 @@ layout(std140) uniform Frame {
     vec4 u_ambient;                           // rgb
     vec4 u_background;                        // rgb
     ivec4 u_counts;                           // light count, frame index, light view count
+    mat4 u_prev_view_proj;                    // last frame's view_proj without its jitter (this frame's on the first)
+    vec4 u_jitter;                            // this frame's sub-pixel offset of u_proj: xy in pixels, zw in NDC (0 unjittered)
     LightView u_light_views[MAX_LIGHT_VIEWS];
     Light u_lights[MAX_LIGHTS];
 };
