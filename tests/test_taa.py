@@ -1,0 +1,50 @@
+"""Temporal anti-aliasing (pipelines/taa.yaml) against a 16x supersampled reference: over the frames of
+one still camera the jittered frames average to a box-filtered supersample, so the error of the
+resolved image falls with the frames and ends well below the aliased image's."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from rgraph import Renderer
+
+W, H = 96, 54
+SS = 4  # 4x4 samples a pixel: the reference
+
+
+@pytest.fixture(scope="module")
+def renders() -> dict[str, np.ndarray]:
+    with Renderer(size=(W, H)) as r:
+        out = {"aliased": r.render("deferred", "default")["color"]}
+        for frames in (1, 4, 16):
+            out[f"taa{frames}"] = r.render("taa", "default", frames=frames, set={"taa.clamp": False})["color"]
+        out["taa16_clamp"] = r.render("taa", "default", frames=16)["color"]
+    with Renderer(size=(W * SS, H * SS)) as r:
+        big = r.render("deferred", "default")["color"].reshape(H, SS, W, SS, 4)
+    out["reference"] = big.mean(axis=(1, 3))
+    out["footprint_range"] = np.ptp(big[..., :3], axis=(1, 3)).max(axis=2)  # how much a pixel's 16 samples differ
+    return out
+
+
+def _error(a: np.ndarray, ref: np.ndarray) -> float:
+    return float(np.abs(a[..., :3] - ref[..., :3]).mean())
+
+
+def test_taa_converges_towards_the_supersampled_reference(renders: dict[str, np.ndarray]) -> None:
+    ref = renders["reference"]
+    aliased = _error(renders["aliased"], ref)
+    errors = [_error(renders[f"taa{n}"], ref) for n in (1, 4, 16)]
+    assert errors[2] < errors[1] < errors[0]  # more frames, more of the pixel's footprint averaged
+    assert errors[2] < 0.4 * aliased, (errors, aliased)  # measured: 0.0011 against 0.0038 (docs/textures.md)
+    assert _error(renders["taa16_clamp"], ref) < 0.5 * aliased  # the clamp costs some of it, not all
+    assert all(np.isfinite(v).all() for v in renders.values())
+
+
+def test_a_still_camera_reads_last_frame_at_the_same_pixel(renders: dict[str, np.ndarray]) -> None:
+    """Where a pixel's footprint is flat every jittered frame sees the same colour, and so must their
+    blend: a history read off its pixel (a wrong reprojection) would blur or shift it there too."""
+    a, t = renders["aliased"][..., :3], renders["taa16"][..., :3]
+    flat = renders["footprint_range"] < 1e-4
+    assert flat.mean() > 0.3  # the background and the flat-lit faces (41% at this size)
+    assert float(np.abs(t - a)[flat].max()) < 1e-3  # the lit image is fp16 each frame
