@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from .plan import Plan
+from .plan import READ_ACCESS, WRITE_ACCESS, Plan, Subresource
 
 __all__ = ["plan_text", "plan_json", "plan_dot", "plan_dict", "human_bytes"]
 
@@ -48,7 +48,8 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
             n: {
                 "kind": r.kind, "format": r.format, "size": list(r.size) if r.size else None, "usage": r.usage,
                 "bytes": r.nbytes, "generator": r.generator, "first": r.first, "last": r.last, "slot": r.slot,
-                "transient": r.transient, "output": r.output,
+                "transient": r.transient, "output": r.output, "dimension": r.dimension, "layers": r.layers,
+                "mips": r.mips, "history_of": r.history_of,
             }
             for n, r in plan.resources.items()
         },
@@ -64,6 +65,7 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
             "attachments_floor_bytes": plan.attachment_floor[0],
         },
         "outputs": {"color": plan.color_output, "aovs": [a.name for a in plan.aovs]},
+        "frames": {"temporal": plan.temporal, "jitter": [list(j) for j in plan.jitter]},
         "warnings": [d.text() for d in plan.warnings],
     }
 
@@ -93,15 +95,30 @@ def _header(plan: Plan, scene: str | None) -> list[str]:
         out.append("scene features: " + ", ".join(f"{k}={f.describe(k)}" for k in f.__dict__))
     if plan.params:
         out.append("params: " + ", ".join(f"{k}={v}" for k, v in plan.params.items()))
+    if plan.temporal:
+        jitter = f"jitter: {len(plan.jitter)} Halton(2, 3) offsets" if plan.jitter else "no jitter"
+        kept = [f"{r.name} (last frame's {r.history_of}, {', '.join(f'{v:g}' for v in r.clear)} before the first)"
+                for r in plan.resources.values() if r.history_of is not None]
+        out.append(f"frames differ: {jitter}" + (f"; histories: {'; '.join(kept)}" if kept else ""))
     return out
+
+
+def _views(plan: Plan, p: Any, write: bool) -> str:
+    """What a pass reads or writes, each view named (``chain[mip 2]``, ``env[layer 3]``; a texture of one
+    level and one layer by its name alone)."""
+    names = set()
+    for r, mip, layer, acc in p.viewed_accesses():
+        if (acc in WRITE_ACCESS) == write and (acc in READ_ACCESS or acc in WRITE_ACCESS):
+            res = plan.resources.get(r)
+            names.add(str(Subresource(r, mip if res is not None and res.mips > 1 else None, layer)))
+    return ", ".join(sorted(names)) or "-"
 
 
 def _passes(plan: Plan) -> list[str]:
     out = [f"passes, in order ({len(plan.passes)}):"]
     rows = [["#", "pass", "kind", "barriers before", "reads", "writes"]]
     for p in plan.passes:
-        rows.append([str(p.index), p.name, p.kind, ", ".join(p.barriers) or "-",
-                     ", ".join(sorted(p.reads())) or "-", ", ".join(sorted(p.writes())) or "-"])
+        rows.append([str(p.index), p.name, p.kind, ", ".join(p.barriers) or "-", _views(plan, p, False), _views(plan, p, True)])
     out.extend(_table(rows))
     out.extend(f"  note: {p.name}: {n}" for p in plan.passes for n in p.notes)
     if plan.final_barriers:
@@ -121,6 +138,8 @@ def _resources(plan: Plan) -> list[str]:
     for name, r in plan.resources.items():
         if r.generator is not None:
             life = f"generated ({r.generator})"
+        elif r.history_of is not None:
+            life = f"last frame's {r.history_of}"
         elif r.first < 0:
             life = "output only"
         else:

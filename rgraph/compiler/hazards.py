@@ -9,30 +9,34 @@ output reads is an error: its contents would be lost.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import replace
 
 from .context import Diagnostics
-from .plan import BARRIER_FOR, INCOHERENT, PlannedPass
+from .plan import BARRIER_FOR, INCOHERENT, PlannedPass, PlannedResource, Subresource
 
 __all__ = ["assign_barriers", "check_stores", "incoherent_writer"]
 
 
-def assign_barriers(order: list[PlannedPass], outputs: set[str]) -> tuple[list[PlannedPass], list[str]]:
-    """Each pass with the barrier bits it needs, and the bits needed before the outputs are read back."""
-    dirty: dict[str, set[str]] = {}  # resource -> bits issued since its last incoherent write
+def assign_barriers(order: list[PlannedPass], outputs: set[str],
+                    resources: Mapping[str, PlannedResource]) -> tuple[list[PlannedPass], list[str]]:
+    """Each pass with the barrier bits it needs, and the bits needed before the outputs are read back. Per
+    sub-resource: a pass storing mip m+1 after the one that stored mip m waits for no image barrier."""
+    dirty: dict[Subresource, set[str]] = {}  # sub-resource -> bits issued since its last incoherent write
     out = []
     for p in order:
+        uses = list(p.sub_accesses(resources))
         need: set[str] = set()
-        for r, acc in p.accesses():
-            if r in dirty and BARRIER_FOR[acc] not in dirty[r]:
+        for s, acc in uses:
+            if s in dirty and BARRIER_FOR[acc] not in dirty[s]:
                 need.add(BARRIER_FOR[acc])
-        for r in dirty:
-            dirty[r] |= need
+        for s in dirty:
+            dirty[s] |= need
         out.append(replace(p, barriers=sorted(need)))
-        for r, acc in p.accesses():
+        for s, acc in uses:
             if acc in INCOHERENT:
-                dirty[r] = set()
-    final = {BARRIER_FOR["readback"] for r in outputs if r in dirty and "texture_update" not in dirty[r]}
+                dirty[s] = set()
+    final = {BARRIER_FOR["readback"] for s, bits in dirty.items() if s.resource in outputs and "texture_update" not in bits}
     return out, sorted(final)
 
 

@@ -147,7 +147,7 @@ def _light_views(s: CompileState) -> CompileState:
 
 
 def _barriers(s: CompileState) -> CompileState:
-    passes, final = assign_barriers(s.passes, s.readback)
+    passes, final = assign_barriers(s.passes, s.readback, s.resources)
     return replace(s, passes=passes, final_barriers=final)
 
 

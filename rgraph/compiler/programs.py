@@ -44,7 +44,7 @@ def with_defines(p: PlannedPass, index: int, resources: dict[str, PlannedResourc
         d.setdefault(f"{b.name.upper()}_COMPONENTS", fmt.components)
         if fmt.is_depth:
             d.setdefault(f"{b.name.upper()}_IS_DEPTH", 1)
-        if resources[b.resource].mips > 1:  # a mip chain: the level a view reads (0: the whole chain) and how many
+        if resources[b.resource].mips > 1 or b.mip is not None:  # the level a view reads (0: whole chain), how many
             d.setdefault(f"{b.name.upper()}_MIP", b.mip or 0)
             d.setdefault(f"{b.name.upper()}_MIPS", resources[b.resource].mips)
     for a in p.color:

@@ -99,11 +99,13 @@ class Descriptors:
             info = FORMATS[resources[b.resource].texture_format]
             filt = moderngl.LINEAR if (b.filter in ("linear", "mipmap") and not info.is_integer) else moderngl.NEAREST
             minf = moderngl.LINEAR_MIPMAP_LINEAR if (b.filter == "mipmap" and not info.is_integer) else filt
-            if b.mip is not None:  # one level: lookups clamped to it (a mipmap filter, so the clamp selects it)
+            chain = b.mip is not None and resources[b.resource].mips > 1
+            if chain:  # one level of a chain: lookups clamped to it (a mipmap filter, so the clamp selects it; on a
+                # texture of one level a mipmap filter would make it incomplete, and every lookup black)
                 minf = moderngl.LINEAR_MIPMAP_NEAREST if filt == moderngl.LINEAR else moderngl.NEAREST_MIPMAP_NEAREST
             smp = own(ctx.sampler(filter=(minf, filt), texture=textures[b.resource]))
-            if b.mip is not None:
-                smp.min_lod = smp.max_lod = float(b.mip)
+            if chain:
+                smp.min_lod = smp.max_lod = float(b.mip or 0)
             if info.is_depth:
                 # a shadow sampler compares (hardware PCF with a linear filter); else the depth values themselves
                 smp.compare_func = COMPARE_FUNCS[b.compare] if b.compare else ""
