@@ -6,16 +6,18 @@
 // the frames average the jitter offsets (a box-filtered supersample). Last frame's colour is clamped to the
 // 3x3 neighbourhood of this frame's (TAA_CLAMP: ghosting traded for flicker), and the blend weight is
 // 1 / (frame + 1) until it reaches u_alpha: the first frames are an exact running mean.
+// A compute pass (one invocation a pixel): on a datacenter GPU the same work as a fullscreen fragment
+// pass cost 0.98 ms at 1920x1080 on an H200 (docs/results/gpu_textures/).
 #include "lib/frame.glsl"
+layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
 uniform sampler2D u_current;
 uniform sampler2D u_history;
 uniform sampler2D u_depth;
 uniform float u_alpha;
-in vec2 v_uv;
-out vec4 o_color;
+layout(TAA_FORMAT) uniform writeonly image2D u_out;  // the history's format (taa.format)
 
 vec2 previous_uv(ivec2 p) {
-    vec2 uv = (vec2(p) + 0.5) * u_viewport.zw;
+    vec2 uv = (vec2(p) + 0.5) * u_viewport.zw;  // the output's size: the pass runs over it
     vec2 ndc = uv * 2.0 - 1.0;
     float depth = texelFetch(u_depth, p, 0).r;
     bool background = depth >= 1.0;  // at the far plane: a direction (w = 0), which moves only as the camera turns
@@ -27,7 +29,8 @@ vec2 previous_uv(ivec2 p) {
 }
 
 void main() {
-    ivec2 p = ivec2(gl_FragCoord.xy);
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, imageSize(u_out)))) return;
     vec4 current = texelFetch(u_current, p, 0);
     vec2 uv = previous_uv(p);
     vec4 history = texture(u_history, uv);
@@ -44,5 +47,5 @@ void main() {
 #endif
     float alpha = max(u_alpha, 1.0 / float(u_counts.y + 1));
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) alpha = 1.0;  // nothing there last frame
-    o_color = mix(history, current, alpha);
+    imageStore(u_out, p, mix(history, current, alpha));
 }
