@@ -269,3 +269,79 @@ def test_prev_of_a_texture_without_history_or_written_is_a_located_error(change:
     with pytest.raises(PipelineError) as exc:
         _compile(data)
     assert (exc.value.diagnostics[0].loc.path, exc.value.diagnostics[0].rule) == (path, rule)
+
+
+def _write_image(path: Path, img: np.ndarray) -> None:
+    """A float EXR through OpenImageIO, or an 8-bit PNG through Pillow (straight alpha, as PNGs store it)."""
+    if path.suffix == ".png":
+        from PIL import Image
+
+        Image.fromarray((img * 255).round().astype(np.uint8), "RGBA").save(path)
+        return
+    import OpenImageIO as oiio
+
+    h, w, c = img.shape
+    out = oiio.ImageOutput.create(str(path))
+    out.open(str(path), oiio.ImageSpec(w, h, c, oiio.FLOAT))
+    out.write_image(img)
+    out.close()
+
+
+def _file_pipeline(tmp_path: Path, name: str, **tex: Any) -> dict[str, Any]:
+    for shader in ("blit.frag",):
+        (tmp_path / shader).write_text((SHADERS / shader).read_text())
+    return {"version": 1, "resources": {"out": {"type": "texture", "format": "rgba32f", "size": [8, 4]},
+                                        "img": {"type": "texture", "file": name, **tex}},
+            "passes": {"show": {"kind": "fullscreen", "fragment": "blit.frag", "color": [{"target": "out"}],
+                                "samplers": {"u_src": {"texture": "img", "filter": "nearest"}}}},
+            "outputs": {"color": "out"}}
+
+
+@pytest.mark.parametrize("suffix", [".exr", ".png"])
+def test_an_image_file_is_a_texture_of_its_size_decoded_to_linear(tmp_path: Path, suffix: str) -> None:
+    rng = np.random.default_rng(3)
+    img = rng.uniform(0.0, 1.0, (4, 8, 4)).astype(np.float32)
+    _write_image(tmp_path / f"lut{suffix}", img)
+    (tmp_path / "p.yaml").write_text("")
+    data = _file_pipeline(tmp_path, f"lut{suffix}", format="rgba32f")
+    plan = compile_plan(load_pipeline(data, base_dir=tmp_path), size=(8, 4))
+    r = plan.resources["img"]
+    assert (r.generator, r.size, r.format) == ("file", (8, 4), "rgba32f")
+    ex = _run(plan)
+    try:
+        shown = ex.read_texture("out")
+    finally:
+        ex.close()
+    if suffix == ".png":  # 8-bit sRGB, decoded to linear light
+        q = (img * 255).round() / 255
+        want = np.where(q <= 0.04045, q / 12.92, ((q + 0.055) / 1.055) ** 2.4)
+        want[..., 3] = q[..., 3]
+        np.testing.assert_allclose(shown, want, atol=1e-5)
+    else:
+        np.testing.assert_allclose(shown, img, atol=1e-6)
+
+
+def test_an_image_file_with_a_mip_chain(tmp_path: Path) -> None:
+    img = np.zeros((4, 8, 3), np.float32)
+    img[:, :4] = 1.0  # the left half white
+    _write_image(tmp_path / "half.exr", img)
+    data = _file_pipeline(tmp_path, "half.exr", mips="full", format="rgba32f")
+    data["passes"]["show"]["samplers"]["u_src"] = {"texture": "img", "mip": 3}
+    ex = _run(compile_plan(load_pipeline(data, base_dir=tmp_path), size=(8, 4)))
+    try:
+        assert ex.plan.resources["img"].mips == 4
+        np.testing.assert_allclose(ex.read_texture("img", mip=2)[..., :3], [[[1, 1, 1], [0, 0, 0]]], atol=1e-6)
+        np.testing.assert_allclose(ex.read_texture("out")[..., :3], 0.5, atol=1e-6)  # the 1x1 level: the mean
+    finally:
+        ex.close()
+
+
+@pytest.mark.parametrize(("name", "rule"), [("../outside.exr", "file-path"), ("missing.exr", "missing-file"),
+                                            ("not_an_image.exr", "bad-file")])
+def test_an_image_file_outside_its_folder_missing_or_unreadable_is_located(tmp_path: Path, name: str, rule: str) -> None:
+    (tmp_path / "not_an_image.exr").write_text("no image here")
+    _write_image(tmp_path.parent / "outside.exr", np.ones((2, 2, 3), np.float32))
+    with pytest.raises(PipelineError) as exc:
+        compile_plan(load_pipeline(_file_pipeline(tmp_path, name), base_dir=tmp_path), size=(8, 4))
+    [d] = exc.value.diagnostics
+    assert (d.loc.path, d.rule) == ("resources.img.file", rule), d.text

@@ -17,14 +17,16 @@ from typing import Any
 import numpy as np
 
 from ..core.contract import FRAME_BYTES
+from ..core.errors import Loc, RGraphError
 from ..core.formats import FORMATS
 from ..core.limits import MAX_BUFFER_BYTES
 from ..core.paths import is_dir, is_file
 from ..core.sizes import MAX_TEXTURE_SIZE
 from ..lang.expr import suggest
+from ..scene.image_files import ENCODED_SUFFIXES, image_header
 from .context import Evaluator
 from .plan import PlannedResource
-from .texture_shape import shaped_bytes, texture_shape
+from .texture_shape import declare_mips, shaped_bytes, texture_shape
 
 __all__ = ["declare_resources", "texture_bytes"]
 
@@ -38,7 +40,9 @@ def declare_resources(ev: Evaluator, out: tuple[int, int]) -> dict[str, PlannedR
     for name, r in ev.lp.model.resources.items():
         loc = ev.loc("resources", name, key=True)
         gen = getattr(r, "generator", None)
-        if r.type == "texture":
+        if r.type == "texture" and hasattr(r, "file"):
+            pr, gen = _file_texture(ev, name, r), "file"
+        elif r.type == "texture":
             pr = (_noise(ev, name, r) if gen == "noise" else _environment(ev, name, r) if gen == "environment"
                   else _texture(ev, name, r, out))
         else:
@@ -58,6 +62,39 @@ def _history(ev: Evaluator, current: PlannedResource, r: Any) -> dict[str, Plann
     prev = replace(current, name=f"{current.name}@prev", persistent=True, history_of=current.name, clear=clear,
                    loc=ev.loc("resources", current.name, "history"))
     return {current.name: replace(current, persistent=True), prev.name: prev}
+
+
+def _data_folder(ev: Evaluator, loc: Loc) -> Path:
+    """Where a data file a pipeline names is looked for: the folder of the file that names it (a pipeline
+    given as a mapping: its ``base_dir``, where its shaders are found too)."""
+    named = Path(loc.file)
+    if is_file(named):
+        return named.parent
+    return ev.lp.files[0].parent if ev.lp.files else ev.lp.path.parent
+
+
+def _file_texture(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
+    """An image file: found next to the file that names it (and inside its folder, as shader includes
+    are), its size and channels from its header; its texels are read when the plan is allocated."""
+    loc = ev.loc("resources", name, "file")
+    base = _data_folder(ev, loc)
+    path = base / r.file
+    if Path(r.file).is_absolute() or not path.resolve().is_relative_to(base.resolve()):
+        ev.diags.error(loc, f"texture file {r.file!r} must be inside {base.name}/, the folder of the file that names it",
+                       "file-path")
+        return None
+    try:
+        w, h, _ = image_header(path, loc)
+    except RGraphError as exc:
+        ev.diags.absorb(exc)
+        return None
+    mips = declare_mips(ev, name, r, (w, h), 1)
+    if mips is None:
+        return None
+    srgb = (r.color or ("srgb" if path.suffix.lower() in ENCODED_SUFFIXES else "linear")) == "srgb"
+    filt = r.filter or ("mipmap" if mips > 1 else "linear")
+    return dict(format=r.format, size=(w, h), mips=mips, filter="mipmap" if filt == "trilinear" else filt, wrap=r.wrap,
+                nbytes=shaped_bytes(r.format, (w, h), "2d", 1, mips), generator_args={"path": str(path), "srgb": srgb})
 
 
 def _environment(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
@@ -119,7 +156,7 @@ def _buffer_data(ev: Evaluator, name: str, r: Any) -> np.ndarray | None:
     """A data buffer's contents: inline numbers, or a .npy file in the folder of the file that names it."""
     loc = ev.loc("resources", name, "data")
     if isinstance(r.data, str):
-        base = Path(loc.file).parent if is_dir(Path(loc.file).parent) else ev.lp.path.parent
+        base = _data_folder(ev, loc)
         path = base / r.data
         if not path.resolve().is_relative_to(base.resolve()) or not is_file(path):
             ev.diags.error(loc, f"data file {r.data!r} must be a .npy file in {base}", "bad-data")

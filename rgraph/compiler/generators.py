@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ..scene.image_files import read_image_file
 from .plan import PlannedResource
 
 __all__ = ["ssao_kernel", "noise_texture", "generate", "GENERATED", "with_generated_data"]
@@ -77,7 +79,9 @@ def with_generated_data(resources: dict[str, PlannedResource]) -> dict[str, Plan
     them as they are and needs no generator of its own."""
     out = dict(resources)
     for name, r in resources.items():
-        if r.generator in GENERATED or r.generator == "data":
+        if r.generator == "file":  # an image file: read once per plan, for the allocated textures alone
+            out[name] = replace(r, data=read_image_file(Path(r.generator_args["path"]), r.loc, r.generator_args["srgb"]))
+        elif r.generator in GENERATED or r.generator == "data":
             data = r.generator_args["values"] if r.generator == "data" else generate(r.generator, r.generator_args)
             out[name] = replace(r, data=data)
     return out

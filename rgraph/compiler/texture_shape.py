@@ -16,7 +16,8 @@ from ..core.formats import FORMATS
 from ..core.limits import MAX_TEXTURE_LAYERS
 from .context import Evaluator
 
-__all__ = ["TextureShape", "texture_shape", "mip_size", "full_mips", "shaped_bytes", "resolve_view", "check_generate_mips"]
+__all__ = ["TextureShape", "texture_shape", "mip_size", "full_mips", "shaped_bytes", "resolve_view", "check_generate_mips",
+           "declare_mips"]
 
 CUBE_FACES = 6
 
@@ -75,7 +76,7 @@ def texture_shape(ev: Evaluator, name: str, r: Any, fmt: str, size: tuple[int, i
                                                            f"got {n!r}", "bad-size")
             return None
         layers = n
-    mips = _mips(ev, name, r, size, layers if dim == "3d" else 1)
+    mips = declare_mips(ev, name, r, size, layers if dim == "3d" else 1)
     if mips is not None and mips > 1 and FORMATS[fmt].is_depth:
         ev.diags.error(ev.loc("resources", name, "mips"), f"{name!r} is a depth texture ({fmt}): it has one level; "
                        "build a depth pyramid (Hi-Z) in an r32f texture", "texture-shape")
@@ -83,7 +84,8 @@ def texture_shape(ev: Evaluator, name: str, r: Any, fmt: str, size: tuple[int, i
     return None if mips is None else TextureShape(dim, layers, mips)
 
 
-def _mips(ev: Evaluator, name: str, r: Any, size: tuple[int, int], depth: int) -> int | None:
+def declare_mips(ev: Evaluator, name: str, r: Any, size: tuple[int, int], depth: int) -> int | None:
+    """A texture's ``mips:`` (a number, an expression or ``full``) checked against the levels its size has."""
     most = full_mips(size, depth)
     if r.mips == "full":
         return most

@@ -11,7 +11,7 @@ from pydantic_core import PydanticCustomError
 from .model_base import Filter, Strict, Wrap
 from .values import FloatOrExpr, FormatOrExpr, IntOrExpr
 
-__all__ = ["TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
+__all__ = ["TextureResource", "NoiseTexture", "EnvironmentTexture", "FileTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
            "Resource", "RESOURCE_TAGS"]
 
 
@@ -77,6 +77,21 @@ class EnvironmentTexture(Strict):
     description: str = ""
 
 
+class FileTexture(Strict):
+    """An image file as a texture, uploaded once per plan: its size from the file, its texels decoded to
+    linear light (``color: srgb``, the default for PNG and JPEG; EXR and HDR are linear)."""
+
+    type: Literal["texture"]
+    file: str = Field(description="an .exr, .hdr, .png or .jpg file, relative to the file that names it (and inside its folder)")
+    color: Literal["linear", "srgb"] | None = Field(default=None, description="how the file encodes its values "
+                                                    "(default: srgb for .png/.jpg, linear otherwise)")
+    format: Literal["rgba16f", "rgba32f"] = "rgba16f"
+    mips: IntOrExpr | Literal["full"] = Field(default=1, description="levels built from the file's (full: down to 1x1)")
+    filter: Filter | None = None
+    wrap: Wrap = "clamp"
+    description: str = ""
+
+
 class BufferResource(Strict):
     """A plain uniform or storage buffer: ``size`` bytes written by passes, or constant ``data``."""
 
@@ -122,8 +137,12 @@ class FrameBuffer(Strict):
 
 def _resource_tag(value: Any) -> str:
     if isinstance(value, dict):
+        if "file" in value and value.get("type") == "texture":
+            return "texture:file"
         gen = value.get("generator")
         return f"{value.get('type')}:{gen}" if gen is not None else str(value.get("type"))
+    if isinstance(value, FileTexture):
+        return "texture:file"
     gen = getattr(value, "generator", None)  # a model instance (when a Pipeline is serialised)
     return f"{getattr(value, 'type', '')}:{gen}" if gen is not None else str(getattr(value, "type", ""))
 
@@ -132,6 +151,7 @@ RESOURCE_TAGS = {
     "texture": TextureResource,
     "texture:noise": NoiseTexture,
     "texture:environment": EnvironmentTexture,
+    "texture:file": FileTexture,
     "buffer": BufferResource,
     "buffer:ssao_kernel": KernelBuffer,
     "buffer:frame": FrameBuffer,
@@ -139,7 +159,7 @@ RESOURCE_TAGS = {
 
 Resource = Annotated[
     Annotated[TextureResource, Tag("texture")] | Annotated[NoiseTexture, Tag("texture:noise")]
-    | Annotated[EnvironmentTexture, Tag("texture:environment")]
+    | Annotated[EnvironmentTexture, Tag("texture:environment")] | Annotated[FileTexture, Tag("texture:file")]
     | Annotated[BufferResource, Tag("buffer")] | Annotated[KernelBuffer, Tag("buffer:ssao_kernel")]
     | Annotated[FrameBuffer, Tag("buffer:frame")],
     Discriminator(_resource_tag),
