@@ -54,11 +54,13 @@ class RenderJob:
     scene: SceneData
     plan: Plan
 
-    def executor(self) -> Executor:
-        """A GL executor for this job (GL is imported only here, so planning never loads it)."""
+    def executor(self, cache: bool = True) -> Executor:
+        """A GL executor for this job (GL is imported only here, so planning never loads it); ``cache``: its
+        once-passes' results from and into the user cache folder (``rgraph cache info``)."""
         from .gl.executor import Executor
+        from .gl.once_cache import OnceCache
 
-        return Executor(self.plan, SceneGPUView(self.scene))
+        return Executor(self.plan, SceneGPUView(self.scene), cache=OnceCache() if cache else None)
 
 
 def prepare(pipeline: str | LoadedPipeline, scene: str | SceneData, size: tuple[int, int],
@@ -171,8 +173,11 @@ class Renderer:
     object is released by :meth:`close` (or leaving the ``with`` block)."""
 
     def __init__(self, size: tuple[int, int] = (1280, 720), *, max_executors: int = 4,
-                 allow_paths: Sequence[str | Path] = ()) -> None:
+                 allow_paths: Sequence[str | Path] = (), cache: bool = True) -> None:
+        """``cache``: once-passes' results (IBL's precomputation) are kept across processes in the user
+        cache folder and reused where the plan and the device are the same; False computes them every time."""
         self.size = _check_size(size)
+        self.cache = bool(cache)
         self.allow_paths = list(allow_paths)  # folders extends/include may read besides the pipeline's own
         self.max_executors = max(1, max_executors)
         self._pipelines: dict[str, LoadedPipeline] = {}
@@ -232,7 +237,7 @@ class Renderer:
         if key in self._executors:
             self._executors.move_to_end(key)
             return self._executors[key][1]
-        ex = job.executor()
+        ex = job.executor(cache=self.cache)
         self._executors[key] = (job, ex)
         while len(self._executors) > self.max_executors:
             _, (_, old) = self._executors.popitem(last=False)

@@ -19,6 +19,15 @@ def run_cli(*args: str):
     return CliRunner().invoke(cli, list(args), catch_exceptions=False)
 
 
+@pytest.fixture(autouse=True, scope="session")
+def _own_cache(tmp_path_factory: pytest.TempPathFactory) -> None:
+    """The once-pass cache in a folder of the test session's own (subprocesses inherit it): no test reads
+    what an earlier run, or the user, left in the user cache folder, and none leaves anything there."""
+    import os
+
+    os.environ["RGRAPH_CACHE_DIR"] = str(tmp_path_factory.mktemp("once-cache"))
+
+
 @pytest.fixture(autouse=True)
 def _in_root(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests run from the project root so that displayed paths are stable."""

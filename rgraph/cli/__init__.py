@@ -108,7 +108,16 @@ def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], 
         sd = load_scene(scene)
     pl = compile_plan(lp, overrides=overrides, scene=sd, size=wh, aovs=_aov_arg(aovs))
     scene_name = sd.path if sd is not None else None
-    click.echo({"text": lambda: plan_text(pl, scene_name), "json": lambda: plan_json(pl), "dot": lambda: plan_dot(pl)}[fmt]())
+    cached = _cached_on(pl.once_key) if fmt == "text" and pl.once_key else []
+    click.echo({"text": lambda: plan_text(pl, scene_name, cached), "json": lambda: plan_json(pl),
+                "dot": lambda: plan_dot(pl)}[fmt]())
+
+
+def _cached_on(key: str) -> list[str]:
+    """The devices the once-pass cache holds results of ``key`` for (reading it loads no GL)."""
+    from ..gl.once_cache import OnceCache
+
+    return OnceCache().devices_for(key)
 
 
 def _aov_arg(aovs: Sequence[str]) -> Sequence[str] | str:
@@ -209,9 +218,10 @@ def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: S
 @click.option("--exposure", default=0.0, show_default=True, help="preview exposure in stops (-64..64)")
 @click.option("--frames", default=1, show_default=True, type=click.IntRange(1, MAX_RENDER_FRAMES),
               help="frames of the same camera (temporal effects converge over them); the last is written")
+@click.option("--no-cache", is_flag=True, help="compute once-passes (IBL's precomputation) even if the cache holds them")
 @click.option("-q", "--quiet", is_flag=True, help="print nothing on success")
 def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequence[str], aovs: Sequence[str],
-           png: str | None, exposure: float, frames: int, quiet: bool) -> None:
+           png: str | None, exposure: float, frames: int, no_cache: bool, quiet: bool) -> None:
     """Render SCENE with PIPELINE into an EXR (final image as R,G,B,A plus requested AOVs)."""
     import time
 
@@ -229,7 +239,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     progress = _Progress(quiet)
     targets = [check_writable(output, "-o"), *([check_writable(png, "--png")] if png is not None else [])]
     try:
-        with Renderer(wh, allow_paths=allowed_paths()) as r:
+        with Renderer(wh, allow_paths=allowed_paths(), cache=not no_cache) as r:
             progress.step("loading pipeline and scene")
             job = r.prepare(pipeline, scene, set=list(overrides), aovs=_aov_arg(aovs))
             progress.step(f"compiling shaders, allocating and rendering {wh[0]}x{wh[1]}"
@@ -278,6 +288,25 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
     if problems:
         click.echo(f"{b}: error: outside tolerance: {'; '.join(problems)} [compare]", err=True)
         sys.exit(1)
+
+
+@cli.command()
+@click.argument("action", type=click.Choice(["info", "clear"]), default="info")
+def cache(action: str) -> None:
+    """The once-pass cache: what it holds (info) or empty it (clear). Once-passes' results (IBL's
+    precomputation) are kept there per plan and device and reused by later renders."""
+    from ..compiler.explain import human_bytes
+    from ..gl.once_cache import OnceCache
+
+    c = OnceCache()
+    if action == "clear":
+        click.echo(f"{c.directory}: removed {c.clear()} entries")
+        return
+    entries = c.entries()
+    click.echo(f"{c.directory}: {len(entries)} entries, {human_bytes(sum(n for _, n in entries))}"
+               " (RGRAPH_CACHE_DIR sets the folder; rgraph render --no-cache ignores it)")
+    for path, n in entries:
+        click.echo(f"  {path.name}  {human_bytes(n)}")
 
 
 def main(argv: Sequence[str] | None = None) -> None:

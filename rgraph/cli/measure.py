@@ -76,7 +76,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
         return
     if pipeline is None or scene is None:
         raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
-    with Renderer(parse_size(size), allow_paths=allowed_paths()) as renderer:
+    with Renderer(parse_size(size), allow_paths=allowed_paths(), cache=False) as renderer:  # once-passes measured
         result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds,
                            renderer=renderer)
     click.echo(bench_table(result))

@@ -44,6 +44,7 @@ def compile_plan(lp: LoadedPipeline, *, overrides: Sequence[str] = (), features:
         culled=s.culled, resources=s.resources, unallocated=s.unallocated, slots=s.slots,
         color_output=lp.model.outputs.color, aovs=s.aovs, final_barriers=s.final_barriers, features=ev.env.features,
         warnings=_warnings(diags), light_views=s.light_views, versions=s.versions, jitter=s.jitter,
+        once_key=s.once_key, once_uncached=s.once_uncached,
         declared_attachment_bytes=sum(r.nbytes for r in s.declared_resources.values() if r.is_attachment),
         attachment_peak=s.attachment_peak, attachment_floor=s.attachment_floor,
     )

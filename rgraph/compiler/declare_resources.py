@@ -20,7 +20,7 @@ from ..core.contract import FRAME_BYTES
 from ..core.errors import Loc, RGraphError
 from ..core.formats import FORMATS
 from ..core.limits import MAX_BUFFER_BYTES
-from ..core.paths import is_dir, is_file
+from ..core.paths import is_file
 from ..core.sizes import MAX_TEXTURE_SIZE
 from ..lang.expr import suggest
 from ..scene.image_files import ENCODED_SUFFIXES, image_header

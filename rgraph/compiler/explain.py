@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from typing import Any
 
 from .plan import READ_ACCESS, WRITE_ACCESS, Plan, Subresource
@@ -66,6 +67,7 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
         },
         "outputs": {"color": plan.color_output, "aovs": [a.name for a in plan.aovs]},
         "frames": {"temporal": plan.temporal, "jitter": [list(j) for j in plan.jitter]},
+        "once": {"passes": [p.name for p in plan.passes if p.once], "key": plan.once_key, "uncached": plan.once_uncached},
         "warnings": [d.text() for d in plan.warnings],
     }
 
@@ -81,10 +83,25 @@ def _table(rows: list[list[str]], indent: str = "  ") -> list[str]:
     return [indent + "  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows]
 
 
-def plan_text(plan: Plan, scene: str | None = None) -> str:
-    """What ``rgraph plan`` prints: passes in order, culled passes with reasons, resources, memory."""
-    return "\n".join([*_header(plan, scene), "", *_passes(plan), "", *_culled(plan), "", *_resources(plan), "",
-                      *_memory(plan), *(d.text() for d in plan.warnings)])
+def plan_text(plan: Plan, scene: str | None = None, cached_on: Sequence[str] = ()) -> str:
+    """What ``rgraph plan`` prints: passes in order, culled passes with reasons, resources, memory;
+    ``cached_on``: the devices the cache holds this plan's once-pass results for."""
+    return "\n".join([*_header(plan, scene), *_once(plan, cached_on), "", *_passes(plan), "", *_culled(plan), "",
+                      *_resources(plan), "", *_memory(plan), *(d.text() for d in plan.warnings)])
+
+
+def _once(plan: Plan, cached_on: Sequence[str]) -> list[str]:
+    once = [p.name for p in plan.passes if p.once]
+    if not once:
+        return []
+    head = f"once-passes ({', '.join(once)}): "
+    if plan.once_key is None:
+        return [head + f"run on the first frame of every process, not cached ({plan.once_uncached})"]
+    key = plan.once_key[:12]
+    if cached_on:
+        return [head + f"from the cache on {'; '.join(cached_on)} (key {key}); on another device they run on the "
+                "first frame and are stored"]
+    return [head + f"not in the cache: they run on the first frame and are stored (key {key}; rgraph cache info)"]
 
 
 def _header(plan: Plan, scene: str | None) -> list[str]:

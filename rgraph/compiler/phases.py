@@ -25,7 +25,7 @@ from .hazards import assign_barriers, check_stores
 from .light_views import assign_light_views
 from .lint import lint_checks
 from .memory import allocate, assign_slots, lifetimes, most_live
-from .once import check_once_inputs, persist_once_outputs
+from .once import check_once_inputs, once_cache_key, persist_once_outputs
 from .plan import AOVOutput, CulledPass, PassVersions, PlannedPass, PlannedResource, Slot
 from .programs import with_defines, with_sources
 from .repair import check_output_producers, clear_readback, repair_inputs
@@ -61,6 +61,8 @@ class CompileState:
     attachment_peak: tuple[int, int] = (0, 0)
     attachment_floor: tuple[int, int] = (0, 0)
     jitter: list[tuple[float, float]] = field(default_factory=list)
+    once_key: str | None = None
+    once_uncached: str | None = None
 
     @property
     def outputs(self) -> set[str]:
@@ -168,6 +170,12 @@ def _sources(s: CompileState) -> CompileState:
     return replace(s, passes=[with_sources(s.ev.lp, p, s.declared_resources, s.ev.diags) for p in s.passes])
 
 
+def _once_key(s: CompileState) -> CompileState:
+    env = s.ev.env.scene_data.environment if s.ev.env.scene_data is not None else None
+    key, why = once_cache_key(s.passes, s.resources, env.fingerprint() if env is not None else None)
+    return replace(s, once_key=key, once_uncached=why)
+
+
 def _scene_checks(s: CompileState) -> CompileState:
     check_length_scale(s.ev, s.passes, s.ev.diags)
     check_depth_precision(s.ev, s.ev.diags)
@@ -189,6 +197,7 @@ PHASES: tuple[Phase, ...] = (
     Phase(11, "lint", "declared barriers, depth setups that do nothing, unused declarations", _lint, lint_only=True),
     Phase(12, "sources", "shaders preprocessed, their samplers, images and outputs held against the bindings", _sources),
     Phase(13, "scene checks", "warnings: lengths out of scale with the scene, depth precision", _scene_checks),
+    Phase(14, "once key", "what the once-passes' results depend on, hashed: the key of their cached results", _once_key),
 )
 
 # the module that does each phase's work (the functions above only call it)
@@ -197,7 +206,7 @@ _WORKERS = {
     "cull by outputs": "rgraph.compiler.cull", "repair": "rgraph.compiler.repair", "defines": "rgraph.compiler.programs",
     "stores": "rgraph.compiler.hazards", "light views": "rgraph.compiler.light_views", "barriers": "rgraph.compiler.hazards",
     "memory": "rgraph.compiler.memory", "lint": "rgraph.compiler.lint", "sources": "rgraph.compiler.programs",
-    "scene checks": "rgraph.compiler.scene_checks",
+    "scene checks": "rgraph.compiler.scene_checks", "once key": "rgraph.compiler.once",
 }
 
 

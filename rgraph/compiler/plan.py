@@ -362,6 +362,8 @@ class Plan:
     light_views: list[tuple[int, int]] = field(default_factory=list)  # (light, face) of each light camera, in order
     versions: dict[str, PassVersions] = field(default_factory=dict)  # by pass name: what it reads and makes
     jitter: list[tuple[float, float]] = field(default_factory=list)  # the sub-pixel offsets frames cycle through
+    once_key: str | None = None  # what the once-passes' results depend on, hashed (None: no once-pass)
+    once_uncached: str | None = None  # why their results are not kept across processes (None: they may be)
 
     @property
     def temporal(self) -> bool:

@@ -23,6 +23,7 @@ from ..core.gpu_scene import GPUScene
 from .context import ObjectTracker, gl_context, idle_framebuffer, raw_gl
 from .interface import interface_diagnostics
 from .limits import check_plan_fits
+from .once_cache import OnceCache, device_name, read_once_outputs, upload_once_outputs
 from .passes import KINDS, GPUResources, PassKind
 from .programs import build_program, set_uniform
 from .readback import read_texture, resample
@@ -56,9 +57,12 @@ class _Step:
 class Executor:
     """Runs one plan for one scene; build once, run many frames, then :meth:`close`."""
 
-    def __init__(self, plan: Plan, scene: GPUScene, ctx: moderngl.Context | None = None) -> None:
+    def __init__(self, plan: Plan, scene: GPUScene, ctx: moderngl.Context | None = None,
+                 cache: OnceCache | None = None) -> None:
         """``plan`` is all the executor reads of the pipeline (sources, locations, generated data), ``scene``
-        all it reads of the scene (arrays and packed blocks: :class:`rgraph.scene.gpu_view.SceneGPUView`)."""
+        all it reads of the scene (arrays and packed blocks: :class:`rgraph.scene.gpu_view.SceneGPUView`).
+        With ``cache``, the once-passes' results come from it when it holds them for this plan and
+        device (the passes then never run), and go into it after the first frame when it does not."""
         self.plan, self.scene = plan, scene
         self.ctx = ctx or gl_context()
         self._own = ObjectTracker()
@@ -81,6 +85,8 @@ class Executor:
                                                      if r.kind != "texture" and r.generator == "frame")]
             self._interface: list[Diagnostic] = []
             self._steps = [self._prepare(p, gpu) for p in plan.passes]
+            self._cache = cache if plan.once_key is not None else None
+            self.once_from_cache = self._load_once()
             if self._interface:  # every pass checked, every mismatch reported at once
                 raise ShaderError(sorted(self._interface, key=lambda d: (d.loc.file, d.loc.line, d.loc.col, d.loc.path)))
             self._final_bits = barrier_bits(plan.final_barriers)
@@ -92,6 +98,18 @@ class Executor:
         except BaseException:
             self.close()
             raise
+
+    def _load_once(self) -> bool:
+        """Whether the once-passes' results were uploaded from the cache (so they never run here)."""
+        if self._cache is None:
+            return False
+        arrays = self._cache.load(self.plan, device_name(self.ctx))
+        return arrays is not None and upload_once_outputs(self.plan, self.textures, self.buffers, arrays)
+
+    def _store_once(self) -> None:
+        """After the first frame computed them: the once-passes' results into the cache, for the next process."""
+        assert self._cache is not None
+        self._cache.store(self.plan, device_name(self.ctx), read_once_outputs(self.plan, self.textures, self.buffers))
 
     def _prepare(self, p: PlannedPass, gpu: GPUResources) -> _Step:
         prog = build_program(self.ctx, self._own, p)
@@ -154,7 +172,7 @@ class Executor:
         if self._temporal is not None:
             self._temporal.begin(self.frames_run)
         for step in self._steps:
-            if step.once and not first:
+            if step.once and (not first or self.once_from_cache):
                 continue
             if step.barrier_bits:
                 ctx.memory_barrier(step.barrier_bits)
@@ -166,10 +184,12 @@ class Executor:
             ctx.memory_barrier(self._final_bits)
         if self._temporal is not None:
             self._temporal.end()
+        if first and self._cache is not None and not self.once_from_cache:
+            self._store_once()
         self.frames_run += 1
 
     def _ran_last(self, s: _Step) -> bool:
-        return not s.once or self.frames_run <= 1
+        return not s.once or (self.frames_run <= 1 and not self.once_from_cache)
 
     def timings(self) -> list[PassTiming]:
         """GPU time of each pass in the last frame (waits for the GPU); NaN where the timer has none, 0 for

@@ -9,6 +9,7 @@ turns the environment about +Y (degrees, counter-clockwise seen from above).
 
 from __future__ import annotations
 
+import hashlib
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,6 +32,13 @@ class EnvironmentData:
     intensity: float
     rotation: float  # degrees about +Y
     source: str
+
+    def fingerprint(self) -> bytes:
+        """A digest of what the environment looks like (its texels, intensity and rotation): what a cached
+        precomputation over it depends on, whatever file or sky it came from."""
+        h = hashlib.sha256(np.ascontiguousarray(self.image, np.float32).tobytes())
+        h.update(repr((float(self.intensity), float(self.rotation))).encode())
+        return h.digest()
 
     def radiance(self, d_world: np.ndarray) -> np.ndarray:
         """Radiance arriving from world directions (n, 3), bilinear, intensity applied (float64)."""

@@ -34,7 +34,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
     """
     from ..gl.context import gl_context
 
-    r = renderer or Renderer(size)
+    r = renderer or Renderer(size, cache=False)  # once-passes run, so they are measured
     try:
         job = job or r.prepare(pipeline, scene, size=size, set=list(overrides))
         ex = r.executor(job)
