@@ -120,8 +120,9 @@ def test_once_passes_run_on_the_first_frame_only() -> None:
     """The executor's timings contract for once-passes (precomputation): every frame's rows list every pass;
     on the first frame a once-pass's row holds its measured time (NaN where the timer has none, never the
     0.0 of a pass that did not run), on later frames 0.0 and no samples (it did not run), while the per-frame
-    passes keep being timed."""
-    with Renderer(size=(64, 36)) as r:
+    passes keep being timed. (No cache: with one, an earlier test's results would be uploaded and the
+    once-passes would not run at all — tests/test_cache.py.)"""
+    with Renderer(size=(64, 36), cache=False) as r:
         job = r.prepare("ibl", "sky_spheres")
         ex = r.executor(job)
         ex.run_frame()

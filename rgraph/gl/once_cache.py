@@ -27,6 +27,7 @@ from ..compiler.plan import Plan
 from ..core.atomic import atomic_path
 from ..core.errors import RGraphError
 from ..core.formats import FORMATS
+from ..core.version import package_version
 
 __all__ = ["OnceCache", "cache_dir", "device_name", "once_outputs", "read_once_outputs", "upload_once_outputs"]
 
@@ -72,23 +73,19 @@ class OnceCache:
     def load(self, plan: Plan, device: str) -> dict[str, np.ndarray] | None:
         """The stored contents for this plan's once-passes on ``device``, or None (missing, or not to be
         trusted: its manifest or checksum disagrees)."""
-        from .. import __version__
-
         try:
             with np.load(self.path(plan, device), allow_pickle=False) as z:
                 arrays = {n: z[n] for n in z.files}
             meta = json.loads(bytes(arrays.pop("__meta__")).decode())
         except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, UnicodeDecodeError):
             return None
-        want = {"format": FORMAT, "key": plan.once_key, "device": device, "version": __version__}
+        want = {"format": FORMAT, "key": plan.once_key, "device": device, "version": package_version()}
         if any(meta.get(k) != v for k, v in want.items()) or meta.get("sha256") != _digest(arrays):
             return None
         return arrays
 
     def store(self, plan: Plan, device: str, arrays: dict[str, np.ndarray]) -> Path | None:
-        from .. import __version__
-
-        meta = {"format": FORMAT, "key": plan.once_key, "device": device, "version": __version__,
+        meta = {"format": FORMAT, "key": plan.once_key, "device": device, "version": package_version(),
                 "sha256": _digest(arrays), "pipeline": plan.name}
         buf = io.BytesIO()
         contents: dict[str, Any] = {"__meta__": np.frombuffer(json.dumps(meta).encode(), np.uint8), **arrays}

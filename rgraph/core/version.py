@@ -1,0 +1,24 @@
+"""rgraph's version, from one place: the installed distribution's metadata, or, in a source tree that was
+never installed (on ``PYTHONPATH``), the ``version`` line of its ``pyproject.toml``."""
+
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+
+__all__ = ["package_version"]
+
+
+@lru_cache(maxsize=1)
+def package_version() -> str:
+    try:
+        return version("rgraph")
+    except PackageNotFoundError:
+        pyproject = Path(__file__).resolve().parents[2] / "pyproject.toml"
+        try:
+            found = re.search(r'^version\s*=\s*"([^"]+)"', pyproject.read_text(), re.M)
+        except OSError:
+            found = None
+        return f"{found.group(1)}+source" if found else "0+unknown"
