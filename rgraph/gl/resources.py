@@ -29,6 +29,7 @@ GL_DEPTH_COMPONENT = 0x1902
 GL_FLOAT = 0x1406
 GL_SRGB8_ALPHA8 = 0x8C43
 GL_RGBA8 = 0x8058
+GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
 
 Own = Callable[[Any], Any]
 
@@ -61,6 +62,8 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
                                       loc=plan.resources[s.resources[0]].loc) for s in plan.slots}
     textures: dict[str, Any] = {}
     buffers: dict[str, Any] = {}
+    if any(r.dimension == "cube" for r in plan.resources.values()):
+        gl.glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS)  # filtering across a face's edge reads the next face (not its own edge)
     for name, r in plan.resources.items():
         if r.kind == "texture" and r.slot is not None:
             textures[name] = slot_tex[r.slot]

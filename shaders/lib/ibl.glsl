@@ -37,6 +37,16 @@ vec3 sh9_eval(vec4 c[9], vec3 n) {
 }
 
 #ifdef HAS_U_PREFILTERED
+#ifndef IBL_CUBE
+#define IBL_CUBE 0
+#endif
+#if IBL_CUBE
+uniform samplerCube u_prefiltered;  // a cube whose mip chain is the roughness ladder (fragments/ibl_cube.yaml)
+// Prefiltered radiance along R (world) at `roughness`: trilinear between the two nearest roughness levels.
+vec3 prefiltered(vec3 R, float roughness) {
+    return textureLod(u_prefiltered, R, clamp(roughness, 0.0, 1.0) * float(IBL_LEVELS - 1)).rgb;
+}
+#else
 uniform sampler2D u_prefiltered;   // IBL_LEVELS equirectangular levels stacked bottom (roughness 0) to top
 // Prefiltered radiance along R (world) at `roughness`: linear between the two nearest levels, each
 // bilinear, clamped inside its level.
@@ -53,5 +63,6 @@ vec3 prefiltered(vec3 R, float roughness) {
     vec3 b = texture(u_prefiltered, vec2(uv.x, (l1 * h + y) / H)).rgb;
     return mix(a, b, l - l0);
 }
+#endif
 #endif
 #endif
