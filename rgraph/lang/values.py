@@ -32,7 +32,11 @@ def _number_or_expr(kind: type) -> Any:
             if isinstance(value, float) and value.is_integer():
                 return int(value)
         elif isinstance(value, (int, float)):
-            return float(value)
+            try:
+                return float(value)
+            except OverflowError:  # an integer of hundreds of digits: no float holds it
+                raise PydanticCustomError("wrong_type", f"expected a number, got an integer of {len(str(value))} "
+                                          "digits (beyond any float)") from None
         raise PydanticCustomError("wrong_type", f"expected {name}, got {type(value).__name__} {value!r}")
 
     return validate
