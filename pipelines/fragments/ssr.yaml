@@ -13,9 +13,33 @@ params:
   ssr.edge_fade: {type: float, default: 0.08, min: 0.001, max: 0.5, description: screen-edge fade width (uv)}
   ssr.toward_camera_fade: {type: float, default: 0.6, min: 0.01, max: 1.0, description: "fade rays whose view-space z reaches this towards the camera"}
   ssr.roughness_cutoff: {type: float, default: 0.4, min: 0.0, max: 1.0, description: no reflection above this roughness}
+  ssr.trace: {type: enum, choices: [linear, hiz], default: linear,
+              description: "linear: ssr.steps equal steps; hiz: cell by cell of a nearest-depth pyramid (Hi-Z), up to ssr.hiz_steps"}
+  ssr.hiz_steps: {type: int, default: 96, min: 8, max: 1024, description: "Hi-Z traversal iterations (climbs, descents and steps)"}
+  ssr.hiz_levels: {type: int, default: 8, min: 1, max: 15, description: "levels of the Hi-Z pyramid (fewer where the output has fewer)"}
 resources:
   reflection: {type: texture, format: rgba16f, description: "reflected radiance x Fresnel x fades, a = the share of the ambient specular it replaces"}
+  hiz: {type: texture, format: r32f, mips: "${min(ssr.hiz_levels, floor(log2(max(output.width, output.height))) + 1)}",
+        description: "the nearest linear depth over 2^k x 2^k cells, level k (ssr.trace = hiz only)"}
 passes:
+  hiz_base:
+    kind: compute
+    description: level 0 of the Hi-Z pyramid (each pixel's linear depth)
+    when: scene.reflective > 0 and ssr.trace == 'hiz'
+    compute: hiz_base.comp
+    buffers: {Frame: frame}
+    samplers: {u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"}
+    images: {u_out: {image: hiz, access: write}}
+    dispatch: {over: hiz}
+  hiz_down:
+    kind: compute
+    description: level i + 1 of the Hi-Z pyramid (the nearest depth of the texels it covers)
+    when: scene.reflective > 0 and ssr.trace == 'hiz'
+    repeat: {count: "${min(ssr.hiz_levels, floor(log2(max(output.width, output.height))) + 1) - 1}"}
+    compute: hiz_down.comp
+    samplers: {u_src: {texture: hiz, mip: "${repeat.index}"}}
+    images: {u_dst: {image: hiz, access: write, mip: "${repeat.index + 1}"}}
+    dispatch: {over: hiz, mip: "${repeat.index + 1}"}
   ssr:
     kind: fullscreen
     description: View-space ray march through the depth buffer with bisection refinement.
@@ -31,6 +55,9 @@ passes:
       SSR_ROUGHNESS_CUTOFF: "${float(ssr.roughness_cutoff)}"
       SSR_ROUGHNESS_FADE_START: "${float(ssr.roughness_cutoff) * 0.5}"
       HDR_MAX: "${64992.0 if hdr_format == 'rgba16f' else 1.0e30}"   # the reflection fits on top of the lit value
+      SSR_TRACE_HIZ: "${ssr.trace == 'hiz'}"
+      SSR_HIZ_STEPS: "${ssr.hiz_steps}"
+      SSR_HIZ_LEVELS: "${min(ssr.hiz_levels, floor(log2(max(output.width, output.height))) + 1)}"
     buffers: {Frame: frame}
     samplers:
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
@@ -40,6 +67,7 @@ passes:
       u_lit: hdr
       # what a hit may take out of the pixel (the apply pass does): bounded here, where the lit image is known
       u_ambient_specular: {texture: ambient_specular, local: true, optional: true}
+      u_hiz: {texture: hiz, when: "ssr.trace == 'hiz'"}
     color: [{target: reflection, load: dont_care}]
   ssr_apply:
     kind: fullscreen

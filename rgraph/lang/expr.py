@@ -36,6 +36,7 @@ FUNCTIONS: dict[str, Callable[..., Any]] = {
     "floor": math.floor,
     "ceil": math.ceil,
     "sqrt": math.sqrt,
+    "log2": math.log2,  # a mip chain's length: floor(log2(max(output.width, output.height))) + 1
     "clamp": lambda x, lo, hi: max(lo, min(hi, x)),
     "len": len,
 }
