@@ -40,8 +40,11 @@ def cache_dir() -> Path:
     env = os.environ.get("RGRAPH_CACHE_DIR")
     if env:
         return Path(env)
-    import platformdirs
-
+    try:
+        import platformdirs
+    except ImportError:  # a dependency, but an environment without it still caches where XDG says
+        xdg = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+        return Path(xdg) / "rgraph" / "once"
     return Path(platformdirs.user_cache_dir("rgraph")) / "once"
 
 
