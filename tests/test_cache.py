@@ -83,3 +83,17 @@ def test_no_cache_and_cache_info_and_clear(cache_dir: Path, tmp_path: Path) -> N
     assert "removed 1 entries" in run_cli("cache", "clear").stdout
     assert (cache_dir / "keep.txt").exists() and OnceCache(cache_dir).entries() == []
     assert "not in the cache" in run_cli("plan", "ibl", "--scene", "sky_spheres", "--size", "48x27").stdout
+
+
+def test_cube_maps_and_their_mip_chains_are_kept_too(cache_dir: Path) -> None:
+    """ibl_cube's once-passes write two cube maps with mip chains (every face of every level is kept)."""
+    def render() -> tuple[np.ndarray, bool]:
+        with Renderer(size=SIZE) as r:
+            job = r.prepare("ibl_cube", "sky_spheres")
+            assert job.plan.once_key is not None and job.plan.once_uncached is None
+            return r.run(job)["color"], r.executor(job).once_from_cache
+
+    first, hit_first = render()
+    second, hit_second = render()
+    assert (hit_first, hit_second) == (False, True)
+    assert np.array_equal(first, second)

@@ -50,10 +50,11 @@ def once_cache_key(passes: list[PlannedPass], resources: dict[str, PlannedResour
     if not once:
         return None, None
     written = sorted({r for p in once for r in p.writes()})
-    odd = [r for r in written if resources[r].kind == "texture" and (resources[r].dimension != "2d" or
-                                                                     FORMATS[resources[r].texture_format].is_depth)]
+    odd = [r for r in written if resources[r].kind == "texture" and (FORMATS[resources[r].texture_format].kind
+                                                                     not in ("float", "unorm"))]
     if odd:
-        return None, f"{odd[0]!r} is a {resources[odd[0]].describe()}: the cache keeps 2D colour textures and buffers"
+        return None, f"{odd[0]!r} is {resources[odd[0]].format}: the cache keeps colour textures of float and " \
+                     "normalised formats, and buffers"
     h = hashlib.sha256(b"rgraph once-passes 1\n")
     for p in once:
         h.update(repr((p.name, p.kind, sorted(p.defines.items()), sorted(p.uniforms.items()), p.groups, p.local_size,

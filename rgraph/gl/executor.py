@@ -104,12 +104,12 @@ class Executor:
         if self._cache is None:
             return False
         arrays = self._cache.load(self.plan, device_name(self.ctx))
-        return arrays is not None and upload_once_outputs(self.plan, self.textures, self.buffers, arrays)
+        return arrays is not None and upload_once_outputs(self.plan, self.textures, self.buffers, arrays, raw_gl())
 
     def _store_once(self) -> None:
         """After the first frame computed them: the once-passes' results into the cache, for the next process."""
         assert self._cache is not None
-        self._cache.store(self.plan, device_name(self.ctx), read_once_outputs(self.plan, self.textures, self.buffers))
+        self._cache.store(self.plan, device_name(self.ctx), read_once_outputs(self.plan, self.textures, self.buffers, raw_gl()))
 
     def _prepare(self, p: PlannedPass, gpu: GPUResources) -> _Step:
         prog = build_program(self.ctx, self._own, p)

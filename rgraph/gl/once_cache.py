@@ -12,6 +12,7 @@ none.
 
 from __future__ import annotations
 
+import ctypes
 import hashlib
 import io
 import json
@@ -137,7 +138,49 @@ def once_outputs(plan: Plan) -> list[str]:
     return sorted({r for p in plan.passes if p.once for r in p.writes()})
 
 
-def read_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str, Any]) -> dict[str, np.ndarray]:
+_GL_FORMATS = {1: 0x1903, 2: 0x8227, 3: 0x1907, 4: 0x1908}  # GL_RED, GL_RG, GL_RGB, GL_RGBA by components
+GL_FLOAT = 0x1406
+
+
+def _level_bytes(r: Any, m: int) -> int:
+    """A level's bytes as the cache keeps it: every layer (six faces, a 3D texture's slices), float32
+    components for a shaped texture (read and written through OpenGL's conversion), the format's own
+    bytes for a plain 2D one."""
+    w, h = max(1, r.texture_size[0] >> m), max(1, r.texture_size[1] >> m)
+    if r.plain or r.dimension == "2d":
+        return w * h * FORMATS[r.texture_format].bytes_per_texel
+    layers = max(1, r.layers >> m) if r.dimension == "3d" else r.layers
+    return w * h * layers * FORMATS[r.texture_format].components * 4
+
+
+def _shaped_io(gl: Any) -> Any:
+    u, i = ctypes.c_uint, ctypes.c_int
+    gl.glGetTextureImage.argtypes = [u, i, u, u, i, ctypes.c_void_p]
+    gl.glTextureSubImage3D.argtypes = [u, i, i, i, i, i, i, i, u, u, ctypes.c_void_p]
+    return gl
+
+
+def _read_level(gl: Any, tex: Any, r: Any, m: int) -> np.ndarray:
+    if r.dimension == "2d":
+        return np.frombuffer(tex.read(level=m), np.uint8)
+    out = np.empty(_level_bytes(r, m), np.uint8)  # every face or layer at once (OpenGL 4.5's texture-image read)
+    _shaped_io(gl).glGetTextureImage(tex.glo, m, _GL_FORMATS[FORMATS[r.texture_format].components], GL_FLOAT,
+                                     out.nbytes, out.ctypes.data)
+    return out
+
+
+def _write_level(gl: Any, tex: Any, r: Any, m: int, data: np.ndarray) -> None:
+    if r.dimension == "2d":
+        tex.write(data.tobytes(), level=m)
+        return
+    w, h = max(1, r.texture_size[0] >> m), max(1, r.texture_size[1] >> m)
+    layers = max(1, r.layers >> m) if r.dimension == "3d" else r.layers
+    buf = np.ascontiguousarray(data)
+    _shaped_io(gl).glTextureSubImage3D(tex.glo, m, 0, 0, 0, w, h, layers,
+                                       _GL_FORMATS[FORMATS[r.texture_format].components], GL_FLOAT, buf.ctypes.data)
+
+
+def read_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str, Any], gl: Any) -> dict[str, np.ndarray]:
     """Every level of every once-written texture and every once-written buffer, as bytes (after the frame
     that computed them)."""
     out: dict[str, np.ndarray] = {}
@@ -145,13 +188,14 @@ def read_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str, A
         r = plan.resources[name]
         if r.kind == "texture":
             for m in range(r.mips):
-                out[f"{name}/{m}"] = np.frombuffer(textures[name].read(level=m), np.uint8)
+                out[f"{name}/{m}"] = _read_level(gl, textures[name], r, m)
         else:
             out[name] = np.frombuffer(buffers[name].read(), np.uint8)
     return out
 
 
-def upload_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str, Any], arrays: dict[str, np.ndarray]) -> bool:
+def upload_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str, Any], arrays: dict[str, np.ndarray],
+                        gl: Any) -> bool:
     """Write a loaded entry's contents into the resources; False (nothing written) when its shapes are not
     the plan's (an entry the checksum vouches for but this plan cannot take)."""
     want: dict[str, int] = {}
@@ -159,8 +203,7 @@ def upload_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str,
         r = plan.resources[name]
         if r.kind == "texture":
             for m in range(r.mips):
-                w, h = max(1, r.texture_size[0] >> m), max(1, r.texture_size[1] >> m)
-                want[f"{name}/{m}"] = w * h * FORMATS[r.texture_format].bytes_per_texel
+                want[f"{name}/{m}"] = _level_bytes(r, m)
         else:
             want[name] = r.nbytes
     if {k: int(a.size) for k, a in arrays.items()} != want:
@@ -168,7 +211,7 @@ def upload_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str,
     for key, data in arrays.items():
         name, _, level = key.partition("/")
         if level:
-            textures[name].write(data.tobytes(), level=int(level))
+            _write_level(gl, textures[name], plan.resources[name], int(level), data)
         else:
             buffers[name].write(data.tobytes())
     return True
