@@ -11,6 +11,9 @@
 
 uniform sampler2D u_position;   // view-space P, w = linear depth (0 = background)
 uniform sampler2D u_normal;     // view-space N
+#ifndef SSAO_TEMPORAL
+#define SSAO_TEMPORAL 0
+#endif
 uniform sampler2D u_noise;      // NxN random rotation vectors (xy), tiled over the screen
 layout(std140) uniform Kernel { vec4 u_kernel[SSAO_SAMPLES]; };   // hemisphere, z >= 0
 
@@ -52,7 +55,15 @@ bool ssao_frame(ivec2 px, out SsaoFrame f) {
     if (!(pos.w > 0.0)) return false;
     vec3 N = safe_unit(texelFetch(u_normal, px, 0).xyz, vec3(0.0, 0.0, 1.0));
     ivec2 nsize = textureSize(u_noise, 0);
+#if SSAO_TEMPORAL
+    // each frame a pixel takes the next of the tile's rotations: over nsize.x * nsize.y frames every pixel
+    // sees them all, which a temporal accumulation averages (the blur's job, without its loss of detail)
+    int k = u_counts.y;
+    ivec2 shift = ivec2(k % nsize.x, (k / nsize.x) % nsize.y);
+    vec3 rvec = texelFetch(u_noise, (px + shift) % nsize, 0).xyz;
+#else
     vec3 rvec = texelFetch(u_noise, px % nsize, 0).xyz;
+#endif
     vec3 T = rvec - N * dot(rvec, N);                     // Gram-Schmidt
     if (dot(T, T) < 1e-8) T = abs(N.x) < 0.9 ? cross(N, vec3(1.0, 0.0, 0.0)) : cross(N, vec3(0.0, 1.0, 0.0));
     T = normalize(T);
