@@ -93,3 +93,21 @@ def test_the_cube_version_matches_the_stacked_equirect_one() -> None:
     assert rel < 1e-3, rel  # measured 0.017 % at 320x180 (docs/textures.md)
     assert float(np.abs(a - b).max()) < 0.1
     assert np.isfinite(b).all()
+
+
+def test_the_learnopengl_chapter_as_an_example_matches_the_built_in_ibl() -> None:
+    """examples/ibl_cubemap: the tutorial's steps as passes over cube maps (face and mip views, once-passes,
+    no atlas, no Python), with its own irradiance convolution and BRDF LUT, lints clean and lands within
+    1 % of the built-in ibl (SH9 irradiance) on sky_spheres (measured 0.32 % at 320x180)."""
+    from conftest import run_cli
+
+    example = str(ROOT / "examples" / "ibl_cubemap" / "ibl_cubemap.yaml")
+    lint = run_cli("lint", example)
+    assert lint.exit_code == 0, lint.stdout + lint.stderr
+    with Renderer(size=SIZE, cache=False) as r:
+        a = r.render("ibl", "sky_spheres")["color"][..., :3]
+        f = r.render(example, "sky_spheres")
+        b = f["color"][..., :3]
+    assert {"equirect_to_cube.5", "prefilter.35", "irradiance.0", "brdf_lut"} <= {p.name for p in f.plan.passes}
+    assert float(np.abs(a - b).mean()) / float(a.mean()) < 0.01
+    assert np.isfinite(b).all()

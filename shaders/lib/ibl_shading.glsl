@@ -8,12 +8,23 @@ uniform sampler2D u_environment;
 #if !IBL_ANALYTIC_BRDF
 uniform sampler2D u_brdf_lut;
 #endif
+#ifndef IBL_IRRADIANCE_CUBE
+#define IBL_IRRADIANCE_CUBE 0
+#endif
+#if IBL_IRRADIANCE_CUBE
+uniform samplerCube u_irradiance;  // E(N) convolved into a small cube (examples/ibl_cubemap)
+
+vec3 irradiance(vec3 N_view) {
+    return textureLod(u_irradiance, world_dir(N_view), 0.0).rgb;
+}
+#else
 layout(std430) readonly buffer IrradianceSH { vec4 u_irradiance_sh[9]; };
 
 vec3 irradiance(vec3 N_view) {
     vec4 c[9] = u_irradiance_sh;
     return sh9_eval(c, world_dir(N_view));
 }
+#endif
 
 vec2 env_brdf(float NoV, float roughness) {
 #if IBL_ANALYTIC_BRDF
