@@ -18,7 +18,7 @@ import numpy as np
 
 from ..core.errors import Loc, SceneError
 from ..core.limits import MAX_SCENE_VALUE
-from ..core.paths import is_file
+from .image_files import open_image
 
 __all__ = ["EnvironmentData", "sky_image", "read_environment", "direction_to_uv", "uv_to_direction",
            "sample_environment", "MAX_ENVIRONMENT_PIXELS"]
@@ -149,12 +149,7 @@ def sky_image(zenith: tuple[float, float, float], horizon: tuple[float, float, f
 
 def read_environment(path: Path, where: Loc) -> np.ndarray:
     """An equirectangular HDR image file as (h, w, 3) float32, checked (2:1, finite, within the size limit)."""
-    oiio = __import__("OpenImageIO")
-    if not is_file(path):
-        raise SceneError.at(where, f"environment image not found: {path}", "missing-environment")
-    inp = oiio.ImageInput.open(str(path))
-    if inp is None:
-        raise SceneError.at(where, f"cannot read environment image {path.name}: {oiio.geterror()}", "bad-environment")
+    inp = open_image(path, where, "environment image", SceneError, ("missing-environment", "bad-environment"))
     try:
         spec = inp.spec()
         if spec.width * spec.height > MAX_ENVIRONMENT_PIXELS or spec.nchannels < 3:

@@ -9,26 +9,35 @@ channels are read, and a file whose header says more is refused before its pixel
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from ..core.errors import Loc, PipelineError
+from ..core.errors import Loc, PipelineError, RGraphError
 from ..core.paths import is_file
 
-__all__ = ["image_header", "read_image_file", "MAX_FILE_TEXTURE_PIXELS", "ENCODED_SUFFIXES"]
+__all__ = ["open_image", "image_header", "read_image_file", "MAX_FILE_TEXTURE_PIXELS", "ENCODED_SUFFIXES"]
 
 MAX_FILE_TEXTURE_PIXELS = 8192 * 8192
 ENCODED_SUFFIXES = frozenset({".png", ".jpg", ".jpeg"})  # sRGB-encoded 8-bit images by default
 
 
-def image_header(path: Path, where: Loc) -> tuple[int, int, int]:
-    """(width, height, channels) of an image file, refusing one past the limits before reading pixels."""
+def open_image(path: Path, where: Loc, what: str, error: type[RGraphError], rules: tuple[str, str],
+               config: Any = None) -> Any:
+    """An OpenImageIO reader of ``path`` (a ``what`` the message names), or one located error: ``rules``
+    are (missing, unreadable)."""
     oiio = __import__("OpenImageIO")
     if not is_file(path):
-        raise PipelineError.at(where, f"texture file not found: {path.name}", "missing-file")
-    inp = oiio.ImageInput.open(str(path))
+        raise error.at(where, f"{what} not found: {path.name}", rules[0])
+    inp = oiio.ImageInput.open(str(path), config) if config is not None else oiio.ImageInput.open(str(path))
     if inp is None:
-        raise PipelineError.at(where, f"cannot read texture file {path.name}: {oiio.geterror()}", "bad-file")
+        raise error.at(where, f"cannot read {what} {path.name}: {oiio.geterror()}", rules[1])
+    return inp
+
+
+def image_header(path: Path, where: Loc) -> tuple[int, int, int]:
+    """(width, height, channels) of an image file, refusing one past the limits before reading pixels."""
+    inp = open_image(path, where, "texture file", PipelineError, ("missing-file", "bad-file"))
     try:
         spec = inp.spec()
         w, h, c = spec.width, spec.height, spec.nchannels
@@ -47,7 +56,7 @@ def read_image_file(path: Path, where: Loc, srgb: bool) -> np.ndarray:
     w, h, c = image_header(path, where)
     config = oiio.ImageSpec()
     config.attribute("oiio:UnassociatedAlpha", 1)  # a PNG's colour as stored, not multiplied by its alpha
-    inp = oiio.ImageInput.open(str(path), config)
+    inp = open_image(path, where, "texture file", PipelineError, ("missing-file", "bad-file"), config)
     try:
         pixels = inp.read_image(0, 0, 0, min(c, 4), format="float")
     finally:
