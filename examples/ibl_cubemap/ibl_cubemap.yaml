@@ -37,8 +37,8 @@ passes:
     fragment: equirect_to_cube.frag
     samplers: {u_equirect: environment}
     uniforms: {u_face: "${repeat.index}", u_face_size: "${float(lo.cube_size)}"}
-    # each copy rebuilds the chain from every face's level 0: the last one's is the whole cube's
-    color: [{target: env_cubemap, face: "${repeat.index}", load: dont_care, generate_mips: true}]
+    # the last face's copy builds the chain (of every face, from their level 0)
+    color: [{target: env_cubemap, face: "${repeat.index}", load: dont_care, generate_mips: "${repeat.last}"}]
   irradiance:
     kind: fullscreen
     when: scene.environment > 0

@@ -258,7 +258,7 @@ def _images(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Plan
         mip, layer = view
         if b.access in ("read", "read_write"):
             out.append(Binding(iname, b.image, "image_read", loc, mip=mip, layer=layer))
-        gen = b.generate_mips and check_generate_mips(ev, (*P, "images", iname), r, mip or 0)
+        gen = check_generate_mips(ev, (*P, "images", iname), b.generate_mips, r, mip or 0)
         if b.access in ("write", "read_write"):
             out.append(Binding(iname, b.image, "image_write", loc, b.optional and b.access == "write", mip=mip, layer=layer,
                                generate_mips=gen))
@@ -305,7 +305,7 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
             continue
         view = resolve_view(ev, (*P, "color", i), t, r, "attachment")
         if view is not None:
-            gen = t.generate_mips and check_generate_mips(ev, (*P, "color", i), r, view[0] or 0)
+            gen = check_generate_mips(ev, (*P, "color", i), t.generate_mips, r, view[0] or 0)
             color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc, location=i, mip=view[0] or 0,
                                     layer=view[1], generate_mips=gen))
     depth: Attachment | None = None

@@ -229,14 +229,14 @@ class PlannedPass:
         """(resource, mip, layer, access kind) for every use, attachments included (mip/layer None: all)."""
         for b in self.samplers + self.images + self.buffers:
             yield b.resource, b.mip, b.layer, b.access
-            if b.generate_mips and b.access == "image_write":  # the whole chain, built after the pass
-                yield b.resource, None, b.layer, b.access
+            if b.generate_mips and b.access == "image_write":  # the whole chain of every layer, built after the pass
+                yield b.resource, None, None, b.access
         for a in self.color:
             if a.load == "load":
                 yield a.resource, a.mip, a.layer, "color_load"
             yield a.resource, a.mip, a.layer, "color_write"
-            if a.generate_mips:
-                yield a.resource, None, a.layer, "color_write"
+            if a.generate_mips:  # glGenerateMipmap builds every layer's (face's) chain
+                yield a.resource, None, None, "color_write"
         if self.depth is not None:
             d = self.depth
             if d.load == "load" or (d.test and d.load != "clear"):

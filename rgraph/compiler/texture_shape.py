@@ -151,8 +151,16 @@ def _view_index(ev: Evaluator, path: tuple[Any, ...], given: Any, key: str, coun
     return n
 
 
-def check_generate_mips(ev: Evaluator, path: tuple[Any, ...], r: Any, mip: int) -> bool:
-    """``generate_mips`` builds the chain from level 0: the texture needs a chain and the view level 0."""
+def check_generate_mips(ev: Evaluator, path: tuple[Any, ...], given: Any, r: Any, mip: int) -> bool:
+    """Whether the chain is built after the pass: ``generate_mips`` (a boolean or an expression, such as
+    ``${repeat.last}``) evaluated; it builds the chain from level 0, so the texture needs a chain and the
+    view level 0."""
+    on = ev.value(given, *path, "generate_mips", scene=True)
+    if on is None or on is False:
+        return False
+    if not isinstance(on, bool):
+        ev.diags.error(ev.loc(*path, "generate_mips"), f"generate_mips must be a boolean, got {on!r}", "wrong-type")
+        return False
     if r.mips < 2 or mip != 0 or FORMATS[r.texture_format].is_depth:
         why = (f"{r.name!r} has one mip level (give it mips:)" if r.mips < 2 else
                f"the chain is built from level 0; this view is level {mip}" if mip != 0 else

@@ -36,7 +36,7 @@ from .model_resources import (
     TextureResource,
 )
 from .params import coerce_param
-from .values import FloatOrExpr, IntOrExpr, Scalar, UniformValue
+from .values import BoolOrExpr, FloatOrExpr, IntOrExpr, Scalar, UniformValue
 
 __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
@@ -93,7 +93,7 @@ class ColorTarget(Strict):
     mip: IntOrExpr | None = Field(default=None, description="the mip level it renders to (default: 0)")
     layer: IntOrExpr | None = Field(default=None, description="the array layer it renders to (a 2d_array texture)")
     face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
-    generate_mips: bool = Field(default=False, description="after the pass, build the texture's mip chain from the "
+    generate_mips: BoolOrExpr = Field(default=False, description="after the pass, build the texture's mip chain from the "
                                 "level it renders (level 0 of a texture with mips)")
     load: LoadOp = "clear"
     store: StoreOp = "store"
@@ -146,7 +146,7 @@ class ImageBinding(Strict):
                                     "an image2DArray)")
     face: IntOrExpr | None = Field(default=None, description="the cube face it binds (0..5 = +x, -x, +y, -y, +z, -z; "
                                    "default: all six, an imageCube)")
-    generate_mips: bool = Field(default=False, description="after the pass, build the texture's mip chain from the "
+    generate_mips: BoolOrExpr = Field(default=False, description="after the pass, build the texture's mip chain from the "
                                 "level it stores (level 0 of a texture with mips)")
     optional: bool = Field(default=False, description="write-only: when no later pass or output reads the image, "
                            "leave it unbound (HAS_<NAME> undefined: guard the store) and never allocate it")

@@ -12,7 +12,7 @@ from pydantic_core import PydanticCustomError
 from ..core.formats import FORMAT_NAMES
 from .expr import suggest
 
-__all__ = ["IntOrExpr", "FloatOrExpr", "FormatOrExpr", "Scalar", "UniformValue"]
+__all__ = ["IntOrExpr", "FloatOrExpr", "BoolOrExpr", "FormatOrExpr", "Scalar", "UniformValue"]
 
 
 def _number_or_expr(kind: type) -> Any:
@@ -49,6 +49,16 @@ def _number_or_expr_schema(name: str) -> dict[str, Any]:
 IntOrExpr = Annotated[int | str, PlainValidator(_number_or_expr(int)), WithJsonSchema(_number_or_expr_schema("integer"))]
 FloatOrExpr = Annotated[float | str, PlainValidator(_number_or_expr(float)),
                         WithJsonSchema(_number_or_expr_schema("number"))]
+
+
+def _bool_or_expr(value: Any) -> Any:
+    if isinstance(value, bool) or (isinstance(value, str) and "${" in value):
+        return value
+    raise PydanticCustomError("wrong_type", f"expected a boolean or '${{expr}}', got {type(value).__name__} {value!r}")
+
+
+BoolOrExpr = Annotated[bool | str, PlainValidator(_bool_or_expr),
+                       WithJsonSchema({"anyOf": [{"type": "boolean"}, {"type": "string", "pattern": r"\$\{"}]})]
 
 
 def _format(value: Any) -> str:
