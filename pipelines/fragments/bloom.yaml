@@ -10,13 +10,14 @@
 version: 1
 
 params:
-  bloom.levels: {type: int, default: 6, min: 2, max: 10, description: "levels of the pyramid (half resolution down)"}
+  bloom.levels: {type: int, default: 6, min: 2, max: 10,
+                 description: "levels of the pyramid (half resolution down; fewer where the output has fewer)"}
   bloom.strength: {type: float, default: 0.04, min: 0.0, max: 1.0, description: "how much of the light is spread"}
   bloom.radius: {type: float, default: 1.0, min: 0.25, max: 4.0, description: "the upsample tent's radius, in texels of each level"}
 
 resources:
-  bloom_down: {type: texture, format: rgba16f, scale: 0.5, mips: "${bloom.levels}", description: "the downsample chain"}
-  bloom_up: {type: texture, format: rgba16f, scale: 0.5, mips: "${bloom.levels - 1}",
+  bloom_down: {type: texture, format: rgba16f, scale: 0.5, mips: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1)}", description: "the downsample chain"}
+  bloom_up: {type: texture, format: rgba16f, scale: 0.5, mips: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1) - 1}",
              description: "level m: the sum of levels m.. of the chain, each blurred"}
   bloomed: {type: texture, format: rgba16f, description: "the lit image with its bloom"}
 
@@ -25,7 +26,7 @@ passes:
     kind: compute
     description: level i of the chain from level i - 1 (from the lit image for level 0)
     compute: bloom_down.comp
-    repeat: {count: "${bloom.levels}"}
+    repeat: {count: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1)}"}
     defines: {HDR_MAX: 64992.0}
     samplers:
       u_src: {texture: "${'hdr' if repeat.first else 'bloom_down'}", mip: "${0 if repeat.first else repeat.index - 1}",
@@ -37,14 +38,14 @@ passes:
     kind: compute
     description: "level m = levels - 2 - i of the sum: chain level m plus the tent-filtered level m + 1"
     compute: bloom_up.comp
-    repeat: {count: "${bloom.levels - 1}"}
+    repeat: {count: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1) - 1}"}
     defines: {HDR_MAX: 64992.0}
     samplers:
-      u_low: {texture: "${'bloom_down' if repeat.first else 'bloom_up'}", mip: "${bloom.levels - 1 - repeat.index}",
+      u_low: {texture: "${'bloom_down' if repeat.first else 'bloom_up'}", mip: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1) - 1 - repeat.index}",
               filter: linear, wrap: mirror}
-      u_level: {texture: bloom_down, mip: "${bloom.levels - 2 - repeat.index}"}
-    images: {u_dst: {image: bloom_up, access: write, mip: "${bloom.levels - 2 - repeat.index}"}}
-    dispatch: {over: bloom_up, mip: "${bloom.levels - 2 - repeat.index}"}
+      u_level: {texture: bloom_down, mip: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1) - 2 - repeat.index}"}
+    images: {u_dst: {image: bloom_up, access: write, mip: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1) - 2 - repeat.index}"}}
+    dispatch: {over: bloom_up, mip: "${min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1) - 2 - repeat.index}"}
     uniforms: {u_radius: "${bloom.radius}"}
 
   bloom_mix:
@@ -56,4 +57,4 @@ passes:
       u_bloom: {texture: bloom_up, mip: 0, filter: linear}
     images: {u_out: {image: bloomed, access: write}}
     dispatch: {over: bloomed}
-    uniforms: {u_strength: "${bloom.strength}", u_levels: "${float(bloom.levels)}"}
+    uniforms: {u_strength: "${bloom.strength}", u_levels: "${float(min(bloom.levels, floor(log2(max(1, max(output.width, output.height) // 2))) + 1))}"}

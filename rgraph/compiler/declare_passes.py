@@ -164,7 +164,8 @@ def _pass_info(ev: Evaluator, index: int, name: str, p: Any, resources: dict[str
     groups, local = None, (8, 8)
     if spec.dispatch:
         groups, local = _dispatch(ev, P, p, resources)
-        if not images and not [b for b in buffers if b.access == "storage_write"]:
+        declares_writes = any(b.access != "read" for b in [*p.images.values(), *p.buffers.values()])
+        if not declares_writes:  # (a write binding that failed was reported already: no second line for it)
             ev.diags.error(ev.loc(*P, key=True), f"compute pass {name!r} writes nothing (no image or storage buffer "
                                                  "with write access)", "no-attachments")
         defines.setdefault("LOCAL_SIZE_X", local[0])
