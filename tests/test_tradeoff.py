@@ -6,6 +6,7 @@ import csv
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 from conftest import run_cli
 
@@ -120,3 +121,22 @@ def test_a_reference_with_nothing_to_compare_in_the_scene_is_refused_before_rend
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[nothing-to-compare]"), lines
     assert f"the reference {ref} needs a scene with {needs}" in lines[0] and not (tmp_path / "out").exists()
+
+
+def test_a_supersampled_config_reference_is_box_filtered_and_alone() -> None:
+    """``supersample: k`` renders the reference k times the size a side and averages each k x k block
+    (what an anti-aliasing study measures against); the oracles measure at the configurations' size, so
+    a supersampled reference beside them is refused before any render."""
+    from rgraph.studies.references import _box_down
+    from rgraph.studies.tradeoff import Study, run_tradeoff
+
+    img = np.arange(4 * 6 * 3, dtype=np.float64).reshape(4, 6, 3)
+    down = _box_down(img, 2)
+    assert down.shape == (2, 3, 3) and down[0, 0, 0] == img[:2, :2, 0].mean()
+    study = Study(pipeline="taa", scene="default", sweeps={"taa.clamp": [True]}, references=["config", "oracle-ao"],
+                  supersample=4)
+    from rgraph import UsageError
+
+    with pytest.raises(UsageError) as exc:
+        run_tradeoff(study, "unused")
+    assert exc.value.diagnostics[0].rule == "bad-reference"

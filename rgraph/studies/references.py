@@ -69,6 +69,15 @@ def _flip(ref_rgb: np.ndarray, test_rgb: np.ndarray) -> float | None:
     return float(flip.evaluate(a, b, "LDR", applyMagma=False)[1])
 
 
+def _box_down(img: np.ndarray, k: int) -> np.ndarray:
+    """A render at ``k`` times the size a side, each k x k block averaged: a supersampled reference."""
+    if k == 1:
+        return img
+    h, w = img.shape[0] // k, img.shape[1] // k
+    out: np.ndarray = img[: h * k, : w * k].reshape(h, k, w, k, *img.shape[2:]).mean(axis=(1, 3))
+    return out
+
+
 def references(study: Any, ref_job: Any, ref_out: Any, rng: np.random.Generator) -> dict[str, Any]:
     """The truth each reference kind measures against, from one precise render of the base configuration."""
     from .ibl_oracle import ibl_study_reference
@@ -87,7 +96,8 @@ def references(study: Any, ref_job: Any, ref_out: Any, rng: np.random.Generator)
     if "oracle-ibl" in study.references:
         refs["oracle-ibl"] = ibl_study_reference(ref_job, ref_out, rng)
     if "config" in study.references:
-        refs["config"] = (ref_out.aovs[study.metric_aov][1] if study.metric_aov else ref_out.color[..., :3]).astype(np.float64)
+        img = (ref_out.aovs[study.metric_aov][1] if study.metric_aov else ref_out.color[..., :3]).astype(np.float64)
+        refs["config"] = _box_down(img, study.supersample)
     return refs
 
 

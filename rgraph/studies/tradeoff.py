@@ -66,6 +66,9 @@ class Study(Strict):
     set: list[str] = Field(default_factory=list, description="fixed overrides for every configuration")
     references: list[str] = Field(min_length=1)
     reference_set: list[str] = Field(default_factory=list, description="overrides of the 'config' reference")
+    reference_pipeline: str | None = Field(default=None, description="the pipeline the reference renders (default: pipeline)")
+    supersample: int = Field(default=1, ge=1, le=8, description="the 'config' reference rendered at this many times "
+                             "the size a side and box-filtered down: a supersampled truth for anti-aliasing studies")
     passes: list[str] = Field(default_factory=list, description="passes whose GPU time is the effect's cost")
     metric_aov: str | None = Field(default=None, description="the AOV the 'config' reference compares (default: the final image)")
     frames: int = Field(default=30, ge=1)
@@ -137,8 +140,10 @@ def _specs(study: Study, wh: tuple[int, int], frames: int) -> tuple[list[ConfigR
     scene = str(Path(study.scene).resolve()) if Path(study.scene).is_file() else study.scene  # the same file on any worker
     # the oracles want a precise G-buffer; the 'config' reference is the user's high-quality setting as given
     precise = [] if study.references == ["config"] else PRECISE
-    specs = [ConfigRender(study.pipeline, scene, wh, (*study.set, *precise, *study.reference_set),
-                          tuple(_aovs_for(study, study.pipeline)), 1, 0, 0.0)]
+    ref_pipe = study.reference_pipeline or study.pipeline
+    ss = study.supersample
+    specs = [ConfigRender(ref_pipe, scene, (wh[0] * ss, wh[1] * ss), (*study.set, *precise, *study.reference_set),
+                          tuple(_aovs_for(study, ref_pipe)), 1, 0, 0.0)]
     configs = _configs(study)
     labels = ["reference"]
     for cfg in configs:
@@ -164,7 +169,7 @@ def _sweep(r: Renderer, study: Study, out_dir: str, progress: Callable[[str, int
         progress(labels[0], 0, len(specs))
     runs = render_many(specs, done)
     ref_spec, ref_run = specs[0], runs[0]
-    ref_job = r.prepare(ref_spec.pipeline, ref_spec.scene, size=wh, set=list(ref_spec.overrides),  # compiled only: no GL
+    ref_job = r.prepare(ref_spec.pipeline, ref_spec.scene, size=ref_spec.size, set=list(ref_spec.overrides),  # no GL
                         aovs=list(ref_spec.aovs))
     refs = references(study, ref_job, ref_run["outputs"], np.random.default_rng(2024))
     rows = [_row(study, cfg, label, spec.pipeline, run, refs)
@@ -176,7 +181,7 @@ def _sweep(r: Renderer, study: Study, out_dir: str, progress: Callable[[str, int
     for kind in refs:
         front = pareto_front([row["effect_gpu_ms"] for row in rows], [row["errors"][kind]["mae"] for row in rows])
         result.setdefault("pareto", {})[kind] = [rows[i]["label"] for i in front]
-    _write(result, out_dir, images, _preview(study, ref_run["outputs"], reference=True), refs)
+    _write(result, out_dir, images, _reference_preview(study, ref_run["outputs"], refs), refs)
     return result
 
 
@@ -242,6 +247,9 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
 
     if frames < 1:
         raise UsageError.at(Loc("--frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
+    if study.supersample > 1 and study.references != ["config"]:
+        raise UsageError.at(Loc("--reference", 1, 1), f"a supersampled reference (supersample: {study.supersample}) is a "
+                            "'config' reference alone: the oracles measure at the configurations' own size", "bad-reference")
     if Path(out_dir).exists() and not Path(out_dir).is_dir():
         raise UsageError.at(Loc("--out", 1, 1), f"{out_dir} is a file, not a folder", "bad-output")
     for name, values in study.sweeps.items():
@@ -304,6 +312,15 @@ def _row(study: Study, cfg: dict[str, Any], label: str, pipe: str, run: dict[str
     errs = {kind: reference_errors(study, kind, ref, run["outputs"]) for kind, ref in refs.items()}
     return {"config": cfg, "label": label, "pipeline": pipe, "frame_gpu_ms": frame, "effect_gpu_ms": effect,
             "passes_ms": times, "errors": errs, "device": run["device"].get("renderer"), "host": run["device"].get("host")}
+
+
+def _reference_preview(study: Study, out: Any, refs: dict[str, Any]) -> np.ndarray:
+    """The reference's preview at the configurations' size (a supersampled one, box-filtered down)."""
+    if study.supersample > 1 and study.metric_aov is None:
+        from ..images.display import tonemap
+
+        return tonemap(refs["config"])
+    return _preview(study, out, reference=True)
 
 
 def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
