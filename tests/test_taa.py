@@ -48,3 +48,45 @@ def test_a_still_camera_reads_last_frame_at_the_same_pixel(renders: dict[str, np
     flat = renders["footprint_range"] < 1e-4
     assert flat.mean() > 0.3  # the background and the flat-lit faces (41% at this size)
     assert float(np.abs(t - a)[flat].max()) < 1e-3  # the lit image is fp16 each frame
+
+
+def test_a_moved_camera_gives_the_next_frame_the_old_matrix_once() -> None:
+    """u_prev_view_proj after a camera move: the old view's matrix for one frame, then the new one's; the
+    frame index counts on, and the jitter cycles."""
+
+    from rgraph import compile_plan, load_pipeline
+    from rgraph.core.contract import FRAME_LAYOUT
+    from rgraph.gl.executor import Executor
+    from rgraph.scene.gpu_view import SceneGPUView
+    from rgraph.scene.load import load_scene
+
+    scene = load_scene("default")
+    plan = compile_plan(load_pipeline("taa"), size=(W, H), scene=scene)
+    view = SceneGPUView(scene)
+    moved = scene.camera.model_copy(update={"position": tuple(p + 0.5 for p in scene.camera.position)})
+    ex = Executor(plan, view)
+
+    def frame_fields() -> tuple[np.ndarray, int, np.ndarray]:
+        raw = np.frombuffer(ex._gpu.geometry.frame.read(), np.uint8)
+        at = FRAME_LAYOUT.offset
+        prev = raw[at("u_prev_view_proj"):at("u_prev_view_proj") + 64].view(np.float32).reshape(4, 4).T
+        index = int(raw[at("u_counts") + 4:at("u_counts") + 8].view(np.int32)[0])
+        jitter = raw[at("u_jitter"):at("u_jitter") + 16].view(np.float32)
+        return prev, index, jitter
+
+    try:
+        ex.run_frame()
+        prev0, index0, jitter0 = frame_fields()
+        ex.set_camera(moved)
+        ex.run_frame()
+        prev1, index1, jitter1 = frame_fields()
+        ex.run_frame()
+        prev2, _, _ = frame_fields()
+    finally:
+        ex.close()
+    old_vp, new_vp = view.view_proj((W, H)), view.with_camera(moved).view_proj((W, H))
+    np.testing.assert_allclose(prev0, old_vp, rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(prev1, old_vp, rtol=1e-5, atol=1e-6)  # the frame after the move: the old matrix
+    np.testing.assert_allclose(prev2, new_vp, rtol=1e-5, atol=1e-6)  # then its own
+    assert (index0, index1) == (0, 1) and not np.allclose(jitter0, jitter1)
+    assert np.all(np.abs(jitter0[:2]) <= 0.5)

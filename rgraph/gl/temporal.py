@@ -1,9 +1,9 @@
 """What changes from one frame to the next in a temporal plan (``Plan.temporal``): the ``Frame`` block's
 per-frame fields and the histories.
 
-Every ``Frame`` a plan's jitter cycle needs is packed once, when the executor is built (and again when
-the view changes): a frame then writes one of them and its frame index, and copies each history's
-current contents into its ``@prev``; nothing is packed or allocated per frame. A plan that is not
+Every ``Frame`` a plan's jitter cycle needs is packed once, on first use (and again after the view
+changes): a frame then writes one of them and its frame index, and copies each history's current
+contents into its ``@prev``; with a still camera nothing is packed or allocated per frame. A plan that is not
 temporal never comes here: its Frame block is written once.
 """
 
@@ -31,20 +31,27 @@ class TemporalFrames:
     def __init__(self, ctx: Any, plan: Plan, scene: GPUScene, frame_buffers: Sequence[Any], history: list[HistoryCopy]) -> None:
         self.ctx, self.plan, self.buffers, self.history = ctx, plan, list(frame_buffers), history
         self.index = np.zeros(1, np.int32)  # written in place: no allocation per frame
-        self.cycle = self._pack(scene, None)
-        self.settle: GPUScene | None = None  # after a moved view: repack with last frame's matrix, once
+        self.offsets = plan.jitter or [(0.0, 0.0)]
+        self.scene, self.prev = scene, None  # the view, and last frame's matrix where it differs (a moved view)
+        self.cycle: list[bytes | None] = [None] * len(self.offsets)  # packed on first use, kept while the view stays
+        self.settle = False  # after a moved view: this view's own matrix as last frame's, from the frame after next
 
-    def _pack(self, scene: GPUScene, prev: Any) -> list[bytes]:
-        offsets = self.plan.jitter or [(0.0, 0.0)]
-        return [scene.frame_block(self.plan.size, self.plan.light_views, jitter=j, prev_view_proj=prev) for j in offsets]
+    def _block(self, i: int) -> bytes:
+        block = self.cycle[i]
+        if block is None:
+            block = self.cycle[i] = self.scene.frame_block(self.plan.size, self.plan.light_views, jitter=self.offsets[i],
+                                                           prev_view_proj=self.prev)
+        return block
 
     def view_changed(self, old: GPUScene, new: GPUScene) -> None:
-        """The next frame sees ``new`` with ``old``'s matrix as last frame's; the ones after, ``new``'s."""
-        self.cycle = self._pack(new, old.view_proj(self.plan.size))
-        self.settle = new
+        """The next frame sees ``new`` with ``old``'s matrix as last frame's; the ones after, ``new``'s. (A
+        camera moving every frame packs one block a frame, as an unjittered plan does.)"""
+        self.scene, self.prev = new, old.view_proj(self.plan.size)
+        self.cycle = [None] * len(self.offsets)
+        self.settle = True
 
     def begin(self, frame: int) -> None:
-        data = self.cycle[frame % len(self.cycle)]
+        data = self._block(frame % len(self.offsets))
         self.index[0] = frame
         for buf in self.buffers:
             buf.write(data)
@@ -55,5 +62,6 @@ class TemporalFrames:
             self.ctx.memory_barrier(GL_TEXTURE_UPDATE_BARRIER_BIT)
             for h in self.history:
                 h.copy()
-        if self.settle is not None:
-            self.cycle, self.settle = self._pack(self.settle, None), None
+        if self.settle:
+            self.prev, self.settle = None, False
+            self.cycle = [None] * len(self.offsets)
