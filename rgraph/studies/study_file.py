@@ -1,0 +1,57 @@
+"""A tradeoff study file: the pipeline, scene and size, the knobs to sweep and the references to measure
+against (``rgraph tradeoff --study``; the built-in ones in ``benchmarks/studies/``)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import Field, PrivateAttr
+
+from ..core.errors import Loc
+from ..lang.builtins import display_path
+from ..lang.model import Strict
+from ..lang.validate import validate_tree
+from ..lang.yaml_tree import load_yaml, locate
+
+__all__ = ["Study", "load_study"]
+
+
+class Study(Strict):
+    """A tradeoff study: a pipeline, a scene, the knobs to sweep, the reference(s) to measure against."""
+
+    description: str = ""
+    pipeline: str
+    scene: str
+    size: str = "1920x1080"
+    sweeps: dict[str, list[Any]] = Field(min_length=1, description="param (or 'pipeline') -> values")
+    set: list[str] = Field(default_factory=list, description="fixed overrides for every configuration")
+    references: list[str] = Field(min_length=1)
+    reference_set: list[str] = Field(default_factory=list, description="overrides of the 'config' reference")
+    reference_pipeline: str | None = Field(default=None, description="the pipeline the reference renders (default: pipeline)")
+    supersample: int = Field(default=1, ge=1, le=8, description="the 'config' reference rendered at this many times "
+                             "the size a side and box-filtered down: a supersampled truth for anti-aliasing studies")
+    passes: list[str] = Field(default_factory=list, description="passes whose GPU time is the effect's cost")
+    metric_aov: str | None = Field(default=None, description="the AOV the 'config' reference compares (default: the final image)")
+    frames: int = Field(default=30, ge=1)
+    warmup: int = Field(default=5, ge=0)
+    warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per row")
+    _sweep_locs: dict[tuple[str, int], Loc] = PrivateAttr(default_factory=dict)  # a study file's values, where they are
+
+    def sweep_loc(self, name: str, index: int) -> Loc:
+        """Where a swept value was given: its line in the study file, else the command line's --sweep."""
+        return self._sweep_locs.get((name, index), Loc("--sweep", 1, 1))
+
+
+def load_study(path: str) -> Study:
+    """A study file, or a built-in study by name (``ssr_steps``)."""
+    from ..lang.builtins import BUILTIN_STUDIES, builtin_or_file
+
+    p = builtin_or_file(path, BUILTIN_STUDIES, "study")
+    tree = load_yaml(p, display_path(p))
+    study: Study = validate_tree(Study, tree, display_path(p))
+    study._sweep_locs = {(n, i): loc for n, vs in study.sweeps.items() for i in range(len(vs))
+                         if (loc := locate(tree, ["sweeps", n, i])) is not None}
+    beside = p.parent / study.scene  # a scene file next to the study (scenes/sky_only.yaml), in a wheel too
+    if beside.suffix in (".yaml", ".yml") and beside.is_file():
+        study.scene = str(beside)  # (model_copy would drop the values' locations)
+    return study
