@@ -18,13 +18,14 @@ from ..core.errors import Loc, RGraphError, ShaderError
 from ..core.formats import FORMATS
 from ..core.limits import MAX_DISPATCH_GROUPS, MAX_DISPATCH_INVOCATIONS
 from ..core.pass_kinds import pass_kind
+from ..core.sizes import mip_size
 from ..lang.expr import Expr, parse_expr, suggest
 from ..lang.model import ComputePass, RasterPass
 from ..lang.shaders import find_shader
 from .context import Diagnostics, Evaluator
 from .declare_raster import draw_uniforms, pass_camera, pass_viewport
 from .plan import Attachment, Binding, PlannedPass, PlannedResource
-from .texture_shape import check_generate_mips, mip_size, resolve_view
+from .texture_shape import check_generate_mips, resolve_view
 
 __all__ = ["declare_passes", "parse_whens", "check_ref", "zero_repeat_passes"]
 

@@ -14,6 +14,7 @@ from typing import Any, Literal
 
 from ..core.errors import Diagnostic, Loc
 from ..core.pass_kinds import PassKindSpec, pass_kind
+from ..core.sizes import level_layers, mip_size
 from ..scene.data import Features
 
 __all__ = [
@@ -104,6 +105,14 @@ class PlannedResource:
         layers = [None] if self.layers == 1 or self.dimension == "3d" else list(range(self.layers))
         mips = [None] if self.mips == 1 else list(range(self.mips))
         return [Subresource(self.name, m, l) for m in mips for l in layers]
+
+    def level_size(self, mip: int) -> tuple[int, int]:
+        """The size of a texture's mip level ``mip``."""
+        return mip_size(self.texture_size, mip)
+
+    def level_layers(self, mip: int) -> int:
+        """The layers (faces, slices) of a texture's mip level ``mip``."""
+        return level_layers(self.dimension, self.layers, mip)
 
     def view(self, mip: int | None, layer: int | None) -> list[Subresource]:
         """The sub-resources a view takes (None: every mip, every layer)."""

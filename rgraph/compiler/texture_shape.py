@@ -14,9 +14,10 @@ from typing import Any
 
 from ..core.formats import FORMATS
 from ..core.limits import MAX_TEXTURE_LAYERS
+from ..core.sizes import level_layers, mip_size
 from .context import Evaluator
 
-__all__ = ["TextureShape", "texture_shape", "mip_size", "full_mips", "shaped_bytes", "resolve_view", "check_generate_mips",
+__all__ = ["TextureShape", "texture_shape", "full_mips", "shaped_bytes", "resolve_view", "check_generate_mips",
            "declare_mips"]
 
 CUBE_FACES = 6
@@ -27,18 +28,13 @@ def full_mips(size: tuple[int, int], depth: int = 1) -> int:
     return 1 + int(math.floor(math.log2(max(size[0], size[1], depth))))
 
 
-def mip_size(size: tuple[int, int], mip: int) -> tuple[int, int]:
-    """The size of level ``mip`` (each halves, rounding down, never below 1)."""
-    return max(1, size[0] >> mip), max(1, size[1] >> mip)
-
-
 def shaped_bytes(fmt: str, size: tuple[int, int], dimension: str = "2d", layers: int = 1, mips: int = 1) -> int:
     """The bytes of every level of every layer (a 3D texture's depth halves with its levels, as its sides do)."""
     bpt = FORMATS[fmt].bytes_per_texel
     total = 0
     for m in range(mips):
         w, h = mip_size(size, m)
-        total += w * h * (max(1, layers >> m) if dimension == "3d" else layers)
+        total += w * h * level_layers(dimension, layers, m)
     return bpt * total
 
 

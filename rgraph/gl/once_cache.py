@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from ..compiler.plan import Plan
+from ..compiler.plan import Plan, PlannedResource
 from ..core.atomic import atomic_path
 from ..core.errors import RGraphError
 from ..core.formats import FORMATS
@@ -142,15 +142,14 @@ _GL_FORMATS = {1: 0x1903, 2: 0x8227, 3: 0x1907, 4: 0x1908}  # GL_RED, GL_RG, GL_
 GL_FLOAT = 0x1406
 
 
-def _level_bytes(r: Any, m: int) -> int:
+def _level_bytes(r: PlannedResource, m: int) -> int:
     """A level's bytes as the cache keeps it: every layer (six faces, a 3D texture's slices), float32
     components for a shaped texture (read and written through OpenGL's conversion), the format's own
     bytes for a plain 2D one."""
-    w, h = max(1, r.texture_size[0] >> m), max(1, r.texture_size[1] >> m)
-    if r.plain or r.dimension == "2d":
+    w, h = r.level_size(m)
+    if r.dimension == "2d":
         return w * h * FORMATS[r.texture_format].bytes_per_texel
-    layers = max(1, r.layers >> m) if r.dimension == "3d" else r.layers
-    return w * h * layers * FORMATS[r.texture_format].components * 4
+    return w * h * r.level_layers(m) * FORMATS[r.texture_format].components * 4
 
 
 def _shaped_io(gl: Any) -> Any:
@@ -160,7 +159,7 @@ def _shaped_io(gl: Any) -> Any:
     return gl
 
 
-def _read_level(gl: Any, tex: Any, r: Any, m: int) -> np.ndarray:
+def _read_level(gl: Any, tex: Any, r: PlannedResource, m: int) -> np.ndarray:
     if r.dimension == "2d":
         return np.frombuffer(tex.read(level=m), np.uint8)
     out = np.empty(_level_bytes(r, m), np.uint8)  # every face or layer at once (OpenGL 4.5's texture-image read)
@@ -169,14 +168,13 @@ def _read_level(gl: Any, tex: Any, r: Any, m: int) -> np.ndarray:
     return out
 
 
-def _write_level(gl: Any, tex: Any, r: Any, m: int, data: np.ndarray) -> None:
+def _write_level(gl: Any, tex: Any, r: PlannedResource, m: int, data: np.ndarray) -> None:
     if r.dimension == "2d":
         tex.write(data.tobytes(), level=m)
         return
-    w, h = max(1, r.texture_size[0] >> m), max(1, r.texture_size[1] >> m)
-    layers = max(1, r.layers >> m) if r.dimension == "3d" else r.layers
+    w, h = r.level_size(m)
     buf = np.ascontiguousarray(data)
-    _shaped_io(gl).glTextureSubImage3D(tex.glo, m, 0, 0, 0, w, h, layers,
+    _shaped_io(gl).glTextureSubImage3D(tex.glo, m, 0, 0, 0, w, h, r.level_layers(m),
                                        _GL_FORMATS[FORMATS[r.texture_format].components], GL_FLOAT, buf.ctypes.data)
 
 

@@ -33,7 +33,7 @@ from .bindings import Descriptors
 from .programs import INT_TYPES
 from .resources import SceneGeometry
 from .scene_blocks import scene_block_buffers
-from .shaped import mip_extent, view_framebuffer
+from .shaped import view_framebuffer
 from .state import RenderTarget
 
 __all__ = ["PassKind", "ComputeKind", "FullscreenKind", "RasterKind", "GPUResources", "KINDS"]
@@ -110,7 +110,7 @@ def _viewport_size(p: PlannedPass, gpu: GPUResources) -> tuple[int, int]:
     if p.viewport is not None:
         return p.viewport[2], p.viewport[3]
     first = p.attachments[0]
-    return mip_extent(gpu.resources[first.resource].texture_size, first.mip)
+    return gpu.resources[first.resource].level_size(first.mip)
 
 
 def _render_target(p: PlannedPass, gpu: GPUResources) -> RenderTarget:

@@ -18,7 +18,7 @@ _DTYPES = {"f1": np.uint8, "f2": np.float16, "f4": np.float32, "u1": np.uint8, "
 def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0) -> np.ndarray:
     """Level ``mip`` of a 2D texture, or layer (face) ``layer`` of level 0 of a cube, an array or a 3D one."""
     info = FORMATS[r.texture_format]
-    w, h = max(1, r.texture_size[0] >> mip), max(1, r.texture_size[1] >> mip)
+    w, h = r.level_size(mip)
     dtype, comps = (np.float32, 1) if info.is_depth else (_DTYPES[info.dtype], info.components)
     if r.dimension == "cube":
         raw = np.frombuffer(tex.read(layer), dtype=dtype)

@@ -3,8 +3,8 @@
 moderngl makes each kind of texture and builds a mip chain; what it lacks is binding one level or layer
 as an image and attaching one level, face or layer to a framebuffer, so those go through raw GL here:
 ``glBindImageTexture`` with its level, layered flag and layer, and a framebuffer of our own
-(``glFramebufferTextureLayer`` / ``glFramebufferTexture``) that moderngl then drives as its own
-(``detect_framebuffer``). Everything made here is released with its executor.
+(``glFramebufferTexture2D`` / ``glFramebufferTextureLayer``) driven as a render target drives moderngl's
+(:class:`ViewFramebuffer`). Everything made here is released with its executor.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from ..compiler.plan import Attachment, Binding, PlannedResource
 from ..core.errors import ExecutionError
 from ..core.formats import FORMATS
 
-__all__ = ["make_shaped_texture", "ImageView", "ViewFramebuffer", "view_framebuffer", "mip_extent", "clear_texture",
+__all__ = ["make_shaped_texture", "ImageView", "ViewFramebuffer", "view_framebuffer", "clear_texture",
            "HistoryCopy"]
 
 GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT = 0x8D40, 0x8CE0, 0x8D00
@@ -42,10 +42,6 @@ def _raw(gl: Any) -> Any:
     gl.glViewport.argtypes = [i, i, i, i]
     gl.glDepthMask.argtypes = [ctypes.c_ubyte]
     return gl
-
-
-def mip_extent(size: tuple[int, int], mip: int) -> tuple[int, int]:
-    return max(1, size[0] >> mip), max(1, size[1] >> mip)
 
 
 def make_shaped_texture(ctx: moderngl.Context, own: Callable[[Any], Any], r: PlannedResource) -> Any:
@@ -122,7 +118,7 @@ def view_framebuffer(gl: Any, own: Callable[[Any], Any], attachments: list[tuple
     textures only), released with the executor."""
     gl = _raw(gl)
     first, _, r0 = attachments[0]
-    fbo: ViewFramebuffer = own(ViewFramebuffer(gl, mip_extent(r0.texture_size, first.mip)))
+    fbo: ViewFramebuffer = own(ViewFramebuffer(gl, r0.level_size(first.mip)))
     gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo.name.value)
     color = 0
     for a, tex, r in attachments:
@@ -178,8 +174,8 @@ class HistoryCopy:
         target = GL_TARGETS[r.dimension]
         self.copies = []
         for level in range(r.mips):
-            w, h = mip_extent(r.texture_size, level)
-            depth = max(1, r.layers >> level) if r.dimension == "3d" else r.layers
+            w, h = r.level_size(level)
+            depth = r.level_layers(level)
             self.copies.append((current.glo, target, level, previous.glo, target, level, w, h, depth))
 
     def copy(self) -> None:
