@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import replace
-from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from ..core.formats import FORMATS
 from .context import Diagnostics
@@ -68,16 +69,8 @@ def once_cache_key(passes: list[PlannedPass], resources: dict[str, PlannedResour
         args = {k: v for k, v in r.generator_args.items() if k not in ("path", "values")}
         h.update(repr((name, r.kind, r.format, r.size, r.dimension, r.layers, r.mips, r.usage, r.nbytes, r.generator,
                        sorted(args.items()))).encode())
-        data = r.generator_args.get("values") if r.generator == "data" else None
-        for arr in (data, _file_bytes(r)):
-            if arr is not None:
-                h.update(hashlib.sha256(arr).digest())
+        if r.data is not None:  # generated, a pipeline's numbers, an image file's decoded texels (read once, phase 10)
+            h.update(hashlib.sha256(np.ascontiguousarray(r.data).tobytes()).digest())
         if r.generator == "environment":
             h.update(b"no environment" if environment is None else hashlib.sha256(environment).digest())
     return h.hexdigest(), None
-
-
-def _file_bytes(r: PlannedResource) -> bytes | None:
-    """An image file's bytes, for a file texture's part of the key (a changed file, a changed key)."""
-    path = r.generator_args.get("path") if r.generator == "file" else None
-    return Path(path).read_bytes() if path else None

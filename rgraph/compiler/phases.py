@@ -79,14 +79,10 @@ class CompileState:
 class Phase:
     number: int
     name: str
+    module: str  # the module that does the phase's work (its docstring names it as ``Phase <number>``)
     summary: str
     run: Callable[[CompileState], CompileState]
     lint_only: bool = False
-
-    @property
-    def module(self) -> str:
-        """The module that does the phase's work (named in its docstring as ``Phase <number>``)."""
-        return self.run.__module__ if self.run.__module__ != __name__ else _WORKERS[self.name]
 
 
 def _declare(s: CompileState) -> CompileState:
@@ -183,32 +179,36 @@ def _scene_checks(s: CompileState) -> CompileState:
 
 
 PHASES: tuple[Phase, ...] = (
-    Phase(1, "declare", "resources, passes (reflection) and outputs, checked against each other", _declare),
-    Phase(2, "cull by scene", "passes whose when: is false, samplers whose when: is false", _cull_scene),
-    Phase(3, "schedule", "the order (or the cycle) and the resource version every read sees", _schedule),
-    Phase(4, "cull by outputs", "passes that make no version an output needs; passes repeated 0 times", _cull_outputs),
-    Phase(5, "repair", "inputs of culled producers unbound or reported, loads promoted, unread attachments "
-                       "dropped, read-back targets cleared", _repair),
-    Phase(6, "defines", "HAS_<BINDING>, component counts and the contract's defines per pass", _defines),
-    Phase(7, "stores", "a dont_care store of something read later", _stores),
-    Phase(8, "light views", "the light cameras of the passes that run, as the Frame block lists them", _light_views),
-    Phase(9, "barriers", "the memory barriers each pass needs, and before read-back", _barriers),
-    Phase(10, "memory", "what is allocated, lifetimes, aliasing slots, peak and floor, generated data", _memory),
-    Phase(11, "lint", "declared barriers, depth setups that do nothing, unused declarations", _lint, lint_only=True),
-    Phase(12, "sources", "shaders preprocessed, their samplers, images and outputs held against the bindings", _sources),
-    Phase(13, "scene checks", "warnings: lengths out of scale with the scene, depth precision", _scene_checks),
-    Phase(14, "once key", "what the once-passes' results depend on, hashed: the key of their cached results", _once_key),
+    Phase(1, "declare", "rgraph.compiler.declare_passes",
+          "resources, passes (reflection) and outputs, checked against each other", _declare),
+    Phase(2, "cull by scene", "rgraph.compiler.cull",
+          "passes whose when: is false, samplers whose when: is false", _cull_scene),
+    Phase(3, "schedule", "rgraph.compiler.schedule",
+          "the order (or the cycle) and the resource version every read sees", _schedule),
+    Phase(4, "cull by outputs", "rgraph.compiler.cull",
+          "passes that make no version an output needs; passes repeated 0 times", _cull_outputs),
+    Phase(5, "repair", "rgraph.compiler.repair",
+          "inputs of culled producers unbound or reported, loads promoted, unread attachments "
+          "dropped, read-back targets cleared", _repair),
+    Phase(6, "defines", "rgraph.compiler.programs",
+          "HAS_<BINDING>, component counts and the contract's defines per pass", _defines),
+    Phase(7, "stores", "rgraph.compiler.hazards",
+          "a dont_care store of something read later", _stores),
+    Phase(8, "light views", "rgraph.compiler.light_views",
+          "the light cameras of the passes that run, as the Frame block lists them", _light_views),
+    Phase(9, "barriers", "rgraph.compiler.hazards",
+          "the memory barriers each pass needs, and before read-back", _barriers),
+    Phase(10, "memory", "rgraph.compiler.memory",
+          "what is allocated, lifetimes, aliasing slots, peak and floor, generated data", _memory),
+    Phase(11, "lint", "rgraph.compiler.lint",
+          "declared barriers, depth setups that do nothing, unused declarations", _lint, lint_only=True),
+    Phase(12, "sources", "rgraph.compiler.programs",
+          "shaders preprocessed, their samplers, images and outputs held against the bindings", _sources),
+    Phase(13, "scene checks", "rgraph.compiler.scene_checks",
+          "warnings: lengths out of scale with the scene, depth precision", _scene_checks),
+    Phase(14, "once key", "rgraph.compiler.once",
+          "what the once-passes' results depend on, hashed: the key of their cached results", _once_key),
 )
-
-# the module that does each phase's work (the functions above only call it)
-_WORKERS = {
-    "declare": "rgraph.compiler.declare_passes", "cull by scene": "rgraph.compiler.cull", "schedule": "rgraph.compiler.schedule",
-    "cull by outputs": "rgraph.compiler.cull", "repair": "rgraph.compiler.repair", "defines": "rgraph.compiler.programs",
-    "stores": "rgraph.compiler.hazards", "light views": "rgraph.compiler.light_views", "barriers": "rgraph.compiler.hazards",
-    "memory": "rgraph.compiler.memory", "lint": "rgraph.compiler.lint", "sources": "rgraph.compiler.programs",
-    "scene checks": "rgraph.compiler.scene_checks", "once key": "rgraph.compiler.once",
-}
-
 
 def run_phases(state: CompileState) -> CompileState:
     """Every phase in order (``lint`` only when linting), each one's errors raised at its end."""
