@@ -59,13 +59,17 @@ def test_directional_shadow_matches_ray_tracing(pipeline: str) -> None:
 
 
 def test_point_light_cube_shadow_matches_ray_tracing() -> None:
-    """A point light's six cube faces in the atlas (measured: 0.6% differ: face seams and PCF edges)."""
+    """A point light's shadow as one cube of the depth cube array, six faces rendered into its layer-faces
+    and looked up by direction (samplerCubeArrayShadow); the atlas is not allocated."""
     scene = _sunlit(sun={"shadow": False}, fill={"shadow": {"resolution": 512, "pcf": 3},
                                                  "position": [1.5, 2.0, 1.0], "intensity": 6.0})
     with Renderer(size=(64, 64)) as r:
         plan = r.prepare("shadows", r.scene(scene, base_dir=ROOT / "scenes")).plan
     assert plan.light_views == [(1, f) for f in range(6)]
-    assert plan.resources["shadow_atlas"].size == (4 * 512, 2 * 512)
+    cubes = plan.resources["shadow_cubes"]
+    assert (cubes.dimension, cubes.size, cubes.layers) == ("cube_array", (512, 512), 6)
+    assert "shadow_atlas" in plan.unallocated
+    assert {c.name for c in plan.culled} >= {"shadow_maps"}
     frame, e, away = _measure("shadows", scene)
     assert 0.03 < e["shadowed"] < 0.7, e
     assert e["mismatch"] < 0.02 and away["mismatch"] < 0.01, (e, away)
@@ -87,11 +91,12 @@ def test_no_shadow_casting_light_is_exactly_pbr_and_allocates_nothing(tmp_path) 
     shadowed.save_exr(tmp_path / "b.exr")
     assert run_cli("compare", str(tmp_path / "a.exr"), str(tmp_path / "b.exr")).exit_code == 0  # compare's defaults
     assert np.array_equal(plain["color"], shadowed["color"])
-    assert "shadow_atlas" in plan.unallocated and "shadow_atlas" not in {n for s in plan.slots for n in s.resources}
+    for tex in ("shadow_atlas", "shadow_cubes"):
+        assert tex in plan.unallocated and tex not in {n for s in plan.slots for n in s.resources}
     culled = {c.name: c.reason for c in plan.culled}
-    assert "is 0 for this scene" in culled["shadow_maps"]
+    assert "is 0 for this scene" in culled["shadow_maps"] and "is 0 for this scene" in culled["point_shadow_maps"]
     res = run_cli("plan", "shadows", "--scene", "mirror")
-    assert "shadow_maps: repeat count '${scene.shadow_views}' is 0 for this scene" in res.stdout
+    assert "shadow_maps: repeat count '${scene.shadow_atlas_views}' is 0 for this scene" in res.stdout
 
 
 def test_shadows_do_not_break_at_grazing_sun() -> None:
@@ -179,16 +184,17 @@ def test_too_many_shadow_views_names_the_scene_lights_that_ask_for_them(tmp_path
 
 
 def test_an_atlas_too_large_is_one_line_naming_the_scene_numbers_that_made_it(tmp_path) -> None:
-    """Ten 8192-texel shadow maps (a 4-cascade sun and a point light's 6 faces) need a 32768x24576 atlas:
-    that was one bad-size line and then one bad-viewport line per shadow map (27 lines in all), none of
-    them saying which scene numbers had made the size."""
+    """Eight 8192-texel directional maps (two 4-cascade suns; a point light's faces go to the cube array)
+    need a 32768x16384 atlas: that was one bad-size line and then one bad-viewport line per shadow map,
+    none of them saying which scene numbers had made the size."""
     (tmp_path / "s.yaml").write_text(
         "lights:\n  - {type: directional, direction: [0, -1, 0.3], shadow: {resolution: 8192, cascades: 4}}\n"
+        "  - {type: directional, direction: [0.2, -1, 0.3], shadow: {resolution: 8192, cascades: 4}}\n"
         "  - {type: point, position: [0, 2.5, 0], shadow: {resolution: 8192}}\n"
         "objects: [{shape: {type: plane, size: [10, 10]}, material: {model: lambert}}]\n")
     res = run_cli("render", "shadows", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "16x9")
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[bad-size]"), lines
-    assert "texture size 32768x24576 is outside 1..16384 (shadow.resolution = 0, scene.shadow_resolution = 8192, " \
-           "scene.shadow_views = 10, shadow.columns = 4)" in lines[0]
+    assert "texture size 32768x16384 is outside 1..16384 (shadow.resolution = 0, scene.shadow_resolution = 8192, " \
+           "scene.shadow_atlas_views = 8, shadow.columns = 4)" in lines[0]
     assert not (tmp_path / "o.exr").exists()

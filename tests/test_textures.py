@@ -169,6 +169,34 @@ def test_each_layer_of_an_array_is_rendered_and_read() -> None:
     assert np.array_equal(shown[0], np.repeat(np.arange(4.0), 3))
 
 
+@pytest.mark.parametrize("view", ["layer-face", "cube and face"])
+def test_each_face_of_each_cube_of_a_cube_array_is_rendered_and_sampled(view: str) -> None:
+    """What point-light shadows stand on: two cubes in one cube-map array, each face written by one
+    repeated pass (GL's layer-face index, or the cube and its face), read by direction and cube index."""
+    target: dict[str, Any] = ({"layer": "${repeat.index}"} if view == "layer-face"
+                              else {"layer": "${repeat.index // 6}", "face": "${repeat.index % 6}"})
+    data = _pipeline(
+        {"cubes": {"type": "texture", "dimension": "cube_array", "layers": 2, "format": "rgba16f", "size": [8, 8]}},
+        {
+            "face": {"kind": "fullscreen", "fragment": "face_fill.frag", "repeat": {"count": 12},
+                     "uniforms": {"u_value": "${repeat.index}"}, "color": [{"target": "cubes", **target}]},
+            "show": {"kind": "fullscreen", "fragment": "sample_cube_array.frag", "color": [{"target": "out"}],
+                     "samplers": {"u_cubes": "cubes"}, "defines": {"CUBES": 2}},
+        })
+    plan = _compile(data)
+    assert plan.resources["cubes"].describe() == "rgba16f cube 8x8x2 array"
+    assert plan.resources["cubes"].nbytes == 12 * 8 * 8 * 8
+    assert len(plan.versions["show"].reads) == 12
+    ex = _run(plan)
+    try:
+        faces = [ex.read_texture("cubes", layer=i)[..., 0] for i in range(12)]
+        shown = ex.read_texture("out")[..., 0]
+    finally:
+        ex.close()
+    assert [float(np.unique(a)[0]) for a in faces] == [float(i) for i in range(12)]
+    assert np.array_equal(shown[0], np.arange(12.0))
+
+
 @pytest.mark.parametrize(("resource", "binding", "path", "rule", "words"), [
     ({"type": "texture", "format": "rgba16f", "size": [8, 8]}, {"face": 2}, "passes.p.color[0].face", "bad-view",
      "a face of 'tex', which is a 2d texture"),
@@ -179,9 +207,17 @@ def test_each_layer_of_an_array_is_rendered_and_read() -> None:
     ({"type": "texture", "dimension": "cube", "format": "rgba16f", "size": [8, 4]}, {"face": 0}, "resources.tex.size",
      "texture-shape", "faces are square"),
     ({"type": "texture", "format": "rgba16f", "size": [8, 8], "layers": 3}, {}, "resources.tex.layers",
-     "texture-shape", "'layers' is for a 2d_array texture"),
+     "texture-shape", "'layers' is for a 2d_array or cube_array texture"),
     ({"type": "texture", "format": "rgba16f", "size": [8, 8], "mips": 5}, {}, "resources.tex.mips", "bad-size",
      "1..4"),
+    ({"type": "texture", "dimension": "cube_array", "format": "rgba16f", "size": [8, 8], "layers": 2}, {"face": 1},
+     "passes.p.color[0].face", "bad-view", "name the cube ('layer') with the face"),
+    ({"type": "texture", "dimension": "cube_array", "format": "rgba16f", "size": [8, 8], "layers": 2},
+     {"layer": 2, "face": 1}, "passes.p.color[0].layer", "bad-view", "cube 2 of 'tex', which has 2"),
+    ({"type": "texture", "dimension": "cube_array", "format": "rgba16f", "size": [8, 8], "layers": 2},
+     {"layer": 12}, "passes.p.color[0].layer", "bad-view", "layer-face 12 of 'tex', which has 12"),
+    ({"type": "texture", "dimension": "cube_array", "format": "rgba16f", "size": [8, 8]}, {"layer": 0},
+     "resources.tex.dimension", "texture-shape", "a cube_array texture needs 'layers'"),
 ])
 def test_a_view_or_shape_a_texture_does_not_have_is_one_located_error(
         resource: dict[str, Any], binding: dict[str, Any], path: str, rule: str, words: str) -> None:

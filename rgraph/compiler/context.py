@@ -142,8 +142,8 @@ def environment(lp: LoadedPipeline, overrides: Sequence[str], features: Features
     if scene is not None:
         features = scene.features()
     if features is None:
-        assumed = Features(frozenset(MATERIAL_IDS), 1, 1, 1, 1, 1, 1, 1, 1, shadowed_lights=1, shadow_views=1,
-                           shadow_resolution=1024, environment=1)
+        assumed = Features(frozenset(MATERIAL_IDS), 1, 1, 1, 1, 1, 1, 1, 1, shadowed_lights=2, shadow_views=7,
+                           shadow_atlas_views=1, shadow_cubes=1, shadow_resolution=1024, environment=1)
         known = KnownNames(frozenset(base) | frozenset(FEATURE_NAMES), SCENE_VALUE_PREFIXES)
         return Environment(params, base, SceneUnknown(base), _Placeholders({**base, **assumed.env()}), known, None)
     vals = scene_values(scene, size) if scene is not None else {}

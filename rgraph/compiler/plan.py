@@ -51,7 +51,7 @@ class PlannedResource:
     loc: Loc
     format: str | None = None
     size: tuple[int, int] | None = None  # a texture's level 0
-    dimension: str = "2d"  # 2d, cube, 2d_array, 3d
+    dimension: str = "2d"  # 2d, cube, 2d_array, 3d, cube_array (layers: 6 x cubes, layer-face = 6 x cube + face)
     layers: int = 1  # array layers (six for a cube; a 3D texture's depth)
     mips: int = 1
     filter: str | None = None
@@ -122,8 +122,8 @@ class PlannedResource:
     def describe(self) -> str:
         if self.kind == "texture":
             w, h = self.texture_size
-            shape = {"cube": f"cube {w}x{h}", "2d_array": f"{w}x{h}x{self.layers} array",
-                     "3d": f"{w}x{h}x{self.layers} 3d"}.get(self.dimension, f"{w}x{h}")
+            shape = {"cube": f"cube {w}x{h}", "2d_array": f"{w}x{h}x{self.layers} array", "3d": f"{w}x{h}x{self.layers} 3d",
+                     "cube_array": f"cube {w}x{h}x{self.layers // 6} array"}.get(self.dimension, f"{w}x{h}")
             return f"{self.format} {shape}" + (f", {self.mips} mips" if self.mips > 1 else "")
         return f"{self.usage} buffer {self.nbytes} B"
 

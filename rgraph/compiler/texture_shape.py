@@ -50,28 +50,30 @@ def texture_shape(ev: Evaluator, name: str, r: Any, fmt: str, size: tuple[int, i
     """The texture's dimension, layers and mips, each error at its key; None when any is wrong."""
     dim = r.dimension
     before = len(ev.diags.errors)
-    for key, owner in (("layers", "2d_array"), ("depth", "3d")):
+    for key, owners in (("layers", ("2d_array", "cube_array")), ("depth", ("3d",))):
         given = getattr(r, key) is not None
-        if given != (dim == owner):
+        if given != (dim in owners):
             where = ev.loc("resources", name, key) if given else ev.loc("resources", name, "dimension")
-            ev.diags.error(where, f"'{key}' is for a {owner} texture; {name!r} is {dim}" if given
-                           else f"a {owner} texture needs '{key}'", "texture-shape")
-    if dim == "cube" and size[0] != size[1]:
+            ev.diags.error(where, f"'{key}' is for a {' or '.join(owners)} texture; {name!r} is {dim}" if given
+                           else f"a {dim} texture needs '{key}'", "texture-shape")
+    if dim in ("cube", "cube_array") and size[0] != size[1]:
         ev.diags.error(ev.loc("resources", name, "size" if r.size is not None else "dimension"),
                        f"a cube map's faces are square; {name!r} is {size[0]}x{size[1]}", "texture-shape")
     if len(ev.diags.errors) > before:
         return None
     layers = CUBE_FACES if dim == "cube" else 1
-    if dim in ("2d_array", "3d"):
-        key = "layers" if dim == "2d_array" else "depth"
-        n = ev.value(getattr(r, key), "resources", name, key)
+    if dim in ("2d_array", "3d", "cube_array"):
+        key = "depth" if dim == "3d" else "layers"
+        n = ev.value(getattr(r, key), "resources", name, key, scene=True)
         if n is None:
             return None
-        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_TEXTURE_LAYERS:
-            ev.diags.error(ev.loc("resources", name, key), f"{key} must be an integer in 1..{MAX_TEXTURE_LAYERS}, "
+        most = MAX_TEXTURE_LAYERS // CUBE_FACES if dim == "cube_array" else MAX_TEXTURE_LAYERS
+        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= most:
+            what = "cubes" if dim == "cube_array" else key
+            ev.diags.error(ev.loc("resources", name, key), f"{what} must be an integer in 1..{most}, "
                                                            f"got {n!r}", "bad-size")
             return None
-        layers = n
+        layers = n * CUBE_FACES if dim == "cube_array" else n
     mips = declare_mips(ev, name, r, size, layers if dim == "3d" else 1)
     if mips is not None and mips > 1 and FORMATS[fmt].is_depth:
         ev.diags.error(ev.loc("resources", name, "mips"), f"{name!r} is a depth texture ({fmt}): it has one level; "
@@ -111,7 +113,9 @@ def resolve_view(ev: Evaluator, path: tuple[Any, ...], given: Any, r: Any, what:
         mip = 0
     layer = None
     face, lay = getattr(given, "face", None), getattr(given, "layer", None)
-    if face is not None and lay is not None:
+    if r.dimension == "cube_array" and (face is not None or lay is not None) and what not in ("sampler", "dispatch"):
+        layer = _cube_array_layer(ev, path, given, r)
+    elif face is not None and lay is not None:
         ev.diags.error(ev.loc(*path, "face"), "give 'face' or 'layer', not both", "bad-view")
     elif face is not None or lay is not None:
         key = "face" if face is not None else "layer"
@@ -124,13 +128,27 @@ def resolve_view(ev: Evaluator, path: tuple[Any, ...], given: Any, r: Any, what:
                            f"(a {key} is for a {wants} one)", "bad-view")
         else:
             layer = _view_index(ev, path, given, key, r.layers, key, r.name)
-    elif what == "attachment" and r.dimension in ("cube", "2d_array"):
+    elif what == "attachment" and r.dimension in ("cube", "2d_array", "cube_array"):
         ev.diags.error(ev.loc(*path, "target"), f"{r.name!r} is a {r.dimension} texture: name the "
                        f"{'face' if r.dimension == 'cube' else 'layer'} this pass renders to", "bad-view")
     elif what == "attachment" and r.dimension == "3d":
         ev.diags.error(ev.loc(*path, "target"), f"{r.name!r} is a 3d texture: a pass writes it through an image "
                        "(imageStore), not as an attachment", "bad-view")
     return None if len(ev.diags.errors) > before else (mip, layer)
+
+
+def _cube_array_layer(ev: Evaluator, path: tuple[Any, ...], given: Any, r: Any) -> int | None:
+    """The layer-face a view of a cube array takes: ``layer: c, face: f`` (cube c's face f), or ``layer: i``
+    alone, GL's layer-face index (6 * cube + face), so one ``repeat`` walks every face of every cube."""
+    if getattr(given, "face", None) is None:
+        return _view_index(ev, path, given, "layer", r.layers, "layer-face", r.name)
+    if getattr(given, "layer", None) is None:
+        ev.diags.error(ev.loc(*path, "face"), f"{r.name!r} is a cube array: name the cube ('layer') with the face",
+                       "bad-view")
+        return None
+    cube = _view_index(ev, path, given, "layer", r.layers // CUBE_FACES, "cube", r.name)
+    face = _view_index(ev, path, given, "face", CUBE_FACES, "face", r.name)
+    return None if cube is None or face is None else cube * CUBE_FACES + face
 
 
 def _view_index(ev: Evaluator, path: tuple[Any, ...], given: Any, key: str, count: int, noun: str, name: str) -> int | None:

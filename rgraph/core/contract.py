@@ -61,7 +61,8 @@ LIGHT = Struct("Light", (
     Field("position_type", VEC4, doc="xyz view-space position (point), w: 0 = point, 1 = directional"),
     Field("color_intensity", VEC4, doc="rgb colour, w intensity"),
     Field("direction_radius", VEC4, doc="xyz view-space direction the light travels (directional), w radius (point)"),
-    Field("views", IVEC4, doc="x first light view (u_light_views index) or -1, y view count, z casts shadows (1/0)"),
+    Field("views", IVEC4, doc="x first light view (u_light_views index) or -1, y view count, z casts shadows (1/0),\n"
+          "w its cube in the shadow cube array (a point light with a shadow) or -1"),
     Field("shadow", VEC4, doc="the scene's shadow settings: resolution, bias (texels), normal bias (texels), pcf width"),
 ), doc="A light of the scene, in the view space of the pass's camera.")
 LIGHT_VIEW = Struct("LightView", (

@@ -33,6 +33,19 @@ GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR = 0x2802, 0x2803, 
 WRAP_MODES = {"clamp": 0x812F, "repeat": 0x2901, "mirror": 0x8370, "border": 0x812D}  # the GL values of wrap:
 
 
+_CUBE_ARRAY_SAMPLERS = frozenset({0x900C, 0x900D, 0x900E, 0x900F})  # moderngl's uniform table lacks them
+
+
+def _set_unit(gl: Any, prog: Any, name: str, unit: int) -> None:
+    """A sampler uniform's texture unit; a cube-array sampler's through GL (moderngl would write nothing)."""
+    member = prog[name]
+    if getattr(member, "gl_type", None) in _CUBE_ARRAY_SAMPLERS:
+        gl.glProgramUniform1i.argtypes = [ctypes.c_uint, ctypes.c_int, ctypes.c_int]
+        gl.glProgramUniform1i(prog.glo, member.location, unit)
+    else:
+        member.value = unit
+
+
 def _wrap(gl: Any, sampler: int, wrap: str, border: tuple[float, ...] | None) -> None:
     """Set a sampler's wrap mode (moderngl has no mirrored repeat) and border colour."""
     gl.glSamplerParameteri.argtypes = [ctypes.c_uint, ctypes.c_uint, ctypes.c_int]
@@ -111,7 +124,7 @@ class Descriptors:
                 smp.compare_func = COMPARE_FUNCS[b.compare] if b.compare else ""
             _wrap(gl, smp._glo, b.wrap or "clamp", b.border)  # moderngl has no mirrored repeat: set wraps in GL
             if b.name in members:
-                prog[b.name].value = unit
+                _set_unit(gl, prog, b.name, unit)
             out.append((smp, unit))
         return out
 

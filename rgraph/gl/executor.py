@@ -28,7 +28,7 @@ from .passes import KINDS, GPUResources, PassKind
 from .programs import build_program, set_uniform
 from .readback import read_texture, resample
 from .resources import SceneGeometry, allocate_resources
-from .shaped import HistoryCopy
+from .shaped import HistoryCopy, clear_texture
 from .state import barrier_bits
 from .temporal import TemporalFrames
 from .timers import PassTiming, elapsed_ms
@@ -71,6 +71,7 @@ class Executor:
         self._steps: list[_Step] = []
         self.draw_calls: dict[str, int] = {}  # GL draw/dispatch calls each pass makes per frame
         self.frames_run = 0
+        self._sequence_start = 0  # the frame a temporal sequence (frame index, jitter, histories) began at
         self._closed = False
         try:
             self.ctx.clear_errors()  # a stale error from earlier GL use must not fail this setup
@@ -164,13 +165,25 @@ class Executor:
 
     # -------------------------------------------------------------- frames
 
+    def restart_sequence(self) -> None:
+        """The next frame is frame 0 of a temporal plan again: frame index and jitter from the start, every
+        history back to its declared clear; the once-passes' results stay (they do not depend on it). How a
+        study measures an image after exactly N frames on an executor that has been timed."""
+        if self._temporal is None:
+            return
+        gl = raw_gl()
+        for name, r in self.plan.resources.items():
+            if r.history_of is not None and name in self.textures:
+                clear_texture(gl, self.textures[name], r)
+        self._sequence_start = self.frames_run
+
     def run_frame(self) -> None:
         """Execute every pass once (``once`` passes on the first frame only). Allocates nothing; timings are
         read with :meth:`timings`."""
         ctx = self.ctx
         first = self.frames_run == 0
         if self._temporal is not None:
-            self._temporal.begin(self.frames_run)
+            self._temporal.begin(self.frames_run - self._sequence_start)
         for step in self._steps:
             if step.once and (not first or self.once_from_cache):
                 continue

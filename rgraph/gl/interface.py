@@ -44,14 +44,17 @@ SAMPLER_KINDS: dict[int, tuple[str, bool, str]] = {
     0x8DC1: ("float", False, "2d_array"), 0x8DC4: ("float", True, "2d_array"),  # sampler2DArray(Shadow)
     0x8DCF: ("int", False, "2d_array"), 0x8DD7: ("uint", False, "2d_array"),
     0x8B5F: ("float", False, "3d"), 0x8DCB: ("int", False, "3d"), 0x8DD3: ("uint", False, "3d"),  # sampler3D
+    0x900C: ("float", False, "cube_array"), 0x900D: ("float", True, "cube_array"),  # samplerCubeArray(Shadow)
+    0x900E: ("int", False, "cube_array"), 0x900F: ("uint", False, "cube_array"),
 }
 # image types: the dimension of what they bind (a single layer or face of a cube or an array binds as 2D)
 IMAGE_TYPES: dict[int, str] = {
     0x904D: "2d", 0x9058: "2d", 0x9063: "2d", 0x9050: "cube", 0x905B: "cube", 0x9066: "cube",
     0x9053: "2d_array", 0x905E: "2d_array", 0x9069: "2d_array", 0x904E: "3d", 0x9059: "3d", 0x9064: "3d",
+    0x9054: "cube_array", 0x905F: "cube_array", 0x906A: "cube_array",
 }
 _OTHER_SAMPLERS = range(0x8B5D, 0x8B65)  # the remaining sampler1D/... types
-_GLSL_DIM = {"2d": "2D", "cube": "Cube", "2d_array": "2DArray", "3d": "3D"}
+_GLSL_DIM = {"2d": "2D", "cube": "Cube", "2d_array": "2DArray", "3d": "3D", "cube_array": "CubeArray"}
 _ALL_SAMPLER_TYPES = {*SAMPLER_KINDS, *_OTHER_SAMPLERS, *IMAGE_TYPES}  # opaque uniforms: bound, never "set"
 _SYSTEM_STORAGE_BLOCKS = {OBJECTS_BLOCK, *SCENE_BLOCKS}  # provided by the system to any pass that uses them
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ctypes
 from typing import Any
 
 import numpy as np
@@ -20,6 +21,8 @@ def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0) -> 
     info = FORMATS[r.texture_format]
     w, h = r.level_size(mip)
     dtype, comps = (np.float32, 1) if info.is_depth else (_DTYPES[info.dtype], info.components)
+    if r.dimension == "cube_array":  # not a moderngl texture: one layer-face through OpenGL 4.5's sub-image read
+        return _read_layer_face(tex, r, mip, layer)
     if r.dimension == "cube":
         raw = np.frombuffer(tex.read(layer), dtype=dtype)
     elif r.dimension in ("2d_array", "3d"):
@@ -29,6 +32,23 @@ def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0) -> 
     arr = raw.reshape(h, w, comps)
     arr = arr.astype(np.float32) / 255.0 if info.kind == "unorm" and not info.is_depth else arr.astype(np.float32)
     return np.ascontiguousarray(arr[::-1])
+
+
+_GL_FORMATS = {1: 0x1903, 2: 0x8227, 3: 0x1907, 4: 0x1908}  # GL_RED, GL_RG, GL_RGB, GL_RGBA by components
+GL_DEPTH_COMPONENT, GL_FLOAT = 0x1902, 0x1406
+
+
+def _read_layer_face(tex: Any, r: PlannedResource, mip: int, layer: int) -> np.ndarray:
+    info = FORMATS[r.texture_format]
+    w, h = r.level_size(mip)
+    comps = 1 if info.is_depth else info.components
+    out = np.empty((h, w, comps), np.float32)
+    gl = tex.gl
+    u, i = ctypes.c_uint, ctypes.c_int
+    gl.glGetTextureSubImage.argtypes = [u, i, i, i, i, i, i, i, u, u, i, ctypes.c_void_p]
+    fmt = GL_DEPTH_COMPONENT if info.is_depth else _GL_FORMATS[comps]
+    gl.glGetTextureSubImage(tex.glo, mip, 0, 0, layer, w, h, 1, fmt, GL_FLOAT, out.nbytes, out.ctypes.data)
+    return np.ascontiguousarray(out[::-1])
 
 
 def resample(img: np.ndarray, size: tuple[int, int], nearest: bool) -> np.ndarray:

@@ -18,6 +18,8 @@ import moderngl
 from ..compiler.plan import Attachment, Binding, PlannedResource
 from ..core.errors import ExecutionError
 from ..core.formats import FORMATS
+from .context import raw_gl
+from .cube_array import CubeArrayTexture
 
 __all__ = ["make_shaped_texture", "ImageView", "ViewFramebuffer", "view_framebuffer", "clear_texture",
            "HistoryCopy"]
@@ -55,11 +57,13 @@ def make_shaped_texture(ctx: moderngl.Context, own: Callable[[Any], Any], r: Pla
         tex = own(ctx.texture_array((w, h, r.layers), info.components, dtype=info.dtype))
     elif r.dimension == "3d":
         tex = own(ctx.texture3d((w, h, r.layers), info.components, dtype=info.dtype))
+    elif r.dimension == "cube_array":  # moderngl has none: raw GL storage (gl/cube_array.py)
+        tex = own(CubeArrayTexture(raw_gl(), (w, h), r.layers // 6, r.mips, info.gl_internal))
     elif info.is_depth:
         tex = own(ctx.depth_texture((w, h)))
     else:
         tex = own(ctx.texture((w, h), info.components, dtype=info.dtype))
-    if r.mips > 1:
+    if r.mips > 1 and r.dimension != "cube_array":  # a cube array's storage holds every level already
         tex.build_mipmaps(0, r.mips - 1)
     tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
     err = ctx.error
@@ -142,7 +146,7 @@ def view_framebuffer(gl: Any, own: Callable[[Any], Any], attachments: list[tuple
     return fbo
 
 
-GL_TARGETS = {"2d": 0x0DE1, "cube": 0x8513, "2d_array": 0x8C1A, "3d": 0x806F}
+GL_TARGETS = {"2d": 0x0DE1, "cube": 0x8513, "2d_array": 0x8C1A, "3d": 0x806F, "cube_array": 0x9009}
 GL_RGBA, GL_RGBA_INTEGER, GL_DEPTH_COMPONENT, GL_FLOAT, GL_INT, GL_UNSIGNED_INT = 0x1908, 0x8D99, 0x1902, 0x1406, 0x1404, 0x1405
 
 

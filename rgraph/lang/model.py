@@ -50,6 +50,10 @@ PARAM_NAME = r"^[a-z_][a-z0-9_]*(\.[a-z_][a-z0-9_]*)*$"
 ParamName = Annotated[str, StringConstraints(pattern=PARAM_NAME)]
 
 
+LAYER_VIEW = ("the array layer it renders to (a 2d_array texture); of a cube_array, the cube (with 'face') or "
+              "the layer-face 6 x cube + face (alone)")
+
+
 class Param(Strict):
     """A typed, overridable knob: ``--set name=value`` on the command line."""
 
@@ -91,7 +95,7 @@ class ColorTarget(Strict):
 
     target: str
     mip: IntOrExpr | None = Field(default=None, description="the mip level it renders to (default: 0)")
-    layer: IntOrExpr | None = Field(default=None, description="the array layer it renders to (a 2d_array texture)")
+    layer: IntOrExpr | None = Field(default=None, description=LAYER_VIEW)
     face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
     generate_mips: BoolOrExpr = Field(default=False, description="after the pass, build the texture's mip chain from the "
                                 "level it renders (level 0 of a texture with mips)")
@@ -105,7 +109,7 @@ class DepthTarget(Strict):
 
     target: str
     mip: IntOrExpr | None = Field(default=None, description="the mip level it renders to (default: 0)")
-    layer: IntOrExpr | None = Field(default=None, description="the array layer it renders to (a 2d_array texture)")
+    layer: IntOrExpr | None = Field(default=None, description=LAYER_VIEW)
     face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
     load: LoadOp = "clear"
     store: StoreOp = "store"

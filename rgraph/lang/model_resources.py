@@ -22,10 +22,11 @@ class TextureResource(Strict):
 
     type: Literal["texture"]
     format: FormatOrExpr = Field(description="texel format, or '${param}'")
-    dimension: Literal["2d", "cube", "2d_array", "3d"] = Field(
+    dimension: Literal["2d", "cube", "2d_array", "3d", "cube_array"] = Field(
         default="2d", description="2d; cube (six square faces, layers 0..5 = +x, -x, +y, -y, +z, -z); "
-        "2d_array (layers:); 3d (depth:)")
-    layers: IntOrExpr | None = Field(default=None, description="array layers of a 2d_array texture")
+        "2d_array (layers:); 3d (depth:); cube_array (layers: cubes, layer-face 6*cube+face)")
+    layers: IntOrExpr | None = Field(default=None, description="array layers of a 2d_array texture, cubes of a "
+                                     "cube_array")
     depth: IntOrExpr | None = Field(default=None, description="depth (slices) of a 3d texture")
     mips: IntOrExpr | Literal["full"] = Field(
         default=1, description="mip levels: a number, or full (down to 1x1); each level halves the size")

@@ -98,7 +98,9 @@ class Features:
     textured: int
     emissive: int
     shadowed_lights: int = 0  # lights with ``shadow:``
-    shadow_views: int = 0  # their shadow maps: one per directional light, six (cube faces) per point light
+    shadow_views: int = 0  # their shadow maps: one per directional cascade, six (cube faces) per point light
+    shadow_atlas_views: int = 0  # the directional lights' maps (cascades), the first shadow views
+    shadow_cubes: int = 0  # point lights with ``shadow:``: one cube each, their faces the shadow views after those
     shadow_resolution: int = 0  # the largest of their resolutions (texels a side)
     environment: int = 0  # 1 when the scene has image-based lighting
 
@@ -147,6 +149,8 @@ class SceneData:
                          if max(m.emissive) > 0 or "emissive" in m.textures),
             shadowed_lights=len(shadowed),
             shadow_views=len(self.shadow_views()),
+            shadow_atlas_views=sum(l.shadow.cascades for l in shadowed if l.kind == "directional" and l.shadow),
+            shadow_cubes=sum(1 for l in shadowed if l.kind == "point"),
             shadow_resolution=max((l.shadow.resolution for l in shadowed if l.shadow is not None), default=0),
             environment=int(self.environment is not None),
         )
@@ -155,10 +159,17 @@ class SceneData:
         return [l for l in self.lights if l.shadow is not None]
 
     def shadow_views(self) -> list[tuple[int, int]]:
-        """(light, face) of every shadow map, in order: lights in scene order, a directional light's cascades
-        (nearest first), a point light's six faces."""
-        return [(i, f) for i, l in enumerate(self.lights) if l.shadow is not None
-                for f in range(l.shadow.cascades if l.kind == "directional" else 6)]
+        """(light, face) of every shadow map, in order: the directional lights' cascades (nearest first; the
+        atlas's slots), then the point lights' six faces (the cube array's layer-faces), each in scene order."""
+        directional = [(i, f) for i, l in enumerate(self.lights) if l.shadow is not None and l.kind == "directional"
+                       for f in range(l.shadow.cascades)]
+        return directional + [(i, f) for i, l in enumerate(self.lights) if l.shadow is not None and l.kind == "point"
+                              for f in range(6)]
+
+    def shadow_cube(self, light: int) -> int:
+        """The cube (of the shadow cube array) a point light's shadow is, or -1 for a light without one."""
+        cubes = [i for i, l in enumerate(self.lights) if l.shadow is not None and l.kind == "point"]
+        return cubes.index(light) if light in cubes else -1
 
     @property
     def triangle_count(self) -> int:

@@ -95,7 +95,7 @@ def frame_block(scene: SceneData, size: tuple[int, int], frame: int = 0, views: 
     out.put("u_jitter", (jitter[0], jitter[1], *ndc))
     _write_views(out, np.linalg.inv(view_matrix(scene)), scene, views, output or size)
     for i, light in enumerate(scene.lights[:MAX_LIGHTS]):
-        _write_light(out, f"u_lights[{i}]", view, light, _view_range(views, i))
+        _write_light(out, f"u_lights[{i}]", view, light, _view_range(views, i), scene.shadow_cube(i))
     return buf
 
 
@@ -124,7 +124,8 @@ def _write_views(out: BlockWriter, inv_view: np.ndarray, scene: SceneData, views
         out.put(f"u_light_views[{k}].cascade", cam.split)
 
 
-def _write_light(out: BlockWriter, at: str, view: np.ndarray, light: LightData, views: tuple[int, int]) -> None:
+def _write_light(out: BlockWriter, at: str, view: np.ndarray, light: LightData, views: tuple[int, int],
+                 cube: int) -> None:
     if light.kind == "point":
         p = view @ np.array([*light.position, 1.0])
         out.put(f"{at}.position_type", (p[0], p[1], p[2], 0.0))
@@ -135,7 +136,7 @@ def _write_light(out: BlockWriter, at: str, view: np.ndarray, light: LightData, 
         out.put(f"{at}.position_type", (0.0, 0.0, 0.0, 1.0))
         out.put(f"{at}.direction_radius", (d[0], d[1], d[2], 0.0))
     out.put(f"{at}.color_intensity", (*light.color, light.intensity))
-    out.put(f"{at}.views", (*views, int(light.shadow is not None), 0))
+    out.put(f"{at}.views", (*views, int(light.shadow is not None), cube))
     s = light.shadow
     if s is not None:
         out.put(f"{at}.shadow", (s.resolution, s.bias, s.normal_bias, s.pcf))

@@ -30,6 +30,7 @@ class ConfigRender:
     frames: int
     warmup: int
     warmup_seconds: float
+    image_frames: int = 0  # >0: the image is the one after exactly this many frames of a fresh sequence
 
 
 @dataclass
@@ -49,6 +50,9 @@ def render_config(r: Renderer, spec: ConfigRender) -> dict[str, Any]:
     (a worker's own :class:`Renderer` keeps the compiled pipeline for the next configuration)."""
     res = _render(r, spec.pipeline, spec.scene, spec.size, spec.overrides, spec.aovs, spec.frames, spec.warmup,
                   spec.warmup_seconds)
+    if spec.image_frames:  # a temporal pipeline's image after N frames: the timed frames' history forgotten
+        r.executor(res["job"]).restart_sequence()
+        res["outputs"] = r.run(res["job"], frames=spec.image_frames)
     del res["job"]
     res["outputs"] = Captured(res["outputs"].color, res["outputs"].aovs)
     return res

@@ -13,7 +13,11 @@ from ..lang.model import Strict
 from ..lang.validate import validate_tree
 from ..lang.yaml_tree import load_yaml, locate
 
-__all__ = ["Study", "load_study"]
+__all__ = ["Study", "load_study", "SPECIAL_SWEEPS"]
+
+# sweep names that are not params: the pipeline itself, and the frames a temporal pipeline runs before its
+# image is measured (its convergence: TAA, accumulated SSAO); the timing is the same frames' either way
+SPECIAL_SWEEPS = ("pipeline", "frames")
 
 
 class Study(Strict):
@@ -23,7 +27,8 @@ class Study(Strict):
     pipeline: str
     scene: str
     size: str = "1920x1080"
-    sweeps: dict[str, list[Any]] = Field(min_length=1, description="param (or 'pipeline') -> values")
+    sweeps: dict[str, list[Any]] = Field(min_length=1, description="param -> values; 'pipeline' sweeps pipelines, "
+                                         "'frames' the frames run (from a fresh history) before the image is measured")
     set: list[str] = Field(default_factory=list, description="fixed overrides for every configuration")
     references: list[str] = Field(min_length=1)
     reference_set: list[str] = Field(default_factory=list, description="overrides of the 'config' reference")

@@ -36,13 +36,14 @@ import numpy as np
 
 from ..core.errors import Loc, PipelineError, RGraphError, UsageError
 from ..core.extras import require
+from ..core.limits import MAX_RENDER_FRAMES
 from ..lang.expr import suggest
 from ..lang.loader import LoadedPipeline
 from ..renderer import Renderer
 from .configs import Captured, ConfigRender, RenderMany, local_many, render_config
 from .references import errors as reference_errors
 from .references import references
-from .study_file import Study, load_study
+from .study_file import SPECIAL_SWEEPS, Study, load_study
 
 __all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front", "ConfigRender", "Captured", "RenderMany",
            "render_config"]
@@ -104,9 +105,9 @@ def _specs(study: Study, wh: tuple[int, int], frames: int) -> tuple[list[ConfigR
     for cfg in configs:
         labels.append(", ".join(f"{k}={_fmt(v)}" for k, v in cfg.items()))
         pipe = str(cfg.get("pipeline", study.pipeline))
-        overrides = (*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k != "pipeline"))
+        overrides = (*study.set, *(f"{k}={_fmt(v)}" for k, v in cfg.items() if k not in SPECIAL_SWEEPS))
         specs.append(ConfigRender(pipe, scene, wh, overrides, tuple(_aovs_for(study, pipe)), frames, study.warmup,
-                                  study.warmup_seconds))
+                                  study.warmup_seconds, int(cfg.get("frames", 0))))
     return specs, configs, labels
 
 
@@ -255,8 +256,11 @@ def _check_sweep_values(lp: LoadedPipeline, study: Study) -> None:
 
     check(list(study.set), None)  # the fixed overrides' own mistakes stay at --set
     for name, values in study.sweeps.items():
-        if name != "pipeline":
-            for i, v in enumerate(values):
+        for i, v in enumerate(values):
+            if name == "frames" and (isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= MAX_RENDER_FRAMES):
+                raise UsageError.at(study.sweep_loc(name, i), f"frames must be whole numbers in 1..{MAX_RENDER_FRAMES}, "
+                                    f"got {v!r}", "bad-sweep")
+            if name not in SPECIAL_SWEEPS:
                 check([f"{name}={_fmt(v)}"], study.sweep_loc(name, i))
 
 

@@ -13,7 +13,7 @@ vec4 g_visibility = vec4(1.0, 0.0, 0.0, 0.0);
 #define LIGHT_VISIBILITY(L) sh_visibility(g_visibility, N, L)
 #endif
 #include "lib/shadow_params.glsl"
-#ifdef HAS_U_SHADOW_ATLAS
+#if defined(HAS_U_SHADOW_ATLAS) || defined(HAS_U_SHADOW_CUBES)
 // shadow maps: each light's term times its shadow-map visibility
 #include "lib/shadows.glsl"
 #define LIGHT_SHADOW(i) shadow_visibility(i, P, N)

@@ -18,7 +18,8 @@ struct Light {
     vec4 position_type;    // xyz view-space position (point), w: 0 = point, 1 = directional
     vec4 color_intensity;  // rgb colour, w intensity
     vec4 direction_radius; // xyz view-space direction the light travels (directional), w radius (point)
-    ivec4 views;           // x first light view (u_light_views index) or -1, y view count, z casts shadows (1/0)
+    ivec4 views;           // x first light view (u_light_views index) or -1, y view count, z casts shadows (1/0),
+                           // w its cube in the shadow cube array (a point light with a shadow) or -1
     vec4 shadow;           // the scene's shadow settings: resolution, bias (texels), normal bias (texels), pcf width
 };
 

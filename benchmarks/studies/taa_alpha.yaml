@@ -1,4 +1,4 @@
-description: TAA's blend weight and neighbourhood clamp, converged, against a 16x supersampled render of the aliased base
+description: TAA's blend weight and neighbourhood clamp, converged (after the timed frames), against a 16x supersampled render of the aliased base
 pipeline: taa
 scene: default
 size: 480x270
