@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from conftest import run_cli
 
+from rgraph import Renderer
 from rgraph.studies.tradeoff import load_study, pareto_front, run_tradeoff
 
 
@@ -140,3 +141,28 @@ def test_a_supersampled_config_reference_is_box_filtered_and_alone() -> None:
     with pytest.raises(UsageError) as exc:
         run_tradeoff(study, "unused")
     assert exc.value.diagnostics[0].rule == "bad-reference"
+
+
+def test_a_frames_sweep_measures_the_image_after_exactly_that_many_frames(tmp_path: Path) -> None:
+    """TAA's error against frames (the built-in study ``taa``): each row's image is the one after its
+    frames of a fresh sequence, whatever the timed frames before it; more frames, less error."""
+    study = load_study("taa").model_copy(update={"sweeps": {"frames": [1, 8], "taa.clamp": [False]}})
+    res = run_tradeoff(study, str(tmp_path), size=(64, 36), frames=3)
+    mae = {row["config"]["frames"]: row["errors"]["config"]["mae"] for row in res["rows"]}
+    assert mae[8] < 0.6 * mae[1], mae
+    with Renderer(size=(64, 36)) as r:  # a fresh renderer's 8 frames: the same image as the row's
+        fresh = r.render("taa", "default", frames=8, set={"taa.clamp": False})["color"]
+        job = r.prepare("taa", "default", set={"taa.clamp": False})
+        r.run(job, frames=5)
+        r.executor(job).restart_sequence()
+        again = r.run(job, frames=8)["color"]
+    assert np.array_equal(fresh, again)
+
+
+def test_a_frames_sweep_value_that_is_no_frame_count_is_refused_at_its_line(tmp_path: Path) -> None:
+    study = tmp_path / "s.yaml"
+    study.write_text("pipeline: taa\nscene: default\nsize: 32x18\nsweeps:\n  frames: [1, 0]\nreferences: [config]\n")
+    res = run_cli("tradeoff", "--study", str(study), "--out", str(tmp_path / "out"))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1, lines
+    assert lines[0].startswith(f"{study}:5:15: error: frames must be whole numbers in 1..") and "got 0" in lines[0], lines

@@ -1,0 +1,44 @@
+#version 430 core
+// Visibility buffer -> the G-buffer as images, one invocation a pixel: the same texels as the fragment
+// resolve (lib/vis_gbuffer.glsl), and in place of a hardware depth the position target (linear depth, or
+// view position + depth: POSITION_COMPONENTS), which every later pass reads through
+// lib/gbuffer_position.glsl. The background stores position 0 (what a cleared position target holds);
+// the other targets are left as they are there, as the raster path leaves them. Reflectivity and
+// emission are stored only where a later pass reads them (optional images: HAS_U_REFLECT_OUT, ...).
+layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
+#include "lib/vis_gbuffer.glsl"
+
+layout(NORMAL_FORMAT) uniform writeonly image2D u_normal_out;
+layout(rgba8) uniform writeonly image2D u_albedo_out;
+layout(r8ui) uniform writeonly uimage2D u_material_out;
+layout(POSITION_FORMAT) uniform writeonly image2D u_position_out;
+#ifdef HAS_U_REFLECT_OUT
+layout(r8) uniform writeonly image2D u_reflect_out;
+#endif
+#ifdef HAS_U_EMISSIVE_OUT
+layout(rgba16f) uniform writeonly image2D u_emissive_out;
+#endif
+
+void main() {
+    ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(px, ivec2(u_viewport.xy)))) return;
+    GBufferTexel g;
+    if (!vis_gbuffer_texel(uvec2(px), g)) {
+        imageStore(u_position_out, px, vec4(0.0));
+        return;
+    }
+#if POSITION_COMPONENTS == 1
+    imageStore(u_position_out, px, vec4(-g.view_pos.z));
+#else
+    imageStore(u_position_out, px, vec4(g.view_pos, -g.view_pos.z));
+#endif
+    imageStore(u_normal_out, px, g.normal);
+    imageStore(u_albedo_out, px, g.albedo);
+    imageStore(u_material_out, px, uvec4(g.material));
+#ifdef HAS_U_REFLECT_OUT
+    imageStore(u_reflect_out, px, vec4(g.reflectivity));
+#endif
+#ifdef HAS_U_EMISSIVE_OUT
+    imageStore(u_emissive_out, px, g.emissive);
+#endif
+}
