@@ -6,7 +6,7 @@
 version: 1
 extends: deferred
 name: taa
-description: deferred + TAA (Halton jitter, reprojection from depth and last frame's view_proj, neighbourhood clamp)
+description: deferred + TAA (Halton jitter, reprojection from the G-buffer position and last frame's view_proj, neighbourhood clamp)
 
 frame: {jitter: halton, samples: "${taa.samples}"}
 
@@ -33,7 +33,7 @@ passes:
     samplers:
       u_current: {texture: hdr, local: true}
       u_history: {texture: taa@prev, filter: linear}
-      u_depth: depth
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
     uniforms: {u_alpha: "${taa.alpha}"}
     images: {u_out: {image: taa, access: write}}
     dispatch: {over: taa}

@@ -14,6 +14,14 @@ name: visibility
 description: full with a compute visibility-buffer rasteriser + resolve in place of the raster G-buffer passes.
 
 params:
+  # the compute resolve writes no hardware depth: every later pass reads the position target instead
+  gbuffer.position_format: {default: r32f}
+  visibility.resolve:
+    type: enum
+    choices: [compute, fragment]
+    default: compute
+    description: "compute: the resolve stores the G-buffer as images (no raster back-end: ~30x cheaper on datacenter GPUs);
+      fragment: a fullscreen pass writing the targets and gl_FragDepth (needed with gbuffer.position_format=depth)"
   gbuffer.path:
     type: enum
     choices: [visibility, raster]
@@ -124,10 +132,29 @@ passes:
     buffers: *vis_buffers
     dispatch: {groups: ["${visibility.tile_groups}", 1, 1], local_size: [128, 1]}
 
+  vis_resolve_compute:
+    kind: compute
+    description: "Visibility buffer -> the G-buffer as images and the position target (linear depth), no hardware depth."
+    when: "gbuffer.path == 'visibility' and scene.textured == 0 and visibility.resolve == 'compute' and gbuffer.position_format != 'depth'"
+    compute: vis_resolve.comp
+    defines:
+      NORMAL_FORMAT: "${gbuffer.normal_format}"
+      POSITION_FORMAT: "${gbuffer.position_format}"
+      POSITION_COMPONENTS: "${1 if gbuffer.position_format == 'r32f' else 4}"
+    buffers: {Frame: frame, VisBuffer: vis}
+    images:
+      u_normal_out: {image: gbuf_normal, access: write}
+      u_albedo_out: {image: gbuf_albedo, access: write}
+      u_material_out: {image: gbuf_material, access: write}
+      u_position_out: {image: gbuf_position, access: write}
+      u_reflect_out: {image: gbuf_reflect, access: write, optional: true}
+      u_emissive_out: {image: gbuf_emissive, access: write, optional: true}
+    dispatch: {over: hdr, local_size: [8, 8]}
+
   vis_resolve:
     kind: fullscreen
     description: Visibility buffer -> the G-buffer targets and depth of the raster path.
-    when: *vis
+    when: "gbuffer.path == 'visibility' and scene.textured == 0 and (visibility.resolve == 'fragment' or gbuffer.position_format == 'depth')"
     fragment: vis_resolve.frag
     buffers: {Frame: frame, VisBuffer: vis}
     color:

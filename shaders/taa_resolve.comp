@@ -1,7 +1,8 @@
 #version 430 core
 // Temporal anti-aliasing, resolved: this frame's jittered image blended into last frame's result.
-// Where this pixel's surface was last frame comes from its depth: the point the jittered projection saw
-// through the pixel, taken to world space and projected by last frame's unjittered view_proj; this frame's
+// Where this pixel's surface was last frame comes from its position (the G-buffer's, whatever holds it:
+// lib/gbuffer_position.glsl): the point the jittered projection saw through the pixel, taken to world
+// space and projected by last frame's unjittered view_proj; this frame's
 // own jitter is taken out of the pixel's position, so a still camera reads last frame at the same pixel and
 // the frames average the jitter offsets (a box-filtered supersample). Last frame's colour is clamped to the
 // 3x3 neighbourhood of this frame's (TAA_CLAMP: ghosting traded for flicker), and the blend weight is
@@ -12,17 +13,18 @@
 layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
 uniform sampler2D u_current;
 uniform sampler2D u_history;
-uniform sampler2D u_depth;
+uniform sampler2D u_position;
+#include "lib/gbuffer_position.glsl"
 uniform float u_alpha;
 layout(TAA_FORMAT) uniform writeonly image2D u_out;  // the history's format (taa.format)
 
 vec2 previous_uv(ivec2 p) {
     vec2 uv = (vec2(p) + 0.5) * u_viewport.zw;  // the output's size: the pass runs over it
     vec2 ndc = uv * 2.0 - 1.0;
-    float depth = texelFetch(u_depth, p, 0).r;
-    bool background = depth >= 1.0;  // at the far plane: a direction (w = 0), which moves only as the camera turns
-    vec4 view = u_inv_proj * vec4(ndc, background ? 1.0 : depth * 2.0 - 1.0, 1.0);
-    vec4 world = u_inv_view * (background ? vec4(view.xyz, 0.0) : vec4(view.xyz / view.w, 1.0));
+    vec4 pos = load_position(u_position, p);
+    bool background = !(pos.w > 0.0);  // at the far plane: a direction (w = 0), which moves only as the camera turns
+    vec4 view = u_inv_proj * vec4(ndc, 1.0, 1.0);
+    vec4 world = u_inv_view * (background ? vec4(view.xyz, 0.0) : vec4(pos.xyz, 1.0));
     vec4 prev = u_prev_view_proj * world;
     vec2 moved = prev.w > 0.0 ? prev.xy / prev.w - (ndc - u_jitter.zw) : vec2(0.0);
     return uv + 0.5 * moved;

@@ -381,3 +381,23 @@ def test_an_image_file_outside_its_folder_missing_or_unreadable_is_located(tmp_p
         compile_plan(load_pipeline(_file_pipeline(tmp_path, name), base_dir=tmp_path), size=(8, 4))
     [d] = exc.value.diagnostics
     assert (d.loc.path, d.rule) == ("resources.img.file", rule), d.text
+
+
+def test_a_float_and_an_unsigned_image_of_one_pass_each_land_in_their_own_texture() -> None:
+    """moderngl's uniform table lacks uimage2D: its unit stayed 0, so the unsigned stores went into the
+    float image's texture (the compute visibility resolve's material id landed in the normals)."""
+    data = _pipeline(
+        {"f": {"type": "texture", "format": "rgba16f", "size": [8, 4]},
+         "u": {"type": "texture", "format": "r32ui", "size": [8, 4]}},
+        {"store": {"kind": "compute", "compute": "two_image_kinds.comp", "dispatch": {"over": "f"},
+                   "images": {"u_float": {"image": "f", "access": "write"}, "u_uint": {"image": "u", "access": "write"}}},
+         "show": {"kind": "fullscreen", "fragment": "usample.frag", "color": [{"target": "out"}], "samplers": {"u_src": "u"}}},
+        output="out")
+    data["outputs"]["aovs"] = {"f": {"texture": "f"}}
+    ex = _run(_compile(data))
+    try:
+        f, u = ex.read_texture("f"), ex.read_texture("u")
+    finally:
+        ex.close()
+    assert np.all(f == np.array([0.25, 0.5, 0.75, 1.0], np.float32))
+    assert np.array_equal(u[0, :, 0], 7.0 + np.arange(8))

@@ -70,7 +70,7 @@ def _differing(ras, vis) -> np.ndarray:
 def test_gbuffer_agrees_with_raster(renderer, scene):
     ras, vis = _pair(renderer, scene)
     names = [p.name for p in vis.plan.passes if not p.name.startswith("shadow_maps")]
-    assert names[:6] == ["vis_clear", "vis_raster", "vis_raster_tiles", "vis_ids", "vis_ids_tiles", "vis_resolve"]
+    assert names[:6] == ["vis_clear", "vis_raster", "vis_raster_tiles", "vis_ids", "vis_ids_tiles", "vis_resolve_compute"]
     assert {"gbuffer_lambert", "gbuffer_pbr"} & {p.name for p in ras.plan.passes}
     bad = _differing(ras, vis)
     edges = _edges(ras) | _edges(vis)
@@ -80,6 +80,24 @@ def test_gbuffer_agrees_with_raster(renderer, scene):
     # so an edge pixel's difference reaches a few pixels inside)
     diff = np.abs(ras["color"] - vis["color"]).max(axis=-1)[~(edges | bad)]
     assert np.percentile(diff, 99.9) <= 5e-3 and diff.max() <= 0.1
+
+
+@pytest.mark.parametrize("scene", ["default", "pbr_spheres", "cornell", "many_objects_100"])
+def test_the_compute_resolve_is_the_fragment_resolve(renderer, scene):
+    """The resolve as a compute pass (images, a linear-depth target, no gl_FragDepth: the form datacenter
+    GPUs run ~30x cheaper) stores the very texels the fullscreen fragment pass writes: the lit image and
+    the G-buffer AOVs bit for bit; and against the fragment resolve on a hardware depth (position_format
+    depth), within fp rounding (measured max 0.03 on cornell's 16-bit colours, 0.002 elsewhere)."""
+    comp = renderer.render("pipelines/visibility.yaml", scene, aovs=AOVS)
+    frag = renderer.render("pipelines/visibility.yaml", scene, aovs=AOVS, set={"visibility.resolve": "fragment"})
+    on_depth = renderer.render("pipelines/visibility.yaml", scene,
+                               set={"visibility.resolve": "compute", "gbuffer.position_format": "depth"})
+    assert "vis_resolve_compute" in {p.name for p in comp.plan.passes}
+    assert "vis_resolve" in {p.name for p in frag.plan.passes} and "vis_resolve" in {p.name for p in on_depth.plan.passes}
+    for k in ("color", *AOVS):
+        assert np.array_equal(comp[k], frag[k]), k
+    diff = np.abs(comp["color"] - on_depth["color"])[..., :3]
+    assert np.all(np.isfinite(comp["color"])) and diff.max() <= 0.05 and (diff.max(-1) > 1e-2).mean() < 1e-3
 
 
 def test_two_pass_and_auto_agree(renderer):
@@ -99,9 +117,11 @@ def test_tile_bins_overflow_still_complete(renderer):
 
 
 def test_raster_path_is_full(renderer):
-    """gbuffer.path=raster culls every visibility pass: the image is full.yaml's, bit for bit."""
+    """gbuffer.path=raster culls every visibility pass: the image is full.yaml's with the same position
+    target (visibility's default is r32f: its compute resolve writes no hardware depth), bit for bit."""
     ras = renderer.render("pipelines/visibility.yaml", "pbr_spheres", aovs=["N", "material"], set={"gbuffer.path": "raster"})
-    full = renderer.render("pipelines/full.yaml", "pbr_spheres", aovs=["N", "material"])
+    full = renderer.render("pipelines/full.yaml", "pbr_spheres", aovs=["N", "material"],
+                           set={"gbuffer.position_format": "r32f"})
     assert not any(p.name.startswith("vis_") for p in ras.plan.passes)
     for k in ("color", "N", "material"):
         assert np.array_equal(ras[k], full[k])

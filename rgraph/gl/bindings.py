@@ -33,17 +33,12 @@ GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR = 0x2802, 0x2803, 
 WRAP_MODES = {"clamp": 0x812F, "repeat": 0x2901, "mirror": 0x8370, "border": 0x812D}  # the GL values of wrap:
 
 
-_CUBE_ARRAY_SAMPLERS = frozenset({0x900C, 0x900D, 0x900E, 0x900F})  # moderngl's uniform table lacks them
-
-
 def _set_unit(gl: Any, prog: Any, name: str, unit: int) -> None:
-    """A sampler uniform's texture unit; a cube-array sampler's through GL (moderngl would write nothing)."""
-    member = prog[name]
-    if getattr(member, "gl_type", None) in _CUBE_ARRAY_SAMPLERS:
-        gl.glProgramUniform1i.argtypes = [ctypes.c_uint, ctypes.c_int, ctypes.c_int]
-        gl.glProgramUniform1i(prog.glo, member.location, unit)
-    else:
-        member.value = unit
+    """A sampler's or image's unit, set through GL: moderngl's uniform table lacks some opaque types
+    (cube-array samplers, uimage2D, ...) and writes nothing for them, which left such a uniform at unit 0,
+    on another binding's texture."""
+    gl.glProgramUniform1i.argtypes = [ctypes.c_uint, ctypes.c_int, ctypes.c_int]
+    gl.glProgramUniform1i(prog.glo, prog[name].location, unit)
 
 
 def _wrap(gl: Any, sampler: int, wrap: str, border: tuple[float, ...] | None) -> None:
@@ -140,7 +135,7 @@ class Descriptors:
         for unit, (name, (rd, wr)) in enumerate(access.items()):
             b = next(b for b in p.images if b.name == name)
             if name in members:
-                prog[name].value = unit
+                _set_unit(gl, prog, name, unit)
             out.append(ImageView(gl, textures[b.resource], unit, rd, wr, b, resources[b.resource]))
         return out
 
