@@ -8,7 +8,8 @@
 # linear depth; the default), the fragment resolve on the same r32f position target, and the fragment
 # resolve on a hardware depth (the frame before this change), on default and dense_1m; full and shadows
 # on the point-light benchmark scene (12 cube faces into one cube array, samplerCubeArrayShadow); then the
-# tests of the changed paths on this device. Files back: $OUT/compute_frame/ (bench_*.json/txt, tests.txt).
+# tests of the changed paths on this device, and `rgraph tune visibility` (the profile plan reads). Files back:
+# $OUT/compute_frame.tgz (compute_frame/: bench_*.json/txt, tune_*.txt, tests.txt).
 set -u
 OUT=${OUT:-out/gpu}
 FRAMES=${FRAMES:-50}
@@ -29,8 +30,17 @@ for scene in default benchmarks/scenes/dense_1m.yaml; do
   bench "vis_fragment_depth_$s" visibility "$scene" --set visibility.resolve=fragment --set gbuffer.position_format=depth
   bench "full_$s" full "$scene"
 done
+for scene in default benchmarks/scenes/dense_1m.yaml; do  # the device profile: what plan picks on this GPU
+  s=$(basename "$scene" .yaml)
+  RGRAPH_CACHE_DIR="$dir/cache_$s" python3 -m rgraph tune visibility "$scene" --size "$SIZE" --frames 30 > "$dir/tune_$s.txt" 2>&1
+  RGRAPH_CACHE_DIR="$dir/cache_$s" python3 -m rgraph plan visibility --scene "$scene" --size "$SIZE" | grep "device choice" >> "$dir/tune_$s.txt"
+  rm -rf "$dir/cache_$s"
+  echo "== tune $s"; cat "$dir/tune_$s.txt"
+done
 bench shadows_point shadows benchmarks/scenes/point_shadows.yaml
 bench pbr_point pbr benchmarks/scenes/point_shadows.yaml
 timeout 400 python3 -m pytest -q -p no:cacheprovider tests/test_visibility.py tests/test_shadows.py tests/test_textures.py \
   tests/test_taa.py tests/test_shader_errors.py > "$dir/tests.txt" 2>&1
 tail -n 15 "$dir/tests.txt"
+# one archive: only a few files come back from a device call
+tar czf "$OUT/compute_frame.tgz" -C "$OUT" compute_frame

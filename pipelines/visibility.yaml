@@ -20,12 +20,14 @@ params:
     type: enum
     choices: [compute, fragment]
     default: compute
+    tune: true
     description: "compute: the resolve stores the G-buffer as images (no raster back-end: ~30x cheaper on datacenter GPUs);
       fragment: a fullscreen pass writing the targets and gl_FragDepth (needed with gbuffer.position_format=depth)"
   gbuffer.path:
     type: enum
     choices: [visibility, raster]
     default: visibility
+    tune: true
     description: "visibility: compute rasteriser + resolve; raster: full's depth pre-pass and G-buffer passes"
   visibility.atomics:
     type: enum

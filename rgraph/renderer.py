@@ -25,6 +25,7 @@ from pydantic import BaseModel
 
 from .compiler.compile import compile_plan
 from .compiler.plan import Plan
+from .core.device_profile import DeviceProfile, load_profile, profile_path
 from .core.errors import Loc, UsageError
 from .core.limits import MAX_RENDER_FRAMES
 from .core.sizes import MAX_TEXTURE_SIZE
@@ -38,7 +39,18 @@ if TYPE_CHECKING:
     from .gl.executor import Executor, FrameOutputs
     from .gl.timers import PassTiming
 
-__all__ = ["Renderer", "Frame", "RenderJob", "prepare", "overrides_of"]
+__all__ = ["Renderer", "Frame", "RenderJob", "prepare", "overrides_of", "device_profile_for"]
+
+
+def device_profile_for(lp: LoadedPipeline) -> DeviceProfile | None:
+    """This device's profile where ``lp`` has tunable params and a profile file exists (only then is a GL
+    context opened, to read the device's name); else None, and nothing is loaded."""
+    if not any(p.tune for p in lp.model.params.values()) or not profile_path().is_file():
+        return None
+    from .gl.context import gl_context
+    from .gl.once_cache import device_name
+
+    return load_profile(device_name(gl_context()))
 
 PipelineSource = str | Path | Mapping[str, Any] | BaseModel | LoadedPipeline
 SceneSource = str | Path | Mapping[str, Any] | BaseModel | SceneData
@@ -68,7 +80,8 @@ def prepare(pipeline: str | LoadedPipeline, scene: str | SceneData, size: tuple[
     """Load and compile without a :class:`Renderer` (nothing cached)."""
     lp = pipeline if isinstance(pipeline, LoadedPipeline) else load_pipeline(pipeline)
     sd = scene if isinstance(scene, SceneData) else load_scene(scene)
-    return RenderJob(lp, sd, compile_plan(lp, overrides=overrides, scene=sd, size=size, aovs=aovs))
+    return RenderJob(lp, sd, compile_plan(lp, overrides=overrides, scene=sd, size=size, aovs=aovs,
+                                          profile=device_profile_for(lp)))
 
 
 def overrides_of(settings: Settings) -> list[str]:
@@ -218,7 +231,7 @@ class Renderer:
         is where a pipeline or scene given as a mapping finds its shaders, meshes and textures."""
         lp, sd = self.pipeline(pipeline, base_dir=base_dir), self.scene(scene, base_dir=base_dir)
         plan = compile_plan(lp, overrides=overrides_of(set), scene=sd, size=_check_size(size or self.size),
-                            aovs=_check_aovs(aovs))
+                            aovs=_check_aovs(aovs), profile=device_profile_for(lp))
         return RenderJob(lp, sd, plan)
 
     def plan(self, pipeline: PipelineSource, scene: SceneSource | None = None, *, size: tuple[int, int] | None = None,
@@ -226,8 +239,9 @@ class Renderer:
         """The compiled plan, for a scene or (``scene=None``) for any scene."""
         if scene is not None:
             return self.prepare(pipeline, scene, size=size, set=set, aovs=aovs, base_dir=base_dir).plan
-        return compile_plan(self.pipeline(pipeline, base_dir=base_dir), overrides=overrides_of(set),
-                            size=_check_size(size or self.size), aovs=_check_aovs(aovs))
+        lp = self.pipeline(pipeline, base_dir=base_dir)
+        return compile_plan(lp, overrides=overrides_of(set), size=_check_size(size or self.size), aovs=_check_aovs(aovs),
+                            profile=device_profile_for(lp))
 
     # -------------------------------------------------------------- running
 

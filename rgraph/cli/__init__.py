@@ -35,7 +35,7 @@ def cli(ctx: click.Context, allow_paths: Sequence[str]) -> None:
 
 
 # the measuring commands: defined in measure.py, which must not import this module back (see its docstring)
-for _command in (measure.bench, measure.oracle, measure.tradeoff, measure.batch):
+for _command in (measure.bench, measure.oracle, measure.tradeoff, measure.batch, measure.tune):
     cli.add_command(_command)
 
 
@@ -98,6 +98,7 @@ def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], 
     from ..compiler.compile import compile_plan
     from ..compiler.explain import plan_dot, plan_json, plan_text
     from ..lang.loader import load_pipeline
+    from ..renderer import device_profile_for
 
     wh = parse_size(size)
     lp = load_pipeline(pipeline, allow_paths=allowed_paths())
@@ -106,7 +107,7 @@ def plan(pipeline: str, scene: str | None, size: str, overrides: Sequence[str], 
         from ..scene.load import load_scene
 
         sd = load_scene(scene)
-    pl = compile_plan(lp, overrides=overrides, scene=sd, size=wh, aovs=_aov_arg(aovs))
+    pl = compile_plan(lp, overrides=overrides, scene=sd, size=wh, aovs=_aov_arg(aovs), profile=device_profile_for(lp))
     scene_name = sd.path if sd is not None else None
     cached = _cached_on(pl.once_key) if fmt == "text" and pl.once_key else []
     click.echo({"text": lambda: plan_text(pl, scene_name, cached), "json": lambda: plan_json(pl),

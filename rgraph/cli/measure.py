@@ -1,4 +1,4 @@
-"""The measuring commands: ``bench``, ``oracle``, ``tradeoff`` and ``batch``.
+"""The measuring commands: ``bench``, ``oracle``, ``tradeoff``, ``batch`` and ``tune``.
 
 Plain click commands that :mod:`rgraph.cli` adds to its group: this module imports only :mod:`rgraph.cli.common`,
 never the package that imports it (that was an import cycle)."""
@@ -218,3 +218,22 @@ def batch(manifest: str, out_dir: str, workers: int | None, ray_address: str | N
         sys.exit(1)
 
 
+
+
+@click.command()
+@click.argument("pipeline")
+@click.argument("scene", default="default")
+@click.option("--size", default="1920x1080", show_default=True, help="output size the values are timed at")
+@click.option("--frames", default=20, show_default=True, type=click.IntRange(1, 10000), help="timed frames a value")
+@click.option("--warmup", default=5, show_default=True, type=click.IntRange(0, 10000), help="untimed frames first")
+def tune(pipeline: str, scene: str, size: str, frames: int, warmup: int) -> None:
+    """Time each value of the pipeline's tunable params (a compute or a fragment pass, a visibility or a
+    raster G-buffer) on this device and keep the fastest in its profile: plan and render use it from then on."""
+    from ..studies.tune import run_tune
+
+    device, path, measured = run_tune(pipeline, scene, parse_size(size), frames, warmup)
+    click.echo(f"device: {device}")
+    for param, m in measured:
+        times = ", ".join(f"{v} {t:.3f} ms" for v, t in m.timings.items())
+        click.echo(f"  {param}: {m.fastest()} ({times}; frame time, median of {frames}, {m.size[0]}x{m.size[1]}, {m.scene})")
+    click.echo(f"profile: {path}")

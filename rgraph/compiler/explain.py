@@ -68,6 +68,8 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
         "outputs": {"color": plan.color_output, "aovs": [a.name for a in plan.aovs]},
         "frames": {"temporal": plan.temporal, "jitter": [list(j) for j in plan.jitter]},
         "once": {"passes": [p.name for p in plan.passes if p.once], "key": plan.once_key, "uncached": plan.once_uncached},
+        "device_choices": [{"param": c.param, "value": plan.params.get(c.param), "reason": c.reason,
+                            "from_profile": c.from_profile} for c in plan.choices],
         "warnings": [d.text() for d in plan.warnings],
     }
 
@@ -112,6 +114,7 @@ def _header(plan: Plan, scene: str | None) -> list[str]:
         out.append("scene features: " + ", ".join(f"{k}={f.describe(k)}" for k in f.__dict__))
     if plan.params:
         out.append("params: " + ", ".join(f"{k}={v}" for k, v in plan.params.items()))
+    out.extend(f"device choice: {c.param} = {plan.params.get(c.param)}: {c.reason}" for c in plan.choices)
     if plan.temporal:
         jitter = f"jitter: {len(plan.jitter)} Halton(2, 3) offsets" if plan.jitter else "no jitter"
         kept = [f"{r.name} (last frame's {r.history_of}, {', '.join(f'{v:g}' for v in r.clear)} before the first)"

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Literal
 
+from ..core.device_profile import TunedChoice
 from ..core.errors import Diagnostic, Loc
 from ..core.pass_kinds import PassKindSpec, pass_kind
 from ..core.sizes import level_layers, mip_size
@@ -373,6 +374,7 @@ class Plan:
     jitter: list[tuple[float, float]] = field(default_factory=list)  # the sub-pixel offsets frames cycle through
     once_key: str | None = None  # what the once-passes' results depend on, hashed (None: no once-pass)
     once_uncached: str | None = None  # why their results are not kept across processes (None: they may be)
+    choices: list[TunedChoice] = field(default_factory=list)  # each tunable param's value and why (device profile)
 
     @property
     def temporal(self) -> bool:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .limits import MAX_NAME_BYTES
 
-__all__ = ["is_file", "is_dir", "too_long", "why_not_a_file", "MAX_NAME_BYTES"]
+__all__ = ["is_file", "is_dir", "too_long", "why_not_a_file", "cache_root", "MAX_NAME_BYTES"]
 
 
 
@@ -55,3 +55,15 @@ def why_not_a_file(p: str | os.PathLike[str], what: str) -> str:
 def _a(what: str) -> str:
     """``pipeline file`` -> ``a pipeline file`` (callers name kinds bare: "no such pipeline file")."""
     return what if what.split(" ")[0] in ("a", "an", "the") else f"{'an' if what[:1] in 'aeiou' else 'a'} {what}"
+
+
+def cache_root() -> Path:
+    """The user cache folder: ``$RGRAPH_CACHE_DIR``, else platformdirs' (XDG's without it)."""
+    env = os.environ.get("RGRAPH_CACHE_DIR")
+    if env:
+        return Path(env)
+    try:
+        import platformdirs
+    except ImportError:  # a dependency, but an environment without it still caches where XDG says
+        return Path(os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")) / "rgraph"
+    return Path(platformdirs.user_cache_dir("rgraph"))

@@ -28,6 +28,7 @@ from ..compiler.plan import Plan, PlannedResource
 from ..core.atomic import atomic_path
 from ..core.errors import RGraphError
 from ..core.formats import FORMATS
+from ..core.paths import cache_root
 from ..core.version import package_version
 
 __all__ = ["OnceCache", "cache_dir", "device_name", "once_outputs", "read_once_outputs", "upload_once_outputs"]
@@ -38,15 +39,7 @@ _ENTRY = re.compile(r"[0-9a-f]{64}-[0-9a-f]{16}\.npz")
 
 def cache_dir() -> Path:
     """Where entries live: ``$RGRAPH_CACHE_DIR``, else the user cache folder's ``rgraph/once``."""
-    env = os.environ.get("RGRAPH_CACHE_DIR")
-    if env:
-        return Path(env)
-    try:
-        import platformdirs
-    except ImportError:  # a dependency, but an environment without it still caches where XDG says
-        xdg = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-        return Path(xdg) / "rgraph" / "once"
-    return Path(platformdirs.user_cache_dir("rgraph")) / "once"
+    return cache_root() if os.environ.get("RGRAPH_CACHE_DIR") else cache_root() / "once"
 
 
 def device_name(ctx: Any) -> str:

@@ -64,6 +64,8 @@ class Param(Strict):
     choices: list[str] | None = None
     unit: Literal["length"] | None = Field(default=None, description="'length': a distance in scene units; with a "
                                            "scene, plan and lint --scene warn when it is out of scale with it")
+    tune: bool = Field(default=False, description="an enum or bool whose value the device profile picks (the "
+                       "fastest measured by 'rgraph tune' on this device); --set overrides it")
     description: str = ""
 
     @model_validator(mode="after")
@@ -72,6 +74,9 @@ class Param(Strict):
             raise PydanticCustomError("invalid_value", "an enum param needs 'choices'")
         if self.min is not None and self.max is not None and self.min > self.max:
             raise PydanticCustomError("invalid_value", f"min {self.min} is greater than max {self.max}")
+        if self.tune and self.type not in ("enum", "bool"):
+            raise PydanticCustomError("invalid_value", "only an enum or bool param can be tuned: 'rgraph tune' "
+                                      "times each of its values")
         coerce_param(self, self.default, "default")
         return self
 
