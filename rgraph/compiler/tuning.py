@@ -42,7 +42,7 @@ def tuned_choices(lp: LoadedPipeline, overrides: Sequence[str], profile: DeviceP
             out.append(TunedChoice(name, None, "given by --set"))
             continue
         m = profile.measurement(pipeline_key(lp), name) if profile is not None else None
-        allowed = [str(v).lower() for v in (p.choices or [True, False])]
+        allowed = [str(v).lower() for v in (p.choices or ["true", "false"])]
         if m is not None and m.fastest() in allowed:
             out.append(TunedChoice(name, m.fastest(), m.describe(), from_profile=True))
         elif profile is None:

@@ -5,7 +5,7 @@ device, the others at their defaults, and the result filed in the device profile
 
 from __future__ import annotations
 
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -34,17 +34,18 @@ def run_tune(pipeline: str, scene: str = "default", size: tuple[int, int] = (192
         lp = r.pipeline(pipeline)
         tunable = {n: p for n, p in lp.model.params.items() if p.tune}
         if not tunable:
-            raise UsageError.at(Loc(lp.display), f"the pipeline has no tunable param (`tune: true`); nothing to "
+            raise UsageError.at(Loc(lp.display), "the pipeline has no tunable param (`tune: true`); nothing to "
                                 "measure", "nothing-to-tune")
         device = device_name(gl_context())
         name = lp.model.name or lp.path.stem
-        date = datetime.now(timezone.utc).isoformat(timespec="seconds")
+        date = datetime.now(UTC).isoformat(timespec="seconds")
         for param, p in tunable.items():
             timings = {}
             for value in _values(p):
                 job = r.prepare(lp, scene, set=[f"{param}={value}"])
                 res = run_bench(name, "", size, [f"{param}={value}"], frames, warmup, job=job, renderer=r)
-                timings[value] = float(res["frame_wall_ms"]["median"])  # llvmpipe's compute timers read ~0: the wall time is what a frame costs everywhere
+                # the wall time is what a frame costs everywhere (llvmpipe's compute timers read ~0)
+                timings[value] = float(res["frame_wall_ms"]["median"])
             m = Measurement(timings, date, size, job.scene.path)
             path = store_measurement(device, name, param, m)
             out.append((param, m))
