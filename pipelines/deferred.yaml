@@ -34,6 +34,7 @@ resources:
   gbuf_emissive: {type: texture, format: rgba16f}
   gbuf_material: {type: texture, format: r8ui}
   gbuf_reflect: {type: texture, format: r8, description: "SSR reflectivity; dropped (never allocated) when nothing reads it"}
+  gbuf_velocity: {type: texture, format: rg16f, description: "screen motion since last frame (uv); dropped (never allocated) unless a pass reads it (TAA)"}
   depth: {type: texture, format: depth32f}
   hdr: {type: texture, format: "${hdr_format}"}
   ambient_specular: {type: texture, format: "${hdr_format}",
@@ -62,6 +63,7 @@ passes:
       - {target: gbuf_reflect, load: dont_care}
       - {target: gbuf_emissive, load: dont_care}
       - {target: gbuf_position, load: clear}
+      - {target: gbuf_velocity, load: dont_care}
     depth: {target: depth, load: clear, clear: 1.0, compare: less, write: true}
     cull: back
 

@@ -34,6 +34,7 @@ passes:
       - {target: gbuf_reflect, load: load}
       - {target: gbuf_emissive, load: load}
       - {target: gbuf_position, load: load}
+      - {target: gbuf_velocity, load: load}
     depth: {target: depth, load: load, compare: less, write: true}
     cull: back
 

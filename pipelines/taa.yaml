@@ -15,6 +15,8 @@ params:
   taa.alpha: {type: float, default: 0.0625, min: 0.001, max: 1.0,
               description: "weight of each new frame once converged (1 / (frame + 1) before: an exact mean)"}
   taa.format: {type: enum, choices: [rgba32f, rgba16f], default: rgba32f, description: "the history's format"}
+  taa.motion: {type: enum, choices: [velocity, position], default: velocity,
+               description: "velocity: the G-buffer's velocity target (allocated only for this); position: reprojected from the G-buffer position"}
   taa.clamp: {type: bool, default: true,
               description: "clamp last frame's colour to this frame's 3x3 neighbourhood (less ghosting, some flicker)"}
 
@@ -34,6 +36,7 @@ passes:
       u_current: {texture: hdr, local: true}
       u_history: {texture: taa@prev, filter: linear}
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
+      u_velocity: {texture: gbuf_velocity, when: "taa.motion == 'velocity'"}
     uniforms: {u_alpha: "${taa.alpha}"}
     images: {u_out: {image: taa, access: write}}
     dispatch: {over: taa}

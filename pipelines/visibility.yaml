@@ -151,6 +151,7 @@ passes:
       u_position_out: {image: gbuf_position, access: write}
       u_reflect_out: {image: gbuf_reflect, access: write, optional: true}
       u_emissive_out: {image: gbuf_emissive, access: write, optional: true}
+      u_velocity_out: {image: gbuf_velocity, access: write, optional: true}
     dispatch: {over: hdr, local_size: [8, 8]}
 
   vis_resolve:
@@ -166,4 +167,5 @@ passes:
       - {target: gbuf_reflect, load: dont_care}
       - {target: gbuf_emissive, load: dont_care}
       - {target: gbuf_position, load: clear}
+      - {target: gbuf_velocity, load: dont_care}
     depth: {target: depth, load: clear, clear: 1.0, test: true, compare: always, write: true}

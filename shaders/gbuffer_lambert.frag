@@ -20,6 +20,7 @@ void main() {
     if ((flags & uint(TEX_BASE_COLOR)) != 0u) albedo *= texture(u_tex_base_color, v_uv).rgb;
     vec3 n = facing_normal(v_view_normal, v_view_pos);
     o_position = gbuffer_position_value(v_view_pos);
+    o_velocity = gbuffer_velocity(v_view_pos);
     o_normal = vec4(n, 1.0);
     o_albedo = vec4(clamp(albedo, 0.0, 1.0), 0.0);
     o_emissive = vec4(0.0, 0.0, 0.0, 1.0);

@@ -57,6 +57,7 @@ void main() {
         n = perturb_normal(n, v_view_pos, v_uv, t);
     }
     o_position = gbuffer_position_value(v_view_pos);
+    o_velocity = gbuffer_velocity(v_view_pos);
     o_normal = vec4(n, clamp(roughness, 0.0, 1.0));
     o_albedo = vec4(clamp(albedo, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
     o_emissive = vec4(max(emissive, vec3(0.0)), clamp(occlusion, 0.0, 1.0));

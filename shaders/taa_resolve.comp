@@ -15,6 +15,9 @@ uniform sampler2D u_current;
 uniform sampler2D u_history;
 uniform sampler2D u_position;
 #include "lib/gbuffer_position.glsl"
+#ifdef HAS_U_VELOCITY
+uniform sampler2D u_velocity;   // the G-buffer's screen motion (taa.motion: velocity)
+#endif
 uniform float u_alpha;
 layout(TAA_FORMAT) uniform writeonly image2D u_out;  // the history's format (taa.format)
 
@@ -23,6 +26,9 @@ vec2 previous_uv(ivec2 p) {
     vec2 ndc = uv * 2.0 - 1.0;
     vec4 pos = load_position(u_position, p);
     bool background = !(pos.w > 0.0);  // at the far plane: a direction (w = 0), which moves only as the camera turns
+#ifdef HAS_U_VELOCITY
+    if (!background) return uv + texelFetch(u_velocity, p, 0).xy;  // the G-buffer's motion (the sky has none written)
+#endif
     vec4 view = u_inv_proj * vec4(ndc, 1.0, 1.0);
     vec4 world = u_inv_view * (background ? vec4(view.xyz, 0.0) : vec4(pos.xyz, 1.0));
     vec4 prev = u_prev_view_proj * world;

@@ -18,6 +18,16 @@ layout(r8) uniform writeonly image2D u_reflect_out;
 #ifdef HAS_U_EMISSIVE_OUT
 layout(rgba16f) uniform writeonly image2D u_emissive_out;
 #endif
+#ifdef HAS_U_VELOCITY_OUT
+layout(rg16f) uniform writeonly image2D u_velocity_out;
+// as lib/gbuffer_out.glsl's gbuffer_velocity
+vec2 vis_velocity(vec3 view_pos) {
+    vec4 prev = u_prev_view_proj * (u_inv_view * vec4(view_pos, 1.0));
+    vec4 now = u_proj * vec4(view_pos, 1.0);
+    if (!(prev.w > 0.0) || !(now.w > 0.0)) return vec2(0.0);
+    return 0.5 * (prev.xy / prev.w - (now.xy / now.w - u_jitter.zw));
+}
+#endif
 
 void main() {
     ivec2 px = ivec2(gl_GlobalInvocationID.xy);
@@ -40,5 +50,8 @@ void main() {
 #endif
 #ifdef HAS_U_EMISSIVE_OUT
     imageStore(u_emissive_out, px, g.emissive);
+#endif
+#ifdef HAS_U_VELOCITY_OUT
+    imageStore(u_velocity_out, px, vec4(vis_velocity(g.view_pos), 0.0, 0.0));
 #endif
 }

@@ -10,6 +10,7 @@ void main() {
     if (!vis_gbuffer_texel(uvec2(gl_FragCoord.xy), g)) discard;
     gl_FragDepth = g.depth;
     o_position = gbuffer_position_value(g.view_pos);
+    o_velocity = gbuffer_velocity(g.view_pos);
     o_normal = g.normal;
     o_albedo = g.albedo;
     o_emissive = g.emissive;

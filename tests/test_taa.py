@@ -90,3 +90,31 @@ def test_a_moved_camera_gives_the_next_frame_the_old_matrix_once() -> None:
     np.testing.assert_allclose(prev2, new_vp, rtol=1e-5, atol=1e-6)  # then its own
     assert (index0, index1) == (0, 1) and not np.allclose(jitter0, jitter1)
     assert np.all(np.abs(jitter0[:2]) <= 0.5)
+
+
+def test_the_velocity_target_is_where_the_surface_was_and_exists_only_for_taa() -> None:
+    """taa.motion=velocity reads the G-buffer's velocity target (last frame's view_proj per fragment):
+    after a camera move it reprojects as the position does (the same surface point, within rg16f's
+    rounding), a still camera gives exactly 0, and no pipeline without a reader allocates the target."""
+
+    def two_frames(motion: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        with Renderer(size=(W, H)) as r:
+            job = r.prepare("taa", "default", set={"taa.motion": motion, "taa.clamp": False, "taa.alpha": 0.5})
+            still = r.run(job, frames=2)["color"]
+            moved = job.scene.camera.model_copy(update={"position": tuple(p + 0.2 for p in job.scene.camera.position)})
+            after = r.run(job, frames=1, camera=moved)["color"]
+            vel = r.executor(job).read_texture("gbuf_velocity") if motion == "velocity" else np.zeros(1)
+        return still, after, vel
+
+    still_v, after_v, vel = two_frames("velocity")
+    still_p, after_p, _ = two_frames("position")
+    assert np.abs(vel[..., :2]).max() > 1e-3  # the camera moved: the target holds motion
+    assert np.abs(still_v - still_p).max() < 1e-3  # a still camera: velocity 0, the same reprojection
+    diff = np.abs(after_v - after_p)[..., :3]
+    assert diff.max() < 1e-3, diff.max()  # measured 1.4e-4 (a sign error in the velocity: 0.42)
+    with Renderer(size=(W, H)) as r:
+        for pipe in ("deferred", "pbr", "visibility"):
+            plan = r.prepare(pipe, "default").plan
+            assert "gbuf_velocity" in plan.unallocated, pipe
+        assert "gbuf_velocity" not in r.prepare("taa", "default").plan.unallocated
+        assert "gbuf_velocity" in r.prepare("taa", "default", set={"taa.motion": "position"}).plan.unallocated
