@@ -20,13 +20,7 @@ layout(rgba16f) uniform writeonly image2D u_emissive_out;
 #endif
 #ifdef HAS_U_VELOCITY_OUT
 layout(rg16f) uniform writeonly image2D u_velocity_out;
-// as lib/gbuffer_out.glsl's gbuffer_velocity
-vec2 vis_velocity(vec3 view_pos) {
-    vec4 prev = u_prev_view_proj * (u_inv_view * vec4(view_pos, 1.0));
-    vec4 now = u_proj * vec4(view_pos, 1.0);
-    if (!(prev.w > 0.0) || !(now.w > 0.0)) return vec2(0.0);
-    return 0.5 * (prev.xy / prev.w - (now.xy / now.w - u_jitter.zw));
-}
+#include "lib/velocity.glsl"
 #endif
 
 void main() {
@@ -52,6 +46,6 @@ void main() {
     imageStore(u_emissive_out, px, g.emissive);
 #endif
 #ifdef HAS_U_VELOCITY_OUT
-    imageStore(u_velocity_out, px, vec4(vis_velocity(g.view_pos), 0.0, 0.0));
+    imageStore(u_velocity_out, px, vec4(gbuffer_velocity(g.view_pos), 0.0, 0.0));
 #endif
 }

@@ -9,18 +9,7 @@ layout(location = 4) out vec4 o_emissive;   // emissive rgb, a = material occlus
 layout(location = 5) out vec4 o_position;   // only with gbuffer.position_format != depth: linear depth
                                             // alone, or view-space position + depth
 layout(location = 6) out vec2 o_velocity;   // screen motion since last frame (dropped unless a pass reads it)
-#include "lib/frame.glsl"
-
-// Where this surface point was on screen last frame minus where it is now, in uv units, from last
-// frame's unjittered view_proj (a still scene: the camera's motion; objects do not move between frames).
-// This frame's jitter is taken out, so a still camera gives exactly 0: TAA reads last frame at
-// uv + velocity (pipelines/taa.yaml, taa.motion: velocity).
-vec2 gbuffer_velocity(vec3 view_pos) {
-    vec4 prev = u_prev_view_proj * (u_inv_view * vec4(view_pos, 1.0));
-    vec4 now = u_proj * vec4(view_pos, 1.0);
-    if (!(prev.w > 0.0) || !(now.w > 0.0)) return vec2(0.0);
-    return 0.5 * (prev.xy / prev.w - (now.xy / now.w - u_jitter.zw));
-}
+#include "lib/velocity.glsl"
 
 // The position target: the linear depth alone in a one-channel target (OUT5_COMPONENTS == 1),
 // (P.xyz, depth) in a four-channel one.
