@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
+from typing import Any
 
 import pytest
 from conftest import ROOT, run_cli
@@ -228,3 +230,52 @@ def test_a_when_false_by_its_param_is_culled_without_a_scene(pipeline: str, para
     assert reasons[name].endswith(f"is false ({param} = False)"), reasons
     res = run_cli("plan", pipeline, "--set", f"{param}=false")
     assert res.exit_code == 0 and "internal error" not in res.stderr, res.stderr
+
+
+def _schemas() -> tuple[Any, dict[str, Any], dict[str, Any]]:
+    jsonschema = pytest.importorskip("jsonschema")
+    return (jsonschema, json.loads(run_cli("schema", "pipeline").stdout), json.loads(run_cli("schema", "scene").stdout))
+
+
+def test_every_builtin_and_example_file_is_valid_against_the_schema_editors_get() -> None:
+    """The schema is for editors, which see each file alone: an extending file's partial passes, a
+    fragment without outputs, the shorthands (``draw: scene``, a sampler as a name, ``buffers: {Frame:
+    frame}``, ``shadow: true``) and a ``null`` that deletes must not be marked (33 of 35 pipeline files
+    and sky_spheres were, before)."""
+    from rgraph.lang.yaml_tree import load_yaml
+
+    jsonschema, pipeline, scene = _schemas()
+    root = Path(__file__).resolve().parents[1]
+    files = [*root.glob("pipelines/**/*.yaml"), *root.glob("examples/**/*.yaml"), *root.glob("scenes/*.yaml"),
+             *root.glob("benchmarks/scenes/*.yaml")]
+    checked = 0
+    for f in files:
+        data = load_yaml(f)
+        if not isinstance(data, dict) or "jobs" in data or "cameras" in data:  # a batch manifest
+            continue
+        schema = scene if {"objects", "lights", "camera"} & set(data) else pipeline
+        errors = [e.message for e in jsonschema.Draft202012Validator(schema).iter_errors(data)]
+        assert not errors, (str(f), errors[:1])
+        checked += 1
+    assert checked >= 40
+
+
+@pytest.mark.parametrize("mistake", [
+    {"passes": {"p": {"kind": "raster", "vertex": "a.vert", "colour": [{"target": "hdr"}]}}},  # unknown key
+    {"passes": {"p": {"kind": "raster", "vertex": "a.vert", "cull": "sideways"}}},  # not a choice
+    {"passes": {"p": {"kind": "raster", "vertex": "a.vert", "compute": "a.comp"}}},  # another kind's key
+    {"resources": {"t": {"type": "texture", "format": "rgba16f", "dimension": "cube_arrays"}}},
+    {"passes": {"p": {"kind": "compute", "compute": "a.comp", "samplers": {"u": 3}}}},  # a sampler is a name or a mapping
+])
+def test_the_schema_still_marks_unknown_keys_and_wrong_values(mistake: dict[str, Any]) -> None:
+    jsonschema, pipeline, _ = _schemas()
+    assert list(jsonschema.Draft202012Validator(pipeline).iter_errors({"version": 1, **mistake}))
+
+
+def test_the_scene_schema_takes_shadow_true_and_refuses_a_number() -> None:
+    jsonschema, _, scene = _schemas()
+    light = {"type": "directional", "direction": [0, -1, 0]}
+    ok = {"lights": [{**light, "shadow": True}], "objects": []}
+    bad = {"lights": [{**light, "shadow": 3}], "objects": []}
+    v = jsonschema.Draft202012Validator(scene)
+    assert not list(v.iter_errors(ok)) and list(v.iter_errors(bad))

@@ -169,13 +169,15 @@ class BufferBinding(Strict):
     optional: bool = False
 
 
-def _shorthand(key: str) -> Any:
+def _shorthand(key: str, binding: type) -> Any:
+    """A binding given as the resource's name alone (``u_src: hdr``) means ``{key: name}``; the JSON
+    Schema says both forms are accepted (editors must not mark the short one)."""
     def expand(value: Any) -> Any:
         if isinstance(value, dict):
             return {k: ({key: v} if isinstance(v, str) else v) for k, v in value.items()}
         return value
 
-    return BeforeValidator(expand)
+    return BeforeValidator(expand, json_schema_input_type=dict[str, binding | str])  # type: ignore[valid-type]
 
 
 class SceneDraw(Strict):
@@ -257,9 +259,9 @@ class _PassBase(Strict):
                                                   "(precomputation: IBL's irradiance, prefiltered maps, LUT)")
     defines: dict[Ident, Scalar] = Field(default_factory=dict)
     uniforms: dict[str, UniformValue] = Field(default_factory=dict)
-    samplers: Annotated[dict[Ident, SamplerBinding], _shorthand("texture")] = Field(default_factory=dict)
+    samplers: Annotated[dict[Ident, SamplerBinding], _shorthand("texture", SamplerBinding)] = Field(default_factory=dict)
     images: dict[Ident, ImageBinding] = Field(default_factory=dict)
-    buffers: Annotated[dict[Ident, BufferBinding], _shorthand("buffer")] = Field(default_factory=dict)
+    buffers: Annotated[dict[Ident, BufferBinding], _shorthand("buffer", BufferBinding)] = Field(default_factory=dict)
     barriers: list[BarrierName] | None = Field(
         default=None, description="memory barriers issued before this pass (checked against derived ones)"
     )
@@ -271,7 +273,8 @@ class RasterPass(_PassBase):
     kind: Literal["raster"]
     vertex: str
     fragment: str | None = None
-    draw: Annotated[SceneDraw, BeforeValidator(_scene_draw)] = Field(default_factory=SceneDraw)
+    draw: Annotated[SceneDraw, BeforeValidator(_scene_draw, json_schema_input_type=SceneDraw | Literal["scene"])] = Field(
+        default_factory=SceneDraw)
     color: list[ColorTarget] = Field(default_factory=list)
     depth: DepthTarget | None = None
     camera: PassCamera | None = Field(default=None, description="render from a light (default: the scene camera)")

@@ -147,7 +147,8 @@ def _shadow(v: Any) -> Any:
     return v
 
 
-ShadowOption = Annotated[Shadow | None, BeforeValidator(lambda v: None if v is False else _shadow(v))]
+ShadowOption = Annotated[Shadow | None, BeforeValidator(lambda v: None if v is False else _shadow(v),
+                                                        json_schema_input_type=Shadow | bool | None)]
 
 
 def _no_cascades(light: Any) -> Any:
