@@ -82,12 +82,14 @@ def _user_pipeline(tmp_path: Path, shader: str, pipeline: str = PIPELINE) -> Pat
 
 
 @pytest.mark.parametrize("command", ["render", "lint"])
-@pytest.mark.parametrize("mistake, where, words", [
-    (("vec4(lit, 1.0)", "vec4(max(lit - u_threshold, 0.0), 1.0)"), "tint.frag:7:", "u_threshold"),
-    (("in vec2 v_uv;", "in vec2 v_texcoord;"), "p.yaml:8:15", "v_texcoord"),
+@pytest.mark.parametrize("mistake, where, words, rule", [
+    (("vec4(lit, 1.0)", "vec4(max(lit - u_threshold, 0.0), 1.0)"), "tint.frag:7:", "u_threshold", "shader-compile"),
+    # rgraph's own check, not the driver's link error: NVIDIA links this and renders with exit 0
+    (("in vec2 v_uv;", "in vec2 v_texcoord;"), "tint.frag:2:9", "fragment input 'v_texcoord' (vec2) is fed by no output "
+     "of shaders/lib/fullscreen.vert (it writes vec2 v_uv)", "varying-mismatch"),
 ])
 def test_a_users_shader_mistake_is_one_line(tmp_path: Path, command: str, mistake: tuple[str, str], where: str,
-                                              words: str) -> None:
+                                              words: str, rule: str) -> None:
     shader = GOOD.replace(*mistake)
     if "v_texcoord" in shader:
         shader = shader.replace("texture(u_src, v_uv)", "texture(u_src, v_texcoord)")
@@ -98,8 +100,47 @@ def test_a_users_shader_mistake_is_one_line(tmp_path: Path, command: str, mistak
     assert res.exit_code in (1, 2), res.stdout + res.stderr
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1, lines
-    assert where in lines[0] and words in lines[0] and lines[0].endswith("[shader-compile]"), lines
+    assert where in lines[0] and words in lines[0] and lines[0].endswith(f"[{rule}]"), lines
     assert not (tmp_path / "o.exr").exists()
+
+
+QUAD_VS = """#version 430 core
+layout (location = 0) in vec3 aPos;
+layout (location = 1) in vec2 aTexCoords;
+out vec2 v_uv;
+void main() {
+    v_uv = aTexCoords;
+    gl_Position = vec4(aPos, 1.0);
+}
+"""
+
+
+@pytest.mark.parametrize("no_gl", [False, True])
+def test_a_tutorials_quad_vertex_shader_on_a_fullscreen_pass_is_located_not_black(tmp_path: Path, no_gl: bool) -> None:
+    """LearnOpenGL's quad shader reads aPos/aTexCoords, which a fullscreen pass (one triangle from
+    gl_VertexID) never feeds: it rendered all black with lint and render exiting 0."""
+    (tmp_path / "quad.vert").write_text(QUAD_VS)
+    path = _user_pipeline(tmp_path, GOOD, PIPELINE.replace("    fragment: tint.frag", "    vertex: quad.vert\n    fragment: tint.frag"))
+    res = run_cli("lint", str(path), *(["--no-gl"] if no_gl else []))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 1 and len(lines) == 2, lines
+    assert lines[0].startswith(f"{tmp_path / 'quad.vert'}:2:31: error: vertex input 'aPos' (vec3): a fullscreen pass "
+                               "draws one triangle from gl_VertexID"), lines
+    assert "quad.vert:3:31" in lines[1] and "'aTexCoords'" in lines[1] and lines[1].endswith("[fullscreen-attribute]")
+
+
+def test_a_fragment_input_of_another_type_than_the_vertex_output_is_located(tmp_path: Path) -> None:
+    path = _user_pipeline(tmp_path, GOOD.replace("in vec2 v_uv;", "in vec3 v_uv;").replace("v_uv)", "v_uv.xy)"))
+    res = run_cli("lint", str(path), "--no-gl")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 1 and len(lines) == 1 and "tint.frag:2:9" in lines[0], lines
+    assert "fragment input 'v_uv' is vec3 but shaders/lib/fullscreen.vert writes it as vec2 [varying-mismatch]" in lines[0]
+
+
+def test_a_declared_input_nothing_reads_is_not_an_error(tmp_path: Path) -> None:
+    """The GL rule: an input the shader never reads is not part of the interface (every driver links it)."""
+    path = _user_pipeline(tmp_path, GOOD.replace("in vec2 v_uv;", "in vec2 v_uv;\nin vec3 v_unused;"))
+    assert run_cli("lint", str(path), "--no-gl").exit_code == 0
 
 
 def test_a_repeated_pass_reports_its_mistake_once(tmp_path: Path) -> None:
@@ -135,3 +176,29 @@ def test_a_misspelt_binding_is_one_finding_with_the_name_it_meant(tmp_path: Path
     lines = res.stderr.strip().splitlines()
     assert res.exit_code in (1, 2) and len(lines) == 1, lines
     assert where in lines[0] and words in lines[0], lines
+
+
+STRUCT_FRAG = """#version 430 core
+in vec2 v_uv;
+struct LightParams { vec3 Position; vec3 Color; };
+uniform LightParams lightParams;
+uniform sampler2D u_src;
+layout(location = 0) out vec4 o_color;
+void main() {
+    o_color = vec4(texture(u_src, v_uv).rgb * lightParams.Color, 1.0);
+}
+"""
+
+
+def test_an_unread_member_of_a_used_uniform_struct_is_not_demanded(tmp_path: Path) -> None:
+    """Mesa reports every member of a used struct as active, NVIDIA only those read: the unset-uniform
+    check asks the code, so a pass that sets the members its shader reads passes on both (five ported
+    LearnOpenGL pipelines failed on Mesa with `lightParams.Position ... never set`)."""
+    pipeline = PIPELINE.replace("    samplers: {u_src: hdr}", "    samplers: {u_src: hdr}\n    uniforms: {lightParams.Color: [1, 0.5, 0.25]}")
+    path = _user_pipeline(tmp_path, STRUCT_FRAG, pipeline)
+    res = run_cli("lint", str(path))
+    assert res.exit_code == 0, res.stderr
+    unset = _user_pipeline(tmp_path, STRUCT_FRAG, PIPELINE)  # the member it reads, unset: still an error
+    res = run_cli("lint", str(unset))
+    assert res.exit_code == 1 and "uniform 'lightParams.Color' is used by the shaders but never set" in res.stderr, res.stderr
+    assert "Position" not in res.stderr

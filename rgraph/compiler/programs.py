@@ -30,6 +30,7 @@ from ..lang.shaders import (
 )
 from .context import Diagnostics
 from .plan import PlannedPass, PlannedResource
+from .stage_interface import check_stage_interface
 
 __all__ = ["with_defines", "with_sources"]
 
@@ -76,6 +77,7 @@ def with_sources(lp: LoadedPipeline, p: PlannedPass, resources: dict[str, Planne
     _check_image_access(p, calls, diags)
     if "fragment" in sources:
         _check_outputs(p, active_output_types(sources["fragment"].text), resources, diags)
+    check_stage_interface(p, sources, diags)
     return replace(p, sources=sources)
 
 

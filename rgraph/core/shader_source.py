@@ -103,7 +103,16 @@ _LINE_MARK = re.compile(r"^\s*#\s*line\s+(\d+)\s+(\d+)")
 def block_declaration(src: ShaderSource, name: str) -> Loc | None:
     """Where the live code declares the interface block ``name`` (``uniform Frame {``, ``buffer Objects``):
     the block name's ``file:line:col`` in the file it came from, through the ``#line`` markers."""
-    decl = re.compile(rf"\b(?:uniform|buffer)\s+({re.escape(name)})\b")
+    return live_declaration(src, re.compile(rf"\b(?:uniform|buffer)\s+({re.escape(name)})\b"))
+
+
+def varying_declaration(src: ShaderSource, direction: str, name: str) -> Loc | None:
+    """Where the live code declares the stage input or output ``name`` (``in vec2 v_uv;``)."""
+    return live_declaration(src, re.compile(rf"\b{direction}\b[^;{{]*?\b({re.escape(name)})\b"))
+
+
+def live_declaration(src: ShaderSource, decl: re.Pattern[str]) -> Loc | None:
+    """The first live line ``decl`` matches, at its group 1, in the file it came from."""
     cond = Conditions()
     number, file = 0, -1  # the header (#version, the defines) comes before the first marker
     for text in src.text.splitlines():
@@ -116,3 +125,43 @@ def block_declaration(src: ShaderSource, name: str) -> Loc | None:
         if found:
             return Loc(src.display[file], number, found.start(1) + 1)
     return None
+
+
+def live_code(text: str) -> str:
+    """The code the preprocessor keeps (``#define`` bodies included), comments removed."""
+    cond = Conditions()
+    live: list[str] = []
+    for line in text.splitlines():
+        directive = cond.feed(line)
+        if not cond.active or (not directive and line.lstrip().startswith("#")):
+            continue
+        live.append(line)
+    code = re.sub(r"/\*.*?\*/", " ", "\n".join(live), flags=re.S)
+    return re.sub(r"//[^\n]*", " ", code)
+
+
+def member_is_read(sources: list[ShaderSource], uniform: str) -> bool:
+    """Whether the live code reads the struct member ``uniform`` names (``light.position``,
+    ``lights[2].color``): the member by name, or the whole struct (passed or copied as one). Drivers
+    disagree on which members of a used struct are active (Mesa: all of them, NVIDIA: those read), so a
+    check of what must be set asks the code, not the driver's list."""
+    parts = re.split(r"(?:\[\d+\])?\.", uniform)
+    if len(parts) < 2:
+        return True
+    struct, member = re.sub(r"\[\d+\]$", "", parts[0]), parts[-1]
+    whole = re.compile(rf"\b{re.escape(struct)}\b(?!\s*(?:\[[^\]]*\]\s*)?\.)")
+    read = re.compile(rf"\b{re.escape(struct)}\s*(?:\[[^\]]*\]\s*)?\.\s*{re.escape(member)}\b")
+    for src in sources:
+        code = live_code(src.text)
+        if read.search(code):
+            return True
+        uses = [m for m in whole.finditer(code) if not re.match(r"\s*;", code[m.end():])]  # not its declaration
+        if any(not _is_declaration(code, m.start()) for m in uses):
+            return True
+    return False
+
+
+def _is_declaration(code: str, at: int) -> bool:
+    """Whether the name at ``at`` is being declared (``uniform Light light``), not used."""
+    line = code[code.rfind("\n", 0, at) + 1:at]
+    return bool(re.search(r"\buniform\b", line))

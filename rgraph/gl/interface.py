@@ -29,7 +29,7 @@ from ..core.contract import (
 )
 from ..core.errors import Diagnostic, Loc
 from ..core.formats import FORMATS
-from ..core.shader_source import ShaderSource
+from ..core.shader_source import ShaderSource, member_is_read
 from .programs import INT_TYPES
 
 __all__ = ["interface_diagnostics", "SAMPLER_KINDS"]
@@ -234,7 +234,8 @@ def _uniforms(p: PlannedPass, members: dict[str, Any], where: _Where) -> list[Di
     system = p.spec.system_uniforms
     unset = [name for name, m in members.items() if isinstance(m, moderngl.Uniform) and name not in set_by_pass
              and name not in system and getattr(m, "gl_type", None) not in _ALL_SAMPLER_TYPES
-             and not _has_initializer(where, name)]  # `uniform float k = 1.0;`: the shader's own default
+             and not _has_initializer(where, name)  # `uniform float k = 1.0;`: the shader's own default
+             and member_is_read(list(where.sources.values()), name)]  # Mesa lists every member of a used struct
     out = []
     for path, names in (("uniforms", p.uniforms), ("draw.uniforms", p.draw_uniforms)):
         for name in names:

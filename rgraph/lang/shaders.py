@@ -20,12 +20,12 @@ from ..core.errors import Loc, ShaderError
 from ..core.glsl_cond import Conditions, define_value
 from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
 from ..core.paths import is_file
-from ..core.shader_source import MAX_SHADER_ERRORS, ShaderSource, block_declaration, map_compile_log
+from ..core.shader_source import MAX_SHADER_ERRORS, ShaderSource, block_declaration, live_code, map_compile_log
 from .builtins import BUILTIN_SHADERS
 
 __all__ = ["ShaderSource", "find_shader", "preprocess", "write_generated_includes",
            "map_compile_log", "active_declarations", "active_outputs", "active_output_types",
-           "active_identifier_counts", "block_declaration", "MAX_SHADER_ERRORS"]
+           "active_identifier_counts", "block_declaration", "stage_interface", "MAX_SHADER_ERRORS"]
 
 # an #include line, with a trailing // or /* comment allowed; any other #include form is an error (below)
 _INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"\s*(?://.*|/\*.*)?$')
@@ -231,6 +231,26 @@ def _global_statements(text: str) -> list[str]:
     return [piece.strip() for piece in re.split(r"[;{}]", code)]
 
 
+_VARYING = re.compile(r"(?:layout\s*\([^)]*\)\s*)?" + _QUAL + r"(?P<dir>in|out)\s+" + _QUAL
+                      + r"(?P<type>\w+)\s+(?P<name>\w+)\s*(?P<array>\[[^\]]*\])?", re.S)
+_BLOCK_START = re.compile(r"(?:layout\s*\([^)]*\)\s*)?" + _QUAL + r"(?:in|out)\s+\w+")
+
+
+def stage_interface(text: str, direction: str) -> dict[str, str] | None:
+    """The live code's global ``in`` or ``out`` variables: name -> type (with its array size). None when
+    they cannot be told without the GLSL compiler (an interface block, several names in one declaration):
+    a check built on this then says nothing rather than something wrong."""
+    out: dict[str, str] = {}
+    for statement in _global_statements(text):
+        if not re.match(rf"(?:layout\s*\([^)]*\)\s*)?{_QUAL}{direction}\b", statement):
+            continue
+        m = _VARYING.fullmatch(statement)
+        if m is None:
+            return None if _BLOCK_START.fullmatch(statement) or "," in statement else out
+        out[m.group("name")] = m.group("type") + (re.sub(r"\s+", "", m.group("array")) if m.group("array") else "")
+    return out
+
+
 def active_declarations(text: str) -> dict[str, str]:
     """Sampler and image uniforms that survive the preprocessor: name -> GLSL type."""
     cond = Conditions()
@@ -244,17 +264,7 @@ def active_declarations(text: str) -> dict[str, str]:
     return out
 
 
-def _live_code(text: str) -> str:
-    """The code the preprocessor keeps, ``#define`` bodies included, comments removed."""
-    cond = Conditions()
-    live: list[str] = []
-    for line in text.splitlines():
-        directive = cond.feed(line)
-        if not cond.active or (not directive and line.lstrip().startswith("#")):
-            continue
-        live.append(line)
-    code = re.sub(r"/\*.*?\*/", " ", "\n".join(live), flags=re.S)
-    return re.sub(r"//[^\n]*", " ", code)
+_live_code = live_code
 
 
 def active_identifier_counts(text: str) -> Counter[str]:
