@@ -133,7 +133,9 @@ def test_a_timer_query_without_a_result_reads_nan_not_four_seconds() -> None:
 
 @pytest.mark.parametrize("args, line", [
     (["--warmup-seconds", "-1"], "--warmup-seconds:1:1: error: --warmup-seconds must be in 0..60, got -1 [bad-count]"),
-    (["--frames", "0"], "--frames:1:1: error: --frames must be >= 1, got 0 [bad-count]"),
+    (["--frames", "0"], "--frames:1:1: error: --frames must be in 1..100000, got 0 [bad-count]"),
+    (["--frames", "1000000000"], "--frames:1:1: error: --frames must be in 1..100000, got 1000000000 [bad-count]"),
+    (["--warmup", "1000000000"], "--warmup:1:1: error: --warmup must be in 0..100000, got 1000000000 [bad-count]"),
     (["--markdown", "m.md"], "--markdown:1:1: error: --markdown writes a --suite's table: give --suite FILE too [bad-option]"),
 ])
 def test_bench_usage_errors_are_at_their_flag(args, line) -> None:

@@ -73,7 +73,7 @@ def test_cli_usage_errors() -> None:
 @pytest.mark.parametrize("args, words", [
     (["--reference", "oracle-reflection"], "pipeline ssao lacks reflection (built-in ones that have them: full, ssr"),  # KeyError
     (["--reference", "oracle-ao", "--passes", "nosuch"], "pipeline ssao has no pass 'nosuch'"),  # timed as 0 ms
-    (["--reference", "oracle-ao", "--frames", "0"], "frames must be at least 1, got 0"),
+    (["--reference", "oracle-ao", "--frames", "0"], "frames must be in 1..100000, got 0"),
     (["--reference", "oracle-ao", "--out", "README.md"], "README.md is a file, not a folder"),  # FileExistsError
     (["--reference", "oracle-ao", "--sweep", "ssao.samples=16"], "ssao.samples is swept twice"),
     (["--reference", "oracle-ao", "--sweep", "ssao.blur_size=2,2"], "sweep ssao.blur_size repeats a value: 2, 2"),

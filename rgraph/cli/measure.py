@@ -38,14 +38,17 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
           small: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
     from ..core.atomic import atomic_path
+    from ..core.limits import MAX_BENCH_FRAMES
     from ..renderer import Renderer
     from ..studies.bench import bench_table, run_bench
 
-    for flag, ok, want in (("--frames", frames >= 1, ">= 1"), ("--warmup", warmup >= 0, ">= 0"),
+    for flag, ok, want in (("--frames", 1 <= frames <= MAX_BENCH_FRAMES, f"in 1..{MAX_BENCH_FRAMES}"),
+                           ("--warmup", 0 <= warmup <= MAX_BENCH_FRAMES, f"in 0..{MAX_BENCH_FRAMES}"),
                            ("--warmup-seconds", 0 <= warmup_seconds <= 60, "in 0..60")):
         if not ok:  # each at its own flag (a bad --warmup-seconds was reported at --frames)
             value = {"--frames": frames, "--warmup": warmup, "--warmup-seconds": warmup_seconds}[flag]
-            raise UsageError.at(Loc(flag, 1, 1), f"{flag} must be {want}, got {value:g}", "bad-count")
+            shown = f"{value:g}" if isinstance(value, float) else str(value)
+            raise UsageError.at(Loc(flag, 1, 1), f"{flag} must be {want}, got {shown}", "bad-count")
     if md_path is not None and suite_path is None:  # it was ignored without a word
         raise UsageError.at(Loc("--markdown", 1, 1), "--markdown writes a --suite's table: give --suite FILE too",
                             "bad-option")

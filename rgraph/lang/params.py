@@ -6,9 +6,7 @@ import math
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any, Protocol, TypeVar
 
-import yaml
-
-from ..core.errors import Diagnostic, Loc, PipelineError
+from ..core.errors import Diagnostic, Loc, PipelineError, YAMLError
 from .expr import suggest
 from .yaml_tree import parse_scalar
 
@@ -149,9 +147,13 @@ def parse_set(text: str) -> tuple[str, Any]:
     name = name.strip()
     if not name:
         raise ValueError(f"--set {text!r}: empty name")
+    if "\n" in raw or "\r" in raw:
+        raise ValueError(f"--set {name}: a value is one line (it has a line break)")
     try:
         value = parse_scalar(raw) if raw.strip() else ""
-    except yaml.YAMLError:
+    except YAMLError as exc:
+        if exc.diagnostics[0].rule != "yaml-syntax":  # too large or too deep: refused, not taken as text
+            raise ValueError(f"--set {name}: {exc.diagnostics[0].message}") from None
         value = raw
     if isinstance(value, (dict,)) or value is None:
         value = raw

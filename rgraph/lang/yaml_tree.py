@@ -40,8 +40,17 @@ _Loader.add_implicit_resolver(
 
 
 def parse_scalar(text: str) -> Any:
-    """One YAML scalar (a ``--set`` value) read with the same rules as the files."""
-    return yaml.load(text, Loader=_Loader)  # noqa: S506 - a safe loader
+    """One YAML value (a ``--set`` value, a swept value) read with the same rules and limits as the files
+    (an alias bomb in a value is refused as one in a file is, not expanded); mappings and lists plain."""
+    return _plain(parse_yaml(text, "--set"))
+
+
+def _plain(node: Any) -> Any:
+    if isinstance(node, dict):
+        return {k: _plain(v) for k, v in node.items()}
+    if isinstance(node, list):
+        return [_plain(v) for v in node]
+    return node
 
 
 _PLAIN_TAGS = {"tag:yaml.org,2002:seq", "tag:yaml.org,2002:map", "tag:yaml.org,2002:omap"}

@@ -8,6 +8,7 @@ from typing import Any
 from pydantic import Field, PrivateAttr
 
 from ..core.errors import Loc
+from ..core.limits import MAX_BENCH_FRAMES
 from ..lang.builtins import display_path
 from ..lang.model import Strict
 from ..lang.validate import validate_tree
@@ -37,8 +38,8 @@ class Study(Strict):
                              "the size a side and box-filtered down: a supersampled truth for anti-aliasing studies")
     passes: list[str] = Field(default_factory=list, description="passes whose GPU time is the effect's cost")
     metric_aov: str | None = Field(default=None, description="the AOV the 'config' reference compares (default: the final image)")
-    frames: int = Field(default=30, ge=1)
-    warmup: int = Field(default=5, ge=0)
+    frames: int = Field(default=30, ge=1, le=MAX_BENCH_FRAMES)
+    warmup: int = Field(default=5, ge=0, le=MAX_BENCH_FRAMES)
     warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per row")
     _sweep_locs: dict[tuple[str, int], Loc] = PrivateAttr(default_factory=dict)  # a study file's values, where they are
 

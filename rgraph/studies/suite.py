@@ -11,6 +11,7 @@ from typing import Any
 
 from pydantic import Field
 
+from ..core.limits import MAX_BENCH_FRAMES
 from ..lang.builtins import display_path
 from ..lang.model import Strict
 from ..lang.validate import validate_tree
@@ -26,14 +27,14 @@ class SuiteRun(Strict):
     scene: str
     size: str = "1920x1080"
     set: list[str] = Field(default_factory=list)
-    frames: int | None = None
-    warmup: int | None = None
+    frames: int | None = Field(default=None, ge=1, le=MAX_BENCH_FRAMES)
+    warmup: int | None = Field(default=None, ge=0, le=MAX_BENCH_FRAMES)
 
 
 class Suite(Strict):
     description: str = ""
-    frames: int = Field(default=100, ge=1)
-    warmup: int = Field(default=10, ge=0)
+    frames: int = Field(default=100, ge=1, le=MAX_BENCH_FRAMES)
+    warmup: int = Field(default=10, ge=0, le=MAX_BENCH_FRAMES)
     warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per run")
     runs: list[SuiteRun] = Field(min_length=1)
 

@@ -36,7 +36,7 @@ import numpy as np
 
 from ..core.errors import Loc, PipelineError, RGraphError, UsageError
 from ..core.extras import require
-from ..core.limits import MAX_RENDER_FRAMES
+from ..core.limits import MAX_BENCH_FRAMES, MAX_RENDER_FRAMES, MAX_STUDY_CONFIGS
 from ..lang.expr import suggest
 from ..lang.loader import LoadedPipeline
 from ..renderer import Renderer
@@ -201,8 +201,14 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
     (an unknown one timed as 0 ms), a sweep repeats no value, --frames is at least 1, --out is a folder."""
     from .oracle import require_aovs
 
-    if frames < 1:
-        raise UsageError.at(Loc("--frames", 1, 1), f"frames must be at least 1, got {frames}", "bad-count")
+    if not 1 <= frames <= MAX_BENCH_FRAMES:
+        raise UsageError.at(Loc("--frames", 1, 1), f"frames must be in 1..{MAX_BENCH_FRAMES}, got {frames}", "bad-count")
+    configs = 1
+    for values in study.sweeps.values():
+        configs *= max(1, len(values))
+    if configs > MAX_STUDY_CONFIGS:
+        raise UsageError.at(study.sweep_loc(next(iter(study.sweeps)), 0), f"the sweeps make {configs} configurations; "
+                            f"a study renders at most {MAX_STUDY_CONFIGS}", "bad-sweep")
     if study.supersample > 1 and study.references != ["config"]:
         raise UsageError.at(Loc("--reference", 1, 1), f"a supersampled reference (supersample: {study.supersample}) is a "
                             "'config' reference alone: the oracles measure at the configurations' own size", "bad-reference")

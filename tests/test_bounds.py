@@ -1,0 +1,57 @@
+"""Every count and value a user gives is bounded before anything is built (issue 33's fuzz findings): an
+alias bomb in a --set value, a line break in one, a study's frames or sweep product, a suite's frames —
+each one located line, never an out-of-memory internal error."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from conftest import run_cli
+
+BOMB = ("[&a [1,1,1,1,1,1,1,1,1,1], &b [*a,*a,*a,*a,*a,*a,*a,*a,*a,*a], &c [*b,*b,*b,*b,*b,*b,*b,*b,*b,*b], "
+        "&d [*c,*c,*c,*c,*c,*c,*c,*c,*c,*c], &e [*d,*d,*d,*d,*d,*d,*d,*d,*d,*d], &f [*e,*e,*e,*e,*e,*e,*e,*e,*e,*e]]")
+
+
+@pytest.mark.parametrize("value, words", [
+    (BOMB, "document expands to more than 200000 nodes"),
+    ("8\n16", "a value is one line"),
+])
+def test_a_set_value_is_read_with_the_files_limits(value: str, words: str) -> None:
+    res = run_cli("plan", "ssao", "--size", "16x9", "--set", f"ssao.samples={value}")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and lines[0].startswith("--set:1:1: error: ") and words in lines[0], lines
+
+
+@pytest.mark.parametrize("text, where, words", [
+    ("frames: 1000000000\n", ":8:9:", "'frames' must be <= 100000, got 1000000000"),
+    ("frames: -1\n", ":8:9:", "'frames' must be >= 1, got -1"),
+    ("warmup: 1000000000\n", ":8:9:", "'warmup' must be <= 100000"),
+])
+def test_a_studys_frames_are_bounded_at_their_line(tmp_path: Path, text: str, where: str, words: str) -> None:
+    study = tmp_path / "s.yaml"
+    study.write_text("pipeline: ssao\nscene: corner\nsize: 16x9\nsweeps:\n  ssao.samples: [8, 16]\n"
+                     "references: [config]\npasses: [ssao]\n" + text)
+    res = run_cli("tradeoff", "--study", str(study), "--out", str(tmp_path / "out"))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and where in lines[0] and words in lines[0], lines
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_sweep_product_beyond_the_bound_is_refused_before_rendering(tmp_path: Path) -> None:
+    values = ", ".join(str(v) for v in range(1, 101))
+    study = tmp_path / "s.yaml"
+    study.write_text(f"pipeline: ssao\nscene: corner\nsize: 16x9\nsweeps:\n  ssao.samples: [{values}]\n"
+                     f"  ssao.radius: [{values}]\n  ssao.bias: [0.01, 0.02]\nreferences: [config]\n")
+    res = run_cli("tradeoff", "--study", str(study), "--out", str(tmp_path / "out"))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1, lines
+    assert "the sweeps make 20000 configurations; a study renders at most 10000 [bad-sweep]" in lines[0], lines
+
+
+def test_a_suites_frames_are_bounded(tmp_path: Path) -> None:
+    suite = tmp_path / "suite.yaml"
+    suite.write_text("frames: 1000000000\nruns:\n  - {name: d, pipeline: deferred, scene: default, size: 16x9}\n")
+    res = run_cli("bench", "--suite", str(suite))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and f"{suite}:1:9:" in lines[0], lines
