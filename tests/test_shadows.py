@@ -198,3 +198,23 @@ def test_an_atlas_too_large_is_one_line_naming_the_scene_numbers_that_made_it(tm
     assert "texture size 32768x16384 is outside 1..16384 (shadow.resolution = 0, scene.shadow_resolution = 8192, " \
            "scene.shadow_atlas_views = 8, shadow.columns = 4)" in lines[0]
     assert not (tmp_path / "o.exr").exists()
+
+
+@pytest.mark.parametrize("light", [
+    {"name": "sun", "type": "directional", "direction": [0.6, -0.5, -0.3], "intensity": 3},
+    {"name": "bulb", "type": "point", "position": [1.0, 1.5, 0.5], "intensity": 6, "radius": 30},
+])
+@pytest.mark.parametrize("pcf", [1, 3, 5, 7, 9])
+def test_open_ground_is_fully_lit_at_every_pcf_size(light: dict, pcf: int) -> None:
+    """Nothing casts on an open plane: its visibility is 1 everywhere, whatever the kernel. One reference
+    depth for every tap made the tilted receiver rise above it at a wide kernel's edge (PCF 9: 0.974 mean
+    on a sun-lit ground, 0.818 under a point light); each tap now compares with the receiver's plane
+    where its own ray meets it."""
+    scene = {"camera": {"position": [0, 3, 8], "target": [0, 0, 0], "fov": 50},
+             "materials": {"m": {"model": "lambert", "albedo": [0.7, 0.7, 0.7]}},
+             "lights": [{**light, "shadow": {"resolution": 1024 if light["type"] == "directional" else 512, "pcf": pcf}}],
+             "objects": [{"shape": {"type": "plane", "size": [20, 20]}, "material": "m"}]}
+    with Renderer(size=(160, 90)) as r:
+        f = r.render("shadows", scene, aovs=["shadow", "material"])
+    v = f["shadow"][..., 0][f["material"][..., 0] > 0]
+    assert v.size > 5000 and float(v.min()) >= 0.999, (float(v.mean()), float(v.min()))

@@ -31,6 +31,21 @@ vec3 shadow_offset(int i, vec3 N, vec3 L, float texel) {
     return N * (normal_bias * texel * sin_t) + L * (bias * texel);
 }
 
+// How the window depth of the receiver's plane (normal N at the lookup point, view space) changes per unit
+// of the light's NDC x and y, for an orthographic light (exact there: its projection is linear): the plane's
+// tangents taken to light clip space, the depth change solved for. Capped at a slope of tan 87 deg in the
+// light's own units (params: world extent x, y, near, far), where a near-grazing plane's gradient would
+// push the far taps past real occluders; times 2 for one texel (the caller divides by the resolution).
+vec2 receiver_slope(mat3 to_clip, vec3 N, vec4 params) {
+    vec3 t1 = normalize(abs(N.x) < 0.9 ? cross(N, vec3(1.0, 0.0, 0.0)) : cross(N, vec3(0.0, 1.0, 0.0)));
+    vec3 a = to_clip * t1, b = to_clip * cross(N, t1);
+    float det = a.x * b.y - a.y * b.x;
+    if (abs(det) < 1e-12) return vec2(0.0);
+    vec2 dz = vec2(a.z * b.y - b.z * a.y, b.z * a.x - a.z * b.x) / det;  // NDC z per NDC x, y
+    float cap = 19.0 * max(params.x, params.y) / max(params.w - params.z, 1e-6);
+    return clamp(dz, vec2(-cap), vec2(cap));  // window depth (0.5 per NDC) per texel (2 NDC / res): dz itself
+}
+
 int shadow_pcf_radius(int i) {
     return int(u_shadow_override.x > 0.0 ? u_shadow_override.x : u_lights[i].shadow.w) / 2;
 }
@@ -54,10 +69,15 @@ float directional_visibility(int i, vec3 P, vec3 N) {
     vec2 at = origin + (ndc.xy * 0.5 + 0.5) * res;
     vec2 lo = origin + 0.5, hi = origin + res - 0.5;
     int r = shadow_pcf_radius(i);
+    // each tap compares with the receiver's own plane where that tap lies (receiver-plane depth bias):
+    // one reference for every tap made a tilted receiver rise above it at the kernel's edge, so a wide
+    // kernel darkened open ground (PCF 9: 0.974 mean visibility on fully lit ground)
+    vec2 slope = receiver_slope(mat3(u_light_views[v].view_proj), N, u_light_views[v].params) / res;
     float sum = 0.0;
     for (int y = -r; y <= r; ++y)
         for (int x = -r; x <= r; ++x)
-            sum += texture(u_shadow_atlas, vec3(clamp(at + vec2(x, y), lo, hi) / atlas, ref));
+            sum += texture(u_shadow_atlas, vec3(clamp(at + vec2(x, y), lo, hi) / atlas,
+                                                min(ref + dot(slope, vec2(x, y)), 1.0)));
     return sum / float((2 * r + 1) * (2 * r + 1));
 #else
     return 1.0;
@@ -81,16 +101,25 @@ float point_visibility(int i, vec3 P, vec3 N) {
     float z = max(ab.x, max(ab.y, ab.z));   // the distance along the face's axis, which the depth encodes
     float n = u_light_views[v].params.z, f = u_light_views[v].params.w;
     if (z <= n) return 1.0;
-    float ref = min(0.5 * ((f + n) / (f - n) - 2.0 * f * n / ((f - n) * z)) + 0.5, 1.0);
-    // the kernel in the plane of the face this direction hits, one texel a step
+    // the kernel in the plane of the face this direction hits, one texel a step; each tap compares with
+    // where its ray meets the receiver's plane (receiver-plane depth bias, exact for a perspective light)
     vec3 t1 = ab.x >= ab.y && ab.x >= ab.z ? vec3(0, 1, 0) : vec3(1, 0, 0);
     vec3 t2 = ab.z >= ab.x && ab.z >= ab.y ? vec3(0, 1, 0) : vec3(0, 0, 1);
     float step = 2.0 * z / res;
+    vec3 Nw = mat3(u_inv_view) * N;
+    float plane = dot(Nw, b);
     int r = shadow_pcf_radius(i);
     float cube = float(li.views.w), sum = 0.0;
     for (int y = -r; y <= r; ++y)
-        for (int x = -r; x <= r; ++x)
-            sum += texture(u_shadow_cubes, vec4(b + (float(x) * t1 + float(y) * t2) * step, cube), ref);
+        for (int x = -r; x <= r; ++x) {
+            vec3 dir = b + (float(x) * t1 + float(y) * t2) * step;
+            float facing = dot(Nw, dir);
+            float t = facing * plane > 0.0 ? clamp(plane / facing, 0.5, 2.0) : 1.0;  // along dir, to the plane
+            vec3 q = abs(dir * t);
+            float zq = max(max(q.x, q.y), q.z);
+            float ref = min(0.5 * ((f + n) / (f - n) - 2.0 * f * n / ((f - n) * max(zq, n))) + 0.5, 1.0);
+            sum += texture(u_shadow_cubes, vec4(dir, cube), ref);
+        }
     return sum / float((2 * r + 1) * (2 * r + 1));
 #else
     return 1.0;
