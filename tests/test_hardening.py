@@ -242,10 +242,15 @@ def test_11_compare_on_files_that_are_not_images(tmp_path: Path) -> None:
 
 
 # 12 --------------------------------------------------------------------------------------------------
-def test_12_an_output_the_device_cannot_hold() -> None:
-    res = run_cli("render", "deferred", "default", "-o", "/tmp/rgraph-too-big.exr", "--size", "16384x16384")
-    line = one_error(res, res.stderr.strip().rsplit("[", 1)[-1].rstrip("]"))
-    assert line.endswith(("[device-memory]", "[device-limit]")) and not Path("/tmp/rgraph-too-big.exr").exists()
+def test_12_an_output_the_device_cannot_hold(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Driven by a declared limit, not this machine's memory (16384x16384 renders on a 139 GiB card)."""
+    monkeypatch.setenv("RGRAPH_MAX_DEVICE_MEMORY", "256M")
+    out = tmp_path / "too-big.exr"
+    res = run_cli("render", "deferred", "default", "-o", str(out), "--size", "4096x4096")
+    line = one_error(res, "device-memory")
+    assert "RGRAPH_MAX_DEVICE_MEMORY allows 0.25 GiB" in line and not out.exists()
+    monkeypatch.setenv("RGRAPH_MAX_DEVICE_MEMORY", "1G")
+    assert run_cli("render", "deferred", "default", "-o", str(out), "--size", "64x36").exit_code == 0
 
 
 # 14 --------------------------------------------------------------------------------------------------

@@ -150,13 +150,22 @@ def test_absurd_sizes_fail_before_allocating(tmp_path, size) -> None:
 def test_a_render_beyond_its_memory_share_fails_before_allocating(tmp_path, monkeypatch) -> None:
     """Host memory (the read-back's float32 copies, and llvmpipe's textures, which live in RAM) is
     bounded per render: RGRAPH_MAX_MEMORY, default half the machine."""
+    from rgraph.gl.context import gl_context
+    from rgraph.gl.limits import readback_bytes
+    from rgraph.renderer import prepare
+
     monkeypatch.setenv("RGRAPH_MAX_MEMORY", "512M")
     out = tmp_path / "out.exr"
     res = run_cli("render", "full", "default", "-o", str(out), "--size", "4096x4096")
     assert res.exit_code == 2, res.stdout + res.stderr
     lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("--size:1:1: error: at 4096x4096 this render needs 976.0 MiB of host "
-                                                   "memory") and lines[0].endswith("[memory-limit]"), lines
+    # the figure from the plan: its read-back, plus its textures where they live in RAM (a software
+    # renderer): 976.0 MiB on llvmpipe, 640.0 MiB on a GPU
+    plan = prepare("full", "default", (4096, 4096)).plan
+    software = "llvmpipe" in str(gl_context().info.get("GL_RENDERER", "")).lower()
+    need = (readback_bytes(plan) + (plan.memory_aliased if software else 0)) / 2**20
+    assert len(lines) == 1 and lines[0].startswith(f"--size:1:1: error: at 4096x4096 this render needs {need:.1f} MiB "
+                                                   "of host memory") and lines[0].endswith("[memory-limit]"), lines
     assert not out.exists()
     monkeypatch.setenv("RGRAPH_MAX_MEMORY", "2G")   # the same render within a larger share
     assert run_cli("render", "full", "default", "-o", str(out), "--size", "256x144").exit_code == 0

@@ -69,15 +69,30 @@ def max_render_bytes() -> int:
 
     A value that is not a whole number of bytes (optionally K, M or G) is an error, not the default: a
     user who set ``8GB`` to lower the limit must not get half the machine instead."""
-    text = os.environ.get("RGRAPH_MAX_MEMORY", "").strip()
-    if text:
-        scale = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30}.get(text[-1:].upper(), 1)
-        digits = text[:-1] if scale > 1 else text
-        if not (digits.isascii() and digits.isdigit()) or int(digits) == 0 or len(digits) > 15:
-            raise UsageError.at(Loc("RGRAPH_MAX_MEMORY", 1, 1), f"'{text[:40]}' is not a memory size: give a "
-                                "positive number of bytes, optionally followed by K, M or G (e.g. 8G)", "environment")
-        return int(digits) * scale
+    declared = _memory_variable("RGRAPH_MAX_MEMORY")
+    if declared is not None:
+        return declared
     try:
         return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")) // 2
     except (ValueError, OSError, AttributeError):
         return 8 << 30
+
+
+def max_device_bytes() -> int | None:
+    """The device memory one plan may use, where the user declares it (RGRAPH_MAX_DEVICE_MEMORY: a GPU shared
+    with other work, or a test that must behave the same on every device); None: what the driver says is free."""
+    return _memory_variable("RGRAPH_MAX_DEVICE_MEMORY")
+
+
+def _memory_variable(name: str) -> int | None:
+    """A memory size from the environment (bytes, suffix K, M or G), None when unset. A value that is not
+    one is an error, not the default: a user who set ``8GB`` to lower the limit must not get the default."""
+    text = os.environ.get(name, "").strip()
+    if not text:
+        return None
+    scale = {"K": 1 << 10, "M": 1 << 20, "G": 1 << 30}.get(text[-1:].upper(), 1)
+    digits = text[:-1] if scale > 1 else text
+    if not (digits.isascii() and digits.isdigit()) or int(digits) == 0 or len(digits) > 15:
+        raise UsageError.at(Loc(name, 1, 1), f"'{text[:40]}' is not a memory size: give a positive number of "
+                            "bytes, optionally followed by K, M or G (e.g. 8G)", "environment")
+    return int(digits) * scale

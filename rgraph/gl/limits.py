@@ -12,7 +12,7 @@ import moderngl
 from ..compiler.plan import Plan
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
-from ..core.limits import max_render_bytes
+from ..core.limits import max_device_bytes, max_render_bytes
 
 __all__ = ["check_plan_fits", "available_memory_bytes", "readback_bytes"]
 
@@ -62,7 +62,12 @@ def check_plan_fits(ctx: moderngl.Context, gl: Any, plan: Plan) -> None:
             raise ExecutionError.at(r.loc, f"{r.name} ({r.describe()}) is {r.nbytes / 2**30:.2f} GiB; llvmpipe allocates "
                                     f"at most {SOFTWARE_MAX_TEXTURE_BYTES / 2**30:.1f} GiB per texture", "device-memory")
     free = available_memory_bytes(ctx, gl)
+    declared = max_device_bytes()
     need = plan.memory_aliased
+    if declared is not None and need > declared:
+        raise ExecutionError.at(Loc(plan.path), f"the plan needs {need / 2**30:.2f} GiB of device memory at "
+                                f"{plan.size[0]}x{plan.size[1]}; RGRAPH_MAX_DEVICE_MEMORY allows {declared / 2**30:.2f} GiB",
+                                "device-memory")
     if free is not None and need > free:
         raise ExecutionError.at(Loc(plan.path), f"the plan needs {need / 2**30:.2f} GiB of device memory at "
                                 f"{plan.size[0]}x{plan.size[1]}; {free / 2**30:.2f} GiB is free", "device-memory")
