@@ -39,8 +39,9 @@ for scene in default benchmarks/scenes/dense_1m.yaml; do  # the device profile: 
 done
 bench shadows_point shadows benchmarks/scenes/point_shadows.yaml
 bench pbr_point pbr benchmarks/scenes/point_shadows.yaml
-timeout 400 python3 -m pytest -q -p no:cacheprovider tests/test_visibility.py tests/test_shadows.py tests/test_textures.py \
-  tests/test_taa.py tests/test_shader_errors.py > "$dir/tests.txt" 2>&1
-tail -n 15 "$dir/tests.txt"
+# the whole suite on this device (xdist where it is there), inside what is left of the call
+if python3 -c "import xdist" 2>/dev/null; then par="-n 8"; else par=""; fi
+timeout "${TEST_SECONDS:-300}" python3 -m pytest -q -p no:cacheprovider $par tests > "$dir/tests.txt" 2>&1
+tail -n 40 "$dir/tests.txt"
 # one archive: only a few files come back from a device call
 tar czf "$OUT/compute_frame.tgz" -C "$OUT" compute_frame

@@ -11,6 +11,10 @@ params:
     choices: [spherical_gaussian, schlick_pow5]
     default: spherical_gaussian
     description: Fresnel term; schlick_pow5 is the practice's (1 - v.h)^5 alternative
+  pbr.multiscatter:
+    type: bool
+    default: true
+    description: "ambient and IBL energy-conserving (Fdez-Aguera 2019: multiple-scattering specular, diffuse of what the specular leaves); false: Unreal's split sum as the practice gives it"
 
 passes:
   gbuffer_lambert:
@@ -42,3 +46,4 @@ passes:
     defines:
       MATERIAL_PBR_ENABLED: "${'pbr' in scene.materials}"
       FRESNEL_SCHLICK_POW: "${pbr.fresnel == 'schlick_pow5'}"
+      PBR_MULTISCATTER: "${pbr.multiscatter}"

@@ -70,7 +70,8 @@ def fresnel(F0, VoH, variant="spherical_gaussian"):
     return F0 + (1 - F0) * np.power(2.0, (-5.55473 * VoH - 6.98316) * VoH)[:, None]
 
 
-def pbr(scene: SceneData, P, N, albedo, roughness, metallic, occlusion=None, emissive=None, fresnel_variant="spherical_gaussian"):
+def pbr(scene: SceneData, P, N, albedo, roughness, metallic, occlusion=None, emissive=None, fresnel_variant="spherical_gaussian",
+        multiscatter=True):
     """Unreal's model exactly as the practice writes it, in float64 (plus the documented floors)."""
     N = _normalize(N)
     V = _normalize(-P)
@@ -101,7 +102,13 @@ def pbr(scene: SceneData, P, N, albedo, roughness, metallic, occlusion=None, emi
     A = -1.04 * a004 + rr[:, 2]
     B = 1.04 * a004 + rr[:, 3]
     env = np.maximum(F0 * A[:, None] + B[:, None], 0.0)  # Karis' fit goes negative when rough; clamped
-    amb = (albedo * (1 - metallic)[:, None] + env) * np.asarray(scene.ambient)[None, :]
+    diffuse_weight = albedo * (1 - metallic)[:, None]
+    if multiscatter:  # Fdez-Aguera 2019: the energy one bounce loses comes back with the average Fresnel
+        lost = 1 - np.clip(A + B, 0, 1)[:, None]
+        f_avg = F0 + (1 - F0) / 21
+        multiple = env * f_avg / np.maximum(1 - lost * f_avg, 1e-4) * lost
+        diffuse_weight = multiple + diffuse_weight * np.maximum(1 - env - multiple, 0)
+    amb = (diffuse_weight + env) * np.asarray(scene.ambient)[None, :]
     if occlusion is not None:
         amb = amb * occlusion[:, None]
     out = total + amb

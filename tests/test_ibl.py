@@ -223,3 +223,60 @@ def test_the_brightest_environment_stays_finite_and_a_brighter_one_is_an_error(t
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[bad-environment]"), lines
     assert lines[0].startswith(f"{tmp_path / 's.yaml'}:2:21: error: environment image env.exr has pixels up to 1e+30"), lines
+
+
+def _furnace_scene(environment: bool) -> dict:
+    """White spheres (roughness 0..1, dielectric and metal) under a white sky, or a white ambient."""
+    roughness = [0.0, 0.25, 0.5, 0.75, 1.0]
+    mats = {f"m{i}{j}": {"model": "pbr", "albedo": [1, 1, 1], "roughness": r, "metallic": float(j)}
+            for i, r in enumerate(roughness) for j in range(2)}
+    objs = [{"shape": {"type": "sphere", "radius": 0.4, "subdivisions": 4}, "material": f"m{i}{j}",
+             "transform": {"translate": [-2 + i, 0.5 - j, 0]}} for i in range(5) for j in range(2)]
+    s: dict = {"camera": {"position": [0, 0, 6], "target": [0, 0, 0], "fov": 40}, "materials": mats, "objects": objs,
+               "lights": [], "ambient": [0, 0, 0] if environment else [1, 1, 1]}
+    if environment:
+        s["environment"] = {"sky": {"zenith": [1, 1, 1], "horizon": [1, 1, 1], "ground": [1, 1, 1], "sun_color": [0, 0, 0]}}
+    return s
+
+
+@pytest.mark.parametrize("pipeline", ["pbr", "ibl"])
+def test_a_white_furnace_returns_its_light_at_every_roughness(pipeline: str) -> None:
+    """A white dielectric and a white metal under a white environment (IBL) or a white ambient reflect
+    exactly what falls on them, at every roughness: the multiple-scattering specular and the diffuse of
+    what the specular leaves (pbr.multiscatter, Fdez-Aguera 2019). Unreal's split sum as the practice
+    gives it (pbr.multiscatter=false) measured 1.02-1.09 mean (1.8 at grazing) for the dielectric and
+    0.38-1.00 for the metal: its assertions are the failure this fixes."""
+    def render(multiscatter: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        with Renderer(size=(320, 180)) as r:
+            f = r.render(pipeline, _furnace_scene(pipeline == "ibl"), aovs=["roughness", "metallic", "material"],
+                         set={"pbr.multiscatter": multiscatter, "hdr_format": "rgba32f"})
+        geo = f["material"][..., 0] > 0
+        return f["color"][..., :3][geo], f["roughness"][..., 0][geo], f["metallic"][..., 0][geo], geo
+    color, rough, metal, _ = render(True)
+    for m in (0.0, 1.0):
+        for r in (0.0, 0.25, 0.5, 0.75, 1.0):
+            sel = (np.abs(rough - r) < 0.02) & (np.abs(metal - m) < 0.1)
+            assert sel.sum() > 500
+            assert np.all(np.abs(color[sel] - 1.0) < 0.02), (m, r, float(color[sel].min()), float(color[sel].max()))
+    old, rough, metal, _ = render(False)
+    diel, rough_metal = old[metal < 0.1], old[(metal > 0.9) & (rough > 0.9)]
+    assert diel.mean() > 1.02 and rough_metal.mean() < 0.7  # what the compensation fixes
+
+
+def test_the_monte_carlo_reference_is_a_white_furnace_too() -> None:
+    """The float64 reference the IBL tests compare with, of the same model: a white environment comes back
+    at 1 (within its noise) for any roughness, metal or not; without the compensation it does not."""
+    from rgraph.scene.environment import EnvironmentData
+
+    white = EnvironmentData(np.ones((2, 4, 3), np.float32), 1.0, 0.0, "white")
+    rng = np.random.default_rng(5)
+    n = 64
+    N = np.tile([0.0, 0.0, 1.0], (n, 1))
+    V = rng.normal(size=(n, 3))
+    V[:, 2] = np.abs(V[:, 2]) + 0.05
+    V /= np.linalg.norm(V, axis=1, keepdims=True)
+    rough, metal = rng.uniform(0, 1, n), (rng.uniform(0, 1, n) > 0.5).astype(float)
+    ref = ibl_reference(white, N, V, np.ones((n, 3)), rough, metal, 2048)
+    assert np.abs(ref - 1.0).max() < 0.02, np.abs(ref - 1.0).max()
+    single = ibl_reference(white, N, V, np.ones((n, 3)), rough, metal, 2048, multiscatter=False)
+    assert np.abs(single - 1.0).max() > 0.1

@@ -1,9 +1,12 @@
 """Ground truth for image-based lighting: the environment's light reflected by the exact BRDF, a
 Monte-Carlo integral in float64 that shares no code with the GPU's split sum.
 
-The BRDF is rgraph's microfacet model as IBL uses it: Lambert diffuse albedo (1 - metallic) / pi plus
-GGX specular (alpha = roughness^2), Smith-Schlick G with k = alpha / 2, Schlick's (1 - v.h)^5 Fresnel with
-F0 = lerp(0.04, albedo, metallic). The diffuse half is importance sampled by the cosine, the specular by
+The BRDF is rgraph's microfacet model as IBL uses it: GGX specular (alpha = roughness^2), Smith-Schlick G
+with k = alpha / 2, Schlick's (1 - v.h)^5 Fresnel with F0 = lerp(0.04, albedo, metallic), and what the
+single-scattering specular leaves: with ``multiscatter`` (the default, as ``pbr.multiscatter``) the
+multiple-scattering lobe and the diffuse of Fdez-Aguera 2019 (lib/ambient_energy.glsl: Ems = 1 - E,
+Favg = F0 + (1 - F0) / 21, both from this integral's own E), else Lambert albedo (1 - metallic) / pi.
+The diffuse half is importance sampled by the cosine, the specular by
 GGX half vectors; both use stratified (Hammersley-like) random samples, and with enough of them (4096
 here) the estimate's own noise is below the errors measured. :func:`split_sum` is the same integral as
 the split-sum approximation computes it (prefiltered radiance with N = V = R times the BRDF integral),
@@ -18,7 +21,7 @@ import numpy as np
 
 from ..scene.environment import EnvironmentData
 
-__all__ = ["ibl_reference", "split_sum", "frame_basis", "ibl_study_reference", "ibl_study_errors"]
+__all__ = ["ibl_reference", "split_sum", "rest_weight", "frame_basis", "ibl_study_reference", "ibl_study_errors"]
 
 IBL_PIXELS = 1500  # pixels a study measures at (random, fixed seed): the integral costs ~10 ms a pixel
 
@@ -53,13 +56,40 @@ def _to_world(local: np.ndarray, t: np.ndarray, b: np.ndarray, n: np.ndarray) ->
 
 
 def ibl_reference(env: EnvironmentData, N: np.ndarray, V: np.ndarray, albedo: np.ndarray, roughness: np.ndarray,
-                  metallic: np.ndarray, count: int = 4096, seed: int = 7) -> np.ndarray:
+                  metallic: np.ndarray, count: int = 4096, seed: int = 7, multiscatter: bool = True) -> np.ndarray:
     """Radiance (n, 3) the environment sends towards V off surfaces (world-space unit N, V), float64."""
     rng = np.random.default_rng(seed)
     t, b = frame_basis(N)
-    out: np.ndarray = (_diffuse(env, N, t, b, albedo, metallic, _samples(count, rng, len(N)))
-                       + _specular(env, N, V, t, b, albedo, roughness, metallic, _samples(count, rng, len(N))))
+    n = len(N)
+    Ld = _diffuse(env, N, t, b, np.ones_like(albedo), np.zeros(n), _samples(count, rng, n))  # cosine-weighted mean
+    spec = _specular(env, N, V, t, b, albedo, roughness, metallic, _samples(count, rng, n))
+    A, B = _env_brdf(N, V, t, b, roughness, count, rng)
+    out: np.ndarray = spec + rest_weight(albedo, metallic, A, B, multiscatter) * Ld
     return out
+
+
+def _env_brdf(N: np.ndarray, V: np.ndarray, t: np.ndarray, b: np.ndarray, roughness: np.ndarray, count: int,
+              rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """The split sum's (A, B) at each surface, by this integral under a white environment: F0 A + B."""
+    white = EnvironmentData(np.ones((2, 4, 3), np.float32), 1.0, 0.0, "white")
+    n = len(N)
+    ones = np.ones((n, 3))
+    A_plus_B = _specular(white, N, V, t, b, ones, roughness, np.ones(n), _samples(count, rng, n))[:, 0]
+    B = _specular(white, N, V, t, b, np.zeros((n, 3)), roughness, np.ones(n), _samples(count, rng, n))[:, 0]
+    return A_plus_B - B, B
+
+
+def rest_weight(albedo: np.ndarray, metallic: np.ndarray, A: np.ndarray, B: np.ndarray, multiscatter: bool) -> np.ndarray:
+    """What multiplies the cosine-weighted radiance: the diffuse, and with ``multiscatter`` the
+    multiple-scattering lobe (lib/ambient_energy.glsl, in float64)."""
+    F0 = 0.04 * (1 - metallic)[:, None] + albedo * metallic[:, None]
+    if not multiscatter:
+        return np.asarray(albedo * (1 - metallic)[:, None], np.float64)
+    fss = np.maximum(F0 * A[:, None] + B[:, None], 0.0)
+    ems = 1 - np.clip(A + B, 0, 1)[:, None]
+    favg = F0 + (1 - F0) / 21
+    ms = fss * favg / np.maximum(1 - ems * favg, 1e-4) * ems
+    return np.asarray(ms + albedo * (1 - metallic)[:, None] * np.maximum(1 - fss - ms, 0), np.float64)
 
 
 def _diffuse(env: EnvironmentData, N: np.ndarray, t: np.ndarray, b: np.ndarray, albedo: np.ndarray,
@@ -92,7 +122,7 @@ def _specular(env: EnvironmentData, N: np.ndarray, V: np.ndarray, t: np.ndarray,
 
 
 def split_sum(env: EnvironmentData, N: np.ndarray, V: np.ndarray, albedo: np.ndarray, roughness: np.ndarray,
-              metallic: np.ndarray, count: int = 4096, seed: int = 7) -> np.ndarray:
+              metallic: np.ndarray, count: int = 4096, seed: int = 7, multiscatter: bool = True) -> np.ndarray:
     """The split-sum approximation of :func:`ibl_reference`'s specular part, evaluated exactly in float64:
     prefiltered radiance (GGX lobe around R with N = V = R, N.L-weighted) times the BRDF integral
     F0 A + B; the diffuse part as in the reference (it needs no approximation)."""
@@ -108,14 +138,12 @@ def split_sum(env: EnvironmentData, N: np.ndarray, V: np.ndarray, albedo: np.nda
     NoL = np.maximum((R[:, None] * L).sum(-1), 0)
     pre = (env.radiance(L.reshape(-1, 3)).reshape(n, count, 3) * NoL[..., None]).sum(1) / np.maximum(NoL.sum(1), 1e-12)[:, None]
     # the BRDF integral for (N.V, roughness) with a white environment: F0 A + B
-    white = EnvironmentData(np.ones((2, 4, 3), np.float32), 1.0, 0.0, "white")
     t, b = frame_basis(N)
-    ones = np.ones_like(albedo)
-    A_plus_B = _specular(white, N, V, t, b, ones, roughness, np.ones(n), _samples(count, rng, n))[:, 0]
-    B = _specular(white, N, V, t, b, np.zeros_like(albedo), roughness, np.ones(n), _samples(count, rng, n))[:, 0]
+    A, B = _env_brdf(N, V, t, b, roughness, count, rng)
     F0 = 0.04 * (1 - metallic)[:, None] + albedo * metallic[:, None]
-    diffuse = _diffuse(env, N, t, b, albedo, metallic, _samples(count, np.random.default_rng(seed), n))
-    return np.asarray(diffuse + pre * (F0 * (A_plus_B - B)[:, None] + B[:, None]), np.float64)
+    Ld = _diffuse(env, N, t, b, np.ones_like(albedo), np.zeros(n), _samples(count, np.random.default_rng(seed), n))
+    return np.asarray(rest_weight(albedo, metallic, A, B, multiscatter) * Ld + pre * (F0 * A[:, None] + B[:, None]),
+                      np.float64)
 
 
 def ibl_study_reference(job: Any, out: Any, rng: np.random.Generator) -> dict[str, Any]:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..scene.data import SceneData, view_matrix
+from .ibl_oracle import rest_weight
 
 __all__ = ["lights_view", "lambert_radiance", "pbr_radiance", "MIN_ROUGHNESS"]
 
@@ -50,8 +51,10 @@ def lambert_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.
 
 
 def pbr_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndarray, roughness: np.ndarray,
-                 metallic: np.ndarray, eye: np.ndarray | None = None, fresnel: str = "spherical_gaussian") -> np.ndarray:
-    """Outgoing radiance of PBR points towards ``eye`` (view space; the camera by default), ambient included."""
+                 metallic: np.ndarray, eye: np.ndarray | None = None, fresnel: str = "spherical_gaussian",
+                 multiscatter: bool = True) -> np.ndarray:
+    """Outgoing radiance of PBR points towards ``eye`` (view space; the camera by default), ambient included
+    (divided between specular, multiple scattering and diffuse as ``pbr.multiscatter`` says)."""
     N = N / np.linalg.norm(N, axis=1, keepdims=True)
     V = (np.zeros(3) if eye is None else eye) - P
     V = V / np.maximum(np.linalg.norm(V, axis=1, keepdims=True), 1e-300)
@@ -80,5 +83,7 @@ def pbr_radiance(scene: SceneData, P: np.ndarray, N: np.ndarray, albedo: np.ndar
     c1 = np.array([1, 0.0425, 1.04, -0.04])
     rr = r[:, None] * c0 + c1
     a004 = np.minimum(rr[:, 0] ** 2, np.power(2.0, -9.28 * NoV)) * rr[:, 0] + rr[:, 1]
-    env = np.maximum(F0 * (-1.04 * a004 + rr[:, 2])[:, None] + (1.04 * a004 + rr[:, 3])[:, None], 0.0)
-    return np.asarray(total + (albedo * (1 - metallic)[:, None] + env) * np.asarray(scene.ambient)[None, :], np.float64)
+    A, B = -1.04 * a004 + rr[:, 2], 1.04 * a004 + rr[:, 3]
+    env = np.maximum(F0 * A[:, None] + B[:, None], 0.0)
+    rest = rest_weight(albedo, metallic, A, B, multiscatter)
+    return np.asarray(total + (rest + env) * np.asarray(scene.ambient)[None, :], np.float64)

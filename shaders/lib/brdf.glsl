@@ -12,6 +12,7 @@
 #ifndef RGRAPH_BRDF_GLSL
 #define RGRAPH_BRDF_GLSL
 #include "lib/lighting.glsl"
+#include "lib/ambient_energy.glsl"
 
 const float MIN_PERCEPTUAL_ROUGHNESS = 0.045;   // alpha >= 0.002: D stays finite in fp32
 const float MIN_NOV = 1e-4;
@@ -70,8 +71,11 @@ vec3 pbr_direct(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic)
     return sum;
 }
 
-// Ambient specular: Unreal's analytic environment BRDF (EnvBRDFApprox, Karis 2014) for a uniform ambient.
-vec3 pbr_ambient_specular(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic) {
+// A uniform ambient of radiance 1 on a PBR surface: Unreal's analytic environment BRDF (EnvBRDFApprox,
+// Karis 2014) for the split sum's (A, B), divided as lib/ambient_energy.glsl says; 'specular' is its
+// mirror-like part (what SSR replaces), the return value the whole. AB.y dips below zero for rough
+// surfaces (-0.0024 at roughness 1): clamped, or a black metal went negative.
+vec3 pbr_ambient(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic, out vec3 specular) {
     float roughness = clamp_roughness(roughness_in);
     vec3 V = safe_normalize(-P, N);
     float NoV = max(dot(N, V), MIN_NOV);
@@ -81,8 +85,9 @@ vec3 pbr_ambient_specular(vec3 P, vec3 N, vec3 albedo, float roughness_in, float
     vec4 r = roughness * c0 + c1;
     float a004 = min(r.x * r.x, exp2(-9.28 * NoV)) * r.x + r.y;
     vec2 AB = vec2(-1.04, 1.04) * a004 + r.zw;
-    // AB.y dips below zero for rough surfaces (-0.0024 at roughness 1): clamp, or a black metal goes negative
-    return max(F0 * AB.x + AB.y, vec3(0.0));
+    vec3 rest_w;
+    ambient_weights(F0, albedo, metallic, AB, specular, rest_w);
+    return specular + rest_w;
 }
 
 #endif

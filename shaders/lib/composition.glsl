@@ -77,11 +77,10 @@ vec4 compose(ivec2 px) {
     if (material == uint(MATERIAL_PBR)) {
         direct = pbr_direct(P, N, albedo, nr.w, am.a);
 #ifdef HAS_U_PREFILTERED
-        ambient_specular = ibl_specular(P, N, albedo, nr.w, am.a);
-        ambient = ibl_diffuse(N, albedo, am.a) + ambient_specular;
+        ambient = ibl_ambient(P, N, albedo, nr.w, am.a, ambient_specular);
 #else
-        ambient_specular = pbr_ambient_specular(P, N, albedo, nr.w, am.a) * u_ambient.rgb;
-        ambient = albedo * (1.0 - am.a) * u_ambient.rgb + ambient_specular;
+        ambient = pbr_ambient(P, N, albedo, nr.w, am.a, ambient_specular) * u_ambient.rgb;
+        ambient_specular *= u_ambient.rgb;
 #endif
     } else
 #endif

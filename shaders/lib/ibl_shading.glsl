@@ -4,6 +4,7 @@
 // the prefiltered environment times the BRDF LUT's F0 * A + B (or Karis' analytic fit with
 // IBL_ANALYTIC_BRDF), and the environment itself where there is no geometry.
 #include "lib/ibl.glsl"
+#include "lib/ambient_energy.glsl"
 uniform sampler2D u_environment;
 #if !IBL_ANALYTIC_BRDF
 uniform sampler2D u_brdf_lut;
@@ -40,18 +41,18 @@ vec2 env_brdf(float NoV, float roughness) {
 #endif
 }
 
-// The split sum's specular term: the environment prefiltered along R times F0 * A + B.
-vec3 ibl_specular(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic) {
+// The environment's light at a surface: the split sum's specular (the environment prefiltered along R
+// times F0 A + B), returned in 'specular' (what SSR replaces), plus the diffuse and multiple-scattering
+// share of the irradiance (lib/ambient_energy.glsl).
+vec3 ibl_ambient(vec3 P, vec3 N, vec3 albedo, float roughness_in, float metallic, out vec3 specular) {
     float roughness = clamp(roughness_in, 0.0, 1.0);
     vec3 V = normalize(-P);
     float NoV = clamp(dot(N, V), 1e-4, 1.0);
     vec3 F0 = mix(vec3(0.04), albedo, metallic);
-    vec2 AB = env_brdf(NoV, roughness);
-    return prefiltered(world_dir(reflect(-V, N)), roughness) * (F0 * AB.x + AB.y);
-}
-
-vec3 ibl_diffuse(vec3 N, vec3 albedo, float metallic) {
-    return albedo * (1.0 - metallic) * (1.0 / IBL_PI) * irradiance(N);
+    vec3 spec_w, rest_w;
+    ambient_weights(F0, albedo, metallic, env_brdf(NoV, roughness), spec_w, rest_w);
+    specular = prefiltered(world_dir(reflect(-V, N)), roughness) * spec_w;
+    return specular + rest_w * (1.0 / IBL_PI) * irradiance(N);
 }
 
 vec3 environment_background(ivec2 px) {
