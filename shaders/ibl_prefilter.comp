@@ -7,7 +7,7 @@
 layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
 #include "lib/ibl.glsl"
 uniform sampler2D u_environment;   // mipmapped
-layout(rgba16f) uniform writeonly image2D u_out;
+layout(rgba32f) uniform writeonly image2D u_out;  // float32: a bright sun stays unclipped at every level
 
 vec2 hammersley(uint i, uint n) {
     uint b = bitfieldReverse(i);
@@ -45,7 +45,8 @@ void main() {
         float D = a * a / (IBL_PI * d * d);
         float pdf = D / 4.0;   // D (N.H) / (4 V.H) with N = V
         float sample_solid_angle = 1.0 / (float(IBL_SAMPLES) * max(pdf, 1e-8));
-        float lod = max(0.5 * log2(sample_solid_angle / texel_solid_angle) + 1.0, 0.0);
+        // no +1 bias (Krivanek's): the blurrier mip lost up to 3 % of the environment's energy at roughness 1
+        float lod = max(0.5 * log2(sample_solid_angle / texel_solid_angle), 0.0);
         sum += textureLod(u_environment, env_uv(L), lod).rgb * NoL;
         weight += NoL;
     }

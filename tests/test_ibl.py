@@ -280,3 +280,61 @@ def test_the_monte_carlo_reference_is_a_white_furnace_too() -> None:
     assert np.abs(ref - 1.0).max() < 0.02, np.abs(ref - 1.0).max()
     single = ibl_reference(white, N, V, np.ones((n, 3)), rough, metal, 2048, multiscatter=False)
     assert np.abs(single - 1.0).max() > 0.1
+
+
+def _one_texel_sun(path, peak: float) -> None:
+    """512x256, a dim sky but for one texel of radiance ``peak``, 40 degrees from the zenith."""
+    from rgraph.images.exr import write_channels
+
+    img = np.full((256, 512, 3), 0.05, np.float32)
+    img[57, 300] = peak
+    write_channels(path, img, ["R", "G", "B"])
+
+
+def test_a_mirror_reflects_a_one_texel_sun_at_the_environments_own_resolution(tmp_path) -> None:
+    """The mirror level was the stack's band 0, a quarter of the environment's width in fp16: a one-texel
+    sun of 1e5 kept 4.4 % of its light in a mirror (or was clipped to 65504), and moving it by one texel
+    moved the reflected peak from 1861 to 6596. Read from the environment itself (float32), a roughness-0
+    metal mirror shows the sun at its radiance (times F0 A + B, about 1), and a texel further it still does."""
+    scene = {"camera": {"position": [0, 0.3, 2.2], "target": [0, 0.3, 0]}, "lights": [],
+             "materials": {"mirror": {"model": "pbr", "albedo": [1, 1, 1], "roughness": 0.0, "metallic": 1.0}},
+             "objects": [{"shape": {"type": "sphere", "radius": 0.6, "subdivisions": 6}, "material": "mirror",
+                          "transform": {"translate": [0, 0.3, 0]}}]}
+    peaks = []
+    for shift in (0, 1):
+        from rgraph.images.exr import write_channels
+
+        img = np.full((256, 512, 3), 0.05, np.float32)
+        img[57, 300 + shift] = 1e5
+        write_channels(tmp_path / f"sun{shift}.exr", img, ["R", "G", "B"])
+        scene["environment"] = {"file": f"sun{shift}.exr"}
+        with Renderer(size=(640, 480)) as r:
+            f = r.render("ibl", r.scene(scene, base_dir=tmp_path), set={"hdr_format": "rgba32f"})
+        peaks.append(float(f["color"][..., 0].max()))
+    # the sun's own radiance at the pixel whose mirror ray comes nearest its texel (the pixels sample the
+    # reflection about a degree apart, so that is 22-52 % of it here, and moving the sun a texel changes
+    # which pixel): not a quarter-size average's 2-7 %
+    assert all(2.0e4 < p <= 1.05e5 for p in peaks), peaks
+
+
+def test_each_prefiltered_level_keeps_the_environments_energy() -> None:
+    """GGX prefiltering averages each direction's lobe: every level's radiance integrated over the sphere
+    (by solid angle) equals the environment's, within 1 %, on the built-in sky with its sun (measured:
+    0.9907 worst, red at roughness 1; the filtered importance sampling's lod bias of +1 lost 3 %)."""
+    with Renderer(size=(64, 36)) as r:
+        job = r.prepare("ibl", "sky_spheres")
+        r.run(job)
+        ex = r.executor(job)
+        env, stack = ex.read_texture("environment")[..., :3], ex.read_texture("prefiltered")[..., :3]
+        levels = job.plan.params["ibl.levels"]
+
+    def integral(img: np.ndarray) -> np.ndarray:
+        h = img.shape[0]
+        theta = (np.arange(h) + 0.5) / h * np.pi  # row 0 at the top: the zenith
+        return (img * np.sin(theta)[:, None, None]).sum((0, 1)) / (np.sin(theta).sum() * img.shape[1])
+
+    whole = integral(env.astype(np.float64))
+    band = stack.shape[0] // levels
+    for level in range(levels):  # read_texture puts row 0 at the top: the last level first
+        rows = stack[stack.shape[0] - (level + 1) * band: stack.shape[0] - level * band].astype(np.float64)
+        assert np.all(np.abs(integral(rows) / whole - 1) < 0.01), (level, integral(rows) / whole)

@@ -19,7 +19,7 @@ resources:
                 format: rgba32f, description: "the scene's environment, resampled, with its mip chain (float32: a sun
                 of 1e6 would clip at fp16's 65504 and lose most of its light)"}
   irradiance_sh: {type: buffer, usage: storage, size: 144, description: "9 RGB SH coefficients of the irradiance (vec4 each)"}
-  prefiltered: {type: texture, format: rgba16f, filter: linear,
+  prefiltered: {type: texture, format: rgba32f, filter: linear,
                 size: ["${ibl.prefilter_size}", "${ibl.prefilter_size // 2 * ibl.levels}"]}
   brdf_lut: {type: texture, format: rg16f, filter: linear, size: ["${ibl.lut_size}", "${ibl.lut_size}"]}
   irradiance_aov: {type: texture, format: rgba16f, description: "AOV only"}

@@ -48,20 +48,33 @@ vec3 prefiltered(vec3 R, float roughness) {
 }
 #else
 uniform sampler2D u_prefiltered;   // IBL_LEVELS equirectangular levels stacked bottom (roughness 0) to top
-// Prefiltered radiance along R (world) at `roughness`: linear between the two nearest levels, each
-// bilinear, clamped inside its level.
-vec3 prefiltered(vec3 R, float roughness) {
+#ifdef HAS_U_ENVIRONMENT
+uniform sampler2D u_environment;   // the environment itself (float32, ibl.environment_size): the mirror level
+#define RGRAPH_ENVIRONMENT_DECLARED 1
+#endif
+// One prefiltered level along uv: bilinear, clamped inside its band of the stack.
+vec3 prefiltered_level(vec2 uv, float level) {
     float levels = float(IBL_LEVELS);
-    float l = clamp(roughness, 0.0, 1.0) * (levels - 1.0);
-    float l0 = floor(l);
-    float l1 = min(l0 + 1.0, levels - 1.0);
-    vec2 uv = env_uv(R);
     float h = float(textureSize(u_prefiltered, 0).y) / levels;
     float y = clamp(uv.y * h, 0.5, h - 0.5);
-    float H = h * levels;
-    vec3 a = texture(u_prefiltered, vec2(uv.x, (l0 * h + y) / H)).rgb;
-    vec3 b = texture(u_prefiltered, vec2(uv.x, (l1 * h + y) / H)).rgb;
-    return mix(a, b, l - l0);
+    return texture(u_prefiltered, vec2(uv.x, (level * h + y) / (h * levels))).rgb;
+}
+
+// Prefiltered radiance along R (world) at `roughness`: linear between the two nearest levels. The mirror
+// level (roughness 0) is the environment itself at its own resolution in float32, not the stack's band 0
+// (ibl.prefilter_size wide, 1/4 of it by default): a one-texel sun sampled there at 1/4 resolution kept
+// 4.4 % of its light, or all of it, as it fell between texels.
+vec3 prefiltered(vec3 R, float roughness) {
+    float l = clamp(roughness, 0.0, 1.0) * float(IBL_LEVELS - 1);
+    float l0 = floor(l);
+    float l1 = min(l0 + 1.0, float(IBL_LEVELS - 1));
+    vec2 uv = env_uv(R);
+#ifdef HAS_U_ENVIRONMENT
+    vec3 a = l0 < 0.5 ? textureLod(u_environment, uv, 0.0).rgb : prefiltered_level(uv, l0);
+#else
+    vec3 a = prefiltered_level(uv, l0);
+#endif
+    return mix(a, prefiltered_level(uv, l1), l - l0);
 }
 #endif
 #endif

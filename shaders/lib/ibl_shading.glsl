@@ -5,7 +5,9 @@
 // IBL_ANALYTIC_BRDF), and the environment itself where there is no geometry.
 #include "lib/ibl.glsl"
 #include "lib/ambient_energy.glsl"
-uniform sampler2D u_environment;
+#ifndef RGRAPH_ENVIRONMENT_DECLARED
+uniform sampler2D u_environment;   // (lib/ibl.glsl declares it where the mirror level reads it)
+#endif
 #if !IBL_ANALYTIC_BRDF
 uniform sampler2D u_brdf_lut;
 #endif
