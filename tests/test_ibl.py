@@ -338,3 +338,19 @@ def test_each_prefiltered_level_keeps_the_environments_energy() -> None:
     for level in range(levels):  # read_texture puts row 0 at the top: the last level first
         rows = stack[stack.shape[0] - (level + 1) * band: stack.shape[0] - level * band].astype(np.float64)
         assert np.all(np.abs(integral(rows) / whole - 1) < 0.01), (level, integral(rows) / whole)
+
+
+def test_the_documented_layout_and_rotation_hold() -> None:
+    """README's environment layout: row 0 the zenith, the centre column -Z, u = 3/4 +X, and rotation 90
+    shows the image's centre at -X (docs/images/equirect_layout.png draws the same)."""
+    from rgraph.scene.environment import EnvironmentData
+
+    img = np.zeros((64, 128, 3), np.float32)
+    img[:2, :, 0] = 1.0           # the top rows: red
+    img[30:34, 62:66, 1] = 1.0    # the centre: green
+    img[30:34, 94:98, 2] = 1.0    # three quarters along: blue
+    dirs = np.array([[0, 1, 0], [0, 0, -1], [1, 0, 0], [-1, 0, 0]], np.float64)
+    plain = EnvironmentData(img, 1.0, 0.0, "layout").radiance(dirs)
+    assert plain[0, 0] > 0.9 and plain[1, 1] > 0.9 and plain[2, 2] > 0.9 and plain[3].max() < 1e-6
+    turned = EnvironmentData(img, 1.0, 90.0, "layout").radiance(dirs)
+    assert turned[3, 1] > 0.9 and turned[1, 1] < 1e-6  # the centre is seen at -X now
