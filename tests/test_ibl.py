@@ -354,3 +354,37 @@ def test_the_documented_layout_and_rotation_hold() -> None:
     assert plain[0, 0] > 0.9 and plain[1, 1] > 0.9 and plain[2, 2] > 0.9 and plain[3].max() < 1e-6
     turned = EnvironmentData(img, 1.0, 90.0, "layout").radiance(dirs)
     assert turned[3, 1] > 0.9 and turned[1, 1] < 1e-6  # the centre is seen at -X now
+
+
+def _studio_exr(path) -> None:
+    """An HDR file: a gradient sky, a bright window (radiance 40) and a warm patch."""
+    from rgraph.images.exr import write_channels
+
+    v = np.mgrid[0:256, 0:512][0] / 256.0
+    img = np.stack([0.3 + 0.5 * (1 - v), 0.35 + 0.4 * (1 - v), 0.5 + 0.6 * (1 - v)], -1).astype(np.float32)
+    img[60:90, 100:160] = [40, 38, 30]
+    img[150:200, 350:420] = [3, 1.5, 0.5]
+    write_channels(path, img, ["R", "G", "B"])
+
+
+@pytest.mark.parametrize("kind, bounds", [
+    ("smooth sky", (0.025, 0.04, 0.022)),   # measured 1.8 / 3.1 / 1.6 %
+    ("small sun", (0.065, 0.08, 0.022)),    # measured 5.0 / 6.5 / 1.6 % (the split sum's own: 7.6 / 7.6 / 1.5)
+    ("HDR file", (0.10, 0.14, 0.09)),       # measured 7.9 / 11.1 / 7.1 % (the split sum's own: 4.2 / 9.2 / 2.4)
+])
+def test_the_ibl_error_per_environment_kind(tmp_path, kind: str, bounds: tuple[float, float, float]) -> None:
+    """The whole GPU IBL term against the Monte-Carlo integral (2048 samples: its noise 0.1 / 1.3 / 1.7 %),
+    mean relative error per roughness band [0, .3) / [.3, .7) / [.7, 1], on three kinds of environment:
+    README states these. A small bright source is where the split sum's N = V = R assumption costs most."""
+    if kind == "HDR file":
+        _studio_exr(tmp_path / "studio.exr")
+        scene = {**_sky_scene(), "environment": {"file": str(tmp_path / "studio.exr")}}
+    elif kind == "small sun":
+        scene = _sky_scene(sun_direction=[-0.4, 0.55, -0.7], sun_size=1.0, sun_color=[200, 190, 170])
+    else:
+        scene = _sky_scene()
+    sd, N, V, albedo, rough, metal, gpu = _pixels(scene, 400)
+    ref = ibl_reference(sd.environment, N, V, albedo, rough, metal, 2048)
+    for (lo, hi), bound in zip([(0.0, 0.3), (0.3, 0.7), (0.7, 1.01)], bounds):
+        m = (rough >= lo) & (rough < hi)
+        assert _rel(gpu[m], ref[m]) < bound, (kind, lo, hi, _rel(gpu[m], ref[m]))
