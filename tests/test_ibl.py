@@ -388,3 +388,26 @@ def test_the_ibl_error_per_environment_kind(tmp_path, kind: str, bounds: tuple[f
     for (lo, hi), bound in zip([(0.0, 0.3), (0.3, 0.7), (0.7, 1.01)], bounds):
         m = (rough >= lo) & (rough < hi)
         assert _rel(gpu[m], ref[m]) < bound, (kind, lo, hi, _rel(gpu[m], ref[m]))
+
+
+def test_an_environment_file_is_read_within_the_memory_share_and_only_its_rgb(tmp_path, monkeypatch) -> None:
+    """A many-channel or very large environment file grew to 3.3 GB: only R, G, B are read, and the memory
+    reading and resampling takes is checked first against RGRAPH_MAX_MEMORY (one located line)."""
+    from rgraph.images.exr import write_channels
+
+    img = np.full((64, 128, 8), 0.5, np.float32)
+    img[..., 0] = 2.0
+    write_channels(tmp_path / "wide.exr", img, ["R", "G", "B", "A", "Z", "u", "v", "w"])
+    scene = {"camera": {"position": [0, 1, 3], "target": [0, 0, 0]}, "lights": [], "environment": {"file": "wide.exr"},
+             "materials": {"m": {"model": "pbr", "roughness": 1.0}}, "objects": [{"shape": {"type": "plane", "size": [4, 4]}, "material": "m"}]}
+    with Renderer(size=(32, 18)) as r:
+        sd = r.scene(scene, base_dir=tmp_path)
+    assert sd.environment is not None and sd.environment.image.shape == (64, 128, 3)
+    assert float(sd.environment.image[..., 0].min()) == 2.0
+    (tmp_path / "s.yaml").write_text("camera: {position: [0, 1, 3], target: [0, 0, 0]}\nenvironment: {file: wide.exr}\n"
+                                     "objects: [{shape: {type: plane, size: [4, 4]}, material: {model: pbr}}]\n")
+    monkeypatch.setenv("RGRAPH_MAX_MEMORY", "64K")
+    res = run_cli("render", "ibl", str(tmp_path / "s.yaml"), "-o", str(tmp_path / "o.exr"), "--size", "16x9")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and lines[0].endswith("[memory-limit]"), lines
+    assert f"{tmp_path / 's.yaml'}:2:" in lines[0] and "environment image wide.exr (128x64) needs" in lines[0], lines

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.errors import Loc, SceneError
-from ..core.limits import MAX_SCENE_VALUE
+from ..core.limits import MAX_SCENE_VALUE, max_render_bytes
 from .image_files import open_image
 
 __all__ = ["EnvironmentData", "sky_image", "read_environment", "direction_to_uv", "uv_to_direction",
@@ -147,6 +147,19 @@ def sky_image(zenith: tuple[float, float, float], horizon: tuple[float, float, f
     return np.asarray(img, np.float32)
 
 
+ENVIRONMENT_BYTES_PER_PIXEL = 3 * (4 + 8 + 8)  # RGB read as float32, then resampled through float64 copies
+
+
+def _check_environment_memory(path: Path, w: int, h: int, where: Loc) -> None:
+    """What reading and resampling the file takes, against one render's share of host memory
+    (RGRAPH_MAX_MEMORY): the largest legal map took 3.66 GB under RGRAPH_MAX_MEMORY=1G."""
+    need, limit = w * h * ENVIRONMENT_BYTES_PER_PIXEL, max_render_bytes()
+    if need > limit:
+        raise SceneError.at(where, f"environment image {path.name} ({w}x{h}) needs {need / 2**20:.0f} MiB of host memory "
+                            f"to read and resample, beyond the {limit / 2**20:.0f} MiB one render may take "
+                            "(RGRAPH_MAX_MEMORY)", "memory-limit")
+
+
 def read_environment(path: Path, where: Loc) -> np.ndarray:
     """An equirectangular HDR image file as (h, w, 3) float32, checked (2:1, finite, within the size limit)."""
     inp = open_image(path, where, "environment image", SceneError, ("missing-environment", "bad-environment"))
@@ -155,12 +168,13 @@ def read_environment(path: Path, where: Loc) -> np.ndarray:
         if spec.width * spec.height > MAX_ENVIRONMENT_PIXELS or spec.nchannels < 3:
             raise SceneError.at(where, f"environment image {path.name} is {spec.width}x{spec.height} with "
                                        f"{spec.nchannels} channels: at most {MAX_ENVIRONMENT_PIXELS} pixels, RGB", "bad-environment")
-        pixels = inp.read_image(format="float")
+        _check_environment_memory(path, spec.width, spec.height, where)
+        pixels = inp.read_image(0, 0, 0, 3, "float")  # R, G, B only: a file of many channels is not read whole
     finally:
         inp.close()
     if pixels is None:
         raise SceneError.at(where, f"cannot read environment image {path.name}", "bad-environment")
-    img = np.asarray(pixels, np.float32).reshape(spec.height, spec.width, spec.nchannels)[..., :3]
+    img = np.asarray(pixels, np.float32).reshape(spec.height, spec.width, 3)
     if spec.width != 2 * spec.height:
         raise SceneError.at(where, f"environment image {path.name} is {spec.width}x{spec.height}: an equirectangular "
                                    "map is twice as wide as high", "bad-environment")
