@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 python -m build --wheel --outdir "$work/dist" "$repo" >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 python3 -m venv "$work/venv"
 "$work/venv/bin/python" -m pip install -q --upgrade pip
-"$work/venv/bin/python" -m pip install -q "$work"/dist/rgraph-*.whl
+"$work/venv/bin/python" -m pip install -q "$work"/dist/rgraph_gl-*.whl
 mkdir "$work/run" && cd "$work/run"
 rg="$work/venv/bin/rgraph"
 py="$work/venv/bin/python"
@@ -59,18 +59,18 @@ done
 set +e
 out=$("$rg" tradeoff --study ssao_scale --out tradeoff 2>&1); code=$?
 set -e
-if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph\[tradeoff\]" <<<"$out"; then
-  echo "tradeoff without its extra: expected one line naming rgraph[tradeoff] and exit 2, got $code: $out"; exit 1
+if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph-gl\[tradeoff\]" <<<"$out"; then
+  echo "tradeoff without its extra: expected one line naming rgraph-gl[tradeoff] and exit 2, got $code: $out"; exit 1
 fi
-# batch: in-process without the extra; on Ray workers, one line naming rgraph[batch]
+# batch: in-process without the extra; on Ray workers, one line naming rgraph-gl[batch]
 printf 'size: 32x18\npipelines: [deferred]\nscenes: [default]\ncameras: [{orbit: {views: 2, radius: 5, height: 2}}]\naovs: [N]\n' >batch.yaml
 "$rg" batch batch.yaml --out batch --workers 1 -q 2>>"$errors"
 [ "$(ls batch/deferred/default/*.exr | wc -l)" = 2 ] || { echo "batch --workers 1 from the wheel: expected 2 EXRs"; exit 1; }
 set +e
 out=$("$rg" batch batch.yaml --out batch2 2>&1); code=$?
 set -e
-if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph\[batch\]" <<<"$out"; then
-  echo "batch without its extra: expected one line naming rgraph[batch] and exit 2, got $code: $out"; exit 1
+if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph-gl\[batch\]" <<<"$out"; then
+  echo "batch without its extra: expected one line naming rgraph-gl[batch] and exit 2, got $code: $out"; exit 1
 fi
 if grep -q "Traceback\|internal error" "$errors"; then
   echo "tracebacks or internal errors from the installed wheel:"; cat "$errors"; exit 1

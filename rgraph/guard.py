@@ -52,9 +52,9 @@ def save_crash_report(argv: Sequence[str], exc: BaseException) -> Path | None:
 
 def _version() -> str:
     try:
-        from importlib.metadata import version
+        from .core.version import package_version
 
-        return version("rgraph")
+        return package_version()
     except Exception:
         return "unknown"
 

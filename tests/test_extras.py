@@ -23,6 +23,6 @@ def test_a_missing_extra_is_one_line_before_any_work(tmp_path: Path, monkeypatch
     res = run_cli(*(a.format(tmp=tmp_path) for a in args))
     assert res.exit_code == 2, res.stdout + res.stderr
     lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1 and f"pip install 'rgraph[{extra}]'" in lines[0] and lines[0].endswith("[missing-extra]"), lines
+    assert len(lines) == 1 and f"pip install 'rgraph-gl[{extra}]'" in lines[0] and lines[0].endswith("[missing-extra]"), lines
     assert not any(tmp_path.iterdir())  # nothing measured, nothing written
     assert hidden != "ray" or "error: rgraph tradeoff on Ray workers" in lines[0], lines  # it said "rgraph batch"

@@ -18,6 +18,7 @@ import click
 from ..core.errors import Diagnostic, Loc, UsageError, format_diagnostics
 from ..core.limits import MAX_RENDER_FRAMES
 from ..core.sizes import parse_size
+from ..core.version import package_version
 from ..guard import GuardedGroup
 from . import measure
 from .common import allowed_paths, set_option, size_option
@@ -25,7 +26,7 @@ from .common import allowed_paths, set_option, size_option
 __all__ = ["main", "cli"]
 
 @click.group(cls=GuardedGroup, context_settings={"help_option_names": ["-h", "--help"]})
-@click.version_option(package_name="rgraph")
+@click.version_option(version=package_version(), prog_name="rgraph")
 @click.option("--allow-path", "allow_paths", multiple=True, metavar="DIR",
               help="let extends/include read pipelines under DIR too (default: the pipeline's folder and the built-ins)")
 @click.pass_context

@@ -1,5 +1,5 @@
 """Optional dependencies, one policy: a command that needs an extra it lacks says so in one line, naming
-the extra to install (``pip install 'rgraph[tradeoff]'``), and exits 2 — never an internal error."""
+the extra to install (``pip install 'rgraph-gl[tradeoff]'``), and exits 2 — never an internal error."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import importlib
 from types import ModuleType
 
 from .errors import Loc, RGraphError
+from .version import DISTRIBUTION
 
 __all__ = ["MissingExtraError", "require", "EXTRAS"]
 
@@ -32,6 +33,6 @@ def require(module: str, feature: str, extra: str | None = None) -> ModuleType:
     except ImportError:
         dist, default_extra = EXTRAS.get(module.split(".")[0], (module.split(".")[0], ""))
         extra = extra or default_extra
-        how = f"pip install 'rgraph[{extra}]'" if extra else f"pip install {dist}"
+        how = f"pip install '{DISTRIBUTION}[{extra}]'" if extra else f"pip install {dist}"
         raise MissingExtraError.at(Loc("rgraph"), f"{feature} needs {dist}, which is not installed ({how})",
                                    "missing-extra") from None

@@ -2,7 +2,7 @@
 
 The scene's triangles are built in world space once; queries come in view
 space (the G-buffer's space) and are moved to world space here. Pure CPU;
-embreex is an optional dependency (``pip install rgraph[raytrace]``).
+embreex is an optional dependency (``pip install 'rgraph-gl[raytrace]'``).
 """
 
 from __future__ import annotations
