@@ -423,3 +423,25 @@ def test_write_camera_writes_the_lights_as_edited(tmp_path: Path) -> None:
     assert run_cli("render", "deferred", str(tmp_path / "seen.yaml"), "-o", str(out), "--size", "160x90", "-q").exit_code == 0
     cmp = run_cli("compare", str(out), str(tmp_path / "shown.exr"), "--max-abs", "1e-3")
     assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+
+
+@pytest.mark.parametrize("event", [
+    '{"frame": 1, "screenshot": "../_outside/x.png"}',
+    '{"frame": 1, "write_camera": "/tmp/rgraph-escape/scene.yaml"}',
+    '{"frame": 1, "edit": {"file": "../elsewhere.yaml", "append": "x: 1\\n"}}',
+    '{"frame": 1, "capture": "sub/../../up"}',
+])
+def test_a_script_writes_only_inside_its_folder(tmp_path: Path, event: str) -> None:
+    """edit, screenshot, capture and write_camera paths were written wherever they pointed (../, absolute),
+    where extends/include/mesh paths are refused: now the same rule, one located line."""
+    from rgraph.core.errors import UsageError
+    from rgraph.viewer.script import load_script
+
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "s.jsonl").write_text(event + "\n")
+    with pytest.raises(UsageError) as exc:
+        load_script(tmp_path / "run" / "s.jsonl")
+    [d] = exc.value.diagnostics
+    assert d.rule == "path-escape" and (d.loc.line, d.loc.col) == (1, 1) and "outside the script's folder" in d.message
+    allowed = load_script(tmp_path / "run" / "s.jsonl", allow_paths=[tmp_path, "/tmp"])  # where --allow-path says
+    assert len(allowed.events) == 1

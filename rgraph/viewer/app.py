@@ -368,7 +368,7 @@ def view_command(pipeline: str, scene: str, size: tuple[int, int], overrides: Se
                             "`xvfb-run -a rgraph view ...` gives a virtual one", "no-display")
     if report:
         check_writable(report, "--report")  # before the run, not after it
-    events = load_script(script) if script else None
+    events = load_script(script, allow_paths) if script else None
     late = [e for e in (events.events if events else []) if frames is not None and e.frame >= frames]
     if late and frames is not None:  # it would never happen: said before the run, not dropped without a word
         raise UsageError.at(late[0].loc, f"this event is at frame {late[0].frame}, but the run has {frames} frames "

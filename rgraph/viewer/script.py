@@ -21,13 +21,17 @@ happens at — ``frame: N`` (0-based) or ``after: N`` frames after the previous 
 ``quit: true``                         close the window
 =====================================  ====================================================================
 
-Relative paths are relative to the script's folder. Every value is checked when the script is loaded
-(``script_values``): a malformed one is a located ``bad-script`` error before the first frame.
+Relative paths are relative to the script's folder, and every path a script writes (``edit``,
+``screenshot``, ``capture``, ``write_camera``) must lie inside that folder or one ``--allow-path`` names,
+as ``extends`` and ``include`` must (``../outside`` or an absolute path elsewhere is a located
+``path-escape`` error). Every value is checked when the script is loaded (``script_values``): a malformed
+one is a located ``bad-script`` error before the first frame.
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -52,7 +56,16 @@ class ScriptEvent:
     loc: Loc
 
 
-def _event(raw: Any, prev: int, where: Loc, base: Path) -> ScriptEvent:
+def _confined(path: Path, roots: Sequence[Path], act: str, where: Loc) -> str:
+    """``path`` if it resolves inside one of ``roots`` (the script's folder, the allowed ones)."""
+    real = path.resolve()
+    if not any(real == r or r in real.parents for r in roots):
+        raise UsageError.at(where, f"{act} writes {path}, outside the script's folder; a script writes only there "
+                            "(or where `rgraph --allow-path DIR view ...` allows)", "path-escape")
+    return str(path)
+
+
+def _event(raw: Any, prev: int, where: Loc, base: Path, roots: Sequence[Path]) -> ScriptEvent:
     if not isinstance(raw, dict):
         raise UsageError.at(where, f"a script event must be a mapping, got {type(raw).__name__}", "bad-script")
     if "frame" in raw and "after" in raw:
@@ -71,11 +84,11 @@ def _event(raw: Any, prev: int, where: Loc, base: Path) -> ScriptEvent:
     if act in PATH_ACTIONS:
         if not isinstance(value, str) or not value:
             raise UsageError.at(where, f"{act} needs a file path, got {value!r}", "bad-script")
-        value = str(base / value)
+        value = _confined(base / value, roots, act, where)
     else:
         value = check_value(act, value, where)
     if act == "edit":
-        value = {**value, "file": str(base / str(value["file"]))}
+        value = {**value, "file": _confined(base / str(value["file"]), roots, act, where)}
     return ScriptEvent(frame, act, value, where)
 
 
@@ -98,10 +111,12 @@ class Script:
         return self.events[-1].frame if self.events else 0
 
 
-def load_script(path: str | Path) -> Script:
+def load_script(path: str | Path, allow_paths: Sequence[str | Path] = ()) -> Script:
     """A script file's events, every value checked: YAML through the bounded, located loader pipelines use
-    (each event located at its line), JSON Lines a line each; either at most MAX_FILE_BYTES."""
+    (each event located at its line), JSON Lines a line each; either at most MAX_FILE_BYTES. The paths it
+    writes stay inside its folder and ``allow_paths``."""
     p = Path(path)
+    roots = [p.parent.resolve(), *(Path(a).resolve() for a in allow_paths)]
     if p.suffix in (".jsonl", ".ndjson"):
         rows = _json_lines(p)
     else:
@@ -112,7 +127,7 @@ def load_script(path: str | Path) -> Script:
     events: list[ScriptEvent] = []
     for i, (raw, loc) in enumerate(rows):
         try:
-            events.append(_event(raw, events[-1].frame if events else 0, loc, p.parent))
+            events.append(_event(raw, events[-1].frame if events else 0, loc, p.parent, roots))
         except (TypeError, ValueError):
             raise UsageError.at(loc, f"event {i + 1}: malformed", "bad-script") from None
     return Script(events)
