@@ -230,3 +230,20 @@ def test_an_address_nothing_listens_on_is_one_line(tmp_path) -> None:
     (tmp_path / "m.yaml").write_text("pipelines: [deferred]\nscenes: [corner]\n")
     res = CliRunner().invoke(cli, ["batch", str(tmp_path / "m.yaml"), "--out", str(tmp_path / "out"), "--ray", "127.0.0.1:1"])
     assert res.exit_code == 2 and res.stderr.startswith("--ray:1:1: error: cannot connect to Ray at 127.0.0.1:1") and res.stderr.count("\n") == 1
+
+
+def test_two_runs_into_one_folder_keep_every_row(tmp_path) -> None:
+    """Two `rgraph batch` runs into one --out lost rows (300 rows for 302 EXRs): the first run's rewrite
+    replaced the file the second was appending to, and wrote only what the first had in memory."""
+    from rgraph.batch.results import ResultsTable
+
+    a, b = ResultsTable(tmp_path), ResultsTable(tmp_path)
+    for i in range(5):
+        a.append({"id": f"a{i}", "status": "ok"})
+        b.append({"id": f"b{i}", "status": "ok"})
+    a.compact([f"a{i}" for i in range(5)])  # run A ends while B goes on
+    for i in range(5, 8):
+        b.append({"id": f"b{i}", "status": "ok"})
+    b.compact([f"b{i}" for i in range(8)])
+    ids = [json.loads(line)["id"] for line in (tmp_path / "results.jsonl").read_text().splitlines()]
+    assert sorted(ids) == sorted([f"a{i}" for i in range(5)] + [f"b{i}" for i in range(8)]) and len(ids) == len(set(ids))

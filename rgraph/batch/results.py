@@ -5,17 +5,24 @@ that rendered it (or ``status: failed`` with the diagnostics).
 Rows are appended (flushed and synced) as jobs finish, so a killed run keeps what it did; a torn last line
 is ignored. At the end the table is rewritten atomically with one row per job. A job is done when its
 last row says ``ok`` and its output exists with that checksum: a rerun skips exactly those.
+
+Several runs may share one ``--out`` (two shells, two machines on one file system): every append and the
+final rewrite hold an exclusive lock on ``.results.jsonl.lock``, each append opens the table anew (so it
+never writes into a file another run's rewrite replaced), and the rewrite merges what is on disk then —
+the other runs' rows included — instead of this run's memory (two runs into one folder lost rows).
 """
 
 from __future__ import annotations
 
 import datetime
+import fcntl
 import hashlib
 import json
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
-from typing import IO, Any
+from typing import Any
 
 from ..core.atomic import atomic_path
 
@@ -38,8 +45,10 @@ class ResultsTable:
     def __init__(self, out_dir: Path) -> None:
         self.dir = out_dir
         self.path = out_dir / TABLE
-        self.rows: dict[str, dict[str, Any]] = {}
-        self._file: IO[str] | None = None
+        self.rows: dict[str, dict[str, Any]] = self._read()
+
+    def _read(self) -> dict[str, dict[str, Any]]:
+        rows: dict[str, dict[str, Any]] = {}
         if self.path.is_file():
             with open(self.path, encoding="utf-8", errors="replace") as f:
                 for line in f:
@@ -48,7 +57,19 @@ class ResultsTable:
                     except ValueError:
                         continue  # a line torn by a killed run
                     if isinstance(row, dict) and isinstance(row.get("id"), str):
-                        self.rows[row["id"]] = row
+                        rows[row["id"]] = row
+        return rows
+
+    @contextmanager
+    def _locked(self) -> Iterator[None]:
+        """The table to this run alone for the block (other runs' appends and rewrites wait)."""
+        self.dir.mkdir(parents=True, exist_ok=True)
+        with open(self.dir / f".{TABLE}.lock", "a") as lock:
+            fcntl.flock(lock.fileno(), fcntl.LOCK_EX)
+            try:
+                yield
+            finally:
+                fcntl.flock(lock.fileno(), fcntl.LOCK_UN)
 
     def done(self, job_id: str) -> bool:
         """The job's last row is ``ok`` and its output exists with the recorded checksum."""
@@ -63,29 +84,26 @@ class ResultsTable:
 
     def append(self, row: dict[str, Any]) -> None:
         row = {"time": datetime.datetime.now(datetime.UTC).isoformat(timespec="milliseconds"), **row}
-        if self._file is None:
-            self.dir.mkdir(parents=True, exist_ok=True)
-            torn = self.path.is_file() and self.path.stat().st_size > 0 and not self.path.read_bytes().endswith(b"\n")
-            self._file = open(self.path, "a", encoding="utf-8")
-            if torn:
-                self._file.write("\n")
-        self._file.write(json.dumps(row, sort_keys=True) + "\n")
-        self._file.flush()
-        os.fsync(self._file.fileno())
+        with self._locked(), open(self.path, "a+b") as f:
+            f.seek(0, os.SEEK_END)
+            torn = f.tell() > 0 and (f.seek(-1, os.SEEK_END), f.read(1))[1] != b"\n"
+            f.write((b"\n" if torn else b"") + (json.dumps(row, sort_keys=True) + "\n").encode("utf-8"))
+            f.flush()
+            os.fsync(f.fileno())
         self.rows[row["id"]] = row
 
     def compact(self, order: Iterable[str]) -> None:
-        """Rewrite the table atomically: one row per job, the manifest's jobs first in its order."""
-        self.close()
-        if not self.rows:
-            return
-        ids = [i for i in dict.fromkeys(order) if i in self.rows]
-        seen = set(ids)
-        ids += [i for i in self.rows if i not in seen]
-        with atomic_path(self.path) as tmp:
-            tmp.write_text("".join(json.dumps(self.rows[i], sort_keys=True) + "\n" for i in ids), encoding="utf-8")
+        """Rewrite the table atomically: one row per job (what is on disk now: every run's), the manifest's
+        jobs first in its order."""
+        with self._locked():
+            self.rows = {**self.rows, **self._read()}
+            if not self.rows:
+                return
+            ids = [i for i in dict.fromkeys(order) if i in self.rows]
+            seen = set(ids)
+            ids += [i for i in self.rows if i not in seen]
+            with atomic_path(self.path) as tmp:
+                tmp.write_text("".join(json.dumps(self.rows[i], sort_keys=True) + "\n" for i in ids), encoding="utf-8")
 
     def close(self) -> None:
-        if self._file is not None:
-            self._file.close()
-            self._file = None
+        """Nothing stays open between appends (each opens the table anew)."""
