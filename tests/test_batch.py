@@ -222,8 +222,11 @@ def test_one_worker_runs_in_process_without_importing_ray(tmp_path) -> None:
     code = ("import sys\nfrom rgraph.batch.run import run_batch\n"
             f"s = run_batch({str(tmp_path / 'm.yaml')!r}, {str(tmp_path / 'out')!r}, workers=1)\n"
             "print(s.rendered, 'ray' in sys.modules)")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    (tmp_path / "tmp").mkdir()
+    env = {**os.environ, "TMPDIR": str(tmp_path / "tmp")}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env).stdout
     assert out.split() == ["2", "False"]
+    assert not list((tmp_path / "tmp").iterdir())  # every run left an empty rgraph-batch-* folder there
 
 
 def test_an_address_nothing_listens_on_is_one_line(tmp_path) -> None:

@@ -63,7 +63,6 @@ class Worker:
         self.renderer = Renderer(size=(64, 64), max_executors=8, allow_paths=allow_paths or [])
         self._prepared: dict[str, RenderJob | list[str]] = {}
         self._info: WorkerInfo | None = None
-        self._tmp = Path(tempfile.mkdtemp(prefix="rgraph-batch-"))
 
     def info(self) -> WorkerInfo:
         """The device this worker renders on (``GL_RENDERER``), its host and process id."""
@@ -116,7 +115,10 @@ class Worker:
     def _exr_bytes(self, frame: Any, job: Job) -> bytes:
         from ..images.exr import write_exr
 
-        tmp = self._tmp / f"{job.id}.exr"
+        # a file of its own, removed after (a folder made per worker outlived every run: workers on Ray are
+        # not closed, they end)
+        with tempfile.NamedTemporaryFile(prefix="rgraph-batch-", suffix=".exr", delete=False) as handle:
+            tmp = Path(handle.name)
         meta = {**frame.metadata, "scene": job.scene, "pipeline": job.pipeline, "camera": json.dumps(dict(job.camera)),
                 "view": job.view, "job": job.id}
         try:
