@@ -246,3 +246,56 @@ def test_api_takes_a_camera_as_a_mapping_and_one_aov_by_name() -> None:
     assert list(as_dict) == ["color", "albedo"]
     np.testing.assert_array_equal(as_dict["color"], as_model["color"])
     assert not np.array_equal(as_dict["color"], scene_own["color"])
+
+
+def _exr_with(path, pixels: np.ndarray, origin: tuple[int, int] = (0, 0), parts: list[np.ndarray] | None = None) -> None:
+    """An EXR written with OpenImageIO directly: a shifted data window, or several parts."""
+    import OpenImageIO as oiio
+
+    images = [pixels, *(parts or [])]
+    specs = []
+    for img in images:
+        spec = oiio.ImageSpec(img.shape[1], img.shape[0], img.shape[2], oiio.FLOAT)
+        spec.x, spec.y = origin
+        specs.append(spec)
+    out = oiio.ImageOutput.create(str(path))
+    assert out.open(str(path), specs)
+    for i, img in enumerate(images):
+        if i:
+            assert out.open(str(path), specs[i], "AppendSubimage")
+        assert out.write_image(np.ascontiguousarray(img))
+    out.close()
+
+
+def test_compare_refuses_what_it_cannot_compare_whole(tmp_path) -> None:
+    """A strict compare passed two different EXRs: one whose data window was shifted (the same values,
+    elsewhere) and a two-part file whose second part differed (only part 0 was read)."""
+    img = np.random.default_rng(1).random((8, 12, 3)).astype(np.float32)
+    _exr_with(tmp_path / "a.exr", img)
+    _exr_with(tmp_path / "shifted.exr", img, origin=(1, 0))
+    _exr_with(tmp_path / "two.exr", img, parts=[img + 1])
+    res = run_cli("compare", str(tmp_path / "a.exr"), str(tmp_path / "shifted.exr"))
+    assert res.exit_code == 2 and "data window starts at (1, 0)" in res.stderr and res.stderr.endswith("[size-mismatch]\n")
+    res = run_cli("compare", str(tmp_path / "two.exr"), str(tmp_path / "two.exr"))
+    assert res.exit_code == 2 and "a multi-part image (2 parts)" in res.stderr and res.stderr.endswith("[multi-part]\n")
+
+
+def test_compare_in_blocks_gives_the_whole_images_figures(tmp_path, monkeypatch) -> None:
+    """Compared a block of rows at a time (a 16384^2 RGBA pair took ~46 bytes a value): the same mean, RMS,
+    max and its pixel, and fail ratio as the whole arrays, wherever the blocks fall."""
+    import rgraph.images.compare as compare
+    from rgraph.images.exr import write_channels
+
+    rng = np.random.default_rng(2)
+    a = rng.random((37, 23, 3)).astype(np.float32)
+    b = a + rng.normal(0, 0.01, a.shape).astype(np.float32)
+    b[30, 5, 2] += 0.5
+    write_channels(tmp_path / "a.exr", a, ["R", "G", "B"])
+    write_channels(tmp_path / "b.exr", b, ["R", "G", "B"])
+    monkeypatch.setattr(compare, "_CHUNK_VALUES", 23 * 3 * 4)  # four rows a block
+    r = compare.compare_images(str(tmp_path / "a.exr"), str(tmp_path / "b.exr"))
+    d = np.abs(a.astype(np.float64) - b.astype(np.float64))
+    assert r.mean == pytest.approx(d.mean(), rel=1e-12) and r.rms == pytest.approx(np.sqrt((d ** 2).mean()), rel=1e-12)
+    y, x, c = np.unravel_index(int(np.argmax(d)), d.shape)
+    assert r.max == pytest.approx(d.max()) and r.max_pixel == (int(x), int(y)) and r.max_channel == "RGB"[c]
+    assert r.fail_ratio == pytest.approx(float((d > 1e-2).any(axis=2).mean()))

@@ -100,6 +100,13 @@ def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = No
     (ha, wa), (hb, wb) = a.pixels.shape[:2], b.pixels.shape[:2]
     if (wa, ha) != (wb, hb):
         raise ImageError.at(Loc(b_path), f"size {wb}x{hb} does not match {a_path} ({wa}x{ha})", "size-mismatch")
+    if a.origin != b.origin:  # the same values shifted: different images (a strict compare passed them)
+        raise ImageError.at(Loc(b_path), f"its data window starts at {b.origin}, {a_path}'s at {a.origin}",
+                            "size-mismatch")
+    for img, path in ((a, a_path), (b, b_path)):
+        if img.parts > 1:  # only part 0 would be compared: a differing second part passed
+            raise ImageError.at(Loc(path), f"a multi-part image ({img.parts} parts): compare reads single-part "
+                                "images (split the parts, e.g. with oiiotool --subimage)", "multi-part")
     chans = list(channels) if channels else [c for c in a.channels if c in b.channels]
     if not chans:
         raise ImageError.at(Loc(b_path), f"no channel in common with {a_path} ({', '.join(a.channels)} vs "
@@ -107,23 +114,53 @@ def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = No
     for name, img, path in ((c, i, p) for c in chans for i, p in ((a, a_path), (b, b_path))):
         if name not in img.channels:
             raise ImageError.at(Loc(path), f"no channel {name!r} (it has {', '.join(img.channels)})", "missing-channel")
-    pa = np.stack([a.channel(c) for c in chans], axis=2).astype(np.float64)
-    pb = np.stack([b.channel(c) for c in chans], axis=2).astype(np.float64)
-    nonfinite = int((~np.isfinite(pa)).sum() + (~np.isfinite(pb)).sum())
-    diff = np.abs(pa - pb)
-    diff[~(np.isfinite(pa) & np.isfinite(pb))] = np.inf  # a NaN or Inf on either side is the largest error
-    finite = np.where(np.isfinite(diff), diff, 0.0)
-    worst = np.unravel_index(int(np.argmax(diff)), diff.shape)
+    ia, ib = [a.channels.index(c) for c in chans], [b.channels.index(c) for c in chans]
+    s = _Stats(len(chans))
+    d_out = np.empty((ha, wa, len(chans)), np.float32) if diff_path else None
+    step = max(1, _CHUNK_VALUES // max(1, wa * len(chans)))  # rows at a time: float64 only for a block
+    for y in range(0, ha, step):
+        diff = s.add(a.pixels[y:y + step, :, ia], b.pixels[y:y + step, :, ib], y, fail_threshold)
+        if d_out is not None:
+            d_out[y:y + step] = diff
+    n = ha * wa * len(chans)
     out = CompareResult(
-        channels=chans, mean=float(finite.mean()), rms=float(np.sqrt((finite**2).mean())), max=float(diff.max()),
-        max_pixel=(int(worst[1]), int(worst[0])), max_channel=chans[int(worst[2])],
-        fail_ratio=float((diff > fail_threshold).any(axis=2).mean()), nonfinite=nonfinite, width=wa, height=ha,
+        channels=chans, mean=s.total / n, rms=float(np.sqrt(s.squares / n)), max=s.max,
+        max_pixel=s.max_at[:2], max_channel=chans[s.max_at[2]], fail_ratio=s.failing / (ha * wa),
+        nonfinite=s.nonfinite, width=wa, height=ha,
         only_a=[] if channels else [c for c in a.channels if c not in b.channels],
         only_b=[] if channels else [c for c in b.channels if c not in a.channels],
     )
-    if diff_path:
-        _write_diff(diff_path, diff, chans)
+    if diff_path and d_out is not None:
+        _write_diff(diff_path, d_out, chans)
     return out
+
+
+_CHUNK_VALUES = 1 << 22  # values compared at once: a 16384x16384 RGBA pair took ~46 bytes a value, 8+ GB
+
+
+class _Stats:
+    """Running sums of |A - B| over blocks of rows (float64 within a block only)."""
+
+    def __init__(self, channels: int) -> None:
+        self.total = self.squares = self.max = 0.0
+        self.max_at = (0, 0, 0)
+        self.failing = self.nonfinite = 0
+        self.seen = False
+
+    def add(self, pa32: np.ndarray, pb32: np.ndarray, y0: int, fail_threshold: float) -> np.ndarray:
+        pa, pb = pa32.astype(np.float64), pb32.astype(np.float64)
+        self.nonfinite += int((~np.isfinite(pa)).sum() + (~np.isfinite(pb)).sum())
+        diff = np.abs(pa - pb)
+        diff[~(np.isfinite(pa) & np.isfinite(pb))] = np.inf  # a NaN or Inf on either side is the largest error
+        finite = np.where(np.isfinite(diff), diff, 0.0)
+        self.total += float(finite.sum())
+        self.squares += float((finite ** 2).sum())
+        self.failing += int((diff > fail_threshold).any(axis=2).sum())
+        worst = np.unravel_index(int(np.argmax(diff)), diff.shape)
+        if not self.seen or float(diff[worst]) > self.max:
+            self.max, self.max_at = float(diff[worst]), (int(worst[1]), int(worst[0]) + y0, int(worst[2]))
+            self.seen = True
+        return diff.astype(np.float32)
 
 
 def _check_diff_path(diff_path: str, a_path: str, b_path: str) -> None:
@@ -139,7 +176,7 @@ def _check_diff_path(diff_path: str, a_path: str, b_path: str) -> None:
 
 def _write_diff(path: str, diff: np.ndarray, chans: list[str]) -> None:
     """|A-B| as an EXR (same channels), or as a PNG heat map (black to white through red; magenta: non-finite)."""
-    d = np.where(np.isfinite(diff), diff, 0.0).astype(np.float32)
+    d = np.where(np.isfinite(diff), diff, 0.0).astype(np.float32, copy=False)
     if not path.lower().endswith(".png"):
         write_channels(path, d, chans)
         return

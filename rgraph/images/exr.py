@@ -73,6 +73,8 @@ class EXRImage:
     pixels: np.ndarray  # (h, w, c) float32
     channels: list[str]
     metadata: dict[str, str]
+    origin: tuple[int, int] = (0, 0)  # the data window's corner (EXR may shift it)
+    parts: int = 1  # subimages in the file (only the first is read)
 
     def channel(self, name: str) -> np.ndarray:
         return self.pixels[..., self.channels.index(name)]
@@ -114,7 +116,10 @@ def read_exr(path: str | os.PathLike[str]) -> EXRImage:
             raise ImageError.at(Loc(str(path)), f"cannot read image: {why}", "io")
         meta = {a.name[len("rgraph:"):]: str(a.value) for a in spec.extra_attribs if a.name.startswith("rgraph:")}
         arr = np.asarray(data, dtype=np.float32).reshape(spec.height, spec.width, spec.nchannels)
-        return EXRImage(arr, list(spec.channelnames), meta)
+        parts = 1
+        while parts < 64 and inp.seek_subimage(parts, 0):
+            parts += 1
+        return EXRImage(arr, list(spec.channelnames), meta, (int(spec.x), int(spec.y)), parts)
     finally:
         inp.close()
 
