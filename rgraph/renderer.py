@@ -191,7 +191,12 @@ class Renderer:
         cache folder and reused where the plan and the device are the same; False computes them every time."""
         self.size = _check_size(size)
         self.cache = bool(cache)
-        self.allow_paths = list(allow_paths)  # folders extends/include may read besides the pipeline's own
+        # folders extends/include may read besides the pipeline's own; one folder given as a string is one
+        # folder (iterated, "DIR" was its characters: "/" among them allowed every file)
+        self.allow_paths = [allow_paths] if isinstance(allow_paths, (str, Path)) else list(allow_paths)
+        for p in self.allow_paths:
+            if not isinstance(p, (str, Path)):
+                raise _bad_argument("allow_paths", "folders (str or Path)", p)
         self.max_executors = max(1, max_executors)
         self._pipelines: dict[str, LoadedPipeline] = {}
         self._scenes: dict[str, SceneData] = {}

@@ -299,3 +299,18 @@ def test_compare_in_blocks_gives_the_whole_images_figures(tmp_path, monkeypatch)
     y, x, c = np.unravel_index(int(np.argmax(d)), d.shape)
     assert r.max == pytest.approx(d.max()) and r.max_pixel == (int(x), int(y)) and r.max_channel == "RGB"[c]
     assert r.fail_ratio == pytest.approx(float((d > 1e-2).any(axis=2).mean()))
+
+
+def test_allow_paths_given_as_one_string_is_one_folder(tmp_path) -> None:
+    """Renderer(allow_paths="DIR") was iterated per character: "/" was allowed, and extends read any file."""
+    import rgraph
+
+    (tmp_path / "secret").mkdir()
+    (tmp_path / "secret" / "s.yaml").write_text("password_is_hunter2: 1\n")
+    (tmp_path / "proj").mkdir()
+    (tmp_path / "proj" / "p.yaml").write_text("version: 1\nextends: ../secret/s.yaml\n")
+    r = rgraph.Renderer(allow_paths=str(tmp_path / "elsewhere"))
+    assert r.allow_paths == [str(tmp_path / "elsewhere")]
+    with pytest.raises(rgraph.PipelineError) as exc:
+        r.pipeline(str(tmp_path / "proj" / "p.yaml"))
+    assert exc.value.diagnostics[0].rule == "include-escape" and "hunter2" not in str(exc.value)

@@ -250,3 +250,14 @@ def test_two_runs_into_one_folder_keep_every_row(tmp_path) -> None:
     b.compact([f"b{i}" for i in range(8)])
     ids = [json.loads(line)["id"] for line in (tmp_path / "results.jsonl").read_text().splitlines()]
     assert sorted(ids) == sorted([f"a{i}" for i in range(5)] + [f"b{i}" for i in range(8)]) and len(ids) == len(set(ids))
+
+
+def test_a_row_pointing_outside_out_is_not_done(tmp_path) -> None:
+    """Resume trusted a row's output outside --out: the job was skipped and its EXR never written there."""
+    from rgraph.batch.results import ResultsTable, sha256_file
+
+    (tmp_path / "elsewhere.exr").write_bytes(b"x")
+    out = tmp_path / "out"
+    t = ResultsTable(out)
+    t.append({"id": "j", "status": "ok", "output": "../elsewhere.exr", "sha256": sha256_file(tmp_path / "elsewhere.exr")})
+    assert not ResultsTable(out).done("j")

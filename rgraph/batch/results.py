@@ -77,6 +77,8 @@ class ResultsTable:
         if not row or row.get("status") != "ok" or not isinstance(row.get("output"), str):
             return False
         out = self.dir / row["output"]
+        if self.dir.resolve() not in out.resolve().parents:  # a row pointing outside --out is not this run's EXR
+            return False
         try:
             return out.is_file() and sha256_file(out) == row.get("sha256")
         except OSError:
