@@ -166,3 +166,23 @@ def test_a_frames_sweep_value_that_is_no_frame_count_is_refused_at_its_line(tmp_
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1, lines
     assert lines[0].startswith(f"{study}:5:15: error: frames must be whole numbers in 1..") and "got 0" in lines[0], lines
+
+
+def test_a_metric_aov_the_pipeline_lacks_is_refused_before_rendering(tmp_path: Path) -> None:
+    """metric_aov: nope was an internal error (KeyError) after every render."""
+    study = tmp_path / "s.yaml"
+    study.write_text("pipeline: ssao\nscene: corner\nsize: 16x9\nsweeps:\n  ssao.samples: [8, 16]\n"
+                     "references: [config]\nmetric_aov: nope\n")
+    res = run_cli("tradeoff", "--study", str(study), "--out", str(tmp_path / "out"))
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 2 and len(lines) == 1 and lines[0].startswith(f"{study}:7:13: error: pipeline ssao has no AOV 'nope'"), lines
+    assert lines[0].endswith("[missing-aov]") and not (tmp_path / "out").exists()
+
+
+def test_a_studys_title_is_its_description_cut_short_never_the_out_folder() -> None:
+    from rgraph.studies.tradeoff import _title
+
+    assert _title({"description": "SSAO samples x blur", "pipeline": "ssao", "scene": "corner"}) == "SSAO samples x blur"
+    assert _title({"description": "", "pipeline": "ssao", "scene": "corner"}) == "ssao on corner"
+    huge = _title({"description": "x" * 3_000_000, "pipeline": "p", "scene": "s"})
+    assert len(huge) == 160 and huge.endswith("…")

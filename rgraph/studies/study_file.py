@@ -42,10 +42,15 @@ class Study(Strict):
     warmup: int = Field(default=5, ge=0, le=MAX_BENCH_FRAMES)
     warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per row")
     _sweep_locs: dict[tuple[str, int], Loc] = PrivateAttr(default_factory=dict)  # a study file's values, where they are
+    _key_locs: dict[str, Loc] = PrivateAttr(default_factory=dict)  # its top-level values, where they are
 
     def sweep_loc(self, name: str, index: int) -> Loc:
         """Where a swept value was given: its line in the study file, else the command line's --sweep."""
         return self._sweep_locs.get((name, index), Loc("--sweep", 1, 1))
+
+    def key_loc(self, key: str, fallback: str) -> Loc:
+        """Where the study file gave ``key``; else the command-line flag ``fallback`` that stands for it."""
+        return self._key_locs.get(key, Loc(fallback, 1, 1))
 
 
 def load_study(path: str) -> Study:
@@ -57,6 +62,7 @@ def load_study(path: str) -> Study:
     study: Study = validate_tree(Study, tree, display_path(p))
     study._sweep_locs = {(n, i): loc for n, vs in study.sweeps.items() for i in range(len(vs))
                          if (loc := locate(tree, ["sweeps", n, i])) is not None}
+    study._key_locs = {k: loc for k in ("metric_aov", "reference_pipeline", "pipeline") if (loc := locate(tree, [k])) is not None}
     beside = p.parent / study.scene  # a scene file next to the study (scenes/sky_only.yaml), in a wheel too
     if beside.suffix in (".yaml", ".yml") and beside.is_file():
         study.scene = str(beside)  # (model_copy would drop the values' locations)

@@ -195,6 +195,14 @@ def _reference_aovs(study: Study) -> set[str]:
     return need
 
 
+def _title(study: dict[str, Any], limit: int = 160) -> str:
+    """What a study's table and plot are titled: its description (cut to ``limit`` characters: a 3 MB one
+    was the plot's title, 2.3 GB and two minutes to draw), else its pipeline on its scene; never the --out
+    folder's name, which says nothing of the study."""
+    text = " ".join(str(study.get("description") or "").split()) or f"{study['pipeline']} on {study['scene']}"
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
 def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
     """What would fail (or mean nothing) only after the renders, said before them: each pipeline has what
     the references need (an oracle-reflection study of ssao was a KeyError), --passes names its passes
@@ -219,7 +227,14 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
         if len(set(shown)) != len(shown):
             raise UsageError.at(Loc("--sweep", 1, 1), f"sweep {name} repeats a value: {', '.join(shown)}", "bad-sweep")
     need = sorted(_reference_aovs(study) - ({study.metric_aov} if study.metric_aov else set()))
-    for pipe in dict.fromkeys([study.pipeline, *map(str, study.sweeps.get("pipeline", []))]):
+    pipes = [study.pipeline, *map(str, study.sweeps.get("pipeline", []))]
+    for pipe in dict.fromkeys([*pipes, *([study.reference_pipeline] if study.reference_pipeline else [])]):
+        aovs = r.pipeline(pipe).model.outputs.aovs
+        if study.metric_aov and study.metric_aov not in aovs:  # a KeyError after every render
+            raise UsageError.at(study.key_loc("metric_aov", "--metric-aov"), f"pipeline {pipe} has no AOV "
+                                f"{study.metric_aov!r}{suggest(study.metric_aov, aovs)} (its AOVs: "
+                                f"{', '.join(aovs) or 'none'})", "missing-aov")
+    for pipe in dict.fromkeys(pipes):
         model = (lp := r.pipeline(pipe)).model
         require_aovs(pipe, model.outputs.aovs, need, f"the references {', '.join(study.references)}")
         _check_sweep_values(lp, study)
@@ -329,7 +344,7 @@ def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndar
     # Markdown
     study = result["study"]
     dev = result["device"]
-    title = f"{Path(out_dir).name}: {study['description']}" if study["description"] else Path(out_dir).name
+    title = _title(study)
     lines = [f"# {title}", "",
              f"`{study['pipeline']}` on `{study['scene']}` at {result['size'][0]}x{result['size'][1]}, "
              f"median of {result['frames']} frames, {dev.get('renderer')} ({result['date']}).", "",
@@ -373,7 +388,7 @@ def _plot(result: dict[str, Any], kinds: list[str], path: Path) -> None:
         ax.set_title(f"{result['study']['scene']}: {kind}  (labels: {' / '.join(rows[0]['config']) if rows else ''})", fontsize=9)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(f"{result['study']['description']} ({result['device'].get('renderer')})", fontsize=9)
+    fig.suptitle(f"{_title(result['study'], 90)} ({str(result['device'].get('renderer'))[:40]})", fontsize=9)
     fig.tight_layout()
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=110, format="png")
