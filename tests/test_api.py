@@ -314,3 +314,20 @@ def test_allow_paths_given_as_one_string_is_one_folder(tmp_path) -> None:
     with pytest.raises(rgraph.PipelineError) as exc:
         r.pipeline(str(tmp_path / "proj" / "p.yaml"))
     assert exc.value.diagnostics[0].rule == "include-escape" and "hunter2" not in str(exc.value)
+
+
+def test_numpy_values_and_paths_in_a_mapping_are_plain_values() -> None:
+    """numpy numbers and arrays (and Path objects) in a scene or camera mapping were a raw RepresenterError;
+    an object no file could hold is one located line."""
+    import rgraph
+
+    scene = {"camera": {"position": np.array([0.0, 2.0, 5.0]), "target": (np.float32(0), 0, 0), "fov": np.float64(45)},
+             "lights": [{"type": "point", "position": [0, 3, 0], "intensity": np.int64(5)}],
+             "objects": [{"shape": {"type": "sphere"}, "material": {"model": "lambert"}}]}
+    with rgraph.Renderer(size=(32, 18)) as r:
+        plain = {**scene, "camera": {"position": [0.0, 2.0, 5.0], "target": [0, 0, 0], "fov": 45.0},
+                 "lights": [{"type": "point", "position": [0, 3, 0], "intensity": 5}]}
+        assert np.array_equal(r.render("deferred", scene)["color"], r.render("deferred", plain)["color"])
+        with pytest.raises(rgraph.RGraphError) as exc:
+            r.render("deferred", {**scene, "camera": {"position": object()}})
+    assert exc.value.diagnostics[0].rule == "bad-value" and len(str(exc.value).splitlines()) == 1

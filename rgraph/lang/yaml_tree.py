@@ -237,7 +237,30 @@ def data_tree(data: Any, file: str) -> Any:
     """Data given as a Python mapping (a pipeline, a scene, a camera) as a located tree: read through the
     same loader as a file (its limits and number rules), every location a key path
     (``<pipeline>:passes.blur.repeat.count``), since the user never saw a YAML text to point into."""
-    return _located_by_path(parse_yaml(yaml.safe_dump(data, sort_keys=False), file), file)
+    try:
+        text = yaml.safe_dump(_python_values(data, 0), sort_keys=False)
+    except yaml.YAMLError as exc:  # a value YAML cannot hold (an object, a function): one line, not a traceback
+        raise YAMLError.at(Loc(file, 0, 0), f"a value of the mapping cannot be read as data: {str(exc).splitlines()[0]}",
+                           "bad-value") from None
+    return _located_by_path(parse_yaml(text, file), file)
+
+
+def _python_values(data: Any, depth: int) -> Any:
+    """numpy numbers and arrays, paths and tuples as the plain values a YAML file would give (they were a
+    raw RepresenterError); nesting bounded as a file's is."""
+    if depth > MAX_YAML_DEPTH:
+        raise YAMLError.at(Loc("<data>", 0, 0), f"nesting deeper than {MAX_YAML_DEPTH} levels", "yaml-too-deep")
+    if isinstance(data, dict):
+        return {(_python_values(k, depth + 1) if not isinstance(k, str) else k): _python_values(v, depth + 1)
+                for k, v in data.items()}
+    if isinstance(data, (list, tuple)):
+        return [_python_values(v, depth + 1) for v in data]
+    if isinstance(data, os.PathLike):
+        return os.fspath(data)
+    tolist = getattr(data, "tolist", None)  # numpy scalars and arrays, without importing numpy here
+    if callable(tolist) and type(data).__module__ == "numpy":
+        return _python_values(tolist(), depth + 1)
+    return data
 
 
 def _located_by_path(tree: Any, file: str) -> Any:
