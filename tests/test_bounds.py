@@ -55,3 +55,18 @@ def test_a_suites_frames_are_bounded(tmp_path: Path) -> None:
     res = run_cli("bench", "--suite", str(suite))
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 2 and len(lines) == 1 and f"{suite}:1:9:" in lines[0], lines
+
+
+def test_include_width_is_bounded(tmp_path: Path) -> None:
+    """Four 300-byte files each including the next twenty times (20 x 20 x 20) linted for 36-53 s."""
+    import time
+
+    for level in range(3):
+        (tmp_path / f"f{level}.yaml").write_text(f"include: [{', '.join([f'f{level + 1}.yaml'] * 20)}]\n")
+    (tmp_path / "f3.yaml").write_text("params: {x: {type: int, default: 1}}\n")
+    (tmp_path / "p.yaml").write_text("version: 1\nextends: deferred\ninclude: [f0.yaml]\n")
+    started = time.perf_counter()
+    res = run_cli("lint", str(tmp_path / "p.yaml"), "--no-gl")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 1 and len(lines) == 1 and lines[0].endswith("[include-depth]"), lines
+    assert "more than 256 files" in lines[0] and time.perf_counter() - started < 20

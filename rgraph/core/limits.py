@@ -25,6 +25,7 @@ MAX_FILE_BYTES = 4 * 1024 * 1024  # a pipeline or scene file
 MAX_YAML_NODES = 200_000  # constructed YAML nodes, aliases counted each time they are used (alias bombs)
 MAX_YAML_DEPTH = 64  # nesting of mappings and sequences
 MAX_EXTENDS_DEPTH = 32  # a chain of extends/include files
+MAX_INCLUDED_FILES = 256  # files one pipeline reads through extends/include, each inclusion counted
 MAX_NAME_BYTES = 255  # one path component
 
 # expressions (when: and ${...})

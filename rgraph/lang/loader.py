@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from ..core.errors import Loc, PipelineError, YAMLError
-from ..core.limits import MAX_EXTENDS_DEPTH
+from ..core.limits import MAX_EXTENDS_DEPTH, MAX_INCLUDED_FILES
 from ..core.paths import is_dir, is_file, why_not_a_file
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, BUILTIN_SHADERS, display_path, find_builtin, not_found_hint
 from .model import PIPELINE_KEYS, Pipeline
@@ -122,6 +122,9 @@ def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...], roots: Sequenc
         sub, sub_files = _load_chain(target, (*seen, real), loc, roots)
         merged = merge_trees(merged, sub)
         files.extend(sub_files)
+        if len(files) > MAX_INCLUDED_FILES:  # depth is bounded; so is width (20 x 20 x 20 includes: a minute)
+            raise PipelineError.at(loc, f"the pipeline reads more than {MAX_INCLUDED_FILES} files through extends and "
+                                   "include (a file counts each time it is included)", "include-depth")
     own = YMap(tree.loc)
     for k, v in tree.items():
         if k in ("extends", "include"):
