@@ -261,3 +261,10 @@ def test_a_row_pointing_outside_out_is_not_done(tmp_path) -> None:
     t = ResultsTable(out)
     t.append({"id": "j", "status": "ok", "output": "../elsewhere.exr", "sha256": sha256_file(tmp_path / "elsewhere.exr")})
     assert not ResultsTable(out).done("j")
+
+
+def test_an_out_folder_that_cannot_be_made_is_one_line(tmp_path) -> None:
+    """--out /proc/x passed the permission check and ended as an internal error (FileNotFoundError)."""
+    (tmp_path / "m.yaml").write_text("size: 16x9\npipelines: [deferred]\nscenes: [default]\n")
+    res = CliRunner().invoke(cli, ["batch", str(tmp_path / "m.yaml"), "--out", "/proc/rgraph-no-such/x"])
+    assert res.exit_code == 2 and res.stderr.startswith("--out:1:1: error: cannot make the folder") and res.stderr.count("\n") == 1

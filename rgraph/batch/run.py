@@ -141,6 +141,10 @@ def run_batch(manifest: str | Path, out_dir: str | Path, *, workers: int | None 
     jobs = expand(manifest)
     out = Path(out_dir)
     check_writable(out / "results.jsonl", "--out")
+    try:  # made now, in one line if it cannot be (a folder under /proc passed the permission check)
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError.at(Loc("--out", 1, 1), f"cannot make the folder {out}: {exc.strerror or exc}", "bad-output") from None
     table = ResultsTable(out)
     todo = [j for j in jobs if not table.done(j.id)]
     summary = BatchSummary(total=len(jobs), skipped=len(jobs) - len(todo), out_dir=str(out))
