@@ -202,3 +202,19 @@ def test_an_unread_member_of_a_used_uniform_struct_is_not_demanded(tmp_path: Pat
     res = run_cli("lint", str(unset))
     assert res.exit_code == 1 and "uniform 'lightParams.Color' is used by the shaders but never set" in res.stderr, res.stderr
     assert "Position" not in res.stderr
+
+
+def test_a_raster_vertex_input_the_scene_has_no_stream_for_is_located(tmp_path: Path) -> None:
+    """A raster pass's vertex shader reads the scene's streams (vec3 in_position, vec3 in_normal, vec2 in_uv,
+    uint in_object); another name or type reads nothing: located at its declaration, on every driver."""
+    (tmp_path / "r.vert").write_text("#version 430 core\nlayout(location = 0) in vec3 aPos;\n"
+                                     "layout(location = 1) in vec2 in_normal;\nout vec3 v_view_pos;\nout vec3 v_view_normal;\n"
+                                     "out vec2 v_uv;\nflat out uint v_object;\n"
+                                     "void main() { v_view_pos = aPos; v_view_normal = vec3(in_normal, 1.0); v_uv = vec2(0.0);\n"
+                                     "  v_object = 0u; gl_Position = vec4(aPos, 1.0); }\n")
+    (tmp_path / "p.yaml").write_text("version: 1\nextends: deferred\npasses:\n  gbuffer_lambert:\n    vertex: r.vert\n")
+    res = run_cli("lint", str(tmp_path / "p.yaml"), "--no-gl")
+    lines = res.stderr.strip().splitlines()
+    assert res.exit_code == 1 and len(lines) == 2, lines
+    assert lines[0].startswith(f"{tmp_path / 'r.vert'}:2:30: error: vertex input 'aPos' (vec3) is not a stream the scene provides")
+    assert lines[1].startswith(f"{tmp_path / 'r.vert'}:3:30: error: vertex input 'in_normal' is vec2; the scene provides it as vec3")

@@ -2,7 +2,8 @@
 next, checked by rgraph itself from the preprocessed sources, because the drivers disagree.
 
 A fragment input no vertex output feeds links on NVIDIA (and reads 0: a silent wrong image) and is a link
-error on Mesa; a fullscreen pass's vertex shader reading vertex attributes (a tutorial's quad shader: ``in
+error on Mesa; a raster pass's vertex input the scene has no stream for reads 0; a fullscreen pass's
+vertex shader reading vertex attributes (a tutorial's quad shader: ``in
 vec3 aPos``) compiles everywhere and draws nothing, since a fullscreen pass draws one triangle from
 ``gl_VertexID`` and feeds no attributes. Both are one located error here, the same on every driver and
 with ``--no-gl``. Only inputs the live code reads count (the GL rule: an unread input is not part of the
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from ..core.contract import INSTANCE_ATTRIBUTE
 from ..core.shader_source import ShaderSource, varying_declaration
 from ..lang.expr import suggest
 from ..lang.shaders import active_identifier_counts, stage_interface
@@ -26,6 +28,8 @@ def check_stage_interface(p: PlannedPass, sources: Mapping[str, ShaderSource], d
     vert, frag = sources.get("vertex"), sources.get("fragment")
     if vert is not None and not p.spec.draws_scene and "vertex" in p.spec.default_shaders:
         _no_attributes(p, vert, diags)
+    elif vert is not None and p.spec.draws_scene:
+        _scene_attributes(p, vert, diags)
     if vert is not None and frag is not None:
         _inputs_fed(p, vert, frag, diags)
 
@@ -46,6 +50,23 @@ def _no_attributes(p: PlannedPass, vert: ShaderSource, diags: Diagnostics) -> No
                     "feeds no vertex attributes, so it reads 0 and the pass draws nothing; compute the corner from "
                     "gl_VertexID (as lib/fullscreen.vert does), or leave 'vertex:' out for rgraph's own (v_uv 0..1)",
                     "fullscreen-attribute")
+
+
+# what a scene-drawing pass feeds its vertex shader (rgraph.core.contract's vertex layout), by GLSL type
+SCENE_ATTRIBUTE_TYPES = {"in_position": "vec3", "in_normal": "vec3", "in_uv": "vec2", INSTANCE_ATTRIBUTE: "uint"}
+
+
+def _scene_attributes(p: PlannedPass, vert: ShaderSource, diags: Diagnostics) -> None:
+    """A raster pass's vertex inputs against the mesh streams the scene provides, by name and type."""
+    for name, typ in (_read(vert, "in") or {}).items():
+        where = varying_declaration(vert, "in", name) or p.loc
+        want = SCENE_ATTRIBUTE_TYPES.get(name)
+        if want is None:
+            diags.error(where, f"vertex input {name!r} ({typ}) is not a stream the scene provides "
+                        f"({', '.join(f'{t} {n}' for n, t in SCENE_ATTRIBUTE_TYPES.items())}){suggest(name, SCENE_ATTRIBUTE_TYPES)}",
+                        "unknown-attribute")
+        elif typ != want:
+            diags.error(where, f"vertex input {name!r} is {typ}; the scene provides it as {want}", "unknown-attribute")
 
 
 def _inputs_fed(p: PlannedPass, vert: ShaderSource, frag: ShaderSource, diags: Diagnostics) -> None:
