@@ -218,3 +218,19 @@ def test_a_raster_vertex_input_the_scene_has_no_stream_for_is_located(tmp_path: 
     assert res.exit_code == 1 and len(lines) == 2, lines
     assert lines[0].startswith(f"{tmp_path / 'r.vert'}:2:30: error: vertex input 'aPos' (vec3) is not a stream the scene provides")
     assert lines[1].startswith(f"{tmp_path / 'r.vert'}:3:30: error: vertex input 'in_normal' is vec2; the scene provides it as vec3")
+
+
+def test_a_struct_declared_again_names_where_the_first_is(tmp_path: Path) -> None:
+    """A ported shader's `struct Light` beside lib/frame.glsl's: the driver's redefinition error named one
+    place; rgraph's names both (and that the first is the system's), the same with --no-gl."""
+    frag = ("#version 430 core\n#include \"lib/frame.glsl\"\nstruct Light { vec3 Position; vec3 Color; };\n"
+            "uniform Light lightParams;\nuniform sampler2D u_src;\nin vec2 v_uv;\nlayout(location = 0) out vec4 o_color;\n"
+            "void main() { o_color = vec4(texture(u_src, v_uv).rgb * lightParams.Color * float(u_counts.x), 1.0); }\n")
+    path = _user_pipeline(tmp_path, frag, PIPELINE.replace("    samplers: {u_src: hdr}",
+                                                           "    samplers: {u_src: hdr}\n    uniforms: {lightParams.Color: [1, 1, 1]}"))
+    for args in (["--no-gl"], []):
+        res = run_cli("lint", str(path), *args)
+        lines = res.stderr.strip().splitlines()
+        assert res.exit_code == 1 and lines[0].startswith(f"{tmp_path / 'tint.frag'}:3:8: error: struct 'Light' is declared "
+                                                          "again here; the first is at "), lines
+        assert "lib/frame.glsl:" in lines[0] and lines[0].endswith("[duplicate-struct]"), lines

@@ -12,10 +12,12 @@ interface); a declaration this reader cannot follow (an interface block) is left
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 
 from ..core.contract import INSTANCE_ATTRIBUTE
-from ..core.shader_source import ShaderSource, varying_declaration
+from ..core.errors import Loc
+from ..core.shader_source import ShaderSource, live_code, live_declarations, varying_declaration
 from ..lang.expr import suggest
 from ..lang.shaders import active_identifier_counts, stage_interface
 from .context import Diagnostics
@@ -25,6 +27,8 @@ __all__ = ["check_stage_interface"]
 
 
 def check_stage_interface(p: PlannedPass, sources: Mapping[str, ShaderSource], diags: Diagnostics) -> None:
+    for src in sources.values():
+        _structs_declared_once(src, diags)
     vert, frag = sources.get("vertex"), sources.get("fragment")
     if vert is not None and not p.spec.draws_scene and "vertex" in p.spec.default_shaders:
         _no_attributes(p, vert, diags)
@@ -32,6 +36,25 @@ def check_stage_interface(p: PlannedPass, sources: Mapping[str, ShaderSource], d
         _scene_attributes(p, vert, diags)
     if vert is not None and frag is not None:
         _inputs_fed(p, vert, frag, diags)
+
+
+_STRUCT = re.compile(r"\bstruct\s+([A-Za-z_][A-Za-z0-9_]*)\s*\{")
+
+
+def _structs_declared_once(src: ShaderSource, diags: Diagnostics) -> None:
+    """A struct declared twice in one stage (a user's ``struct Light`` beside lib/frame.glsl's) is a
+    compile error whose driver message names only one of the two: this one names both."""
+    first: dict[str, Loc] = {}
+    for name in _STRUCT.findall(live_code(src.text)):
+        pattern = re.compile(rf"\bstruct\s+({re.escape(name)})\b")
+        if name in first:
+            continue
+        places = live_declarations(src, pattern)
+        if len(places) > 1:
+            diags.error(places[1], f"struct {name!r} is declared again here; the first is at {places[0]}"
+                        + (" (the system's, generated from rgraph.core.contract: rename yours)"
+                           if places[0].file.endswith(("lib/frame.glsl", "lib/objects.glsl")) else ""), "duplicate-struct")
+        first[name] = places[0] if places else Loc("?")
 
 
 def _read(src: ShaderSource, direction: str) -> dict[str, str] | None:

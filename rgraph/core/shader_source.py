@@ -113,7 +113,14 @@ def varying_declaration(src: ShaderSource, direction: str, name: str) -> Loc | N
 
 def live_declaration(src: ShaderSource, decl: re.Pattern[str]) -> Loc | None:
     """The first live line ``decl`` matches, at its group 1, in the file it came from."""
+    found = live_declarations(src, decl, first_only=True)
+    return found[0] if found else None
+
+
+def live_declarations(src: ShaderSource, decl: re.Pattern[str], first_only: bool = False) -> list[Loc]:
+    """Every live line ``decl`` matches, at its group 1, in the file it came from."""
     cond = Conditions()
+    out: list[Loc] = []
     number, file = 0, -1  # the header (#version, the defines) comes before the first marker
     for text in src.text.splitlines():
         mark = _LINE_MARK.match(text)
@@ -123,8 +130,10 @@ def live_declaration(src: ShaderSource, decl: re.Pattern[str]) -> Loc | None:
             continue
         found = decl.search(text.split("//", 1)[0])
         if found:
-            return Loc(src.display[file], number, found.start(1) + 1)
-    return None
+            out.append(Loc(src.display[file], number, found.start(1) + 1))
+            if first_only:
+                break
+    return out
 
 
 def live_code(text: str) -> str:
