@@ -70,3 +70,22 @@ def test_include_width_is_bounded(tmp_path: Path) -> None:
     lines = res.stderr.strip().splitlines()
     assert res.exit_code == 1 and len(lines) == 1 and lines[0].endswith("[include-depth]"), lines
     assert "more than 256 files" in lines[0] and time.perf_counter() - started < 20
+
+
+def test_a_ping_pong_whose_last_copy_is_culled_says_so(tmp_path: Path) -> None:
+    """An even repeat count of a ping-pong leaves its result in the other texture: the last copy was culled
+    and render said only "1 culled"; now lint and render warn at the pass, naming the copy and its target."""
+    (tmp_path / "blur.frag").write_text("#version 430 core\nuniform sampler2D u_src;\nin vec2 v_uv;\n"
+                                        "layout(location = 0) out vec4 o_color;\nvoid main() { o_color = texture(u_src, v_uv) * 0.5; }\n")
+    (tmp_path / "p.yaml").write_text(
+        "version: 1\nextends: deferred\nresources:\n  ping: {type: texture, format: rgba16f}\n"
+        "  pong: {type: texture, format: rgba16f}\npasses:\n  seed:\n    kind: fullscreen\n    fragment: blur.frag\n"
+        "    samplers: {u_src: hdr}\n    color: [{target: ping}]\n  blur:\n    kind: fullscreen\n    fragment: blur.frag\n"
+        "    repeat: {count: 4}\n    samplers: {u_src: \"${'ping' if repeat.index % 2 == 0 else 'pong'}\"}\n"
+        "    color: [{target: \"${'pong' if repeat.index % 2 == 0 else 'ping'}\"}]\noutputs: {color: pong}\n")
+    for args in (["lint", str(tmp_path / "p.yaml"), "--no-gl"],
+                 ["render", str(tmp_path / "p.yaml"), "default", "-o", str(tmp_path / "o.exr"), "--size", "16x9"]):
+        res = run_cli(*args)
+        warn = [line for line in (res.stdout + res.stderr).splitlines() if "[repeat-culled]" in line]
+        assert len(warn) == 1 and warn[0].startswith(f"{tmp_path / 'p.yaml'}:12:3: warning: the last 1 of the 4 copies "
+                                                     "of 'blur' (blur.3)") and "(ping)" in warn[0], res.stderr

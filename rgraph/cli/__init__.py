@@ -255,8 +255,8 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     finally:
         progress.done()
     if not quiet:
-        for w in job.plan.warnings:  # what a scene's author must hear: lengths out of scale with the scene
-            if w.rule in ("length-scale", "depth-precision"):
+        for w in job.plan.warnings:  # what must be heard: lengths out of scale with the scene, work nothing reads
+            if w.rule in ("length-scale", "depth-precision", "repeat-culled"):
                 click.echo(w.text(), err=True)
         gpu = frame.gpu_ms
         gpu_text = "GPU time n/a" if math.isnan(gpu) else f"GPU {gpu:.2f} ms (one cold frame: use `rgraph bench` to measure)"

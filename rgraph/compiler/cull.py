@@ -23,7 +23,8 @@ from .context import Diagnostics, Evaluator, show_value
 from .declare_passes import zero_repeat_passes
 from .plan import Attachment, Binding, CulledPass, PassVersions, PlannedPass, Subresource, Version
 
-__all__ = ["cull_by_scene", "unbind_conditional", "cull_by_outputs", "cull_zero_repeats", "drop_unread_attachments"]
+__all__ = ["cull_by_scene", "unbind_conditional", "cull_by_outputs", "cull_zero_repeats", "drop_unread_attachments",
+           "warn_culled_last_copies"]
 
 
 def cull_by_scene(passes: list[PlannedPass], whens: dict[str, Expr], env: Mapping[str, Any],
@@ -120,6 +121,30 @@ def cull_by_outputs(order: list[PlannedPass], versions: dict[str, PassVersions],
     kept = [p for p in order if p.name in keep]
     culled = [CulledPass(p.name, "contributes to no requested output", p.loc) for p in order if p.name not in keep]
     return kept, culled
+
+
+def warn_culled_last_copies(order: list[PlannedPass], kept: list[PlannedPass], versions: dict[str, PassVersions],
+                            diags: Any) -> None:
+    """A repeated pass whose last copies are culled while earlier ones run did work nothing reads: a
+    ping-pong with an even count leaves its result in the other texture (render said only "1 culled")."""
+    alive = {p.name for p in kept}
+    groups: dict[str, list[PlannedPass]] = {}
+    for p in order:
+        if p.repeat_group:
+            groups.setdefault(p.yaml_name or p.repeat_group, []).append(p)
+    for name, copies in groups.items():
+        tail: list[PlannedPass] = []
+        for c in reversed(copies):  # the culled copies at the end, up to the last that runs
+            if c.name in alive:
+                break
+            tail.append(c)
+        if not tail or len(tail) == len(copies):
+            continue
+        writes = sorted({v.of.resource for c in tail for v in versions[c.name].writes})
+        diags.warn(copies[0].loc, f"the last {len(tail)} of the {len(copies)} copies of {name!r} "
+                   f"({', '.join(c.name for c in reversed(tail))}) contribute to no requested output: nothing reads what "
+                   f"they write ({', '.join(writes)}); with a ping-pong, the count decides which texture holds the result",
+                   "repeat-culled")
 
 
 def drop_unread_attachments(final: list[PlannedPass], outputs: set[str]) -> tuple[list[PlannedPass], dict[str, list[str]]]:

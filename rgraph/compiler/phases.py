@@ -15,7 +15,14 @@ from typing import Literal
 
 from ..lang.expr import Expr
 from .context import Evaluator
-from .cull import cull_by_outputs, cull_by_scene, cull_zero_repeats, drop_unread_attachments, unbind_conditional
+from .cull import (
+    cull_by_outputs,
+    cull_by_scene,
+    cull_zero_repeats,
+    drop_unread_attachments,
+    unbind_conditional,
+    warn_culled_last_copies,
+)
 from .declare_frame import declare_jitter
 from .declare_outputs import declare_outputs
 from .declare_passes import declare_passes, parse_whens
@@ -116,6 +123,7 @@ def _cull_outputs(s: CompileState) -> CompileState:
                              and any(r.name in p.reads() for p in s.passes)}
     outputs = {v for o in handed_on if o in s.resources for v in s.resources[o].subresources}
     kept, by_outputs = cull_by_outputs(s.passes, s.versions, outputs)
+    warn_culled_last_copies(s.passes, kept, s.versions, s.ev.diags)
     never, never_written = cull_zero_repeats(s.ev)
     return replace(s, passes=kept, culled=never + s.culled + by_outputs, never_written=frozenset(never_written))
 
