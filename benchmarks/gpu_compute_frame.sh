@@ -37,6 +37,8 @@ for scene in default benchmarks/scenes/dense_1m.yaml; do  # the device profile: 
   rm -rf "$dir/cache_$s"
   echo "== tune $s"; cat "$dir/tune_$s.txt"
 done
+bench ssao_interleaved_default ssao_compute default
+bench ssao_deinterleaved_default ssao_compute default --set ssao.deinterleave=true
 bench shadows_point shadows benchmarks/scenes/point_shadows.yaml
 bench pbr_point pbr benchmarks/scenes/point_shadows.yaml
 # the whole suite on this device (xdist where it is there), inside what is left of the call

@@ -38,8 +38,12 @@ def _ssao_model() -> dict[str, Any]:
 
 def test_1_a_tutorials_names_are_errors_not_black_images() -> None:
     # unknown attributes, model/view/projection never set, a buffer bound to a plain uniform array
-    res = run_cli("lint", "tests/lint_corpus/gl/unknown_attribute.yaml")
-    assert "[unknown-attribute]" in res.stderr and "'model' is used by the shaders but never set" in res.stderr
+    # the attribute is rgraph's own check now (at its declaration, on every driver, with --no-gl too)
+    for args in ([], ["--no-gl"]):
+        res = run_cli("lint", "tests/lint_corpus/gl/unknown_attribute.yaml", *args)
+        assert "custom_attr.vert:3:9: error: vertex input 'aPos'" in res.stderr and "[unknown-attribute]" in res.stderr
+    res = run_cli("lint", "tests/lint_corpus/gl/unset_uniform.yaml")
+    assert "is used by the shaders but never set" in res.stderr
     assert "[buffer-to-uniform]" in run_cli("lint", "tests/lint_corpus/gl/buffer_to_uniform.yaml").stderr
 
 

@@ -7,7 +7,7 @@ import pytest
 from conftest import assert_matches_golden, render_job, run_cli
 from conftest import world_positions as world
 
-from rgraph.renderer import prepare
+from rgraph.renderer import Renderer, prepare
 from rgraph.studies.oracle import AO_AOVS, ao_oracle
 
 PRECISE = ["gbuffer.normal_format=rgba32f"]
@@ -197,3 +197,21 @@ def test_lengths_out_of_scale_with_the_scene_are_warned_about(tmp_path) -> None:
     for scene in ("corner", "default", "cornell", "mirror"):
         res = run_cli("render", "full", scene, "-o", str(tmp_path / "o.exr"), "--size", "16x9")
         assert "length-scale" not in res.stderr, (scene, res.stderr)
+
+
+def test_deinterleaved_ssao_is_the_same_occlusion_against_ray_tracing() -> None:
+    """ssao.deinterleave: the depth split into noise_size^2 layers, each pixel's samples read from its own
+    layer (one kernel rotation a layer: cache-coherent fetches, for GPUs; rgraph tune decides). Each sample
+    snaps to the layer's sub-grid (at most half a tile away), so the AO moves little: against the
+    ray-traced reference on corner (320x180) blurred MAE 0.0050, the interleaved pass's 0.0046."""
+    with Renderer(size=(320, 180)) as r:
+        job = r.prepare("ssao_compute", "corner", set={"ssao.deinterleave": True}, aovs=AO_AOVS)
+        names = [p.name for p in job.plan.passes]
+        assert "ssao_deinterleave" in names and "ssao_deinterleaved" in names and "ssao" not in names
+        out = r.run(job)
+        plain_job = r.prepare("ssao_compute", "corner", aovs=AO_AOVS)
+        plain = r.run(plain_job)
+        deint_res, plain_res = ao_oracle(job, out), ao_oracle(plain_job, plain)
+    assert np.abs(plain["ao_raw"] - out["ao_raw"]).mean() < 0.005  # measured 0.0028
+    assert deint_res["ao"].mae < 0.006 and deint_res["ao"].mae < plain_res["ao"].mae * 1.2, (deint_res["ao"], plain_res["ao"])
+    assert deint_res["ao_raw"].mae < plain_res["ao_raw"].mae * 1.25, (deint_res["ao_raw"], plain_res["ao_raw"])

@@ -16,6 +16,16 @@ uniform sampler2D u_normal;     // view-space N
 #endif
 uniform sampler2D u_noise;      // NxN random rotation vectors (xy), tiled over the screen
 layout(std140) uniform Kernel { vec4 u_kernel[SSAO_SAMPLES]; };   // hemisphere, z >= 0
+#ifndef SSAO_DEINTERLEAVED
+#define SSAO_DEINTERLEAVED 0
+#endif
+#if SSAO_DEINTERLEAVED
+// Deinterleaved sampling (Bavoil 2014): the linear depth split into SSAO_NOISE^2 quarter-size layers, one
+// per offset of the noise tile; every pixel of a layer has the same kernel rotation, so neighbouring
+// invocations fetch neighbouring texels of one small layer (cache-coherent) instead of scattering.
+uniform sampler2DArray u_depth_layers;
+int g_ssao_layer = 0;
+#endif
 
 // The full-resolution pixel an AO texel stands for (its centre), for any AO_SCALE.
 ivec2 ao_source_pixel(ivec2 ao_px) {
@@ -92,7 +102,14 @@ float ssao_sample(int i, SsaoFrame f, out vec3 S, out ivec2 hit) {
     vec2 uv = clip.xy / (front ? clip.w : 1.0) * 0.5 + 0.5;
     bool on_screen = front && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0)));
     hit = clamp(ivec2(uv * f.size), ivec2(0), ivec2(f.size) - 1);
-#if defined(U_POSITION_IS_DEPTH)
+#if SSAO_DEINTERLEAVED
+    // the sample's depth from this pixel's layer: the texel of the layer's sub-grid (every N-th pixel, at
+    // this pixel's offset) nearest the sample, and 'hit' the pixel that texel stands for
+    ivec2 offset = ivec2(g_ssao_layer % SSAO_NOISE, g_ssao_layer / SSAO_NOISE);
+    ivec2 t = clamp((hit - offset + SSAO_NOISE / 2) / SSAO_NOISE, ivec2(0), textureSize(u_depth_layers, 0).xy - 1);
+    hit = t * SSAO_NOISE + offset;
+    float depth = texelFetch(u_depth_layers, ivec3(t, g_ssao_layer), 0).r;
+#elif defined(U_POSITION_IS_DEPTH)
     float depth = linear_depth(textureLod(u_position, uv, 0.0).r);  // nearest, clamped: the texel 'hit' names
 #else
     float depth = load_depth(u_position, hit);

@@ -1,4 +1,4 @@
-# expect: 9:3 unset-uniform, 9:3 unknown-attribute
+# expect: 3:9 unknown-attribute
 version: 1
 resources:
   src: {type: texture, format: rgba8}
