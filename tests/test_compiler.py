@@ -227,7 +227,7 @@ def test_a_when_false_by_its_param_is_culled_without_a_scene(pipeline: str, para
     plan = compile_plan(load_pipeline(pipeline), overrides=[f"{param}=false"])
     reasons = {c.name: c.reason for c in plan.culled}
     name = param.split(".")[0]
-    assert reasons[name].endswith(f"is false ({param} = False)"), reasons
+    assert f"is false ({param} = False" in reasons[name] and "scene." not in reasons[name].split("is false")[1], reasons
     res = run_cli("plan", pipeline, "--set", f"{param}=false")
     assert res.exit_code == 0 and "internal error" not in res.stderr, res.stderr
 

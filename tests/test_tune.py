@@ -30,9 +30,11 @@ def _fake(device: str, resolve: dict[str, float], path: str = "visibility") -> N
 
 
 def _passes(**kw: object) -> tuple[set[str], list[str]]:
+    """The passes that run, and the resolve's choice first (then the other tunable params')."""
     with Renderer(size=(64, 36)) as r:
         plan = r.prepare("visibility", "default", **kw).plan  # type: ignore[arg-type]
-    return {p.name for p in plan.passes}, [f"{c.param}={plan.params[c.param]}: {c.reason}" for c in plan.choices]
+    choices = sorted(plan.choices, key=lambda c: c.param != "visibility.resolve")
+    return {p.name for p in plan.passes}, [f"{c.param}={plan.params[c.param]}: {c.reason}" for c in choices]
 
 
 def test_the_profile_of_this_device_picks_the_faster_value_and_plan_says_why(cache: Path) -> None:
@@ -84,11 +86,11 @@ def test_rgraph_tune_files_every_value_of_every_tunable_param(cache: Path) -> No
     assert res.exit_code == 0, res.stderr
     prof = load_profile(device_name(gl_context()))
     assert prof is not None
-    assert set(prof.entries["visibility"]) == {"visibility.resolve", "gbuffer.path"}
+    assert set(prof.entries["visibility"]) == {"visibility.resolve", "gbuffer.path", "ssao.deinterleave"}
     assert set(prof.entries["visibility"]["visibility.resolve"].timings) == {"compute", "fragment"}
     assert set(prof.entries["visibility"]["gbuffer.path"].timings) == {"visibility", "raster"}
     again = run_cli("plan", "visibility", "--scene", "default", "--size", "32x18")
-    assert again.stdout.count("device choice: ") == 2 and "faster on this device" in again.stdout
+    assert again.stdout.count("device choice: ") == 3 and "faster on this device" in again.stdout
 
 
 def test_a_pipeline_without_tunable_params_has_nothing_to_tune(cache: Path) -> None:
