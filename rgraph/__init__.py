@@ -29,16 +29,15 @@ if TYPE_CHECKING:
     from .images.compare import CompareResult, Tolerance, compare_images
     from .images.exr import read_exr
     from .lang.loader import LoadedPipeline, load_pipeline
-    from .renderer import Frame, Renderer, RenderJob
+    from .renderer import Camera, Frame, Renderer, RenderJob
     from .scene.data import Features, SceneData
     from .scene.load import load_scene
-    from .scene.model import Camera
 
 # public name -> the module that defines it
 _EXPORTS: dict[str, str] = {
     "compile_plan": "compiler.compile", "lint_file": "compiler.lint_file", "Plan": "compiler.plan",
     "load_pipeline": "lang.loader", "LoadedPipeline": "lang.loader",
-    "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data", "Camera": "scene.model",
+    "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data", "Camera": "renderer",
     "Renderer": "renderer", "Frame": "renderer", "RenderJob": "renderer",
     "compare_images": "images.compare", "Tolerance": "images.compare", "CompareResult": "images.compare",
     "read_exr": "images.exr",
@@ -46,7 +45,13 @@ _EXPORTS: dict[str, str] = {
                                         "ShaderError", "ExecutionError", "ImageError", "UsageError")},
 }
 
-__all__ = sorted([*_EXPORTS, "__version__"])
+# a literal list: type checkers (mypy --strict on `from rgraph import Renderer`) read no computed __all__
+__all__ = [
+    "CompareResult", "Camera", "Diagnostic", "ExecutionError", "Features", "Frame", "ImageError", "LoadedPipeline",
+    "Loc", "PipelineError", "Plan", "RGraphError", "RenderJob", "Renderer", "SceneData", "SceneError", "ShaderError",
+    "Tolerance", "UsageError", "YAMLError", "__version__", "compare_images", "compile_plan", "lint_file",
+    "load_pipeline", "load_scene", "read_exr",
+]
 
 
 def __getattr__(name: str) -> Any:

@@ -12,34 +12,67 @@ The command line's ``render``, ``bench``, ``oracle`` and ``tradeoff`` go through
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import json
 from collections import OrderedDict
 from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel
+from pydantic import BaseModel, ValidationError
 
 from .compiler.compile import compile_plan
 from .compiler.plan import Plan
 from .core.device_profile import DeviceProfile, load_profile, profile_path
-from .core.errors import Loc, UsageError
+from .core.errors import Loc, RGraphError, SceneError, UsageError
 from .core.limits import MAX_RENDER_FRAMES
 from .core.sizes import MAX_TEXTURE_SIZE
 from .lang.loader import LoadedPipeline, load_pipeline
 from .scene.data import SceneData
 from .scene.gpu_view import SceneGPUView
 from .scene.load import load_scene
-from .scene.model import Camera
+from .scene.model import Camera as SceneCamera
 
 if TYPE_CHECKING:
     from .gl.executor import Executor, FrameOutputs
     from .gl.timers import PassTiming
 
 __all__ = ["Renderer", "Frame", "RenderJob", "prepare", "overrides_of", "device_profile_for"]
+
+
+class Camera(SceneCamera):
+    """A perspective camera looking from ``position`` at ``target`` (a scene's ``camera:``), made in Python: a
+    bad value is one located line (``Camera:fov``), not pydantic's multi-line ValidationError."""
+
+    def __init__(self, **data: Any) -> None:
+        try:
+            super().__init__(**data)
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            where = ".".join(str(p) for p in first["loc"]) or "Camera"
+            raise SceneError.at(Loc("Camera", 0, 0, where), first["msg"], "bad-value") from None
+
+
+_ARGUMENT_OF_FLAG = {"--set": "set", "--size": "size", "--aov": "aovs", "--frames": "frames"}
+
+
+@contextmanager
+def _api_locations() -> Iterator[None]:
+    """Errors the compiler locates at a command-line flag (``--set:1:1``), located at the argument a Python
+    caller gave instead (``set``): a notebook has no --set."""
+    try:
+        yield
+    except RGraphError as exc:
+        if not any(d.loc.file in _ARGUMENT_OF_FLAG for d in exc.diagnostics):
+            raise
+        diags = [dataclasses.replace(d, loc=Loc(_ARGUMENT_OF_FLAG[d.loc.file]),
+                                     message=d.message.replace(f"{d.loc.file} ", f"{_ARGUMENT_OF_FLAG[d.loc.file]}: ", 1))
+                 if d.loc.file in _ARGUMENT_OF_FLAG else d for d in exc.diagnostics]
+        raise type(exc)(diags) from None
 
 
 def device_profile_for(lp: LoadedPipeline) -> DeviceProfile | None:
@@ -120,6 +153,9 @@ class Frame(Mapping[str, np.ndarray]):
         self._images = {"color": outputs.color, **{k: v[1] for k, v in outputs.aovs.items()}}
 
     def __getitem__(self, name: str) -> np.ndarray:
+        if name not in self._images:  # a bare KeyError listed nothing
+            raise KeyError(f"this frame has no image {name!r}; it has {', '.join(self._images)} (request an AOV with "
+                           f"aovs=[{name!r}] when rendering)")
         return self._images[name]
 
     def __iter__(self) -> Iterator[str]:
@@ -141,10 +177,10 @@ class Frame(Mapping[str, np.ndarray]):
         return float(sum(t.gpu_ms for t in self.timings))
 
     @property
-    def metadata(self) -> dict[str, str]:
+    def metadata(self) -> dict[str, Any]:
+        """What the frame is of: pipeline, scene, size and the params as values (the EXR holds them as JSON)."""
         w, h = self.plan.size
-        return {"pipeline": self.plan.path, "scene": self.scene.path, "size": f"{w}x{h}",
-                "params": json.dumps(self.plan.params, sort_keys=True)}
+        return {"pipeline": self.plan.path, "scene": self.scene.path, "size": f"{w}x{h}", "params": dict(self.plan.params)}
 
     def save_exr(self, path: str | Path) -> list[str]:
         """Write the EXR ``rgraph render`` writes (float32; R,G,B,A then the AOVs); returns its channel names."""
@@ -201,6 +237,7 @@ class Renderer:
         self._pipelines: dict[str, LoadedPipeline] = {}
         self._scenes: dict[str, SceneData] = {}
         self._executors: OrderedDict[tuple[Any, ...], tuple[RenderJob, Executor]] = OrderedDict()
+        self._closed = False
 
     # -------------------------------------------------------------- loading
 
@@ -235,8 +272,9 @@ class Renderer:
         """Load and compile: the job a render runs (its ``plan`` says what will run and why). ``base_dir``
         is where a pipeline or scene given as a mapping finds its shaders, meshes and textures."""
         lp, sd = self.pipeline(pipeline, base_dir=base_dir), self.scene(scene, base_dir=base_dir)
-        plan = compile_plan(lp, overrides=overrides_of(set), scene=sd, size=_check_size(size or self.size),
-                            aovs=_check_aovs(aovs), profile=device_profile_for(lp))
+        with _api_locations():
+            plan = compile_plan(lp, overrides=overrides_of(set), scene=sd, size=_check_size(size or self.size),
+                                aovs=_check_aovs(aovs), profile=device_profile_for(lp))
         return RenderJob(lp, sd, plan)
 
     def plan(self, pipeline: PipelineSource, scene: SceneSource | None = None, *, size: tuple[int, int] | None = None,
@@ -252,6 +290,9 @@ class Renderer:
 
     def executor(self, job: RenderJob) -> Executor:
         """The executor of ``job``, reused while it stays among the ``max_executors`` most recently used."""
+        if self._closed:  # it silently made new GL objects, which nothing would release
+            raise UsageError.at(Loc("Renderer", 0, 0), "this Renderer was closed: make a new one (or render inside "
+                                "its `with` block)", "closed")
         key = _job_key(job)
         if key in self._executors:
             self._executors.move_to_end(key)
@@ -263,7 +304,7 @@ class Renderer:
             old.close()
         return ex
 
-    def run(self, job: RenderJob, *, frames: int = 1, camera: Camera | Mapping[str, Any] | None = None) -> Frame:
+    def run(self, job: RenderJob, *, frames: int = 1, camera: SceneCamera | Mapping[str, Any] | None = None) -> Frame:
         """Run ``frames`` frames of a prepared job and read the last one back; ``camera`` (default: the
         scene's) views it from elsewhere without rebuilding anything (a batch of views costs frames)."""
         if not _is_int(frames):
@@ -282,7 +323,7 @@ class Renderer:
         return Frame(ex.outputs(), job, timings)
 
     def render(self, pipeline: PipelineSource, scene: SceneSource, *, size: tuple[int, int] | None = None,
-               set: Settings = None, aovs: AOVs = (), frames: int = 1, camera: Camera | Mapping[str, Any] | None = None,
+               set: Settings = None, aovs: AOVs = (), frames: int = 1, camera: SceneCamera | Mapping[str, Any] | None = None,
                base_dir: str | Path | None = None) -> Frame:
         """Render ``scene`` with ``pipeline``: the final image as ``frame["color"]`` plus each requested AOV
         (seen from ``camera`` when given, else from the scene's own; ``base_dir`` as for :meth:`prepare`)."""
@@ -290,7 +331,8 @@ class Renderer:
         return self.run(job, frames=frames, camera=camera)
 
     def close(self) -> None:
-        """Release every executor (and so every GL object) this renderer made."""
+        """Release every executor (and so every GL object) this renderer made; it renders no more."""
+        self._closed = True
         while self._executors:
             _, (_, ex) = self._executors.popitem()
             ex.close()
@@ -337,16 +379,16 @@ def _check_aovs(aovs: Any) -> AOVs:
     return aovs
 
 
-def _check_camera(camera: Any) -> Camera | None:
+def _check_camera(camera: Any) -> SceneCamera | None:
     """A :class:`~rgraph.scene.model.Camera`, or the same as a mapping (as a scene file spells it)."""
-    if camera is None or isinstance(camera, Camera):
+    if camera is None or isinstance(camera, SceneCamera):
         return camera
     if not isinstance(camera, Mapping):
         raise _bad_argument("camera", "a Camera or a mapping (as a scene's camera: is written)", camera)
     from .lang.validate import validate_tree
     from .lang.yaml_tree import data_tree
 
-    return validate_tree(Camera, data_tree(dict(camera), "camera"), "camera", UsageError)
+    return validate_tree(SceneCamera, data_tree(dict(camera), "camera"), "camera", UsageError)
 
 
 def _check_base_dir(base_dir: Any) -> None:

@@ -331,3 +331,55 @@ def test_numpy_values_and_paths_in_a_mapping_are_plain_values() -> None:
         with pytest.raises(rgraph.RGraphError) as exc:
             r.render("deferred", {**scene, "camera": {"position": object()}})
     assert exc.value.diagnostics[0].rule == "bad-value" and len(str(exc.value).splitlines()) == 1
+
+
+def test_api_errors_speak_python_not_cli(tmp_path) -> None:
+    """From the API: a bad `set` is located at `set` (it said --set:1:1), a tolerance by its field name, a bad
+    Camera one line (pydantic's multi-line ValidationError with a URL), a missing image names those there
+    are, the params are values, and a closed renderer says so (it silently reopened)."""
+    import ast
+
+    import rgraph
+    from rgraph.images.compare import CompareResult
+
+    with rgraph.Renderer(size=(16, 9)) as r:
+        with pytest.raises(rgraph.PipelineError) as exc:
+            r.render("deferred", "default", set={"nope": 1})
+        assert str(exc.value) == "set: error: the pipeline pipelines/deferred.yaml has no param 'nope' [bad-set]"
+        f = r.render("deferred", "default")
+        with pytest.raises(KeyError) as missing:
+            f["ao"]
+        assert "it has color" in str(missing.value) and "aovs=['ao']" in str(missing.value)
+        assert isinstance(f.metadata["params"], dict) and f.metadata["params"]["hdr_format"] == "rgba16f"
+    with pytest.raises(rgraph.UsageError) as closed:
+        r.render("deferred", "default")
+    assert closed.value.diagnostics[0].rule == "closed"
+    with pytest.raises(rgraph.SceneError) as cam:
+        rgraph.Camera(fov=500)
+    assert str(cam.value) == "Camera:fov: error: Input should be less than 179 [bad-value]"
+    res = CompareResult(["R"], 0.5, 0.5, 0.5, (0, 0), "R", 0.0, 0, 1, 1, [], [])
+    assert res.problems(rgraph.Tolerance(max_mean=1e-3)) == ["mean error 0.5 > max_mean 0.001"]
+    assert res.problems(rgraph.Tolerance(max_mean=1e-3), cli=True) == ["mean error 0.5 > --max-mean 0.001"]
+    tree = ast.parse((Path(rgraph.__file__)).read_text())
+    [value] = [n.value for n in tree.body if isinstance(n, ast.Assign) and any(getattr(t, "id", "") == "__all__" for t in n.targets)]
+    assert isinstance(value, ast.List) and all(isinstance(e, ast.Constant) for e in value.elts)  # mypy --strict reads it
+    assert sorted(rgraph.__all__) == sorted([*rgraph._EXPORTS, "__version__"])
+
+
+def test_compare_takes_frames_and_arrays_and_refuses_exr_against_png(tmp_path) -> None:
+    import rgraph
+
+    with rgraph.Renderer(size=(32, 18)) as r:
+        f = r.render("deferred", "default", aovs=["N"])
+    f.save_exr(tmp_path / "f.exr")
+    same = rgraph.compare_images(f, str(tmp_path / "f.exr"))
+    assert same.max == 0.0 and same.channels[:4] == ["R", "G", "B", "A"] and "N.X" in same.channels
+    moved = f["color"].copy()
+    moved[2, 3, 0] += 0.5
+    r2 = rgraph.compare_images(f["color"], moved)
+    assert r2.max == pytest.approx(0.5) and r2.max_pixel == (3, 2) and r2.max_channel == "R"
+    f.save_exr(tmp_path / "f.exr")
+    from rgraph.images.display import write_png
+    write_png(tmp_path / "f.png", f.preview())
+    res = run_cli("compare", str(tmp_path / "f.exr"), str(tmp_path / "f.png"))
+    assert res.exit_code == 2 and res.stderr.strip().endswith("[mixed-encoding]")

@@ -286,7 +286,7 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
     chans = [c.strip() for c in channels.split(",") if c.strip()] if channels else None
     res = compare_images(a, b, chans, fail_threshold, diff)
     click.echo(res.summary())
-    problems = res.problems(tol)
+    problems = res.problems(tol, cli=True)
     if problems:
         click.echo(f"{b}: error: outside tolerance: {'; '.join(problems)} [compare]", err=True)
         sys.exit(1)

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from ..core.errors import ImageError, Loc
 from .display import write_png
-from .exr import read_exr, write_channels
+from .exr import EXRImage, read_exr, write_channels
 
 __all__ = ["compare_images", "CompareResult", "Tolerance", "STRICT_MAX_ABS"]
 
@@ -57,24 +59,28 @@ class CompareResult:
     only_a: list[str]  # channels only the first image has (not compared)
     only_b: list[str]
 
-    def problems(self, tol: Tolerance) -> list[str]:
-        """Why the images are outside ``tol`` (empty when within), each naming the tolerance that failed."""
+    def problems(self, tol: Tolerance, *, cli: bool = False) -> list[str]:
+        """Why the images are outside ``tol`` (empty when within), each naming the tolerance that failed: as
+        the Tolerance field (``max_mean``), or with ``cli`` as ``rgraph compare``'s flag (``--max-mean``)."""
+        def name(field: str) -> str:
+            return "--" + field.replace("_", "-") if cli else field
+
         out = []
         if self.nonfinite:
             out.append(f"{self.nonfinite} non-finite values")
         if tol.strict:
             if self.max > STRICT_MAX_ABS:
                 out.append(f"max error {self.max:.6g} > {STRICT_MAX_ABS:g} (the default, strict tolerance; loosen it "
-                           "with --max-abs, --max-mean or --max-fail-ratio)")
+                           f"with {name('max_abs')}, {name('max_mean')} or {name('max_fail_ratio')})")
             if self.only_a or self.only_b:
                 out.append("the images have different channels")
             return out
         if tol.max_mean is not None and self.mean > tol.max_mean:
-            out.append(f"mean error {self.mean:.6g} > --max-mean {tol.max_mean:g}")
+            out.append(f"mean error {self.mean:.6g} > {name('max_mean')} {tol.max_mean:g}")
         if tol.max_abs is not None and self.max > tol.max_abs:
-            out.append(f"max error {self.max:.6g} > --max-abs {tol.max_abs:g}")
+            out.append(f"max error {self.max:.6g} > {name('max_abs')} {tol.max_abs:g}")
         if tol.max_fail_ratio is not None and self.fail_ratio > tol.max_fail_ratio:
-            out.append(f"fail ratio {self.fail_ratio:.4%} > --max-fail-ratio {tol.max_fail_ratio:.4%} "
+            out.append(f"fail ratio {self.fail_ratio:.4%} > {name('max_fail_ratio')} {tol.max_fail_ratio:.4%} "
                        f"(pixels off by more than {tol.fail_threshold:g})")
         return out
 
@@ -89,14 +95,53 @@ class CompareResult:
         return text
 
 
-def compare_images(a_path: str, b_path: str, channels: Sequence[str] | None = None, fail_threshold: float = 1e-2,
+_DISPLAY_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".gif", ".tga")  # 8-bit, display-encoded (sRGB)
+
+
+def _image(source: Any, name: str) -> EXRImage:
+    """An image to compare: a file, a rendered :class:`~rgraph.Frame` (its colour and AOVs under the EXR's
+    channel names) or an (h, w) / (h, w, c) array (channels R, G, B, A)."""
+    if isinstance(source, (str, os.PathLike)):
+        return read_exr(source)
+    if hasattr(source, "color") and hasattr(source, "aovs") and hasattr(source, "channels"):  # a Frame
+        parts = [np.asarray(source.color, np.float32)] + [np.asarray(arr, np.float32) for _, arr in source.aovs.values()]
+        chans = source.channels("color") + [c for n in source.aovs for c in source.channels(n)]
+        return EXRImage(np.concatenate([p if p.ndim == 3 else p[..., None] for p in parts], axis=2), chans, {})
+    if isinstance(source, np.ndarray) and source.ndim in (2, 3) and source.size:
+        arr = np.asarray(source, np.float32)
+        arr = arr[..., None] if arr.ndim == 2 else arr
+        if arr.shape[2] > 4:
+            raise ImageError.at(Loc(name), f"an array of {arr.shape[2]} channels: compare takes at most 4 (R, G, B, A)",
+                                "bad-image")
+        return EXRImage(arr, ["R", "G", "B", "A"][: arr.shape[2]], {})
+    raise ImageError.at(Loc(name), f"expected an image file, a Frame or an (h, w[, c]) array, got {type(source).__name__}",
+                        "bad-image")
+
+
+def _same_encoding(a: Any, b: Any) -> None:
+    """Linear EXR data against a display-encoded 8-bit PNG compares nothing meaningful: said, not computed."""
+    kinds = [Path(x).suffix.lower() in _DISPLAY_SUFFIXES if isinstance(x, (str, os.PathLike)) else False for x in (a, b)]
+    files = [isinstance(x, (str, os.PathLike)) for x in (a, b)]
+    if kinds[0] != kinds[1] and any(kinds):
+        shown = [str(x) if f else type(x).__name__ for x, f in zip((a, b), files)]
+        raise ImageError.at(Loc(shown[1] if kinds[1] else shown[0]), "a display-encoded 8-bit image (sRGB, tonemapped) "
+                            f"against linear float data ({shown[0]} vs {shown[1]}): compare two EXRs (what `rgraph render "
+                            "-o` writes) or two PNGs", "mixed-encoding")
+
+
+def compare_images(a_path: Any, b_path: Any, channels: Sequence[str] | None = None, fail_threshold: float = 1e-2,
                    diff_path: str | None = None) -> CompareResult:
     """Compare two images value by value (as OpenImageIO's ``idiff``): mean, RMS and largest absolute
     difference, and the fraction of pixels with a value off by more than ``fail_threshold``. Without
-    ``channels``, the channels both images have (those only one has are listed in the result)."""
+    ``channels``, the channels both images have (those only one has are listed in the result). Each image is
+    a file, a rendered :class:`~rgraph.Frame` or an array."""
+    _same_encoding(a_path, b_path)
+    a_name = str(a_path) if isinstance(a_path, (str, os.PathLike)) else "A"
+    b_name = str(b_path) if isinstance(b_path, (str, os.PathLike)) else "B"
     if diff_path:
-        _check_diff_path(diff_path, a_path, b_path)
-    a, b = read_exr(a_path), read_exr(b_path)
+        _check_diff_path(diff_path, a_name, b_name)
+    a, b = _image(a_path, a_name), _image(b_path, b_name)
+    a_path, b_path = a_name, b_name
     (ha, wa), (hb, wb) = a.pixels.shape[:2], b.pixels.shape[:2]
     if (wa, ha) != (wb, hb):
         raise ImageError.at(Loc(b_path), f"size {wb}x{hb} does not match {a_path} ({wa}x{ha})", "size-mismatch")

@@ -6,6 +6,7 @@ when complete, so a failed run leaves nothing half-written.
 
 from __future__ import annotations
 
+import json
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -57,7 +58,7 @@ def write_channels(path: str | os.PathLike[str], pixels: np.ndarray, names: Sequ
         spec.alpha_channel = list(names).index("A")
     spec.attribute("compression", "zip")
     for k, v in (metadata or {}).items():
-        spec.attribute(f"rgraph:{k}", str(v))
+        spec.attribute(f"rgraph:{k}", v if isinstance(v, str) else json.dumps(v, sort_keys=True, default=str))
     with atomic_path(path) as tmp:
         out = oiio.ImageOutput.create(str(tmp))
         if out is None or not out.open(str(tmp), spec):

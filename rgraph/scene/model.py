@@ -82,6 +82,7 @@ MAX_FAR_OVER_NEAR = 1e8
 class Camera(Strict):
     """A perspective camera looking from ``position`` at ``target``."""
 
+
     position: Vec3 = (0.0, 1.5, 5.0)
     target: Vec3 = (0.0, 0.5, 0.0)
     up: Vec3 = (0.0, 1.0, 0.0)
