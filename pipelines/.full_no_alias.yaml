@@ -1,0 +1,4 @@
+version: 1
+extends: full.yaml
+resources:
+  gbuf_normal: {persistent: true}
