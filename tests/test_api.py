@@ -383,3 +383,16 @@ def test_compare_takes_frames_and_arrays_and_refuses_exr_against_png(tmp_path) -
     write_png(tmp_path / "f.png", f.preview())
     res = run_cli("compare", str(tmp_path / "f.exr"), str(tmp_path / "f.png"))
     assert res.exit_code == 2 and res.stderr.strip().endswith("[mixed-encoding]")
+
+
+def test_built_in_files_are_named_without_machine_paths_and_listed_when_missing(tmp_path, monkeypatch) -> None:
+    """From any folder (an installed wheel's built-ins live in site-packages) a built-in is named by its place
+    among the built-ins, in plans, frames' metadata and the EXR header; a name that is none lists them."""
+    import rgraph
+
+    monkeypatch.chdir(tmp_path)
+    with rgraph.Renderer(size=(16, 9)) as r:
+        f = r.render("deferred", "default")
+    assert f.metadata["pipeline"] == "pipelines/deferred.yaml" and f.metadata["scene"] == "scenes/default.yaml"
+    res = run_cli("render", "nosuch", "default", "-o", str(tmp_path / "o.exr"))
+    assert res.exit_code == 2 and "built-in: bloom, deferred," in res.stderr and "visibility" in res.stderr

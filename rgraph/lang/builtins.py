@@ -33,6 +33,7 @@ def _builtin_dirs() -> tuple[Path, Path, Path, Path, Path, Path]:
 
 BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES, BUILTIN_SUITES, BUILTIN_EXAMPLES = _builtin_dirs()
 BUILTIN_ROOT = BUILTIN_PIPELINES.parent
+_BUILTIN_DIRS = (BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES, BUILTIN_SUITES, BUILTIN_EXAMPLES)
 
 
 def find_builtin(name: str, folder: Path) -> Path | None:
@@ -47,9 +48,14 @@ def find_builtin(name: str, folder: Path) -> Path | None:
 
 
 def display_path(p: Path) -> str:
-    """A short path for messages: relative to the working directory when inside it."""
+    """A short path for messages, plans and metadata: a built-in file by its place among the built-ins
+    (``pipelines/deferred.yaml``, wherever the package is installed: no site-packages path in a dataset),
+    another relative to the working directory when inside it."""
+    real = p.resolve()
+    if any(real.is_relative_to(d.resolve()) for d in _BUILTIN_DIRS):
+        return str(real.relative_to(BUILTIN_ROOT.resolve()))
     try:
-        return str(p.resolve().relative_to(Path.cwd().resolve()))
+        return str(real.relative_to(Path.cwd().resolve()))
     except ValueError:
         return str(p)
 
@@ -65,7 +71,7 @@ def not_found_hint(name: str, kind: str, folder: Path, other_kind: str, other_fo
     if "/" not in name and name in builtin_names(other_folder):
         return (f" ({name!r} is a built-in {other_kind}, not a {kind}: give it as the {other_kind.upper()} argument, "
                 f"rgraph render PIPELINE SCENE)")
-    return _nor_a_builtin(name, kind, folder)
+    return _nor_a_builtin(name, kind, folder, list_them=True)  # named none before: a newcomer learns them here
 
 
 def _nor_a_builtin(name: str, kind: str, folder: Path, list_them: bool = False) -> str:

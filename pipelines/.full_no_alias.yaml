@@ -1,4 +1,0 @@
-version: 1
-extends: full.yaml
-resources:
-  gbuf_normal: {persistent: true}
