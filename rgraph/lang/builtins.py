@@ -71,7 +71,8 @@ def not_found_hint(name: str, kind: str, folder: Path, other_kind: str, other_fo
     if "/" not in name and name in builtin_names(other_folder):
         return (f" ({name!r} is a built-in {other_kind}, not a {kind}: give it as the {other_kind.upper()} argument, "
                 f"rgraph render PIPELINE SCENE)")
-    return _nor_a_builtin(name, kind, folder, list_them=True)  # named none before: a newcomer learns them here
+    # a bare name that is none: the built-ins listed (a newcomer learns them here); a path: just the path
+    return _nor_a_builtin(name, kind, folder, list_them="/" not in name and not name.endswith((".yaml", ".yml")))
 
 
 def _nor_a_builtin(name: str, kind: str, folder: Path, list_them: bool = False) -> str:
