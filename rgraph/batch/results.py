@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from ..core.atomic import atomic_path
+from ..core.paths import inside
 
 __all__ = ["ResultsTable", "sha256_file"]
 
@@ -77,7 +78,7 @@ class ResultsTable:
         if not row or row.get("status") != "ok" or not isinstance(row.get("output"), str):
             return False
         out = self.dir / row["output"]
-        if self.dir.resolve() not in out.resolve().parents:  # a row pointing outside --out is not this run's EXR
+        if not inside(out, [self.dir]):  # a row pointing outside --out is not this run's EXR
             return False
         try:
             return out.is_file() and sha256_file(out) == row.get("sha256")

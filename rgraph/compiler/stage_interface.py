@@ -15,8 +15,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping
 
-from ..core.contract import INSTANCE_ATTRIBUTE
-from ..core.errors import Loc
+from ..core.contract import INSTANCE_ATTRIBUTE, VERTEX_ATTRIBUTES, VERTEX_LAYOUT
 from ..core.shader_source import ShaderSource, live_code, live_declarations, varying_declaration
 from ..lang.expr import suggest
 from ..lang.shaders import active_identifier_counts, stage_interface
@@ -44,17 +43,12 @@ _STRUCT = re.compile(r"\bstruct\s+([A-Za-z_][A-Za-z0-9_]*)\s*\{")
 def _structs_declared_once(src: ShaderSource, diags: Diagnostics) -> None:
     """A struct declared twice in one stage (a user's ``struct Light`` beside lib/frame.glsl's) is a
     compile error whose driver message names only one of the two: this one names both."""
-    first: dict[str, Loc] = {}
-    for name in _STRUCT.findall(live_code(src.text)):
-        pattern = re.compile(rf"\bstruct\s+({re.escape(name)})\b")
-        if name in first:
-            continue
-        places = live_declarations(src, pattern)
+    for name in dict.fromkeys(_STRUCT.findall(live_code(src.text))):  # each name once, in order
+        places = live_declarations(src, re.compile(rf"\bstruct\s+({re.escape(name)})\b"))
         if len(places) > 1:
             diags.error(places[1], f"struct {name!r} is declared again here; the first is at {places[0]}"
                         + (" (the system's, generated from rgraph.core.contract: rename yours)"
                            if places[0].file.endswith(("lib/frame.glsl", "lib/objects.glsl")) else ""), "duplicate-struct")
-        first[name] = places[0] if places else Loc("?")
 
 
 def _read(src: ShaderSource, direction: str) -> dict[str, str] | None:
@@ -75,8 +69,10 @@ def _no_attributes(p: PlannedPass, vert: ShaderSource, diags: Diagnostics) -> No
                     "fullscreen-attribute")
 
 
-# what a scene-drawing pass feeds its vertex shader (rgraph.core.contract's vertex layout), by GLSL type
-SCENE_ATTRIBUTE_TYPES = {"in_position": "vec3", "in_normal": "vec3", "in_uv": "vec2", INSTANCE_ATTRIBUTE: "uint"}
+# what a scene-drawing pass feeds its vertex shader, by GLSL type: rgraph.core.contract's vertex layout
+# ("3f 3f 2f") and the per-instance object index
+SCENE_ATTRIBUTE_TYPES = {**{name: f"vec{fmt[0]}" for name, fmt in zip(VERTEX_ATTRIBUTES, VERTEX_LAYOUT.split())},
+                         INSTANCE_ATTRIBUTE: "uint"}
 
 
 def _scene_attributes(p: PlannedPass, vert: ShaderSource, diags: Diagnostics) -> None:

@@ -5,12 +5,20 @@ from __future__ import annotations
 
 import os
 import stat
+from collections.abc import Iterable
 from pathlib import Path
 
 from .limits import MAX_NAME_BYTES
 
-__all__ = ["is_file", "is_dir", "too_long", "why_not_a_file", "cache_root", "MAX_NAME_BYTES"]
+__all__ = ["is_file", "is_dir", "too_long", "why_not_a_file", "cache_root", "inside", "MAX_NAME_BYTES"]
 
+
+
+def inside(path: str | os.PathLike[str], roots: Iterable[str | os.PathLike[str]]) -> bool:
+    """Whether ``path``, links resolved, is one of ``roots`` or lies under one: the confinement every path a
+    file names obeys (extends/include, shader includes, what a viewer script writes, a batch row's output)."""
+    real = Path(path).resolve()
+    return any(real == r or r in real.parents for r in (Path(root).resolve() for root in roots))
 
 
 def too_long(p: str | os.PathLike[str]) -> bool:

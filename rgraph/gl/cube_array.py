@@ -34,6 +34,7 @@ class CubeArrayTexture:
         gl.glGenerateMipmap.argtypes = [u]
         self.gl, self.size, self.layers = gl, size, cubes * 6
         self._name = ctypes.c_uint(0)
+        self._filter = (moderngl.NEAREST_MIPMAP_LINEAR, moderngl.LINEAR)  # OpenGL's initial state
         gl.glGenTextures(1, ctypes.byref(self._name))
         gl.glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, self._name.value)
         gl.glTexStorage3D(GL_TEXTURE_CUBE_MAP_ARRAY, levels, internal_format, size[0], size[1], self.layers)
@@ -56,7 +57,7 @@ class CubeArrayTexture:
 
     @property
     def filter(self) -> tuple[int, int]:
-        return moderngl.NEAREST, moderngl.NEAREST
+        return self._filter
 
     @filter.setter
     def filter(self, value: tuple[int, int]) -> None:
@@ -65,6 +66,7 @@ class CubeArrayTexture:
         self.gl.glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MIN_FILTER, value[0])
         self.gl.glTexParameteri(GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_MAG_FILTER, value[1])
         self.gl.glBindTexture(GL_TEXTURE_CUBE_MAP_ARRAY, 0)
+        self._filter = value
 
     def release(self) -> None:
         if self._name.value:

@@ -30,6 +30,7 @@ from ..core.errors import RGraphError
 from ..core.formats import FORMATS
 from ..core.paths import cache_root
 from ..core.version import package_version
+from .readback import GL_FLOAT, GL_FORMATS_BY_COMPONENTS
 
 __all__ = ["OnceCache", "cache_dir", "device_name", "once_outputs", "read_once_outputs", "upload_once_outputs"]
 
@@ -131,8 +132,6 @@ def once_outputs(plan: Plan) -> list[str]:
     return sorted({r for p in plan.passes if p.once for r in p.writes()})
 
 
-_GL_FORMATS = {1: 0x1903, 2: 0x8227, 3: 0x1907, 4: 0x1908}  # GL_RED, GL_RG, GL_RGB, GL_RGBA by components
-GL_FLOAT = 0x1406
 
 
 def _level_bytes(r: PlannedResource, m: int) -> int:
@@ -156,7 +155,7 @@ def _read_level(gl: Any, tex: Any, r: PlannedResource, m: int) -> np.ndarray:
     if r.dimension == "2d":
         return np.frombuffer(tex.read(level=m), np.uint8)
     out = np.empty(_level_bytes(r, m), np.uint8)  # every face or layer at once (OpenGL 4.5's texture-image read)
-    _shaped_io(gl).glGetTextureImage(tex.glo, m, _GL_FORMATS[FORMATS[r.texture_format].components], GL_FLOAT,
+    _shaped_io(gl).glGetTextureImage(tex.glo, m, GL_FORMATS_BY_COMPONENTS[FORMATS[r.texture_format].components], GL_FLOAT,
                                      out.nbytes, out.ctypes.data)
     return out
 
@@ -168,7 +167,7 @@ def _write_level(gl: Any, tex: Any, r: PlannedResource, m: int, data: np.ndarray
     w, h = r.level_size(m)
     buf = np.ascontiguousarray(data)
     _shaped_io(gl).glTextureSubImage3D(tex.glo, m, 0, 0, 0, w, h, r.level_layers(m),
-                                       _GL_FORMATS[FORMATS[r.texture_format].components], GL_FLOAT, buf.ctypes.data)
+                                       GL_FORMATS_BY_COMPONENTS[FORMATS[r.texture_format].components], GL_FLOAT, buf.ctypes.data)
 
 
 def read_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str, Any], gl: Any) -> dict[str, np.ndarray]:

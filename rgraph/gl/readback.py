@@ -10,7 +10,7 @@ import numpy as np
 from ..compiler.plan import PlannedResource
 from ..core.formats import FORMATS
 
-__all__ = ["read_texture", "resample"]
+__all__ = ["read_texture", "resample", "GL_FORMATS_BY_COMPONENTS", "GL_FLOAT"]
 
 _DTYPES = {"f1": np.uint8, "f2": np.float16, "f4": np.float32, "u1": np.uint8, "u2": np.uint16, "u4": np.uint32,
            "i4": np.int32}
@@ -34,7 +34,8 @@ def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0) -> 
     return np.ascontiguousarray(arr[::-1])
 
 
-_GL_FORMATS = {1: 0x1903, 2: 0x8227, 3: 0x1907, 4: 0x1908}  # GL_RED, GL_RG, GL_RGB, GL_RGBA by components
+# GL_RED, GL_RG, GL_RGB, GL_RGBA by components: the client format a texture is read or written as float32 in
+GL_FORMATS_BY_COMPONENTS = {1: 0x1903, 2: 0x8227, 3: 0x1907, 4: 0x1908}
 GL_DEPTH_COMPONENT, GL_FLOAT = 0x1902, 0x1406
 
 
@@ -46,7 +47,7 @@ def _read_layer_face(tex: Any, r: PlannedResource, mip: int, layer: int) -> np.n
     gl = tex.gl
     u, i = ctypes.c_uint, ctypes.c_int
     gl.glGetTextureSubImage.argtypes = [u, i, i, i, i, i, i, i, u, u, i, ctypes.c_void_p]
-    fmt = GL_DEPTH_COMPONENT if info.is_depth else _GL_FORMATS[comps]
+    fmt = GL_DEPTH_COMPONENT if info.is_depth else GL_FORMATS_BY_COMPONENTS[comps]
     gl.glGetTextureSubImage(tex.glo, mip, 0, 0, layer, w, h, 1, fmt, GL_FLOAT, out.nbytes, out.ctypes.data)
     return np.ascontiguousarray(out[::-1])
 

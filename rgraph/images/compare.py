@@ -160,7 +160,7 @@ def compare_images(a_path: Any, b_path: Any, channels: Sequence[str] | None = No
         if name not in img.channels:
             raise ImageError.at(Loc(path), f"no channel {name!r} (it has {', '.join(img.channels)})", "missing-channel")
     ia, ib = [a.channels.index(c) for c in chans], [b.channels.index(c) for c in chans]
-    s = _Stats(len(chans))
+    s = _Stats()
     d_out = np.empty((ha, wa, len(chans)), np.float32) if diff_path else None
     step = max(1, _CHUNK_VALUES // max(1, wa * len(chans)))  # rows at a time: float64 only for a block
     for y in range(0, ha, step):
@@ -186,7 +186,7 @@ _CHUNK_VALUES = 1 << 22  # values compared at once: a 16384x16384 RGBA pair took
 class _Stats:
     """Running sums of |A - B| over blocks of rows (float64 within a block only)."""
 
-    def __init__(self, channels: int) -> None:
+    def __init__(self) -> None:
         self.total = self.squares = self.max = 0.0
         self.max_at = (0, 0, 0)
         self.failing = self.nonfinite = 0

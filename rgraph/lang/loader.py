@@ -9,7 +9,7 @@ from typing import Any
 
 from ..core.errors import Loc, PipelineError, YAMLError
 from ..core.limits import MAX_EXTENDS_DEPTH, MAX_INCLUDED_FILES
-from ..core.paths import is_dir, is_file, why_not_a_file
+from ..core.paths import inside, is_dir, is_file, why_not_a_file
 from .builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, BUILTIN_SHADERS, display_path, find_builtin, not_found_hint
 from .model import PIPELINE_KEYS, Pipeline
 from .validate import validate_tree
@@ -56,11 +56,6 @@ def strip_nulls(tree: Any) -> Any:
         for v in tree:
             strip_nulls(v)
     return tree
-
-
-def _inside(p: Path, roots: Sequence[Path]) -> bool:
-    rp = p.resolve()
-    return any(rp == r or r in rp.parents for r in roots)
 
 
 def _load_chain(path: Path, seen: tuple[Path, ...], via: Loc | None, roots: Sequence[Path]) -> tuple[YMap, list[Path]]:
@@ -115,7 +110,7 @@ def _resolve_chain(tree: Any, path: Path, seen: tuple[Path, ...], roots: Sequenc
             if found is None:
                 raise PipelineError.at(loc, f"cannot find included pipeline {ref!r}", "bad-include")
             target = found
-        if not _inside(target, roots):
+        if not inside(target, roots):
             raise PipelineError.at(loc, f"{ref!r} is outside the pipeline's folder and the built-in pipelines; "
                                         "allow its folder with `rgraph --allow-path DIR COMMAND ...` (before the command)",
                                    "include-escape")

@@ -19,7 +19,7 @@ from ..core.contract import generated_includes
 from ..core.errors import Loc, ShaderError
 from ..core.glsl_cond import Conditions, define_value
 from ..core.limits import MAX_INCLUDE_DEPTH, MAX_SHADER_BYTES
-from ..core.paths import is_file
+from ..core.paths import inside, is_file
 from ..core.shader_source import MAX_SHADER_ERRORS, ShaderSource, block_declaration, live_code, map_compile_log
 from .builtins import BUILTIN_SHADERS
 
@@ -33,11 +33,6 @@ _ANY_INCLUDE = re.compile(r"^\s*#\s*include\b")
 _VERSION = re.compile(r"^\s*#\s*version\b")
 
 
-def _inside(path: Path, roots: Sequence[Path]) -> bool:
-    rp = path.resolve()
-    return any(rp == r or r in rp.parents for r in (r.resolve() for r in roots))
-
-
 def find_shader(ref: str, roots: Sequence[Path], loc: Loc) -> Path:
     """The file ``ref`` names, searched in ``roots`` in order; it must lie inside a root."""
     if Path(ref).is_absolute():
@@ -45,7 +40,7 @@ def find_shader(ref: str, roots: Sequence[Path], loc: Loc) -> Path:
     for root in roots:
         cand = root / ref
         if is_file(cand):
-            if not _inside(cand, roots):
+            if not inside(cand, roots):
                 raise ShaderError.at(loc, f"shader {ref!r} resolves outside the shader roots", "shader-path")
             return cand.resolve()
     shown = [str(r) for r in roots[:6]]  # every root a pipeline has is few; the bound keeps a message one line
@@ -139,7 +134,7 @@ class _Preprocessor:
         target = next((c for c in cands if is_file(c)), None)
         if target is None:
             raise ShaderError.at(here, f"cannot find include {ref!r}", "missing-include")
-        if not _inside(target, self.roots):
+        if not inside(target, self.roots):
             raise ShaderError.at(here, f"include {ref!r} resolves outside the shader roots", "include-escape")
         self.emit(target, here, depth + 1)
 

@@ -62,7 +62,7 @@ def load_study(path: str) -> Study:
     study: Study = validate_tree(Study, tree, display_path(p))
     study._sweep_locs = {(n, i): loc for n, vs in study.sweeps.items() for i in range(len(vs))
                          if (loc := locate(tree, ["sweeps", n, i])) is not None}
-    study._key_locs = {k: loc for k in ("metric_aov", "reference_pipeline", "pipeline") if (loc := locate(tree, [k])) is not None}
+    study._key_locs = {k: loc for k in ("metric_aov",) if (loc := locate(tree, [k])) is not None}
     beside = p.parent / study.scene  # a scene file next to the study (scenes/sky_only.yaml), in a wheel too
     if beside.suffix in (".yaml", ".yml") and beside.is_file():
         study.scene = str(beside)  # (model_copy would drop the values' locations)

@@ -38,6 +38,7 @@ from typing import Any
 
 from ..core.errors import Loc, UsageError
 from ..core.limits import MAX_FILE_BYTES
+from ..core.paths import inside
 from ..lang.yaml_tree import YList, load_yaml
 from .script_values import check_value
 
@@ -58,8 +59,7 @@ class ScriptEvent:
 
 def _confined(path: Path, roots: Sequence[Path], act: str, where: Loc) -> str:
     """``path`` if it resolves inside one of ``roots`` (the script's folder, the allowed ones)."""
-    real = path.resolve()
-    if not any(real == r or r in real.parents for r in roots):
+    if not inside(path, roots):
         raise UsageError.at(where, f"{act} writes {path}, outside the script's folder; a script writes only there "
                             "(or where `rgraph --allow-path DIR view ...` allows)", "path-escape")
     return str(path)
