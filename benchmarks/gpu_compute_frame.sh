@@ -9,7 +9,7 @@
 # resolve on a hardware depth (the frame before this change), on default and dense_1m; full and shadows
 # on the point-light benchmark scene (12 cube faces into one cube array, samplerCubeArrayShadow); then the
 # tests of the changed paths on this device, and `rgraph tune visibility` (the profile plan reads). Files back:
-# $OUT/compute_frame.tgz (compute_frame/: bench_*.json/txt, tune_*.txt, tests.txt).
+# $OUT/compute_frame.tgz (compute_frame/: bench_*.json/txt, tune_*.txt, tests.txt, vis_edges_*.json/npz).
 set -u
 OUT=${OUT:-out/gpu}
 FRAMES=${FRAMES:-50}
@@ -41,6 +41,11 @@ bench ssao_interleaved_default ssao_compute default
 bench ssao_deinterleaved_default ssao_compute default --set ssao.deinterleave=true
 bench shadows_point shadows benchmarks/scenes/point_shadows.yaml
 bench pbr_point pbr benchmarks/scenes/point_shadows.yaml
+# where the visibility path's G-buffer differs from the raster one on this rasteriser, by cause (issue 33)
+for size in 96x72 320x180; do
+  python3 benchmarks/vis_edges.py "$dir/vis_edges_$size.json" --size "$size" > "$dir/vis_edges_$size.txt" 2>&1
+  echo "== vis_edges $size"; cat "$dir/vis_edges_$size.txt"
+done
 # the whole suite on this device (xdist where it is there), inside what is left of the call
 if python3 -c "import xdist" 2>/dev/null; then par="-n 8"; else par=""; fi
 timeout "${TEST_SECONDS:-300}" python3 -m pytest -q -p no:cacheprovider $par tests > "$dir/tests.txt" 2>&1
