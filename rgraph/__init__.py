@@ -26,8 +26,9 @@ if TYPE_CHECKING:
         UsageError,
         YAMLError,
     )
-    from .images.compare import CompareResult, Tolerance, compare_images
+    from .images.compare import CompareResult, Tolerance, compare, compare_images
     from .images.exr import read_exr
+    from .lang.catalog import Builtin, builtins
     from .lang.loader import LoadedPipeline, load_pipeline
     from .renderer import Camera, Frame, Renderer, RenderJob
     from .scene.data import Features, SceneData
@@ -39,7 +40,8 @@ _EXPORTS: dict[str, str] = {
     "load_pipeline": "lang.loader", "LoadedPipeline": "lang.loader",
     "load_scene": "scene.load", "SceneData": "scene.data", "Features": "scene.data", "Camera": "renderer",
     "Renderer": "renderer", "Frame": "renderer", "RenderJob": "renderer",
-    "compare_images": "images.compare", "Tolerance": "images.compare", "CompareResult": "images.compare",
+    "compare": "images.compare", "compare_images": "images.compare", "builtins": "lang.catalog",
+    "Builtin": "lang.catalog", "Tolerance": "images.compare", "CompareResult": "images.compare",
     "read_exr": "images.exr",
     **{name: "core.errors" for name in ("Diagnostic", "Loc", "RGraphError", "YAMLError", "PipelineError", "SceneError",
                                         "ShaderError", "ExecutionError", "ImageError", "UsageError")},
@@ -47,9 +49,9 @@ _EXPORTS: dict[str, str] = {
 
 # a literal list: type checkers (mypy --strict on `from rgraph import Renderer`) read no computed __all__
 __all__ = [
-    "CompareResult", "Camera", "Diagnostic", "ExecutionError", "Features", "Frame", "ImageError", "LoadedPipeline",
+    "Builtin", "CompareResult", "Camera", "Diagnostic", "ExecutionError", "Features", "Frame", "ImageError", "LoadedPipeline",
     "Loc", "PipelineError", "Plan", "RGraphError", "RenderJob", "Renderer", "SceneData", "SceneError", "ShaderError",
-    "Tolerance", "UsageError", "YAMLError", "__version__", "compare_images", "compile_plan", "lint_file",
+    "Tolerance", "UsageError", "YAMLError", "__version__", "builtins", "compare", "compare_images", "compile_plan", "lint_file",
     "load_pipeline", "load_scene", "read_exr",
 ]
 

@@ -75,12 +75,24 @@ def run_guarded(fn: Callable[[], Any], argv: Sequence[str]) -> Any:
         sys.exit(143)
     except (click.exceptions.Exit, click.ClickException, click.Abort, SystemExit):
         raise
+    except BrokenPipeError:  # the reader went away (`rgraph list | head`): no more to say, and no bug
+        _silence_stdout()
+        sys.exit(141)  # 128 + SIGPIPE, as a tool killed by it
     except RecursionError as exc:
         _internal(argv, exc, "input nested too deeply")
     except MemoryError as exc:
         _internal(argv, exc, "out of memory")
     except Exception as exc:  # a bug: say so in one line unless debugging
         _internal(argv, exc)
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that Python's flush at exit does not fail on the closed pipe again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def _internal(argv: Sequence[str], exc: BaseException, what: str | None = None) -> None:

@@ -137,6 +137,26 @@ def schema(kind: str) -> None:
     click.echo(json.dumps(json_schema(Pipeline if kind == "pipeline" else SceneFile, f"rgraph {kind} file"), indent=2))
 
 
+@cli.command("list")
+@click.argument("kind", type=click.Choice(["pipelines", "scenes", "studies", "examples"]), required=False)
+@click.option("--format", "fmt", type=click.Choice(["text", "json"]), default="text")
+def list_builtins(kind: str | None, fmt: str) -> None:
+    """List what ships with rgraph: the built-in pipelines, scenes, studies and examples (by the names
+    commands take, each with one line of what it is)."""
+    from ..lang.catalog import builtins
+
+    found = builtins(kind)
+    if fmt == "json":
+        click.echo(json.dumps([vars(b) for b in found], indent=2))
+        return
+    last = None
+    for b in found:
+        if kind is None and b.kind != last:
+            click.echo(("" if last is None else "\n") + f"{b.kind}:")
+            last = b.kind
+        click.echo(f"  {b.name:20} {b.summary}")
+
+
 @cli.command()
 @click.argument("name", required=False)
 @click.option("--to", "dest", default=None, help="where to copy it (default: ./NAME; into DIR when it exists)")
@@ -280,16 +300,30 @@ def compare(a: str, b: str, channels: str | None, max_mean: float | None, max_ab
             max_fail_ratio: float | None, fail_threshold: float, diff: str | None) -> None:
     """Compare two EXRs. With no tolerance any value differing by more than 1e-6 fails (as idiff);
     --max-mean, --max-abs and --max-fail-ratio loosen it. Exit 0 within, 1 outside, 2 on bad input."""
-    from ..images.compare import Tolerance, compare_images
+    from ..images.compare import compare as compare_with
 
-    tol = Tolerance(max_mean, max_abs, max_fail_ratio, fail_threshold)
+    tol = _tolerance(max_mean, max_abs, max_fail_ratio, fail_threshold)
     chans = [c.strip() for c in channels.split(",") if c.strip()] if channels else None
-    res = compare_images(a, b, chans, fail_threshold, diff)
+    res = compare_with(a, b, tol, chans, diff)
     click.echo(res.summary())
     problems = res.problems(tol, cli=True)
     if problems:
         click.echo(f"{b}: error: outside tolerance: {'; '.join(problems)} [compare]", err=True)
         sys.exit(1)
+
+
+def _tolerance(max_mean: float | None, max_abs: float | None, max_fail_ratio: float | None, fail_threshold: float) -> Any:
+    """The flags as a Tolerance; its errors located at the flag (``--max-mean``), not the API field."""
+    from ..core.errors import ImageError
+    from ..images.compare import Tolerance
+
+    try:
+        return Tolerance(max_mean, max_abs, max_fail_ratio, fail_threshold)
+    except ImageError as exc:
+        d = exc.diagnostics[0]
+        field = d.loc.file.removeprefix("tolerance.")
+        flag = "--" + field.replace("_", "-")
+        raise ImageError.at(Loc(flag, 1, 1), d.message.replace(field, flag, 1), d.rule) from None
 
 
 @cli.command()

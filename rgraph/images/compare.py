@@ -14,7 +14,7 @@ from ..core.errors import ImageError, Loc
 from .display import write_png
 from .exr import EXRImage, read_exr, write_channels
 
-__all__ = ["compare_images", "CompareResult", "Tolerance", "STRICT_MAX_ABS"]
+__all__ = ["compare", "compare_images", "CompareResult", "Tolerance", "STRICT_MAX_ABS"]
 
 STRICT_MAX_ABS = 1e-6  # with no tolerance given, any value differing by more fails (as OpenImageIO's idiff)
 
@@ -33,11 +33,11 @@ class Tolerance:
         for name in ("max_mean", "max_abs", "max_fail_ratio", "fail_threshold"):
             v = getattr(self, name)
             if v is not None and not (isinstance(v, (int, float)) and np.isfinite(v) and v >= 0):
-                flag = "--" + name.replace("_", "-")
-                raise ImageError.at(Loc(flag, 1, 1), f"{flag} must be a finite number >= 0, got {v!r}", "bad-tolerance")
+                raise ImageError.at(Loc(f"tolerance.{name}", 1, 1), f"{name} must be a finite number >= 0, got {v!r}",
+                                    "bad-tolerance")
         if self.max_fail_ratio is not None and self.max_fail_ratio > 1:  # a fraction: above 1 allows everything
-            raise ImageError.at(Loc("--max-fail-ratio", 1, 1), "--max-fail-ratio is a fraction of the pixels, 0..1, got "
-                                f"{self.max_fail_ratio!r}", "bad-tolerance")
+            raise ImageError.at(Loc("tolerance.max_fail_ratio", 1, 1), "max_fail_ratio is a fraction of the pixels, "
+                                f"0..1, got {self.max_fail_ratio!r}", "bad-tolerance")
 
     @property
     def strict(self) -> bool:
@@ -58,6 +58,15 @@ class CompareResult:
     height: int
     only_a: list[str]  # channels only the first image has (not compared)
     only_b: list[str]
+    tolerance: Tolerance = Tolerance()  # what :func:`compare` judged it by (strict unless told)
+
+    @property
+    def passed(self) -> bool:
+        """Within :attr:`tolerance` (strict by default, as ``rgraph compare``)."""
+        return not self.problems(self.tolerance)
+
+    def __bool__(self) -> bool:
+        return self.passed
 
     def problems(self, tol: Tolerance, *, cli: bool = False) -> list[str]:
         """Why the images are outside ``tol`` (empty when within), each naming the tolerance that failed: as
@@ -178,6 +187,19 @@ def compare_images(a_path: Any, b_path: Any, channels: Sequence[str] | None = No
     if diff_path and d_out is not None:
         _write_diff(diff_path, d_out, chans)
     return out
+
+
+def compare(a: Any, b: Any, tolerance: Tolerance | None = None, channels: Sequence[str] | None = None,
+            diff: str | None = None) -> CompareResult:
+    """Compare two images, each a file, a rendered :class:`~rgraph.Frame` or an array, and judge the result by
+    ``tolerance`` (strict by default, as ``rgraph compare``): ``result.passed`` (or ``bool(result)``),
+    ``result.problems(result.tolerance)`` says why not. ``diff`` writes the absolute difference as an EXR."""
+    tol = Tolerance() if tolerance is None else tolerance
+    if not isinstance(tol, Tolerance):
+        raise ImageError.at(Loc("tolerance", 1, 1), f"expected a rgraph.Tolerance, got {type(tol).__name__}", "bad-tolerance")
+    res = compare_images(a, b, channels, tol.fail_threshold, diff)
+    res.tolerance = tol
+    return res
 
 
 _CHUNK_VALUES = 1 << 22  # values compared at once: a 16384x16384 RGBA pair took ~46 bytes a value, 8+ GB

@@ -81,8 +81,14 @@ def _nor_a_builtin(name: str, kind: str, folder: Path, list_them: bool = False) 
     close = difflib.get_close_matches(name, names, n=1, cutoff=0.6)
     if close:
         return f" (nor a built-in {kind} of that name; did you mean {close[0]!r}?)"
-    return f" (nor a built-in {kind} of that name; built-in: {', '.join(names)})" if list_them else \
-        f" (nor a built-in {kind} of that name)"
+    if not list_them:
+        return f" (nor a built-in {kind} of that name)"
+    listed = _LIST_KIND.get(kind)
+    more = f"; `rgraph list {listed}` describes them" if listed else ""
+    return f" (nor a built-in {kind} of that name; built-in: {', '.join(names)}{more})"
+
+
+_LIST_KIND = {"pipeline": "pipelines", "scene": "scenes", "study": "studies"}  # the kinds `rgraph list` takes
 
 
 def builtin_or_file(name: str, folder: Path, kind: str) -> Path:

@@ -12,11 +12,10 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from ..core.errors import Loc, UsageError
 from ..core.paths import is_dir, is_file
 from .builtins import BUILTIN_EXAMPLES
+from .catalog import summary
 from .expr import suggest
 
 __all__ = ["Example", "list_examples", "copy_example"]
@@ -42,9 +41,9 @@ def list_examples() -> list[Example]:
             files = tuple(sorted(f.name for f in p.iterdir() if is_file(f) and f.suffix in _SOURCES))
             main = p / f"{p.name}.yaml"
             if files:
-                out.append(Example(p.name, p, _description(main if is_file(main) else p / files[0]), files))
+                out.append(Example(p.name, p, summary(main if is_file(main) else p / files[0]), files))
         elif p.suffix == ".yaml" and is_file(p):
-            out.append(Example(p.stem, p, _description(p), (p.name,)))
+            out.append(Example(p.stem, p, summary(p), (p.name,)))
     return out
 
 
@@ -83,16 +82,3 @@ def _destination(example: Path, dest: str | Path | None) -> Path:
     if is_dir(d) or (not is_dir(example) and d.suffix.lower() not in (".yaml", ".yml")):
         return d / example.name
     return d
-
-
-def _description(path: Path) -> str:
-    """The file's ``description:``, else its first comment line."""
-    try:
-        text = path.read_text(encoding="utf-8")
-        data = yaml.safe_load(text) if path.suffix == ".yaml" else None
-    except (OSError, UnicodeError, yaml.YAMLError):
-        return ""
-    if isinstance(data, dict) and isinstance(data.get("description"), str):
-        return " ".join(data["description"].split())
-    first = next((line.lstrip("#/ ").strip() for line in text.splitlines() if line.strip()), "")
-    return first

@@ -1,0 +1,89 @@
+"""What ships with rgraph, by kind and name: the built-in pipelines, scenes, studies and examples that
+``rgraph list`` prints, ``rgraph.builtins()`` returns and every not-found error points to.
+
+A built-in is named as the command line takes it (``full``, ``default``) and described by its file's
+``description:`` or, failing that, the first sentence of its leading comment block.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from ..core.errors import Loc, UsageError
+from ..core.paths import is_dir
+from .builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, BUILTIN_STUDIES, display_path
+from .expr import suggest
+
+__all__ = ["Builtin", "KINDS", "builtins"]
+
+KINDS = ("pipelines", "scenes", "studies", "examples")
+_SUMMARY_CHARS = 110
+_MAX_READ = 64 * 1024  # a description is at the top: no built-in is read further
+
+
+@dataclass(frozen=True)
+class Builtin:
+    """One shipped file: its kind, the name commands take, a one-line summary, where it lives
+    (``builtin:pipelines/full.yaml``: never a machine's site-packages path)."""
+
+    kind: str
+    name: str
+    summary: str
+    location: str
+
+
+def builtins(kind: str | None = None) -> list[Builtin]:
+    """Every built-in of ``kind`` (one of :data:`KINDS`), or of all kinds, sorted by kind then name."""
+    if kind is not None and kind not in KINDS:
+        raise UsageError.at(Loc("kind", 1, 1), f"no kind of built-in {kind!r}{suggest(kind, KINDS)}; "
+                            f"there are: {', '.join(KINDS)}", "unknown-kind")
+    out: list[Builtin] = []
+    for k in KINDS if kind is None else (kind,):
+        out += _examples() if k == "examples" else _files(k, _FOLDERS[k])
+    return out
+
+
+_FOLDERS = {"pipelines": BUILTIN_PIPELINES, "scenes": BUILTIN_SCENES, "studies": BUILTIN_STUDIES}
+
+
+def _files(kind: str, folder: Path) -> list[Builtin]:
+    if not is_dir(folder):
+        return []
+    return [Builtin(kind, p.stem, summary(p), f"builtin:{display_path(p)}") for p in sorted(folder.glob("*.yaml"))]
+
+
+def _examples() -> list[Builtin]:
+    from .examples import list_examples
+
+    return [Builtin("examples", e.name, _clip(e.description), f"builtin:{display_path(e.path)}") for e in list_examples()]
+
+
+def summary(path: Path) -> str:
+    """The file's ``description:``, else the first sentence of its leading comment block, on one line."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read(_MAX_READ)
+    except (OSError, UnicodeError):
+        return ""
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError:
+        data = None
+    if isinstance(data, dict) and isinstance(data.get("description"), str):
+        return _clip(" ".join(data["description"].split()))
+    comment = []
+    for line in text.splitlines():
+        if not line.startswith("#"):
+            break
+        comment.append(line.lstrip("# ").strip())
+    block = " ".join(w for w in comment if w)
+    first = re.split(r"(?<=[.;])\s", block, maxsplit=1)[0]
+    return _clip(first.rstrip(".;:"))
+
+
+def _clip(text: str) -> str:
+    return text if len(text) <= _SUMMARY_CHARS else text[: _SUMMARY_CHARS - 1].rstrip() + "…"
