@@ -445,3 +445,19 @@ def test_a_script_writes_only_inside_its_folder(tmp_path: Path, event: str) -> N
     assert d.rule == "path-escape" and (d.loc.line, d.loc.col) == (1, 1) and "outside the script's folder" in d.message
     allowed = load_script(tmp_path / "run" / "s.jsonl", allow_paths=[tmp_path, "/tmp"])  # where --allow-path says
     assert len(allowed.events) == 1
+
+
+def test_the_inspector_shows_a_dash_until_a_timer_reports() -> None:
+    """Never a 0.00 that was not measured: '—' before any timer result, 'once' for a first-frame pass that
+    has run (later frames time nothing), the median otherwise."""
+    from rgraph.viewer.inspector import PassRow, TimingRing
+
+    ring = TimingRing(3, window=4)
+    assert np.isnan(ring.medians()).all()
+    assert [PassRow("a", "raster", float(m)).label for m in ring.medians()] == ["—"] * 3
+    ring.row()[:] = [0.25, 0.0, float("nan")]
+    ring._at = -1  # recompute now (it does every 8 frames)
+    med = ring.medians()
+    rows = [PassRow("g", "raster", float(med[0])), PassRow("lut", "compute", float(med[1]), once=True),
+            PassRow("x", "compute", float(med[2]))]
+    assert [r.label for r in rows] == ["0.25", "once", "—"]

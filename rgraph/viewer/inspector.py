@@ -3,6 +3,7 @@ memory, and the resource shown full-window with how it is shown (channel, range,
 
 from __future__ import annotations
 
+import math
 import warnings
 from dataclasses import dataclass
 
@@ -68,7 +69,18 @@ def default_display(fmt: str, is_output: bool, values: np.ndarray | None = None)
 class PassRow:
     name: str
     kind: str
-    median_ms: float
+    median_ms: float  # NaN until its timer has reported
+    once: bool = False  # runs on the first frame only: later frames time nothing
+
+    @property
+    def label(self) -> str:
+        """What the inspector prints: the median in ms, "once" for a first-frame pass that has run and now
+        costs nothing, "—" while no timer has reported (never a 0.00 that was not measured)."""
+        if math.isnan(self.median_ms):
+            return "—"
+        if self.once and self.median_ms == 0.0:
+            return "once"
+        return f"{self.median_ms:.2f}"
 
 
 class Inspector:
@@ -108,7 +120,8 @@ class Inspector:
 
     def rows(self, plan: Plan) -> list[PassRow]:
         med = self.ring.medians()
-        return [PassRow(p.name, p.kind, float(med[i]) if i < len(med) else float("nan")) for i, p in enumerate(plan.passes)]
+        return [PassRow(p.name, p.kind, float(med[i]) if i < len(med) else float("nan"), p.once)
+                for i, p in enumerate(plan.passes)]
 
     @staticmethod
     def memory(plan: Plan) -> tuple[int, int]:

@@ -149,10 +149,11 @@ class ViewerUI:
         rows = ins.rows(s.plan)
         top = max([r.median_ms for r in rows if not math.isnan(r.median_ms)] + [1e-6])
         total = sum(r.median_ms for r in rows if not math.isnan(r.median_ms))
-        imgui.text(f"GPU ms (median of {len(ins.ring.data)}): {total:.2f}")
+        timed = any(not math.isnan(r.median_ms) for r in rows)
+        imgui.text(f"GPU ms (median of {len(ins.ring.data)}): {total:.2f}" if timed else "GPU ms: — (no timer has reported yet)")
         for r in rows:
             ms = 0.0 if math.isnan(r.median_ms) else r.median_ms
-            imgui.progress_bar(ms / top, imgui.ImVec2(70, 0), f"{ms:.2f}")
+            imgui.progress_bar(ms / top, imgui.ImVec2(70, 0), r.label)
             imgui.same_line()
             imgui.text(f"{r.name} ({r.kind})")
         for c in s.plan.culled:
