@@ -279,3 +279,36 @@ def test_the_scene_schema_takes_shadow_true_and_refuses_a_number() -> None:
     bad = {"lights": [{**light, "shadow": 3}], "objects": []}
     v = jsonschema.Draft202012Validator(scene)
     assert not list(v.iter_errors(ok)) and list(v.iter_errors(bad))
+
+
+_OPS_PIPELINE = """version: 1
+extends: deferred
+params:
+  keep: {type: bool, default: false}
+passes:
+  gbuffer_lambert:
+    depth: {target: depth, load: "${'load' if keep else 'clear'}", clear: 1.0,
+            compare: "${'less_equal' if keep else 'less'}", write: true}
+"""
+
+
+def test_attachment_ops_may_be_expressions(tmp_path: Path) -> None:
+    """A variant's load/store/compare follow its params as its sizes do; the evaluated op is checked like a
+    literal one (here: loading a depth nothing wrote is the located error it always is)."""
+    f = tmp_path / "ops.yaml"
+    f.write_text(_OPS_PIPELINE)
+    plan = compile_plan(load_pipeline(f))
+    d = plan.passes[0].depth
+    assert d is not None and (d.load, d.compare) == ("clear", "less")
+    res = run_cli("lint", str(f), "--set", "keep=true")
+    assert res.exit_code == 1
+    assert f"{f}:7:21: error: pass 'gbuffer_lambert' loads depth 'depth' but no earlier pass writes it " \
+           "[depth-load-unwritten]" in res.stdout + res.stderr
+    f.write_text(_OPS_PIPELINE.replace("'clear'}", "'nope'}"))
+    res = run_cli("lint", str(f), "--set", "keep=false")
+    assert res.exit_code == 1
+    assert f"{f}:7:35: error: \"${{'load' if keep else 'nope'}}\" gives 'nope': expected one of 'clear', 'load', " \
+           "'dont_care' [bad-enum]" in res.stdout + res.stderr
+    f.write_text(_OPS_PIPELINE.replace("\"${'load' if keep else 'clear'}\"", "7"))
+    res = run_cli("lint", str(f))
+    assert "error: expected one of 'clear', 'load' or 'dont_care' (or '${expr}'), got int 7 [bad-enum]" in res.stdout + res.stderr

@@ -20,7 +20,7 @@ from ..core.limits import MAX_DISPATCH_GROUPS, MAX_DISPATCH_INVOCATIONS
 from ..core.pass_kinds import pass_kind
 from ..core.sizes import mip_size
 from ..lang.expr import Expr, parse_expr, suggest
-from ..lang.model import ComputePass, RasterPass
+from ..lang.model import COMPARE_OPS, LOAD_OPS, STORE_OPS, ComputePass, RasterPass
 from ..lang.shaders import find_shader
 from .context import Diagnostics, Evaluator
 from .declare_raster import draw_uniforms, pass_camera, pass_viewport
@@ -308,7 +308,8 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
         view = resolve_view(ev, (*P, "color", i), t, r, "attachment")
         if view is not None:
             gen = check_generate_mips(ev, (*P, "color", i), t.generate_mips, r, view[0] or 0)
-            color.append(Attachment(t.target, t.load, t.store, tuple(t.clear), loc, location=i, mip=view[0] or 0,
+            load, store = _op(ev, t.load, LOAD_OPS, *P, "color", i, "load"), _op(ev, t.store, STORE_OPS, *P, "color", i, "store")
+            color.append(Attachment(t.target, load, store, tuple(t.clear), loc, location=i, mip=view[0] or 0,
                                     layer=view[1], generate_mips=gen))
     depth: Attachment | None = None
     if p.depth is not None:
@@ -324,9 +325,23 @@ def _attachments(ev: Evaluator, P: tuple[str, str], p: Any,
                 bias = [0.0, 0.0]
             view = resolve_view(ev, (*P, "depth"), d, r, "attachment")
             if view is not None:
-                depth = Attachment(d.target, d.load, d.store, (d.clear,), loc, d.test, d.compare, d.write,
+                ops = [_op(ev, raw, choices, *P, "depth", key) for raw, choices, key in
+                       ((d.load, LOAD_OPS, "load"), (d.store, STORE_OPS, "store"), (d.compare, COMPARE_OPS, "compare"))]
+                depth = Attachment(d.target, ops[0], ops[1], (d.clear,), loc, d.test, ops[2], d.write,
                                    bias=(float(bias[0]), float(bias[1])), mip=view[0] or 0, layer=view[1])
     return color, depth
+
+
+def _op(ev: Evaluator, raw: str, choices: tuple[str, ...], *path: Any) -> Any:
+    """An attachment op as written or as its expression evaluates; an expression that gives no op is an
+    error at it (the first choice stands in so the rest of the pass is still checked)."""
+    value = ev.value(raw, *path, scene=True)
+    if value in choices:
+        return value
+    if value is not None:
+        quoted = ", ".join(repr(c) for c in choices)
+        ev.diags.error(ev.loc(*path), f"{raw!r} gives {value!r}: expected one of {quoted}", "bad-enum")
+    return choices[0] if path[-1] != "compare" else "less"
 
 
 def _check_attachments(ev: Evaluator, P: tuple[str, str], p: Any, color: list[Attachment], depth: Attachment | None,

@@ -36,7 +36,7 @@ from .model_resources import (
     TextureResource,
 )
 from .params import coerce_param
-from .values import BoolOrExpr, FloatOrExpr, IntOrExpr, Scalar, UniformValue
+from .values import BoolOrExpr, FloatOrExpr, IntOrExpr, Scalar, UniformValue, enum_or_expr
 
 __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
@@ -83,9 +83,16 @@ class Param(Strict):
 
 # ------------------------------------------------------------------- passes
 
+LOAD_OPS = ("clear", "load", "dont_care")
+STORE_OPS = ("store", "dont_care")
+COMPARE_OPS = ("never", "less", "equal", "less_equal", "greater", "not_equal", "greater_equal", "always")
 LoadOp = Literal["clear", "load", "dont_care"]
 StoreOp = Literal["store", "dont_care"]
 CompareOp = Literal["never", "less", "equal", "less_equal", "greater", "not_equal", "greater_equal", "always"]
+# an attachment's ops as written: one of the ops or an expression (the compiler evaluates and checks it)
+LoadOpOrExpr = enum_or_expr(LOAD_OPS)
+StoreOpOrExpr = enum_or_expr(STORE_OPS)
+CompareOpOrExpr = enum_or_expr(COMPARE_OPS)
 
 BarrierName = Literal[
     "vertex_attrib_array", "element_array", "uniform", "texture_fetch", "shader_image_access", "command",
@@ -104,8 +111,8 @@ class ColorTarget(Strict):
     face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
     generate_mips: BoolOrExpr = Field(default=False, description="after the pass, build the texture's mip chain from the "
                                 "level it renders (level 0 of a texture with mips)")
-    load: LoadOp = "clear"
-    store: StoreOp = "store"
+    load: LoadOpOrExpr = "clear"
+    store: StoreOpOrExpr = "store"
     clear: list[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0, 0.0], min_length=1, max_length=4)
 
 
@@ -116,11 +123,11 @@ class DepthTarget(Strict):
     mip: IntOrExpr | None = Field(default=None, description="the mip level it renders to (default: 0)")
     layer: IntOrExpr | None = Field(default=None, description=LAYER_VIEW)
     face: IntOrExpr | None = Field(default=None, description="the cube face it renders to (0..5 = +x, -x, +y, -y, +z, -z)")
-    load: LoadOp = "clear"
-    store: StoreOp = "store"
+    load: LoadOpOrExpr = "clear"
+    store: StoreOpOrExpr = "store"
     clear: float = Field(default=1.0, ge=0.0, le=1.0)
     test: bool = True
-    compare: CompareOp = "less"
+    compare: CompareOpOrExpr = "less"
     write: bool = True
     bias: tuple[FloatOrExpr, FloatOrExpr] = Field(default=(0.0, 0.0), description="depth bias [slope, constant] "
                                                   "(glPolygonOffset: factor x the depth slope + units x the smallest "

@@ -12,7 +12,7 @@ from pydantic_core import PydanticCustomError
 from ..core.formats import FORMAT_NAMES
 from .expr import suggest
 
-__all__ = ["IntOrExpr", "FloatOrExpr", "BoolOrExpr", "FormatOrExpr", "Scalar", "UniformValue"]
+__all__ = ["IntOrExpr", "FloatOrExpr", "BoolOrExpr", "FormatOrExpr", "Scalar", "UniformValue", "enum_or_expr"]
 
 
 def _number_or_expr(kind: type) -> Any:
@@ -70,6 +70,21 @@ def _format(value: Any) -> str:
 
 FormatOrExpr = Annotated[str, PlainValidator(_format),
                          WithJsonSchema({"anyOf": [{"enum": list(FORMAT_NAMES)}, {"type": "string", "pattern": r"\$\{"}]})]
+
+def enum_or_expr(choices: tuple[str, ...]) -> Any:
+    """One of ``choices`` or a ``${...}`` string that the compiler evaluates to one (``load: "${'load' if
+    taa.history else 'clear'}"``): a variant's attachment ops follow its params like its sizes do."""
+    def validate(value: Any) -> str:
+        if isinstance(value, str) and (value in choices or "${" in value):
+            return value
+        hint = suggest(str(value), choices) if isinstance(value, str) else ""
+        shown = f"{value!r}" if isinstance(value, str) else f"{type(value).__name__} {value!r}"
+        quoted = ", ".join(repr(c) for c in choices[:-1]) + f" or {choices[-1]!r}"
+        raise PydanticCustomError("bad_enum", f"expected one of {quoted} (or '${{expr}}'), got {shown}{hint}")
+
+    schema = {"anyOf": [{"enum": list(choices)}, {"type": "string", "pattern": r"\$\{"}]}
+    return Annotated[str, PlainValidator(validate), WithJsonSchema(schema)]
+
 
 Scalar = bool | int | float | str
 
