@@ -21,6 +21,7 @@ from pydantic import (
     Field,
     PlainValidator,
     StringConstraints,
+    WithJsonSchema,
     model_validator,
 )
 from pydantic_core import PydanticCustomError
@@ -36,7 +37,7 @@ from .model_resources import (
     TextureResource,
 )
 from .params import coerce_param
-from .values import BoolOrExpr, FloatOrExpr, IntOrExpr, Scalar, UniformValue, enum_or_expr
+from .values import BoolOrExpr, FloatOrExpr, IntOrExpr, Scalar, UniformValue, enum_or_expr, enum_or_expr_schema
 
 __all__ = [
     "Strict", "Param", "TextureResource", "NoiseTexture", "EnvironmentTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
@@ -90,9 +91,10 @@ LoadOp = Literal["clear", "load", "dont_care"]
 StoreOp = Literal["store", "dont_care"]
 CompareOp = Literal["never", "less", "equal", "less_equal", "greater", "not_equal", "greater_equal", "always"]
 # an attachment's ops as written: one of the ops or an expression (the compiler evaluates and checks it)
-LoadOpOrExpr = enum_or_expr(LOAD_OPS)
-StoreOpOrExpr = enum_or_expr(STORE_OPS)
-CompareOpOrExpr = enum_or_expr(COMPARE_OPS)
+LoadOpOrExpr = Annotated[str, PlainValidator(enum_or_expr(LOAD_OPS)), WithJsonSchema(enum_or_expr_schema(LOAD_OPS))]
+StoreOpOrExpr = Annotated[str, PlainValidator(enum_or_expr(STORE_OPS)), WithJsonSchema(enum_or_expr_schema(STORE_OPS))]
+CompareOpOrExpr = Annotated[str, PlainValidator(enum_or_expr(COMPARE_OPS)),
+                            WithJsonSchema(enum_or_expr_schema(COMPARE_OPS))]
 
 BarrierName = Literal[
     "vertex_attrib_array", "element_array", "uniform", "texture_fetch", "shader_image_access", "command",

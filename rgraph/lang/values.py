@@ -12,7 +12,7 @@ from pydantic_core import PydanticCustomError
 from ..core.formats import FORMAT_NAMES
 from .expr import suggest
 
-__all__ = ["IntOrExpr", "FloatOrExpr", "BoolOrExpr", "FormatOrExpr", "Scalar", "UniformValue", "enum_or_expr"]
+__all__ = ["IntOrExpr", "FloatOrExpr", "BoolOrExpr", "FormatOrExpr", "Scalar", "UniformValue", "enum_or_expr", "enum_or_expr_schema"]
 
 
 def _number_or_expr(kind: type) -> Any:
@@ -72,8 +72,9 @@ FormatOrExpr = Annotated[str, PlainValidator(_format),
                          WithJsonSchema({"anyOf": [{"enum": list(FORMAT_NAMES)}, {"type": "string", "pattern": r"\$\{"}]})]
 
 def enum_or_expr(choices: tuple[str, ...]) -> Any:
-    """One of ``choices`` or a ``${...}`` string that the compiler evaluates to one (``load: "${'load' if
-    taa.history else 'clear'}"``): a variant's attachment ops follow its params like its sizes do."""
+    """The validator of one of ``choices`` or a ``${...}`` string that the compiler evaluates to one (``load:
+    "${'load' if taa.history else 'clear'}"``): a variant's attachment ops follow its params like its sizes do.
+    Use as ``Annotated[str, PlainValidator(enum_or_expr(C)), WithJsonSchema(enum_or_expr_schema(C))]``."""
     def validate(value: Any) -> str:
         if isinstance(value, str) and (value in choices or "${" in value):
             return value
@@ -82,8 +83,11 @@ def enum_or_expr(choices: tuple[str, ...]) -> Any:
         quoted = ", ".join(repr(c) for c in choices[:-1]) + f" or {choices[-1]!r}"
         raise PydanticCustomError("bad_enum", f"expected one of {quoted} (or '${{expr}}'), got {shown}{hint}")
 
-    schema = {"anyOf": [{"enum": list(choices)}, {"type": "string", "pattern": r"\$\{"}]}
-    return Annotated[str, PlainValidator(validate), WithJsonSchema(schema)]
+    return validate
+
+
+def enum_or_expr_schema(choices: tuple[str, ...]) -> dict[str, Any]:
+    return {"anyOf": [{"enum": list(choices)}, {"type": "string", "pattern": r"\$\{"}]}
 
 
 Scalar = bool | int | float | str
