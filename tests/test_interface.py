@@ -249,3 +249,42 @@ def test_a_raster_pass_draws_by_tag() -> None:
         left = r.render(model, scene, aovs=["albedo"])["albedo"].max(axis=2) > 0
     assert both[:, :32].any() and both[:, 32:].any()
     assert left[:, :32].sum() == both[:, :32].sum() and not left[:, 32:].any()
+
+
+_TINT = """version: 1
+extends: deferred
+resources:
+  tinted: {type: texture, format: rgba16f}
+outputs: {color: tinted}
+passes:
+  tint:
+    kind: fullscreen
+    fragment: tint.frag
+    defines: {SRC_T: DEFINED_TYPE}
+    samplers: {u_src: hdr, u_extra: gbuf_albedo}
+    color: [{target: tinted, load: dont_care}]
+"""
+_TINT_FRAG = """#version 430 core
+in vec2 v_uv;
+out vec4 o;
+uniform sampler2D u_src;
+uniform SRC_T u_extra;
+void main() { o = texture(u_src, v_uv) * texture(u_extra, v_uv); }
+"""
+
+
+@pytest.mark.parametrize("no_gl", [False, True])
+def test_a_sampler_typed_by_a_pass_define_is_checked_as_declared(tmp_path: Path, no_gl: bool) -> None:
+    """`uniform SRC_T u_extra;` with `defines: {SRC_T: ...}` is the type the define gives, with or without GL:
+    declared and bound (no unused-binding warning), and its type checked against the texture."""
+    (tmp_path / "tint.frag").write_text(_TINT_FRAG)
+    f = tmp_path / "tint.yaml"
+    flags = ["--no-gl"] if no_gl else []
+    f.write_text(_TINT.replace("DEFINED_TYPE", "sampler2D"))
+    ok = run_cli("lint", *flags, str(f))
+    assert ok.exit_code == 0, ok.stdout + ok.stderr
+    f.write_text(_TINT.replace("DEFINED_TYPE", "usampler2D"))
+    bad = run_cli("lint", *flags, str(f))
+    assert bad.exit_code == 1
+    assert f"{f}:11:37: error: 'gbuf_albedo' is rgba8 (unorm) but 'u_extra' is declared usampler2D; use sampler2D " \
+           "[sampler-type]" in bad.stdout + bad.stderr

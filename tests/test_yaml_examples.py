@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from conftest import ROOT, assert_matches_golden, run_cli
 
+from rgraph.core.errors import PipelineError
 from rgraph.lang.loader import load_pipeline
 from rgraph.renderer import Renderer
 from rgraph.scene.data import projection_matrix
@@ -209,3 +210,26 @@ def test_draw_uniform_defaults_fill_missing_properties() -> None:
     assert geometry.draw_uniforms["u_albedo"] == tuple([[0.25, 0.5, 1.0]] * 4)
     assert next(p for p in tinted.passes if p.name == "geometry").draw_uniforms["u_albedo"][1:3] == \
         ([0.25, 0.5, 1.0], [0.8, 1.0, 0.9])
+
+
+def test_a_property_only_undrawn_objects_lack_is_no_error() -> None:
+    """`draw: {tags: [...]}` selects the objects: one the pass never draws may lack the property its
+    per-draw uniform reads (no object-property error, no value); one it draws still may not."""
+    import yaml
+
+    corner = yaml.safe_load((ROOT / "scenes" / "corner.yaml").read_text())
+    for i, o in enumerate(corner["objects"]):
+        o["tags"] = ["tinted"] if i == 2 else ["plain"]
+    corner["objects"][2]["properties"] = {"tint": [0.8, 1.0, 0.9]}
+    draw = {"uniforms": {"model": "${object.model}", "u_albedo": "${object.tint}"}, "tags": ["tinted"]}
+    pipe = load_pipeline({"version": 1, "extends": TUTORIAL, "passes": {"geometry": {"draw": draw}}}, base_dir=ROOT)
+    with Renderer(size=(32, 32)) as r:
+        scene = r.scene(corner, base_dir=ROOT / "scenes")
+        geometry = next(p for p in r.prepare(pipe, scene).plan.passes if p.name == "geometry")
+        assert geometry.draw_uniforms["u_albedo"] == (None, None, [0.8, 1.0, 0.9], None)
+        assert r.render(pipe, scene)["color"][..., :3].max() > 0
+        draw["tags"] = ["tinted", "plain"]
+        pipe = load_pipeline({"version": 1, "extends": TUTORIAL, "passes": {"geometry": {"draw": draw}}}, base_dir=ROOT)
+        with pytest.raises(PipelineError) as e:
+            r.prepare(pipe, scene)
+    assert "has no property 'tint'" in str(e.value) and e.value.diagnostics[0].rule == "object-property"

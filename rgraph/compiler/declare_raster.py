@@ -12,10 +12,11 @@ Without a scene (``rgraph lint``) nothing is resolved, but every name is checked
 from __future__ import annotations
 
 from collections import ChainMap
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from ..core.errors import Loc, PipelineError, RGraphError
+from ..core.gpu_scene import drawn_by
 from ..lang.expr import KnownNames, expressions_in, interpolation, is_interpolated, suggest
 from ..scene.data import SceneData
 from ..scene.values import OBJECT_PREFIX, object_values
@@ -133,14 +134,16 @@ def draw_uniforms(ev: Evaluator, P: tuple[str, str], p: Any) -> dict[str, tuple[
             if is_interpolated(raw):
                 for e in expressions_in(raw, loc):
                     e.check_names(known)
-            out[name] = _per_object(ev, loc, raw, defaults, envs)
+            out[name] = _per_object(ev, loc, raw, defaults, envs, draw.materials, draw.tags)
         except RGraphError as exc:
             ev.diags.absorb(exc)
     return out
 
 
-def _per_object(ev: Evaluator, loc: Loc, raw: Any, defaults: dict[str, Any],
-                envs: list[Mapping[str, Any]]) -> tuple[Any, ...]:
+def _per_object(ev: Evaluator, loc: Loc, raw: Any, defaults: dict[str, Any], envs: list[Mapping[str, Any]],
+                materials: Sequence[str] | None, tags: Sequence[str] | None) -> tuple[Any, ...]:
+    """The uniform's value for each scene object the draw selects (None for the others: never drawn, never
+    read, and a property only they lack is no error)."""
     scene = ev.env.scene_data
     if scene is None:
         return ()
@@ -150,8 +153,12 @@ def _per_object(ev: Evaluator, loc: Loc, raw: Any, defaults: dict[str, Any],
         base = {**ev.env.assumed, **defaults}  # copied once; each object's values in front of it
         envs += [ChainMap(object_values(scene, oi), base) for oi in range(len(scene.objects))]
     fn = interpolation(raw, loc)
-    values = []
-    for o, env in zip(scene.objects, envs):
+    drawn = set(drawn_by(scene, materials, tags))
+    values: list[Any] = []
+    for oi, (o, env) in enumerate(zip(scene.objects, envs)):
+        if oi not in drawn:
+            values.append(None)
+            continue
         for e in expressions_in(raw, loc):
             missing = [n for n, _ in e.names if n.startswith(OBJECT_PREFIX) and n not in env]
             if missing:

@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Hashable, Mapping, Sequence
 from typing import Any, Protocol
 
-__all__ = ["GPUMesh", "GPUObject", "GPUMaterial", "GPUScene"]
+__all__ = ["GPUMesh", "GPUObject", "GPUMaterial", "GPUScene", "drawn_by"]
 
 
 class GPUMesh(Protocol):
@@ -85,3 +85,20 @@ class GPUScene(Protocol):
 
     def with_camera(self, camera: Any) -> GPUScene:
         """This scene seen from another camera (same geometry, lights and materials)."""
+
+
+class _Selectable(Protocol):
+    @property
+    def objects(self) -> Sequence[GPUObject]: ...
+    @property
+    def materials(self) -> Sequence[GPUMaterial]: ...
+
+
+def drawn_by(scene: _Selectable, materials: Sequence[str] | None, tags: Sequence[str] | None) -> list[int]:
+    """The objects a scene draw selects (``draw: {materials: [...], tags: [...]}``; None: no filter), by
+    index: what the executor draws and what the compiler's per-draw uniform checks look at, from one place."""
+    wanted = set(materials) if materials is not None else None
+    tagged = set(tags) if tags is not None else None
+    return [oi for oi, o in enumerate(scene.objects)
+            if (wanted is None or scene.materials[o.material].model in wanted) and (tagged is None or tagged & set(o.tags))]
+

@@ -29,6 +29,7 @@ from ..core.contract import (
     VERTEX_LAYOUT,
 )
 from ..core.errors import ExecutionError
+from ..core.gpu_scene import drawn_by
 from .bindings import Descriptors
 from .programs import INT_TYPES
 from .resources import SceneGeometry
@@ -176,14 +177,10 @@ class RasterKind(PassKind):
         geo, sc = gpu.geometry, gpu.geometry.scene
         if geo.vbo is None:
             return [], None, None
-        wanted = set(p.draw_materials) if p.draw_materials is not None else None
-        tags = set(p.draw_tags) if p.draw_tags is not None else None
         groups: dict[Any, list[int]] = {}
-        for oi, o in enumerate(sc.objects):
-            mat = sc.materials[o.material]
-            if (wanted is None or mat.model in wanted) and (tags is None or tags & set(o.tags)):
-                # per-draw uniforms: one draw per object (its uniforms set before it), else one per texture set
-                groups.setdefault(oi if p.draw_uniforms else mat.texture_key(), []).append(oi)
+        for oi in drawn_by(sc, p.draw_materials, p.draw_tags):
+            # per-draw uniforms: one draw per object (its uniforms set before it), else one per texture set
+            groups.setdefault(oi if p.draw_uniforms else sc.materials[sc.objects[oi].material].texture_key(), []).append(oi)
         if not groups:
             return [], None, None
         members = set(prog)

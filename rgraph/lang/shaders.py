@@ -167,8 +167,10 @@ def write_generated_includes(root: Path = BUILTIN_SHADERS) -> list[Path]:
 
 _DECL = re.compile(
     r"\buniform\s+(?:(?:highp|mediump|lowp|readonly|writeonly|restrict|coherent|volatile)\s+)*"
-    r"(?P<type>[iu]?(?:sampler|image)\w+)\s+(?P<name>\w+)"
+    r"(?P<type>\w+)\s+(?P<name>\w+)"
 )
+_OPAQUE = re.compile(r"[iu]?(?:sampler|image)\w+")
+_DEFINE = re.compile(r"\s*#\s*define\s+(?P<name>\w+)[ \t]+(?P<value>\w+)\s*$")
 # a global output declaration, one statement: `layout(location = N) out vec4 name[K]` (qualifiers allowed)
 _QUAL = r"(?:(?:highp|mediump|lowp|flat|smooth|noperspective|invariant|centroid|sample|precise)\s+)*"
 _OUT = re.compile(r"(?:layout\s*\((?P<args>[^)]*)\)\s*)?" + _QUAL + r"out\s+" + _QUAL + r"(?P<type>\w+)\s+(?P<decl>.+)", re.S)
@@ -250,13 +252,27 @@ def active_declarations(text: str) -> dict[str, str]:
     """Sampler and image uniforms that survive the preprocessor: name -> GLSL type."""
     cond = Conditions()
     out: dict[str, str] = {}
+    macros: dict[str, str] = {}  # a type given by a define (the pass's `defines: {TEX_T: sampler2DArray}`)
     for line in text.splitlines():
+        if cond.active and (m := _DEFINE.match(line)):
+            macros[m.group("name")] = m.group("value")
         if cond.feed(line) or not cond.active:
             continue
         code = line.split("//", 1)[0]
         for d in _DECL.finditer(code):
-            out[d.group("name")] = d.group("type")
+            glsl_type = _expand(d.group("type"), macros)
+            if _OPAQUE.fullmatch(glsl_type):
+                out[d.group("name")] = glsl_type
     return out
+
+
+def _expand(token: str, macros: dict[str, str]) -> str:
+    """A one-token macro replaced by its value, as the GLSL preprocessor would (a few levels: no cycle hangs)."""
+    for _ in range(8):
+        if token not in macros or macros[token] == token:
+            break
+        token = macros[token]
+    return token
 
 
 _live_code = live_code
