@@ -461,3 +461,59 @@ def test_the_inspector_shows_a_dash_until_a_timer_reports() -> None:
     rows = [PassRow("g", "raster", float(med[0])), PassRow("lut", "compute", float(med[1]), once=True),
             PassRow("x", "compute", float(med[2]))]
     assert [r.label for r in rows] == ["0.25", "once", "—"]
+
+
+def test_a_scripts_sleeps_are_bounded_in_sum(tmp_path: Path) -> None:
+    """Each sleep was at most 60 s, but a script of many slept for hours: their sum is bounded too."""
+    from rgraph.core.errors import UsageError
+    from rgraph.viewer.script import load_script
+
+    (tmp_path / "s.jsonl").write_text('{"sleep": 60}\n' * 5 + '{"sleep": 0.5}\n')
+    with pytest.raises(UsageError) as exc:
+        load_script(tmp_path / "s.jsonl")
+    [d] = exc.value.diagnostics
+    assert (d.loc.line, d.rule) == (6, "bad-script") and "sleeps add up to more than 300 s" in d.message
+    (tmp_path / "s.jsonl").write_text('{"sleep": 60}\n' * 5)
+    assert len(load_script(tmp_path / "s.jsonl").events) == 5
+
+
+def test_script_file_writes_are_bounded_and_atomic(tmp_path: Path) -> None:
+    """An edit reads only a regular file of bounded size (a link to /dev/zero read 2.6 GB), makes no file
+    larger than that, and a script's writes have a budget (repeated appends rewrote the growing file: 0.2 MB
+    of script wrote 30 MB); each write replaces the file whole, leaving no temporary beside it."""
+    from rgraph.core.errors import Loc, UsageError
+    from rgraph.core.limits import MAX_FILE_BYTES
+    from rgraph.viewer.script_files import WriteBudget, read_bounded
+
+    loc = Loc("s.yaml", 3, 1)
+    (tmp_path / "zero").symlink_to("/dev/zero")
+    (tmp_path / "big").write_bytes(b"x" * (MAX_FILE_BYTES + 1))
+    for name, words in (("zero", "not a regular file"), ("big", "larger than 4 MiB"), ("nope", "No such file")):
+        with pytest.raises(UsageError) as exc:
+            read_bounded(tmp_path / name, loc, "edit")
+        assert words in str(exc.value) and str(exc.value).startswith("s.yaml:3:1: error: edit ")
+    budget = WriteBudget(total=1000)
+    budget.write(tmp_path / "a.txt", "y" * 600, loc, "edit")
+    with pytest.raises(UsageError, match="all a script may write"):
+        budget.write(tmp_path / "a.txt", "y" * 600, loc, "edit")
+    with pytest.raises(UsageError, match="more than the 4 MiB a script may write to one file"):
+        WriteBudget().write(tmp_path / "b.txt", "z" * (MAX_FILE_BYTES + 1), loc, "edit")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.txt", "big", "zero"]
+    assert (tmp_path / "a.txt").read_text() == "y" * 600
+
+
+def test_write_camera_after_an_edit_broke_the_scene_is_a_failed_change(tmp_path: Path) -> None:
+    """write_camera after an edit made the scene's YAML invalid (ParserError) or a list (TypeError) was an
+    internal error: a failed change at its event, and the run goes on."""
+    _need_view_extra()
+    shutil.copy(ROOT / "scenes" / "corner.yaml", tmp_path / "scene.yaml")
+    script = [{"frame": 1, "edit": {"file": "scene.yaml", "text": "camera: [\n"}},
+              {"frame": 1, "write_camera": "a.yaml"},
+              {"frame": 2, "edit": {"file": "scene.yaml", "text": "- 1\n- 2\n"}},
+              {"frame": 2, "write_camera": "b.yaml"}, {"frame": 3, "zoom": 0.9}]
+    events = _offscreen_run(tmp_path, "deferred", "scene.yaml", script, "64x36", 4)["events"]
+    cams = [e for e in events if e["action"] == "write_camera"]
+    assert [e["result"] for e in cams] == ["failed", "failed"]
+    assert "is no longer valid YAML" in cams[0]["errors"][-1] and "script.yaml:" in cams[0]["errors"][-1]
+    assert "no longer a scene mapping" in cams[1]["errors"][-1]
+    assert not (tmp_path / "a.yaml").exists() and not (tmp_path / "b.yaml").exists()

@@ -183,8 +183,8 @@ class ViewerApp:
             pending.append(ev)
             return  # logged when written
         elif ev.action == "write_camera":
-            failed = self._write_at_event(ev, lambda: write_scene_with_camera(self.session.scene_src, cam.camera(), v,
-                                                                                     self.session.edited_lights()))
+            failed = self._write_at_event(ev, lambda: write_scene_with_camera(
+                self.session.scene_src, cam.camera(), v, self.session.edited_lights(), self.session.writes, ev.loc))
             self.log.append({"frame": ev.frame, "action": ev.action, "result": "failed" if failed else "written",
                              "errors": [d.text() for d in [*self.session.errors, *failed]]})
             return

@@ -11,9 +11,11 @@ from typing import Any
 import numpy as np
 import yaml
 
+from ..core.errors import Loc, UsageError
 from ..lang.builtins import BUILTIN_SCENES, find_builtin
 from ..scene.data import LightData
 from ..scene.model import Camera
+from .script_files import WriteBudget, read_bounded
 
 __all__ = ["CameraController", "camera_mapping", "light_mapping", "write_scene_with_camera"]
 
@@ -118,18 +120,34 @@ def light_mapping(light: LightData) -> dict[str, Any]:
 
 
 def write_scene_with_camera(scene_source: str, cam: Camera, out: str | Path,
-                            edited_lights: Mapping[int, LightData] | None = None) -> Path:
+                            edited_lights: Mapping[int, LightData] | None = None, budget: WriteBudget | None = None,
+                            loc: Loc | None = None) -> Path:
     """Copy the scene file (a path or a built-in name) to ``out`` with its camera replaced, and the lights
     the session edited (``{index: light}``) written as they are now, so the file renders what was on screen;
     mesh and texture paths are relative to the original, so ``out`` belongs in the same folder when the
-    scene has any."""
+    scene has any. Written atomically, from ``budget`` (a script's); a scene file an edit broke (no longer
+    YAML, not a mapping, fewer lights) is a located ``bad-script`` error."""
+    where = loc or Loc(str(out))
     path = find_builtin(scene_source, BUILTIN_SCENES)
     if path is None:
-        raise FileNotFoundError(scene_source)
-    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+        raise UsageError.at(where, f"write_camera: the scene {scene_source} is gone", "bad-script")
+    text = read_bounded(path, where, "write_camera: the scene")
+    try:
+        data = yaml.safe_load(text) or {}
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        at = f" (line {mark.line + 1})" if mark is not None else ""
+        raise UsageError.at(where, f"write_camera: the scene {path.name} is no longer valid YAML{at}", "bad-script") from None
+    lights = data.get("lights") if isinstance(data, dict) else None
+    if not isinstance(data, dict) or (edited_lights and not (isinstance(lights, list) and
+                                                              len(lights) > max(edited_lights) and
+                                                              all(isinstance(lights[i], dict) for i in edited_lights))):
+        raise UsageError.at(where, f"write_camera: the scene {path.name} is no longer a scene mapping with the lights "
+                            "the viewer shows", "bad-script")
     data["camera"] = camera_mapping(cam)
     for i, light in (edited_lights or {}).items():
         data["lights"][i].update(light_mapping(light))  # the session's lights are the file's, in its order
     out = Path(out)
-    out.write_text(f"# written by rgraph view from {path.name}\n" + yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    (budget or WriteBudget()).write(out, f"# written by rgraph view from {path.name}\n" + yaml.safe_dump(data, sort_keys=False),
+                                    where, "write_camera")
     return out

@@ -17,7 +17,7 @@ happens at — ``frame: N`` (0-based) or ``after: N`` frames after the previous 
 ``capture: PATH``                      write PATH.exr (colour + AOVs, as ``render``) and PATH.png
 ``write_camera: PATH``                 write the scene with the current camera (for ``rgraph render``)
 ``ui: true|false``                     show or hide the panels (the error overlay always shows)
-``sleep: seconds``                     wait (wall time, at most 60 s) before the frame, e.g. for a file watcher
+``sleep: seconds``                     wait (wall time, at most 60 s; 300 s a script) before the frame
 ``quit: true``                         close the window
 =====================================  ====================================================================
 
@@ -25,7 +25,9 @@ Relative paths are relative to the script's folder, and every path a script writ
 ``screenshot``, ``capture``, ``write_camera``) must lie inside that folder or one ``--allow-path`` names,
 as ``extends`` and ``include`` must (``../outside`` or an absolute path elsewhere is a located
 ``path-escape`` error). Every value is checked when the script is loaded (``script_values``): a malformed
-one is a located ``bad-script`` error before the first frame.
+one is a located ``bad-script`` error before the first frame. What a script may do to the disk is
+bounded too (``script_files``): files it edits are read and written only up to a size, written atomically,
+and a script writes at most 64 MiB in all.
 """
 
 from __future__ import annotations
@@ -42,7 +44,9 @@ from ..core.paths import inside
 from ..lang.yaml_tree import YList, load_yaml
 from .script_values import check_value
 
-__all__ = ["ScriptEvent", "load_script", "ACTIONS", "Script"]
+__all__ = ["ScriptEvent", "load_script", "ACTIONS", "Script", "MAX_SCRIPT_SLEEP_S"]
+
+MAX_SCRIPT_SLEEP_S = 300.0  # all of a script's sleep events together (each is at most 60 s)
 
 ACTIONS = ("orbit", "pan", "zoom", "fly", "set", "light", "edit", "select", "key", "screenshot", "capture",
            "write_camera", "ui", "sleep", "quit")
@@ -125,11 +129,17 @@ def load_script(path: str | Path, allow_paths: Sequence[str | Path] = ()) -> Scr
             raise UsageError.at(getattr(data, "loc", Loc(str(p), 1, 1)), "a script is a list of events", "bad-script")
         rows = [(ev, data.item_locs[i]) for i, ev in enumerate(data)]
     events: list[ScriptEvent] = []
+    slept = 0.0
     for i, (raw, loc) in enumerate(rows):
         try:
             events.append(_event(raw, events[-1].frame if events else 0, loc, p.parent, roots))
         except (TypeError, ValueError):
             raise UsageError.at(loc, f"event {i + 1}: malformed", "bad-script") from None
+        if events[-1].action == "sleep":
+            slept += float(events[-1].value)
+            if slept > MAX_SCRIPT_SLEEP_S:
+                raise UsageError.at(loc, f"the script's sleeps add up to more than {MAX_SCRIPT_SLEEP_S:g} s, the most "
+                                    "one run waits", "bad-script")
     return Script(events)
 
 

@@ -28,6 +28,7 @@ from ..scene.gpu_view import SceneGPUView
 from ..scene.load import load_scene
 from .camera import CameraController
 from .plans import only_uniforms_differ
+from .script_files import WriteBudget, read_bounded
 from .watch import Watcher, pipeline_files, shader_files
 
 __all__ = ["LiveSession", "format_value"]
@@ -57,6 +58,7 @@ class LiveSession:
         self.counts = {"rebuilds": 0, "uniform_updates": 0, "reloads": 0, "failures": 0, "frames": 0}
         self.last_change = ""  # what the last change did: "uniforms", "rebuild" or "failed"
         self.watcher = Watcher(poll_interval)
+        self.writes = WriteBudget()  # what a script's edits and write_camera may still write
         self.lp: LoadedPipeline = load_pipeline(pipeline, allow_paths=self.allow_paths)
         self.scene: SceneData = load_scene(scene)
         self.camera = CameraController(self.scene.camera)
@@ -179,17 +181,14 @@ class LiveSession:
         later poll. A file that cannot be read or written is a failed change located at the event."""
         def apply() -> None:
             p = Path(spec["file"])
-            try:
-                if "text" in spec:
-                    text = str(spec["text"])
-                elif "replace" in spec:
-                    old, new = spec["replace"]
-                    text = p.read_text(encoding="utf-8").replace(str(old), str(new))
-                else:
-                    text = p.read_text(encoding="utf-8") + str(spec["append"])
-                p.write_text(text, encoding="utf-8")
-            except (OSError, UnicodeError) as exc:
-                raise UsageError.at(loc, f"edit {p}: {getattr(exc, 'strerror', None) or exc}", "bad-script") from None
+            if "text" in spec:
+                text = str(spec["text"])
+            elif "replace" in spec:
+                old, new = spec["replace"]
+                text = read_bounded(p, loc, "edit").replace(str(old), str(new))
+            else:
+                text = read_bounded(p, loc, "edit") + str(spec["append"])
+            self.writes.write(p, text, loc, "edit")
             self.last_change = "written"
 
         return self.attempt(apply)
