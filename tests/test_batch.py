@@ -268,3 +268,21 @@ def test_an_out_folder_that_cannot_be_made_is_one_line(tmp_path) -> None:
     (tmp_path / "m.yaml").write_text("size: 16x9\npipelines: [deferred]\nscenes: [default]\n")
     res = CliRunner().invoke(cli, ["batch", str(tmp_path / "m.yaml"), "--out", "/proc/rgraph-no-such/x"])
     assert res.exit_code == 2 and res.stderr.startswith("--out:1:1: error: cannot make the folder") and res.stderr.count("\n") == 1
+
+
+def test_a_long_temp_folder_does_not_stop_ray(tmp_path, monkeypatch) -> None:
+    """Ray put its sockets under TMPDIR and crashed at start once that path passed ~40 characters (the
+    kernel's 107-byte socket path): a long one gets a short folder of this user's under /tmp instead."""
+    import os
+    import tempfile
+
+    from rgraph.batch.pool import ray_temp_dir
+
+    monkeypatch.setattr(tempfile, "tempdir", "/tmp")
+    assert ray_temp_dir() == "/tmp/ray"
+    long_dir = tmp_path / ("x" * 60)
+    long_dir.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(long_dir))
+    short = ray_temp_dir()
+    assert short == f"/tmp/rgraph-ray-{os.getuid()}" and os.path.isdir(short)
+    assert len(short) + len("/ray/session_2026-12-23_23-06-34_123456_12345/sockets/plasma_store") <= 107

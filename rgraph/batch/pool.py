@@ -15,6 +15,7 @@ import collections
 import logging
 import os
 import socket
+import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -129,6 +130,29 @@ class _Queue:
         return out
 
 
+_UNIX_SOCKET_PATH = 107  # bytes in sockaddr_un.sun_path (Linux), the terminating NUL excluded
+_RAY_SOCKET_SUFFIX = len("/ray/session_2026-12-23_23-06-34_123456_12345/sockets/plasma_store")
+
+
+def ray_temp_dir() -> str:
+    """Where a local Ray instance keeps its sockets: the temp folder, unless its path is so long that Ray's
+    socket paths would pass the kernel's limit (Ray then crashed at start with TMPDIR over ~40 characters);
+    then a short folder of this user's under /tmp, or one line saying why Ray cannot start."""
+    base = os.environ.get("RAY_TMPDIR") or tempfile.gettempdir()  # where Ray itself would look
+    if len(os.fsencode(base)) + _RAY_SOCKET_SUFFIX <= _UNIX_SOCKET_PATH:
+        return os.path.join(base, "ray")
+    short = f"/tmp/rgraph-ray-{os.getuid()}"
+    try:
+        os.makedirs(short, mode=0o700, exist_ok=True)
+        if os.access(short, os.W_OK) and os.stat(short).st_uid == os.getuid():
+            return short
+    except OSError:
+        pass
+    raise UsageError.at(Loc("--ray", 1, 1), f"the temporary folder {base} is too long a path for Ray's sockets "
+                        f"({_UNIX_SOCKET_PATH} bytes at most with Ray's names) and /tmp is not writable: set TMPDIR "
+                        "to a shorter folder", "ray")
+
+
 class RayPool:
     """Ray actors over a local Ray instance (started here, with ``workers`` CPU slots) or a cluster (``address``)."""
 
@@ -141,10 +165,11 @@ class RayPool:
         if self._owns_ray:
             cpus = os.cpu_count() or 1
             kw: dict[str, Any] = {"address": address} if address else {"num_cpus": max(workers or cpus, cpus),
-                                                                          "include_dashboard": False}
+                                                                          "include_dashboard": False,
+                                                                          "_temp_dir": ray_temp_dir()}
             try:
                 ray.init(logging_level=logging.ERROR, log_to_driver=False, **kw)
-            except (ConnectionError, RuntimeError, ValueError) as exc:
+            except (ConnectionError, RuntimeError, ValueError, OSError) as exc:
                 raise UsageError.at(Loc("--ray", 1, 1), f"cannot connect to Ray at {address or 'a local instance'}: "
                                     f"{str(exc).splitlines()[0] if str(exc) else type(exc).__name__}", "ray") from None
         res = ray.cluster_resources()
