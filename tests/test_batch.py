@@ -286,3 +286,21 @@ def test_a_long_temp_folder_does_not_stop_ray(tmp_path, monkeypatch) -> None:
     short = ray_temp_dir()
     assert short == f"/tmp/rgraph-ray-{os.getuid()}" and os.path.isdir(short)
     assert len(short) + len("/ray/session_2026-12-23_23-06-34_123456_12345/sockets/plasma_store") <= 107
+
+
+def test_checking_a_manifest_loads_each_pipeline_once(tmp_path, monkeypatch) -> None:
+    """Checking grew faster than the manifest: every entry loaded its pipeline again (1,000 entries naming
+    one pipeline: 16.6 s before the one job; 99 groups of them: nothing after a minute). Each distinct
+    pipeline is loaded once now, whatever the number of entries and groups; the jobs are the same."""
+    import rgraph.batch.jobs as jobs_module
+
+    loads: list[str] = []
+    real = jobs_module.load_pipeline
+    monkeypatch.setattr(jobs_module, "load_pipeline", lambda src, *a, **k: loads.append(src) or real(src, *a, **k))
+    groups = "".join("  - pipelines: [" + ", ".join(["deferred"] * 300 + ["ssao"]) + "]\n    set: {hdr_format: rgba16f}\n"
+                     for _ in range(5))
+    (tmp_path / "m.yaml").write_text("size: 32x18\nscenes: [default, corner]\ngroups:\n" + groups)
+    jobs = expand(tmp_path / "m.yaml")
+    assert sorted(loads) == ["deferred", "ssao"]
+    assert sorted((j.pipeline, j.scene) for j in jobs) == [("deferred", "corner"), ("deferred", "default"),
+                                                          ("ssao", "corner"), ("ssao", "default")]

@@ -12,7 +12,7 @@ import json
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -124,10 +124,26 @@ def expand(path: str | Path) -> list[Job]:
         check_count(total, where)
         products.append((keys, at))
     jobs: dict[str, Job] = {}
+    seen = _Seen()
     for keys, at in products:
-        for job in _product_jobs(keys, at, tree, base):
+        for job in _product_jobs(keys, at, tree, base, seen):
             jobs.setdefault(job.id, job)
     return list(jobs.values())
+
+
+@dataclass
+class _Seen:
+    """What checking one manifest has already found, so that it takes time in proportion to its size: each
+    distinct pipeline is loaded once (1,000 entries naming one pipeline loaded it 1,000 times: 16 s before
+    the one job) and each name resolved once."""
+
+    params: dict[str, Any] = field(default_factory=dict)  # pipeline source -> its declared params
+    sources: dict[tuple[str, str], str] = field(default_factory=dict)  # (kind, name as written) -> resolved
+
+    def pipeline_params(self, source: str) -> Any:
+        if source not in self.params:
+            self.params[source] = load_pipeline(source).model.params
+        return self.params[source]
 
 
 def _key_path(tree: YMap, at: tuple[Any, ...], key: str) -> list[Any]:
@@ -139,14 +155,21 @@ def _key_path(tree: YMap, at: tuple[Any, ...], key: str) -> list[Any]:
     return [key]
 
 
-def _sources(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, base: Path) -> tuple[list[tuple[str, str]], ...]:
-    """(as written, resolved) for each pipeline and scene; one that is neither a file nor a built-in is an
-    error at its name in the manifest."""
+def _sources(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, base: Path,
+             seen: _Seen) -> tuple[list[tuple[str, str]], ...]:
+    """(as written, resolved) for each distinct pipeline and scene; one that is neither a file nor a built-in
+    is an error at its name in the manifest."""
     out = []
     for k, folder, what in (("pipelines", BUILTIN_PIPELINES, "pipeline"), ("scenes", BUILTIN_SCENES, "scene")):
         prefix = _key_path(tree, at, k)
-        out.append([(name, resolve_source(name, base, folder, what, locate(tree, [*prefix, i]) or tree.loc))
-                    for i, name in enumerate(keys[k])])
+        row: dict[str, str] = {}
+        for i, name in enumerate(keys[k]):
+            if name in row:
+                continue
+            if (what, name) not in seen.sources:
+                seen.sources[(what, name)] = resolve_source(name, base, folder, what, locate(tree, [*prefix, i]) or tree.loc)
+            row[name] = seen.sources[(what, name)]
+        out.append(list(row.items()))
     return out[0], out[1]
 
 
@@ -154,7 +177,8 @@ def _triple(loc: Loc) -> tuple[str, int, int]:
     return (loc.file, loc.line, loc.col)
 
 
-def _check_params(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, pipelines: list[tuple[str, str]]) -> None:
+def _check_params(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, pipelines: list[tuple[str, str]],
+                  seen: _Seen) -> None:
     """Every value the manifest gives a param (``set`` and each ``sweep`` value) checked against each
     pipeline's declaration before anything runs, at the value: one bad sweep value became a failed job
     among rendered ones. A param both set and swept is a mistake (the sweep replaced the set)."""
@@ -164,7 +188,7 @@ def _check_params(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, pipelin
     given = [(k, v, ["set", k]) for k, v in keys["set"].items()]
     given += [(k, v, ["sweep", k, i]) for k, vs in keys["sweep"].items() for i, v in enumerate(vs)]
     for pname, psrc in pipelines:
-        params = load_pipeline(psrc).model.params
+        params = seen.pipeline_params(psrc)
         for name, value, path in given:
             at_value = locate(tree, [*_key_path(tree, at, path[0]), *path[1:]], key=len(path) == 2 and name not in params)
             if name not in params:
@@ -176,9 +200,9 @@ def _check_params(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, pipelin
                 raise ManifestError.at(at_value or tree.loc, f"{exc} (pipeline {pname})", "bad-set") from None
 
 
-def _product_jobs(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, base: Path) -> list[Job]:
-    pipelines, scenes = _sources(keys, at, tree, base)
-    _check_params(keys, at, tree, pipelines)
+def _product_jobs(keys: dict[str, Any], at: tuple[Any, ...], tree: YMap, base: Path, seen: _Seen) -> list[Job]:
+    pipelines, scenes = _sources(keys, at, tree, base, seen)
+    _check_params(keys, at, tree, pipelines, seen)
     sweep_names = list(keys["sweep"])
     combos = [dict(zip(sweep_names, c)) for c in itertools.product(*(keys["sweep"][n] for n in sweep_names))]
     cams_at = _key_path(tree, at, "cameras")
