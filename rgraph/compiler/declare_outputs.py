@@ -13,7 +13,7 @@ from ..core.formats import FORMATS
 from ..lang.expr import suggest
 from ..lang.model import AOV
 from .context import Evaluator
-from .declare_passes import check_ref
+from .declare_attachments import check_ref
 from .plan import AOVOutput, PlannedResource
 
 __all__ = ["declare_outputs"]

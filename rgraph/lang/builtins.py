@@ -8,14 +8,17 @@ In a source checkout they are the repository's top-level ``pipelines/``, ``shade
 from __future__ import annotations
 
 import difflib
+import re
 from pathlib import Path
+
+import yaml
 
 from ..core.errors import Loc, YAMLError
 from ..core.paths import is_dir, is_file, why_not_a_file
 
 __all__ = ["BUILTIN_ROOT", "BUILTIN_PIPELINES", "BUILTIN_SHADERS", "BUILTIN_SCENES", "BUILTIN_STUDIES", "BUILTIN_SUITES",
            "BUILTIN_EXAMPLES",
-           "builtin_names", "not_found_hint", "builtin_or_file",
+           "builtin_names", "not_found_hint", "builtin_or_file", "summary",
            "find_builtin", "display_path"]
 
 _PACKAGE = Path(__file__).resolve().parents[1]
@@ -101,3 +104,34 @@ def builtin_or_file(name: str, folder: Path, kind: str) -> Path:
     if why.startswith("no such"):
         why += _nor_a_builtin(name, kind, folder, list_them=True)
     raise YAMLError.at(Loc(name or "''"), why, "io")
+
+
+_SUMMARY_CHARS = 110
+_MAX_READ = 64 * 1024  # a description is at the top: no built-in is read further
+
+
+def summary(path: Path) -> str:
+    """The file's ``description:``, else the first sentence of its leading comment block, on one line."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read(_MAX_READ)
+    except (OSError, UnicodeError):
+        return ""
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError:
+        data = None
+    if isinstance(data, dict) and isinstance(data.get("description"), str):
+        return _clip(" ".join(data["description"].split()))
+    comment = []
+    for line in text.splitlines():
+        if not line.startswith("#"):
+            break
+        comment.append(line.lstrip("# ").strip())
+    block = " ".join(w for w in comment if w)
+    first = re.split(r"(?<=[.;])\s", block, maxsplit=1)[0]
+    return _clip(first.rstrip(".;:"))
+
+
+def _clip(text: str) -> str:
+    return text if len(text) <= _SUMMARY_CHARS else text[: _SUMMARY_CHARS - 1].rstrip() + "…"

@@ -7,22 +7,17 @@ A built-in is named as the command line takes it (``full``, ``default``) and des
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
 from ..core.errors import Loc, UsageError
 from ..core.paths import is_dir
-from .builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, BUILTIN_STUDIES, display_path
+from .builtins import BUILTIN_PIPELINES, BUILTIN_SCENES, BUILTIN_STUDIES, display_path, summary
 from .expr import suggest
 
 __all__ = ["Builtin", "KINDS", "builtins"]
 
 KINDS = ("pipelines", "scenes", "studies", "examples")
-_SUMMARY_CHARS = 110
-_MAX_READ = 64 * 1024  # a description is at the top: no built-in is read further
 
 
 @dataclass(frozen=True)
@@ -59,31 +54,4 @@ def _files(kind: str, folder: Path) -> list[Builtin]:
 def _examples() -> list[Builtin]:
     from .examples import list_examples
 
-    return [Builtin("examples", e.name, _clip(e.description), f"builtin:{display_path(e.path)}") for e in list_examples()]
-
-
-def summary(path: Path) -> str:
-    """The file's ``description:``, else the first sentence of its leading comment block, on one line."""
-    try:
-        with open(path, encoding="utf-8") as f:
-            text = f.read(_MAX_READ)
-    except (OSError, UnicodeError):
-        return ""
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError:
-        data = None
-    if isinstance(data, dict) and isinstance(data.get("description"), str):
-        return _clip(" ".join(data["description"].split()))
-    comment = []
-    for line in text.splitlines():
-        if not line.startswith("#"):
-            break
-        comment.append(line.lstrip("# ").strip())
-    block = " ".join(w for w in comment if w)
-    first = re.split(r"(?<=[.;])\s", block, maxsplit=1)[0]
-    return _clip(first.rstrip(".;:"))
-
-
-def _clip(text: str) -> str:
-    return text if len(text) <= _SUMMARY_CHARS else text[: _SUMMARY_CHARS - 1].rstrip() + "…"
+    return [Builtin("examples", e.name, e.description, f"builtin:{display_path(e.path)}") for e in list_examples()]

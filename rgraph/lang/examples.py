@@ -14,8 +14,7 @@ from pathlib import Path
 
 from ..core.errors import Loc, UsageError
 from ..core.paths import is_dir, is_file
-from .builtins import BUILTIN_EXAMPLES
-from .catalog import summary
+from .builtins import BUILTIN_EXAMPLES, summary
 from .expr import suggest
 
 __all__ = ["Example", "list_examples", "copy_example"]
