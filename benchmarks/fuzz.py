@@ -33,8 +33,9 @@ def _args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--save", type=Path, default=None, help="folder for the reproducers (default: REPORT-findings/)")
     ap.add_argument("--no-corpus", action="store_true", help="generated inputs only")
     ap.add_argument("--light", action="store_true", help="leave out the known-expensive attacks (as CI does)")
-    ap.add_argument("--time-limit", type=float, default=5.0, help="seconds an input may take (default 5)")
-    ap.add_argument("--hang-limit", type=float, default=10.0, help="seconds before a silent worker is killed (default 10)")
+    ap.add_argument("--time-limit", type=float, default=5.0, help="CPU seconds an input's command may take (default 5)")
+    ap.add_argument("--alarm", type=float, default=30.0, help="wall seconds before an input is stopped (default 30)")
+    ap.add_argument("--hang-limit", type=float, default=45.0, help="seconds before a silent worker is killed (default 45)")
     ap.add_argument("--memory-gib", type=float, default=4.0, help="address-space limit of a worker in GiB (default 4)")
     ap.add_argument("--replay", type=Path, default=None, help="run one saved reproducer folder again and judge it")
     return ap.parse_args(argv)
@@ -64,7 +65,7 @@ def _replay(folder: Path, limits: Limits) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     a = _args(argv)
-    limits = Limits(time_s=a.time_limit, hang_s=a.hang_limit, memory_bytes=int(a.memory_gib * (1 << 30)))
+    limits = Limits(time_s=a.time_limit, alarm_s=a.alarm, hang_s=max(a.hang_limit, a.alarm + 5), memory_bytes=int(a.memory_gib * (1 << 30)))
     if a.replay is not None:
         return _replay(a.replay, limits)
     save = a.save or a.report.with_name(a.report.stem + "-findings")

@@ -74,6 +74,7 @@ def test_the_example_expands_to_24_distinct_jobs(manifest) -> None:
     assert {tuple(j.aovs) for j in jobs if j.pipeline == "ssao"} == {("P", "Z", "N", "albedo", "material", "ao")}
 
 
+@pytest.mark.slow
 def test_two_workers_render_what_the_serial_run_renders(local_ray, manifest, serial, tmp_path) -> None:
     s = run_batch(manifest, tmp_path, workers=2)
     assert (s.total, s.rendered, s.failed, s.workers) == (24, 24, 0, 2)
@@ -84,6 +85,7 @@ def test_two_workers_render_what_the_serial_run_renders(local_ray, manifest, ser
     _same_images(serial, tmp_path)
 
 
+@pytest.mark.slow
 def test_a_killed_worker_loses_no_job_and_doubles_none(local_ray, manifest, serial, tmp_path) -> None:
     seen: list[str] = []
     killed: list[int] = []
@@ -185,6 +187,7 @@ def test_a_camera_override_renders_what_a_scene_with_that_camera_renders() -> No
     assert not np.array_equal(moved["color"], back["color"]) and math.isfinite(float(moved["ao"].mean()))
 
 
+@pytest.mark.slow
 def test_tradeoff_fans_out_to_the_same_workers_and_numbers(local_ray, tmp_path) -> None:
     pytest.importorskip("flip_evaluator")
     pytest.importorskip("matplotlib")

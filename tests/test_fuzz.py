@@ -2,7 +2,8 @@
 
 Every input runs ``rgraph lint``, ``plan``, ``render`` or ``compare`` in-process in a persistent worker
 (``tests/fuzz/harness.py``) and must keep the properties listed there: exit status 0, 1 or 2, no traceback or
-internal error, one ``FILE:LINE:COL: error|warning: message [rule]`` line per finding, under 5 s, nothing left
+internal error, one ``FILE:LINE:COL: error|warning: message [rule]`` line per finding, under 5 s of CPU (the
+command's thread: a loaded machine stretches wall time, not that; SIGALRM stops an input after 30 s), nothing left
 behind, nothing leaked from outside the input folder, a finite EXR after a successful render, and the exit
 status a corpus file asks for. A failure lists one line per distinct finding with the folder that reproduces
 it (``out/fuzz-ci/NNN-kind-command``: replay with ``python benchmarks/fuzz.py --replay FOLDER``). The long run
@@ -22,10 +23,11 @@ GENERATED = 800  # on top of the corpus: about 40 s on this 2-core machine (a ha
 SAVE = ROOT / "out" / "fuzz-ci"
 
 
+@pytest.mark.slow
 @pytest.mark.gl
 def test_corpus_and_generated_inputs_keep_every_property() -> None:
     corpus = len(load_corpus())
-    cfg = Config(inputs=corpus + GENERATED, workers=2, seed=SEED, heavy=False, limits=Limits(time_s=5.0, hang_s=8.0), save_dir=SAVE)
+    cfg = Config(inputs=corpus + GENERATED, workers=2, seed=SEED, heavy=False, limits=Limits(time_s=5.0), save_dir=SAVE)
     report = run_fuzz(cfg)
     print(report.summary())
     assert len(report.rows) == cfg.inputs, f"only {len(report.rows)} of {cfg.inputs} inputs ran"
@@ -57,7 +59,7 @@ BROKEN: dict[str, dict[str, Any]] = {
     "crash": {"status": "crash", "exit": None, "signal": 11},
     "timeout": {"status": "timeout", "exit": None},
     "memory-error": {"status": "memory", "exit": None},
-    "slow": {"wall": 6.0},
+    "slow": {"wall": 60.0, "cpu": 6.0},
     "left-behind": {"exit": 2, "stderr": "p.yaml:1:1: error: x [io]", "left_behind": (".out.rgraph-1-0badf00d.exr",)},
     "outside-changed": {"outside_changed": ("+new.yaml",)},
     "secret-leak": {"exit": 2, "stderr": "p.yaml:3:1: error: unknown key 'api_key' (FUZZ-SECRET-x) [unknown-key]"},

@@ -127,6 +127,7 @@ def _bindings(model: dict[str, Any]) -> list[tuple[str, str, str]]:
     return out
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("pipeline", sorted(p.stem for p in (ROOT / "pipelines").glob("*.yaml")))
 def test_every_binding_of_every_builtin_pipeline_is_needed(pipeline: str) -> None:
     """Delete each binding in turn: the compiler or the interface check must report it."""

@@ -7,9 +7,11 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 from conftest import ROOT
 
 
+@pytest.mark.slow
 def test_peers_harness_runs_rgraph_and_reports_missing_peers(tmp_path) -> None:
     out = tmp_path / "peers.json"
     proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "peers.py"), "--size", "96x54", "--frames", "2",

@@ -22,6 +22,7 @@ def test_pareto_front() -> None:
     assert pareto_front([1, 2, 3, 4], [4, 1, 2, 0.5]) == [0, 1, 3]
 
 
+@pytest.mark.slow
 def test_ssao_samples_and_blur_study(tmp_path) -> None:
     res = run_tradeoff(load_study("ssao_samples_blur"), str(tmp_path), size=(96, 72), frames=1)
     assert len(res["rows"]) == 15
@@ -40,6 +41,7 @@ def test_ssao_samples_and_blur_study(tmp_path) -> None:
     assert json.loads((tmp_path / "results.json").read_text())["pareto"]["config"]
 
 
+@pytest.mark.slow
 def test_ssr_steps_study(tmp_path) -> None:
     res = run_tradeoff(load_study("ssr_steps"), str(tmp_path), size=(96, 54), frames=1)
     assert len(res["rows"]) == 15

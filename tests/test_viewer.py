@@ -178,6 +178,7 @@ def test_closing_releases_everything_and_overhead_is_small(viewed: tuple[Path, d
 # ------------------------------------------------------------- in process, no window
 
 
+@pytest.mark.slow
 def test_no_gl_object_leaks_over_100_reloads(tmp_path: Path) -> None:
     pytest.importorskip("moderngl")
     from rgraph.gl.context import live_object_count

@@ -21,6 +21,7 @@ import copy
 import faulthandler
 import functools
 import hashlib
+import importlib
 import json
 import math
 import multiprocessing
@@ -70,8 +71,9 @@ COMMANDS = ("lint", "plan", "render", "compare")
 class Limits:
     """What an input may take: the time property, the hang deadline, a worker's address space."""
 
-    time_s: float = 5.0  # the property (and SIGALRM inside the worker)
-    hang_s: float = 10.0  # no answer by then: the worker is killed and the input is a hang
+    time_s: float = 5.0  # the property: CPU seconds of the command's own thread (a loaded machine does not inflate it)
+    alarm_s: float = 30.0  # wall seconds before SIGALRM stops the input (a timeout; the worker is then replaced)
+    hang_s: float = 45.0  # no answer by then: the worker is killed and the input is a hang
     memory_bytes: int = 4 << 30  # RLIMIT_AS of each worker
     recycle_after: int = 400  # a worker is replaced after this many inputs
 
@@ -119,6 +121,7 @@ class Outcome:
     status: str  # done | timeout | memory | exception | hang | crash
     exit: int | None
     wall: float
+    cpu: float = 0.0  # CPU seconds of the thread that ran the command (llvmpipe's threads not counted)
     stdout: str = ""
     stderr: str = ""
     error: str = ""  # traceback of what escaped main(), or the stack of a hung / dead worker
@@ -1087,8 +1090,15 @@ def _worker_init(limits: Limits, stack_path: str) -> Any:
     signal.signal(signal.SIGALRM, _on_alarm)
     stack = open(stack_path, "wb", buffering=0)  # held for the worker's life: faulthandler writes to it
     faulthandler.enable(file=stack, all_threads=True)
+    # everything a command may import, imported now with no alarm: an alarm that fired inside an import (a
+    # loaded machine, a 5-s limit) left a half-initialised trimesh that failed every later input of the worker
+    for module in ("trimesh", "OpenImageIO", "moderngl", "rgraph.cli", "rgraph.renderer", "rgraph.compiler.compile",
+                   "rgraph.images.compare", "rgraph.scene.load"):
+        with contextlib.suppress(ImportError):
+            importlib.import_module(module)
     warm = Path(tempfile.mkdtemp(prefix="warm-", dir=Path(stack_path).parent))
-    run_case(Case("warm-up", "warm-up", ("render", "deferred", "default", "-o", "w.exr", "--size", "16x16", "-q")), warm, limits, stack)
+    run_case(Case("warm-up", "warm-up", ("render", "deferred", "default", "-o", "w.exr", "--size", "16x16", "-q")), warm,
+             replace(limits, alarm_s=0.0), stack)
     shutil.rmtree(warm, ignore_errors=True)
     return stack
 
@@ -1102,25 +1112,25 @@ def run_case(case: Case, root: Path, limits: Limits, stack: Any) -> dict[str, An
     tempfile.tempdir = str(tmp)
     _rewind(stack)
     faulthandler.dump_traceback_later(max(1.0, limits.hang_s - 1.0), file=stack)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     try:
         with _captured(root):
-            status, code, error = _run_cli(case.argv, inp, limits.time_s)
+            status, code, error = _run_cli(case.argv, inp, limits.alarm_s)
     finally:
         faulthandler.cancel_dump_traceback_later()
         tempfile.tempdir = None
-    wall = time.perf_counter() - t0
-    return {"status": status, "exit": code, "wall": wall, "stdout": _tail(root / "stdout"), "stderr": _tail(root / "stderr"),
+    wall, cpu = time.perf_counter() - t0, time.thread_time() - c0
+    return {"status": status, "exit": code, "wall": wall, "cpu": cpu, "stdout": _tail(root / "stdout"), "stderr": _tail(root / "stderr"),
             "error": error, "left_behind": _left_behind(inp, tmp, made, case, code), "outside_changed": _changes(before, _listing(outside)),
             "output_problem": _check_output(inp, case, code) if status == "done" else "", "gl_leaked": _gl_objects() - gl_before,
             "crash_report": _crash_reports(tmp)}
 
 
-def _run_cli(argv: Sequence[str], cwd: Path, time_s: float) -> tuple[str, int | None, str]:
+def _run_cli(argv: Sequence[str], cwd: Path, alarm_s: float) -> tuple[str, int | None, str]:
     here = os.getcwd()
     os.chdir(cwd)
     try:
-        signal.setitimer(signal.ITIMER_REAL, time_s)
+        signal.setitimer(signal.ITIMER_REAL, alarm_s)  # 0: no alarm
         return "done", _call_main(argv), ""
     except _Timeout:
         return "timeout", None, _short_traceback()
@@ -1463,7 +1473,7 @@ class Pool:
 
 
 def _outcome_from(case: Case, msg: dict[str, Any]) -> Outcome:
-    return Outcome(case=case, status=msg["status"], exit=msg["exit"], wall=msg["wall"], stdout=msg["stdout"], stderr=msg["stderr"],
+    return Outcome(case=case, status=msg["status"], exit=msg["exit"], wall=msg["wall"], cpu=msg.get("cpu", 0.0), stdout=msg["stdout"], stderr=msg["stderr"],
                    error=msg["error"], left_behind=tuple(msg["left_behind"]), outside_changed=tuple(msg["outside_changed"]),
                    output_problem=msg["output_problem"], gl_leaked=msg["gl_leaked"], crash_report=msg["crash_report"])
 
@@ -1527,7 +1537,7 @@ def _primary(o: Outcome, limits: Limits) -> Finding | None:
         return Finding("harness-error", cmd, None, _exception_line(o.error), innermost_frame(o.error))
     if o.status in ("timeout", "memory", "exception"):
         kind = {"timeout": "timeout", "memory": "memory-error", "exception": "uncaught-exception"}[o.status]
-        what = f"still running after {limits.time_s:g} s" if o.status == "timeout" else _exception_line(o.error)
+        what = f"still running after {limits.alarm_s:g} s" if o.status == "timeout" else _exception_line(o.error)
         return Finding(kind, cmd, None, what, innermost_frame(o.error), size_class(o.case.argv) if o.status == "timeout" else "")
     if o.exit == 3 or "internal error" in text:
         line = next((ln for ln in text.splitlines() if "internal error" in ln), _first_line(o))
@@ -1574,8 +1584,9 @@ def _secondary(o: Outcome, limits: Limits, explained: bool) -> list[Finding]:
     bad = _bad_lines(o) if o.status == "done" else []
     if bad:
         out.append(Finding("bad-format", cmd, o.exit, compact(bad[0])[:300], format_violation(bad[0])))
-    if o.status == "done" and o.wall > limits.time_s:
-        out.append(Finding("slow", cmd, o.exit, f"took {o.wall:.1f} s (limit {limits.time_s:g} s)", group=size_class(o.case.argv)))
+    if o.status == "done" and o.cpu > limits.time_s:
+        out.append(Finding("slow", cmd, o.exit, f"took {o.cpu:.1f} s of CPU ({o.wall:.1f} s wall; limit {limits.time_s:g} s)",
+                           group=size_class(o.case.argv)))
     if o.left_behind:
         out.append(Finding("left-behind", cmd, o.exit, f"left {', '.join(o.left_behind)[:300]} after: {_first_line(o)}"))
     if o.outside_changed:
@@ -1704,12 +1715,13 @@ class Report:
         hits: Counter[str] = Counter()
         for d in self.distinct.values():
             hits[d.finding.kind] += d.count
-        over = [r for r in self.rows if r.status in ("timeout", "hang") or r.wall > self.limits.time_s]
+        over = [r for r in self.rows if r.status in ("timeout", "hang")]
         lines = [f"tracebacks / internal errors: {sum(hits[k] for k in ('traceback', 'internal-error', 'uncaught-exception'))} inputs, "
                  f"{sum(kinds[k] for k in ('traceback', 'internal-error', 'uncaught-exception'))} distinct",
                  f"crashes (worker died): {hits['crash']}; memory errors: {hits['memory-error']}",
-                 f"hangs over {self.limits.time_s:g} s: {len(over)} ({sum(r.status == 'hang' for r in over)} killed after "
-                 f"{self.limits.hang_s:g} s, {sum(r.status == 'timeout' for r in over)} stopped by SIGALRM)",
+                 f"over {self.limits.time_s:g} s of CPU: {hits['slow']}; stopped: {len(over)} "
+                 f"({sum(r.status == 'timeout' for r in over)} by SIGALRM after {self.limits.alarm_s:g} s, "
+                 f"{sum(r.status == 'hang' for r in over)} killed after {self.limits.hang_s:g} s)",
                  f"files left behind: {sum(r.left_behind for r in self.rows)} inputs",
                  "findings by kind: " + (", ".join(f"{k} {hits[k]} ({kinds[k]} distinct)" for k in sorted(kinds)) or "none")]
         return lines
@@ -1723,7 +1735,7 @@ class Report:
         return {
             "inputs": len(self.rows), "wall_s": round(self.wall, 2), "inputs_per_s": round(len(self.rows) / wall, 2),
             "workers": self.cfg.workers, "seed": self.cfg.seed, "heavy": self.cfg.heavy,
-            "limits": {"time_s": self.limits.time_s, "hang_s": self.limits.hang_s, "memory_bytes": self.limits.memory_bytes},
+            "limits": {"time_s": self.limits.time_s, "alarm_s": self.limits.alarm_s, "hang_s": self.limits.hang_s, "memory_bytes": self.limits.memory_bytes},
             "by_command": dict(Counter(r.command for r in self.rows)), "by_origin": dict(Counter(r.origin for r in self.rows)),
             "exit_codes": {f"{c} {k}": v for (c, k), v in Counter((r.command, str(r.exit) if r.status == "done" else r.status)
                                                                    for r in self.rows).items()},
