@@ -181,10 +181,34 @@ def test_a_metric_aov_the_pipeline_lacks_is_refused_before_rendering(tmp_path: P
     assert lines[0].endswith("[missing-aov]") and not (tmp_path / "out").exists()
 
 
-def test_a_studys_title_is_its_description_cut_short_never_the_out_folder() -> None:
-    from rgraph.studies.tradeoff import _title
+def test_a_studys_title_is_its_name_and_description_cut_short_never_the_out_folder() -> None:
+    from rgraph.studies.tradeoff_report import _title
 
     assert _title({"description": "SSAO samples x blur", "pipeline": "ssao", "scene": "corner"}) == "SSAO samples x blur"
+    assert _title({"name": "ssao_samples", "description": "SSAO samples x blur", "pipeline": "ssao",
+                   "scene": "corner"}) == "ssao_samples: SSAO samples x blur"
     assert _title({"description": "", "pipeline": "ssao", "scene": "corner"}) == "ssao on corner"
     huge = _title({"description": "x" * 3_000_000, "pipeline": "p", "scene": "s"})
     assert len(huge) == 160 and huge.endswith("…")
+    assert load_study("ssao_scale").name == "ssao_scale"
+
+
+def test_plot_titles_wrap_and_strip_labels_stay_under_their_tiles() -> None:
+    """The plot's title ran off the figure and the strip's labels overlapped their neighbours at small
+    sizes: titles wrap to the figure's width (at most N lines), labels to their tile's pixels."""
+    from PIL import Image, ImageDraw, ImageFont
+
+    from rgraph.studies.tradeoff_report import _strip, label_lines, wrap_title
+
+    lines = wrap_title("word " * 80, 40, 3)
+    assert len(lines) == 3 and all(len(x) <= 40 for x in lines) and lines[-1].endswith("…")
+    assert wrap_title("short", 40, 3) == ["short"]
+    draw = ImageDraw.Draw(Image.new("RGB", (1, 1)))
+    font = ImageFont.load_default()
+    label = "ssao.samples=64, ssao.blur_size=4, ssao.radius=0.5, ssao.scale=0.5"
+    for width in (40, 100, 154):
+        out = label_lines(draw, font, label, width)
+        assert 1 <= len(out) <= 3 and all(draw.textlength(x, font=font) <= width for x in out), (width, out)
+    tiny = np.zeros((18, 32, 3), np.uint8)
+    sheet = _strip([(label, tiny), (label, tiny)], tiny)
+    assert sheet.shape[1] == 3 * 160  # tiles of a 32x18 render enlarged to a legible width

@@ -24,6 +24,7 @@ SPECIAL_SWEEPS = ("pipeline", "frames")
 class Study(Strict):
     """A tradeoff study: a pipeline, a scene, the knobs to sweep, the reference(s) to measure against."""
 
+    name: str = Field(default="", description="what tables and plots are titled with (default: the study file's name)")
     description: str = ""
     pipeline: str
     scene: str
@@ -63,6 +64,7 @@ def load_study(path: str) -> Study:
     study._sweep_locs = {(n, i): loc for n, vs in study.sweeps.items() for i in range(len(vs))
                          if (loc := locate(tree, ["sweeps", n, i])) is not None}
     study._key_locs = {k: loc for k in ("metric_aov",) if (loc := locate(tree, [k])) is not None}
+    study.name = study.name or p.stem
     beside = p.parent / study.scene  # a scene file next to the study (scenes/sky_only.yaml), in a wheel too
     if beside.suffix in (".yaml", ".yml") and beside.is_file():
         study.scene = str(beside)  # (model_copy would drop the values' locations)

@@ -23,11 +23,9 @@ and ``strip.png`` (every configuration beside the reference).
 
 from __future__ import annotations
 
-import csv
-import io
 import itertools
 import json
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -44,25 +42,14 @@ from .configs import Captured, ConfigRender, RenderMany, local_many, render_conf
 from .references import errors as reference_errors
 from .references import references
 from .study_file import SPECIAL_SWEEPS, Study, load_study
+from .tradeoff_report import fmt_value as _fmt
+from .tradeoff_report import pareto_front, write_report
 
 __all__ = ["Study", "load_study", "run_tradeoff", "REFERENCES", "pareto_front", "ConfigRender", "Captured", "RenderMany",
            "render_config"]
 
 REFERENCES = ("config", "oracle-ao", "oracle-reflection", "oracle-shadow", "oracle-ibl", "brdf")
 PRECISE = ["gbuffer.position_format=rgba32f", "gbuffer.normal_format=rgba32f", "hdr_format=rgba32f"]
-
-
-def pareto_front(times: Sequence[float], errors: Sequence[float]) -> list[int]:
-    """Indices of configurations no other one beats in both time and error."""
-    idx = []
-    for i, (t, e) in enumerate(zip(times, errors)):
-        if not any((t2 <= t and e2 <= e) and (t2 < t or e2 < e) for t2, e2 in zip(times, errors)):
-            idx.append(i)
-    return sorted(idx, key=lambda i: times[i])
-
-
-def _fmt(v: Any) -> str:
-    return str(v).lower() if isinstance(v, bool) else str(v)
 
 
 def _configs(study: Study) -> list[dict[str, Any]]:
@@ -137,7 +124,7 @@ def _sweep(r: Renderer, study: Study, out_dir: str, progress: Callable[[str, int
     for kind in refs:
         front = pareto_front([row["effect_gpu_ms"] for row in rows], [row["errors"][kind]["mae"] for row in rows])
         result.setdefault("pareto", {})[kind] = [rows[i]["label"] for i in front]
-    _write(result, out_dir, images, _reference_preview(study, ref_run["outputs"], refs), refs)
+    write_report(result, out_dir, images, _reference_preview(study, ref_run["outputs"], refs), refs)
     return result
 
 
@@ -164,13 +151,6 @@ def _require_extras(study: Study) -> None:
         require("embreex", "rgraph tradeoff's ray-traced references", "tradeoff")
 
 
-def _cell(v: Any) -> str:
-    """A table value: counts as counts (20000, not 20000.00000), errors to five places."""
-    if v is None:
-        return ""
-    return str(int(v)) if float(v).is_integer() and abs(v) >= 1 else f"{v:.5f}"
-
-
 def _aovs_for(study: Study, pipeline: str) -> list[str]:
     """The AOVs the study's references need that ``pipeline`` has."""
     from ..lang.loader import load_pipeline
@@ -193,14 +173,6 @@ def _reference_aovs(study: Study) -> set[str]:
     if "oracle-ibl" in study.references:
         need |= {"albedo", "roughness", "metallic"}
     return need
-
-
-def _title(study: dict[str, Any], limit: int = 160) -> str:
-    """What a study's table and plot are titled: its description (cut to ``limit`` characters: a 3 MB one
-    was the plot's title, 2.3 GB and two minutes to draw), else its pipeline on its scene; never the --out
-    folder's name, which says nothing of the study."""
-    text = " ".join(str(study.get("description") or "").split()) or f"{study['pipeline']} on {study['scene']}"
-    return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
 def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
@@ -314,104 +286,3 @@ def _preview(study: Study, out: Any, reference: bool = False) -> np.ndarray:
     if "oracle-reflection" in study.references and "reflection" in out.aovs and not reference:
         return tonemap(out.aovs["reflection"][1].astype(np.float64) * 4.0)
     return tonemap(out.color[..., :3])
-
-
-def _write(result: dict[str, Any], out_dir: str, images: list[tuple[str, np.ndarray]], ref_img: np.ndarray,
-           refs: dict[str, Any]) -> None:
-    from ..core.atomic import atomic_path
-    from ..images.display import write_png
-
-    d = Path(out_dir)
-    d.mkdir(parents=True, exist_ok=True)
-    rows = result["rows"]
-    kinds = list(refs)
-    # JSON (without the big arrays)
-    with atomic_path(d / "results.json") as tmp:
-        tmp.write_text(json.dumps(result, indent=2, default=str))
-    # CSV
-    buf = io.StringIO()
-    w = csv.writer(buf)
-    keys = list(rows[0]["config"]) if rows else []
-    # a reference's own measures beyond the four (oracle-shadow's mismatch, oracle-ibl's relative error, ...)
-    extra = [(k, m) for k in kinds for m in (rows[0]["errors"][k] if rows else {}) if m not in ("mae", "rms", "max", "flip")]
-    metrics = [(k, m) for k in kinds for m in ("mae", "rms", "max", "flip")] + extra
-    w.writerow([*keys, "effect_gpu_ms", "frame_gpu_ms", *(f"{k}_{m}" for k, m in metrics)])
-    for r in rows:
-        w.writerow([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.4f}", f"{r['frame_gpu_ms']:.4f}",
-                    *(("" if r["errors"][k][m] is None else f"{r['errors'][k][m]:.6g}") for k, m in metrics)])
-    with atomic_path(d / "table.csv") as tmp:
-        tmp.write_text(buf.getvalue())
-    # Markdown
-    study = result["study"]
-    dev = result["device"]
-    title = _title(study)
-    lines = [f"# {title}", "",
-             f"`{study['pipeline']}` on `{study['scene']}` at {result['size'][0]}x{result['size'][1]}, "
-             f"median of {result['frames']} frames, {dev.get('renderer')} ({result['date']}).", "",
-             "| " + " | ".join([*keys, "effect GPU ms", "frame GPU ms", *(f"{k} MAE" for k in kinds),
-                                *(f"{k} FLIP" for k in kinds), *(f"{k} {m}" for k, m in extra), "Pareto"]) + " |",
-             "| " + " | ".join(["---"] * (len(keys) + 2 + 2 * len(kinds) + len(extra) + 1)) + " |"]
-    for r in rows:
-        on = [k for k in kinds if r["label"] in result["pareto"][k]]
-        flips = [("" if r["errors"][k]["flip"] is None else f"{r['errors'][k]['flip']:.4f}") for k in kinds]
-        lines.append("| " + " | ".join([*(_fmt(r["config"][k]) for k in keys), f"{r['effect_gpu_ms']:.3f}", f"{r['frame_gpu_ms']:.3f}",
-                                         *(f"{r['errors'][k]['mae']:.5f}" for k in kinds), *flips,
-                                         *(_cell(r["errors"][k][m]) for k, m in extra), "★" if on else ""]) + " |")
-    lines += ["", "![error against time](plot.png)", "", "![configurations beside the reference](strip.png)", ""]
-    with atomic_path(d / "table.md") as tmp:
-        tmp.write_text("\n".join(lines))
-    _plot(result, kinds, d / "plot.png")
-    write_png(d / "strip.png", _strip(images, ref_img))
-
-
-def _plot(result: dict[str, Any], kinds: list[str], path: Path) -> None:
-    matplotlib = require("matplotlib", "rgraph tradeoff (its plot)", "tradeoff")
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from ..core.atomic import atomic_path
-
-    rows = result["rows"]
-    fig, axes = plt.subplots(1, len(kinds), figsize=(6.4 * len(kinds), 4.8), squeeze=False)
-    for ax, kind in zip(axes[0], kinds):
-        t = [r["effect_gpu_ms"] for r in rows]
-        e = [r["errors"][kind]["mae"] for r in rows]
-        ax.scatter(t, e, color="#3060c0", zorder=3)
-        for r, ti, ei in zip(rows, t, e):
-            short = "/".join(_fmt(v) for v in r["config"].values())
-            ax.annotate(short, (ti, ei), fontsize=7, xytext=(3, 3), textcoords="offset points")
-        front = pareto_front(t, e)
-        ax.plot([t[i] for i in front], [e[i] for i in front], color="#d04020", lw=1.5, zorder=2, label="Pareto front")
-        ax.set_xlabel("GPU time of the effect (ms, median)")
-        ax.set_ylabel(f"mean absolute error vs {kind}")
-        ax.set_title(f"{result['study']['scene']}: {kind}  (labels: {' / '.join(rows[0]['config']) if rows else ''})", fontsize=9)
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle(f"{_title(result['study'], 90)} ({str(result['device'].get('renderer'))[:40]})", fontsize=9)
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
-
-
-def _strip(images: list[tuple[str, np.ndarray]], ref_img: np.ndarray) -> np.ndarray:
-    from PIL import Image, ImageDraw, ImageFont
-
-    tiles = [("reference", ref_img), *images]
-    h, w = ref_img.shape[:2]
-    scale = min(1.0, 240 / max(w, 1))
-    tw, th = max(1, int(w * scale)), max(1, int(h * scale))
-    cols = min(len(tiles), 6)
-    rows = (len(tiles) + cols - 1) // cols
-    sheet = Image.new("RGB", (cols * tw, rows * (th + 18)), (24, 24, 24))
-    draw = ImageDraw.Draw(sheet)
-    try:
-        font = ImageFont.load_default(size=10)
-    except TypeError:
-        font = ImageFont.load_default()
-    for i, (label, img) in enumerate(tiles):
-        r, c = divmod(i, cols)
-        sheet.paste(Image.fromarray(img).resize((tw, th), Image.Resampling.BILINEAR), (c * tw, r * (th + 18)))
-        draw.text((c * tw + 3, r * (th + 18) + th + 3), label[:48], fill=(230, 230, 230), font=font)
-    return np.asarray(sheet)
