@@ -28,7 +28,7 @@ from pydantic import BaseModel, ValidationError
 from .compiler.compile import compile_plan
 from .compiler.plan import Plan
 from .core.device_profile import DeviceProfile, load_profile, profile_path
-from .core.errors import Loc, RGraphError, SceneError, UsageError
+from .core.errors import Diagnostic, Loc, RGraphError, SceneError, UsageError
 from .core.limits import MAX_RENDER_FRAMES
 from .core.sizes import MAX_TEXTURE_SIZE
 from .lang.loader import LoadedPipeline, load_pipeline
@@ -61,18 +61,23 @@ _ARGUMENT_OF_FLAG = {"--set": "set", "--size": "size", "--aov": "aovs", "--frame
 
 
 @contextmanager
-def _api_locations() -> Iterator[None]:
-    """Errors the compiler locates at a command-line flag (``--set:1:1``), located at the argument a Python
-    caller gave instead (``set``): a notebook has no --set."""
+def _api_locations(overrides: Sequence[str] = (), enabled: bool = True) -> Iterator[None]:
+    """Errors the compiler locates at a command-line flag (``--set:2:1``: the second --set), located at the
+    argument a Python caller gave instead (``set['ssao.samples']``): a notebook has no --set."""
     try:
         yield
     except RGraphError as exc:
-        if not any(d.loc.file in _ARGUMENT_OF_FLAG for d in exc.diagnostics):
+        if not enabled or not any(d.loc.file in _ARGUMENT_OF_FLAG for d in exc.diagnostics):
             raise
-        diags = [dataclasses.replace(d, loc=Loc(_ARGUMENT_OF_FLAG[d.loc.file]),
-                                     message=d.message.replace(f"{d.loc.file} ", f"{_ARGUMENT_OF_FLAG[d.loc.file]}: ", 1))
-                 if d.loc.file in _ARGUMENT_OF_FLAG else d for d in exc.diagnostics]
+        diags = [_at_argument(d, overrides) if d.loc.file in _ARGUMENT_OF_FLAG else d for d in exc.diagnostics]
         raise type(exc)(diags) from None
+
+
+def _at_argument(d: Diagnostic, overrides: Sequence[str]) -> Diagnostic:
+    arg = _ARGUMENT_OF_FLAG[d.loc.file]
+    if arg == "set" and 1 <= d.loc.line <= len(overrides):  # the line of a --set location is the override's index
+        arg = f"set[{overrides[d.loc.line - 1].split('=', 1)[0]!r}]"
+    return dataclasses.replace(d, loc=Loc(arg), message=d.message.replace(f"{d.loc.file} ", f"{arg}: ", 1))
 
 
 def device_profile_for(lp: LoadedPipeline) -> DeviceProfile | None:
@@ -222,10 +227,16 @@ class Renderer:
     object is released by :meth:`close` (or leaving the ``with`` block)."""
 
     def __init__(self, size: tuple[int, int] = (1280, 720), *, max_executors: int = 4,
-                 allow_paths: Sequence[str | Path] = (), cache: bool = True) -> None:
+                 allow_paths: Sequence[str | Path] = (), cache: bool = True,
+                 errors_at: Literal["arguments", "flags"] = "arguments") -> None:
         """``cache``: once-passes' results (IBL's precomputation) are kept across processes in the user
-        cache folder and reused where the plan and the device are the same; False computes them every time."""
+        cache folder and reused where the plan and the device are the same; False computes them every time.
+        ``errors_at``: a bad ``set``/``size``/``aovs`` value is located at the argument (``set['ssao.samples']``),
+        or with ``"flags"`` at the command line's flag (``--set:2:1``: the second --set), as rgraph's CLI shows it."""
         self.size = _check_size(size)
+        if errors_at not in ("arguments", "flags"):
+            raise _bad_argument("errors_at", "'arguments' or 'flags'", errors_at)
+        self.errors_at = errors_at
         self.cache = bool(cache)
         # folders extends/include may read besides the pipeline's own; one folder given as a string is one
         # folder (iterated, "DIR" was its characters: "/" among them allowed every file)
@@ -272,8 +283,9 @@ class Renderer:
         """Load and compile: the job a render runs (its ``plan`` says what will run and why). ``base_dir``
         is where a pipeline or scene given as a mapping finds its shaders, meshes and textures."""
         lp, sd = self.pipeline(pipeline, base_dir=base_dir), self.scene(scene, base_dir=base_dir)
-        with _api_locations():
-            plan = compile_plan(lp, overrides=overrides_of(set), scene=sd, size=_check_size(size or self.size),
+        overrides = overrides_of(set)
+        with _api_locations(overrides, self.errors_at == "arguments"):
+            plan = compile_plan(lp, overrides=overrides, scene=sd, size=_check_size(size or self.size),
                                 aovs=_check_aovs(aovs), profile=device_profile_for(lp))
         return RenderJob(lp, sd, plan)
 
@@ -283,8 +295,10 @@ class Renderer:
         if scene is not None:
             return self.prepare(pipeline, scene, size=size, set=set, aovs=aovs, base_dir=base_dir).plan
         lp = self.pipeline(pipeline, base_dir=base_dir)
-        return compile_plan(lp, overrides=overrides_of(set), size=_check_size(size or self.size), aovs=_check_aovs(aovs),
-                            profile=device_profile_for(lp))
+        overrides = overrides_of(set)
+        with _api_locations(overrides, self.errors_at == "arguments"):
+            return compile_plan(lp, overrides=overrides, size=_check_size(size or self.size), aovs=_check_aovs(aovs),
+                                profile=device_profile_for(lp))
 
     # -------------------------------------------------------------- running
 

@@ -17,9 +17,9 @@ from rgraph.gl.context import live_object_count
 
 
 def _readme_block(name: str) -> str:
-    text = (ROOT / "README.md").read_text()
-    m = re.search(rf"<!-- readme-example: {name}\b.*?-->\n```python\n(.*?)```", text, re.S)
-    assert m, f"README has no example block {name!r}"
+    text = (ROOT / "docs" / "python-api.md").read_text()
+    m = re.search(rf"<!-- docs-example: {name}\b.*?-->\n```python\n(.*?)```", text, re.S)
+    assert m, f"docs/python-api.md has no example block {name!r}"
     return m.group(1)
 
 
@@ -344,8 +344,16 @@ def test_api_errors_speak_python_not_cli(tmp_path) -> None:
 
     with rgraph.Renderer(size=(16, 9)) as r:
         with pytest.raises(rgraph.PipelineError) as exc:
-            r.render("deferred", "default", set={"nope": 1})
-        assert str(exc.value) == "set: error: the pipeline pipelines/deferred.yaml has no param 'nope' [bad-set]"
+            r.render("deferred", "default", set={"hdr_format": "rgba32f", "nope": 1})
+        assert str(exc.value) == "set['nope']: error: the pipeline pipelines/deferred.yaml has no param 'nope' [bad-set]"
+        with pytest.raises(rgraph.PipelineError) as exc:
+            r.plan("deferred", set={"hdr_format": "rgba1f"})
+        assert str(exc.value).startswith("set['hdr_format']: error: ")
+    # the CLI says which --set, by its place on the command line
+    res = run_cli("render", "deferred", "default", "-o", str(tmp_path / "x.exr"), "--set", "hdr_format=rgba32f", "--set", "nope=1")
+    assert res.exit_code == 2
+    assert res.stderr.strip() == "--set:2:1: error: the pipeline pipelines/deferred.yaml has no param 'nope' [bad-set]"
+    with rgraph.Renderer(size=(16, 9)) as r:
         f = r.render("deferred", "default")
         with pytest.raises(KeyError) as missing:
             f["ao"]

@@ -261,7 +261,7 @@ def render(pipeline: str, scene: str, output: str, size: str, overrides: Sequenc
     progress = _Progress(quiet)
     targets = [check_writable(output, "-o"), *([check_writable(png, "--png")] if png is not None else [])]
     try:
-        with Renderer(wh, allow_paths=allowed_paths(), cache=not no_cache) as r:
+        with Renderer(wh, allow_paths=allowed_paths(), cache=not no_cache, errors_at="flags") as r:
             progress.step("loading pipeline and scene")
             job = r.prepare(pipeline, scene, set=list(overrides), aovs=_aov_arg(aovs))
             progress.step(f"compiling shaders, allocating and rendering {wh[0]}x{wh[1]}"

@@ -79,7 +79,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
         return
     if pipeline is None or scene is None:
         raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
-    with Renderer(parse_size(size), allow_paths=allowed_paths(), cache=False) as renderer:  # once-passes measured
+    with Renderer(parse_size(size), allow_paths=allowed_paths(), cache=False, errors_at="flags") as renderer:  # once-passes measured
         result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds,
                            renderer=renderer)
     click.echo(bench_table(result))
@@ -107,7 +107,7 @@ def oracle(effect: str, pipeline: str, scene: str, size: str, overrides: Sequenc
     from ..studies.oracle import AO_AOVS, REFLECTION_AOVS, ao_oracle, reflection_oracle, require_aovs
 
     wh = parse_size(size)
-    with Renderer(wh, allow_paths=allowed_paths()) as r:
+    with Renderer(wh, allow_paths=allowed_paths(), errors_at="flags") as r:
         needed = AO_AOVS if effect == "ao" else REFLECTION_AOVS
         require_aovs(pipeline, r.pipeline(pipeline).model.outputs.aovs, needed, f"oracle {effect}")
         job = r.prepare(pipeline, scene, set=list(overrides), aovs=needed)

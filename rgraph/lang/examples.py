@@ -8,6 +8,7 @@ copy is never lost to a second ``rgraph examples fog``.
 
 from __future__ import annotations
 
+import json
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,6 +44,8 @@ def list_examples() -> list[Example]:
                 out.append(Example(p.name, p, summary(main if is_file(main) else p / files[0]), files))
         elif p.suffix == ".yaml" and is_file(p):
             out.append(Example(p.stem, p, summary(p), (p.name,)))
+        elif p.suffix == ".ipynb" and is_file(p):
+            out.append(Example(p.stem, p, _notebook_summary(p), (p.name,)))
     return out
 
 
@@ -78,6 +81,21 @@ def _destination(example: Path, dest: str | Path | None) -> Path:
     if dest is None:
         return Path(example.name)
     d = Path(dest)
-    if is_dir(d) or (not is_dir(example) and d.suffix.lower() not in (".yaml", ".yml")):
+    if is_dir(d) or (not is_dir(example) and d.suffix.lower() not in (".yaml", ".yml", ".ipynb")):
         return d / example.name
     return d
+
+
+def _notebook_summary(path: Path) -> str:
+    """A notebook's first markdown line after its title (its first cell says what it does)."""
+    try:
+        cells = json.loads(path.read_text(encoding="utf-8")).get("cells", [])
+    except (OSError, UnicodeError, ValueError, AttributeError):
+        return ""
+    for cell in cells:
+        if isinstance(cell, dict) and cell.get("cell_type") == "markdown":
+            text = "".join(cell.get("source", "")) if isinstance(cell.get("source"), list) else str(cell.get("source", ""))
+            lines = [x.strip() for x in text.splitlines() if x.strip() and not x.startswith("#")]
+            return lines[0].split(". ")[0].rstrip(".") if lines else ""
+    return ""
+

@@ -176,20 +176,21 @@ def resolve_params(
     for name, p in params.items():
         values[name] = coerce_param(p, p.default, "default")
     diags: list[Diagnostic] = []
-    for text in overrides:
+    for i, text in enumerate(overrides, start=1):  # located at the i-th --set (line i)
+        at = Loc("--set", i, 1)
         try:
             name, raw = parse_set(text)
         except ValueError as exc:
-            diags.append(Diagnostic(Loc("--set", 1, 1), "error", str(exc), "bad-set"))
+            diags.append(Diagnostic(at, "error", str(exc), "bad-set"))
             continue
         if name not in params:
-            diags.append(Diagnostic(Loc("--set", 1, 1), "error", f"the pipeline {pipeline_loc.file} has no "
+            diags.append(Diagnostic(at, "error", f"the pipeline {pipeline_loc.file} has no "
                                     f"param {name!r}{suggest(name, params)}", "bad-set"))
             continue
         try:
             values[name] = coerce_param(params[name], raw, name)  # the location says --set (or the script event)
         except ValueError as exc:
-            diags.append(Diagnostic(Loc("--set", 1, 1), "error", f"{exc} (declared at {locate_param(name)})", "bad-set"))
+            diags.append(Diagnostic(at, "error", f"{exc} (declared at {locate_param(name)})", "bad-set"))
     if diags:
         raise PipelineError(diags)
     return values
