@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # What users install: build the wheel, install it with no extras in a fresh venv outside the checkout,
 # and from an empty folder plan and render every built-in pipeline x scene, lint, print a schema, run the
-# Python API, copy the docs' examples out and run them, and check that a command needing a missing extra
-# says so in one line. No traceback anywhere.
+# Python API, copy the docs' examples out and run them, check that a command needing a missing extra says so
+# in one line, and run every command the docs show. No traceback anywhere.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 work="$(mktemp -d)"
@@ -72,8 +72,11 @@ set -e
 if [ "$code" != 2 ] || [ "$(printf '%s\n' "$out" | wc -l)" != 1 ] || ! grep -q "rgraph-gl\[batch\]" <<<"$out"; then
   echo "batch without its extra: expected one line naming rgraph-gl[batch] and exit 2, got $code: $out"; exit 1
 fi
+# every command the README and docs/ show, verbatim, with this wheel (tests/docs_commands.py; docs/testing.md)
+PATH="$work/venv/bin:$PATH" "$py" "$repo/tests/docs_commands.py" --run --root "$repo" --quiet
+
 if grep -q "Traceback\|internal error" "$errors"; then
   echo "tracebacks or internal errors from the installed wheel:"; cat "$errors"; exit 1
 fi
 if [ -s "$errors" ]; then echo "unexpected stderr from the installed wheel:"; cat "$errors"; exit 1; fi
-echo "wheel check: $n renders of $(echo $pipelines | wc -w) pipelines x $(echo $scenes | wc -w) scenes, plans, lint, schema, API, examples, missing extra: ok"
+echo "wheel check: $n renders of $(echo $pipelines | wc -w) pipelines x $(echo $scenes | wc -w) scenes, plans, lint, schema, API, examples, missing extra, docs commands: ok"
