@@ -341,7 +341,7 @@ def test_each_prefiltered_level_keeps_the_environments_energy() -> None:
 
 
 def test_the_documented_layout_and_rotation_hold() -> None:
-    """README's environment layout: row 0 the zenith, the centre column -Z, u = 3/4 +X, and rotation 90
+    """docs/scenes.md's environment layout: row 0 the zenith, the centre column -Z, u = 3/4 +X, and rotation 90
     shows the image's centre at -X (docs/images/equirect_layout.png draws the same)."""
     from rgraph.scene.environment import EnvironmentData
 
@@ -375,7 +375,7 @@ def _studio_exr(path) -> None:
 def test_the_ibl_error_per_environment_kind(tmp_path, kind: str, bounds: tuple[float, float, float]) -> None:
     """The whole GPU IBL term against the Monte-Carlo integral (2048 samples: its noise 0.1 / 1.3 / 1.7 %),
     mean relative error per roughness band [0, .3) / [.3, .7) / [.7, 1], on three kinds of environment:
-    README states these. A small bright source is where the split sum's N = V = R assumption costs most."""
+    docs/effects.md states these. A small bright source is where the split sum's N = V = R assumption costs most."""
     if kind == "HDR file":
         _studio_exr(tmp_path / "studio.exr")
         scene = {**_sky_scene(), "environment": {"file": str(tmp_path / "studio.exr")}}
