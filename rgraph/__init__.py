@@ -8,7 +8,24 @@ use, so ``import rgraph`` (and ``rgraph --help``) loads no GL, image or mesh lib
 from __future__ import annotations
 
 import importlib
+import sys
 from typing import TYPE_CHECKING, Any
+
+from .core.conflict import conflict_message, foreign_rgraph
+
+
+def _ran_as_the_command() -> bool:
+    """``rgraph ...`` (the console script) or ``python -m rgraph ...``, not a program importing rgraph."""
+    argv = list(getattr(sys, "orig_argv", sys.argv))
+    m = argv.index("-m") if "-m" in argv else -1
+    return (bool(sys.argv) and sys.argv[0].rsplit("/", 1)[-1] == "rgraph") or (0 <= m < len(argv) - 1 and argv[m + 1] == "rgraph")
+
+
+if (_other := foreign_rgraph()) is not None:  # the other project's rgraph shares this folder: nothing here is sound
+    if _ran_as_the_command():  # `rgraph ...` or `python -m rgraph ...`: one line, exit 2
+        print(conflict_message(_other), file=sys.stderr)
+        raise SystemExit(2)
+    raise ImportError(conflict_message(_other))
 
 if TYPE_CHECKING:
     from .compiler.compile import compile_plan

@@ -1,6 +1,6 @@
 """Float64 numpy references for the shading models, evaluated from decoded G-buffer AOVs.
 
-These mirror the formulas in the README, not the GLSL: a test compares the
+These mirror the formulas in docs/effects.md, not the GLSL: a test compares the
 GPU against them, so they are written from the maths, independently.
 """
 
@@ -55,7 +55,7 @@ def lambert(scene: SceneData, P, N, albedo, ao=None):
     return out
 
 
-MIN_ROUGHNESS = 0.045  # the perceptual-roughness floor documented in the README
+MIN_ROUGHNESS = 0.045  # the perceptual-roughness floor documented in docs/effects.md
 MIN_NOV = 1e-4
 
 

@@ -1,4 +1,4 @@
-"""The public Python API: the README's example runs, one Renderer serves many renders without leaking GL
+"""The public Python API: docs/python-api.md's example runs, one Renderer serves many renders without leaking GL
 objects, its images equal the CLI's, and `compare` is strict unless told otherwise."""
 
 from __future__ import annotations
@@ -259,6 +259,7 @@ def _exr_with(path, pixels: np.ndarray, origin: tuple[int, int] = (0, 0), parts:
         spec.x, spec.y = origin
         specs.append(spec)
     out = oiio.ImageOutput.create(str(path))
+    assert out is not None, oiio.geterror()
     assert out.open(str(path), specs)
     for i, img in enumerate(images):
         if i:

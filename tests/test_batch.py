@@ -296,10 +296,14 @@ def test_checking_a_manifest_loads_each_pipeline_once(tmp_path, monkeypatch) -> 
     one pipeline: 16.6 s before the one job; 99 groups of them: nothing after a minute). Each distinct
     pipeline is loaded once now, whatever the number of entries and groups; the jobs are the same."""
     import rgraph.batch.jobs as jobs_module
+    from rgraph.lang.loader import load_pipeline as real
 
     loads: list[str] = []
-    real = jobs_module.load_pipeline
-    monkeypatch.setattr(jobs_module, "load_pipeline", lambda src, *a, **k: loads.append(src) or real(src, *a, **k))
+    def counted(src: str, *a: object, **k: object) -> object:
+        loads.append(src)
+        return real(src, *a, **k)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(jobs_module, "load_pipeline", counted)
     groups = "".join("  - pipelines: [" + ", ".join(["deferred"] * 300 + ["ssao"]) + "]\n    set: {hdr_format: rgba16f}\n"
                      for _ in range(5))
     (tmp_path / "m.yaml").write_text("size: 32x18\nscenes: [default, corner]\ngroups:\n" + groups)

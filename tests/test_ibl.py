@@ -4,6 +4,8 @@ an environment keeps exactly its image."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 import yaml
@@ -100,7 +102,8 @@ def test_a_small_bright_sun_stays_finite_and_bounded() -> None:
 
 def test_analytic_fit_is_close_to_the_lut() -> None:
     sd, N, V, albedo, rough, metal, lut = _pixels(_sky_scene(), 300)
-    *_, fit = _pixels(_sky_scene(), 300, **{"ibl.brdf": "analytic"})
+    settings: dict[str, Any] = {"ibl.brdf": "analytic"}
+    *_, fit = _pixels(_sky_scene(), 300, **settings)
     assert _rel(fit, lut) < 0.05
 
 

@@ -41,6 +41,7 @@ def _direction_coded_scene(folder: Path) -> Any:
     d = uv_to_direction(np.stack([(u + 0.5) / w, (v + 0.5) / h], -1).reshape(-1, 2)).reshape(h, w, 3)
     img = (d * 0.5 + 0.5).astype(np.float32)
     out = oiio.ImageOutput.create(str(folder / "coded.exr"))
+    assert out is not None, oiio.geterror()
     out.open(str(folder / "coded.exr"), oiio.ImageSpec(w, h, 3, oiio.FLOAT))
     out.write_image(img)
     out.close()
@@ -65,8 +66,8 @@ def cube_run(tmp_path_factory: pytest.TempPathFactory) -> dict[str, object]:
 
 def test_each_face_holds_the_environment_along_its_directions(cube_run: dict[str, object]) -> None:
     scene = cube_run["scene"]
-    faces = cube_run["faces"]
-    n = faces[0].shape[0]  # type: ignore[attr-defined]
+    faces: Any = cube_run["faces"]
+    n = faces[0].shape[0]
     yy, xx = np.mgrid[0:n, 0:n]
     st = np.stack([(xx + 0.5) / n, (yy + 0.5) / n], -1)
     for f in range(6):

@@ -17,6 +17,7 @@ def test_prepass_plan_matches_the_practice() -> None:
     plan = prepare("deferred_prepass", "overdraw", (64, 36)).plan
     assert [p.name for p in plan.passes] == ["depth_prepass", "gbuffer_lambert", "composition"]
     pre, gb = plan.passes[0], plan.passes[1]
+    assert pre.depth is not None and gb.depth is not None
     assert set(pre.shaders) == {"vertex"} and not pre.color  # vertex stage only, no fragment shader
     assert (pre.depth.load, pre.depth.compare, pre.depth.write, pre.depth.clear) == ("clear", "less_equal", True, (1.0,))
     assert (gb.depth.load, gb.depth.compare, gb.depth.write, gb.depth.test) == ("load", "less_equal", False, True)
@@ -43,6 +44,7 @@ def test_pbr_prepass_covers_both_gbuffer_passes(tmp_path) -> None:
     plan = prepare("pbr_prepass", "pbr_spheres", (64, 36)).plan
     assert [p.name for p in plan.passes] == ["depth_prepass", "gbuffer_pbr", "composition"]
     gb = plan.pass_named("gbuffer_pbr")
+    assert gb.depth is not None
     assert (gb.depth.load, gb.depth.write) == ("load", False)
     a, b = tmp_path / "a.exr", tmp_path / "b.exr"
     for pipe, out in (("pbr", a), ("pbr_prepass", b)):

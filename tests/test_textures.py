@@ -318,6 +318,7 @@ def _write_image(path: Path, img: np.ndarray) -> None:
 
     h, w, c = img.shape
     out = oiio.ImageOutput.create(str(path))
+    assert out is not None, oiio.geterror()
     out.open(str(path), oiio.ImageSpec(w, h, c, oiio.FLOAT))
     out.write_image(img)
     out.close()

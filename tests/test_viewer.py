@@ -380,7 +380,7 @@ def test_offscreen_viewer_shows_what_render_writes(tmp_path: Path) -> None:
     """``--offscreen`` (no display: an EGL context and a framebuffer) runs the same loop: what it shows of the
     AO is the AO ``render`` writes, and it closes with nothing alive."""
     _need_view_extra()
-    script = [{"frame": 0, "ui": False}, {"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}]
+    script: list[dict] = [{"frame": 0, "ui": False}, {"frame": 0, "select": "ao"}, {"frame": 2, "screenshot": "ao.png"}]
     report = _offscreen(tmp_path, script, "320x180", 4)
     assert report["frames"] == 4 and report["live_objects_after_close"] == 0
     _assert_shows_the_rendered_ao(tmp_path, "ao.png")
@@ -508,10 +508,10 @@ def test_write_camera_after_an_edit_broke_the_scene_is_a_failed_change(tmp_path:
     internal error: a failed change at its event, and the run goes on."""
     _need_view_extra()
     shutil.copy(ROOT / "scenes" / "corner.yaml", tmp_path / "scene.yaml")
-    script = [{"frame": 1, "edit": {"file": "scene.yaml", "text": "camera: [\n"}},
-              {"frame": 1, "write_camera": "a.yaml"},
-              {"frame": 2, "edit": {"file": "scene.yaml", "text": "- 1\n- 2\n"}},
-              {"frame": 2, "write_camera": "b.yaml"}, {"frame": 3, "zoom": 0.9}]
+    script: list[dict] = [{"frame": 1, "edit": {"file": "scene.yaml", "text": "camera: [\n"}},
+                          {"frame": 1, "write_camera": "a.yaml"},
+                          {"frame": 2, "edit": {"file": "scene.yaml", "text": "- 1\n- 2\n"}},
+                          {"frame": 2, "write_camera": "b.yaml"}, {"frame": 3, "zoom": 0.9}]
     events = _offscreen_run(tmp_path, "deferred", "scene.yaml", script, "64x36", 4)["events"]
     cams = [e for e in events if e["action"] == "write_camera"]
     assert [e["result"] for e in cams] == ["failed", "failed"]

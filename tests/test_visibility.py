@@ -10,6 +10,8 @@ shared or silhouette edge may take the other triangle: those pixels are counted 
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 
@@ -155,7 +157,7 @@ def test_scene_blocks_tables():
         pass
 
     sd = load_scene("scenes/default.yaml")
-    geo = Geo()
+    geo: Any = Geo()
     geo.scene = sd
     first, base, count, ni, nv = [], [], [], 0, 0
     for m in sd.meshes:

@@ -172,7 +172,7 @@ def test_point_light_faces_into_an_atlas_with_viewports() -> None:
     with Renderer(size=(64, 64)) as r:
         job = r.prepare(r.pipeline(pipe, base_dir=ROOT / "pipelines"), "sunlit")
         assert job.plan.light_views == [(1, f) for f in range(6)]
-        assert [p.camera.view for p in job.plan.passes] == list(range(6))
+        assert [p.camera.view if p.camera else None for p in job.plan.passes] == list(range(6))
         ex = r.executor(job)
         ex.run_frame()
         atlas = ex.read_texture("atlas")[..., 0]

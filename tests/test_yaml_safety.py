@@ -42,7 +42,7 @@ CASES = {
 def test_malformed_yaml(tmp_path: Path, name: str) -> None:
     text, pos, rule = CASES[name]
     f = tmp_path / f"{name}.yaml"
-    f.write_bytes(text if isinstance(text, bytes) else text.encode())
+    f.write_bytes(text if isinstance(text, bytes) else str(text).encode())
     res = _lint(f)
     assert res.exit_code == 2
     lines = res.stderr.strip().splitlines()

@@ -207,7 +207,7 @@ class PBRTextures(Strict):
 
 
 class PBRMaterial(Strict):
-    """Unreal-style metal/roughness material (see the README for the BRDF)."""
+    """Unreal-style metal/roughness material (see docs/effects.md for the BRDF)."""
 
     model: Literal["pbr"]
     albedo: ColourOrExpr = (0.8, 0.8, 0.8)

@@ -1,6 +1,6 @@
 """The shading models in float64 numpy, for oracles (ray-traced references shade their hit points).
 
-Independent of the GLSL by construction: written from the formulas in the README. The tests carry
+Independent of the GLSL by construction: written from the formulas in docs/effects.md. The tests carry
 their own, separate implementation and check this one against it.
 """
 
