@@ -1,8 +1,9 @@
 # `full` with a visibility-buffer G-buffer: the scene's triangles are rasterised in compute (the
 # system's scene storage blocks, lib/scene_geometry.glsl) into a per-pixel (depth, triangle id) buffer,
 # and a resolve pass rebuilds the very G-buffer targets and depth the raster passes write, so SSAO,
-# the composition, SSR and the AOVs run unchanged. `gbuffer.path: raster` (or a textured scene: the
-# resolve reads no material textures) culls the visibility passes and keeps full's raster passes.
+# the composition, SSR and the AOVs run unchanged; a textured scene's images are one texture array
+# (material_textures) the resolve samples with derivatives from the triangle. `gbuffer.path: raster` culls
+# the visibility passes and keeps full's raster passes.
 #
 # Atomics: with 64-bit integer atomics (GL_NV_shader_atomic_int64; the GL layer's system define
 # RGRAPH_ATOMIC_INT64) one pass per triangle kind writes depth << 32 | id with atomicMin; otherwise two
@@ -39,23 +40,28 @@ params:
   visibility.small_area: {type: int, default: 64, min: 1, max: 65536, description: "bounds (pixels) above which a triangle is binned into tiles"}
   visibility.bin_capacity: {type: int, default: 262144, min: 1024, max: 16777216, description: tile bin entries}
   visibility.cull: {type: enum, choices: [back, none], default: back, description: back-face culling (the raster passes cull back faces)}
+  visibility.texture_size: {type: int, default: 2048, min: 1, max: 16384,
+                            description: "the most texels a side of the material texture array (larger images are box-filtered down)"}
 
 resources:
   vis: {type: buffer, size: "${output.width * output.height * 8}", description: "per pixel: triangle id, depth bits"}
   vis_bins: {type: buffer, size: "${16 + visibility.bin_capacity * 8}", description: "tile bins of large triangles"}
+  material_textures: {type: texture, generator: material_textures, size: "${visibility.texture_size}",
+                      description: "the scene's material images, a layer each (allocated only for a textured scene)"}
+  material_layers: {type: buffer, generator: material_layers, description: "each object's layer per texture slot"}
 
 passes:
   depth_prepass:
-    when: "not (gbuffer.path == 'visibility' and scene.textured == 0)"
+    when: "gbuffer.path != 'visibility'"
   gbuffer_lambert:
-    when: "('lambert' in scene.materials or 'pbr' not in scene.materials) and not (gbuffer.path == 'visibility' and scene.textured == 0)"
+    when: "gbuffer.path != 'visibility' and ('lambert' in scene.materials or 'pbr' not in scene.materials)"
   gbuffer_pbr:
-    when: "'pbr' in scene.materials and not (gbuffer.path == 'visibility' and scene.textured == 0)"
+    when: "gbuffer.path != 'visibility' and 'pbr' in scene.materials"
 
   vis_clear:
     kind: compute
     description: The visibility buffer empty, the tile bins too.
-    when: &vis "gbuffer.path == 'visibility' and scene.textured == 0"
+    when: &vis "gbuffer.path == 'visibility'"
     compute: vis_clear.comp
     buffers:
       Frame: frame
@@ -137,13 +143,18 @@ passes:
   vis_resolve_compute:
     kind: compute
     description: "Visibility buffer -> the G-buffer as images and the position target (linear depth), no hardware depth."
-    when: "gbuffer.path == 'visibility' and scene.textured == 0 and visibility.resolve == 'compute' and gbuffer.position_format != 'depth'"
+    when: "gbuffer.path == 'visibility' and visibility.resolve == 'compute' and gbuffer.position_format != 'depth'"
     compute: vis_resolve.comp
     defines:
       NORMAL_FORMAT: "${gbuffer.normal_format}"
       POSITION_FORMAT: "${gbuffer.position_format}"
       POSITION_COMPONENTS: "${1 if gbuffer.position_format == 'r32f' else 4}"
-    buffers: {Frame: frame, VisBuffer: vis}
+    buffers: &vis_resolve_buffers
+      Frame: frame
+      VisBuffer: vis
+      MaterialLayers: {buffer: material_layers, when: "scene.textured > 0"}
+    samplers: &vis_resolve_samplers
+      u_material_textures: {texture: material_textures, when: "scene.textured > 0"}
     images:
       u_normal_out: {image: gbuf_normal, access: write}
       u_albedo_out: {image: gbuf_albedo, access: write}
@@ -157,9 +168,10 @@ passes:
   vis_resolve:
     kind: fullscreen
     description: Visibility buffer -> the G-buffer targets and depth of the raster path.
-    when: "gbuffer.path == 'visibility' and scene.textured == 0 and (visibility.resolve == 'fragment' or gbuffer.position_format == 'depth')"
+    when: "gbuffer.path == 'visibility' and (visibility.resolve == 'fragment' or gbuffer.position_format == 'depth')"
     fragment: vis_resolve.frag
-    buffers: {Frame: frame, VisBuffer: vis}
+    buffers: *vis_resolve_buffers
+    samplers: *vis_resolve_samplers
     color:
       - {target: gbuf_normal, load: dont_care}
       - {target: gbuf_albedo, load: dont_care}

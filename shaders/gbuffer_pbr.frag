@@ -4,6 +4,7 @@
 // normal (derivative-based cotangent frame, no tangents needed), occlusion (R), emissive (sRGB).
 #include "lib/objects.glsl"
 #include "lib/gbuffer_out.glsl"
+#include "lib/normal_map.glsl"
 
 uniform sampler2D u_tex_base_color;
 uniform sampler2D u_tex_metallic_roughness;
@@ -16,24 +17,6 @@ in vec3 v_view_pos;
 in vec3 v_view_normal;
 in vec2 v_uv;
 flat in uint v_object;
-
-// Schüler's cotangent frame; glTF's v runs down the image, so "up" in the normal map is -dp/dv.
-vec3 perturb_normal(vec3 N, vec3 p, vec2 uv, vec3 tangent_normal) {
-    vec3 dp1 = dFdx(p), dp2 = dFdy(p);
-    vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
-    vec3 dp2perp = cross(dp2, N);
-    vec3 dp1perp = cross(N, dp1);
-    vec3 T = dp2perp * duv1.x + dp1perp * duv2.x;
-    vec3 B = dp2perp * duv1.y + dp1perp * duv2.y;
-    float m = max(dot(T, T), dot(B, B));
-    if (!(m > 1e-30)) return N;                        // no usable uv derivatives
-    float inv = inversesqrt(m);
-    vec3 n = mat3(T * inv, -B * inv, N) * tangent_normal;
-    float l2 = dot(n, n);
-    if (!(l2 > 1e-12)) return N;                       // a degenerate normal-map texel
-    n *= inversesqrt(l2);
-    return dot(n, N) > 0.0 ? n : N;                    // never bend the normal past the surface
-}
 
 void main() {
     ObjectData o = objects[v_object];
@@ -54,7 +37,7 @@ void main() {
     vec3 n = facing_normal(v_view_normal, v_view_pos);
     if ((flags & uint(TEX_NORMAL)) != 0u) {
         vec3 t = texture(u_tex_normal, v_uv).xyz * 2.0 - 1.0;
-        n = perturb_normal(n, v_view_pos, v_uv, t);
+        n = perturb_normal_grad(n, dFdx(v_view_pos), dFdy(v_view_pos), dFdx(v_uv), dFdy(v_uv), t);
     }
     o_position = gbuffer_position_value(v_view_pos);
     o_velocity = gbuffer_velocity(v_view_pos);

@@ -173,7 +173,7 @@ def test_every_example_is_listed_and_copies_out_to_run_from_the_copy(tmp_path, m
     listed = run_cli("examples")
     assert listed.exit_code == 0
     names = [line.split()[0] for line in listed.stdout.splitlines()]
-    assert names == sorted(p.stem for p in (ROOT / "examples").iterdir() if p.is_dir() or p.suffix == ".yaml")
+    assert names == sorted(p.stem for p in (ROOT / "examples").iterdir() if p.is_dir() or p.suffix in (".yaml", ".ipynb"))
     shipped = read_exr(_render_to(tmp_path / "shipped.exr", str(ROOT / FOG)))
     monkeypatch.chdir(tmp_path)
     res = run_cli("examples", "fog")
@@ -187,6 +187,7 @@ def test_every_example_is_listed_and_copies_out_to_run_from_the_copy(tmp_path, m
     assert run_cli("examples", "batch", "--to", "b/manifest.yaml").exit_code == 0 and (tmp_path / "b/manifest.yaml").is_file()
     assert run_cli("examples", "batch", "--to", "ex").exit_code == 0 and (tmp_path / "ex/batch.yaml").is_file()  # was a file 'ex'
     assert run_cli("examples", "bloom", "--to", "ex").exit_code == 0 and (tmp_path / "ex/bloom/bloom.yaml").is_file()  # into it
+    assert run_cli("examples", "notebook").exit_code == 0 and (tmp_path / "notebook.ipynb").is_file()
     typo = run_cli("examples", "fgo")
     assert typo.exit_code == 2 and "(did you mean 'fog'?)" in typo.stderr and len(typo.stderr.strip().splitlines()) == 1
 

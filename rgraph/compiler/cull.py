@@ -76,29 +76,33 @@ def unbind_conditional(live: list[PlannedPass], ev: Evaluator) -> list[PlannedPa
 
 
 def _unbind_conditional(p: PlannedPass, ev: Evaluator) -> PlannedPass:
-    kept, unbound, notes = [], list(p.unbound), list(p.notes)
-    for b in p.samplers:
-        if b.when is not None:
-            try:
-                e = parse_expr(b.when, ev.loc("passes", p.key, "samplers", b.name, "when"))
-                e.check_names(ev.env.known)
-                bind = e.evaluate(ev.env.scene)
-                if not _is_condition(bind):
-                    ev.diags.error(e.loc, _not_a_condition(b.when, bind), "when-type")
-                    bind = True
-            except Deferred:
-                bind = True
-            except RGraphError as exc:
-                ev.diags.absorb(exc)
-                bind = True
-            if not bind:
-                unbound.append(b.name)
-                notes.append(f"{b.name}: when `{b.when}` is false, left unbound (HAS_{b.name.upper()} undefined)")
-                continue
-        kept.append(b)
-    if len(kept) == len(p.samplers):
+    """``p`` without the samplers and blocks whose own ``when:`` is false (noted, HAS_<NAME> undefined)."""
+    unbound, notes = list(p.unbound), list(p.notes)
+    kept = {kind: [b for b in getattr(p, kind) if _binds(p, kind, b, ev, unbound, notes)] for kind in ("samplers", "buffers")}
+    if len(unbound) == len(p.unbound):
         return p
-    return replace(p, samplers=kept, unbound=unbound, notes=notes)
+    return replace(p, samplers=kept["samplers"], buffers=kept["buffers"], unbound=unbound, notes=notes)
+
+
+def _binds(p: PlannedPass, kind: str, b: Binding, ev: Evaluator, unbound: list[str], notes: list[str]) -> bool:
+    if b.when is None:
+        return True
+    try:
+        e = parse_expr(b.when, ev.loc("passes", p.key, kind, b.name, "when"))
+        e.check_names(ev.env.known)
+        bind = e.evaluate(ev.env.scene)
+        if not _is_condition(bind):
+            ev.diags.error(e.loc, _not_a_condition(b.when, bind), "when-type")
+            bind = True
+    except Deferred:
+        bind = True
+    except RGraphError as exc:
+        ev.diags.absorb(exc)
+        bind = True
+    if not bind and b.name not in unbound:
+        unbound.append(b.name)
+        notes.append(f"{b.name}: when `{b.when}` is false, left unbound (HAS_{b.name.upper()} undefined)")
+    return bool(bind)
 
 
 def cull_by_outputs(order: list[PlannedPass], versions: dict[str, PassVersions],

@@ -261,12 +261,12 @@ def _buffers(ev: Evaluator, P: tuple[str, str], p: Any, resources: dict[str, Pla
             if b.access != "read":
                 ev.diags.error(loc, f"uniform buffer {b.buffer!r} cannot be written; declare it with usage: storage",
                                "buffer-usage")
-            out.append(Binding(bname, b.buffer, "uniform", loc, b.optional))
+            out.append(Binding(bname, b.buffer, "uniform", loc, b.optional, when=b.when))
             continue
         if b.access in ("read", "read_write"):
-            out.append(Binding(bname, b.buffer, "storage_read", loc, b.optional))
+            out.append(Binding(bname, b.buffer, "storage_read", loc, b.optional, when=b.when))
         if b.access in ("write", "read_write"):
-            out.append(Binding(bname, b.buffer, "storage_write", loc, b.optional))
+            out.append(Binding(bname, b.buffer, "storage_write", loc, b.optional, when=b.when))
         if r.generator is not None and b.access != "read":
             ev.diags.error(loc, f"generated buffer {b.buffer!r} is read-only", "buffer-usage")
     return out

@@ -44,7 +44,7 @@ def declare_resources(ev: Evaluator, out: tuple[int, int]) -> dict[str, PlannedR
             pr, gen = _file_texture(ev, name, r), "file"
         elif r.type == "texture":
             pr = (_noise(ev, name, r) if gen == "noise" else _environment(ev, name, r) if gen == "environment"
-                  else _texture(ev, name, r, out))
+                  else _material_textures(ev, name, r) if gen == "material_textures" else _texture(ev, name, r, out))
         else:
             pr = _buffer(ev, name, r, gen)
         if pr is not None:
@@ -105,6 +105,26 @@ def _environment(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
                 nbytes=texture_bytes(r.format, size) * 4 // 3)  # with its mip chain
 
 
+def _scene_count(ev: Evaluator, feature: str, name: str) -> int:
+    """A scene feature's value for a generated resource's shape (the assumed one without a scene)."""
+    v = ev.value(f"${{scene.{feature}}}", "resources", name, scene=True)
+    return int(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else 0
+
+
+def _material_textures(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
+    """The scene's material images as a 2D array: a layer each, square, the largest image's side (at most
+    ``size``), with its full mip chain; one black layer for a scene without images (nothing reads it then)."""
+    most = _int_value(ev, r.size, name, "size", 1, MAX_TEXTURE_SIZE, f"size must be an integer in 1..{MAX_TEXTURE_SIZE}",
+                      "bad-size")
+    if most is None:
+        return None
+    side = max(1, min(most, _scene_count(ev, "texture_size", name)))
+    layers = max(1, _scene_count(ev, "texture_layers", name))
+    mips = side.bit_length()
+    return dict(format=r.format, size=(side, side), dimension="2d_array", layers=layers, mips=mips, filter=r.filter,
+                wrap=r.wrap, nbytes=shaped_bytes(r.format, (side, side), "2d_array", layers, mips), generator_args={})
+
+
 def _noise(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
     sized = _sized_and_seeded(ev, name, r, "size", "noise size must be an integer in 1..1024")
     if sized is None:
@@ -143,6 +163,8 @@ def _buffer(ev: Evaluator, name: str, r: Any, gen: str | None) -> dict[str, Any]
                                                                            "falloff": r.falloff})
     if gen == "frame":
         return dict(usage=r.usage, nbytes=FRAME_BYTES)
+    if gen == "material_layers":  # two ivec4 an object (scene/material_layers.py)
+        return dict(usage=r.usage, nbytes=32 * max(1, _scene_count(ev, "objects", name)))
     if getattr(r, "data", None) is not None:
         values = _buffer_data(ev, name, r)
         if values is None:

@@ -16,7 +16,7 @@ from typing import Any
 from .blocks import IVEC4, MAT3, MAT4, VEC4, Block, Field, Struct, glsl_include, layout
 
 __all__ = [
-    "MATERIAL_IDS", "MAX_LIGHTS", "TEXTURE_SLOTS", "TEXTURE_FLAGS", "MATERIAL_TEXTURE_UNIT", "OBJECTS_SSBO_BINDING",
+    "MATERIAL_IDS", "MAX_LIGHTS", "MATERIAL_ANISOTROPY", "TEXTURE_SLOTS", "TEXTURE_FLAGS", "MATERIAL_TEXTURE_UNIT", "OBJECTS_SSBO_BINDING",
     "FIRST_PASS_SSBO_BINDING", "FIRST_UBO_BINDING", "FRAME_HEADER_VEC4S", "FRAME_LIGHT_VEC4S", "FRAME_BYTES",
     "MAX_LIGHT_VIEWS", "FRAME_VIEW_VEC4S",
     "OBJECT_BYTES", "VERTEX_LAYOUT", "VERTEX_ATTRIBUTES", "INSTANCE_ATTRIBUTE", "TEXTURE_FLAGS_UNIFORM",
@@ -41,6 +41,7 @@ MATERIAL_SAMPLER_PREFIX = "u_tex_"  # u_tex_<slot>: bound by the executor for sc
 # Texture units and buffer binding points. Pass samplers and images take units from 0; material
 # textures take MATERIAL_TEXTURE_UNIT + slot index. The per-object table is SSBO binding 0.
 MATERIAL_TEXTURE_UNIT = 16
+MATERIAL_ANISOTROPY = 8.0  # the most anisotropy material textures are sampled with (raster draws, filter: anisotropic)
 OBJECTS_SSBO_BINDING = 0
 # The scene's geometry as storage blocks (lib/scene_geometry.glsl), bound by the system to any pass whose
 # shaders use them without binding them (a compute rasteriser, a visibility-buffer resolve): the

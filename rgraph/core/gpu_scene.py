@@ -83,6 +83,14 @@ class GPUScene(Protocol):
     def texture_flags(self, material: int) -> int:
         """The ``TEX_*`` bits of material ``material``'s images."""
 
+    def material_array(self, side: int, layers: int) -> Any:
+        """Every distinct material image as a (layers, side, side, 4) float32 linear array, row 0 at the top
+        (layers beyond the scene's are black): the texture array a pass shading all materials at once reads."""
+
+    def material_layer_table(self) -> bytes:
+        """Per object, the layer of each ``TEXTURE_SLOTS`` image in :meth:`material_array` (-1: none), as
+        ``LAYER_TABLE_INTS`` int32s (std430 ``ivec4[2]``): the ``MaterialLayers`` storage block."""
+
     def with_camera(self, camera: Any) -> GPUScene:
         """This scene seen from another camera (same geometry, lights and materials)."""
 

@@ -18,6 +18,7 @@ from ..core.contract import (
     FIRST_PASS_SSBO_BINDING,
     FIRST_UBO_BINDING,
     FRAME_BLOCK,
+    MATERIAL_ANISOTROPY,
     OBJECTS_BLOCK,
     OBJECTS_SSBO_BINDING,
     SCENE_BLOCKS,
@@ -105,8 +106,8 @@ class Descriptors:
         out = []
         for unit, b in enumerate(p.samplers):
             info = FORMATS[resources[b.resource].texture_format]
-            filt = moderngl.LINEAR if (b.filter in ("linear", "mipmap") and not info.is_integer) else moderngl.NEAREST
-            minf = moderngl.LINEAR_MIPMAP_LINEAR if (b.filter == "mipmap" and not info.is_integer) else filt
+            filt = moderngl.LINEAR if (b.filter in ("linear", "mipmap", "anisotropic") and not info.is_integer) else moderngl.NEAREST
+            minf = moderngl.LINEAR_MIPMAP_LINEAR if (b.filter in ("mipmap", "anisotropic") and not info.is_integer) else filt
             chain = b.mip is not None and resources[b.resource].mips > 1
             if chain:  # one level of a chain: lookups clamped to it (a mipmap filter, so the clamp selects it; on a
                 # texture of one level a mipmap filter would make it incomplete, and every lookup black)
@@ -114,6 +115,8 @@ class Descriptors:
             smp = own(ctx.sampler(filter=(minf, filt), texture=textures[b.resource]))
             if chain:
                 smp.min_lod = smp.max_lod = float(b.mip or 0)
+            if b.filter == "anisotropic" and not info.is_integer:  # what the scene draws' material sampler uses
+                smp.anisotropy = min(MATERIAL_ANISOTROPY, ctx.max_anisotropy or 1.0)
             if info.is_depth:
                 # a shadow sampler compares (hardware PCF with a linear filter); else the depth values themselves
                 smp.compare_func = COMPARE_FUNCS[b.compare] if b.compare else ""

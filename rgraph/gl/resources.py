@@ -16,7 +16,7 @@ import moderngl
 import numpy as np
 
 from ..compiler.plan import CameraRef, Plan
-from ..core.contract import OBJECT_BYTES, TEXTURE_SLOTS
+from ..core.contract import MATERIAL_ANISOTROPY, OBJECT_BYTES, TEXTURE_SLOTS
 from ..core.errors import ExecutionError, Loc
 from ..core.formats import FORMATS
 from ..core.gpu_scene import GPUScene
@@ -77,6 +77,8 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
                 textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, data, what=name, loc=r.loc)
         elif r.kind == "texture" and r.generator == "environment":
             textures[name] = _environment_texture(ctx, own, gl, r, scene)
+        elif r.kind == "texture" and r.generator == "material_textures":
+            textures[name] = _material_textures(ctx, own, r, scene)
         elif r.kind == "texture" and not r.plain:
             textures[name] = make_shaped_texture(ctx, own, r)
         elif r.kind == "texture":
@@ -85,6 +87,9 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
             clear_texture(gl, textures[name], r)
         elif r.generator == "frame":
             buffers[name] = own(ctx.buffer(scene.frame_block(plan.size, plan.light_views)))
+        elif r.generator == "material_layers":
+            table = scene.material_layer_table()
+            buffers[name] = own(ctx.buffer(table + bytes(max(0, r.nbytes - len(table)))))
         elif r.data is not None:  # the compiler's contents (the SSAO kernel, a pipeline's constants): uploaded once
             buffers[name] = own(ctx.buffer(np.ascontiguousarray(r.data).tobytes()))
         else:
@@ -106,6 +111,18 @@ def _environment_texture(ctx: moderngl.Context, own: Own, gl: Any, r: Any, scene
         data = np.minimum(data, 65000.0).astype(np.float16)
     tex = make_texture(ctx, own, gl, r.texture_format, (w, h), np.ascontiguousarray(data).tobytes(), what=r.name, loc=r.loc)
     tex.build_mipmaps()
+    return tex
+
+
+def _material_textures(ctx: moderngl.Context, own: Own, r: Any, scene: GPUScene) -> Any:
+    """The scene's material images as the array's layers (linear), with their mip chains: uploaded once per
+    executor, as the raster path's material textures are, and like them with the image's row 0 first (glTF's
+    uv: v = 0 is the image's top row)."""
+    w, h = r.texture_size
+    data = np.asarray(scene.material_array(w, r.layers), np.float32)
+    tex = make_shaped_texture(ctx, own, r)
+    tex.write(np.ascontiguousarray(data.astype(np.float16) if r.format == "rgba16f" else data).tobytes())  # level 0
+    tex.build_mipmaps(0, r.mips - 1)
     return tex
 
 
@@ -143,7 +160,7 @@ class SceneGeometry:
         self.default_textures = {slot: self._upload(flat_normal if slot == "normal" else white, slot in ("base_color", "emissive"))
                                  for slot in TEXTURE_SLOTS}
         self.material_sampler = own(ctx.sampler(filter=(moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
-                                                anisotropy=min(8.0, ctx.max_anisotropy or 1.0)))
+                                                anisotropy=min(MATERIAL_ANISOTROPY, ctx.max_anisotropy or 1.0)))
 
     def position_vbo(self) -> Any:
         """The vertices' positions alone (``3f``, same order as :attr:`vbo`), uploaded on first use."""

@@ -176,6 +176,7 @@ class BufferBinding(Strict):
     buffer: str
     access: Literal["read", "write", "read_write"] = "read"
     optional: bool = False
+    when: str | None = Field(default=None, description="bind only when this holds (else unbound, HAS_<NAME> undefined)")
 
 
 def _shorthand(key: str, binding: type) -> Any:

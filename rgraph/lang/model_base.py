@@ -11,7 +11,9 @@ __all__ = ["Strict", "IDENT", "Ident", "Filter", "Wrap"]
 
 IDENT = r"^[A-Za-z_][A-Za-z0-9_]*$"
 Ident = Annotated[str, StringConstraints(pattern=IDENT)]
-Filter = Literal["linear", "nearest", "mipmap", "trilinear"]  # mipmap = trilinear: over the texture's mip chain
+# mipmap = trilinear: over the texture's mip chain; anisotropic: trilinear with up to 8x anisotropy, as the
+# raster passes sample the scene's material textures
+Filter = Literal["linear", "nearest", "mipmap", "trilinear", "anisotropic"]
 Wrap = Literal["clamp", "repeat", "mirror", "border"]
 
 

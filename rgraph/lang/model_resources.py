@@ -11,7 +11,8 @@ from pydantic_core import PydanticCustomError
 from .model_base import Filter, Strict, Wrap
 from .values import FloatOrExpr, FormatOrExpr, IntOrExpr
 
-__all__ = ["TextureResource", "NoiseTexture", "EnvironmentTexture", "FileTexture", "BufferResource", "KernelBuffer", "FrameBuffer",
+__all__ = ["TextureResource", "NoiseTexture", "EnvironmentTexture", "FileTexture", "MaterialTextures", "MaterialLayersBuffer",
+           "BufferResource", "KernelBuffer", "FrameBuffer",
            "Resource", "RESOURCE_TAGS"]
 
 
@@ -75,6 +76,31 @@ class EnvironmentTexture(Strict):
     format: Literal["rgba16f", "rgba32f"] = "rgba16f"
     filter: Filter = "mipmap"
     wrap: Wrap = "repeat"
+    description: str = ""
+
+
+class MaterialTextures(Strict):
+    """The scene's material images as one 2D array texture (a layer each, linear, with mip chains), for a
+    pass that shades every material at once; its ``MaterialLayers`` buffer names each object's layers.
+    Sized by the scene: its largest image's side, at most ``size``; a layer per distinct image."""
+
+    type: Literal["texture"]
+    generator: Literal["material_textures"]
+    size: IntOrExpr = Field(default=2048, description="the most texels a side (larger images are box-filtered down)")
+    format: Literal["rgba16f", "rgba32f"] = "rgba16f"
+    filter: Filter = "mipmap"
+    wrap: Wrap = "repeat"
+    description: str = ""
+
+
+class MaterialLayersBuffer(Strict):
+    """Per scene object, the layer of each material slot's image in the ``material_textures`` array (-1 for
+    none): ``layout(std430) readonly buffer MaterialLayers { ivec4 material_layers[]; }``, two entries an
+    object (base colour, metallic-roughness, normal, occlusion; emissive)."""
+
+    type: Literal["buffer"]
+    generator: Literal["material_layers"]
+    usage: Literal["storage"] = "storage"
     description: str = ""
 
 
@@ -153,6 +179,8 @@ RESOURCE_TAGS = {
     "texture:noise": NoiseTexture,
     "texture:environment": EnvironmentTexture,
     "texture:file": FileTexture,
+    "texture:material_textures": MaterialTextures,
+    "buffer:material_layers": MaterialLayersBuffer,
     "buffer": BufferResource,
     "buffer:ssao_kernel": KernelBuffer,
     "buffer:frame": FrameBuffer,
@@ -162,7 +190,8 @@ Resource = Annotated[
     Annotated[TextureResource, Tag("texture")] | Annotated[NoiseTexture, Tag("texture:noise")]
     | Annotated[EnvironmentTexture, Tag("texture:environment")] | Annotated[FileTexture, Tag("texture:file")]
     | Annotated[BufferResource, Tag("buffer")] | Annotated[KernelBuffer, Tag("buffer:ssao_kernel")]
-    | Annotated[FrameBuffer, Tag("buffer:frame")],
+    | Annotated[FrameBuffer, Tag("buffer:frame")] | Annotated[MaterialTextures, Tag("texture:material_textures")]
+    | Annotated[MaterialLayersBuffer, Tag("buffer:material_layers")],
     Discriminator(_resource_tag),
 ]
 

@@ -15,6 +15,7 @@ import numpy as np
 from ..core.contract import MATERIAL_IDS, TEXTURE_SLOTS
 from ..core.errors import Loc
 from .environment import EnvironmentData
+from .material_layers import texture_features
 from .model import Camera, Shadow
 
 __all__ = ["SceneData", "Features", "MeshData", "MaterialData", "ObjectData", "LightData", "FEATURE_NAMES",
@@ -103,6 +104,8 @@ class Features:
     shadow_cubes: int = 0  # point lights with ``shadow:``: one cube each, their faces the shadow views after those
     shadow_resolution: int = 0  # the largest of their resolutions (texels a side)
     environment: int = 0  # 1 when the scene has image-based lighting
+    texture_layers: int = 0  # distinct material images the objects use (layers of a material texture array)
+    texture_size: int = 0  # the largest side among them (texels)
 
     def env(self) -> dict[str, Any]:
         return {f"scene.{k}": (sorted(v) if isinstance(v, frozenset) else v) for k, v in self.__dict__.items()}
@@ -153,6 +156,7 @@ class SceneData:
             shadow_cubes=sum(1 for l in shadowed if l.kind == "point"),
             shadow_resolution=max((l.shadow.resolution for l in shadowed if l.shadow is not None), default=0),
             environment=int(self.environment is not None),
+            **dict(zip(("texture_layers", "texture_size"), texture_features(self.objects, self.materials))),
         )
 
     def shadow_casters(self) -> list[LightData]:

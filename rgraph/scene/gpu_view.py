@@ -13,6 +13,7 @@ import numpy as np
 from .cameras import scene_camera
 from .data import MaterialData, MeshData, ObjectData, SceneData
 from .gpu_blocks import frame_block, light_frame_block, objects_block, texture_flags
+from .material_layers import layer_pixels, material_layers
 from .model import Camera
 
 __all__ = ["SceneGPUView"]
@@ -62,6 +63,16 @@ class SceneGPUView:
 
     def texture_flags(self, material: int) -> int:
         return texture_flags(self.scene.materials[material].textures)
+
+    def material_array(self, side: int, layers: int) -> np.ndarray:
+        found = material_layers(self.scene.objects, self.scene.materials)
+        out = np.zeros((max(1, layers), side, side, 4), np.float32)
+        for i, (img, srgb) in enumerate(zip(found.images[:layers], found.srgb)):
+            out[i] = layer_pixels(img, srgb, side)
+        return out
+
+    def material_layer_table(self) -> bytes:
+        return material_layers(self.scene.objects, self.scene.materials).table.tobytes()
 
     def with_camera(self, camera: Any) -> SceneGPUView:
         return SceneGPUView(dataclasses.replace(self.scene, camera=camera))

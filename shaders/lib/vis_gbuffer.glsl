@@ -7,7 +7,8 @@
 // Per pixel: the triangle's vertices again, its perspective-correct barycentrics at the pixel centre from
 // the triangle itself (homogeneous, lib/visibility.glsl; no screen-space derivatives), then the
 // interpolated view position, vertex normal and uv, and the object's material from the Objects table.
-// Material textures are not read here: pipelines/visibility.yaml keeps the raster path for textured scenes.
+// A textured scene's material textures are applied where the pass binds them (HAS_U_MATERIAL_TEXTURES:
+// lib/vis_material.glsl, one texture array for every material).
 #include "lib/visibility.glsl"
 
 layout(std430) readonly buffer VisBuffer { uint vis_words[]; };
@@ -21,6 +22,10 @@ struct GBufferTexel {
     vec3 view_pos;       // the surface point, view space
     float depth;         // the depth buffer's value there (window depth, 0..1)
 };
+
+#ifdef HAS_U_MATERIAL_TEXTURES
+#include "lib/vis_material.glsl"
+#endif
 
 // As lib/gbuffer_out.glsl's facing_normal, with the triangle's own orientation and geometric normal.
 vec3 vis_facing_normal(vec3 n, VisTriangle T, vec3 view_pos) {
@@ -64,6 +69,9 @@ bool vis_gbuffer_texel(uvec2 px, out GBufferTexel g) {
         g.reflectivity = 0.0;
         g.material = uint(MATERIAL_LAMBERT);
     }
+#ifdef HAS_U_MATERIAL_TEXTURES
+    vis_apply_textures(g, T.object, vis_surface(T, vec2(px) + 0.5, b, g.view_pos));
+#endif
     return true;
 }
 #endif
