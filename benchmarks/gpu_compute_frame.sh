@@ -37,6 +37,9 @@ for scene in default benchmarks/scenes/dense_1m.yaml; do  # the device profile: 
   rm -rf "$dir/cache_$s"
   echo "== tune $s"; cat "$dir/tune_$s.txt"
 done
+# textured scenes on the visibility path (the material texture array) against the raster G-buffer
+bench vis_textured visibility benchmarks/scenes/textured/textured.yaml
+bench raster_textured visibility benchmarks/scenes/textured/textured.yaml --set gbuffer.path=raster
 bench ssao_interleaved_default ssao_compute default
 bench ssao_deinterleaved_default ssao_compute default --set ssao.deinterleave=true
 bench shadows_point shadows benchmarks/scenes/point_shadows.yaml
