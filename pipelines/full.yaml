@@ -5,6 +5,6 @@
 version: 1
 extends: ssao_compute.yaml
 include: [fragments/composition_compute.yaml, fragments/ssr.yaml, fragments/ssr_compute.yaml, fragments/ssr_apply_compute.yaml,
-          fragments/shadows.yaml, fragments/ibl.yaml]
+          fragments/shadows.yaml, fragments/ibl.yaml, fragments/aov_compute.yaml]
 name: full
 description: pre-pass + PBR G-buffer + SSAO 64 (compute) + blur + composition (compute) + SSR (compute).

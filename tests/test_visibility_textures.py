@@ -138,3 +138,31 @@ def test_the_damaged_helmet_takes_the_visibility_path_too(renderer, tmp_path) ->
         diff = float(np.abs(vis[aov] - ras[aov]).max(-1)[inside].mean())
         print(f"{aov}: mean difference {diff:.4f}")
         assert diff < 0.02, aov
+
+
+@pytest.mark.parametrize("scene", ["sunlit", "sky_spheres", "corner"])
+def test_the_aov_passes_in_compute_store_what_the_fragment_ones_write(renderer, scene) -> None:
+    """`full` (and `visibility`) take the AOV helpers as compute passes (fragments/aov_compute.yaml): the
+    same functions (shaders/lib/aov_*.glsl), stored with image stores; the AOVs are the fragment passes',
+    bit for bit."""
+    import rgraph
+
+    aovs = {"sunlit": ["P", "Z", "ao", "ao_raw", "shadow"], "sky_spheres": ["P", "irradiance", "shadow"],
+            "corner": ["P", "Z", "ao", "ao_raw"]}[scene]
+    from conftest import ROOT
+
+    def dump(name: str) -> dict:
+        return rgraph.load_pipeline(name).model.model_dump(mode="json", exclude_unset=True)
+
+    model = dump("full")  # with each AOV pass as the pipeline that declares it has it: a fullscreen pass
+    for name, source in (("aov_position", "deferred"), ("aov_ao", "ssao"), ("aov_ao_raw", "ssao"),
+                         ("aov_shadow", "shadows"), ("aov_irradiance", "ibl")):
+        model["passes"][name] = dump(source)["passes"][name]
+
+    fragment = renderer.render(renderer.pipeline(model, base_dir=ROOT / "pipelines"), scene, aovs=aovs)
+    compute = renderer.render("full", scene, aovs=aovs)
+    kinds = {p.name: p.kind for p in compute.plan.passes if p.name.startswith("aov_")}
+    assert kinds and set(kinds.values()) == {"compute"}, kinds
+    assert {p.kind for p in fragment.plan.passes if p.name.startswith("aov_")} == {"fullscreen"}
+    for a in aovs:
+        assert np.array_equal(compute[a], fragment[a]), a

@@ -1,0 +1,10 @@
+#version 430 core
+// AOV helper in compute (pipelines/fragments/aov_compute.yaml): what aov_upsample.frag writes, stored.
+layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
+#include "lib/aov_upsample.glsl"
+layout(r16f) uniform writeonly image2D u_out;
+void main() {
+    ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(px, imageSize(u_out)))) return;
+    imageStore(u_out, px, vec4(aov_upsampled(px)));
+}
