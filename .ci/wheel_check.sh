@@ -29,6 +29,10 @@ for p in $pipelines; do
     n=$((n + 1))
   done
 done
+# an installed built-in is named as one, never by its site-packages path (plans, errors, EXR metadata)
+head=$("$rg" plan deferred --scene default | head -n 1)
+case "$head" in *"builtin:pipelines/deferred.yaml"*) ;; *) echo "plan header names no builtin: path: $head"; exit 1;; esac
+case "$head" in *site-packages*) echo "plan header shows a site-packages path: $head"; exit 1;; esac
 "$rg" schema scene >/dev/null 2>>"$errors"
 "$rg" compare "full-default.exr" "full-default.exr" >/dev/null 2>>"$errors"
 

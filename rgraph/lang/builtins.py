@@ -36,6 +36,7 @@ def _builtin_dirs() -> tuple[Path, Path, Path, Path, Path, Path]:
 
 BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES, BUILTIN_SUITES, BUILTIN_EXAMPLES = _builtin_dirs()
 BUILTIN_ROOT = BUILTIN_PIPELINES.parent
+_BUILTIN_PREFIX = "builtin:" if BUILTIN_ROOT == _PACKAGE / "builtin" else ""
 _BUILTIN_DIRS = (BUILTIN_PIPELINES, BUILTIN_SHADERS, BUILTIN_SCENES, BUILTIN_STUDIES, BUILTIN_SUITES, BUILTIN_EXAMPLES)
 
 
@@ -52,11 +53,14 @@ def find_builtin(name: str, folder: Path) -> Path | None:
 
 def display_path(p: Path) -> str:
     """A short path for messages, plans and metadata: a built-in file by its place among the built-ins
-    (``pipelines/deferred.yaml``, wherever the package is installed: no site-packages path in a dataset),
-    another relative to the working directory when inside it."""
+    (``builtin:pipelines/deferred.yaml`` installed, ``pipelines/deferred.yaml`` in a checkout; wherever the
+    package is installed: no site-packages path in a dataset), another relative to the working directory
+    when inside it."""
     real = p.resolve()
     if any(real.is_relative_to(d.resolve()) for d in _BUILTIN_DIRS):
-        return str(real.relative_to(BUILTIN_ROOT.resolve()))
+        # installed, a built-in is no file of the user's: "builtin:pipelines/deferred.yaml"; in a checkout
+        # the same words are its path from the repository's root, where one edits it
+        return _BUILTIN_PREFIX + str(real.relative_to(BUILTIN_ROOT.resolve()))
     try:
         return str(real.relative_to(Path.cwd().resolve()))
     except ValueError:

@@ -48,10 +48,16 @@ _FOLDERS = {"pipelines": BUILTIN_PIPELINES, "scenes": BUILTIN_SCENES, "studies":
 def _files(kind: str, folder: Path) -> list[Builtin]:
     if not is_dir(folder):
         return []
-    return [Builtin(kind, p.stem, summary(p), f"builtin:{display_path(p)}") for p in sorted(folder.glob("*.yaml"))]
+    return [Builtin(kind, p.stem, summary(p), _location(p)) for p in sorted(folder.glob("*.yaml"))]
 
 
 def _examples() -> list[Builtin]:
     from .examples import list_examples
 
-    return [Builtin("examples", e.name, e.description, f"builtin:{display_path(e.path)}") for e in list_examples()]
+    return [Builtin("examples", e.name, e.description, _location(e.path)) for e in list_examples()]
+
+
+def _location(p: Path) -> str:
+    shown = display_path(p)
+    return shown if shown.startswith("builtin:") else f"builtin:{shown}"
+
