@@ -45,9 +45,12 @@ bench ssao_deinterleaved_default ssao_compute default --set ssao.deinterleave=tr
 bench shadows_point shadows benchmarks/scenes/point_shadows.yaml
 bench pbr_point pbr benchmarks/scenes/point_shadows.yaml
 # where the visibility path's G-buffer differs from the raster one on this rasteriser, by cause (issue 33)
-for size in 96x72 320x180; do
-  python3 benchmarks/vis_edges.py "$dir/vis_edges_$size.json" --size "$size" > "$dir/vis_edges_$size.txt" 2>&1
-  echo "== vis_edges $size"; cat "$dir/vis_edges_$size.txt"
+for rule in bottom_left top_left inclusive; do
+  for size in 96x72 320x180; do
+    python3 benchmarks/vis_edges.py "$dir/vis_edges_${rule}_$size.json" --size "$size" --set "visibility.edge_rule=$rule" \
+      > "$dir/vis_edges_${rule}_$size.txt" 2>&1
+    echo "== vis_edges $rule $size"; cat "$dir/vis_edges_${rule}_$size.txt"
+  done
 done
 # the whole suite on this device (xdist where it is there), inside what is left of the call
 if python3 -c "import xdist" 2>/dev/null; then par="-n 8"; else par=""; fi

@@ -40,6 +40,14 @@ params:
   visibility.small_area: {type: int, default: 64, min: 1, max: 65536, description: "bounds (pixels) above which a triangle is binned into tiles"}
   visibility.bin_capacity: {type: int, default: 262144, min: 1024, max: 16777216, description: tile bin entries}
   visibility.cull: {type: enum, choices: [back, none], default: back, description: back-face culling (the raster passes cull back faces)}
+  visibility.edge_rule:
+    type: enum
+    choices: [bottom_left, top_left, inclusive]
+    default: bottom_left
+    description: "which pixel centres on a triangle's edge it covers: as hardware does, vertices snapped to 1/256 pixel
+      and exact edge functions owning the bottom (or top) and left edges in GL's y-up window coordinates (bottom_left
+      is what llvmpipe does in a framebuffer object: D3D's top-left rule in the framebuffer's memory order), or
+      inclusive (float edge functions, widened by 1e-6 of the area)"
   visibility.texture_size: {type: int, default: 2048, min: 1, max: 16384,
                             description: "the most texels a side of the material texture array (larger images are box-filtered down)"}
 
@@ -83,6 +91,7 @@ passes:
       VIS_TILE: 32
       VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
       VIS_EDGE_EPS: 1.0e-6
+      VIS_EDGE_RULE: "${0 if visibility.edge_rule == 'inclusive' else 1 if visibility.edge_rule == 'top_left' else 2}"
     buffers: &vis_buffers
       Frame: frame
       VisBuffer: {buffer: vis, access: read_write}
@@ -103,6 +112,7 @@ passes:
       VIS_TILE: 32
       VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
       VIS_EDGE_EPS: 1.0e-6
+      VIS_EDGE_RULE: "${0 if visibility.edge_rule == 'inclusive' else 1 if visibility.edge_rule == 'top_left' else 2}"
     buffers: *vis_buffers
     dispatch: {groups: ["${visibility.tile_groups}", 1, 1], local_size: [128, 1]}
 
@@ -120,6 +130,7 @@ passes:
       VIS_TILE: 32
       VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
       VIS_EDGE_EPS: 1.0e-6
+      VIS_EDGE_RULE: "${0 if visibility.edge_rule == 'inclusive' else 1 if visibility.edge_rule == 'top_left' else 2}"
     buffers: *vis_buffers
     dispatch: {groups: ["${visibility.groups}", 1, 1], local_size: [64, 1]}
 
@@ -137,6 +148,7 @@ passes:
       VIS_TILE: 32
       VIS_BIN_CAPACITY: "${visibility.bin_capacity}"
       VIS_EDGE_EPS: 1.0e-6
+      VIS_EDGE_RULE: "${0 if visibility.edge_rule == 'inclusive' else 1 if visibility.edge_rule == 'top_left' else 2}"
     buffers: *vis_buffers
     dispatch: {groups: ["${visibility.tile_groups}", 1, 1], local_size: [128, 1]}
 

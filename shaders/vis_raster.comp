@@ -52,8 +52,9 @@ bool vis_bounds(VisTriangle T, out ivec4 box) {
         }
     }
     vec2 size = u_viewport.xy;
-    vec2 pl = clamp((lo * 0.5 + 0.5) * size - 0.5, vec2(-1.0), size);
-    vec2 ph = clamp((hi * 0.5 + 0.5) * size - 0.5, vec2(-1.0), size);
+    const float snap = VIS_EDGE_RULE != 0 ? 1.0 / 256.0 : 0.0;  // snapped vertices may move that far
+    vec2 pl = clamp((lo * 0.5 + 0.5) * size - 0.5 - snap, vec2(-1.0), size);
+    vec2 ph = clamp((hi * 0.5 + 0.5) * size - 0.5 + snap, vec2(-1.0), size);
     box = ivec4(ivec2(ceil(max(pl, vec2(0.0)))), ivec2(floor(min(ph, size - 1.0))));
     return all(lessThanEqual(box.xy, box.zw));
 }

@@ -2,10 +2,11 @@
 
 Both paths fill the same G-buffer targets; away from triangle edges they agree to rounding: the same
 material id and albedo, depth within 1e-4 relative (the raster path interpolates z/w in fixed function,
-the compute rasteriser in float edge functions), normals within 1e-3. At edges the two rasterisation
-rules differ (inclusive edges widened by 1e-6 of the area against the top-left rule), so a pixel on a
-shared or silhouette edge may take the other triangle: those pixels are counted and bounded (measured at
-96x72: at most 0.42% of the pixels (cornell), all on edges; the bound is 1%). No timings are asserted.
+the compute rasteriser in float edge functions), normals within 1e-3. At edges the compute rasteriser
+follows the hardware's rules (visibility.edge_rule: bottom_left, vertices snapped to 1/256 pixel, exact
+edge functions): measured at 96x72 on llvmpipe, no pixel differs on any of the six scenes (at 640x360:
+at most 0.0009 %); with the float `inclusive` rule it was up to 0.42 % (cornell) here and 1.78 % on an
+H200. The bound is 0.2 % of the pixels, all on edges. No timings are asserted.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from rgraph.core.errors import RGraphError
 SIZE = (96, 72)
 AOVS = ["N", "Z", "albedo", "material", "roughness", "metallic"]
 SCENES = ["default", "cornell", "many_objects_100", "pbr_spheres", "sunlit", "mirror"]
-EDGE_BOUND = 0.01
+EDGE_BOUND = 0.002
 
 
 @pytest.fixture(scope="module")

@@ -13,6 +13,9 @@
 #include "lib/scene_geometry.glsl"
 
 const uint VIS_EMPTY = 0xFFFFFFFFu;
+#ifndef VIS_EDGE_RULE
+#define VIS_EDGE_RULE 0  // see vis_covers_snapped
+#endif
 
 struct VisTriangle {
     vec4 clip[3];       // clip-space vertices
@@ -23,6 +26,10 @@ struct VisTriangle {
     vec3 inv_w;
     float orient;       // > 0 for a counter-clockwise (front-facing) triangle: 2D area or det(M)
     bool front;         // every vertex in front of the camera (w > near / 2): the 2D form
+#if VIS_EDGE_RULE != 0
+    dvec2 snap[3];      // front triangles: the vertices snapped to 1/256 pixel, in 1/256 units, taken
+    double snap_area;   // counter-clockwise (a clockwise one's edges reversed: its twice-area is > 0)
+#endif
     uint object;
     uvec3 verts;
 };
@@ -49,6 +56,17 @@ VisTriangle vis_triangle(uint t) {
         vec2 a = T.screen[1] - T.screen[0], b = T.screen[2] - T.screen[0];
         T.orient = a.x * b.y - a.y * b.x;
         T.inv = mat3(0.0);
+#if VIS_EDGE_RULE != 0
+        for (int i = 0; i < 3; ++i) T.snap[i] = round(dvec2(T.screen[i]) * 256.0lf);
+        T.snap_area = (T.snap[1].x - T.snap[0].x) * (T.snap[2].y - T.snap[0].y)
+                    - (T.snap[1].y - T.snap[0].y) * (T.snap[2].x - T.snap[0].x);
+        if (T.snap_area < 0.0lf) {
+            dvec2 t = T.snap[1];
+            T.snap[1] = T.snap[2];
+            T.snap[2] = t;
+            T.snap_area = -T.snap_area;
+        }
+#endif
     } else {
         mat3 M = mat3(T.clip[0].xyw, T.clip[1].xyw, T.clip[2].xyw);
         T.orient = determinant(M);
@@ -61,6 +79,36 @@ float vis_edge(vec2 a, vec2 b, vec2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
 
+// Which pixel centres a triangle wholly in front of the near plane covers, by the rule VIS_EDGE_RULE names:
+//   0 inclusive: every centre on or inside its edges, widened by VIS_EDGE_EPS of its area (float edge
+//     functions; shared edges overlap, never crack: a centre on one is drawn twice, the nearer id kept);
+//   1 top-left, 2 bottom-left: as hardware rasterisers do, the vertices snapped to 1/256 pixel and the edge
+//     functions exact (doubles: 2^22 x 2^22 products fit in 53 bits), a centre on an edge owned by the
+//     triangle whose edge it is on the top (1) or bottom (2) side, or the left, in GL's y-up window
+//     coordinates. llvmpipe in a framebuffer object follows 2 (D3D's top-left rule in the framebuffer's
+//     memory order, row 0 first); with it the visibility G-buffer is the raster one at every pixel of the
+//     test scenes (tests/test_visibility.py); benchmarks/vis_edges.py measures each rule on a device.
+#if VIS_EDGE_RULE != 0
+bool vis_owns_edge(dvec2 d) {  // d: the edge's direction, the triangle taken counter-clockwise
+#if VIS_EDGE_RULE == 1
+    return d.y < 0.0lf || (d.y == 0.0lf && d.x < 0.0lf);
+#else
+    return d.y < 0.0lf || (d.y == 0.0lf && d.x > 0.0lf);
+#endif
+}
+
+bool vis_covers_snapped(VisTriangle T, ivec2 px) {
+    if (T.snap_area == 0.0lf) return false;
+    dvec2 p = dvec2(px) * 256.0lf + 128.0lf;
+    for (int i = 0; i < 3; ++i) {
+        dvec2 a = T.snap[(i + 1) % 3], b = T.snap[(i + 2) % 3];
+        double e = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+        if (e < 0.0lf || (e == 0.0lf && !vis_owns_edge(b - a))) return false;
+    }
+    return true;
+}
+#endif
+
 // At pixel centre p (window pixels): whether the triangle covers it (edges inclusive, widened by
 // VIS_EDGE_EPS of the triangle's area so shared edges overlap and never crack), the perspective-correct
 // barycentrics and the NDC depth.
@@ -72,6 +120,9 @@ bool vis_sample(VisTriangle T, vec2 p, float eps, out vec3 bary, out float z_ndc
         z_ndc = dot(l, T.zw);
         vec3 q = l * T.inv_w;
         bary = q / (q.x + q.y + q.z);
+#if VIS_EDGE_RULE != 0
+        if (eps > 0.0) return vis_covers_snapped(T, ivec2(floor(p)));  // the rasteriser's test (eps 0: a resolve's)
+#endif
         return all(greaterThanEqual(l, vec3(-eps)));
     }
     vec3 u = T.inv * vec3(p * 2.0 * u_viewport.zw - 1.0, 1.0);
