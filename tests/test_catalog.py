@@ -89,3 +89,9 @@ def test_a_tolerance_error_names_the_field_in_the_api_and_the_flag_in_the_cli() 
     assert str(e.value).startswith("tolerance.max_mean:1:1: error: max_mean must be")
     res = run_cli("compare", "a.exr", "b.exr", "--max-mean", "-1")
     assert res.exit_code == 2 and res.stderr.startswith("--max-mean:1:1: error: --max-mean must be a finite number")
+
+
+def test_a_kind_that_is_no_string_is_one_located_error() -> None:
+    with pytest.raises(UsageError) as e:
+        rgraph.builtins(3)  # type: ignore[arg-type]
+    assert e.value.diagnostics[0].rule == "bad-argument" and "got int 3" in str(e.value)

@@ -289,3 +289,10 @@ def test_a_sampler_typed_by_a_pass_define_is_checked_as_declared(tmp_path: Path,
     assert bad.exit_code == 1
     assert f"{f}:11:37: error: 'gbuf_albedo' is rgba8 (unorm) but 'u_extra' is declared usampler2D; use sampler2D " \
            "[sampler-type]" in bad.stdout + bad.stderr
+
+
+def test_a_sampler_type_defined_in_the_shader_with_a_comment_is_read() -> None:
+    from rgraph.lang.shaders import active_declarations
+
+    text = "#define SRC_T sampler2DArray // the layers\nuniform SRC_T u_src;\n#if 0\n#define X_T image2D\n#endif\n"
+    assert active_declarations(text) == {"u_src": "sampler2DArray"}

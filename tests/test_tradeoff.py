@@ -212,3 +212,41 @@ def test_plot_titles_wrap_and_strip_labels_stay_under_their_tiles() -> None:
     tiny = np.zeros((18, 32, 3), np.uint8)
     sheet = _strip([(label, tiny), (label, tiny)], tiny)
     assert sheet.shape[1] == 3 * 160  # tiles of a 32x18 render enlarged to a legible width
+
+
+def test_strip_and_labels_stay_bounded_for_odd_renders_and_values() -> None:
+    """A 1x4096 render was enlarged 160x both ways (a 960x655378 strip, 6 GB); a 20,000-character swept
+    value cost one text measurement per character (331 s): the tile is bounded by height too, and a label
+    is cut by bisection after what could ever fit."""
+    from PIL import Image, ImageDraw, ImageFont
+
+    from rgraph.studies.tradeoff_report import _strip, label_lines
+
+    tall = np.zeros((4096, 1, 3), np.uint8)
+    assert _strip([("a", tall)] * 5, tall).shape[0] < 400
+
+    class Counting:
+        def __init__(self) -> None:
+            self.draw, self.calls = ImageDraw.Draw(Image.new("RGB", (1, 1))), 0
+
+        def textlength(self, text: str, font: object) -> float:
+            self.calls += 1
+            return float(self.draw.textlength(text, font=font))
+
+    d = Counting()
+    out = label_lines(d, ImageFont.load_default(), "y" * 20000, 100)
+    assert len(out) == 1 and out[0].endswith("…") and d.calls < 40
+
+
+def test_a_studys_fixed_overrides_are_located_where_they_were_given(tmp_path) -> None:
+    """The study's own set: entries and the command line's --set were one list, reported by place in it: a
+    mistake in the file came out as --set:2:1, the user's first --set as --set:3:1."""
+    study = tmp_path / "s.yaml"
+    study.write_text("pipeline: ssao\nscene: corner\nsize: 32x18\nsweeps: {ssao.samples: [8, 16]}\n"
+                     "set: [ssao.radius=0.5, ssao.sampels=3]\nreferences: [config]\n")
+    res = run_cli("tradeoff", "--study", str(study), "--out", str(tmp_path / "o"))
+    assert res.exit_code == 2 and res.stderr.startswith(f"{study}:5:24: error: the pipeline pipelines/ssao.yaml has no "
+                                                        "param 'ssao.sampels'")
+    study.write_text(study.read_text().replace("ssao.sampels=3", "ssao.blur_size=2"))
+    res = run_cli("tradeoff", "--study", str(study), "--out", str(tmp_path / "o"), "--set", "ssao.sampels=3")
+    assert res.exit_code == 2 and res.stderr.startswith("--set:1:1: error: the pipeline pipelines/ssao.yaml has no param")

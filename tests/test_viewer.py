@@ -518,3 +518,20 @@ def test_write_camera_after_an_edit_broke_the_scene_is_a_failed_change(tmp_path:
     assert "is no longer valid YAML" in cams[0]["errors"][-1] and "script.yaml:" in cams[0]["errors"][-1]
     assert "no longer a scene mapping" in cams[1]["errors"][-1]
     assert not (tmp_path / "a.yaml").exists() and not (tmp_path / "b.yaml").exists()
+
+
+def test_a_script_edit_is_bounded_before_it_is_made(tmp_path: Path) -> None:
+    """A replace of an empty or frequent text grew a 4 MiB file to gigabytes in memory before its size was
+    checked; a named pipe blocked the edit's open forever. Both are failed changes at once now."""
+    from rgraph.core.errors import Loc, UsageError
+    from rgraph.viewer.script_files import bounded_replace, read_bounded
+
+    loc = Loc("s.yaml", 2, 1)
+    with pytest.raises(UsageError, match="non-empty text to replace"):
+        bounded_replace("abc", "", "x", tmp_path / "f", loc)
+    with pytest.raises(UsageError, match=r"the result would be 1200 MiB"):
+        bounded_replace("a" * (4 << 20), "a", "b" * 300, tmp_path / "f", loc)
+    assert bounded_replace("a-a", "a", "bb", tmp_path / "f", loc) == "bb-bb"
+    os.mkfifo(tmp_path / "fifo")
+    with pytest.raises(UsageError, match="not a regular file"):
+        read_bounded(tmp_path / "fifo", loc, "edit")  # returns at once: no writer is waited for

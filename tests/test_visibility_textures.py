@@ -166,3 +166,20 @@ def test_the_aov_passes_in_compute_store_what_the_fragment_ones_write(renderer, 
     assert {p.kind for p in fragment.plan.passes if p.name.startswith("aov_")} == {"fullscreen"}
     for a in aovs:
         assert np.array_equal(compute[a], fragment[a]), a
+
+
+def test_more_images_than_an_array_holds_is_a_located_error_before_rendering(renderer, tmp_path) -> None:
+    """2049 distinct images passed plan and lint, then the driver refused the array at allocation
+    (GL_INVALID_VALUE, after seconds): the plan says so, with what to do."""
+    import rgraph
+
+    Image.fromarray(np.full((1, 1, 4), 200, np.uint8)).save(tmp_path / "t.png")
+    n = 2049
+    mats = "".join(f"  m{i}: {{model: pbr, textures: {{base_color: t.png}}}}\n" for i in range(n))
+    objs = "".join(f"  - {{shape: {{type: box, size: [0.1, 0.1, 0.1]}}, material: m{i}}}\n" for i in range(n))
+    (tmp_path / "s.yaml").write_text(f"materials:\n{mats}objects:\n{objs}")
+    with pytest.raises(rgraph.PipelineError) as e:
+        renderer.prepare("visibility", str(tmp_path / "s.yaml"))
+    d = e.value.diagnostics[0]
+    assert d.rule == "scene-limit" and "2049 distinct material images" in d.message and "gbuffer.path=raster" in d.message
+    assert renderer.prepare("visibility", str(tmp_path / "s.yaml"), set={"gbuffer.path": "raster"}).plan

@@ -19,7 +19,7 @@ import numpy as np
 from ..core.contract import FRAME_BYTES
 from ..core.errors import Loc, RGraphError
 from ..core.formats import FORMATS
-from ..core.limits import MAX_BUFFER_BYTES
+from ..core.limits import MAX_BUFFER_BYTES, MAX_TEXTURE_LAYERS
 from ..core.paths import is_file
 from ..core.sizes import MAX_TEXTURE_SIZE
 from ..lang.expr import suggest
@@ -119,10 +119,12 @@ def _material_textures(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | Non
     if most is None:
         return None
     side = max(1, min(most, _scene_count(ev, "texture_size", name)))
-    layers = max(1, _scene_count(ev, "texture_layers", name))
+    wanted = max(1, _scene_count(ev, "texture_layers", name))
+    layers = min(wanted, MAX_TEXTURE_LAYERS)  # what GL guarantees an array; more is an error if it is allocated
     mips = side.bit_length()
     return dict(format=r.format, size=(side, side), dimension="2d_array", layers=layers, mips=mips, filter=r.filter,
-                wrap=r.wrap, nbytes=shaped_bytes(r.format, (side, side), "2d_array", layers, mips), generator_args={})
+                wrap=r.wrap, nbytes=shaped_bytes(r.format, (side, side), "2d_array", layers, mips),
+                generator_args={"images": wanted})
 
 
 def _noise(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:

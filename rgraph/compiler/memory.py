@@ -14,9 +14,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from ..core.limits import MAX_TEXTURE_LAYERS
+from .context import Diagnostics
 from .plan import PlannedPass, PlannedResource, Slot
 
-__all__ = ["allocate", "lifetimes", "assign_slots", "in_place", "most_live", "max_matching"]
+__all__ = ["allocate", "check_array_layers", "lifetimes", "assign_slots", "in_place", "most_live", "max_matching"]
 
 
 def allocate(final: list[PlannedPass], declared: list[PlannedPass], resources: dict[str, PlannedResource],
@@ -42,6 +44,18 @@ def allocate(final: list[PlannedPass], declared: list[PlannedPass], resources: d
         else:
             unallocated[n] = f"used only by culled passes ({', '.join(users)})"
     return kept, unallocated
+
+
+def check_array_layers(kept: dict[str, PlannedResource], diags: Diagnostics) -> None:
+    """A material texture array a live pass reads, for a scene of more distinct images than an array holds
+    (the driver refused it at allocation, after seconds): said here, with what to do. Declared but unread
+    (a raster G-buffer), it is no error."""
+    for r in kept.values():
+        wanted = int((r.generator_args or {}).get("images", 0)) if r.generator == "material_textures" else 0
+        if wanted > MAX_TEXTURE_LAYERS:
+            diags.error(r.loc, f"the scene has {wanted} distinct material images, more than the {MAX_TEXTURE_LAYERS} "
+                        f"layers a texture array holds ({r.name}); render its G-buffer with raster passes (e.g. --set "
+                        "gbuffer.path=raster)", "scene-limit")
 
 
 def lifetimes(order: list[PlannedPass], resources: dict[str, PlannedResource]) -> dict[str, PlannedResource]:

@@ -31,7 +31,7 @@ from .generators import with_generated_data
 from .hazards import assign_barriers, check_stores
 from .light_views import assign_light_views
 from .lint import lint_checks
-from .memory import allocate, assign_slots, lifetimes, most_live
+from .memory import allocate, assign_slots, check_array_layers, lifetimes, most_live
 from .once import check_once_inputs, once_cache_key, persist_once_outputs
 from .plan import AOVOutput, CulledPass, PassVersions, PlannedPass, PlannedResource, Slot
 from .programs import with_defines, with_sources
@@ -159,6 +159,7 @@ def _barriers(s: CompileState) -> CompileState:
 
 def _memory(s: CompileState) -> CompileState:
     resources, unallocated = allocate(s.passes, s.declared, s.resources, s.readback, s.dropped)
+    check_array_layers(resources, s.ev.diags)
     resources, slots = assign_slots(s.passes, lifetimes(s.passes, resources))
     return replace(s, resources=with_generated_data(resources), unallocated=unallocated, slots=slots,
                    attachment_peak=most_live(s.passes, resources, in_place_reuse=False),

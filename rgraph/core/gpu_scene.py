@@ -83,9 +83,10 @@ class GPUScene(Protocol):
     def texture_flags(self, material: int) -> int:
         """The ``TEX_*`` bits of material ``material``'s images."""
 
-    def material_array(self, side: int, layers: int) -> Any:
-        """Every distinct material image as a (layers, side, side, 4) float32 linear array, row 0 at the top
-        (layers beyond the scene's are black): the texture array a pass shading all materials at once reads."""
+    def material_layer(self, index: int, side: int) -> Any:
+        """Distinct material image ``index`` as a (side, side, 4) float32 linear layer, row 0 at the top (None
+        past the scene's images): a layer of the texture array a pass shading all materials at once reads,
+        made one at a time so that only one is ever in memory."""
 
     def material_layer_table(self) -> bytes:
         """Per object, the layer of each ``TEXTURE_SLOTS`` image in :meth:`material_array` (-1: none), as

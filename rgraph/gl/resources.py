@@ -119,9 +119,13 @@ def _material_textures(ctx: moderngl.Context, own: Own, r: Any, scene: GPUScene)
     executor, as the raster path's material textures are, and like them with the image's row 0 first (glTF's
     uv: v = 0 is the image's top row)."""
     w, h = r.texture_size
-    data = np.asarray(scene.material_array(w, r.layers), np.float32)
     tex = make_shaped_texture(ctx, own, r)
-    tex.write(np.ascontiguousarray(data.astype(np.float16) if r.format == "rgba16f" else data).tobytes())  # level 0
+    for layer in range(r.layers):  # one layer in memory at a time (a 2048^2 float layer is 64 MiB)
+        img = scene.material_layer(layer, w)
+        if img is None:
+            break
+        data = np.asarray(img, np.float16 if r.format == "rgba16f" else np.float32)
+        tex.write(np.ascontiguousarray(data).tobytes(), viewport=(0, 0, layer, w, h, 1))  # level 0
     tex.build_mipmaps(0, r.mips - 1)
     return tex
 

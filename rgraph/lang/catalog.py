@@ -33,6 +33,9 @@ class Builtin:
 
 def builtins(kind: str | None = None) -> list[Builtin]:
     """Every built-in of ``kind`` (one of :data:`KINDS`), or of all kinds, sorted by kind then name."""
+    if kind is not None and not isinstance(kind, str):
+        raise UsageError.at(Loc("kind", 1, 1), f"kind must be one of {', '.join(KINDS)} (a str), got "
+                            f"{type(kind).__name__} {kind!r:.40}", "bad-argument")
     if kind is not None and kind not in KINDS:
         raise UsageError.at(Loc("kind", 1, 1), f"no kind of built-in {kind!r}{suggest(kind, KINDS)}; "
                             f"there are: {', '.join(KINDS)}", "unknown-kind")

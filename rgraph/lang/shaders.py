@@ -254,7 +254,7 @@ def active_declarations(text: str) -> dict[str, str]:
     out: dict[str, str] = {}
     macros: dict[str, str] = {}  # a type given by a define (the pass's `defines: {TEX_T: sampler2DArray}`)
     for line in text.splitlines():
-        if cond.active and (m := _DEFINE.match(line)):
+        if cond.active and (m := _DEFINE.match(line.split("//", 1)[0])):
             macros[m.group("name")] = m.group("value")
         if cond.feed(line) or not cond.active:
             continue

@@ -64,12 +64,11 @@ class SceneGPUView:
     def texture_flags(self, material: int) -> int:
         return texture_flags(self.scene.materials[material].textures)
 
-    def material_array(self, side: int, layers: int) -> np.ndarray:
+    def material_layer(self, index: int, side: int) -> np.ndarray | None:
         found = material_layers(self.scene.objects, self.scene.materials)
-        out = np.zeros((max(1, layers), side, side, 4), np.float32)
-        for i, (img, srgb) in enumerate(zip(found.images[:layers], found.srgb)):
-            out[i] = layer_pixels(img, srgb, side)
-        return out
+        if not 0 <= index < len(found.images):
+            return None
+        return layer_pixels(found.images[index], found.srgb[index], side)
 
     def material_layer_table(self) -> bytes:
         return material_layers(self.scene.objects, self.scene.materials).table.tobytes()

@@ -62,16 +62,22 @@ def srgb_to_linear(v: np.ndarray) -> np.ndarray:
     return out
 
 
+_LINEAR = np.arange(256, dtype=np.float32) / np.float32(255.0)
+_DECODED = srgb_to_linear(_LINEAR.astype(np.float64)).astype(np.float32)  # sRGB byte -> linear
+
+
 def layer_pixels(img: np.ndarray, srgb: bool, side: int) -> np.ndarray:
     """One layer: ``img`` as linear float32 RGBA (alpha linear), resampled to ``side`` x ``side`` (box-filtered
-    when smaller, bilinear when larger: the area-averaged light of the image is kept), row 0 at the top."""
+    when smaller, bilinear when larger: the area-averaged light of the image is kept), row 0 at the top. A
+    channel at a time through a 256-entry table: an 8192^2 image costs one float channel, not four."""
     from PIL import Image  # (Pillow is loaded only where a scene's textures are resampled)
 
-    f = img.astype(np.float32) / 255.0
-    if srgb:
-        f[..., :3] = srgb_to_linear(f[..., :3])
-    h, w = f.shape[:2]
-    if (w, h) == (side, side):
-        return f
+    h, w = img.shape[:2]
     method = Image.Resampling.BOX if side <= min(w, h) else Image.Resampling.BILINEAR
-    return np.stack([np.asarray(Image.fromarray(f[..., c], mode="F").resize((side, side), method)) for c in range(4)], -1)
+    out = np.empty((side, side, 4), np.float32)
+    for c in range(4):
+        channel = (_DECODED if srgb and c < 3 else _LINEAR)[img[..., c]]
+        out[..., c] = channel if (w, h) == (side, side) else np.asarray(
+            Image.fromarray(channel, mode="F").resize((side, side), method))
+        del channel
+    return out

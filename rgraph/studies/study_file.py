@@ -44,10 +44,17 @@ class Study(Strict):
     warmup_seconds: float = Field(default=0.5, ge=0, le=60, description="warm up at least this long per row")
     _sweep_locs: dict[tuple[str, int], Loc] = PrivateAttr(default_factory=dict)  # a study file's values, where they are
     _key_locs: dict[str, Loc] = PrivateAttr(default_factory=dict)  # its top-level values, where they are
+    _set_locs: list[Loc] = PrivateAttr(default_factory=list)  # its own `set:` entries (the command line's follow)
 
     def sweep_loc(self, name: str, index: int) -> Loc:
         """Where a swept value was given: its line in the study file, else the command line's --sweep."""
         return self._sweep_locs.get((name, index), Loc("--sweep", 1, 1))
+
+    def set_loc(self, k: int) -> Loc:
+        """Where ``set`` entry ``k`` (1-based) was given: its line in the study file, or the command line's
+        ``--set`` by its own place there (the file's entries come first in ``set``)."""
+        n = len(self._set_locs)
+        return self._set_locs[k - 1] if 1 <= k <= n else Loc("--set", max(1, k - n), 1)
 
     def key_loc(self, key: str, fallback: str) -> Loc:
         """Where the study file gave ``key``; else the command-line flag ``fallback`` that stands for it."""
@@ -64,6 +71,7 @@ def load_study(path: str) -> Study:
     study._sweep_locs = {(n, i): loc for n, vs in study.sweeps.items() for i in range(len(vs))
                          if (loc := locate(tree, ["sweeps", n, i])) is not None}
     study._key_locs = {k: loc for k in ("metric_aov",) if (loc := locate(tree, [k])) is not None}
+    study._set_locs = [locate(tree, ["set", i]) or Loc(display_path(p), 1, 1) for i in range(len(study.set))]
     study.name = study.name or p.stem
     beside = p.parent / study.scene  # a scene file next to the study (scenes/sky_only.yaml), in a wheel too
     if beside.suffix in (".yaml", ".yml") and beside.is_file():

@@ -242,8 +242,9 @@ def _check_sweep_values(lp: LoadedPipeline, study: Study) -> None:
         try:
             resolve_params(lp.model.params, overrides, lambda n: lp.loc("params", n, key=True), Loc(lp.display))
         except PipelineError as exc:
-            if at is None:
-                raise
+            if at is None:  # the fixed overrides: each at its line in the study file, or its own --set
+                raise PipelineError([replace(d, loc=study.set_loc(d.loc.line)) if d.loc.file == "--set" else d
+                                     for d in exc.diagnostics]) from None
             raise PipelineError([replace(d, loc=at, rule="bad-sweep") if d.loc.file == "--set" else d
                                  for d in exc.diagnostics]) from None
 

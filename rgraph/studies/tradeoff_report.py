@@ -155,6 +155,7 @@ def wrap_title(text: str, width: int, most: int) -> list[str]:
 def label_lines(draw: Any, font: Any, text: str, width: float, most: int = 3) -> list[str]:
     """``text`` broken into lines no wider than ``width`` pixels in ``font`` (at most ``most``; the last cut
     with …): each tile's label stays under its tile, whatever the render size."""
+    text = text[: most * (int(width) + 2)]  # what cannot fit in `most` lines of `width` pixels is never measured
     words, lines, line = text.replace(",", ", ").split(), [], ""
     for word in words:
         trial = f"{line} {word}".strip()
@@ -171,11 +172,19 @@ def label_lines(draw: Any, font: Any, text: str, width: float, most: int = 3) ->
 
 
 def _fit(draw: Any, font: Any, text: str, width: float, force: bool = False) -> str:
+    """``text`` cut (with …) to ``width`` pixels: a bisection over its length, so a label of 20,000
+    characters costs a few measurements, not one per character."""
+    text = text[: int(width) + 2]  # no glyph is narrower than a pixel: the rest cannot fit
     if draw.textlength(text, font=font) <= width and not force:
         return text
-    while text and draw.textlength(text + "…", font=font) > width:
-        text = text[:-1]
-    return text.rstrip() + "…"
+    lo, hi = 0, len(text)
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if draw.textlength(text[:mid] + "…", font=font) <= width:
+            lo = mid
+        else:
+            hi = mid - 1
+    return text[:lo].rstrip() + "…"
 
 
 def _strip(images: list[tuple[str, np.ndarray]], ref_img: np.ndarray) -> np.ndarray:
@@ -183,7 +192,7 @@ def _strip(images: list[tuple[str, np.ndarray]], ref_img: np.ndarray) -> np.ndar
 
     tiles = [("reference", ref_img), *images]
     h, w = ref_img.shape[:2]
-    scale = min(240 / max(w, 1), max(1.0, _TILE_MIN_W / max(w, 1)))
+    scale = min(240 / max(w, 1), 240 / max(h, 1), max(1.0, _TILE_MIN_W / max(w, 1)))  # bounded both ways
     tw, th = max(1, int(w * scale)), max(1, int(h * scale))
     cols = min(len(tiles), 6)
     rows = (len(tiles) + cols - 1) // cols

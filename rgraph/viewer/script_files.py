@@ -17,7 +17,7 @@ from ..core.atomic import atomic_path
 from ..core.errors import Loc, UsageError
 from ..core.limits import MAX_FILE_BYTES
 
-__all__ = ["MAX_SCRIPT_WRITE_BYTES", "WriteBudget", "read_bounded"]
+__all__ = ["MAX_SCRIPT_WRITE_BYTES", "WriteBudget", "read_bounded", "bounded_replace"]
 
 MAX_SCRIPT_WRITE_BYTES = 64 * 1024 * 1024  # everything one script's edits and write_camera write together
 
@@ -25,7 +25,8 @@ MAX_SCRIPT_WRITE_BYTES = 64 * 1024 * 1024  # everything one script's edits and w
 def read_bounded(p: Path, loc: Loc, what: str) -> str:
     """A regular file's text, at most MAX_FILE_BYTES: anything else is a located ``bad-script`` error."""
     try:
-        with open(p, "rb") as f:
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)  # a named pipe must not block the open: fstat says what it is
+        with os.fdopen(fd, "rb") as f:
             if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
                 raise UsageError.at(loc, f"{what} {p}: not a regular file", "bad-script")
             data = f.read(MAX_FILE_BYTES + 1)
@@ -37,6 +38,18 @@ def read_bounded(p: Path, loc: Loc, what: str) -> str:
         return data.decode("utf-8")
     except UnicodeDecodeError:
         raise UsageError.at(loc, f"{what} {p}: not UTF-8 text", "bad-script") from None
+
+
+def bounded_replace(text: str, old: str, new: str, p: Path, loc: Loc) -> str:
+    """``text.replace(old, new)``, refused before it is made when the result would pass MAX_FILE_BYTES (an
+    empty or frequent ``old`` multiplied a 4 MiB file into gigabytes before the size was checked)."""
+    if not old:
+        raise UsageError.at(loc, f"edit {p}: replace needs a non-empty text to replace", "bad-script")
+    grown = len(text) + text.count(old) * (len(new) - len(old))
+    if grown > MAX_FILE_BYTES:
+        raise UsageError.at(loc, f"edit {p}: the result would be {grown >> 20} MiB, more than the {MAX_FILE_BYTES >> 20} "
+                            "MiB a script may write to one file", "bad-script")
+    return text.replace(old, new)
 
 
 class WriteBudget:

@@ -28,7 +28,7 @@ from ..scene.gpu_view import SceneGPUView
 from ..scene.load import load_scene
 from .camera import CameraController
 from .plans import only_uniforms_differ
-from .script_files import WriteBudget, read_bounded
+from .script_files import WriteBudget, bounded_replace, read_bounded
 from .watch import Watcher, pipeline_files, shader_files
 
 __all__ = ["LiveSession", "format_value"]
@@ -184,8 +184,7 @@ class LiveSession:
             if "text" in spec:
                 text = str(spec["text"])
             elif "replace" in spec:
-                old, new = spec["replace"]
-                text = read_bounded(p, loc, "edit").replace(str(old), str(new))
+                text = bounded_replace(read_bounded(p, loc, "edit"), str(spec["replace"][0]), str(spec["replace"][1]), p, loc)
             else:
                 text = read_bounded(p, loc, "edit") + str(spec["append"])
             self.writes.write(p, text, loc, "edit")
