@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -229,7 +230,7 @@ def test_strip_and_labels_stay_bounded_for_odd_renders_and_values() -> None:
         def __init__(self) -> None:
             self.draw, self.calls = ImageDraw.Draw(Image.new("RGB", (1, 1))), 0
 
-        def textlength(self, text: str, font: object) -> float:
+        def textlength(self, text: str, font: Any) -> float:
             self.calls += 1
             return float(self.draw.textlength(text, font=font))
 
