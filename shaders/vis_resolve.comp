@@ -2,9 +2,10 @@
 // Visibility buffer -> the G-buffer as images, one invocation a pixel: the same texels as the fragment
 // resolve (lib/vis_gbuffer.glsl), and in place of a hardware depth the position target (linear depth, or
 // view position + depth: POSITION_COMPONENTS), which every later pass reads through
-// lib/gbuffer_position.glsl. The background stores position 0 (what a cleared position target holds);
-// the other targets are left as they are there, as the raster path leaves them. Reflectivity and
-// emission are stored only where a later pass reads them (optional images: HAS_U_REFLECT_OUT, ...).
+// lib/gbuffer_position.glsl. The background stores 0 in every target (what the raster path's cleared
+// targets hold there): left as they were, a target held whatever memory it had (an aliased texture's
+// texels on NVIDIA: garbage in the albedo AOV's background). Reflectivity and emission are stored only
+// where a later pass reads them (optional images: HAS_U_REFLECT_OUT, ...).
 layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
 #include "lib/vis_gbuffer.glsl"
 
@@ -28,7 +29,24 @@ void main() {
     if (any(greaterThanEqual(px, ivec2(u_viewport.xy)))) return;
     GBufferTexel g;
     if (!vis_gbuffer_texel(uvec2(px), g)) {
+        g.normal = vec4(0.0);
+        g.albedo = vec4(0.0);
+        g.material = 0u;
+        g.reflectivity = 0.0;
+        g.emissive = vec4(0.0);
         imageStore(u_position_out, px, vec4(0.0));
+        imageStore(u_normal_out, px, g.normal);
+        imageStore(u_albedo_out, px, g.albedo);
+        imageStore(u_material_out, px, uvec4(0u));
+#ifdef HAS_U_REFLECT_OUT
+        imageStore(u_reflect_out, px, vec4(0.0));
+#endif
+#ifdef HAS_U_EMISSIVE_OUT
+        imageStore(u_emissive_out, px, vec4(0.0));
+#endif
+#ifdef HAS_U_VELOCITY_OUT
+        imageStore(u_velocity_out, px, vec4(0.0));
+#endif
         return;
     }
 #if POSITION_COMPONENTS == 1

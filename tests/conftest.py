@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import importlib.util
+import re
 from pathlib import Path
+from typing import Any
 
 import pytest
 from click.testing import CliRunner
@@ -73,3 +76,24 @@ def assert_matches_golden(name: str, tmp_path, render_args, channels: str) -> No
     cmp = run_cli("compare", f"tests/golden/{name}.exr", str(out), "--channels", channels,
                   "--max-mean", "2e-3", "--fail-threshold", "0.02", "--max-fail-ratio", "0.005")
     assert cmp.exit_code == 0, cmp.stdout + cmp.stderr
+
+
+_MISSING_EXTRA = re.compile(r"needs ([A-Za-z0-9_.-]+), which is not installed")
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo[None]) -> Any:
+    """A test that fails only because an optional extra (embreex, flip-evaluator, ...) is not installed on this
+    machine (a GPU host with the core wheels alone) is skipped, naming it; where the package is importable, a
+    missing-extra error is a real failure and stays one."""
+    outcome = yield
+    report = outcome.get_result()
+    if report.when != "call" or not report.failed or call.excinfo is None:
+        return
+    found = _MISSING_EXTRA.search(str(call.excinfo.value))
+    if found is None:
+        return
+    module = {"flip-evaluator": "flip_evaluator"}.get(found.group(1), found.group(1).replace("-", "_"))
+    if importlib.util.find_spec(module) is None:
+        report.outcome, report.longrepr = "skipped", (str(item.path), item.location[1] or 0,
+                                                      f"Skipped: needs the optional {found.group(1)} (not installed here)")

@@ -147,6 +147,7 @@ def _level_bytes(r: PlannedResource, m: int) -> int:
 def _shaped_io(gl: Any) -> Any:
     u, i = ctypes.c_uint, ctypes.c_int
     gl.glGetTextureImage.argtypes = [u, i, u, u, i, ctypes.c_void_p]
+    gl.glGetTextureSubImage.argtypes = [u, i, i, i, i, i, i, i, u, u, i, ctypes.c_void_p]
     gl.glTextureSubImage3D.argtypes = [u, i, i, i, i, i, i, i, u, u, ctypes.c_void_p]
     return gl
 
@@ -154,9 +155,17 @@ def _shaped_io(gl: Any) -> Any:
 def _read_level(gl: Any, tex: Any, r: PlannedResource, m: int) -> np.ndarray:
     if r.dimension == "2d":
         return np.frombuffer(tex.read(level=m), np.uint8)
-    out = np.empty(_level_bytes(r, m), np.uint8)  # every face or layer at once (OpenGL 4.5's texture-image read)
-    _shaped_io(gl).glGetTextureImage(tex.glo, m, GL_FORMATS_BY_COMPONENTS[FORMATS[r.texture_format].components], GL_FLOAT,
-                                     out.nbytes, out.ctypes.data)
+    out = np.empty(_level_bytes(r, m), np.uint8)
+    fmt = GL_FORMATS_BY_COMPONENTS[FORMATS[r.texture_format].components]
+    w, h = r.level_size(m)
+    layers = r.level_layers(m)
+    step = out.nbytes // max(1, layers)
+    io = _shaped_io(gl)
+    # a layer (a cube's face) at a time, each read bounded by its own size: one read of a whole mutable cube
+    # map (moderngl makes its faces with glTexImage2D) crashed the NVIDIA driver
+    for layer in range(layers):
+        view = out[layer * step:(layer + 1) * step]
+        io.glGetTextureSubImage(tex.glo, m, 0, 0, layer, w, h, 1, fmt, GL_FLOAT, view.nbytes, view.ctypes.data)
     return out
 
 
@@ -166,8 +175,13 @@ def _write_level(gl: Any, tex: Any, r: PlannedResource, m: int, data: np.ndarray
         return
     w, h = r.level_size(m)
     buf = np.ascontiguousarray(data)
-    _shaped_io(gl).glTextureSubImage3D(tex.glo, m, 0, 0, 0, w, h, r.level_layers(m),
-                                       GL_FORMATS_BY_COMPONENTS[FORMATS[r.texture_format].components], GL_FLOAT, buf.ctypes.data)
+    layers = r.level_layers(m)
+    step = buf.nbytes // max(1, layers)
+    for layer in range(layers):  # a layer (a face) at a time, as it is read
+        view = buf[layer * step:(layer + 1) * step]
+        _shaped_io(gl).glTextureSubImage3D(tex.glo, m, 0, 0, layer, w, h, 1,
+                                           GL_FORMATS_BY_COMPONENTS[FORMATS[r.texture_format].components], GL_FLOAT,
+                                           view.ctypes.data)
 
 
 def read_once_outputs(plan: Plan, textures: dict[str, Any], buffers: dict[str, Any], gl: Any) -> dict[str, np.ndarray]:
