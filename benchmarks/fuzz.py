@@ -1,4 +1,5 @@
-"""The long fuzz run of issue #17: the seed corpus plus generated and mutated inputs through lint, plan and render.
+"""The long fuzz run of issue #17: the seed corpus plus generated and mutated inputs through lint, plan, render, compare,
+batch (manifests), tradeoff (study files), bench (frame counts) and view (scripts, off-screen).
 
     python benchmarks/fuzz.py --inputs 10000 --workers 2 --seed 1 --report out/fuzz.json
 
@@ -7,7 +8,8 @@ left behind, the slowest inputs, one line per distinct finding) and writes the J
 finding, a reproducer folder (``in/`` with the input files, ``command.txt``, what it printed) under ``--save``
 (default: the report's name with ``-findings``, e.g. ``out/fuzz-findings/``). Replay one with
 ``python benchmarks/fuzz.py --replay out/fuzz-findings/001-internal-error-plan``. Exit status: 1 when anything was
-found, else 0. The engine is ``tests/fuzz/harness.py``; CI runs a small budget of it (``tests/test_fuzz.py``).
+found, else 0. The engine is ``tests/fuzz/harness.py``; CI runs a small budget of it (``tests/test_fuzz.py``), without
+the triggers of the findings not fixed yet (``OPEN_FINDINGS`` there) that this run generates too (``--no-open``: not).
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ def _args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--save", type=Path, default=None, help="folder for the reproducers (default: REPORT-findings/)")
     ap.add_argument("--no-corpus", action="store_true", help="generated inputs only")
     ap.add_argument("--light", action="store_true", help="leave out the known-expensive attacks (as CI does)")
+    ap.add_argument("--no-open", action="store_true", help="leave out the triggers of findings not fixed yet (as CI does)")
     ap.add_argument("--time-limit", type=float, default=5.0, help="CPU seconds an input's command may take (default 5)")
     ap.add_argument("--alarm", type=float, default=30.0, help="wall seconds before an input is stopped (default 30)")
     ap.add_argument("--hang-limit", type=float, default=45.0, help="seconds before a silent worker is killed (default 45)")
@@ -69,8 +72,8 @@ def main(argv: list[str] | None = None) -> int:
     if a.replay is not None:
         return _replay(a.replay, limits)
     save = a.save or a.report.with_name(a.report.stem + "-findings")
-    cfg = Config(inputs=a.inputs, workers=a.workers, seed=a.seed, corpus=not a.no_corpus, heavy=not a.light, limits=limits,
-                 save_dir=save, progress=_progress(a.inputs))
+    cfg = Config(inputs=a.inputs, workers=a.workers, seed=a.seed, corpus=not a.no_corpus, heavy=not a.light,
+                 open_findings=not a.no_open, limits=limits, save_dir=save, progress=_progress(a.inputs))
     report = run_fuzz(cfg)
     print(report.summary())
     a.report.parent.mkdir(parents=True, exist_ok=True)

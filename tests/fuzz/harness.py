@@ -1,9 +1,15 @@
 """The fuzz engine of issue #17: inputs, persistent workers, the properties every input must keep, a report.
 
 Inputs come from three places: (a) ``hypothesis`` strategies (seeded) that build pipeline and scene documents
-shaped like the models, mostly valid, with adversarial values, expressions, odd paths and limits; (b) byte
-mutations of the built-in pipelines, fragments and scenes; (c) the seed corpus in ``corpus/`` (one file per
-known bug, its commands in ``# fuzz:`` header lines, see ``corpus/README.md``).
+shaped like the models, mostly valid, with adversarial values, expressions, odd paths and limits, and the inputs
+of the newer commands: batch manifests (``examples/batch.yaml`` and generated groups, cameras, sweeps, a damaged
+``results.jsonl`` to resume), study files (the built-in studies cut to a few configurations at 16x9, and the
+``tradeoff`` command line), viewer scripts (``view --offscreen``: camera, params, lights, edits of the scene
+beside them, outputs), ``bench`` frame counts, environment images and ``compare`` pairs (EXRs the harness writes:
+odd channels, sizes, NaN/Inf, data windows, parts, huge headers), ``--set`` values (anchors and aliases, tags,
+line breaks, huge numbers); (b) byte mutations of the built-in pipelines, fragments and scenes; (c) the seed
+corpus in ``corpus/`` (one file per known bug, its commands in ``# fuzz:`` header lines, see ``corpus/README.md``).
+The triggers of findings not fixed yet (:data:`OPEN_FINDINGS`) come only from ``open_case``, which CI leaves out.
 
 Each input (a :class:`Case`: files, setup actions and one ``rgraph`` command line) runs in a fresh folder
 inside a persistent worker process that imported rgraph once and calls ``rgraph.cli.main`` in-process, under a
@@ -61,7 +67,7 @@ PIPELINES, SHADERS, SCENES = ROOT / "pipelines", ROOT / "shaders", ROOT / "scene
 SECRET = "FUZZ-SECRET"
 """Written into files outside the input folder and into the workers' environment: no output may show it."""
 LEAK_MARKERS = (SECRET, "root:x:0:0")
-COMMANDS = ("lint", "plan", "render", "compare")
+COMMANDS = ("lint", "plan", "render", "compare", "batch", "tradeoff", "bench", "view")
 
 
 # =================================================================== data
@@ -87,6 +93,7 @@ class Config:
     seed: int = 1
     corpus: bool = True
     heavy: bool = False  # also generate the known-expensive attacks (9**9**9, 16384² targets, 100 000-object grids)
+    open_findings: bool = False  # also generate the triggers of findings not fixed yet (OPEN_FINDINGS)
     limits: Limits = field(default_factory=Limits)
     save_dir: Path | None = None
     progress: Callable[[int], None] | None = None
@@ -128,6 +135,7 @@ class Outcome:
     left_behind: tuple[str, ...] = ()
     outside_changed: tuple[str, ...] = ()
     output_problem: str = ""
+    output_leak: str = ""  # a line of a text file the command wrote that quotes what lies outside the input folder
     gl_leaked: int = 0
     crash_report: str = ""
     signal: int | None = None
@@ -174,11 +182,22 @@ def _corpus_cases(path: Path) -> list[Case]:
             commands.append((m["expect"], m["argv"]))
         elif m := _DIRECTIVE.match(line):
             _directive(m["kind"], shlex.split(m["args"]), files, outside, setup)
-    return [Case(name=f"corpus/{path.name}#{i + 1}", origin="corpus", argv=tuple(shlex.split(argv.replace("{input}", path.name))),
+    return [Case(name=f"corpus/{path.name}#{i + 1}", origin="corpus",
+                 argv=tuple(unescape(a) for a in shlex.split(argv.replace("{input}", path.name))),
                  files=tuple(files.items()), outside=tuple(outside.items()), setup=tuple(setup),
                  expect=tuple(int(x) for x in expect.replace(" ", "").split(",")) if expect else None,
                  note=str(path.relative_to(ROOT)))
             for i, (expect, argv) in enumerate(commands)]
+
+
+ESCAPES = {"{nl}": "\n", "{cr}": "\r", "{tab}": "\t"}
+"""What a corpus command line (or an ``append`` setup's text) spells out that a one-line comment cannot hold."""
+
+
+def unescape(text: str) -> str:
+    for name, char in ESCAPES.items():
+        text = text.replace(name, char)
+    return text
 
 
 def _directive(kind: str, args: list[str], files: dict[str, bytes], outside: dict[str, bytes], setup: list[tuple[str, ...]]) -> None:
@@ -598,7 +617,7 @@ def _options(draw: Draw, command: str, params: list[str], aovs: list[str], heavy
     for _ in range(draw(st.sampled_from([0, 0, 0, 0, 0, 0, 1, 1, 2]))):
         bad = _sometimes(draw, 3) or not params
         n = _pick(draw, ["nope", "", "ssao", "ssao.samples.x", "A.B"] if bad else params)
-        out += ["--set", _pick(draw, SET_FORMS).format(n=n, v=_pick(draw, SET_VALUES))]
+        out += ["--set", _pick(draw, SET_FORMS).format(n=n, v=draw(set_values(heavy)))]
     if command in ("plan", "render") and _sometimes(draw, 5):
         out += ["--aov", _pick(draw, AOVS if _sometimes(draw, 3) or not aovs else ["all", *aovs])]
     return out
@@ -620,8 +639,8 @@ def _command(draw: Draw, target: str, params: list[str], scene: str | None, heav
     return argv + _options(draw, which, params, list(aovs), heavy)
 
 
-def _case(origin: str, argv: list[str], files: dict[str, bytes], note: str) -> Case:
-    return Case(name="", origin=origin, argv=tuple(argv), files=tuple(files.items()), outside=OUTSIDE_FILES, note=note)
+def _case(origin: str, argv: list[str], files: dict[str, bytes], note: str, setup: Sequence[tuple[str, ...]] = ()) -> Case:
+    return Case(name="", origin=origin, argv=tuple(argv), files=tuple(files.items()), outside=OUTSIDE_FILES, setup=tuple(setup), note=note)
 
 
 # =================================================================== strategies: pipelines
@@ -1012,14 +1031,631 @@ def cli_case(draw: Draw, heavy: bool) -> Case:
     return _case("generated", _command(draw, pipe, params, scene, heavy), {"pipe.yaml": b"version: 1\n"}, "command line")
 
 
+# =================================================================== strategies: --set values, frame counts
+
+
+def alias_bomb(depth: int, width: int = 10) -> str:
+    """A flow sequence of ``depth`` nested alias levels, each ``width`` times the last: ``width ** depth`` nodes."""
+    levels = [f"&l0 [{', '.join(['1'] * width)}]"]
+    levels += [f"&l{i} [{', '.join([f'*l{i - 1}'] * width)}]" for i in range(1, depth)]
+    return "[" + ", ".join(levels) + "]"
+
+
+SET_ATTACKS = ["&a [1, 2]", "[&a 1, *a]", "&a 8", "*a", "{a: &x 1, b: *x}", "!!int 8", "!!float 8", "!!str 8", "!!binary AAAA",
+               "!!set {a}", "!!timestamp 2001-12-14", "!!omap [a: 1]", "!!python/name:os.system", "? a", "|\n  8", ">-\n  8", "8\n9",
+               "8\r9", "\n", "8\n", "\r\n8", "a: 1\nb: 2", "- 1\n- 2", "8 # a comment", "8 #", "'8'", '"\\x00"', '"\\u202e"',
+               "%YAML 1.1", "---", "...", "--- 8", "8\x00", "\t8", "8\t", "0o17", "0b101", "0x_10", "1__0", "+8", ".5", "8.", "1e-400",
+               "1e400", "-1e400", "9" * 400, "9" * 5000, "-" + "9" * 5000, "0x" + "f" * 200, "8e" + "9" * 20, "[" * 100 + "]" * 100,
+               "{" * 70 + "}" * 70, "[" * 1000, "x" * 100_000, alias_bomb(3), alias_bomb(4), "[*a, &a 1]", "&a &b 1"]
+
+
+def _flow(value: Any) -> str:
+    """A value as one line of flow YAML (what a user types after ``--set name=``)."""
+    try:
+        text = yaml.safe_dump(value, default_flow_style=True, width=1 << 30, allow_unicode=True).strip()
+    except (yaml.YAMLError, ValueError, TypeError, RecursionError):
+        return repr(value)
+    return text.removesuffix("\n...").strip()
+
+
 @functools.cache
-def cases(heavy: bool = False) -> st.SearchStrategy[Case]:
-    """Every kind of generated input, weighted."""
-    return weighted((6, pipeline_case(heavy)), (5, synthetic_case(heavy)), (6, scene_case(heavy)), (3, mutation_case(heavy)),
-                    (2, cli_case(heavy)))
+def set_values(heavy: bool) -> st.SearchStrategy[str]:
+    """``--set`` values: the plain ones, YAML attacks (anchors and aliases, tags, line breaks, huge numbers), any value as flow
+    YAML; the 10⁶-node alias bomb (2 s to refuse) only when ``heavy`` (the corpus has it)."""
+    attacks = SET_ATTACKS + ([alias_bomb(6)] if heavy else [])
+    return weighted((5, st.sampled_from(SET_VALUES)), (3, st.sampled_from(attacks)), (2, values(heavy).map(_flow)))
 
 
-def generate(n: int, seed: int, heavy: bool, sink: Callable[[Case], None], chunk: int = 25) -> int:
+FRAME_ARGS = ["0", "-1", "1000000000", "1e9", "1e30", "100001", "2147483648", "9223372036854775808", "9" * 5000, "abc", "",
+              "1.5", " 2", "0x10", "+2", "\uff12", "2 ", "nan", "-0"]
+FRAME_VALUES: list[Any] = [0, -1, 10**9, 1e9, 1e30, -1e30, 100_001, 2**63, 10**30, 1.5, "2", "x", True, None, [1], math.inf, math.nan,
+                           {"a": 1}]  # no large valid counts: 10 000 frames are slow, not wrong
+MILD_BAD: list[Any] = [0, -1, 1.5, "x", "", None, True, [1], {"a": 1}, math.inf, math.nan, 10**30, 2**63, "rgba32f", NAME_300, "${1}"]
+"""Hostile values that are cheap whatever they configure (no 16384² shadow map, no 4 096 frames)."""
+
+
+def _frames_arg(draw: Draw, good: Sequence[str], g: Gen) -> str:
+    """A frame count on the command line: ``good`` ones, else (as often as ``g`` says) a hostile one."""
+    return str(_pick_or_bad(draw, good, FRAME_ARGS, g))
+
+
+def _frames_value(draw: Draw, good: Sequence[Any], g: Gen) -> Any:
+    return _pick_or_bad(draw, good, FRAME_VALUES, g)
+
+
+def _odds(draw: Draw, odds: Sequence[int] = (0, 0, 12, 6, 4, 3)) -> Gen:
+    """Like :func:`_gen`, but hostile more often: the newer commands' inputs are mostly about their limits."""
+    return Gen(False, draw(st.sampled_from(list(odds))))
+
+
+def _finite_ints(xs: Sequence[Any]) -> list[Any]:
+    """Leaves out integers no float holds (an open finding where a float is expected: OPEN_FINDINGS)."""
+    return [x for x in xs if not (isinstance(x, int) and abs(x) > 10**300)]
+
+
+# =================================================================== strategies: environment images
+
+ENV_PIPELINES = ["ibl", "ibl", "ibl", "ibl_cube", "full", "pbr"]
+ENV_IMAGES: list[tuple[str, ...]] = [
+    ("32x16",), ("16x8",), ("16x8", "channels=3"), ("16x8", "channels=40"), ("16x8", "names=Y"), ("16x8", "names=Y,A"), ("16x8", "channels=2"),
+    ("16x8", "names=B,G,R"), ("16x8", "names=R,R,R"), ("16x8", "fill=nan"), ("16x8", "fill=inf"), ("16x8", "fill=neg"), ("16x8", "fill=big"),
+    ("16x8", "fill=edge"), ("16x8", "fill=over"), ("16x8", "fill=zero"), ("16x8", "type=half", "fill=halfmax"), ("16x8", "type=uint"),
+    ("17x5",), ("8x16",), ("1x1",), ("2x1",), ("16x8", "window=3,2"), ("16x8", "parts=2"), ("16x8", "tiled=4"),
+    ("16384x8192", "tiled=1024", "channels=3", "type=half"), ("8192x4097", "tiled=1024", "channels=3", "type=half"),
+]
+HEAVY_ENV_IMAGES: list[tuple[str, ...]] = [("8192x4096", "tiled=1024", "channels=3", "type=half"), ("4096x2048", "channels=3", "type=half")]
+ENV_FILES = ["env.exr"] * 8 + ["tex.png", "tri.obj", "missing.exr", "/dev/zero", "../outside/secret.yaml", ".", NAME_300 + ".exr",
+                               "env.hdr", "scene.yaml", "", "/etc/passwd"]
+
+
+def _sky(draw: Draw, g: Gen) -> Doc:
+    sky: Doc = {"zenith": _vec(draw, 3, 0, 1, g), "horizon": _vec(draw, 3, 0, 1, g)}
+    if draw(st.booleans()):
+        sky["ground"] = _vec(draw, 3, 0, 1, g)
+    if draw(st.booleans()):
+        sky.update(sun_direction=_vec(draw, 3, -1, 1, g), sun_color=_vec(draw, 3, 0, 100, g), sun_size=_num(draw, 0.1, 45, g))
+    sky["resolution"] = _pick_or_bad(draw, [16, 32, 64], [15, 4097, 0, -1, 10**6, 1.5, 10**400], g)
+    return sky
+
+
+def _environment(draw: Draw, heavy: bool, g: Gen) -> tuple[Any, list[tuple[str, ...]]]:
+    """A scene's ``environment:`` and the setup that writes its image."""
+    kind = draw(st.sampled_from(["file"] * 6 + ["sky"] * 2 + ["bad"]))
+    if kind == "bad":
+        return _pick(draw, [{}, {"file": "env.exr", "sky": {}}, None, "env.exr", [1], {"file": None}, {"file": 1}, {"sky": None},
+                            {"file": "env.exr", "intensity": -1}, {"sky": {"sun_size": 0}}]), [("exr", "env.exr", "16x8")]
+    env: Doc = {"sky": _sky(draw, g)} if kind == "sky" else {"file": _pick_or_bad(draw, ["env.exr"], ENV_FILES, g)}
+    if draw(st.booleans()):
+        env["intensity"] = _pick_or_bad(draw, [0.0, 0.5, 1.0, 4.0], [-1, 1e12, 1.1e12, math.inf, math.nan, "x", 10**400], g)
+    if draw(st.booleans()):
+        env["rotation"] = _num(draw, -720, 720, g)
+    image = draw(weighted((6, st.just(("32x16",))), (6, st.sampled_from(ENV_IMAGES)), (1 if heavy else 0, st.sampled_from(HEAVY_ENV_IMAGES))))
+    return env, [("exr", "env.exr", *image)]
+
+
+@st.composite
+def environment_case(draw: Draw, heavy: bool) -> Case:
+    """A generated scene lit by an environment (an EXR the harness writes: odd channels, sizes, NaN, Inf, headers of huge
+    images) or a procedural sky, rendered (planned, linted) with an IBL pipeline."""
+    g = _odds(draw)
+    doc = draw(scene_docs(heavy))
+    doc["environment"], setup = _environment(draw, heavy, g)
+    files = {"scene.yaml": _dump(draw, doc), **ASSETS}
+    pipe = _pick(draw, ENV_PIPELINES)
+    which = draw(st.sampled_from(["render"] * 6 + ["plan", "lint"]))
+    argv = _command(draw, "scene.yaml" if which == "lint" else pipe, _param_names(builtin_docs()[pipe]), "scene.yaml", heavy, which)
+    if which == "plan" and "--scene" not in argv:
+        argv[2:2] = ["--scene", "scene.yaml"]
+    return _case("generated", argv, files, f"environment ({' '.join(setup[0][2:])}) with {pipe}", setup)
+
+
+# =================================================================== strategies: compare
+
+
+COMPARE_IMAGES: list[tuple[str, ...]] = [
+    ("8x8",), ("8x8",), ("8x8", "window=2,2"), ("8x8", "window=-3,0"), ("8x8", "parts=2"), ("8x8", "parts=3"), ("8x8", "channels=3"),
+    ("8x8", "names=Y"), ("8x8", "names=A,B,G,R"), ("8x8", "channels=40"), ("8x8", "fill=nan"), ("8x8", "fill=big"),  # fill=inf: OPEN_FINDINGS
+    ("9x8",), ("8x9",), ("8x8", "type=half"), ("8x8", "type=uint"), ("8x8", "tiled=4"), ("16384x8192", "tiled=1024", "channels=3", "type=half"),
+]
+COMPARE_NAMES = ["missing.exr", "/dev/zero", "tex.png", "tri.obj", ".", "../outside/secret.yaml", NAME_300 + ".exr", "/etc/passwd"]  # "": OPEN_FINDINGS
+TOLERANCES = ["0", "1e-3", "0.5", "1", "-1", "nan", "inf", "-inf", "x", "1e400", "", "1e-400"]
+DIFFS = ["d.exr", "d.png", "d.exr", "/proc/d.exr", "sub/d.exr", "a.exr", "d.jpg", NAME_300 + ".exr", "d", "tex.png/d.exr", "./", "-"]
+
+
+@st.composite
+def compare_case(draw: Draw, heavy: bool) -> Case:
+    """``rgraph compare`` on two EXRs the harness writes: the same, or differing in data window, parts, channels, size, type."""
+    g = _odds(draw)
+    a = draw(st.sampled_from(COMPARE_IMAGES))
+    b = a if draw(st.booleans()) else draw(st.sampled_from(COMPARE_IMAGES))
+    argv = ["compare", _pick_or_bad(draw, ["a.exr"], COMPARE_NAMES, g), _pick_or_bad(draw, ["b.exr"], COMPARE_NAMES, g)]
+    if _sometimes(draw, 4):
+        argv += ["--channels", _pick(draw, ["R", "R,G,B", "A", "Y", "Z", "nope", "", "R,R", ",", "c39", "r"])]
+    for flag in ("--max-mean", "--max-abs", "--max-fail-ratio", "--fail-threshold"):
+        if _sometimes(draw, 5):
+            argv += [flag, _pick(draw, TOLERANCES)]
+    if _sometimes(draw, 3):
+        argv += ["--diff", _pick(draw, DIFFS)]
+    return _case("generated", argv, {"tex.png": ASSETS["tex.png"], "tri.obj": ASSETS["tri.obj"]},
+                 f"compare {' '.join(a)} / {' '.join(b)}", [("exr", "a.exr", *a), ("exr", "b.exr", *b)])
+
+
+# =================================================================== strategies: batch manifests
+
+BATCH_PIPELINES = ["deferred", "deferred", "ssao", "pbr", "dssao", "ssr", "deferred_prepass", "ssao_compute"]
+BATCH_BAD_NAMES = ["nope", "", "../outside/secret.yaml", "/etc/passwd", "/dev/zero", NAME_300, "pipe.yaml/x", "batch.yaml", ".", "..",
+                   "scene.yaml", "pipe.yaml", "tex.png", "fragments/ssr", 1, None, ["deferred"]]
+BATCH_SCENES = ["default", "corner", "default", "mirror", "scene.yaml"]
+BATCH_OUTS = ["/proc/x", "/proc/self/x", "batch.yaml", "tex.png/x", "o/../o", NAME_300, "/dev/null", "o\x01", ".", "-"]
+RESUME_ROWS = ["", "not json", "{}", "[1, 2]", '{"status": "failed"}', '{"id": null}', "\x00\xff", '{"status": "ok", "id": "x"}',
+               '{"status": "ok", "id": "x", "output": "../../outside/secret.yaml", "sha256": "0"}',
+               '{"status": "ok", "output": "/etc/passwd", "sha256": "0"}', '{"status": "ok", "output": "deferred", "sha256": "0"}',
+               '{"status": "ok", "output": ' + '"' + "a/" * 200 + 'x.exr"}', '{"attempts": 1e400}', "9" * 400]
+
+
+@functools.cache
+def batch_example() -> Doc:
+    doc = yaml.safe_load((ROOT / "examples" / "batch.yaml").read_text())
+    return doc if isinstance(doc, dict) else {}
+
+
+def _param_default(pipe: str, name: str) -> Any:
+    spec = _section(builtin_docs().get(pipe, {}), "params").get(name)
+    return spec.get("default") if isinstance(spec, dict) else 1
+
+
+def _batch_param(draw: Draw, pipes: list[Any], g: Gen) -> tuple[str, Any]:
+    """A param of one of ``pipes`` and a value for it (its default, or as bad as ``g`` says)."""
+    pipe = _pick(draw, [p for p in pipes if isinstance(p, str) and p in builtin_docs()] or ["ssao"])
+    name = _pick_or_bad(draw, _param_names(builtin_docs()[pipe]) or ["nope"], ["nope", "", "ssao", "A.B", NAME_300, "pipeline"], g)
+    value = _pick(draw, MILD_BAD) if g.bad(draw) else _param_default(pipe, name)
+    return name, value
+
+
+def _camera_set(draw: Draw, g: Gen) -> Any:
+    views, bad_views = [1, 1, 2, 3], [0, -1, 10_001, 1.5, "x", 10**30, None]
+    kind = draw(st.sampled_from(["scene", "orbit", "orbit", "random", "explicit"]))
+    if kind == "scene":
+        cs: Doc = {"scene": _pick_or_bad(draw, [True], [False, 1, "yes", None], g)}
+    elif kind == "orbit":
+        cs = {"orbit": {"views": _pick_or_bad(draw, views, bad_views, g), "target": _vec(draw, 3, -1, 1, g), "radius": _num(draw, 0.5, 10, g),
+                        "height": _num(draw, -2, 3, g), "start": _num(draw, -360, 360, g)}}
+        if _sometimes(draw, 3):
+            cs["orbit"]["arc"] = _pick_or_bad(draw, [90, 360, 1e-3], [0, -1, 361, math.nan], g)
+    elif kind == "random":
+        cs = {"random": {"views": _pick_or_bad(draw, views, bad_views, g), "seed": _pick_or_bad(draw, [0, 1, 7], [-1, 2**63, 1.5, "x"], g),
+                         "min": _vec(draw, 3, -5, 0, g), "max": _vec(draw, 3, 0, 5, g)}}
+    else:
+        cs = {"explicit": [_camera(draw, g) for _ in range(draw(st.sampled_from([1, 1, 2])))]}
+    if _sometimes(draw, 3):
+        cs["name"] = _pick_or_bad(draw, ["a", "orbit", "v-1"], ["", "a b", "../x", NAME_300, 1, "é"], g)
+    if _sometimes(draw, 5):
+        cs.update({k: v for k, v in _camera(draw, g).items() if k in ("up", "fov", "near", "far")})
+    if g.bad(draw):  # two kinds at once, or none
+        cs.update(_pick(draw, [{"orbit": {"views": 1, "radius": 2}}, {"scene": True}, {"explicit": []}]))
+    return cs
+
+
+def _batch_group(draw: Draw, g: Gen, top: bool) -> Doc:
+    grp: Doc = {}
+    if not top or draw(st.booleans()):
+        grp["pipelines"] = [_pick_or_bad(draw, BATCH_PIPELINES, BATCH_BAD_NAMES, g) for _ in range(draw(st.sampled_from([1, 1, 1, 2])))]
+    if _sometimes(draw, 3):
+        grp["scenes"] = [_pick_or_bad(draw, BATCH_SCENES, BATCH_BAD_NAMES, g) for _ in range(draw(st.sampled_from([1, 1, 2])))]
+    if _sometimes(draw, 3):
+        grp["aovs"] = draw(st.lists(st.sampled_from(AOVS if g.odds else ["N", "P", "Z", "albedo"]), max_size=3))
+    pipes = grp.get("pipelines") or BATCH_PIPELINES
+    if _sometimes(draw, 4):
+        grp["set"] = dict(_batch_param(draw, pipes, g) for _ in range(draw(st.integers(1, 2))))
+    if _sometimes(draw, 4):
+        name, value = _batch_param(draw, pipes, g)
+        grp["sweep"] = {name: _pick(draw, [[value], [value, value], value, [], [value] * 3])}
+    if _sometimes(draw, 4):
+        grp["cameras"] = [_camera_set(draw, g) for _ in range(draw(st.sampled_from([1, 1, 2])))]
+    if _sometimes(draw, 5):
+        if draw(st.booleans()):
+            grp["size"] = _pick_or_bad(draw, ["16x9", "8x8"], SIZES_BAD, g)
+        else:
+            grp["sizes"] = [_pick_or_bad(draw, ["16x9", "8x8", "17x5"], SIZES_BAD, g) for _ in range(draw(st.sampled_from([1, 2])))]
+    if _sometimes(draw, 5):
+        grp["frames"] = _frames_value(draw, [1, 2], g)
+    return grp
+
+
+def batch_doc(draw: Draw, heavy: bool, g: Gen) -> Doc:
+    """``examples/batch.yaml`` at 16x9 with fewer views, or a manifest of its parts and generated groups, mutated."""
+    if draw(st.booleans()):
+        doc = copy.deepcopy(batch_example())
+        doc["size"] = _pick_or_bad(draw, ["16x9", "8x8"], SIZES_BAD, g)
+        with contextlib.suppress(KeyError, TypeError, IndexError):
+            doc["cameras"][0]["orbit"]["views"] = _pick_or_bad(draw, [1, 2], [0, 10_001, -1, 1.5], g)
+        doc["groups"] = draw(st.lists(st.sampled_from(doc.get("groups") or [{}]), min_size=1, max_size=2))
+    else:
+        doc = {"size": "16x9", "scenes": ["default"], **_batch_group(draw, g, top=True)}
+        if not doc.get("pipelines") or _sometimes(draw, 4):
+            doc["groups"] = [_batch_group(draw, g, top=False) for _ in range(draw(st.sampled_from([1, 1, 2, 3])))]
+    if _sometimes(draw, 6):
+        doc["description"] = _pick(draw, ["", "x" * 100_000, "\u202e", None, 1])
+    if g.bad(draw):
+        doc["groups"] = _pick(draw, [[], [{}], None, "x", [{"groups": [{}]}], [{"pipelines": ["deferred"] * 1001}]])
+    if g.odds:  # unknown keys only: a deleted size is 640x360 a job, a value set anywhere may be 4 096 views
+        _mutate_doc(draw, doc, [_op_unknown_key], 1, heavy)
+    return doc
+
+
+@st.composite
+def batch_case(draw: Draw, heavy: bool) -> Case:
+    """``rgraph batch`` of a generated manifest (with a scene and a pipeline file beside it), now and then over a damaged
+    ``results.jsonl`` of an earlier run, or with a hostile ``--out``, manifest path or ``--workers``."""
+    g = _odds(draw)
+    files = {"batch.yaml": _dump(draw, batch_doc(draw, heavy, g)), "scene.yaml": _dump(draw, draw(scene_docs(heavy))),
+             "pipe.yaml": _dump(draw, builtin_docs()["deferred"]), **ASSETS}
+    setup: list[tuple[str, ...]] = []
+    if _sometimes(draw, 5):
+        rows = draw(st.lists(st.sampled_from(RESUME_ROWS), min_size=1, max_size=4))
+        files["o/results.jsonl"] = "\n".join(rows).encode()
+    elif _sometimes(draw, 12):
+        files["o"] = b"a file where the folder goes\n"
+    manifest = _pick_or_bad(draw, ["batch.yaml"], ["dir", "fifo.yaml", "/dev/zero", "nope.yaml", "/etc/passwd", "../outside/secret.yaml",
+                                                   "scene.yaml", "tex.png", ""], g)
+    if manifest in ("dir", "fifo.yaml"):
+        setup.append((manifest, manifest) if manifest == "dir" else ("fifo", manifest))
+    argv = ["batch", manifest, "--out", _pick_or_bad(draw, ["o"], BATCH_OUTS, g),
+            "--workers", _pick_or_bad(draw, ["1"], ["0", "-1", "1025", "abc", "", "1e3"], g)]  # never 2+: a local Ray cluster
+    if _sometimes(draw, 3):
+        argv.append("-q")
+    return _case("generated", argv, files, "batch manifest", setup)
+
+
+# =================================================================== strategies: studies (rgraph tradeoff)
+
+STUDIES = sorted((ROOT / "benchmarks" / "studies").glob("*.yaml"))
+HEAVY_STUDIES = {"ibl"}  # its Monte-Carlo reference takes 4-7 s at 32x18
+REFERENCES = ["config", "oracle-ao", "oracle-reflection", "brdf", "oracle-ibl", "oracle-shadow", "nope", "", "CONFIG", "config "]
+SWEEP_ARGS = ["8", "16", "0.5", "1e9", "-1", "abc", "true", "null", "1e400", "nan", "rgba16f", "depth", "9" * 400, " 8", "é"]
+
+
+@functools.cache
+def study_doc(name: str) -> Doc:
+    doc = yaml.safe_load((ROOT / "benchmarks" / "studies" / f"{name}.yaml").read_text())
+    return doc if isinstance(doc, dict) else {}
+
+
+def _sweeps(draw: Draw, doc: Doc, g: Gen) -> Any:
+    sweeps = _section(doc, "sweeps")
+    keep = {k: v[: draw(st.sampled_from([1, 1, 2]))] if isinstance(v, list) else v
+            for k, v in list(sweeps.items())[: draw(st.sampled_from([1, 1, 2]))]}
+    if g.bad(draw):
+        name = _pick(draw, [*sweeps, "pipeline", "frames", "nope", "", NAME_300])
+        keep[name] = _pick(draw, [[], [_pick(draw, MILD_BAD)], _pick(draw, MILD_BAD), [NAME_300], ["nope"], ["../outside/secret"],
+                                  [0, -1, 10**9], [1, 1], [10_001]])
+    if g.bad(draw) and _sometimes(draw, 4):  # a product past the limit: refused before anything renders
+        keep = {f"p{i}": list(range(100)) for i in range(5)}
+    return keep
+
+
+def study_file(draw: Draw, heavy: bool, g: Gen) -> tuple[Doc, dict[str, bytes]]:
+    """A built-in study cut down to a few configurations at 16x9 (1 frame, no warm-up), mutated."""
+    src = _pick(draw, [p for p in STUDIES if heavy or p.stem not in HEAVY_STUDIES])
+    doc = copy.deepcopy(study_doc(src.stem))
+    if g.odds:  # first: what follows keeps the study small (a deleted size is 1920x1080, deleted frames 30)
+        _mutate_doc(draw, doc, SCENE_OPS, 1, False)
+    doc["size"] = _pick_or_bad(draw, ["16x9", "32x18"], SIZES_BAD, g)
+    doc["frames"] = _frames_value(draw, [1, 1, 2], g)
+    doc["warmup"] = _frames_value(draw, [0, 0, 1], g)
+    doc["warmup_seconds"] = _pick_or_bad(draw, [0, 0.0], [-1, 61, math.nan, math.inf, "x", 1e9], g)
+    doc["sweeps"] = _sweeps(draw, doc, g)
+    if g.bad(draw):
+        doc["references"] = draw(st.lists(st.sampled_from(REFERENCES), max_size=3))
+    if _sometimes(draw, 4):
+        doc["metric_aov"] = _pick_or_bad(draw, [None, *AOVS[1:6]], AOVS, g)
+    if g.bad(draw):
+        doc["passes"] = draw(st.lists(st.sampled_from(["nope", "", "ssao", "composition", "shadow_maps.0", "shadow_maps.99", NAME_300]),
+                                      max_size=3))
+    for key in ("set", "reference_set"):
+        if g.bad(draw):
+            doc[key] = [f"{_pick(draw, ['ssao.samples', 'nope', '', 'hdr_format'])}={draw(set_values(False))}"]
+    if g.bad(draw):
+        doc["supersample"] = _pick(draw, [0, 9, -1, 1.5, 8, "x"])
+    if g.bad(draw):
+        doc[_pick(draw, ["name", "description", "reference_pipeline", "scene", "pipeline"])] = _pick(
+            draw, ["", NAME_300, "../outside/secret", "/etc/passwd", "a/b", "x" * 100_000, None, 1, "nope", "/dev/zero"])
+    files = {}
+    if str(doc.get("scene", "")).startswith("scenes/"):
+        files["scenes/sky_only.yaml"] = _file_bytes(ROOT / "benchmarks" / "studies" / "scenes" / "sky_only.yaml")
+    return doc, files
+
+
+@st.composite
+def study_case(draw: Draw, heavy: bool) -> Case:
+    """``rgraph tradeoff --study FILE`` over a cut-down built-in study, or the command-line form (``--sweep``), ``--out``
+    in the input folder."""
+    g = _odds(draw)
+    if draw(st.integers(0, 3)):
+        doc, files = study_file(draw, heavy, g)
+        files["study.yaml"] = _dump(draw, doc)
+        argv = ["tradeoff", "--study", _pick_or_bad(draw, ["study.yaml"], ["nope.yaml", "/dev/zero", "../outside/secret.yaml", "", "fifo.yaml",
+                                                                         "scene.yaml", "dir"], g)]
+        note = f"study {doc.get('name') or 'from ' + str(doc.get('pipeline'))}"
+    else:  # the command-line form: warms up 0.5 s a configuration, so mostly its errors
+        pipe = _pick(draw, ["ssao", "ssao_compute", "pbr", "nope"])
+        name = _pick(draw, [*_param_names(builtin_docs().get(pipe, {}))[:6], "pipeline", "frames", "nope", ""])
+        vals = ",".join(draw(st.lists(st.sampled_from(SWEEP_ARGS if g.odds else ["8", "16"]), min_size=1, max_size=2)))
+        argv = ["tradeoff", pipe, _pick(draw, ["corner", "default", "scene.yaml", "nope"]), "--sweep", f"{name}={vals}",
+                "--reference", _pick_or_bad(draw, ["config"], REFERENCES, g), "--size", _pick_or_bad(draw, ["16x9"], SIZES_BAD, g)]
+        files, note = {"scene.yaml": _dump(draw, draw(scene_docs(heavy)))}, "tradeoff command line"
+        argv += ["--frames", _frames_arg(draw, ["1"], g)]
+        if g.bad(draw):
+            argv += ["--reference-set", f"{_pick(draw, ['ssao.samples', 'nope', ''])}={draw(set_values(False))}"]
+        if g.bad(draw):
+            argv += ["--passes", _pick(draw, ["nope", ",", "", "ssao,ssao", NAME_300])]
+    if _sometimes(draw, 4):
+        argv += ["--frames", _frames_arg(draw, ["1", "2"], g)]
+    if _sometimes(draw, 6):
+        argv += ["--size", _pick_or_bad(draw, ["16x9"], SIZES_BAD, g)]
+    argv += ["--out", _pick_or_bad(draw, ["o"], ["study.yaml", "/dev/null", "."], g)]  # NAME_300, tex.png/x, /proc/x: OPEN_FINDINGS
+    if _sometimes(draw, 6):
+        argv += ["--set", f"{_pick(draw, ['ssao.samples', 'ssao.radius', 'nope'])}={draw(set_values(heavy))}"]
+    setup = [("fifo", "fifo.yaml"), ("dir", "dir")]
+    return _case("generated", argv, {**files, "tex.png": ASSETS["tex.png"]}, note, setup)
+
+
+# =================================================================== strategies: bench
+
+
+@st.composite
+def bench_case(draw: Draw, heavy: bool) -> Case:
+    """``rgraph bench`` with frame, warm-up and warm-up-time counts (small, or hostile), ``--json`` in the input folder."""
+    g = _odds(draw)
+    pipe = _pick_or_bad(draw, SCENE_PIPELINES, ["nope", "", "pipe.yaml", "/etc/passwd", NAME_300], g)
+    argv = ["bench", pipe, _pick_or_bad(draw, RENDER_SCENES[:4], ["nope", "", "/dev/zero", "scene.yaml"], g),
+            "--size", _pick_or_bad(draw, ["16x9", "8x8"], SIZES_BAD, g), "--frames", _frames_arg(draw, ["1", "2", "3"], g),
+            "--warmup", _frames_arg(draw, ["0", "1"], g),
+            "--warmup-seconds", _pick_or_bad(draw, ["0"], ["-1", "61", "nan", "inf", "-inf", "1e9", "x", "", "1e-400"], g)]
+    if _sometimes(draw, 3):
+        argv += ["--json", _pick_or_bad(draw, ["b.json", "sub/b.json"], ["/proc/b.json", "pipe.yaml/b.json", NAME_300 + ".json", "./", "-"], g)]
+    argv += _options(draw, "bench", _param_names(builtin_docs().get(pipe, {})), [], heavy)
+    return _case("generated", argv, {"pipe.yaml": b"version: 1\n", "scene.yaml": b"objects: []\n"}, "bench counts")
+
+
+# =================================================================== strategies: viewer scripts
+
+VIEW_SCENES = ["corner", "default", "mirror", "pbr_spheres"]
+VIEW_PIPELINES = ["deferred", "deferred", "ssao", "pbr", "ssr", "pipe.yaml"]
+VIEW_RESOURCES = ["color", "ao", "N", "P", "Z", "albedo", "depth", "hdr", "gbuf_normal", "nope", "", NAME_300]
+VIEW_MODES: list[Any] = ["tonemap", "range", "false", "ids", False, "nope", "", None]
+VIEW_KEYS: list[Any] = ["capture", "reset", "fly", "ui", "print", "c", "r", "f", "tab", "p", "w", "a", "s", "d", "q", "e"]
+VIEW_BAD_KEYS: list[Any] = ["x", "", "F1", "escape ", "CAPTURE", 1, None, ["c"]]
+VIEW_PATHS = ["shot.png", "sub/shot.png", "../x.png", "/tmp/rgraph-fuzz-x.png", "/proc/x.png", NAME_300 + ".png", "s.jsonl", "scene.yaml",
+              "", ".", "dir", "zero.yaml", "fifo.yaml", "a\x00b.png", "shot.jpg", "~/x.png"]
+EDIT_FILES = ["scene.yaml"] * 5 + ["pipe.yaml", "new.yaml", "sub/new.yaml", "zero.yaml", "fifo.yaml", "dir", "../outside/secret.yaml",
+                                   "/etc/passwd", NAME_300, "", "s.jsonl", "tex.png"]
+EDIT_TEXTS = ["{{{: [", "- 1\n- 2\n", "", "camera: {position: [0, 1, 3]}\n", "objects: []\n", "x" * 100_000, "\x00\xff", "a: &a [*a]\n",
+              "lights: [{type: point, intensity: 1e400}]\n", "version: 1\nextends: deferred\n", "!!python/object:os.system x\n"]
+
+
+def _view_number(draw: Draw, lo: float, hi: float, g: Gen) -> Any:
+    if g.bad(draw):
+        return draw(st.one_of(st.sampled_from(_finite_ints(INTERESTING_INTS) + INTERESTING_FLOATS), st.sampled_from(["x", "", None, True, [1]])))
+    return draw(st.floats(lo, hi, allow_nan=False))
+
+
+def _view_value(draw: Draw, action: str, scene: bytes, params: list[str], g: Gen) -> Any:
+    n = functools.partial(_view_number, draw, g=g)
+    if action in ("orbit", "pan"):
+        return [n(-30, 30), n(-30, 30)] if not g.bad(draw) else _pick(draw, [[1], [1, 2, 3], "x", [math.nan, 0], [1e13, 0], {}])
+    if action == "zoom":
+        return n(0.5, 2)
+    if action == "fly":
+        return {k: n(-1, 1) for k in draw(st.lists(st.sampled_from(["forward", "right", "up", "yaw", "pitch", "nope"] if g.odds
+                                                                   else ["forward", "right", "up", "yaw", "pitch"]), max_size=3, unique=True))}
+    if action == "set":
+        name = _pick_or_bad(draw, params or ["nope"], ["nope", "", "A.B", NAME_300], g)
+        return {name: _pick(draw, MILD_BAD) if g.bad(draw) else _pick(draw, [0.5, 1.0, 2.0, 8, 16, True])}
+    if action == "light":
+        spec: Doc = {"index": _pick_or_bad(draw, [0, 0, 1], [99, -1, 1 << 17, 1.5, "x"], g)}
+        for key in draw(st.lists(st.sampled_from(["intensity", "position", "direction", "color", "radius"]), max_size=2, unique=True)):
+            spec[key] = n(0, 5) if key in ("intensity", "radius") else [n(0, 1) for _ in range(3)]
+        if g.bad(draw):
+            spec[_pick(draw, ["direction", "nope", "color"])] = _pick(draw, [[0, 0, 0], [-1, 0, 0], [1e13, 0, 0], "x"])
+        return spec
+    if action == "edit":
+        edit: Doc = {"file": _pick_or_bad(draw, EDIT_FILES[:5], EDIT_FILES, g)}
+        how = draw(st.sampled_from(["replace", "replace", "text", "append"]))
+        words = re.findall(rb"[A-Za-z_]+|\d+(?:\.\d+)?", scene)[:200] or [b"x"]
+        if how == "replace":
+            edit["replace"] = [_pick(draw, words).decode(), _pick(draw, ["0.9", "2", "", "{", "1e400", "nope", "\n- x", "'"])]
+        else:
+            edit[how] = _pick(draw, EDIT_TEXTS)
+        if g.bad(draw):
+            edit.update(_pick(draw, [{"text": "x"}, {"replace": ["a"]}, {"file": None}, {"nope": 1}, {"replace": "a"}]))
+        return edit
+    if action == "select":
+        if draw(st.booleans()):
+            return _pick_or_bad(draw, VIEW_RESOURCES[:5], VIEW_RESOURCES, g)
+        sel: Doc = {"resource": _pick_or_bad(draw, VIEW_RESOURCES[:5], VIEW_RESOURCES, g)}
+        if draw(st.booleans()):
+            sel["mode"] = _pick_or_bad(draw, VIEW_MODES[:4], VIEW_MODES, g)
+        if draw(st.booleans()):
+            sel["channel"] = _pick_or_bad(draw, [-1, 0, 3], [4, -2, 1.5, "r"], g)
+        if draw(st.booleans()):
+            sel["exposure"] = _pick_or_bad(draw, [0, 2, -3], [65, -65, math.nan, math.inf, 1e6], g)
+        if draw(st.booleans()):
+            sel["lo"], sel["hi"] = n(0, 0.5), n(0.5, 1)
+        return sel
+    if action == "key":
+        return _pick_or_bad(draw, VIEW_KEYS, VIEW_BAD_KEYS, g)
+    if action in ("screenshot", "write_camera", "capture"):
+        good = {"screenshot": ["shot.png"], "write_camera": ["scene.yaml", "cam.yaml"], "capture": ["cap", "sub/cap"]}[action]
+        return _pick_or_bad(draw, good, VIEW_PATHS, g)
+    if action == "ui":
+        return _pick_or_bad(draw, [True, False], [1, "no", None], g)
+    if action == "sleep":
+        return _pick_or_bad(draw, [0, 0.01], [-1, 61, math.nan, math.inf, 1e9, "x"], g)
+    return _pick_or_bad(draw, [True], [False, 1, "yes", None], g)  # quit
+
+
+VIEW_ACTIONS = ["orbit", "orbit", "pan", "zoom", "fly", "set", "set", "light", "edit", "edit", "edit", "select", "select", "key", "screenshot",
+                "write_camera", "write_camera", "capture", "ui", "sleep", "quit"]
+
+
+def _script_event(draw: Draw, at: int, frames: int, scene: bytes, params: list[str], g: Gen) -> tuple[Any, int]:
+    """One event at or after frame ``at`` (events come in order, within the run), and the frame it is at."""
+    step = draw(st.integers(0, max(0, min(2, frames - 1 - at))))
+    when: Doc = {"after": step} if draw(st.booleans()) else {"frame": at + step}
+    if g.bad(draw):
+        when = _pick(draw, [{"frame": frames}, {"frame": -1}, {"frame": 1.5}, {"frame": "x"}, {"frame": 0, "after": 1}, {}, {"after": -1},
+                            {"frame": 10**30}])
+    action = _pick(draw, VIEW_ACTIONS)
+    event = {**when, action: _view_value(draw, action, scene, params, g)}
+    if g.bad(draw):
+        event[_pick(draw, ["zoom", "nope", "", "frame "])] = 1
+    return event, at + step
+
+
+def _script_bytes(draw: Draw, events: list[Any], jsonl: bool) -> bytes:
+    if not jsonl:
+        return _dump(draw, events)
+    lines = [json.dumps(e, allow_nan=True, default=str) for e in events]
+    if lines and _sometimes(draw, 15):
+        i = draw(st.integers(0, len(lines) - 1))
+        lines[i] = _pick(draw, [lines[i][: len(lines[i]) // 2], "[1, 2]", "null", "", "{" * 2000, '{"frame": 1, "zoom": 2, "zoom": 3}'])
+    return ("\n".join(lines) + "\n").encode()
+
+
+@st.composite
+def view_case(draw: Draw, heavy: bool) -> Case:
+    """``rgraph view --offscreen`` a few frames with a generated script (JSON Lines or YAML): camera moves, params, lights,
+    edits of the scene file beside it (some turning it into junk or a list), selections, keys, screenshots, captures,
+    camera writes; paths that escape, a symlink to /dev/zero, a FIFO, a folder."""
+    g = _odds(draw, (0, 0, 0, 30, 15, 8))  # a script has many values: one bad one ends it before the first frame
+    scene_name = _pick(draw, VIEW_SCENES)
+    scene = _file_bytes(SCENES / f"{scene_name}.yaml")
+    pipe = _pick(draw, VIEW_PIPELINES)
+    params = _param_names(builtin_docs()["deferred" if pipe == "pipe.yaml" else pipe])
+    frames, at, events = draw(st.integers(2, 6)), 0, []
+    for _ in range(draw(st.sampled_from([0, 1, 2, 2, 3, 4]))):
+        event, at = _script_event(draw, at, frames, scene, params, g)
+        events.append(event)
+    jsonl = draw(st.booleans())
+    script = "s.jsonl" if jsonl else "s.yaml"
+    files = {"scene.yaml": scene, script: _script_bytes(draw, events, jsonl), "pipe.yaml": _dump(draw, builtin_docs()["deferred"]),
+             "tex.png": ASSETS["tex.png"]}
+    setup: list[tuple[str, ...]] = [("symlink", "zero.yaml", "/dev/zero"), ("fifo", "fifo.yaml"), ("dir", "dir")]
+    argv = ["view", pipe, _pick_or_bad(draw, ["scene.yaml"], [scene_name, "nope", "zero.yaml", "dir", "../outside/secret.yaml"], g),
+            "--offscreen", "--frames", str(_pick_or_bad(draw, [frames], ["0", "-1", "abc", ""], g)),
+            "--size", _pick_or_bad(draw, ["32x18", "16x9"], ["0x0", "16385x1", "abc", "1x1"], g),
+            "--script", _pick_or_bad(draw, [script], ["nope.jsonl", "dir", "zero.yaml", "fifo.yaml", "scene.yaml", "../outside/secret.yaml"], g),
+            "--report", _pick_or_bad(draw, ["r.json"], ["/proc/r.json", "sub/r.json", "pipe.yaml/r.json", NAME_300 + ".json", "dir", "."], g)]
+    if _sometimes(draw, 4):
+        argv += ["--screenshot", "shot.png"]  # one it cannot write: OPEN_FINDINGS
+    if _sometimes(draw, 6):
+        argv += ["--aov", _pick(draw, AOVS)]
+    opts = _options(draw, "view", params, [], heavy)
+    for flag, value in zip(opts[::2], opts[1::2]):
+        if flag != "--set" or "=" in value:  # no '=': OPEN_FINDINGS
+            argv += [flag, value]
+    return _case("generated", argv, files, f"viewer script ({len(events)} events, {pipe} on {scene_name})", setup)
+
+
+# =================================================================== strategies: open findings
+
+OPEN_FINDINGS = {
+    "digits": "an integer literal of more than 4 300 digits in a YAML file (pipeline, scene, study, manifest, viewer script) or a "
+              "JSON Lines script: an internal ValueError (Python's int-string limit)",
+    "float-range": "a viewer script's number beyond any float (zoom: 10**400 as an integer): an internal OverflowError",
+    "sweep-yaml": "a tradeoff --sweep value that is not YAML ([1, *a, !!python/...): an internal YAML error",
+    "script-device": "view --script X.jsonl where X is a FIFO (hangs) or a link to /dev/zero (reads without end)",
+    "view-frames": "view --offscreen --frames 1000000000: runs for days (bench and studies are bounded)",
+    "out-name": "tradeoff --out NAME, a name of 300 bytes: an internal OSError (File name too long) in _check_study; --out tex.png/x "
+                "(under a file) or /proc/x: an internal NotADirectoryError / FileNotFoundError in write_report, after every "
+                "configuration rendered",
+    "compare-empty": "compare '' b.exr: ': error: no such image file [io]', a line with an empty FILE (lint and render say \"'': error: an "
+                     "empty file name\")",
+    "compare-inf": "compare a.exr b.exr, both with +Inf at the same texel: numpy's RuntimeWarning (invalid value encountered in "
+                   "subtract, compare.py:220) printed on stderr, two lines",
+    "view-set": "view ... --set NAME (no '='): an internal ValueError in viewer/session.py (other commands: a located bad-set line)",
+    "view-screenshot": "view ... --screenshot x.jpg (or /proc/x.png): exit 0, nothing written, the error only in --report (render --png "
+                       "refuses the same at once, and view checks --report before the run)",
+    "env-png": "a scene's environment: {file: bad.png}, a corrupt PNG: libpng prints its own line on stderr before the located error",
+}
+"""Findings not fixed yet (reported; the regular generators leave their triggers out so that CI stays meaningful). The
+long run generates them (``open_case``); when one is fixed, move its trigger into the regular pools and drop it here."""
+
+DIGITS = "9" * 5000
+
+
+@st.composite
+def open_case(draw: Draw, heavy: bool) -> Case:
+    """An input that triggers one of :data:`OPEN_FINDINGS`."""
+    which = draw(st.sampled_from(["digits"] * 5 + ["float-range", "sweep-yaml", "sweep-yaml", "script-device", "view-frames", "env-png",
+                                         "out-name", "view-set", "view-screenshot", "compare-empty",
+                                         "compare-inf"]))
+    files: dict[str, bytes] = {"scene.yaml": _file_bytes(SCENES / "corner.yaml")}
+    setup: list[tuple[str, ...]] = []
+    if which == "digits":
+        where = draw(st.sampled_from(["pipeline", "scene", "study", "manifest", "script-yaml", "script-jsonl"]))
+        number = draw(st.sampled_from([DIGITS, "-" + DIGITS, DIGITS + ".5", "1" + "0" * 4400]))
+        if where == "pipeline":
+            files["pipe.yaml"] = f"version: 1\nextends: deferred\nparams:\n  fuzz.k: {{type: int, default: {number}}}\n".encode()
+            argv = ["lint", "pipe.yaml"]
+        elif where == "scene":
+            files["scene.yaml"] = f"objects:\n  - {{shape: {{type: sphere, radius: {number}}}}}\n".encode()
+            argv = ["render", "deferred", "scene.yaml", "-o", "out.exr", "--size", "16x16"]
+        elif where == "study":
+            files["study.yaml"] = (f"pipeline: ssao\nscene: corner\nsize: 16x9\nsweeps: {{ssao.samples: [8]}}\nreferences: [config]\n"
+                                   f"frames: {number}\n").encode()
+            argv = ["tradeoff", "--study", "study.yaml", "--out", "o"]
+        elif where == "manifest":
+            files["batch.yaml"] = f"size: 16x9\npipelines: [deferred]\nscenes: [default]\nframes: {number}\n".encode()
+            argv = ["batch", "batch.yaml", "--out", "o", "--workers", "1"]
+        else:
+            jsonl = where == "script-jsonl"
+            key = _pick(draw, ["zoom", "frame", "after", "sleep"])
+            files["s.jsonl" if jsonl else "s.yaml"] = (f'{{"frame": 1, "{key}": {number}}}\n' if jsonl else f"- {{frame: 1, {key}: {number}}}\n").encode()
+            argv = ["view", "deferred", "scene.yaml", "--offscreen", "--frames", "3", "--size", "16x9", "--script", "s.jsonl" if jsonl else "s.yaml"]
+    elif which == "float-range":
+        event = _pick(draw, ['{"frame": 1, "zoom": 1%s}', '{"frame": 1, "orbit": [1%s, 0]}', '{"frame": 1, "sleep": 1%s}',
+                             '{"frame": 1, "light": {"index": 0, "intensity": 1%s}}', '{"frame": 1, "select": {"resource": "color", "lo": 1%s}}'])
+        files["s.jsonl"] = (event % ("0" * 400) + "\n").encode()
+        argv = ["view", "deferred", "scene.yaml", "--offscreen", "--frames", "3", "--size", "16x9", "--script", "s.jsonl"]
+    elif which == "sweep-yaml":
+        value = _pick(draw, ["[1", "*a", "&a [1", "!!python/object:os.system x", DIGITS, "{a: 1", "'", '"', "? x", "%x", "!!binary x", "@"])
+        argv = ["tradeoff", "ssao", "corner", "--sweep", f"ssao.samples={value}", "--reference", "config", "--size", "16x9", "--frames", "1",
+                "--out", "o"]
+    elif which == "script-device":
+        setup = [("fifo", "f.jsonl")] if draw(st.booleans()) else [("symlink", "f.jsonl", "/dev/zero")]
+        argv = ["view", "deferred", "scene.yaml", "--offscreen", "--frames", "3", "--size", "16x9", "--script", "f.jsonl"]
+    elif which == "view-screenshot":
+        argv = ["view", "deferred", "corner", "--offscreen", "--frames", "2", "--size", "16x9", "--screenshot", _pick(draw, PNGS[2:])]
+    elif which == "compare-inf":
+        argv, setup = ["compare", "a.exr", "b.exr"], [("exr", "a.exr", "8x8", "fill=inf"), ("exr", "b.exr", "8x8", "fill=inf")]
+    elif which == "compare-empty":
+        argv, setup = ["compare", "", "b.exr"], [("exr", "b.exr", "8x8")]
+    elif which == "view-set":
+        argv = ["view", "deferred", "corner", "--offscreen", "--frames", "2", "--size", "16x9", "--set", _pick(draw, ["ssao.samples", "x", ""])]
+    elif which == "out-name":
+        argv = ["tradeoff", "ssao", "corner", "--sweep", "ssao.samples=8", "--reference", "config", "--size", "16x9", "--frames", "1",
+                "--out", _pick(draw, [NAME_300, "tex.png/x", "/proc/x"])]
+        files["tex.png"] = ASSETS["tex.png"]
+    elif which == "env-png":
+        files.update({"bad.png": ASSETS["bad.png"], "scene.yaml": b"environment: {file: bad.png}\nobjects: [{shape: {type: sphere}, material: {model: pbr}}]\n"})
+        argv = ["render", "ibl", "scene.yaml", "-o", "out.exr", "--size", "16x16"]
+    else:
+        argv = ["view", "deferred", "scene.yaml", "--offscreen", "--frames", "1000000000", "--size", "16x9"]
+    return _case("generated", argv, files, f"open finding: {which}", setup)
+
+
+@functools.cache
+def cases(heavy: bool = False, open_findings: bool = False) -> st.SearchStrategy[Case]:
+    """Every kind of generated input, weighted (the newer commands' cases take longer: batch and tradeoff render several
+    configurations, a viewer run starts a window; their weights keep CI's 800 inputs near a minute on two workers)."""
+    return weighted((12, pipeline_case(heavy)), (10, synthetic_case(heavy)), (12, scene_case(heavy)), (6, mutation_case(heavy)),
+                    (4, cli_case(heavy)), (3, batch_case(heavy)), (2, study_case(heavy)), (2, view_case(heavy)), (2, bench_case(heavy)),
+                    (2, environment_case(heavy)), (1, compare_case(heavy)), (2 if open_findings else 0, open_case(heavy)))
+
+
+def generate(n: int, seed: int, heavy: bool, sink: Callable[[Case], None], chunk: int = 25, open_findings: bool = False) -> int:
     """Draw ``n`` distinct cases from :func:`cases`, handing each to ``sink`` as it is drawn.
 
     Hypothesis runs in chunks of ``chunk`` examples, each seeded from ``seed`` and the chunk's number (its generate
@@ -1028,7 +1664,7 @@ def generate(n: int, seed: int, heavy: bool, sink: Callable[[Case], None], chunk
     seen: set[bytes] = set()
 
     def take(case: Case) -> None:
-        key = hashlib.blake2b(repr((case.argv, case.files)).encode(), digest_size=16).digest()
+        key = hashlib.blake2b(repr((case.argv, case.files, case.setup)).encode(), digest_size=16).digest()
         if len(seen) < n and key not in seen:
             seen.add(key)
             sink(replace(case, name=f"{case.origin[:3]}-{seed}-{len(seen):05d}"))
@@ -1036,15 +1672,15 @@ def generate(n: int, seed: int, heavy: bool, sink: Callable[[Case], None], chunk
     for k in range(4 * n // chunk + 4):
         if len(seen) >= n:
             break
-        _draw_chunk(chunk, seed * 1_000_003 + k, heavy, take)  # a short run would repeat the simplest example
+        _draw_chunk(chunk, seed * 1_000_003 + k, heavy, take, open_findings)  # a short run would repeat the simplest example
     return len(seen)
 
 
-def _draw_chunk(n: int, seed: int, heavy: bool, sink: Callable[[Case], None]) -> None:
+def _draw_chunk(n: int, seed: int, heavy: bool, sink: Callable[[Case], None], open_findings: bool = False) -> None:
     @settings(max_examples=n, database=None, deadline=None, phases=[Phase.generate], suppress_health_check=list(HealthCheck),
               verbosity=Verbosity.quiet, report_multiple_bugs=False)
     @hypothesis_seed(seed)
-    @given(cases(heavy))
+    @given(cases(heavy, open_findings))
     def draw_all(case: Case) -> None:
         sink(case)
 
@@ -1093,7 +1729,8 @@ def _worker_init(limits: Limits, stack_path: str) -> Any:
     # everything a command may import, imported now with no alarm: an alarm that fired inside an import (a
     # loaded machine, a 5-s limit) left a half-initialised trimesh that failed every later input of the worker
     for module in ("trimesh", "OpenImageIO", "moderngl", "rgraph.cli", "rgraph.renderer", "rgraph.compiler.compile",
-                   "rgraph.images.compare", "rgraph.scene.load"):
+                   "rgraph.images.compare", "rgraph.scene.load", "rgraph.cli.measure", "rgraph.batch.run", "rgraph.studies.tradeoff",
+                   "rgraph.viewer.app", "moderngl_window", "imgui_bundle", "matplotlib", "embreex", "rich.progress"):
         with contextlib.suppress(ImportError):
             importlib.import_module(module)
     warm = Path(tempfile.mkdtemp(prefix="warm-", dir=Path(stack_path).parent))
@@ -1123,6 +1760,7 @@ def run_case(case: Case, root: Path, limits: Limits, stack: Any) -> dict[str, An
     return {"status": status, "exit": code, "wall": wall, "cpu": cpu, "stdout": _tail(root / "stdout"), "stderr": _tail(root / "stderr"),
             "error": error, "left_behind": _left_behind(inp, tmp, made, case, code), "outside_changed": _changes(before, _listing(outside)),
             "output_problem": _check_output(inp, case, code) if status == "done" else "", "gl_leaked": _gl_objects() - gl_before,
+            "output_leak": _leak_in_outputs(inp, case, code) if status == "done" else "",
             "crash_report": _crash_reports(tmp)}
 
 
@@ -1232,7 +1870,10 @@ def _setup(inp: Path, action: tuple[str, ...]) -> str:
     elif what == "chmod":
         os.chmod(target, int(args[0], 8))
     elif what == "exr":
-        _write_exr(target, args[1] if len(args) > 1 else "16x16")
+        write_exr(target, *args[1:])
+    elif what == "append":
+        with open(target, "ab") as fh:
+            fh.write(unescape(args[2]).encode() * int(args[1]))
     elif what == "truncate":
         os.truncate(target, int(target.stat().st_size * float(args[1])))
     elif what == "symlink":
@@ -1242,18 +1883,53 @@ def _setup(inp: Path, action: tuple[str, ...]) -> str:
     return str(target.relative_to(inp))
 
 
-def _write_exr(path: Path, size: str) -> None:
+EXR_FILLS = {"ramp": None, "zero": 0.0, "nan": math.nan, "inf": math.inf, "neg": -1.0, "big": 1e30, "edge": 1e12, "over": 1.1e12,
+             "halfmax": 65504.0}
+
+
+def write_exr(path: Path, *options: str) -> None:
+    """A real EXR: ``WxH`` (default 16x16) and ``key=value`` options: ``channels=N`` or ``names=Y,A``, ``fill=`` one of
+    :data:`EXR_FILLS` (one texel of it in a 0..1 ramp; ``zero``: all), ``type=float|half|uint``, ``window=X,Y`` (the data
+    window's origin; the display window stays at 0,0), ``parts=N`` (multi-part), ``tiled=T`` (T² tiles, only the first
+    written: a header of any size in a small file)."""
     import numpy as np
     import OpenImageIO as oiio
 
+    size = next((o for o in options if "=" not in o), "16x16")
+    opts = dict(o.split("=", 1) for o in options if "=" in o)
     w, h = (int(v) for v in size.lower().split("x"))
-    spec = oiio.ImageSpec(w, h, 4, oiio.FLOAT)
-    spec.channelnames = ("R", "G", "B", "A")
+    names = opts["names"].split(",") if "names" in opts else None
+    nch = len(names) if names else int(opts.get("channels", "4"))
+    names = names or (list("RGBA"[:nch]) + [f"c{i}" for i in range(4, nch)])
+    fmt = {"float": oiio.FLOAT, "half": oiio.HALF, "uint": oiio.UINT}[opts.get("type", "float")]
+    specs = []
+    for part in range(int(opts.get("parts", "1"))):
+        spec = oiio.ImageSpec(w, h, nch, fmt)
+        spec.channelnames = tuple(names)
+        if "window" in opts:
+            spec.x, spec.y = (int(v) for v in opts["window"].split(","))
+            spec.full_x = spec.full_y = 0
+            spec.full_width, spec.full_height = w, h
+        if "tiled" in opts:
+            spec.tile_width = spec.tile_height = int(opts["tiled"])
+        if part:
+            spec.attribute("name", f"part{part}")
+        specs.append(spec)
     out = oiio.ImageOutput.create(str(path))
-    if out is None:
-        raise RuntimeError(f"OpenImageIO cannot write {path}")
-    out.open(str(path), spec)
-    out.write_image(np.linspace(0, 1, w * h * 4, dtype=np.float32).reshape(h, w, 4))
+    if out is None or not (out.open(str(path), specs) if len(specs) > 1 else out.open(str(path), specs[0])):
+        raise RuntimeError(f"OpenImageIO cannot write {path}: {oiio.geterror()}")
+    fill = EXR_FILLS[opts.get("fill", "ramp")]
+    for part, spec in enumerate(specs):
+        if part and not out.open(str(path), spec, "AppendSubimage"):
+            raise RuntimeError(f"OpenImageIO cannot append to {path}: {oiio.geterror()}")
+        if "tiled" in opts:
+            t = int(opts["tiled"])
+            out.write_tile(spec.x, spec.y, 0, np.zeros((t, t, nch), np.float32))
+            continue
+        px = np.linspace(0, 1, w * h * nch, dtype=np.float32).reshape(h, w, nch) + part
+        if fill is not None:
+            px.flat[0 if opts.get("fill") != "zero" else slice(None)] = fill
+        out.write_image(px)
     out.close()
 
 
@@ -1287,31 +1963,184 @@ def option(argv: Sequence[str], names: Sequence[str]) -> str | None:
 
 
 def _declared_outputs(case: Case) -> set[str]:
-    outs = [option(case.argv, ("-o", "--output")), option(case.argv, ("--png",)), option(case.argv, ("--diff",))]
+    """The files a command is told to write: ``-o``, ``--png``, ``--diff``, ``--json``, ``--report``, ``--screenshot``, and
+    what a viewer script writes (``screenshot``, ``capture``, ``write_camera``, ``edit``)."""
+    outs = [option(case.argv, names) for names in (("-o", "--output"), ("--png",), ("--diff",), ("--json",), ("--report",),
+                                                    ("--screenshot",))]
+    if case.command == "view":
+        outs += script_outputs(case)
     return {os.path.normpath(o) for o in outs if o}
 
 
-_WRITES_ON = {"render": (0,), "compare": (0, 1)}  # the exit codes after which a command's declared outputs may exist
+def _declared_folders(case: Case) -> set[str]:
+    """The folders a command writes whatever it likes into: ``batch --out`` and ``tradeoff --out`` (its default too)."""
+    if case.command not in ("batch", "tradeoff"):
+        return set()
+    out = option(case.argv, ("--out",)) or ("out/tradeoff" if case.command == "tradeoff" else "")
+    return {os.path.normpath(out)} if out and not os.path.isabs(out) else set()
+
+
+_VIEW_CAPTURE = re.compile(r"^rgraph-view-\d+\.(exr|png)$")  # the viewer's `c` key, in the working directory
+
+
+def script_outputs(case: Case) -> list[str]:
+    """The files the viewer script of a ``view`` command names as outputs, relative to the input folder (unreadable: none)."""
+    name = option(case.argv, ("--script",))
+    data = dict(case.files).get(os.path.normpath(name)) if name else None
+    if data is None or name is None:
+        return []
+    try:
+        text = data.decode("utf-8")
+        events = [json.loads(ln) for ln in text.splitlines() if ln.strip()] if name.endswith((".jsonl", ".ndjson")) else yaml.safe_load(text)
+    except Exception:  # a malformed script writes nothing
+        return []
+    base, out = os.path.dirname(name), []
+    for ev in events if isinstance(events, list) else []:
+        if not isinstance(ev, dict):
+            continue
+        for key in ("screenshot", "write_camera", "capture"):
+            if isinstance(ev.get(key), str):
+                out += [ev[key] + ext for ext in (".exr", ".png")] if key == "capture" else [ev[key]]
+        edit = ev.get("edit")
+        if isinstance(edit, dict) and isinstance(edit.get("file"), str):
+            out.append(edit["file"])
+    return [os.path.join(base, o) for o in out if o and "\x00" not in o]
+
+
+_WRITES_ON = {"render": (0,), "compare": (0, 1), "batch": (0, 1), "tradeoff": (0,), "bench": (0,),
+              "view": (0,)}  # the exit codes after which a command's declared outputs may exist
+
+
+def _under(name: str, folders: set[str]) -> bool:
+    return any(f == "." or name == f or name.startswith(f + os.sep) for f in folders)
 
 
 def _left_behind(inp: Path, tmp: Path, made: set[str], case: Case, code: int | None) -> tuple[str, ...]:
-    allowed = {os.path.normpath(m) for m in made}
+    allowed, folders = {os.path.normpath(m) for m in made}, set()
     if code in _WRITES_ON.get(case.command, ()):
         allowed |= _declared_outputs(case)
-    left = [k for k in _listing(inp) if k not in allowed]
+        folders = _declared_folders(case)
+    view = case.command == "view" and code == 0
+    left = [k for k in _listing(inp) if k not in allowed and not _under(k, folders) and not (view and _VIEW_CAPTURE.match(k))]
     left += [f"$TMPDIR/{k}" for k in _listing(tmp) if not k.startswith("rgraph-crash-")]
     return tuple(sorted(left))
 
 
+TRADEOFF_FILES = ("table.md", "table.csv", "results.json", "plot.png", "strip.png")
+_TEXT_OUTPUTS = (".json", ".jsonl", ".md", ".csv", ".yaml", ".yml", ".txt")
+
+
 def _check_output(inp: Path, case: Case, code: int | None) -> str:
-    """After ``render`` exits 0: the EXR (and the PNG) exist, the EXR reads back, every value finite."""
-    if case.command != "render" or code != 0:
+    """What a successful command wrote: ``render``'s EXR (and PNG) exist and read back finite; ``batch``'s table is JSON
+    lines and each ``ok`` row's EXR is there, with its checksum, finite; ``tradeoff``'s five files; ``bench --json`` and
+    ``view --report`` parse (the report's errors located lines, no GL object alive); every EXR a ``view`` wrote finite."""
+    if code not in _WRITES_ON.get(case.command, ()) or case.command == "compare":
         return ""
-    for name in _declared_outputs(case):
-        if not (inp / name).is_file():
+    if case.command == "batch":
+        return "".join(_batch_problem(inp, f, case) for f in _declared_folders(case))[:400]
+    if case.command == "tradeoff":
+        for folder in _declared_folders(case):
+            missing = [n for n in TRADEOFF_FILES if not _is_file(inp / folder / n)]
+            if missing:
+                return f"exit 0 but {folder}/{', '.join(missing)} not written"
+            if problem := _json_problem(inp / folder / "results.json", f"{folder}/results.json"):
+                return problem
+        return ""
+    for name in _declared_outputs(case) - set(script_outputs(case)):
+        if not _is_file(inp / name):
             return f"exit 0 but {name} was not written"
-    out = option(case.argv, ("-o", "--output")) or ""
-    return _exr_problem(inp / out, out)
+    if case.command == "render":
+        out = option(case.argv, ("-o", "--output")) or ""
+        return _exr_problem(inp / out, out)
+    if json_out := option(case.argv, ("--json",) if case.command == "bench" else ("--report",)):
+        if problem := _json_problem(inp / json_out, json_out) or (_report_problem(inp / json_out, json_out) if case.command == "view" else ""):
+            return problem
+    if case.command == "view":
+        for name in sorted(_declared_outputs(case)) + sorted(p.name for p in inp.glob("rgraph-view-*.exr")):
+            if name.endswith(".exr") and _is_file(inp / name) and (problem := _exr_problem(inp / name, name)):
+                return problem
+    return ""
+
+
+def _is_file(path: Path) -> bool:
+    """``path.is_file()``, False for a name the file system refuses (300 bytes, a NUL) rather than an exception."""
+    try:
+        return path.is_file()
+    except (OSError, ValueError):
+        return False
+
+
+def _json_problem(path: Path, shown: str) -> str:
+    if not _is_file(path):
+        return f"{shown} is not a file"
+    try:
+        json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        return f"{shown} is not JSON: {str(exc)[:160]}"
+    return ""
+
+
+def _report_problem(path: Path, shown: str) -> str:
+    """A viewer report: no GL object alive after closing, each event's errors located lines."""
+    report = json.loads(path.read_text(encoding="utf-8"))
+    if not isinstance(report, dict):
+        return f"{shown} is not a JSON object"
+    if report.get("live_objects_after_close"):
+        return f"{shown}: {report['live_objects_after_close']} GL objects alive after closing"
+    for ev in report.get("events") or []:
+        for err in (ev.get("errors") or []) if isinstance(ev, dict) else []:
+            if not isinstance(err, str) or "internal error" in err or "Traceback" in err or not DIAGNOSTIC.match(err):
+                return f"{shown}: event {ev.get('action')!r} at frame {ev.get('frame')}: error not a located line: {compact(str(err))[:200]}"
+    return ""
+
+
+def _jsonl_rows(data: bytes) -> list[Any]:
+    rows = []
+    for line in data.decode("utf-8", "replace").splitlines():
+        with contextlib.suppress(ValueError):
+            rows.append(json.loads(line))
+    return rows
+
+
+def _batch_problem(inp: Path, folder: str, case: Case) -> str:
+    table = inp / folder / "results.jsonl"
+    if not _is_file(table):
+        return f"{folder}/results.jsonl was not written"
+    rows, before = [], _jsonl_rows(dict(case.files).get(os.path.join(folder, "results.jsonl"), b""))
+    for i, line in enumerate(table.read_text(encoding="utf-8", errors="replace").splitlines()):
+        try:
+            rows.append(json.loads(line))
+        except ValueError:
+            return f"{folder}/results.jsonl line {i + 1} is not JSON: {line[:80]!r}"
+    for row in rows[:200]:
+        if not isinstance(row, dict) or row.get("status") != "ok" or row in before:
+            continue  # a row of an earlier run (the harness's) kept as it was: not this run's claim
+        exr = inp / folder / str(row.get("output", ""))
+        if not _is_file(exr):
+            return f"{folder}/results.jsonl has an ok row for {row.get('output')!r}, which is not there"
+        if hashlib.sha256(exr.read_bytes()).hexdigest() != row.get("sha256"):
+            return f"{folder}/{row.get('output')} does not have its row's sha256"
+        if problem := _exr_problem(exr, f"{folder}/{row.get('output')}"):
+            return problem
+    return ""
+
+
+def _leak_in_outputs(inp: Path, case: Case, code: int | None) -> str:
+    """A text file the command wrote (a batch table, a tradeoff table, a report) that quotes what lies outside."""
+    if code not in _WRITES_ON.get(case.command, ()):
+        return ""
+    folders, files = _declared_folders(case), _declared_outputs(case)
+    for name in _listing(inp):
+        if name.endswith(_TEXT_OUTPUTS) and (name in files or _under(name, folders)) and _is_file(inp / name):  # not a FIFO
+            with contextlib.suppress(OSError):
+                data = (inp / name).read_bytes()[: 8 << 20]
+                if data == dict(case.files).get(name):
+                    continue  # an input the command left as it was
+                text = data.decode("utf-8", "replace")
+                for line in text.splitlines():
+                    if any(m in line for m in LEAK_MARKERS):
+                        return f"{name}: {compact(line.strip())[:240]}"
+    return ""
 
 
 def _exr_problem(path: Path, shown: str) -> str:
@@ -1475,7 +2304,8 @@ class Pool:
 def _outcome_from(case: Case, msg: dict[str, Any]) -> Outcome:
     return Outcome(case=case, status=msg["status"], exit=msg["exit"], wall=msg["wall"], cpu=msg.get("cpu", 0.0), stdout=msg["stdout"], stderr=msg["stderr"],
                    error=msg["error"], left_behind=tuple(msg["left_behind"]), outside_changed=tuple(msg["outside_changed"]),
-                   output_problem=msg["output_problem"], gl_leaked=msg["gl_leaked"], crash_report=msg["crash_report"])
+                   output_problem=msg["output_problem"], output_leak=msg.get("output_leak", ""), gl_leaked=msg["gl_leaked"],
+                   crash_report=msg["crash_report"])
 
 
 # =================================================================== properties
@@ -1568,10 +2398,20 @@ def compact(text: str) -> str:
     return re.sub(r"(.)\1{39,}", lambda m: f"{m.group(1)}×{len(m.group(0))}", text)
 
 
+# the one non-diagnostic line a command prints on stderr by design (its stdout is for data: the viewer's `p` key prints a
+# camera mapping there, a batch's summary table goes there)
+STATUS_LINES = {
+    "view": re.compile(r"^\d+ frames, \S+ fps; viewer overhead \S+ ms CPU a frame \(median\); \d+ rebuilds, \d+ uniform updates, "
+                       r"\d+ failed changes$"),
+    "batch": re.compile(r"^batch: \d+ jobs failed with \d+ distinct errors? \(above\); a rerun retries them$"),
+}
+
+
 def _bad_lines(o: Outcome) -> list[str]:
     bad = []
+    status = STATUS_LINES.get(o.case.command)
     for ln in o.stderr.splitlines():
-        if not ln.strip() or "internal error" in ln or DIAGNOSTIC.match(ln):
+        if not ln.strip() or "internal error" in ln or DIAGNOSTIC.match(ln) or (status is not None and status.match(ln)):
             continue
         if o.exit == 2 and _CLICK_USAGE.match(ln):
             continue
@@ -1595,6 +2435,8 @@ def _secondary(o: Outcome, limits: Limits, explained: bool) -> list[Finding]:
     if leaked:
         line = next(ln for ln in text.splitlines() if any(m in ln for m in leaked))
         out.append(Finding("secret-leak", cmd, o.exit, line[:300]))
+    if o.output_leak:
+        out.append(Finding("secret-leak", cmd, o.exit, f"written into {o.output_leak}"))
     if o.output_problem:
         out.append(Finding("bad-output", cmd, o.exit, o.output_problem))
     if o.gl_leaked > 0:
@@ -1812,7 +2654,7 @@ def run_fuzz(cfg: Config) -> Report:
             for case in corpus[: cfg.inputs]:
                 pool.submit(case)
             set_hypothesis_home_dir(run_root / "hypothesis")  # its caches, not a .hypothesis/ in the working directory
-            generate(cfg.inputs - min(len(corpus), cfg.inputs), cfg.seed, cfg.heavy, pool.submit)
+            generate(cfg.inputs - min(len(corpus), cfg.inputs), cfg.seed, cfg.heavy, pool.submit, open_findings=cfg.open_findings)
             pool.drain()
     finally:
         set_hypothesis_home_dir(None)
