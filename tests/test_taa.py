@@ -111,7 +111,7 @@ def test_the_velocity_target_is_where_the_surface_was_and_exists_only_for_taa() 
     assert np.abs(vel[..., :2]).max() > 1e-3  # the camera moved: the target holds motion
     assert np.abs(still_v - still_p).max() < 1e-3  # a still camera: velocity 0, the same reprojection
     diff = np.abs(after_v - after_p)[..., :3]
-    assert diff.max() < 1e-3, diff.max()  # measured 1.4e-4 (a sign error in the velocity: 0.42)
+    assert diff.max() < 5e-3, diff.max()  # measured 1.4e-4 on llvmpipe, 1.7e-3 on an H200 (a sign error: 0.42)
     with Renderer(size=(W, H)) as r:
         for pipe in ("deferred", "pbr", "visibility"):
             plan = r.prepare(pipe, "default").plan

@@ -69,7 +69,7 @@ def display_path(p: Path) -> str:
 
 def builtin_names(folder: Path) -> list[str]:
     """The built-ins of a folder, by the names the command line takes (``ssao``, ``default``)."""
-    return sorted(p.stem for p in folder.glob("*.yaml")) if is_dir(folder) else []
+    return sorted(p.stem for p in folder.glob("*.yaml") if not p.name.startswith(".")) if is_dir(folder) else []
 
 
 def not_found_hint(name: str, kind: str, folder: Path, other_kind: str, other_folder: Path) -> str:

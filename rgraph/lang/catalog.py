@@ -51,7 +51,7 @@ _FOLDERS = {"pipelines": BUILTIN_PIPELINES, "scenes": BUILTIN_SCENES, "studies":
 def _files(kind: str, folder: Path) -> list[Builtin]:
     if not is_dir(folder):
         return []
-    return [Builtin(kind, p.stem, summary(p), _location(p)) for p in sorted(folder.glob("*.yaml"))]
+    return [Builtin(kind, p.stem, summary(p), _location(p)) for p in sorted(folder.glob("*.yaml")) if not p.name.startswith(".")]
 
 
 def _examples() -> list[Builtin]:
