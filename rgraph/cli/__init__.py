@@ -16,7 +16,7 @@ from typing import Any
 import click
 
 from ..core.errors import Diagnostic, Loc, UsageError, format_diagnostics
-from ..core.limits import MAX_RENDER_FRAMES
+from ..core.limits import MAX_BENCH_FRAMES, MAX_RENDER_FRAMES
 from ..core.sizes import parse_size
 from ..core.version import package_version
 from ..guard import GuardedGroup
@@ -205,7 +205,7 @@ class _Progress:
 @click.option("--size", default="640x360", show_default=True, help="window and output size WxH")
 @set_option
 @click.option("--aov", "aovs", multiple=True, help="AOVs a capture writes (repeat), or 'all'; they can be inspected too")
-@click.option("--frames", type=click.IntRange(min=1), default=None, help="close after N frames")
+@click.option("--frames", type=click.IntRange(min=1, max=MAX_BENCH_FRAMES), default=None, help="close after N frames")
 @click.option("--script", default=None, metavar="FILE", help="replay timed input events (YAML or JSONL; docs/viewer.md)")
 @click.option("--screenshot", default=None, metavar="PNG", help="write what the window shows on the last frame")
 @click.option("--report", default=None, metavar="JSON", help="write frame times, overhead, latency and events")
@@ -223,7 +223,16 @@ def view(pipeline: str, scene: str, size: str, overrides: Sequence[str], aovs: S
 
     require("moderngl_window", "rgraph view", "view")
     require("imgui_bundle", "rgraph view", "view")
+    from ..lang.params import parse_set
     from ..viewer.app import view_command
+
+    for i, text in enumerate(overrides, start=1):  # as render reads them: one located line, before the window opens
+        try:
+            parse_set(text)
+        except ValueError as exc:
+            raise UsageError.at(Loc("--set", i, 1), str(exc), "bad-set") from None
+    if screenshot is not None and not screenshot.lower().endswith(".png"):
+        raise UsageError.at(Loc("--screenshot", 1, 1), f"a screenshot is a PNG file, got {screenshot!r}", "bad-output")
 
     click.echo(view_command(pipeline, scene, parse_size(size), overrides, _aov_arg(aovs), allowed_paths(), frames, script,
                             screenshot, report, vsync, offscreen), err=True)

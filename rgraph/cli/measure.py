@@ -157,7 +157,6 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
              reference_set: Sequence[str], passes: str | None, size: str | None, frames: int | None,
              overrides: Sequence[str], out_dir: str, ray_address: str | None, workers: int | None) -> None:
     """Error against time for every configuration of a sweep, on your scene (table, plot, image strip)."""
-    import yaml as _yaml
 
     from ..studies.tradeoff import Study, load_study, run_tradeoff
 
@@ -176,7 +175,7 @@ def tradeoff(pipeline: str | None, scene: str | None, study: str | None, sweeps:
             if name.strip() in parsed:  # the second replaced the first without a word
                 raise UsageError.at(Loc("--sweep", 1, 1), f"{name.strip()} is swept twice: give its values once, "
                                     f"--sweep {name.strip()}=V1,V2,...", "bad-sweep")
-            parsed[name.strip()] = [_yaml.safe_load(v) for v in values.split(",")]
+            parsed[name.strip()] = [_sweep_value(name.strip(), v) for v in values.split(",")]
         st = Study(pipeline=pipeline, scene=scene, size=size or "1280x720", sweeps=parsed, references=list(references),
                    reference_set=list(reference_set), set=list(overrides),
                    passes=[p for p in (passes or "").split(",") if p])
@@ -240,3 +239,15 @@ def tune(pipeline: str, scene: str, size: str, frames: int, warmup: int) -> None
         times = ", ".join(f"{v} {t:.3f} ms" for v, t in m.timings.items())
         click.echo(f"  {param}: {m.fastest()} ({times}; frame time, median of {frames}, {m.size[0]}x{m.size[1]}, {m.scene})")
     click.echo(f"profile: {path}")
+
+
+def _sweep_value(name: str, raw: str) -> Any:
+    """One ``--sweep`` value, read as ``--set`` reads one (bounded YAML scalar, one line): a YAML error in it
+    was an internal error, a line break was taken into the value."""
+    from ..lang.params import parse_set
+
+    try:
+        return parse_set(f"{name}={raw}")[1]
+    except ValueError as exc:
+        raise UsageError.at(Loc("--sweep", 1, 1), str(exc).replace("--set", "--sweep", 1), "bad-sweep") from None
+

@@ -217,7 +217,8 @@ class _Stats:
     def add(self, pa32: np.ndarray, pb32: np.ndarray, y0: int, fail_threshold: float) -> np.ndarray:
         pa, pb = pa32.astype(np.float64), pb32.astype(np.float64)
         self.nonfinite += int((~np.isfinite(pa)).sum() + (~np.isfinite(pb)).sum())
-        diff = np.abs(pa - pb)
+        with np.errstate(invalid="ignore"):  # inf - inf: NaN, replaced on the next line (no warning on stderr)
+            diff = np.abs(pa - pb)
         diff[~(np.isfinite(pa) & np.isfinite(pb))] = np.inf  # a NaN or Inf on either side is the largest error
         finite = np.where(np.isfinite(diff), diff, 0.0)
         self.total += float(finite.sum())

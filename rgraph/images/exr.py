@@ -101,6 +101,8 @@ def read_exr(path: str | os.PathLike[str]) -> EXRImage:
     import OpenImageIO as oiio
 
     p = Path(path)
+    if not str(path):
+        raise ImageError.at(Loc("''"), "an empty file name", "io")
     if not is_file(p):
         raise ImageError.at(Loc(str(path)), "no such image file", "io")
     inp = oiio.ImageInput.open(str(p))

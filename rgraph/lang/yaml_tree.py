@@ -91,6 +91,15 @@ class _Builder:
         self.loader = loader
         self.count = 0
 
+    def _scalar(self, node: yaml.ScalarNode) -> Any:
+        """A scalar's value; one Python cannot make (an integer of more than 4,300 digits: its str-to-int
+        limit) is a located error, not a ValueError."""
+        try:
+            return self.loader.construct_object(node, deep=True)
+        except (ValueError, OverflowError) as exc:
+            why = "an integer of too many digits" if "digits" in str(exc) else f"a value YAML cannot make ({exc})"
+            raise YAMLError.at(_mark(self.file, node), f"{why}: {str(node.value)[:20]}...", "yaml-value") from None
+
     def build(self, node: yaml.Node, depth: int = 0) -> Any:
         self.count += 1
         if self.count > MAX_NODES:
@@ -102,7 +111,7 @@ class _Builder:
         if depth > MAX_YAML_DEPTH:
             raise YAMLError.at(_mark(self.file, node), f"nesting deeper than {MAX_YAML_DEPTH} levels", "yaml-too-deep")
         if isinstance(node, yaml.ScalarNode):
-            return self.loader.construct_object(node, deep=True)
+            return self._scalar(node)
         if isinstance(node, (yaml.SequenceNode, yaml.MappingNode)) and node.tag not in _PLAIN_TAGS:
             raise YAMLError.at(_mark(self.file, node), f"unsupported YAML tag {node.tag!r}", "yaml-syntax")
         if isinstance(node, yaml.SequenceNode):
@@ -117,7 +126,7 @@ class _Builder:
             for knode, vnode in node.value:
                 if not isinstance(knode, yaml.ScalarNode):
                     raise YAMLError.at(_mark(self.file, knode), "mapping keys must be scalars", "yaml-key")
-                key = self.loader.construct_object(knode, deep=True)
+                key = self._scalar(knode)
                 try:
                     hash(key)
                 except TypeError:

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import os
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
@@ -175,6 +176,26 @@ def _reference_aovs(study: Study) -> set[str]:
     return need
 
 
+def _check_out_dir(out_dir: str) -> None:
+    """--out can be made a folder and written, said before any render (nothing is made here): a name too
+    long, a path through a file or into /proc failed only when the table was written, after every
+    configuration had rendered."""
+    d = Path(out_dir).absolute()
+    why = None
+    if any(len(os.fsencode(part)) > 255 for part in d.parts):  # (before any stat: that raised ENAMETOOLONG)
+        why = "a name in it is too long"
+    elif d.exists() and not d.is_dir():
+        raise UsageError.at(Loc("--out", 1, 1), f"{out_dir} is a file, not a folder", "bad-output")
+    else:
+        base = next(p for p in (d, *d.parents) if p.exists())
+        if not base.is_dir():
+            why = f"{base} is a file, not a folder"
+        elif not os.access(base, os.W_OK | os.X_OK) or str(base).startswith("/proc"):
+            why = f"{base} cannot be written"
+    if why:
+        raise UsageError.at(Loc("--out", 1, 1), f"cannot write the study's files into {out_dir[:200]}: {why}", "bad-output")
+
+
 def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
     """What would fail (or mean nothing) only after the renders, said before them: each pipeline has what
     the references need (an oracle-reflection study of ssao was a KeyError), --passes names its passes
@@ -192,8 +213,7 @@ def _check_study(r: Renderer, study: Study, out_dir: str, frames: int) -> None:
     if study.supersample > 1 and study.references != ["config"]:
         raise UsageError.at(Loc("--reference", 1, 1), f"a supersampled reference (supersample: {study.supersample}) is a "
                             "'config' reference alone: the oracles measure at the configurations' own size", "bad-reference")
-    if Path(out_dir).exists() and not Path(out_dir).is_dir():
-        raise UsageError.at(Loc("--out", 1, 1), f"{out_dir} is a file, not a folder", "bad-output")
+    _check_out_dir(out_dir)
     for name, values in study.sweeps.items():
         shown = [_fmt(v) for v in values]
         if len(set(shown)) != len(shown):

@@ -39,9 +39,9 @@ from pathlib import Path
 from typing import Any
 
 from ..core.errors import Loc, UsageError
-from ..core.limits import MAX_FILE_BYTES
 from ..core.paths import inside
 from ..lang.yaml_tree import YList, load_yaml
+from .script_files import read_bounded
 from .script_values import check_value
 
 __all__ = ["ScriptEvent", "load_script", "ACTIONS", "Script", "MAX_SCRIPT_SLEEP_S"]
@@ -144,19 +144,15 @@ def load_script(path: str | Path, allow_paths: Sequence[str | Path] = ()) -> Scr
 
 
 def _json_lines(p: Path) -> list[tuple[Any, Loc]]:
-    try:
-        if p.stat().st_size > MAX_FILE_BYTES:
-            raise UsageError.at(Loc(str(p), 1, 1), f"a script is limited to {MAX_FILE_BYTES >> 20} MiB", "bad-script")
-        text = p.read_text(encoding="utf-8")
-    except (OSError, UnicodeError) as exc:
-        raise UsageError.at(Loc(str(p)), f"cannot read script: {getattr(exc, 'strerror', None) or exc}", "io") from None
+    text = read_bounded(p, Loc(str(p), 1, 1), "script")  # a regular file of at most 4 MiB (not a FIFO, not /dev/zero)
     rows: list[tuple[Any, Loc]] = []
     for i, line in enumerate(text.splitlines(), start=1):
         if line.strip() and not line.lstrip().startswith("#"):
             try:
                 rows.append((json.loads(line), Loc(str(p), i, 1)))
-            except (json.JSONDecodeError, RecursionError) as exc:
+            except (ValueError, RecursionError) as exc:  # (JSONDecodeError; an integer of over 4,300 digits)
                 col = getattr(exc, "colno", 1)
-                raise UsageError.at(Loc(str(p), i, col), f"bad JSON: {getattr(exc, 'msg', 'nested too deep')}",
+                what = getattr(exc, "msg", "nested too deep" if isinstance(exc, RecursionError) else "a number of too many digits")
+                raise UsageError.at(Loc(str(p), i, col), f"bad JSON: {what}",
                                     "bad-script") from None
     return rows

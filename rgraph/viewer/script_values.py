@@ -30,8 +30,11 @@ class _Bad(Exception):
 
 
 def _number(v: Any, what: str, lo: float = -MAX_SCENE_VALUE, hi: float = MAX_SCENE_VALUE) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not lo <= v <= hi:
-        raise _Bad(f"{what} must be a finite number in [{lo:g}, {hi:g}], got {v!r}")
+    # an int is compared as it is (math.isfinite on one of 400 digits overflowed converting it to a float)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or (isinstance(v, float) and not math.isfinite(v)) \
+            or not lo <= v <= hi:
+        shown = f"{v!r:.40}" if not isinstance(v, int) else (str(v) if abs(v) < 10**30 else f"an integer of {len(str(abs(v)))} digits")
+        raise _Bad(f"{what} must be a finite number in [{lo:g}, {hi:g}], got {shown}")
     return float(v)
 
 
