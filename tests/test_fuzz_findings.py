@@ -80,3 +80,16 @@ def test_compare_of_an_empty_name_and_of_infinities(tmp_path: Path) -> None:
         warnings.simplefilter("error")  # numpy's "invalid value in subtract" was printed on stderr
         res = rgraph.compare(a, a.copy())
     assert res.nonfinite == 2 and not res.passed
+
+
+def test_a_corrupt_png_is_one_located_line_without_libpngs_own(tmp_path: Path) -> None:
+    """libpng printed "libpng error: ..." on stderr itself before the located error."""
+    import subprocess
+    import sys
+
+    (tmp_path / "bad.png").write_bytes(b"\x89PNG\r\n\x1a\nnot really")
+    (tmp_path / "s.yaml").write_text("environment: {file: bad.png}\nobjects: [{shape: {type: sphere}, material: {model: pbr}}]\n")
+    done = subprocess.run([sys.executable, "-m", "rgraph", "render", "ibl", "s.yaml", "-o", "out.exr", "--size", "16x16"],
+                          capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 2 and len(lines) == 1 and lines[0].startswith("s.yaml:1:21: error: cannot read environment image")

@@ -18,6 +18,7 @@ import numpy as np
 
 from ..core.errors import Loc, SceneError
 from ..core.limits import MAX_SCENE_VALUE, max_render_bytes
+from ..core.native_stderr import native_stderr_quiet
 from .image_files import open_image
 
 __all__ = ["EnvironmentData", "sky_image", "read_environment", "direction_to_uv", "uv_to_direction",
@@ -169,7 +170,8 @@ def read_environment(path: Path, where: Loc) -> np.ndarray:
             raise SceneError.at(where, f"environment image {path.name} is {spec.width}x{spec.height} with "
                                        f"{spec.nchannels} channels: at most {MAX_ENVIRONMENT_PIXELS} pixels, RGB", "bad-environment")
         _check_environment_memory(path, spec.width, spec.height, where)
-        pixels = inp.read_image(0, 0, 0, 3, "float")  # R, G, B only: a file of many channels is not read whole
+        with native_stderr_quiet():  # a corrupt PNG: libpng's own line on stderr, then the located error
+            pixels = inp.read_image(0, 0, 0, 3, "float")  # R, G, B only: a file of many channels is not read whole
     finally:
         inp.close()
     if pixels is None:

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from ..core.errors import Loc, PipelineError, RGraphError
+from ..core.native_stderr import native_stderr_quiet
 from ..core.paths import is_file
 
 __all__ = ["open_image", "image_header", "read_image_file", "MAX_FILE_TEXTURE_PIXELS", "ENCODED_SUFFIXES"]
@@ -29,7 +30,8 @@ def open_image(path: Path, where: Loc, what: str, error: type[RGraphError], rule
     oiio = __import__("OpenImageIO")
     if not is_file(path):
         raise error.at(where, f"{what} not found: {path.name}", rules[0])
-    inp = oiio.ImageInput.open(str(path), config) if config is not None else oiio.ImageInput.open(str(path))
+    with native_stderr_quiet():  # libpng's own "libpng error" line: the located one below says it
+        inp = oiio.ImageInput.open(str(path), config) if config is not None else oiio.ImageInput.open(str(path))
     if inp is None:
         raise error.at(where, f"cannot read {what} {path.name}: {oiio.geterror()}", rules[1])
     return inp
@@ -58,7 +60,8 @@ def read_image_file(path: Path, where: Loc, srgb: bool) -> np.ndarray:
     config.attribute("oiio:UnassociatedAlpha", 1)  # a PNG's colour as stored, not multiplied by its alpha
     inp = open_image(path, where, "texture file", PipelineError, ("missing-file", "bad-file"), config)
     try:
-        pixels = inp.read_image(0, 0, 0, min(c, 4), format="float")
+        with native_stderr_quiet():
+            pixels = inp.read_image(0, 0, 0, min(c, 4), format="float")
     finally:
         inp.close()
     if pixels is None:
