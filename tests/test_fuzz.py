@@ -140,14 +140,14 @@ def test_corpus_escapes_and_exr_setup(tmp_path) -> None:
     assert (tmp_path / "h.exr").stat().st_size < 1 << 20  # a 134-megapixel header in a small file
 
 
-def test_the_ci_budget_leaves_out_the_open_findings(tmp_path) -> None:
+def test_the_ci_budget_includes_the_fixed_findings(tmp_path) -> None:
     from fuzz.harness import generate
     from hypothesis.configuration import set_hypothesis_home_dir
 
     notes: list[str] = []
     set_hypothesis_home_dir(tmp_path)  # its caches, not a .hypothesis/ in the working directory
     try:
-        generate(150, SEED, False, lambda c: notes.append(c.note), open_findings=False)
+        generate(400, SEED, False, lambda c: notes.append(c.note), open_findings=False)
     finally:
         set_hypothesis_home_dir(None)
-    assert len(notes) == 150 and not any(n.startswith("open finding") for n in notes)
+    assert len(notes) == 400 and any(n.startswith("open finding") for n in notes)  # fixed: regression inputs now

@@ -9,7 +9,7 @@ beside them, outputs), ``bench`` frame counts, environment images and ``compare`
 odd channels, sizes, NaN/Inf, data windows, parts, huge headers), ``--set`` values (anchors and aliases, tags,
 line breaks, huge numbers); (b) byte mutations of the built-in pipelines, fragments and scenes; (c) the seed
 corpus in ``corpus/`` (one file per known bug, its commands in ``# fuzz:`` header lines, see ``corpus/README.md``).
-The triggers of findings not fixed yet (:data:`OPEN_FINDINGS`) come only from ``open_case``, which CI leaves out.
+The triggers of the last campaign's findings (:data:`OPEN_FINDINGS`, all fixed) come from ``open_case``, in every run.
 
 Each input (a :class:`Case`: files, setup actions and one ``rgraph`` command line) runs in a fresh folder
 inside a persistent worker process that imported rgraph once and calls ``rgraph.cli.main`` in-process, under a
@@ -1579,8 +1579,9 @@ OPEN_FINDINGS = {
                        "refuses the same at once, and view checks --report before the run)",
     "env-png": "a scene's environment: {file: bad.png}, a corrupt PNG: libpng prints its own line on stderr before the located error",
 }
-"""Findings not fixed yet (reported; the regular generators leave their triggers out so that CI stays meaningful). The
-long run generates them (``open_case``); when one is fixed, move its trigger into the regular pools and drop it here."""
+"""The findings of the campaign of 2026-12-24 (``open_case`` makes their triggers). All were fixed the same day
+(tests/test_fuzz_findings.py reproduces each), so every run, CI's too, now generates them as regression inputs; a
+new finding whose fix waits goes here, and ``open_case`` leaves it out of CI until it is fixed."""
 
 DIGITS = "9" * 5000
 
@@ -1652,7 +1653,7 @@ def cases(heavy: bool = False, open_findings: bool = False) -> st.SearchStrategy
     configurations, a viewer run starts a window; their weights keep CI's 800 inputs near a minute on two workers)."""
     return weighted((12, pipeline_case(heavy)), (10, synthetic_case(heavy)), (12, scene_case(heavy)), (6, mutation_case(heavy)),
                     (4, cli_case(heavy)), (3, batch_case(heavy)), (2, study_case(heavy)), (2, view_case(heavy)), (2, bench_case(heavy)),
-                    (2, environment_case(heavy)), (1, compare_case(heavy)), (2 if open_findings else 0, open_case(heavy)))
+                    (2, environment_case(heavy)), (1, compare_case(heavy)), (2 if open_findings else 1, open_case(heavy)))
 
 
 def generate(n: int, seed: int, heavy: bool, sink: Callable[[Case], None], chunk: int = 25, open_findings: bool = False) -> int:
