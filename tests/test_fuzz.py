@@ -88,7 +88,7 @@ def test_check_passes_the_status_lines_the_newer_commands_print_on_stderr() -> N
     view = Case("t", "x", ("view", "deferred", "corner", "--offscreen", "--frames", "3"))
     line = "3 frames, 105.97 fps; viewer overhead 0.113 ms CPU a frame (median); 0 rebuilds, 0 uniform updates, 1 failed changes"
     assert check(_outcome(case=view, stdout="", stderr=line), Limits()) == []
-    assert check(_outcome(case=view, stdout="", stderr="1 frames, None fps; viewer overhead nan ms CPU a frame (median); 0 rebuilds, "
+    assert check(_outcome(case=view, stdout="", stderr="1 frames, — fps; viewer overhead — ms CPU a frame (median); 0 rebuilds, "
                                                         "0 uniform updates, 0 failed changes"), Limits()) == []
     batch = Case("t", "x", ("batch", "m.yaml", "--out", "o", "--workers", "1"))
     failed = "m.yaml:3:3: error: x [rule]\nbatch: 2 jobs failed with 1 distinct error (above); a rerun retries them"

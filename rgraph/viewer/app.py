@@ -379,5 +379,7 @@ def view_command(pipeline: str, scene: str, size: tuple[int, int], overrides: Se
     if report:
         write_report(result, report)
     o, c = result["overhead_cpu"], result["counts"]
-    return (f"{result['frames']} frames, {result['fps']} fps; viewer overhead {o.get('median_ms', float('nan')):.3f} ms CPU "
-            f"a frame (median); {c['rebuilds']} rebuilds, {c['uniform_updates']} uniform updates, {c['failures']} failed changes")
+    fps = "—" if result["fps"] is None else result["fps"]  # no frame timed (a script that quit at frame 0)
+    over = f"{o['median_ms']:.3f}" if "median_ms" in o else "—"
+    return (f"{result['frames']} frames, {fps} fps; viewer overhead {over} ms CPU a frame (median); {c['rebuilds']} rebuilds, "
+            f"{c['uniform_updates']} uniform updates, {c['failures']} failed changes")
