@@ -89,7 +89,7 @@ def _op(ev: Evaluator, raw: str, choices: tuple[str, ...], *path: Any) -> Any:
     if value is not None:
         quoted = ", ".join(repr(c) for c in choices)
         ev.diags.error(ev.loc(*path), f"{raw!r} gives {value!r}: expected one of {quoted}", "bad-enum")
-    return choices[0] if path[-1] != "compare" else "less"
+    return choices[0]
 
 
 def check_attachments(ev: Evaluator, P: tuple[str, str], p: Any, color: list[Attachment], depth: Attachment | None,

@@ -107,7 +107,10 @@ def _environment(ev: Evaluator, name: str, r: Any) -> dict[str, Any] | None:
 
 def _scene_count(ev: Evaluator, feature: str, name: str) -> int:
     """A scene feature's value for a generated resource's shape (the assumed one without a scene)."""
-    v = ev.value(f"${{scene.{feature}}}", "resources", name, scene=True)
+    try:
+        v = ev.env.assumed[f"scene.{feature}"]  # (read directly: no expression to parse and check)
+    except KeyError:
+        return 0
     return int(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else 0
 
 

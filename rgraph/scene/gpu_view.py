@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -13,7 +14,7 @@ import numpy as np
 from .cameras import scene_camera
 from .data import MaterialData, MeshData, ObjectData, SceneData
 from .gpu_blocks import frame_block, light_frame_block, objects_block, texture_flags
-from .material_layers import layer_pixels, material_layers
+from .material_layers import MaterialLayers, layer_pixels, material_layers
 from .model import Camera
 
 __all__ = ["SceneGPUView"]
@@ -64,14 +65,19 @@ class SceneGPUView:
     def texture_flags(self, material: int) -> int:
         return texture_flags(self.scene.materials[material].textures)
 
+    @cached_property
+    def _layers(self) -> MaterialLayers:
+        """The scene's distinct material images and layer table, found once (a layer is asked for at a time)."""
+        return material_layers(self.scene.objects, self.scene.materials)
+
     def material_layer(self, index: int, side: int) -> np.ndarray | None:
-        found = material_layers(self.scene.objects, self.scene.materials)
+        found = self._layers
         if not 0 <= index < len(found.images):
             return None
         return layer_pixels(found.images[index], found.srgb[index], side)
 
     def material_layer_table(self) -> bytes:
-        return material_layers(self.scene.objects, self.scene.materials).table.tobytes()
+        return self._layers.table.tobytes()
 
     def with_camera(self, camera: Any) -> SceneGPUView:
         return SceneGPUView(dataclasses.replace(self.scene, camera=camera))
