@@ -15,7 +15,7 @@ FormatName = Literal[
     "r8", "rg8", "rgba8",
     "r16f", "rg16f", "rgba16f",
     "r32f", "rg32f", "rgba32f",
-    "r8ui", "r16ui", "r32ui", "rgba8ui", "rgba32ui", "r32i",
+    "r8ui", "r16ui", "r32ui", "rg32ui", "rgba8ui", "rgba32ui", "r32i",
     "depth24", "depth32f",
 ]
 
@@ -65,6 +65,7 @@ FORMATS: dict[str, FormatInfo] = {
         _f("r8ui", "uint", 1, 1, "u1", 0x8232),
         _f("r16ui", "uint", 1, 2, "u2", 0x8234),
         _f("r32ui", "uint", 1, 4, "u4", 0x8236),
+        _f("rg32ui", "uint", 2, 8, "u4", 0x823C),
         _f("rgba8ui", "uint", 4, 4, "u1", 0x8D7C),
         _f("rgba32ui", "uint", 4, 16, "u4", 0x8D70),
         _f("r32i", "int", 1, 4, "i4", 0x8235),

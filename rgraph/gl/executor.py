@@ -230,10 +230,10 @@ class Executor:
 
     # ------------------------------------------------------------- readback
 
-    def read_texture(self, name: str, mip: int = 0, layer: int = 0) -> np.ndarray:
+    def read_texture(self, name: str, mip: int = 0, layer: int = 0, *, raw: bool = False) -> np.ndarray:
         """A resource as float32 (h, w, c), row 0 at the top: level ``mip`` (of a 2D texture), or layer or
-        face ``layer`` (of a cube, an array, a 3D texture)."""
-        return read_texture(self.textures[name], self.plan.resources[name], mip, layer)
+        face ``layer`` (of a cube, an array, a 3D texture); ``raw``: in the texels' own type."""
+        return read_texture(self.textures[name], self.plan.resources[name], mip, layer, raw=raw)
 
     def outputs(self) -> FrameOutputs:
         read: dict[str, np.ndarray] = {}  # each texture read back once, however many AOVs select from it

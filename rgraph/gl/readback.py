@@ -16,21 +16,23 @@ _DTYPES = {"f1": np.uint8, "f2": np.float16, "f4": np.float32, "u1": np.uint8, "
            "i4": np.int32}
 
 
-def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0) -> np.ndarray:
-    """Level ``mip`` of a 2D texture, or layer (face) ``layer`` of level 0 of a cube, an array or a 3D one."""
+def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0, *, raw: bool = False) -> np.ndarray:
+    """Level ``mip`` of a 2D texture, or layer (face) ``layer`` of level 0 of a cube, an array or a 3D one;
+    ``raw``: in the texels' own type (a 32-bit integer exactly: float32 holds 24 bits of it)."""
     info = FORMATS[r.texture_format]
     w, h = r.level_size(mip)
     dtype, comps = (np.float32, 1) if info.is_depth else (_DTYPES[info.dtype], info.components)
     if r.dimension == "cube_array":  # not a moderngl texture: one layer-face through OpenGL 4.5's sub-image read
         return _read_layer_face(tex, r, mip, layer)
     if r.dimension == "cube":
-        raw = np.frombuffer(tex.read(layer), dtype=dtype)
+        data = np.frombuffer(tex.read(layer), dtype=dtype)
     elif r.dimension in ("2d_array", "3d"):
-        raw = np.frombuffer(tex.read(), dtype=dtype).reshape(r.layers, -1)[layer]
+        data = np.frombuffer(tex.read(), dtype=dtype).reshape(r.layers, -1)[layer]
     else:
-        raw = np.frombuffer(tex.read(level=mip), dtype=dtype)
-    arr = raw.reshape(h, w, comps)
-    arr = arr.astype(np.float32) / 255.0 if info.kind == "unorm" and not info.is_depth else arr.astype(np.float32)
+        data = np.frombuffer(tex.read(level=mip), dtype=dtype)
+    arr = data.reshape(h, w, comps)
+    if not raw:
+        arr = arr.astype(np.float32) / 255.0 if info.kind == "unorm" and not info.is_depth else arr.astype(np.float32)
     return np.ascontiguousarray(arr[::-1])
 
 

@@ -10,12 +10,12 @@ import numpy as np
 
 from ..core.extras import require
 
-__all__ = ["references", "errors", "AO_PIXELS"]
+__all__ = ["references", "errors", "converged_ao", "AO_PIXELS"]
 
 AO_PIXELS = 20000
 
 
-def _ao_truth(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+def converged_ao(job: Any, out: Any, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Converged ray-traced AO at a random subset of geometry pixels: (pixel indices, AO)."""
     from ..compiler.generators import generate
     from .raytrace import RayScene, ssao_reference
@@ -86,7 +86,7 @@ def references(study: Any, ref_job: Any, ref_out: Any, rng: np.random.Generator)
 
     refs: dict[str, Any] = {}
     if "oracle-ao" in study.references:
-        refs["oracle-ao"] = _ao_truth(ref_job, ref_out, rng)
+        refs["oracle-ao"] = converged_ao(ref_job, ref_out, rng)
     if "oracle-reflection" in study.references:
         refs["oracle-reflection"] = reflection_oracle(ref_job, ref_out)
     if "brdf" in study.references:

@@ -13,6 +13,14 @@ vec2 pixel_ndc(ivec2 px, ivec2 size) {
     return (vec2(px) + 0.5) / vec2(size) * 2.0 - 1.0;
 }
 
+#ifdef AO_SCALE
+// The full-resolution pixel an AO texel stands for (its centre), for any AO_SCALE: where SSAO computed
+// the texel and where its accumulation reprojects it from.
+ivec2 ao_source_pixel_of(ivec2 ao_px, ivec2 full) {
+    return clamp(ivec2((vec2(ao_px) + 0.5) / AO_SCALE), ivec2(0), full - 1);
+}
+#endif
+
 // A depth texture's texel, sampled at its centre: the texel itself under nearest filtering (the
 // bindings' default) or linear, on any device. llvmpipe samples a depth texture several times faster
 // than it texelFetches one (SSAO's 64 lookups a pixel: the frame 54.5 -> 44.4 ms at 640x360).

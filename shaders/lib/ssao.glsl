@@ -14,6 +14,10 @@ uniform sampler2D u_normal;     // view-space N
 #ifndef SSAO_TEMPORAL
 #define SSAO_TEMPORAL 0
 #endif
+#ifndef SSAO_SLICES
+#define SSAO_SLICES 1   // the kernel taken a strided slice a frame (SSAO_SAMPLES / SSAO_SLICES samples): slice 0,
+                        // or with SSAO_TEMPORAL the frame's
+#endif
 uniform sampler2D u_noise;      // NxN random rotation vectors (xy), tiled over the screen
 layout(std140) uniform Kernel { vec4 u_kernel[SSAO_SAMPLES]; };   // hemisphere, z >= 0
 #ifndef SSAO_DEINTERLEAVED
@@ -29,8 +33,7 @@ int g_ssao_layer = 0;
 
 // The full-resolution pixel an AO texel stands for (its centre), for any AO_SCALE.
 ivec2 ao_source_pixel(ivec2 ao_px) {
-    ivec2 full = textureSize(u_position, 0);
-    return clamp(ivec2((vec2(ao_px) + 0.5) / AO_SCALE), ivec2(0), full - 1);
+    return ao_source_pixel_of(ao_px, textureSize(u_position, 0));
 }
 
 vec3 safe_unit(vec3 v, vec3 fallback) {
@@ -48,6 +51,7 @@ struct SsaoFrame {
     mat3x4 clip_tbn;  // u_proj * (TBN * SSAO_RADIUS)
     vec2 size;        // of the position texture
     vec2 inv_size;
+    int slice;        // the kernel's first sample this frame (SSAO_TEMPORAL with SSAO_SLICES > 1; else 0)
     vec4 plane;       // the receiver's plane against texel rays: dot(N, ray(texel)) = plane.x tx + plane.y ty + plane.z; plane.w = dot(N, P)
 };
 
@@ -62,14 +66,20 @@ bool ssao_frame(ivec2 px, out SsaoFrame f) {
     f.plane = vec4(0.0);
     f.size = vec2(textureSize(u_position, 0));
     f.inv_size = 1.0 / f.size;
+    f.slice = 0;
     if (!(pos.w > 0.0)) return false;
     vec3 N = safe_unit(texelFetch(u_normal, px, 0).xyz, vec3(0.0, 0.0, 1.0));
     ivec2 nsize = textureSize(u_noise, 0);
 #if SSAO_TEMPORAL
-    // each frame a pixel takes the next of the tile's rotations: over nsize.x * nsize.y frames every pixel
-    // sees them all, which a temporal accumulation averages (the blur's job, without its loss of detail)
+    // each frame a pixel takes the next of the tile's R rotations: over R frames every pixel sees them
+    // all, which a temporal accumulation averages (the blur's job, without its loss of detail); with
+    // SSAO_SLICES S the kernel's strided slice (k + k / R) mod S too, so R * S frames hold every
+    // rotation with every sample once (when R + 1 and S have no common factor: R = 16, S a power of 2)
     int k = u_counts.y;
-    ivec2 shift = ivec2(k % nsize.x, (k / nsize.x) % nsize.y);
+    int rotations = nsize.x * nsize.y;
+    int r = k % rotations;
+    ivec2 shift = ivec2(r % nsize.x, r / nsize.x);
+    f.slice = (k + k / rotations) % SSAO_SLICES;
     vec3 rvec = texelFetch(u_noise, (px + shift) % nsize, 0).xyz;
 #else
     vec3 rvec = texelFetch(u_noise, px % nsize, 0).xyz;
@@ -133,12 +143,19 @@ float ssao_at(ivec2 px) {
     SsaoFrame f;
     if (!ssao_frame(px, f)) return 1.0;                    // background: nothing to occlude
     float occlusion = 0.0;
+#if SSAO_SLICES > 1
+    // this frame's strided slice: samples slice, slice + S, ... (each slice spans the kernel's radii)
+    int taken = 0;
+    for (int i = f.slice; i < SSAO_SAMPLES; i += SSAO_SLICES, ++taken) {
+#else
+    const int taken = SSAO_SAMPLES;
     for (int i = 0; i < SSAO_SAMPLES; ++i) {
+#endif
         vec3 S;
         ivec2 hit;
         occlusion += ssao_sample(i, f, S, hit);
     }
-    return clamp(1.0 - occlusion / float(SSAO_SAMPLES), 0.0, 1.0);
+    return clamp(1.0 - occlusion / float(taken), 0.0, 1.0);
 }
 
 #endif

@@ -659,7 +659,7 @@ def pipeline_case(draw: Draw, heavy: bool) -> Case:
 
 
 COLOR_FORMATS = ["rgba8", "rgba16f", "rgba32f", "r16f", "r32f", "rg16f", "rg32f", "r8", "rg8", "r8ui", "r16ui", "r32ui", "rgba8ui",
-                 "rgba32ui", "r32i"]
+                 "rg32ui", "rgba32ui", "r32i"]
 
 
 def _prefix(fmt: str) -> str:
