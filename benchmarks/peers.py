@@ -308,7 +308,7 @@ def bench_rgraph(pipeline: str, scene: str, size: tuple[int, int], overrides: li
     passes = {p["name"]: p["gpu_ms"]["median"] for p in r["passes"]}
     w = r["frame_wall_ms"]
     return {"wall": {"median_ms": w["median"], "min_ms": w["min"], "max_ms": w["max"]},
-            "passes_gpu_ms": passes, "ssao_blur_gpu_ms": passes.get("ssao", 0.0) + passes.get("ssao_blur", 0.0),
+            "passes_gpu_ms": passes, "ssao_blur_gpu_ms": passes.get("ssao", 0.0) + passes.get("ssao_blur", 0.0) + passes.get("ao_accumulate", 0.0),
             "renderer": r["device"]["renderer"], "params": r["params"]}
 
 
@@ -335,6 +335,12 @@ def contenders(a: argparse.Namespace) -> dict[str, tuple[str, str, Callable[[], 
                         lambda: bench_rgraph("full", ssao, size, [], f, w)),
         "rgraph_visibility": ("rgraph visibility (full + compute visibility buffer, full-res AO)", "ssao",
                               lambda: bench_rgraph("visibility", ssao, size, [], f, w)),
+        # the same 64-sample kernel at full resolution taken over 8 frames (ssao.filter=temporal, a reprojected
+        # history): converged, nearer converged ray-traced AO than the blurred 64 (benchmarks/studies/ssao_temporal.yaml)
+        "rgraph_ssao_temporal": ("rgraph ssao, temporal (fragment SSAO, 8 of 64 samples a frame, reprojected)", "ssao",
+                                 lambda: bench_rgraph("ssao", ssao, size, ["ssao.filter=temporal", "ssao.slices=8"], f, w)),
+        "rgraph_visibility_temporal": ("rgraph visibility_temporal (all compute, 8 of 64 samples a frame, reprojected)", "ssao",
+                                       lambda: bench_rgraph("visibility_temporal", ssao, size, [], f, w)),
         "pyrender": ("pyrender PBR forward", "pbr", lambda: bench_pyrender_pbr(load_scene(pbr), size, f, w)),
         "rgraph_pbr": ("rgraph pbr", "pbr", lambda: bench_rgraph("pbr", pbr, size, [], f, w)),
     }
@@ -430,7 +436,7 @@ def main() -> int:
               "cpus": os.cpu_count(), "size": list(parse_size(a.size)), "frames": a.frames, "warmup": a.warmup,
               "ssao_scene": a.ssao_scene, "pbr_scene": a.pbr_scene,
               "results": [{"label": l, "kind": k, **(r or {"skipped": True})} for l, k, r in rows], "notes": notes}
-    md = ["| contender | scene | frame ms (median, submit to idle) | SSAO + blur GPU ms | |",
+    md = ["| contender | scene | frame ms (median, submit to idle) | SSAO + blur (or accumulation) GPU ms | |",
           "| --- | --- | ---: | ---: | --- |"]
     best = {k: min((r["wall"]["median_ms"] for l, kk, r in rows if r and kk == k and l.startswith("rgraph")), default=None)
             for k in ("ssao", "pbr")}

@@ -11,12 +11,29 @@ description: pbr_prepass + SSAO (fragment passes) + box blur; composition multip
 params:
   ssao.enabled: {type: bool, default: true, description: run SSAO at all (false gives the base image exactly)}
   ssao.scale: {type: float, default: 1.0, min: 0.25, max: 1.0, description: "AO resolution: 0.5 = half, with a depth-aware upsample"}
+  ssao.filter:
+    type: enum
+    choices: [blur, temporal]
+    default: blur
+    description: "blur: the raw AO box-filtered; temporal: accumulated over frames, reprojected (the noise rotation and,
+      with ssao.slices, the kernel's slice advance each frame; docs/temporal.md)"
+  ssao.slices:
+    type: int
+    default: 1
+    min: 1
+    max: 8
+    description: "the kernel taken in this many strided slices, one a frame: ssao.samples / slices samples a frame
+      (with blur simply fewer samples; with temporal the frames add up to the whole kernel)"
+  ssao.temporal_alpha: {type: float, default: 0.0625, min: 0.004, max: 1.0,
+                        description: "temporal: weight of each new frame once converged (1 / frames before: an exact mean)"}
 
 resources:
   ao_raw: {type: texture, format: r16f, scale: "${ssao.scale}"}
   ao: {type: texture, format: r16f, scale: "${ssao.scale}"}
   ao_full: {type: texture, format: r16f, description: AO upsampled to the output size (AOV only)}
   ao_raw_full: {type: texture, format: r16f, description: raw AO upsampled to the output size (AOV only)}
+  ao_history: {type: texture, format: rg32ui, scale: "${ssao.scale}", history: true,
+               description: "ssao.filter=temporal: the accumulated AO and its linear depth and frame count; last frame's is ao_history@prev"}
 
 passes:
   ssao:
@@ -29,6 +46,8 @@ passes:
       SSAO_RADIUS: "${float(ssao.radius)}"
       SSAO_BIAS: "${float(ssao.bias)}"
       AO_SCALE: "${float(ssao.scale)}"
+      SSAO_TEMPORAL: "${ssao.filter == 'temporal'}"
+      SSAO_SLICES: "${ssao.slices}"
     buffers: {Frame: frame, Kernel: ssao_kernel}
     samplers:
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
@@ -39,11 +58,28 @@ passes:
   ssao_blur:
     kind: fullscreen
     description: Box filter over the raw AO only.
-    when: ssao.enabled and scene.occluders > 0
+    when: "ssao.enabled and scene.occluders > 0 and ssao.filter == 'blur'"
     fragment: ssao_blur.frag
     defines: {AO_BLUR: "${ssao.blur_size}"}
     samplers: {u_ao_raw: {texture: ao_raw, filter: nearest}}
     color: [{target: ao, load: dont_care}]
+
+  ao_accumulate:
+    kind: compute
+    description: "ssao.filter=temporal, in place of the blur: this frame's raw AO into last frame's, reprojected (compute on every device: a few fetches a texel)"
+    when: "ssao.enabled and scene.occluders > 0 and ssao.filter == 'temporal'"
+    compute: ao_accumulate.comp
+    defines: {AO_SCALE: "${float(ssao.scale)}", AO_BLUR: "${ssao.blur_size}"}
+    buffers: {Frame: frame}
+    samplers:
+      u_ao_raw: {texture: ao_raw, filter: nearest}
+      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
+      u_history: {texture: ao_history@prev, filter: nearest}
+    uniforms: {u_alpha: "${ssao.temporal_alpha}"}
+    images:
+      u_out: {image: ao, access: write}
+      u_history_out: {image: ao_history, access: write}
+    dispatch: {over: ao, local_size: [8, 8]}
 
   composition:
     samplers:

@@ -13,25 +13,8 @@ params:
     tune: true
     description: "full-resolution AO over a deinterleaved depth (noise_size^2 layers, one kernel rotation each: cache-coherent fetches); rgraph tune picks it per device"
 
-  ssao.filter:
-    type: enum
-    choices: [blur, temporal]
-    default: blur
-    description: "blur: the raw AO box-filtered; temporal: accumulated over frames, reprojected (the noise rotation and,
-      with ssao.slices, the kernel's slice advance each frame; docs/temporal.md)"
-  ssao.slices:
-    type: int
-    default: 1
-    min: 1
-    max: 8
-    description: "the kernel taken in this many strided slices, one a frame: ssao.samples / slices samples a frame
-      (with blur simply fewer samples; with temporal the frames add up to the whole kernel)"
-  ssao.temporal_alpha: {type: float, default: 0.0625, min: 0.004, max: 1.0,
-                        description: "temporal: weight of each new frame once converged (1 / frames before: an exact mean)"}
 
 resources:
-  ao_history: {type: texture, format: rg32ui, scale: "${ssao.scale}", history: true,
-               description: "ssao.filter=temporal: the accumulated AO and its linear depth and frame count; last frame's is ao_history@prev"}
   ssao_depth_layers: {type: texture, format: r32f, dimension: 2d_array, layers: "${ssao.noise_size * ssao.noise_size}",
                       size: ["${ceil(output.width / ssao.noise_size)}", "${ceil(output.height / ssao.noise_size)}"],
                       description: "the linear depth, one layer per noise offset (ssao.deinterleave only)"}
@@ -60,8 +43,8 @@ passes:
       AO_SCALE: 1.0
       SSAO_DEINTERLEAVED: 1
       SSAO_NOISE: "${ssao.noise_size}"
-      SSAO_TEMPORAL: &temporal "${ssao.filter == 'temporal'}"
-      SSAO_SLICES: &slices "${ssao.slices}"
+      SSAO_TEMPORAL: "${ssao.filter == 'temporal'}"
+      SSAO_SLICES: "${ssao.slices}"
     buffers: {Frame: frame, Kernel: ssao_kernel}
     samplers:
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
@@ -77,30 +60,12 @@ passes:
     fragment: null
     color: null
     compute: ssao.comp
-    defines: {SSAO_TEMPORAL: *temporal, SSAO_SLICES: *slices}
     images: {u_out: {image: ao_raw, access: write}}
     dispatch: {over: ao_raw, local_size: [8, 8]}
   ssao_blur:
-    when: "ssao.enabled and scene.occluders > 0 and ssao.filter == 'blur'"
     kind: compute
     fragment: null
     color: null
     compute: ssao_blur.comp
     images: {u_out: {image: ao, access: write}}
-    dispatch: {over: ao, local_size: [8, 8]}
-  ao_accumulate:
-    kind: compute
-    description: "ssao.filter=temporal, in place of the blur: this frame's raw AO into last frame's, reprojected"
-    when: "ssao.enabled and scene.occluders > 0 and ssao.filter == 'temporal'"
-    compute: ao_accumulate.comp
-    defines: {AO_SCALE: "${float(ssao.scale)}", AO_BLUR: "${ssao.blur_size}"}
-    buffers: {Frame: frame}
-    samplers:
-      u_ao_raw: {texture: ao_raw, filter: nearest}
-      u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
-      u_history: {texture: ao_history@prev, filter: nearest}
-    uniforms: {u_alpha: "${ssao.temporal_alpha}"}
-    images:
-      u_out: {image: ao, access: write}
-      u_history_out: {image: ao_history, access: write}
     dispatch: {over: ao, local_size: [8, 8]}

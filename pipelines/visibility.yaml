@@ -34,7 +34,8 @@ params:
     type: enum
     choices: [auto, int64, two_pass]
     default: auto
-    description: "auto: 64-bit atomics where the device has them (RGRAPH_ATOMIC_INT64), else two 32-bit passes"
+    description: "auto: 64-bit atomics where the device has them (RGRAPH_ATOMIC_INT64), else two 32-bit passes (whose
+      second pair returns at once with 64-bit ones); int64: the device must have them, and the id passes are culled"
   visibility.groups: {type: int, default: 512, min: 1, max: 65535, description: work groups of 64 of the per-triangle passes}
   visibility.tile_groups: {type: int, default: 1024, min: 1, max: 65535, description: work groups of the tile passes}
   visibility.small_area: {type: int, default: 64, min: 1, max: 65536, description: "bounds (pixels) above which a triangle is binned into tiles"}
@@ -119,7 +120,7 @@ passes:
   vis_ids:
     kind: compute
     description: "Two-pass atomics only: the id where the triangle's depth is the pixel's (returns at once with 64-bit atomics)."
-    when: *vis
+    when: &ids "gbuffer.path == 'visibility' and visibility.atomics != 'int64'"
     compute: vis_raster.comp
     defines:
       VIS_PHASE: 1
@@ -137,7 +138,7 @@ passes:
   vis_ids_tiles:
     kind: compute
     description: "Two-pass atomics only: the ids of the binned tiles."
-    when: *vis
+    when: *ids
     compute: vis_raster.comp
     defines:
       VIS_PHASE: 1

@@ -138,7 +138,7 @@ def test_a_scene_without_occluders_runs_no_ssao(tmp_path) -> None:
     res = run_cli("plan", "ssao", "--scene", str(scene))
     assert res.exit_code == 0
     assert "ssao: when `ssao.enabled and scene.occluders > 0` is false (ssao.enabled = True, scene.occluders = 0)" in res.stdout
-    assert "ao_raw: used only by culled passes (ssao, ssao_blur, aov_ao_raw)" in res.stdout
+    assert "ao_raw: used only by culled passes (ssao, ssao_blur, ao_accumulate, aov_ao_raw)" in res.stdout
 
 
 def test_fragment_and_compute_give_the_same_image() -> None:
