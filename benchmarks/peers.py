@@ -373,8 +373,11 @@ def _versions() -> dict[str, str]:
 
 def _source_of(programs: Path) -> str:
     """Where the example's shaders came from: the checkout's commit when there is one."""
+    top = subprocess.run(["git", "-C", str(programs), "rev-parse", "--show-toplevel"], capture_output=True, text=True)
+    if top.returncode != 0 or Path(top.stdout.strip()).resolve() == ROOT:  # not a checkout (or inside this one)
+        return f"files in {programs}"
     proc = subprocess.run(["git", "-C", str(programs), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
-    return f"commit {proc.stdout.strip()}" if proc.returncode == 0 else f"files in {programs}"
+    return f"commit {proc.stdout.strip()}"
 
 
 def ratio_table(rows: list[tuple[str, str, dict[str, Any] | None]]) -> list[str]:

@@ -65,10 +65,10 @@ passes:
     color: [{target: ao, load: dont_care}]
 
   ao_accumulate:
-    kind: compute
-    description: "ssao.filter=temporal, in place of the blur: this frame's raw AO into last frame's, reprojected (compute on every device: a few fetches a texel)"
+    kind: fullscreen
+    description: "ssao.filter=temporal, in place of the blur: this frame's raw AO into last frame's, reprojected"
     when: "ssao.enabled and scene.occluders > 0 and ssao.filter == 'temporal'"
-    compute: ao_accumulate.comp
+    fragment: ao_accumulate.frag
     defines: {AO_SCALE: "${float(ssao.scale)}", AO_BLUR: "${ssao.blur_size}"}
     buffers: {Frame: frame}
     samplers:
@@ -76,10 +76,7 @@ passes:
       u_position: "${'depth' if gbuffer.position_format == 'depth' else 'gbuf_position'}"
       u_history: {texture: ao_history@prev, filter: nearest}
     uniforms: {u_alpha: "${ssao.temporal_alpha}"}
-    images:
-      u_out: {image: ao, access: write}
-      u_history_out: {image: ao_history, access: write}
-    dispatch: {over: ao, local_size: [8, 8]}
+    color: [{target: ao, load: dont_care}, {target: ao_history, load: dont_care}]
 
   composition:
     samplers:

@@ -69,3 +69,12 @@ passes:
     compute: ssao_blur.comp
     images: {u_out: {image: ao, access: write}}
     dispatch: {over: ao, local_size: [8, 8]}
+  ao_accumulate:
+    kind: compute
+    fragment: null
+    color: null
+    compute: ao_accumulate.comp
+    images:
+      u_out: {image: ao, access: write}
+      u_history_out: {image: ao_history, access: write}
+    dispatch: {over: ao, local_size: [8, 8]}

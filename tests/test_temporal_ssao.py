@@ -138,3 +138,16 @@ def test_far_surfaces_keep_their_history_past_fp16s_range(tmp_path) -> None:
         geo, kept, seen = _kept(r, str(tmp_path / "far.yaml"), (0.3 * s, 0.0, 0.0), (160, 90))
     g = geo & ~_edges(geo)
     assert g.mean() > 0.3 and kept[g & seen].all() and seen[g].mean() > 0.5
+
+
+def test_a_history_written_as_a_colour_target_is_kept_for_the_next_frame() -> None:
+    """Only next frame reads ao_history (as ao_history@prev): the fragment accumulation's second target was
+    dropped as unread, and the executor failed on the missing texture (an internal error)."""
+    with Renderer(size=(32, 18)) as r:
+        job = r.prepare("ssao", "default", set={"ssao.filter": "temporal"})
+        acc = next(p for p in job.plan.passes if p.name == "ao_accumulate")
+        assert [a.resource for a in acc.color] == ["ao", "ao_history"]
+        assert "ao_history" not in job.plan.unallocated
+        compute = r.render("ssao_temporal", "default", frames=3)["color"]
+        fragment = r.run(job, frames=3)["color"]
+    np.testing.assert_allclose(fragment, compute, atol=2e-3)  # the same functions: fragment and compute SSAO
