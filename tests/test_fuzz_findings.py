@@ -51,8 +51,8 @@ def test_a_sweep_value_is_read_as_a_set_value(tmp_path: Path, value: str) -> Non
 
 def test_a_tradeoff_out_that_cannot_be_written_is_said_before_rendering(tmp_path: Path) -> None:
     (tmp_path / "afile").write_text("")
-    for out, words in ((tmp_path / ("n" * 300), "a name in it is too long"), (tmp_path / "afile" / "x", "is a file, not a folder"),
-                       (Path("/proc/x"), "cannot be written")):
+    for out, words in ((tmp_path / ("n" * 300), "longer than 255 bytes"), (tmp_path / "afile" / "x", "is a file, not a folder"),
+                       (Path("/proc/x"), "no permission to write in /proc")):
         res = run_cli("tradeoff", "ssao", "corner", "--sweep", "ssao.samples=8", "--reference", "config", "--size", "16x9",
                       "--frames", "1", "--out", str(out))
         line = _one_line(res)

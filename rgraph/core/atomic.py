@@ -21,7 +21,7 @@ from types import FrameType
 
 from .errors import ImageError, Loc
 
-__all__ = ["atomic_path", "atomic_paths", "check_writable", "install_signal_cleanup", "Terminated"]
+__all__ = ["atomic_path", "atomic_paths", "check_writable", "unwritable_folder", "install_signal_cleanup", "Terminated"]
 
 _live: set[Path] = set()  # temporary files of this process not yet renamed or removed
 _TEMP = re.compile(r"^\.(?P<name>.+)\.rgraph-(?P<pid>\d+)-[0-9a-f]{8}(?P<suffix>\.[^.]*)?$")
@@ -37,6 +37,23 @@ def _fail(target: Path, why: str, flag: str | None = None) -> ImageError:
     return ImageError.at(loc, f"cannot write {name}: {why}" if flag else f"cannot write: {why}", "io")  # type: ignore[return-value]
 
 
+_PSEUDO_FILESYSTEMS = ("/proc", "/sys")  # root passes os.access there, and creating a file fails
+
+
+def unwritable_folder(folder: str | os.PathLike[str]) -> str | None:
+    """Why ``folder`` (existing or to be made) could not hold new files, or None: a name too long, a
+    file where a folder must be, no permission in its nearest existing folder. Nothing is made."""
+    d = Path(folder).absolute()
+    if any(len(os.fsencode(part)) > 255 for part in d.parts):  # (before any stat: that raised ENAMETOOLONG)
+        return "a file or folder name in it is longer than 255 bytes"
+    existing = next(p for p in (d, *d.parents) if p.exists())
+    if not existing.is_dir():
+        return f"{existing} is a file, not a folder"
+    if not os.access(existing, os.W_OK | os.X_OK) or str(existing).startswith(_PSEUDO_FILESYSTEMS):
+        return f"no permission to write in {existing}"
+    return None
+
+
 def check_writable(target: str | os.PathLike[str], flag: str | None = None) -> Path:
     """Fail now, in one line, if ``target`` cannot be written (a folder, a name too long, no permission)."""
     t = Path(target)
@@ -44,12 +61,9 @@ def check_writable(target: str | os.PathLike[str], flag: str | None = None) -> P
         raise _fail(t, "a file or folder name is longer than 255 bytes", flag)
     if t.is_dir():
         raise _fail(t, "it is a folder", flag)
-    parent = t.parent if str(t.parent) else Path(".")
-    existing = next((p for p in [parent, *parent.parents] if p.exists()), Path("."))
-    if not existing.is_dir():
-        raise _fail(t, f"{existing} is not a folder", flag)
-    if not os.access(existing, os.W_OK | os.X_OK):
-        raise _fail(t, f"no permission to write in {existing}", flag)
+    why = unwritable_folder(t.parent if str(t.parent) else Path("."))
+    if why:
+        raise _fail(t, why, flag)
     return t
 
 

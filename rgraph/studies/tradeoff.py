@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import itertools
 import json
-import os
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
@@ -33,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from ..core.atomic import unwritable_folder
 from ..core.errors import Loc, PipelineError, RGraphError, UsageError
 from ..core.extras import require
 from ..core.limits import MAX_BENCH_FRAMES, MAX_RENDER_FRAMES, MAX_STUDY_CONFIGS
@@ -180,18 +180,7 @@ def _check_out_dir(out_dir: str) -> None:
     """--out can be made a folder and written, said before any render (nothing is made here): a name too
     long, a path through a file or into /proc failed only when the table was written, after every
     configuration had rendered."""
-    d = Path(out_dir).absolute()
-    why = None
-    if any(len(os.fsencode(part)) > 255 for part in d.parts):  # (before any stat: that raised ENAMETOOLONG)
-        why = "a name in it is too long"
-    elif d.exists() and not d.is_dir():
-        raise UsageError.at(Loc("--out", 1, 1), f"{out_dir} is a file, not a folder", "bad-output")
-    else:
-        base = next(p for p in (d, *d.parents) if p.exists())
-        if not base.is_dir():
-            why = f"{base} is a file, not a folder"
-        elif not os.access(base, os.W_OK | os.X_OK) or str(base).startswith("/proc"):
-            why = f"{base} cannot be written"
+    why = unwritable_folder(out_dir)
     if why:
         raise UsageError.at(Loc("--out", 1, 1), f"cannot write the study's files into {out_dir[:200]}: {why}", "bad-output")
 
