@@ -270,7 +270,9 @@ def test_an_out_folder_that_cannot_be_made_is_one_line(tmp_path) -> None:
     """--out /proc/x passed the permission check and ended as an internal error (FileNotFoundError)."""
     (tmp_path / "m.yaml").write_text("size: 16x9\npipelines: [deferred]\nscenes: [default]\n")
     res = CliRunner().invoke(cli, ["batch", str(tmp_path / "m.yaml"), "--out", "/proc/rgraph-no-such/x"])
-    assert res.exit_code == 2 and res.stderr.startswith("--out:1:1: error: cannot make the folder") and res.stderr.count("\n") == 1
+    # said before any folder is made: /proc takes no new files (root passes os.access there)
+    assert res.exit_code == 2 and res.stderr.startswith("--out:1:1: error: cannot write /proc/rgraph-no-such/x/results.jsonl: "
+                                                        "no permission to write in /proc") and res.stderr.count("\n") == 1
 
 
 def test_a_long_temp_folder_does_not_stop_ray(tmp_path, monkeypatch) -> None:
