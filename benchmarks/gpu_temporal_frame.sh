@@ -34,12 +34,16 @@ bench vis_default_4k 3840x2160 visibility default
 bench vist_dense 1920x1080 visibility_temporal $dense --set visibility.atomics=int64
 bench vis_dense 1920x1080 visibility $dense
 bench ssao_temporal_fragment 1920x1080 ssao default --set ssao.filter=temporal --set ssao.slices=8
+if [ "${PEERS:-1}" = 1 ]; then  # PEERS=0: the benches alone
 echo "== peers"
 timeout 150 python3 benchmarks/peers.py --mglw-programs .peers/mglw-ssao --skip open3d,pyrender,pyvista,rgraph_pbr \
   --timeout 40 --size 1920x1080 --frames 30 --warmup 5 --markdown "$dir/peers_gpu.md" --json "$dir/peers_gpu.json" \
   > "$dir/peers.txt" 2>&1
 cat "$dir/peers_gpu.md" 2>/dev/null || tail -n 20 "$dir/peers.txt"
+fi
 if python3 -c "import xdist" 2>/dev/null; then par="-n 8"; else par=""; fi
-timeout "${TEST_SECONDS:-240}" python3 -m pytest -q -p no:cacheprovider $par tests > "$dir/tests.txt" 2>&1
-tail -n 30 "$dir/tests.txt"
+if [ "${TEST_SECONDS:-240}" -gt 0 ]; then  # TEST_SECONDS=0: no tests (timeout 0 would mean no limit)
+  timeout "${TEST_SECONDS:-240}" python3 -m pytest -q -p no:cacheprovider $par tests > "$dir/tests.txt" 2>&1
+  tail -n 30 "$dir/tests.txt"
+fi
 tar czf "$OUT/temporal_frame.tgz" -C "$OUT" temporal_frame
