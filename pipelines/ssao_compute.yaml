@@ -13,7 +13,6 @@ params:
     tune: true
     description: "full-resolution AO over a deinterleaved depth (noise_size^2 layers, one kernel rotation each: cache-coherent fetches); rgraph tune picks it per device"
 
-
 resources:
   ssao_depth_layers: {type: texture, format: r32f, dimension: 2d_array, layers: "${ssao.noise_size * ssao.noise_size}",
                       size: ["${ceil(output.width / ssao.noise_size)}", "${ceil(output.height / ssao.noise_size)}"],

@@ -117,15 +117,15 @@ def _schedule(s: CompileState) -> CompileState:
     return replace(s, live=order, passes=order, versions=resource_versions(order, s.resources))
 
 
-def _handed_on(s: CompileState) -> set[str]:
-    """What the frame hands on: the outputs, and each history a pass reads as @prev (next frame reads this
-    one's: its writer keeps the pass, and the attachment, that nothing later in the frame reads)."""
+def _handed_on(s: CompileState, passes: list[PlannedPass]) -> set[str]:
+    """What the frame hands on: the outputs, and each history one of ``passes`` reads as @prev (next frame
+    reads this one's: its writer keeps the pass, and the attachment, that nothing later in the frame reads)."""
     return s.outputs | {r.history_of for r in s.resources.values() if r.history_of is not None
-                        and any(r.name in p.reads() for p in s.passes)}
+                        and any(r.name in p.reads() for p in passes)}
 
 
 def _cull_outputs(s: CompileState) -> CompileState:
-    outputs = {v for o in _handed_on(s) if o in s.resources for v in s.resources[o].subresources}
+    outputs = {v for o in _handed_on(s, s.passes) if o in s.resources for v in s.resources[o].subresources}
     kept, by_outputs = cull_by_outputs(s.passes, s.versions, outputs)
     warn_culled_last_copies(s.passes, kept, s.versions, s.ev.diags)
     never, never_written = cull_zero_repeats(s.ev)
@@ -137,7 +137,7 @@ def _repair(s: CompileState) -> CompileState:
     aovs = check_output_producers(kept, s.ev.lp.model.outputs.color, s.aovs, s.resources, s.ev)
     s.ev.diags.raise_errors()
     s = replace(s, aovs=aovs)
-    kept, dropped = drop_unread_attachments(kept, _handed_on(replace(s, passes=kept)))
+    kept, dropped = drop_unread_attachments(kept, _handed_on(s, kept))
     kept = clear_readback(kept, s.readback)
     return replace(s, passes=kept, dropped=dropped, versions={p.name: s.versions[p.name].restricted(p, s.resources) for p in kept})
 

@@ -18,7 +18,8 @@ _DTYPES = {"f1": np.uint8, "f2": np.float16, "f4": np.float32, "u1": np.uint8, "
 
 def read_texture(tex: Any, r: PlannedResource, mip: int = 0, layer: int = 0, *, raw: bool = False) -> np.ndarray:
     """Level ``mip`` of a 2D texture, or layer (face) ``layer`` of level 0 of a cube, an array or a 3D one;
-    ``raw``: in the texels' own type (a 32-bit integer exactly: float32 holds 24 bits of it)."""
+    ``raw``: in the texels' own type (a 32-bit integer exactly: float32 holds 24 bits of it; a cube array's
+    layer-face is read through GL_FLOAT, float32 either way)."""
     info = FORMATS[r.texture_format]
     w, h = r.level_size(mip)
     dtype, comps = (np.float32, 1) if info.is_depth else (_DTYPES[info.dtype], info.components)
