@@ -53,8 +53,11 @@ params:
                             description: "the most texels a side of the material texture array (larger images are box-filtered down)"}
 
 resources:
-  vis: {type: buffer, size: "${output.width * output.height * 8}", description: "per pixel: triangle id, depth bits"}
-  vis_bins: {type: buffer, size: "${16 + visibility.bin_capacity * 8}", description: "tile bins of large triangles"}
+  # carried: zeroed when allocated, then each frame's compute resolve leaves them empty for the next (no clear pass)
+  vis: {type: buffer, size: "${output.width * output.height * 8}", carried: true,
+        description: "per pixel: triangle id, depth bits (inverted: zero is empty)"}
+  vis_bins: {type: buffer, size: "${16 + visibility.bin_capacity * 8}", carried: true,
+             description: "tile bins of large triangles"}
   material_textures: {type: texture, generator: material_textures, size: "${visibility.texture_size}",
                       description: "the scene's material images, a layer each (allocated only for a textured scene)"}
   material_layers: {type: buffer, generator: material_layers, description: "each object's layer per texture slot"}
@@ -69,8 +72,9 @@ passes:
 
   vis_clear:
     kind: compute
-    description: The visibility buffer empty, the tile bins too.
-    when: &vis "gbuffer.path == 'visibility'"
+    description: "The visibility buffer empty, the tile bins too: for the fragment resolve only (the compute one leaves
+      them empty for the next frame)."
+    when: &fragment_resolve "gbuffer.path == 'visibility' and (visibility.resolve == 'fragment' or gbuffer.position_format == 'depth')"
     compute: vis_clear.comp
     buffers:
       Frame: frame
@@ -81,7 +85,7 @@ passes:
   vis_raster:
     kind: compute
     description: "One invocation a triangle: culling, small triangles rasterised, large ones binned (depth, or the 64-bit key)."
-    when: *vis
+    when: &vis "gbuffer.path == 'visibility'"
     compute: vis_raster.comp
     defines:
       VIS_PHASE: 0
@@ -162,10 +166,11 @@ passes:
       NORMAL_FORMAT: "${gbuffer.normal_format}"
       POSITION_FORMAT: "${gbuffer.position_format}"
       POSITION_COMPONENTS: "${1 if gbuffer.position_format == 'r32f' else 4}"
-    buffers: &vis_resolve_buffers
+    buffers:
       Frame: frame
-      VisBuffer: vis
-      MaterialLayers: {buffer: material_layers, when: "scene.textured > 0"}
+      VisBuffer: {buffer: vis, access: read_write}  # read, then left empty for the next frame
+      VisBins: {buffer: vis_bins, access: write}  # its count set back to zero
+      MaterialLayers: &material_layers {buffer: material_layers, when: "scene.textured > 0"}
     samplers: &vis_resolve_samplers
       u_material_textures: {texture: material_textures, when: "scene.textured > 0"}
     images:
@@ -181,9 +186,12 @@ passes:
   vis_resolve:
     kind: fullscreen
     description: Visibility buffer -> the G-buffer targets and depth of the raster path.
-    when: "gbuffer.path == 'visibility' and (visibility.resolve == 'fragment' or gbuffer.position_format == 'depth')"
+    when: *fragment_resolve
     fragment: vis_resolve.frag
-    buffers: *vis_resolve_buffers
+    buffers:
+      Frame: frame
+      VisBuffer: vis
+      MaterialLayers: *material_layers
     samplers: *vis_resolve_samplers
     color:
       - {target: gbuf_normal, load: dont_care}

@@ -17,16 +17,17 @@ layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
 #include "lib/visibility.glsl"
 #include "lib/vis_buffer.glsl"
 
-// A plain read first: a fragment already behind the stored one skips the atomic (atomicMin only ever
-// lowers the value, so the result is the same).
+// The inverted key (lib/vis_buffer.glsl: zero is empty), so atomicMax keeps the nearest. A plain read
+// first: a fragment already behind the stored one skips the atomic (atomicMax only ever raises the
+// value, so the result is the same).
 void vis_write(uint i, uint depth_bits, uint t) {
 #if VIS_INT64
-    uint64_t key = (uint64_t(depth_bits) << 32) | uint64_t(t);
-    if (vis_keys[i] > key) atomicMin(vis_keys[i], key);
+    uint64_t key = ~((uint64_t(depth_bits) << 32) | uint64_t(t));
+    if (vis_keys[i] < key) atomicMax(vis_keys[i], key);
 #elif VIS_PHASE == 0
-    if (vis_words[2u * i + 1u] > depth_bits) atomicMin(vis_words[2u * i + 1u], depth_bits);
+    if (vis_words[2u * i + 1u] < ~depth_bits) atomicMax(vis_words[2u * i + 1u], ~depth_bits);
 #else
-    if (vis_words[2u * i + 1u] == depth_bits) atomicMin(vis_words[2u * i], t);
+    if (vis_words[2u * i + 1u] == ~depth_bits) atomicMax(vis_words[2u * i], ~t);
 #endif
 }
 

@@ -6,7 +6,10 @@
 // targets hold there): left as they were, a target held whatever memory it had (an aliased texture's
 // texels on NVIDIA: garbage in the albedo AOV's background). Reflectivity and emission are stored only
 // where a later pass reads them (optional images: HAS_U_REFLECT_OUT, ...).
+// Each pixel's key is left empty once read, and the tile bins' count zero (VIS_EMPTY_AFTER): the next
+// frame's rasteriser finds the buffer as a clear pass would leave it (`vis` is carried across frames).
 layout(local_size_x = LOCAL_SIZE_X, local_size_y = LOCAL_SIZE_Y) in;
+#define VIS_EMPTY_AFTER 1
 #include "lib/vis_gbuffer.glsl"
 
 layout(NORMAL_FORMAT) uniform writeonly image2D u_normal_out;

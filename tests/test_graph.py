@@ -230,3 +230,18 @@ def test_compiling_changes_nothing_it_was_given() -> None:
     assert first.pass_named("show").defines == second.pass_named("show").defines
     with pytest.raises(dataclasses.FrozenInstanceError):
         first.passes[0].name = "other"  # type: ignore[misc]
+
+
+def test_a_carried_buffer_waits_for_last_frames_writes() -> None:
+    """A carried buffer is still dirty when the next frame starts: its first user waits for the storage
+    barrier the last writer of the frame before needs (and a buffer written only afresh each frame is
+    not carried: a barrier there would only cost)."""
+    def plan(carried: bool) -> Plan:
+        g = Graph().texture("out").store("gen", "out")
+        g.resources["state"] = {"type": "buffer", "size": 64, "carried": carried}
+        g.passes["gen"]["buffers"] = {"State": {"buffer": "state", "access": "read_write" if carried else "write"}}
+        return g.compile("out")
+
+    assert plan(True).pass_named("gen").barriers == ["shader_storage"]
+    assert plan(True).resources["state"].persistent
+    assert plan(False).pass_named("gen").barriers == []

@@ -75,7 +75,7 @@ def _differing(ras, vis) -> np.ndarray:
 def test_gbuffer_agrees_with_raster(renderer, scene):
     ras, vis = _pair(renderer, scene)
     names = [p.name for p in vis.plan.passes if not p.name.startswith("shadow_maps")]
-    assert names[:6] == ["vis_clear", "vis_raster", "vis_raster_tiles", "vis_ids", "vis_ids_tiles", "vis_resolve_compute"]
+    assert names[:5] == ["vis_raster", "vis_raster_tiles", "vis_ids", "vis_ids_tiles", "vis_resolve_compute"]
     assert {"gbuffer_lambert", "gbuffer_pbr"} & {p.name for p in ras.plan.passes}
     bad = _differing(ras, vis)
     edges = _edges(ras) | _edges(vis)
@@ -176,3 +176,29 @@ def test_scene_blocks_tables():
         row = draws[1 + oi]
         assert (row[0], row[1] * 3, row[2]) == (first[o.mesh], count[o.mesh], base[o.mesh])
         assert (tris[row[3]: row[3] + row[1]] == oi).all()
+
+
+@pytest.mark.parametrize("settings", [{}, {"visibility.atomics": "two_pass"},
+                                      {"visibility.bin_capacity": 1024, "visibility.small_area": 1},
+                                      {"visibility.resolve": "fragment"}],
+                         ids=["auto", "two_pass", "bins_overflow", "fragment_resolve"])
+def test_the_carried_buffer_starts_every_frame_empty(renderer, settings):
+    """No clear pass with the compute resolve: the buffer starts zeroed and each resolve leaves it empty
+    for the next frame. Frames seen from nearer, then one from farther back (every stale key would be
+    nearer than the new surfaces and win), give the image a fresh executor renders from there; and
+    after a frame the buffer and the bins' count are zero again (the fragment resolve keeps its clear)."""
+    job = renderer.prepare("pipelines/visibility.yaml", "default", aovs=["material", "Z"], set=settings)
+    cam = job.scene.camera
+    near = cam.model_copy(update={"position": tuple(0.5 * p for p in cam.position)})
+    renderer.run(job, frames=3, camera=near)
+    again = renderer.run(job, frames=1)
+    fresh = renderer.render("pipelines/visibility.yaml", "default", aovs=["material", "Z"], set=settings)
+    assert (fresh["material"][..., 0] > 0).mean() > 0.3
+    assert np.array_equal(again["material"], fresh["material"]) and np.array_equal(again["Z"], fresh["Z"])
+    names = {p.name for p in job.plan.passes}
+    ex = renderer.executor(job)
+    if settings.get("visibility.resolve") == "fragment":
+        assert "vis_clear" in names
+        return
+    assert "vis_clear" not in names and "shader_storage" in next(p for p in job.plan.passes if p.name == "vis_raster").barriers  # last frame's resolve wrote it
+    assert not ex.read_buffer("vis").any() and not ex.read_buffer("vis_bins")[:4].any()

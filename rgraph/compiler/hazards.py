@@ -21,8 +21,23 @@ __all__ = ["assign_barriers", "check_stores", "incoherent_writer"]
 def assign_barriers(order: list[PlannedPass], outputs: set[str],
                     resources: Mapping[str, PlannedResource]) -> tuple[list[PlannedPass], list[str]]:
     """Each pass with the barrier bits it needs, and the bits needed before the outputs are read back. Per
-    sub-resource: a pass storing mip m+1 after the one that stored mip m waits for no image barrier."""
-    dirty: dict[Subresource, set[str]] = {}  # sub-resource -> bits issued since its last incoherent write
+    sub-resource: a pass storing mip m+1 after the one that stored mip m waits for no image barrier.
+
+    A carried buffer (persistent, written by the frame's passes) is still dirty when the next frame starts:
+    the frame is walked twice, the second walk starting from what the first left of those, so its first
+    user waits for last frame's writes (on frame 0 that barrier finds nothing to wait for)."""
+    _, left = _walk(order, resources, {})
+    carried = {s: bits for s, bits in left.items() if resources[s.resource].kind == "buffer" and resources[s.resource].persistent}
+    out, dirty = _walk(order, resources, carried)
+    final = {BARRIER_FOR["readback"] for s, bits in dirty.items() if s.resource in outputs and "texture_update" not in bits}
+    return out, sorted(final)
+
+
+def _walk(order: list[PlannedPass], resources: Mapping[str, PlannedResource],
+          dirty: dict[Subresource, set[str]]) -> tuple[list[PlannedPass], dict[Subresource, set[str]]]:
+    """The passes with their barriers, and what is dirty after them (sub-resource -> bits issued since its
+    last incoherent write), starting from ``dirty``."""
+    dirty = {s: set(bits) for s, bits in dirty.items()}
     out = []
     for p in order:
         uses = list(p.sub_accesses(resources))
@@ -36,8 +51,7 @@ def assign_barriers(order: list[PlannedPass], outputs: set[str],
         for s, acc in uses:
             if acc in INCOHERENT:
                 dirty[s] = set()
-    final = {BARRIER_FOR["readback"] for s, bits in dirty.items() if s.resource in outputs and "texture_update" not in bits}
-    return out, sorted(final)
+    return out, dirty
 
 
 def check_stores(final: list[PlannedPass], outputs: set[str], diags: Diagnostics) -> None:

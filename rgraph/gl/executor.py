@@ -235,6 +235,11 @@ class Executor:
         face ``layer`` (of a cube, an array, a 3D texture); ``raw``: in the texels' own type."""
         return read_texture(self.textures[name], self.plan.resources[name], mip, layer, raw=raw)
 
+    def read_buffer(self, name: str) -> np.ndarray:
+        """A buffer's bytes as they are now (uint8): what a carried buffer hands the next frame."""
+        self.ctx.memory_barrier(moderngl.ALL_BARRIER_BITS)
+        return np.frombuffer(self.buffers[name].read(), np.uint8)
+
     def outputs(self) -> FrameOutputs:
         read: dict[str, np.ndarray] = {}  # each texture read back once, however many AOVs select from it
 

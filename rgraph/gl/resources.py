@@ -92,8 +92,9 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
             buffers[name] = own(ctx.buffer(table + bytes(max(0, r.nbytes - len(table)))))
         elif r.data is not None:  # the compiler's contents (the SSAO kernel, a pipeline's constants): uploaded once
             buffers[name] = own(ctx.buffer(np.ascontiguousarray(r.data).tobytes()))
-        else:
+        else:  # zeroed: what a carried buffer holds before its first frame, and the same bytes on every driver
             buffers[name] = own(ctx.buffer(reserve=r.nbytes))
+            buffers[name].clear()
     return textures, buffers
 
 

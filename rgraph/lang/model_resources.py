@@ -129,12 +129,17 @@ class BufferResource(Strict):
         default=None, description="constant contents, uploaded once: numbers (a flat list, or rows padded to vec4 "
         "as std140 wants), or a .npy file next to the pipeline file")
     dtype: Literal["float32", "int32", "uint32"] = Field(default="float32", description="what the numbers become")
+    carried: bool = Field(
+        default=False, description="its contents carry to the next frame: zero when allocated, then whatever the "
+        "frame's passes leave (a pass may leave it as the next frame's first one expects, sparing a clear pass)")
     description: str = ""
 
     @model_validator(mode="after")
     def _size_or_data(self) -> BufferResource:
         if (self.size is None) == (self.data is None):
             raise PydanticCustomError("invalid_value", "give exactly one of 'size' and 'data'")
+        if self.carried and self.data is not None:
+            raise PydanticCustomError("invalid_value", "a constant 'data' buffer cannot be 'carried' (nothing writes it)")
         return self
 
 

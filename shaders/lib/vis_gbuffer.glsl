@@ -11,7 +11,14 @@
 // lib/vis_material.glsl, one texture array for every material).
 #include "lib/visibility.glsl"
 
+// Stored inverted, zero where empty (lib/vis_buffer.glsl). VIS_EMPTY_AFTER (the compute resolve): the
+// pass leaves each pixel it reads empty for the next frame, and the tile bins' count zero.
+#if defined(VIS_EMPTY_AFTER) && VIS_EMPTY_AFTER
+layout(std430) buffer VisBuffer { uint vis_words[]; };
+#include "lib/vis_bins.glsl"
+#else
 layout(std430) readonly buffer VisBuffer { uint vis_words[]; };
+#endif
 
 struct GBufferTexel {
     vec4 normal;         // view-space unit normal, w = roughness
@@ -44,9 +51,15 @@ vec3 vis_facing_normal(vec3 n, VisTriangle T, vec3 view_pos) {
 // The G-buffer texel of pixel px (false where no triangle covers it: the background).
 bool vis_gbuffer_texel(uvec2 px, out GBufferTexel g) {
     uint i = px.y * uint(u_viewport.x) + px.x;
-    uint t = vis_words[2u * i];
+    uint t = ~vis_words[2u * i];
+    uint depth_bits = ~vis_words[2u * i + 1u];
+#if defined(VIS_EMPTY_AFTER) && VIS_EMPTY_AFTER
+    if (px == uvec2(0)) vis_bin_count = 0u;
+    vis_words[2u * i] = 0u;
+    vis_words[2u * i + 1u] = 0u;
+#endif
     if (t == VIS_EMPTY) return false;
-    g.depth = uintBitsToFloat(vis_words[2u * i + 1u]);
+    g.depth = uintBitsToFloat(depth_bits);
     VisTriangle T = vis_triangle(t);
     vec3 b;
     float z;
