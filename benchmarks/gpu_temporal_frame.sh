@@ -27,6 +27,7 @@ bench vist_default 1920x1080 visibility_temporal default
 bench vist_default_int64 1920x1080 visibility_temporal default --set visibility.atomics=int64
 bench vist_default_s4 1920x1080 visibility_temporal default --set ssao.slices=4 --set visibility.atomics=int64
 bench vis_default 1920x1080 visibility default
+bench vis_fragment_default 1920x1080 visibility default --set visibility.resolve=fragment  # keeps vis_clear: what the fold saved
 bench full_default 1920x1080 full default
 bench full_default_temporal 1920x1080 full default --set ssao.filter=temporal --set ssao.slices=8
 bench vist_default_4k 3840x2160 visibility_temporal default --set visibility.atomics=int64
