@@ -27,7 +27,7 @@ bench vist_default 1920x1080 visibility_temporal default
 bench vist_default_int64 1920x1080 visibility_temporal default --set visibility.atomics=int64
 bench vist_default_s4 1920x1080 visibility_temporal default --set ssao.slices=4 --set visibility.atomics=int64
 bench vis_default 1920x1080 visibility default
-bench vis_fragment_default 1920x1080 visibility default --set visibility.resolve=fragment  # keeps vis_clear: what the fold saved
+bench vis_fragment_default 1920x1080 visibility default --set visibility.resolve=fragment  # keeps vis_clear: its cost (the frame above no longer has it; its resolve beside the last run's 0.039)
 bench full_default 1920x1080 full default
 bench full_default_temporal 1920x1080 full default --set ssao.filter=temporal --set ssao.slices=8
 bench vist_default_4k 3840x2160 visibility_temporal default --set visibility.atomics=int64

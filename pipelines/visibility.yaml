@@ -6,9 +6,9 @@
 # the visibility passes and keeps full's raster passes.
 #
 # Atomics: with 64-bit integer atomics (GL_NV_shader_atomic_int64; the GL layer's system define
-# RGRAPH_ATOMIC_INT64) one pass per triangle kind writes depth << 32 | id with atomicMin; otherwise two
-# 32-bit passes, the depth first, then the id where the depth is the pixel's (visibility.atomics picks
-# or forces one; the id passes then return at once).
+# RGRAPH_ATOMIC_INT64) one pass per triangle kind keeps the least depth << 32 | id (stored inverted, zero
+# empty, with atomicMax); otherwise two 32-bit passes, the depth first, then the id where the depth is the
+# pixel's (visibility.atomics picks or forces one; the id passes then return at once).
 version: 1
 extends: full.yaml
 name: visibility

@@ -26,7 +26,9 @@ PIPELINES = sorted(p.stem for p in (ROOT / "pipelines").glob("*.yaml"))
 def _errors(path: Path) -> list[str]:
     assert GLSLANG is not None
     r = subprocess.run([GLSLANG, str(path)], capture_output=True, text=True, timeout=60)
-    return [] if r.returncode == 0 else [ln for ln in r.stdout.splitlines() if "ERROR" in ln][:3]
+    if r.returncode == 0:
+        return []
+    return [ln for ln in r.stdout.splitlines() if "ERROR" in ln][:3] or [f"exit {r.returncode}", *(r.stdout + r.stderr).splitlines()[-3:]]
 
 
 def _sources(pipeline: str, overrides: list[str], tmp: Path) -> list[Path]:

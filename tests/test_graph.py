@@ -243,5 +243,29 @@ def test_a_carried_buffer_waits_for_last_frames_writes() -> None:
         return g.compile("out")
 
     assert plan(True).pass_named("gen").barriers == ["shader_storage"]
-    assert plan(True).resources["state"].persistent
+    assert plan(True).resources["state"].carried and not plan(True).resources["state"].persistent
     assert plan(False).pass_named("gen").barriers == []
+
+
+def test_a_pass_that_only_readies_a_carried_buffer_is_kept() -> None:
+    """Nothing later in the frame reads what `reset` writes: the next frame's `gen` does (writers, and so
+    `gen`'s read_write, run in declaration order; a pass that only read it would see this frame's write)."""
+    g = Graph().texture("out", "scratch").store("gen", "out").store("reset", "scratch")
+    g.resources["state"] = {"type": "buffer", "size": 64, "carried": True}
+    g.passes["gen"]["buffers"] = {"State": {"buffer": "state", "access": "read_write"}}
+    g.passes["reset"]["buffers"] = {"State": {"buffer": "state", "access": "write"}}
+    plan = g.compile("out")
+    assert order(plan) == ["gen", "reset"]
+    assert plan.pass_named("gen").barriers == ["shader_storage"]  # last frame's reset wrote it
+
+
+def test_a_once_pass_may_not_read_a_carried_buffer_the_frame_writes() -> None:
+    g = Graph().texture("out").texture("baked").store("gen", "out")
+    g.resources["state"] = {"type": "buffer", "size": 64, "carried": True}
+    g.passes["gen"]["buffers"] = {"State": {"buffer": "state", "access": "read_write"}}
+    g.passes["bake"] = {"kind": "compute", "compute": "write_image.comp", "once": True, "dispatch": {"over": "baked"},
+                        "buffers": {"State": {"buffer": "state", "access": "read"}},
+                        "images": {"u_out": {"image": "baked", "access": "write"}}}
+    g.passes["gen"]["samplers"] = {"u_baked": "baked"}
+    with pytest.raises(PipelineError, match="once-reads-frame"):
+        g.compile("out")

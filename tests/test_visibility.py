@@ -192,7 +192,10 @@ def test_the_carried_buffer_starts_every_frame_empty(renderer, settings):
     near = cam.model_copy(update={"position": tuple(0.5 * p for p in cam.position)})
     renderer.run(job, frames=3, camera=near)
     again = renderer.run(job, frames=1)
-    fresh = renderer.render("pipelines/visibility.yaml", "default", aovs=["material", "Z"], set=settings)
+    from rgraph.renderer import Renderer
+
+    with Renderer(size=SIZE) as other:  # a new executor (the same renderer would reuse this job's)
+        fresh = other.render("pipelines/visibility.yaml", "default", aovs=["material", "Z"], set=settings)
     assert (fresh["material"][..., 0] > 0).mean() > 0.3
     assert np.array_equal(again["material"], fresh["material"]) and np.array_equal(again["Z"], fresh["Z"])
     names = {p.name for p in job.plan.passes}

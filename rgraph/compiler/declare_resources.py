@@ -176,7 +176,7 @@ def _buffer(ev: Evaluator, name: str, r: Any, gen: str | None) -> dict[str, Any]
             return None
         return dict(usage=r.usage, nbytes=int(values.nbytes), generator="data", generator_args={"values": values})
     nbytes = _int_value(ev, r.size, name, "size", 4, 1 << 30, "buffer size must be 4 B .. 1 GiB", "bad-size")
-    return None if nbytes is None else dict(usage=r.usage, nbytes=nbytes, persistent=r.carried)
+    return None if nbytes is None else dict(usage=r.usage, nbytes=nbytes, carried=r.carried)
 
 
 def _buffer_data(ev: Evaluator, name: str, r: Any) -> np.ndarray | None:

@@ -164,7 +164,7 @@ def _resources(plan: Plan) -> list[str]:
             life = "output only"
         else:
             life = f"{r.first}..{'end' if r.last >= n else r.last}"
-            if r.kind == "buffer" and r.persistent:
+            if r.carried:
                 life += ", carried"  # zeroed once, then what last frame's passes left
         rows.append([name, r.describe(), human_bytes(r.nbytes), life, "-" if r.slot is None else f"#{r.slot}"])
     out.extend(_table(rows))

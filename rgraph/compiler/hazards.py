@@ -23,11 +23,11 @@ def assign_barriers(order: list[PlannedPass], outputs: set[str],
     """Each pass with the barrier bits it needs, and the bits needed before the outputs are read back. Per
     sub-resource: a pass storing mip m+1 after the one that stored mip m waits for no image barrier.
 
-    A carried buffer (persistent, written by the frame's passes) is still dirty when the next frame starts:
+    A carried buffer (its contents go on to the next frame) is still dirty when the next frame starts:
     the frame is walked twice, the second walk starting from what the first left of those, so its first
     user waits for last frame's writes (on frame 0 that barrier finds nothing to wait for)."""
     _, left = _walk(order, resources, {})
-    carried = {s: bits for s, bits in left.items() if resources[s.resource].kind == "buffer" and resources[s.resource].persistent}
+    carried = {s: bits for s, bits in left.items() if resources[s.resource].carried}
     out, dirty = _walk(order, resources, carried)
     final = {BARRIER_FOR["readback"] for s, bits in dirty.items() if s.resource in outputs and "texture_update" not in bits}
     return out, sorted(final)

@@ -69,7 +69,7 @@ def lifetimes(order: list[PlannedPass], resources: dict[str, PlannedResource]) -
     out = {}
     for name, pr in resources.items():
         f, l = first.get(name, -1), last.get(name, -1)
-        if pr.generator is not None or pr.persistent:
+        if pr.generator is not None or pr.persistent or pr.carried:
             f, l = 0, max(l, n - 1)
         if pr.output:
             l = n  # read back after the last pass

@@ -118,10 +118,11 @@ def _schedule(s: CompileState) -> CompileState:
 
 
 def _handed_on(s: CompileState, passes: list[PlannedPass]) -> set[str]:
-    """What the frame hands on: the outputs, and each history one of ``passes`` reads as @prev (next frame
-    reads this one's: its writer keeps the pass, and the attachment, that nothing later in the frame reads)."""
+    """What the frame hands on: the outputs, each history one of ``passes`` reads as @prev (next frame
+    reads this one's: its writer keeps the pass, and the attachment, that nothing later in the frame reads),
+    and the carried buffers (a pass that only leaves one ready for the next frame is kept for it)."""
     return s.outputs | {r.history_of for r in s.resources.values() if r.history_of is not None
-                        and any(r.name in p.reads() for p in passes)}
+                        and any(r.name in p.reads() for p in passes)} | {n for n, r in s.resources.items() if r.carried}
 
 
 def _cull_outputs(s: CompileState) -> CompileState:

@@ -61,7 +61,8 @@ class PlannedResource:
     nbytes: int = 0
     generator: str | None = None
     generator_args: dict[str, Any] = field(default_factory=dict)
-    persistent: bool = False
+    persistent: bool = False  # never aliased (a texture); written once and kept (a once-pass's output)
+    carried: bool = False  # a buffer whose contents go on to the next frame (zero before the first)
     first: int = -1
     last: int = -1
     slot: int | None = None

@@ -49,7 +49,7 @@ def _unbind_orphans(p: PlannedPass, writers: dict[str, list[PlannedPass]], live_
             continue
         if any(w.name in live_names for w in ws if w.name != p.name):
             continue
-        if r.kind == "buffer" and r.persistent and any(w.name == p.name for w in ws):  # carried: it reads what it left last frame
+        if r.carried and any(w.name == p.name for w in ws):  # carried: it reads what it left last frame
             continue
         if b.optional and b.resource in never_written and not any(w.name != p.name for w in ws):
             drop.append(b)

@@ -184,17 +184,20 @@ class Executor:
         first = self.frames_run == 0
         if self._temporal is not None:
             self._temporal.begin(self.frames_run - self._sequence_start)
+        skipped_bits = 0  # a skipped once-pass's barrier still covers what the passes after it wait for
         for step in self._steps:
             if step.once and (not first or self.once_from_cache):
+                skipped_bits |= step.barrier_bits
                 continue
-            if step.barrier_bits:
-                ctx.memory_barrier(step.barrier_bits)
+            bits, skipped_bits = step.barrier_bits | skipped_bits, 0
+            if bits:
+                ctx.memory_barrier(bits)
             with step.query:
                 step.pass_.run()
                 if step.pass_.mip_chains:
                     step.pass_.build_chains()
-        if self._final_bits:
-            ctx.memory_barrier(self._final_bits)
+        if self._final_bits | skipped_bits:
+            ctx.memory_barrier(self._final_bits | skipped_bits)
         if self._temporal is not None:
             self._temporal.end()
         if first and self._cache is not None and not self.once_from_cache:

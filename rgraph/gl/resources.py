@@ -83,19 +83,24 @@ def allocate_resources(ctx: moderngl.Context, own: Own, gl: Any, plan: Plan,
             textures[name] = make_shaped_texture(ctx, own, r)
         elif r.kind == "texture":
             textures[name] = make_texture(ctx, own, gl, r.texture_format, r.texture_size, what=name, loc=r.loc)
-        if r.history_of is not None:  # last frame's contents: the declared clear until a frame has run
+        if r.kind == "buffer":
+            buffers[name] = _buffer(ctx, own, r, plan, scene)
+        elif r.history_of is not None:  # last frame's contents: the declared clear until a frame has run
             clear_texture(gl, textures[name], r)
-        elif r.generator == "frame":
-            buffers[name] = own(ctx.buffer(scene.frame_block(plan.size, plan.light_views)))
-        elif r.generator == "material_layers":
-            table = scene.material_layer_table()
-            buffers[name] = own(ctx.buffer(table + bytes(max(0, r.nbytes - len(table)))))
-        elif r.data is not None:  # the compiler's contents (the SSAO kernel, a pipeline's constants): uploaded once
-            buffers[name] = own(ctx.buffer(np.ascontiguousarray(r.data).tobytes()))
-        else:  # zeroed: what a carried buffer holds before its first frame, and the same bytes on every driver
-            buffers[name] = own(ctx.buffer(reserve=r.nbytes))
-            buffers[name].clear()
     return textures, buffers
+
+
+def _buffer(ctx: moderngl.Context, own: Own, r: Any, plan: Plan, scene: GPUScene) -> Any:
+    if r.generator == "frame":
+        return own(ctx.buffer(scene.frame_block(plan.size, plan.light_views)))
+    if r.generator == "material_layers":
+        table = scene.material_layer_table()
+        return own(ctx.buffer(table + bytes(max(0, r.nbytes - len(table)))))
+    if r.data is not None:  # the compiler's contents (the SSAO kernel, a pipeline's constants): uploaded once
+        return own(ctx.buffer(np.ascontiguousarray(r.data).tobytes()))
+    buf = own(ctx.buffer(reserve=r.nbytes))
+    buf.clear()  # zeroed: what a carried buffer holds before its first frame, and the same bytes on every driver
+    return buf
 
 
 def _environment_texture(ctx: moderngl.Context, own: Own, gl: Any, r: Any, scene: GPUScene) -> Any:

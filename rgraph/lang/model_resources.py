@@ -131,7 +131,8 @@ class BufferResource(Strict):
     dtype: Literal["float32", "int32", "uint32"] = Field(default="float32", description="what the numbers become")
     carried: bool = Field(
         default=False, description="its contents carry to the next frame: zero when allocated, then whatever the "
-        "frame's passes leave (a pass may leave it as the next frame's first one expects, sparing a clear pass)")
+        "frame's passes leave (a pass may leave it as the next frame's first writer expects, sparing a clear "
+        "pass; a read_write pass declared before the frame's other writers reads last frame's)")
     description: str = ""
 
     @model_validator(mode="after")

@@ -7,8 +7,9 @@
 // precision to cancellation (depth off by ~1e-3 relative), so a triangle wholly in front of the near
 // plane uses 2D edge functions in pixel units instead, as the hardware does (z/w interpolated in
 // screen space); only triangles crossing the near plane take the homogeneous form.
-// The visibility buffer holds, per pixel, uvec2(triangle id, depth bits): the layout of one uint64
-// (depth << 32 | id) where 64-bit atomics exist, or two 32-bit words written in two passes.
+// The visibility buffer holds, per pixel, uvec2(triangle id, depth bits), each word inverted (zero is
+// empty): the layout of one uint64 ~(depth << 32 | id) where 64-bit atomics exist, or two 32-bit words
+// written in two passes (lib/vis_buffer.glsl).
 #include "lib/frame.glsl"
 #include "lib/scene_geometry.glsl"
 
