@@ -25,6 +25,8 @@ bench() {  # name size pipeline scene [--set k=v ...]
 dense=benchmarks/scenes/dense_1m.yaml
 bench vist_default 1920x1080 visibility_temporal default
 bench vist_default_int64 1920x1080 visibility_temporal default --set visibility.atomics=int64
+bench vist_default_flush 1920x1080 visibility_temporal default --flush-each-pass  # wall: does the GPU start earlier?
+bench full_default_flush 1920x1080 full default --flush-each-pass
 bench vist_default_s4 1920x1080 visibility_temporal default --set ssao.slices=4 --set visibility.atomics=int64
 bench vis_default 1920x1080 visibility default
 bench vis_fragment_default 1920x1080 visibility default --set visibility.resolve=fragment  # keeps vis_clear: its cost (the frame above no longer has it; its resolve beside the last run's 0.039)
@@ -37,7 +39,7 @@ bench vis_dense 1920x1080 visibility $dense
 bench ssao_temporal_fragment 1920x1080 ssao default --set ssao.filter=temporal --set ssao.slices=8
 if [ "${PEERS:-1}" = 1 ]; then  # PEERS=0: the benches alone
 echo "== peers"
-timeout 150 python3 benchmarks/peers.py --mglw-programs .peers/mglw-ssao --skip open3d,pyrender,pyvista,rgraph_pbr \
+timeout 170 python3 benchmarks/peers.py --mglw-programs .peers/mglw-ssao --skip open3d,pyrender,pyvista,rgraph_pbr,rgraph_ssao_half,rgraph_ssao_r32f \
   --timeout 40 --size 1920x1080 --frames 30 --warmup 5 --markdown "$dir/peers_gpu.md" --json "$dir/peers_gpu.json" \
   > "$dir/peers.txt" 2>&1
 cat "$dir/peers_gpu.md" 2>/dev/null || tail -n 20 "$dir/peers.txt"

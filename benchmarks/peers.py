@@ -303,8 +303,8 @@ def bench_open3d_ssao(scene: SceneData, size: tuple[int, int], frames: int, warm
 
 
 def bench_rgraph(pipeline: str, scene: str, size: tuple[int, int], overrides: list[str], frames: int,
-                 warmup: int) -> dict[str, Any]:
-    r = run_bench(pipeline, scene, size, overrides, frames=frames, warmup=warmup)
+                 warmup: int, flush_each_pass: bool = False) -> dict[str, Any]:
+    r = run_bench(pipeline, scene, size, overrides, frames=frames, warmup=warmup, flush_each_pass=flush_each_pass)
     passes = {p["name"]: p["gpu_ms"]["median"] for p in r["passes"]}
     w = r["frame_wall_ms"]
     return {"wall": {"median_ms": w["median"], "min_ms": w["min"], "max_ms": w["max"]},
@@ -341,6 +341,8 @@ def contenders(a: argparse.Namespace) -> dict[str, tuple[str, str, Callable[[], 
                                  lambda: bench_rgraph("ssao", ssao, size, ["ssao.filter=temporal", "ssao.slices=8"], f, w)),
         "rgraph_visibility_temporal": ("rgraph visibility_temporal (all compute, 8 of 64 samples a frame, reprojected)", "ssao",
                                        lambda: bench_rgraph("visibility_temporal", ssao, size, [], f, w)),
+        "rgraph_visibility_temporal_flush": ("rgraph visibility_temporal, a glFlush after each pass", "ssao",
+                                             lambda: bench_rgraph("visibility_temporal", ssao, size, [], f, w, True)),
         "pyrender": ("pyrender PBR forward", "pbr", lambda: bench_pyrender_pbr(load_scene(pbr), size, f, w)),
         "rgraph_pbr": ("rgraph pbr", "pbr", lambda: bench_rgraph("pbr", pbr, size, [], f, w)),
     }

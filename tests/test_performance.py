@@ -20,9 +20,11 @@ from rgraph.studies import bench
 from rgraph.studies.bench import run_bench
 
 
-def test_frames_allocate_nothing() -> None:
+@pytest.mark.parametrize("flush_each_pass", [False, True])
+def test_frames_allocate_nothing(flush_each_pass: bool) -> None:
     job = prepare("full", "mirror", (64, 36))
     with job.executor() as ex:
+        ex.flush_each_pass = flush_each_pass  # a glFlush after each pass allocates nothing either
         for _ in range(5):
             ex.run_frame()
         ex.finish()

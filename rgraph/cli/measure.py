@@ -33,9 +33,11 @@ from .common import allowed_paths, set_option, size_option
 @click.option("--markdown", "md_path", default=None, help="with --suite: also write a Markdown table")
 @click.option("--scaling", "scaling_dir", default=None, help="measure scaling (resolution, SSAO samples, objects) into DIR")
 @click.option("--small", is_flag=True, help="with --scaling: fewer, smaller steps (CI)")
+@click.option("--flush-each-pass", is_flag=True,
+              help="glFlush after each pass (the GPU starts while later passes are submitted; measure it per device)")
 def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequence[str], frames: int, warmup: int,
           warmup_seconds: float, json_path: str | None, suite_path: str | None, md_path: str | None, scaling_dir: str | None,
-          small: bool) -> None:
+          small: bool, flush_each_pass: bool) -> None:
     """Per-pass GPU time (timer queries), fragments and overdraw, whole-frame GPU and CPU time."""
     from ..core.atomic import atomic_path
     from ..core.limits import MAX_BENCH_FRAMES
@@ -81,7 +83,7 @@ def bench(pipeline: str | None, scene: str | None, size: str, overrides: Sequenc
         raise UsageError.at(Loc("bench", 1, 1), "give PIPELINE and SCENE, or --suite FILE", "usage")
     with Renderer(parse_size(size), allow_paths=allowed_paths(), cache=False, errors_at="flags") as renderer:  # once-passes measured
         result = run_bench(pipeline, scene, parse_size(size), overrides, frames, warmup, warmup_seconds=warmup_seconds,
-                           renderer=renderer)
+                           renderer=renderer, flush_each_pass=flush_each_pass)
     click.echo(bench_table(result))
     if json_path:
         with atomic_path(json_path) as tmp:

@@ -73,6 +73,12 @@ class Executor:
         self.frames_run = 0
         self._sequence_start = 0  # the frame a temporal sequence (frame index, jitter, histories) began at
         self._closed = False
+        # glFlush after each pass: the driver may hold a frame's commands until the read-back, so the GPU
+        # starts only when the CPU has submitted them all (frame wall = submit + GPU); flushing lets it
+        # start on the first pass while the rest are submitted. Off by default until measured per device
+        # (`rgraph bench --flush-each-pass`).
+        self.flush_each_pass = False
+        self._flush = raw_gl().glFlush
         try:
             self.ctx.clear_errors()  # a stale error from earlier GL use must not fail this setup
             gl = raw_gl()
@@ -196,6 +202,8 @@ class Executor:
                 step.pass_.run()
                 if step.pass_.mip_chains:
                     step.pass_.build_chains()
+            if self.flush_each_pass:
+                self._flush()
         if self._final_bits | skipped_bits:
             ctx.memory_barrier(self._final_bits | skipped_bits)
         if self._temporal is not None:

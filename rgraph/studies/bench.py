@@ -23,7 +23,7 @@ def stats(values: np.ndarray) -> dict[str, float]:
 
 def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Sequence[str] = (), frames: int = 50,
               warmup: int = 5, job: RenderJob | None = None, capture: bool = False, warmup_seconds: float = 0.0,
-              renderer: Renderer | None = None) -> dict[str, Any]:
+              renderer: Renderer | None = None, flush_each_pass: bool = False) -> dict[str, Any]:
     """Run ``warmup`` + ``frames`` frames; every array is allocated before the first timed frame.
 
     Warm-up lasts ``warmup`` frames and at least ``warmup_seconds``: a GPU that sat idle (while a
@@ -31,6 +31,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
     to bring it back — the first tradeoff runs measured doubled frame times in some rows for that.
     With ``capture`` the last frame comes back too (under ``"outputs"``, a :class:`~rgraph.Frame`), from
     the same run. A ``renderer`` keeps its executor for the next run; without one everything is released.
+    ``flush_each_pass``: a glFlush after each pass (:attr:`rgraph.gl.executor.Executor.flush_each_pass`).
     """
     from ..gl.context import gl_context
 
@@ -38,6 +39,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
     try:
         job = job or r.prepare(pipeline, scene, size=size, set=list(overrides))
         ex = r.executor(job)
+        ex.flush_each_pass = flush_each_pass
         names = ex.pass_names
         fresh = ex.frames_run == 0  # a reused executor ran its once-passes already
         first = np.zeros(len(names))
@@ -53,7 +55,7 @@ def run_bench(pipeline: str, scene: str, size: tuple[int, int], overrides: Seque
     frame_gpu = gpu.sum(axis=1)
     return {
         "pipeline": plan.path, "scene": job.scene.path, "size": list(size), "frames": frames, "warmup": warmup,
-        "params": plan.params, "culled": [c.name for c in plan.culled],
+        "flush_each_pass": flush_each_pass, "params": plan.params, "culled": [c.name for c in plan.culled],
         "device": {"renderer": ctx.info.get("GL_RENDERER"), "vendor": ctx.info.get("GL_VENDOR"),
                    "version": ctx.info.get("GL_VERSION"), "host": platform.node()},
         "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
