@@ -22,8 +22,8 @@ from typing import Any
 
 import click
 
-from .core.atomic import Terminated, install_signal_cleanup
 from .core.errors import RGraphError, format_diagnostics
+from .core.termination import Terminated, install_signal_cleanup, stop_redelivery, terminating
 
 __all__ = ["GuardedGroup", "run_guarded", "save_crash_report"]
 
@@ -71,8 +71,7 @@ def run_guarded(fn: Callable[[], Any], argv: Sequence[str]) -> Any:
         click.echo("rgraph: interrupted", err=True)
         sys.exit(130)
     except Terminated:
-        click.echo("rgraph: terminated", err=True)
-        sys.exit(143)
+        _terminated()
     except (click.exceptions.Exit, click.ClickException, click.Abort, SystemExit):
         raise
     except BrokenPipeError:  # the reader went away (`rgraph list | head`): no more to say, and no bug
@@ -83,7 +82,15 @@ def run_guarded(fn: Callable[[], Any], argv: Sequence[str]) -> Any:
     except MemoryError as exc:
         _internal(argv, exc, "out of memory")
     except Exception as exc:  # a bug: say so in one line unless debugging
+        if terminating():  # code that swallowed the SIGTERM's exception failed for it: no bug of ours
+            _terminated()
         _internal(argv, exc)
+
+
+def _terminated() -> None:
+    stop_redelivery()
+    click.echo("rgraph: terminated", err=True)
+    sys.exit(143)
 
 
 def _silence_stdout() -> None:

@@ -276,6 +276,40 @@ def test_15_sigterm_during_a_write_leaves_no_temporary_file(tmp_path: Path) -> N
     assert res.returncode == 143 and list(tmp_path.iterdir()) == []
 
 
+_SWALLOWED = """
+import os, signal, sys, time
+sys.path.insert(0, sys.argv[1])
+from rgraph.guard import run_guarded
+def swallow():  # what trimesh does around its optional imports and in some methods
+    try:
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(0.5)
+    except BaseException:
+        pass
+def body():
+    if sys.argv[2] == "import":
+        import swallowing_module  # noqa: F401  (the SIGTERM lands while it is imported)
+    else:
+        swallow()
+    time.sleep(5)  # a long command after it: the termination must still come
+    return 0
+run_guarded(body, [])
+"""
+
+
+@pytest.mark.parametrize("where", ["import", "call"])
+def test_15_sigterm_swallowed_by_a_library_still_terminates(tmp_path: Path, where: str) -> None:
+    """Library code that catches BaseException (trimesh's optional imports) must not lose the SIGTERM:
+    during an import it waits for the import to finish, and a swallowed one is raised again."""
+    (tmp_path / "swallowing_module.py").write_text(
+        "import os, signal, time\ntry:\n    os.kill(os.getpid(), signal.SIGTERM)\n    time.sleep(0.5)\n"
+        "except BaseException:\n    pass\n")
+    t0 = time.monotonic()
+    res = subprocess.run([sys.executable, "-c", _SWALLOWED, str(tmp_path), where], capture_output=True, timeout=30, cwd=ROOT)
+    assert res.returncode == 143 and b"terminated" in res.stderr, res.stderr
+    assert time.monotonic() - t0 < 4.5  # not after the 5 s sleep
+
+
 def test_15_sigterm_to_a_render_leaves_nothing_behind(tmp_path: Path) -> None:
     proc = subprocess.Popen([sys.executable, "-m", "rgraph", "render", "full", "mirror", "-o", str(tmp_path / "x.exr"),
                              "--size", "640x360"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE)

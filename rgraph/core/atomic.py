@@ -3,7 +3,7 @@
 Every output is written to a temporary file beside its target (``.NAME.rgraph-PID-RANDOM.EXT``) and renamed
 onto it only when complete, with the mode a plain ``open`` would give (the umask's), not ``mkstemp``'s 0600.
 A group of outputs (an EXR and its PNG preview) is renamed together or not at all. Temporary files are
-removed on error, on Ctrl-C and on SIGTERM (:func:`install_signal_cleanup`), and a later write to the same
+removed on error, on Ctrl-C and on SIGTERM (:func:`rgraph.core.termination.install_signal_cleanup`), and a later write to the same
 target removes those a dead rgraph process left (SIGKILL): their name carries the writer's PID.
 """
 
@@ -13,22 +13,18 @@ import errno
 import os
 import re
 import secrets
-import signal
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
-from types import FrameType
 
 from .errors import ImageError, Loc
+from .termination import Terminated, install_signal_cleanup  # re-exported: writers and the guard use them
 
 __all__ = ["atomic_path", "atomic_paths", "check_writable", "unwritable_folder", "install_signal_cleanup", "Terminated"]
 
 _live: set[Path] = set()  # temporary files of this process not yet renamed or removed
 _TEMP = re.compile(r"^\.(?P<name>.+)\.rgraph-(?P<pid>\d+)-[0-9a-f]{8}(?P<suffix>\.[^.]*)?$")
 
-
-class Terminated(BaseException):
-    """SIGTERM arrived: unwinds like KeyboardInterrupt, so every ``finally`` (and temp cleanup) runs."""
 
 
 def _fail(target: Path, why: str, flag: str | None = None) -> ImageError:
@@ -157,11 +153,3 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
         yield tmp
 
 
-def _on_sigterm(signum: int, frame: FrameType | None) -> None:
-    raise Terminated()
-
-
-def install_signal_cleanup() -> None:
-    """SIGTERM unwinds the command (removing its temporary files) instead of killing it mid-write."""
-    if signal.getsignal(signal.SIGTERM) in (signal.SIG_DFL, None):
-        signal.signal(signal.SIGTERM, _on_sigterm)
