@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pytest
 
 from rgraph import Renderer, load_pipeline
 
@@ -35,7 +36,7 @@ PIPELINE = {
 }
 
 
-def test_a_skipped_once_pass_still_issues_the_barrier_the_next_pass_relies_on() -> None:
+def test_a_skipped_once_pass_still_issues_the_barrier_the_next_pass_relies_on(monkeypatch: pytest.MonkeyPatch) -> None:
     lp = load_pipeline(PIPELINE, base_dir=SHADERS)
     with Renderer(size=(16, 8), cache=False) as r:
         job = r.prepare(lp, "default")
@@ -51,7 +52,7 @@ def test_a_skipped_once_pass_still_issues_the_barrier_the_next_pass_relies_on() 
             calls.append(bits)
             real(bits)
 
-        ex.ctx.memory_barrier = recording  # type: ignore[method-assign,assignment]
+        monkeypatch.setattr(ex.ctx, "memory_barrier", recording)  # the shared context: restored after the test
         second = r.run(job)
         image_bit = 0x20  # GL_SHADER_IMAGE_ACCESS_BARRIER_BIT
         assert calls and calls[0] & image_bit, calls  # before `use`, for gen's store this frame

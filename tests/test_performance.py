@@ -38,8 +38,9 @@ def test_frames_allocate_nothing(flush_each_pass: bool) -> None:
         gc.collect()
         after = tracemalloc.take_snapshot()
         tracemalloc.stop()
-        grown = sum(s.size_diff for s in after.compare_to(before, "filename") if s.size_diff > 0)
-        assert grown < 16 * 1024, grown  # 200 frames: nothing retained
+        diffs = [s for s in after.compare_to(before, "filename") if s.size_diff > 0]
+        grown = sum(s.size_diff for s in diffs)
+        assert grown < 16 * 1024, [str(s) for s in diffs[:5]]  # 200 frames: nothing retained
         assert live_object_count() == objects  # and no GL object created
 
 
