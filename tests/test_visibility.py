@@ -203,5 +203,9 @@ def test_the_carried_buffer_starts_every_frame_empty(renderer, settings):
     if settings.get("visibility.resolve") == "fragment":
         assert "vis_clear" in names
         return
+    from rgraph.compiler.explain import plan_dict, plan_text
+
+    [row] = [ln for ln in plan_text(job.plan).splitlines() if ln.strip().startswith("vis ")]
+    assert plan_dict(job.plan)["resources"]["vis"]["carried"] and ", carried" in row
     assert "vis_clear" not in names and "shader_storage" in next(p for p in job.plan.passes if p.name == "vis_raster").barriers  # last frame's resolve wrote it
     assert not ex.read_buffer("vis").any() and not ex.read_buffer("vis_bins")[:4].any()

@@ -50,7 +50,7 @@ def plan_dict(plan: Plan) -> dict[str, Any]:
                 "kind": r.kind, "format": r.format, "size": list(r.size) if r.size else None, "usage": r.usage,
                 "bytes": r.nbytes, "generator": r.generator, "first": r.first, "last": r.last, "slot": r.slot,
                 "transient": r.transient, "output": r.output, "dimension": r.dimension, "layers": r.layers,
-                "mips": r.mips, "history_of": r.history_of,
+                "mips": r.mips, "history_of": r.history_of, "carried": r.carried,
             }
             for n, r in plan.resources.items()
         },
