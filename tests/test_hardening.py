@@ -267,7 +267,7 @@ def test_14_extends_and_include_stay_in_the_pipeline_folder(tmp_path: Path) -> N
 
 # 15 --------------------------------------------------------------------------------------------------
 def test_15_sigterm_during_a_write_leaves_no_temporary_file(tmp_path: Path) -> None:
-    script = ("import os, signal, sys\nfrom rgraph.core.atomic import atomic_path, install_signal_cleanup, Terminated\n"
+    script = ("import os, signal, sys\nfrom rgraph.core.atomic import atomic_path\nfrom rgraph.core.termination import install_signal_cleanup, Terminated\n"
               "install_signal_cleanup()\n"
               "try:\n    with atomic_path(sys.argv[1]) as tmp:\n        tmp.write_text('half')\n"
               "        os.kill(os.getpid(), signal.SIGTERM)\n        import time; time.sleep(5)\n"

@@ -3,8 +3,9 @@
 Every output is written to a temporary file beside its target (``.NAME.rgraph-PID-RANDOM.EXT``) and renamed
 onto it only when complete, with the mode a plain ``open`` would give (the umask's), not ``mkstemp``'s 0600.
 A group of outputs (an EXR and its PNG preview) is renamed together or not at all. Temporary files are
-removed on error, on Ctrl-C and on SIGTERM (:func:`rgraph.core.termination.install_signal_cleanup`), and a later write to the same
-target removes those a dead rgraph process left (SIGKILL): their name carries the writer's PID.
+removed on error, on Ctrl-C and on SIGTERM (:func:`rgraph.core.termination.install_signal_cleanup`), and
+a later write to the same target removes those a dead rgraph process left (SIGKILL): their name carries the
+writer's PID.
 """
 
 from __future__ import annotations
@@ -18,13 +19,11 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import ImageError, Loc
-from .termination import Terminated, install_signal_cleanup  # re-exported: writers and the guard use them
 
-__all__ = ["atomic_path", "atomic_paths", "check_writable", "unwritable_folder", "install_signal_cleanup", "Terminated"]
+__all__ = ["atomic_path", "atomic_paths", "check_writable", "unwritable_folder"]
 
 _live: set[Path] = set()  # temporary files of this process not yet renamed or removed
 _TEMP = re.compile(r"^\.(?P<name>.+)\.rgraph-(?P<pid>\d+)-[0-9a-f]{8}(?P<suffix>\.[^.]*)?$")
-
 
 
 def _fail(target: Path, why: str, flag: str | None = None) -> ImageError:

@@ -78,10 +78,10 @@ class Executor:
         # start on the first pass while the rest are submitted. Off by default until measured per device
         # (`rgraph bench --flush-each-pass`).
         self.flush_each_pass = False
-        self._flush = raw_gl().glFlush
         try:
             self.ctx.clear_errors()  # a stale error from earlier GL use must not fail this setup
             gl = raw_gl()
+            self._flush = gl.glFlush
             check_plan_fits(self.ctx, gl, plan)
             self.textures, self.buffers = allocate_resources(self.ctx, self._own, gl, plan, scene)
             geometry = SceneGeometry(self.ctx, self._own, scene, plan.size, plan.light_views)
